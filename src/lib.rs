@@ -1,0 +1,1 @@
+//! capstan: robot descriptions with tendon-driven and coupled mechanisms.
