@@ -1,1 +1,11 @@
 //! capstan: robot descriptions with tendon-driven and coupled mechanisms.
+//!
+//! The crate is a compiler: files go through the [`source`] map into the
+//! lossless [`xml`] tree, readers ([`urdf`]) build the [`model`] IR, the
+//! [`lint`] rules and the analysis check it, and writers emit other
+//! formats. Every stage reports [`diag::Diagnostic`]s and keeps going.
+//! See ARCHITECTURE.md.
+
+pub mod diag;
+pub mod source;
+pub mod xml;

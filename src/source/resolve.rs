@@ -1,0 +1,288 @@
+//! Package resolution shared by every reader: `package://NAME/…` in URDF
+//! and `$(find NAME)` in xacro.
+//!
+//! A package name is looked up, in order, in
+//! 1. the explicit `--package NAME=DIR` mappings,
+//! 2. the roots of `ROS_PACKAGE_PATH` (each searched for `package.xml`
+//!    files whose `<name>` matches, as rospack does),
+//! 3. `AMENT_PREFIX_PATH` prefixes (`PREFIX/share/NAME`, as ament does),
+//! 4. the folders above the file being read: each ancestor and its
+//!    children, two levels deep, for a `package.xml` naming the package.
+//!
+//! The resolver never reads the environment itself: the CLI passes the
+//! variables in (the library does no I/O policy).
+
+use std::collections::HashMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// How far a `package.xml` search descends below a root.
+const SCAN_DEPTH_ROOT: usize = 4;
+/// How far below each ancestor the upward search looks.
+const SCAN_DEPTH_ANCESTOR: usize = 2;
+/// How many ancestors the upward search visits.
+const MAX_ANCESTORS: usize = 8;
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ResolveError {
+    /// No folder was found for the package.
+    UnknownPackage { name: String },
+    /// The URI has a form capstan does not read.
+    BadUri { uri: String, why: &'static str },
+}
+
+impl fmt::Display for ResolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ResolveError::UnknownPackage { name } => write!(
+                f,
+                "package `{name}` not found (searched --package, ROS_PACKAGE_PATH, AMENT_PREFIX_PATH and package.xml files above the file)"
+            ),
+            ResolveError::BadUri { uri, why } => write!(f, "cannot resolve `{uri}`: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for ResolveError {}
+
+/// Finds package folders. Cheap to share between threads.
+#[derive(Debug, Default)]
+pub struct PackageResolver {
+    explicit: Vec<(String, PathBuf)>,
+    ros_package_path: Vec<PathBuf>,
+    ament_prefix_path: Vec<PathBuf>,
+    /// package.xml scans already done: folder -> (name -> package dir).
+    scans: Mutex<HashMap<(PathBuf, usize), Vec<(String, PathBuf)>>>,
+}
+
+impl PackageResolver {
+    pub fn new() -> PackageResolver {
+        PackageResolver::default()
+    }
+
+    /// Adds an explicit `NAME=DIR` mapping; earlier mappings win.
+    pub fn add_package(&mut self, name: impl Into<String>, dir: impl Into<PathBuf>) {
+        self.explicit.push((name.into(), dir.into()));
+    }
+
+    /// Sets the `ROS_PACKAGE_PATH` value (colon separated).
+    pub fn set_ros_package_path(&mut self, value: &str) {
+        self.ros_package_path = split_path_list(value);
+    }
+
+    /// Sets the `AMENT_PREFIX_PATH` value (colon separated).
+    pub fn set_ament_prefix_path(&mut self, value: &str) {
+        self.ament_prefix_path = split_path_list(value);
+    }
+
+    /// The folder of package `name`, searching upward from `from_dir` last.
+    pub fn find_package(
+        &self,
+        name: &str,
+        from_dir: Option<&Path>,
+    ) -> Result<PathBuf, ResolveError> {
+        if let Some((_, dir)) = self.explicit.iter().find(|(n, _)| n == name) {
+            return Ok(dir.clone());
+        }
+        for root in &self.ros_package_path {
+            if let Some(dir) = self.scan_for(root, SCAN_DEPTH_ROOT, name) {
+                return Ok(dir);
+            }
+        }
+        for prefix in &self.ament_prefix_path {
+            let dir = prefix.join("share").join(name);
+            if dir.is_dir() {
+                return Ok(dir);
+            }
+        }
+        if let Some(start) = from_dir {
+            let start = std::fs::canonicalize(start).unwrap_or_else(|_| start.to_path_buf());
+            for dir in start.ancestors().take(MAX_ANCESTORS) {
+                if let Some(found) = self.scan_for(dir, SCAN_DEPTH_ANCESTOR, name) {
+                    return Ok(found);
+                }
+            }
+        }
+        Err(ResolveError::UnknownPackage {
+            name: name.to_string(),
+        })
+    }
+
+    /// Resolves a URDF file reference: `package://NAME/rest`, `file://PATH`,
+    /// an absolute path, or a path relative to `base_dir`.
+    pub fn resolve_uri(&self, uri: &str, base_dir: Option<&Path>) -> Result<PathBuf, ResolveError> {
+        if let Some(rest) = uri.strip_prefix("package://") {
+            let (name, tail) = rest.split_once('/').unwrap_or((rest, ""));
+            if name.is_empty() {
+                return Err(ResolveError::BadUri {
+                    uri: uri.to_string(),
+                    why: "no package name after package://",
+                });
+            }
+            let dir = self.find_package(name, base_dir)?;
+            return Ok(dir.join(tail));
+        }
+        if let Some(path) = uri.strip_prefix("file://") {
+            return Ok(PathBuf::from(path));
+        }
+        if uri.contains("://") {
+            return Err(ResolveError::BadUri {
+                uri: uri.to_string(),
+                why: "only package://, file:// and file paths are supported",
+            });
+        }
+        let p = Path::new(uri);
+        if p.is_absolute() {
+            return Ok(p.to_path_buf());
+        }
+        Ok(base_dir.map_or_else(|| p.to_path_buf(), |b| b.join(p)))
+    }
+
+    fn scan_for(&self, root: &Path, depth: usize, name: &str) -> Option<PathBuf> {
+        let key = (root.to_path_buf(), depth);
+        let mut scans = self.scans.lock().unwrap_or_else(|e| e.into_inner());
+        let found = scans
+            .entry(key)
+            .or_insert_with(|| scan_packages(root, depth));
+        found
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, d)| d.clone())
+    }
+}
+
+fn split_path_list(value: &str) -> Vec<PathBuf> {
+    value
+        .split(':')
+        .filter(|s| !s.is_empty())
+        .map(PathBuf::from)
+        .collect()
+}
+
+/// All packages (name, folder) at or below `root`, `depth` levels down.
+/// Like rospack, a folder holding a package.xml is not descended further.
+fn scan_packages(root: &Path, depth: usize) -> Vec<(String, PathBuf)> {
+    let mut out = Vec::new();
+    let mut stack = vec![(root.to_path_buf(), 0usize)];
+    while let Some((dir, level)) = stack.pop() {
+        let manifest = dir.join("package.xml");
+        if manifest.is_file() {
+            if let Some(name) = std::fs::read_to_string(&manifest)
+                .ok()
+                .and_then(|t| package_name(&t))
+            {
+                out.push((name, dir.clone()));
+            }
+            continue;
+        }
+        if level >= depth {
+            continue;
+        }
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        let mut subdirs: Vec<PathBuf> = entries
+            .filter_map(Result::ok)
+            .filter(|e| e.file_type().map(|t| t.is_dir()).unwrap_or(false))
+            .map(|e| e.path())
+            .filter(|p| {
+                p.file_name()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(|n| !n.starts_with('.'))
+            })
+            .collect();
+        subdirs.sort();
+        for d in subdirs.into_iter().rev() {
+            stack.push((d, level + 1));
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The `<name>` of a package.xml, found without a full XML parse.
+pub(crate) fn package_name(text: &str) -> Option<String> {
+    let start = text.find("<name>")? + "<name>".len();
+    let end = text.get(start..)?.find("</name>")? + start;
+    let name = text.get(start..end)?.trim();
+    (!name.is_empty()).then(|| name.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tmp(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("capstan-resolve-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn make_pkg(dir: &Path, name: &str) {
+        std::fs::create_dir_all(dir).unwrap();
+        std::fs::write(
+            dir.join("package.xml"),
+            format!("<package format=\"3\">\n  <name>{name}</name>\n</package>\n"),
+        )
+        .unwrap();
+    }
+
+    #[test]
+    fn explicit_mapping_wins() {
+        let mut r = PackageResolver::new();
+        r.add_package("foo", "/opt/foo");
+        assert_eq!(
+            r.resolve_uri("package://foo/meshes/a.stl", None).unwrap(),
+            PathBuf::from("/opt/foo/meshes/a.stl")
+        );
+    }
+
+    #[test]
+    fn upward_search_finds_sibling_package() {
+        let root = tmp("up");
+        make_pkg(&root.join("desc"), "my_description");
+        make_pkg(&root.join("example_1"), "example_1");
+        std::fs::create_dir_all(root.join("example_1/urdf")).unwrap();
+        let r = PackageResolver::new();
+        let got = r
+            .find_package("my_description", Some(&root.join("example_1/urdf")))
+            .unwrap();
+        assert_eq!(got, std::fs::canonicalize(root.join("desc")).unwrap());
+        assert!(matches!(
+            r.find_package("nope", Some(&root.join("example_1/urdf"))),
+            Err(ResolveError::UnknownPackage { .. })
+        ));
+    }
+
+    #[test]
+    fn ros_package_path_and_ament() {
+        let root = tmp("env");
+        make_pkg(&root.join("src/a/b"), "deep_pkg");
+        std::fs::create_dir_all(root.join("install/share/ament_pkg")).unwrap();
+        let mut r = PackageResolver::new();
+        r.set_ros_package_path(&root.join("src").to_string_lossy());
+        r.set_ament_prefix_path(&format!("/nonexistent:{}", root.join("install").display()));
+        assert_eq!(
+            r.find_package("deep_pkg", None).unwrap(),
+            root.join("src/a/b")
+        );
+        assert_eq!(
+            r.find_package("ament_pkg", None).unwrap(),
+            root.join("install/share/ament_pkg")
+        );
+    }
+
+    #[test]
+    fn relative_and_bad_uris() {
+        let r = PackageResolver::new();
+        assert_eq!(
+            r.resolve_uri("meshes/a.stl", Some(Path::new("/x/urdf")))
+                .unwrap(),
+            PathBuf::from("/x/urdf/meshes/a.stl")
+        );
+        assert!(r.resolve_uri("http://example/a.stl", None).is_err());
+        assert!(r.resolve_uri("package:///a.stl", None).is_err());
+    }
+}

@@ -1,0 +1,461 @@
+//! Building the tree from quick-xml events.
+
+use super::escape::unescape;
+use super::{Attr, Document, Element, NodeId, NodeKind};
+use crate::diag::Diagnostic;
+use crate::source::{FileId, Span};
+use quick_xml::Reader;
+use quick_xml::events::{BytesStart, Event};
+use std::sync::Arc;
+
+/// Codes of the diagnostics this module reports.
+pub const XML_SYNTAX: &str = "X001";
+pub const XML_LIMIT: &str = "X003";
+pub const XML_UNBOUND_PREFIX: &str = "X004";
+
+const XML_NS: &str = "http://www.w3.org/XML/1998/namespace";
+
+/// Limits that keep hostile input from exhausting the machine.
+#[derive(Clone, Copy, Debug)]
+pub struct ParseOptions {
+    /// Deepest element nesting accepted (`--max-xml-depth`).
+    pub max_depth: usize,
+    /// Most nodes (elements, texts, comments…) in one file (`--max-xml-nodes`).
+    pub max_nodes: usize,
+}
+
+impl Default for ParseOptions {
+    fn default() -> Self {
+        ParseOptions {
+            max_depth: 1000,
+            max_nodes: 20_000_000,
+        }
+    }
+}
+
+/// Parses `text` (the contents of `file`). A document that is not
+/// well-formed XML gives `None` and a diagnostic with its position.
+pub fn parse(
+    text: &Arc<str>,
+    file: FileId,
+    opts: &ParseOptions,
+) -> (Option<Document>, Vec<Diagnostic>) {
+    let mut b = Builder::new(text, file, opts);
+    match b.run() {
+        Ok(()) => {
+            let diags = std::mem::take(&mut b.diags);
+            (Some(b.doc), diags)
+        }
+        Err(d) => {
+            let mut diags = std::mem::take(&mut b.diags);
+            diags.push(d);
+            (None, diags)
+        }
+    }
+}
+
+struct Builder<'a> {
+    text: &'a str,
+    file: FileId,
+    opts: &'a ParseOptions,
+    doc: Document,
+    /// Open elements.
+    stack: Vec<NodeId>,
+    /// In-scope namespace bindings (prefix, uri); "" is the default namespace.
+    ns: Vec<(String, Arc<str>)>,
+    /// How many bindings each open element pushed.
+    ns_marks: Vec<usize>,
+    /// A run of text and references not yet turned into a node.
+    pending_text: Option<(usize, usize)>,
+    diags: Vec<Diagnostic>,
+}
+
+impl<'a> Builder<'a> {
+    fn new(text: &'a Arc<str>, file: FileId, opts: &'a ParseOptions) -> Builder<'a> {
+        let mut doc = Document::new(file);
+        doc.source = text.clone();
+        Builder {
+            text,
+            file,
+            opts,
+            doc,
+            stack: Vec::new(),
+            ns: vec![("xml".into(), Arc::from(XML_NS))],
+            ns_marks: Vec::new(),
+            pending_text: None,
+            diags: Vec::new(),
+        }
+    }
+
+    fn span(&self, start: usize, end: usize) -> Span {
+        Span::new(self.file, start, end)
+    }
+
+    fn syntax(&self, at: usize, len: usize, msg: impl Into<String>) -> Diagnostic {
+        Diagnostic::error(XML_SYNTAX, msg).at(self.span(at, at + len))
+    }
+
+    fn run(&mut self) -> Result<(), Diagnostic> {
+        let mut reader = Reader::from_str(self.text);
+        let cfg = reader.config_mut();
+        cfg.trim_text(false);
+        cfg.check_end_names = true;
+        cfg.expand_empty_elements = false;
+        cfg.check_comments = true;
+        loop {
+            let start = pos(&reader);
+            let ev = match reader.read_event() {
+                Ok(ev) => ev,
+                Err(e) => {
+                    let at = usize::try_from(reader.error_position()).unwrap_or(start);
+                    return Err(self.syntax(
+                        at.min(self.text.len()),
+                        1,
+                        format!("XML syntax error: {e}"),
+                    ));
+                }
+            };
+            let end = pos(&reader);
+            match ev {
+                Event::Text(_) | Event::GeneralRef(_) => {
+                    let s = self.pending_text.map_or(start, |(s, _)| s);
+                    self.pending_text = Some((s, end));
+                    continue;
+                }
+                Event::Eof => {
+                    self.flush_text()?;
+                    return self.finish();
+                }
+                _ => self.flush_text()?,
+            }
+            self.check_count(start)?;
+            match ev {
+                Event::Start(e) => self.open(&e, start, end, false)?,
+                Event::Empty(e) => self.open(&e, start, end, true)?,
+                Event::End(_) => self.close(start, end),
+                Event::CData(c) => {
+                    let value = String::from_utf8_lossy(&c).into_owned();
+                    self.leaf(NodeKind::Text { value, cdata: true }, start, end)?;
+                }
+                Event::Comment(c) => {
+                    let value = String::from_utf8_lossy(&c).into_owned();
+                    self.leaf(NodeKind::Comment(value), start, end)?;
+                }
+                Event::PI(p) => {
+                    let value = String::from_utf8_lossy(&p).into_owned();
+                    self.leaf(NodeKind::Pi(value), start, end)?;
+                }
+                Event::Decl(d) => {
+                    let value = String::from_utf8_lossy(&d).into_owned();
+                    self.leaf(NodeKind::Decl(value), start, end)?;
+                }
+                Event::DocType(d) => {
+                    let value = String::from_utf8_lossy(&d).into_owned();
+                    self.leaf(NodeKind::DocType(value), start, end)?;
+                }
+                Event::Text(_) | Event::GeneralRef(_) | Event::Eof => {}
+            }
+        }
+    }
+
+    fn check_count(&self, at: usize) -> Result<(), Diagnostic> {
+        if self.doc.len() >= self.opts.max_nodes {
+            return Err(Diagnostic::error(
+                XML_LIMIT,
+                format!(
+                    "limit `max-xml-nodes` exceeded: more than {} XML nodes",
+                    self.opts.max_nodes
+                ),
+            )
+            .at(self.span(at, at + 1))
+            .help("raise it with --max-xml-nodes if the file is genuine"));
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<(), Diagnostic> {
+        if let Some(&open) = self.stack.last() {
+            let (name, tag) = self
+                .doc
+                .element(open)
+                .map(|e| (e.name.clone(), e.start_tag))
+                .unwrap_or_default();
+            return Err(Diagnostic::error(
+                XML_SYNTAX,
+                format!("element `<{name}>` is never closed"),
+            )
+            .at(tag)
+            .with_label("opened here")
+            .help("the file may be truncated"));
+        }
+        if self.doc.root.is_none() {
+            let at = self.text.len();
+            return Err(self
+                .syntax(
+                    at,
+                    0,
+                    "no root element: the file is empty or holds no XML element",
+                )
+                .help("a URDF file starts with <robot name=\"…\">"));
+        }
+        Ok(())
+    }
+
+    fn flush_text(&mut self) -> Result<(), Diagnostic> {
+        let Some((s, e)) = self.pending_text.take() else {
+            return Ok(());
+        };
+        let raw = self.text.get(s..e).unwrap_or("");
+        let value =
+            unescape(raw, false).map_err(|r| self.syntax(s + r.offset, r.len, r.message))?;
+        if self.stack.is_empty() && !value.trim().is_empty() {
+            let lead = raw.len() - raw.trim_start().len();
+            return Err(self.syntax(s + lead, 1, "text outside the root element"));
+        }
+        self.check_count(s)?;
+        self.leaf(
+            NodeKind::Text {
+                value,
+                cdata: false,
+            },
+            s,
+            e,
+        )
+    }
+
+    fn leaf(&mut self, kind: NodeKind, start: usize, end: usize) -> Result<(), Diagnostic> {
+        let id = self.doc.push(kind, self.span(start, end));
+        self.attach(id, start)
+    }
+
+    fn attach(&mut self, id: NodeId, at: usize) -> Result<(), Diagnostic> {
+        if let Some(n) = self.doc.node_mut(id) {
+            n.raw = true;
+        }
+        match self.stack.last().copied() {
+            Some(parent) => {
+                if let Some(n) = self.doc.node_mut(id) {
+                    n.parent = Some(parent);
+                }
+                // Direct access: attaching must not clear the parent's raw flag.
+                if let Some(super::Node {
+                    kind: NodeKind::Element(e),
+                    ..
+                }) = self.doc.node_mut(parent)
+                {
+                    e.children.push(id);
+                }
+            }
+            None => {
+                let is_elem = self.doc.element(id).is_some();
+                if is_elem {
+                    if self.doc.root.is_some() {
+                        return Err(self
+                            .syntax(at, 1, "a second root element: an XML file has exactly one")
+                            .help("wrap the elements in one <robot> element"));
+                    }
+                    self.doc.root = Some(id);
+                }
+                self.doc.top.push(id);
+            }
+        }
+        Ok(())
+    }
+
+    fn open(
+        &mut self,
+        e: &BytesStart<'_>,
+        start: usize,
+        end: usize,
+        empty: bool,
+    ) -> Result<(), Diagnostic> {
+        if self.stack.len() >= self.opts.max_depth {
+            return Err(Diagnostic::error(
+                XML_LIMIT,
+                format!(
+                    "limit `max-xml-depth` exceeded: elements nested more than {} deep",
+                    self.opts.max_depth
+                ),
+            )
+            .at(self.span(start, end))
+            .help("raise it with --max-xml-depth if the file is genuine"));
+        }
+        let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+        let attrs = self.attributes(e, start, end)?;
+        let pushed = self.push_ns(&attrs);
+        let el_ns = self.resolve_prefix(
+            name.split_once(':').map_or("", |(p, _)| p),
+            true,
+            start,
+            &name,
+        );
+        let attrs = attrs
+            .into_iter()
+            .map(|mut a| {
+                if let Some((p, _)) = a.name.split_once(':') {
+                    if p != "xmlns" {
+                        a.ns = self.resolve_prefix(p, false, a.name_span.start as usize, &a.name);
+                    }
+                }
+                a
+            })
+            .collect();
+        let el = Element {
+            name,
+            ns: el_ns,
+            attrs,
+            children: Vec::new(),
+            start_tag: self.span(start, end),
+            end_tag: None,
+        };
+        let id = self.doc.push(NodeKind::Element(el), self.span(start, end));
+        self.attach(id, start)?;
+        if empty {
+            self.pop_ns(pushed);
+        } else {
+            self.stack.push(id);
+            self.ns_marks.push(pushed);
+        }
+        Ok(())
+    }
+
+    fn close(&mut self, start: usize, end: usize) {
+        let Some(id) = self.stack.pop() else {
+            return;
+        };
+        let pushed = self.ns_marks.pop().unwrap_or(0);
+        self.pop_ns(pushed);
+        let file = self.file;
+        if let Some(n) = self.doc.node_mut(id) {
+            n.span = Span::new(file, n.span.start as usize, end);
+            if let NodeKind::Element(e) = &mut n.kind {
+                e.end_tag = Some(Span::new(file, start, end));
+            }
+        }
+    }
+
+    fn attributes(
+        &mut self,
+        e: &BytesStart<'_>,
+        start: usize,
+        end: usize,
+    ) -> Result<Vec<Attr>, Diagnostic> {
+        let mut out = Vec::new();
+        for a in e.attributes().with_checks(true) {
+            let a = match a {
+                Ok(a) => a,
+                Err(err) => {
+                    let at = attr_error_pos(&err).map_or(start, |p| start + p);
+                    return Err(self.syntax(at.min(end), 1, format!("bad attribute: {err}")));
+                }
+            };
+            let key = a.key.as_ref();
+            let k0 = self.offset_of(key).unwrap_or(start);
+            let name = String::from_utf8_lossy(key).into_owned();
+            let raw_val: &[u8] = a.value.as_ref();
+            let v0 = self.offset_of(raw_val).unwrap_or(k0);
+            let raw = std::str::from_utf8(raw_val).unwrap_or("");
+            let value =
+                unescape(raw, true).map_err(|r| self.syntax(v0 + r.offset, r.len, r.message))?;
+            let quote = self
+                .text
+                .as_bytes()
+                .get(v0.wrapping_sub(1))
+                .copied()
+                .unwrap_or(b'"');
+            out.push(Attr {
+                name,
+                ns: None,
+                value,
+                span: self.span(k0, v0 + raw_val.len() + 1),
+                name_span: self.span(k0, k0 + key.len()),
+                value_span: self.span(v0, v0 + raw_val.len()),
+                quote,
+            });
+        }
+        Ok(out)
+    }
+
+    /// Byte offset of a slice borrowed from the source text.
+    fn offset_of(&self, part: &[u8]) -> Option<usize> {
+        let base = self.text.as_ptr() as usize;
+        let p = part.as_ptr() as usize;
+        (p >= base && p + part.len() <= base + self.text.len()).then(|| p - base)
+    }
+
+    fn push_ns(&mut self, attrs: &[Attr]) -> usize {
+        let mut n = 0;
+        for a in attrs {
+            let prefix = if a.name == "xmlns" {
+                ""
+            } else if let Some(p) = a.name.strip_prefix("xmlns:") {
+                p
+            } else {
+                continue;
+            };
+            self.ns
+                .push((prefix.to_string(), Arc::from(a.value.as_str())));
+            n += 1;
+        }
+        n
+    }
+
+    fn pop_ns(&mut self, n: usize) {
+        let keep = self.ns.len().saturating_sub(n);
+        self.ns.truncate(keep);
+    }
+
+    fn resolve_prefix(
+        &mut self,
+        prefix: &str,
+        element: bool,
+        at: usize,
+        name: &str,
+    ) -> Option<Arc<str>> {
+        if prefix.is_empty() && !element {
+            return None;
+        }
+        let found = self
+            .ns
+            .iter()
+            .rev()
+            .find(|(p, _)| p == prefix)
+            .map(|(_, u)| u.clone());
+        match found {
+            Some(u) if u.is_empty() => None,
+            Some(u) => Some(u),
+            None => {
+                if !prefix.is_empty() {
+                    self.diags.push(
+                        Diagnostic::warning(
+                            XML_UNBOUND_PREFIX,
+                            format!("prefix `{prefix}` of `{name}` is not bound to a namespace"),
+                        )
+                        .at(Span::new(
+                            self.file,
+                            at,
+                            at + name.len() + usize::from(element),
+                        ))
+                        .help(format!("declare it on the root, e.g. xmlns:{prefix}=\"…\"")),
+                    );
+                }
+                None
+            }
+        }
+    }
+}
+
+fn pos(r: &Reader<&[u8]>) -> usize {
+    usize::try_from(r.buffer_position()).unwrap_or(usize::MAX)
+}
+
+fn attr_error_pos(e: &quick_xml::events::attributes::AttrError) -> Option<usize> {
+    use quick_xml::events::attributes::AttrError as E;
+    match e {
+        E::ExpectedEq(p)
+        | E::ExpectedValue(p)
+        | E::UnquotedValue(p)
+        | E::ExpectedQuote(p, _)
+        | E::Duplicated(p, _) => Some(*p),
+    }
+}
