@@ -6,6 +6,11 @@
 //! formats. Every stage reports [`diag::Diagnostic`]s and keeps going.
 //! See ARCHITECTURE.md.
 
+pub mod cli;
 pub mod diag;
+pub mod lint;
+pub mod model;
+pub mod session;
 pub mod source;
+pub mod urdf;
 pub mod xml;

@@ -1,1 +1,3 @@
-fn main() {}
+fn main() {
+    std::process::exit(capstan::cli::run(std::env::args_os()));
+}

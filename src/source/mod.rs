@@ -2,8 +2,10 @@
 //! that came from a file carries a [`Span`] (file and byte range) so that a
 //! diagnostic can show `file:line:col` and a snippet.
 
+mod decode;
 mod resolve;
 
+pub use decode::{DecodeError, decode};
 pub use resolve::{PackageResolver, ResolveError};
 
 use std::path::{Path, PathBuf};

@@ -24,6 +24,9 @@ const SCAN_DEPTH_ANCESTOR: usize = 2;
 /// How many ancestors the upward search visits.
 const MAX_ANCESTORS: usize = 8;
 
+/// (name, folder) pairs found by one scan.
+type Packages = Vec<(String, PathBuf)>;
+
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum ResolveError {
     /// No folder was found for the package.
@@ -53,7 +56,7 @@ pub struct PackageResolver {
     ros_package_path: Vec<PathBuf>,
     ament_prefix_path: Vec<PathBuf>,
     /// package.xml scans already done: folder -> (name -> package dir).
-    scans: Mutex<HashMap<(PathBuf, usize), Vec<(String, PathBuf)>>>,
+    scans: Mutex<HashMap<(PathBuf, usize), Packages>>,
 }
 
 impl PackageResolver {

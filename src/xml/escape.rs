@@ -14,7 +14,7 @@ pub struct RefError {
 /// returns become spaces, as XML 1.0 §3.3.3 requires (references to them
 /// are kept).
 pub fn unescape(raw: &str, attr: bool) -> Result<String, RefError> {
-    if !raw.contains('&') && !(attr && raw.contains(['\t', '\n', '\r'])) {
+    if !(raw.contains('&') || attr && raw.contains(['\t', '\n', '\r'])) {
         return Ok(raw.to_string());
     }
     let mut out = String::with_capacity(raw.len());

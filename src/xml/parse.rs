@@ -8,10 +8,12 @@ use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 use std::sync::Arc;
 
-/// Codes of the diagnostics this module reports.
-pub const XML_SYNTAX: &str = "X001";
-pub const XML_LIMIT: &str = "X003";
-pub const XML_UNBOUND_PREFIX: &str = "X004";
+use crate::lint::codes::{
+    RESOURCE_LIMIT as XML_LIMIT, UNBOUND_PREFIX as XML_UNBOUND_PREFIX, XML_SYNTAX,
+};
+
+/// A diagnostic that stops the parse (boxed: it travels through `?`).
+type Fatal = Box<Diagnostic>;
 
 const XML_NS: &str = "http://www.w3.org/XML/1998/namespace";
 
@@ -48,7 +50,7 @@ pub fn parse(
         }
         Err(d) => {
             let mut diags = std::mem::take(&mut b.diags);
-            diags.push(d);
+            diags.push(*d);
             (None, diags)
         }
     }
@@ -95,7 +97,7 @@ impl<'a> Builder<'a> {
         Diagnostic::error(XML_SYNTAX, msg).at(self.span(at, at + len))
     }
 
-    fn run(&mut self) -> Result<(), Diagnostic> {
+    fn run(&mut self) -> Result<(), Fatal> {
         let mut reader = Reader::from_str(self.text);
         let cfg = reader.config_mut();
         cfg.trim_text(false);
@@ -112,7 +114,8 @@ impl<'a> Builder<'a> {
                         at.min(self.text.len()),
                         1,
                         format!("XML syntax error: {e}"),
-                    ));
+                    )
+                    .into());
                 }
             };
             let end = pos(&reader);
@@ -158,7 +161,7 @@ impl<'a> Builder<'a> {
         }
     }
 
-    fn check_count(&self, at: usize) -> Result<(), Diagnostic> {
+    fn check_count(&self, at: usize) -> Result<(), Fatal> {
         if self.doc.len() >= self.opts.max_nodes {
             return Err(Diagnostic::error(
                 XML_LIMIT,
@@ -168,12 +171,12 @@ impl<'a> Builder<'a> {
                 ),
             )
             .at(self.span(at, at + 1))
-            .help("raise it with --max-xml-nodes if the file is genuine"));
+            .help("raise it with --max-xml-nodes if the file is genuine").into());
         }
         Ok(())
     }
 
-    fn finish(&mut self) -> Result<(), Diagnostic> {
+    fn finish(&mut self) -> Result<(), Fatal> {
         if let Some(&open) = self.stack.last() {
             let (name, tag) = self
                 .doc
@@ -186,7 +189,7 @@ impl<'a> Builder<'a> {
             )
             .at(tag)
             .with_label("opened here")
-            .help("the file may be truncated"));
+            .help("the file may be truncated").into());
         }
         if self.doc.root.is_none() {
             let at = self.text.len();
@@ -196,21 +199,22 @@ impl<'a> Builder<'a> {
                     0,
                     "no root element: the file is empty or holds no XML element",
                 )
-                .help("a URDF file starts with <robot name=\"…\">"));
+                .help("a URDF file starts with <robot name=\"…\">")
+                .into());
         }
         Ok(())
     }
 
-    fn flush_text(&mut self) -> Result<(), Diagnostic> {
+    fn flush_text(&mut self) -> Result<(), Fatal> {
         let Some((s, e)) = self.pending_text.take() else {
             return Ok(());
         };
         let raw = self.text.get(s..e).unwrap_or("");
         let value =
-            unescape(raw, false).map_err(|r| self.syntax(s + r.offset, r.len, r.message))?;
+            unescape(raw, false).map_err(|r| Box::new(self.syntax(s + r.offset, r.len, r.message)))?;
         if self.stack.is_empty() && !value.trim().is_empty() {
             let lead = raw.len() - raw.trim_start().len();
-            return Err(self.syntax(s + lead, 1, "text outside the root element"));
+            return Err(self.syntax(s + lead, 1, "text outside the root element").into());
         }
         self.check_count(s)?;
         self.leaf(
@@ -223,12 +227,12 @@ impl<'a> Builder<'a> {
         )
     }
 
-    fn leaf(&mut self, kind: NodeKind, start: usize, end: usize) -> Result<(), Diagnostic> {
+    fn leaf(&mut self, kind: NodeKind, start: usize, end: usize) -> Result<(), Fatal> {
         let id = self.doc.push(kind, self.span(start, end));
         self.attach(id, start)
     }
 
-    fn attach(&mut self, id: NodeId, at: usize) -> Result<(), Diagnostic> {
+    fn attach(&mut self, id: NodeId, at: usize) -> Result<(), Fatal> {
         if let Some(n) = self.doc.node_mut(id) {
             n.raw = true;
         }
@@ -252,7 +256,8 @@ impl<'a> Builder<'a> {
                     if self.doc.root.is_some() {
                         return Err(self
                             .syntax(at, 1, "a second root element: an XML file has exactly one")
-                            .help("wrap the elements in one <robot> element"));
+                            .help("wrap the elements in one <robot> element")
+                            .into());
                     }
                     self.doc.root = Some(id);
                 }
@@ -268,7 +273,7 @@ impl<'a> Builder<'a> {
         start: usize,
         end: usize,
         empty: bool,
-    ) -> Result<(), Diagnostic> {
+    ) -> Result<(), Fatal> {
         if self.stack.len() >= self.opts.max_depth {
             return Err(Diagnostic::error(
                 XML_LIMIT,
@@ -278,7 +283,7 @@ impl<'a> Builder<'a> {
                 ),
             )
             .at(self.span(start, end))
-            .help("raise it with --max-xml-depth if the file is genuine"));
+            .help("raise it with --max-xml-depth if the file is genuine").into());
         }
         let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
         let attrs = self.attributes(e, start, end)?;
@@ -339,14 +344,14 @@ impl<'a> Builder<'a> {
         e: &BytesStart<'_>,
         start: usize,
         end: usize,
-    ) -> Result<Vec<Attr>, Diagnostic> {
+    ) -> Result<Vec<Attr>, Fatal> {
         let mut out = Vec::new();
         for a in e.attributes().with_checks(true) {
             let a = match a {
                 Ok(a) => a,
                 Err(err) => {
                     let at = attr_error_pos(&err).map_or(start, |p| start + p);
-                    return Err(self.syntax(at.min(end), 1, format!("bad attribute: {err}")));
+                    return Err(self.syntax(at.min(end), 1, format!("bad attribute: {err}")).into());
                 }
             };
             let key = a.key.as_ref();
@@ -356,7 +361,7 @@ impl<'a> Builder<'a> {
             let v0 = self.offset_of(raw_val).unwrap_or(k0);
             let raw = std::str::from_utf8(raw_val).unwrap_or("");
             let value =
-                unescape(raw, true).map_err(|r| self.syntax(v0 + r.offset, r.len, r.message))?;
+                unescape(raw, true).map_err(|r| Box::new(self.syntax(v0 + r.offset, r.len, r.message)))?;
             let quote = self
                 .text
                 .as_bytes()

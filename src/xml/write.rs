@@ -34,11 +34,11 @@ pub fn write_node(doc: &Document, id: NodeId, out: &mut String) {
     }
 }
 
-fn raw_slice<'a>(
-    doc: &'a Document,
+fn raw_slice(
+    doc: &Document,
     id: NodeId,
     part: Option<crate::source::Span>,
-) -> Option<&'a str> {
+) -> Option<&str> {
     let node = doc.node(id)?;
     let span = part?;
     (node.raw && span.file == doc.file)

@@ -1,0 +1,138 @@
+//! The command line: one file per subcommand. `main.rs` only calls [`run`]
+//! and exits with the status it returns.
+
+mod lint;
+mod output;
+mod rule;
+
+use crate::session::Limits;
+use crate::source::PackageResolver;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// Exit statuses (ripgrep and ruff conventions).
+pub const EXIT_CLEAN: i32 = 0;
+pub const EXIT_FINDINGS: i32 = 1;
+pub const EXIT_ERROR: i32 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "capstan",
+    version,
+    about = "Robot descriptions with tendon-driven and coupled mechanisms"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Check URDF files: structure, physics, meshes, transmissions.
+    Lint(lint::LintArgs),
+    /// Print the documentation of a rule (or list all rules).
+    Rule(rule::RuleArgs),
+}
+
+/// Options every command that reads robots takes.
+#[derive(Args, Debug, Clone, Default)]
+pub struct InputArgs {
+    /// Map a ROS package name to a folder (repeatable): --package NAME=DIR.
+    #[arg(long = "package", value_name = "NAME=DIR")]
+    pub packages: Vec<String>,
+    /// Largest input file in bytes.
+    #[arg(long, value_name = "BYTES", default_value_t = Limits::default().max_file_size)]
+    pub max_file_size: u64,
+    /// Deepest XML element nesting accepted.
+    #[arg(long, value_name = "N", default_value_t = Limits::default().xml.max_depth)]
+    pub max_xml_depth: usize,
+    /// Most XML nodes accepted in one file.
+    #[arg(long, value_name = "N", default_value_t = Limits::default().xml.max_nodes)]
+    pub max_xml_nodes: usize,
+}
+
+impl InputArgs {
+    /// The resolver for these options and the process environment.
+    pub fn resolver(&self) -> Result<PackageResolver, String> {
+        let mut r = PackageResolver::new();
+        for p in &self.packages {
+            let (name, dir) = p
+                .split_once('=')
+                .filter(|(n, d)| !n.is_empty() && !d.is_empty())
+                .ok_or_else(|| format!("--package takes NAME=DIR, got `{p}`"))?;
+            r.add_package(name, PathBuf::from(dir));
+        }
+        if let Ok(v) = std::env::var("ROS_PACKAGE_PATH") {
+            r.set_ros_package_path(&v);
+        }
+        if let Ok(v) = std::env::var("AMENT_PREFIX_PATH") {
+            r.set_ament_prefix_path(&v);
+        }
+        Ok(r)
+    }
+
+    pub fn limits(&self) -> Limits {
+        Limits {
+            max_file_size: self.max_file_size,
+            xml: crate::xml::ParseOptions {
+                max_depth: self.max_xml_depth,
+                max_nodes: self.max_xml_nodes,
+            },
+        }
+    }
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ColorChoice {
+    #[default]
+    Auto,
+    Always,
+    Never,
+}
+
+impl ColorChoice {
+    /// Whether to colour output on stdout (`auto`: a terminal and no `NO_COLOR`).
+    pub fn enabled(self) -> bool {
+        use std::io::IsTerminal;
+        match self {
+            ColorChoice::Always => true,
+            ColorChoice::Never => false,
+            ColorChoice::Auto => {
+                std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+                    && std::io::stdout().is_terminal()
+            }
+        }
+    }
+}
+
+/// Runs the command line and returns the exit status.
+pub fn run<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() {
+                EXIT_ERROR
+            } else {
+                EXIT_CLEAN
+            };
+            let _ = e.print();
+            return code;
+        }
+    };
+    let result = match cli.command {
+        Command::Lint(a) => lint::run(&a),
+        Command::Rule(a) => rule::run(&a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(output::Failure::BrokenPipe) => EXIT_CLEAN,
+        Err(output::Failure::Usage(msg)) => {
+            eprintln!("capstan: error: {msg}");
+            EXIT_ERROR
+        }
+    }
+}

@@ -1,0 +1,95 @@
+//! What a rule pass sees: the robot, its document and sources, the
+//! package resolver, and the link tree computed once.
+
+use crate::model::{Handle, Joint, Link, Robot};
+use crate::source::{PackageResolver, SourceMap};
+use crate::xml::Document;
+use std::path::Path;
+
+pub struct LintContext<'a> {
+    pub robot: &'a Robot,
+    pub doc: &'a Document,
+    pub sources: &'a SourceMap,
+    pub resolver: &'a PackageResolver,
+    /// Folder of the file, for relative mesh paths.
+    pub base_dir: Option<&'a Path>,
+    /// For each link, the joints that name it as child (document order).
+    pub parents: Vec<Vec<Handle<Joint>>>,
+    /// For each link, the joints that name it as parent (document order).
+    pub children: Vec<Vec<Handle<Joint>>>,
+}
+
+impl<'a> LintContext<'a> {
+    pub fn new(
+        robot: &'a Robot,
+        doc: &'a Document,
+        sources: &'a SourceMap,
+        resolver: &'a PackageResolver,
+        base_dir: Option<&'a Path>,
+    ) -> LintContext<'a> {
+        let n = robot.links.len();
+        let mut parents = vec![Vec::new(); n];
+        let mut children = vec![Vec::new(); n];
+        for (h, j) in robot.joints.iter() {
+            if let Some(slot) = j.child.and_then(|c| parents.get_mut(c.index())) {
+                slot.push(h);
+            }
+            if let Some(slot) = j.parent.and_then(|p| children.get_mut(p.index())) {
+                slot.push(h);
+            }
+        }
+        LintContext {
+            robot,
+            doc,
+            sources,
+            resolver,
+            base_dir,
+            parents,
+            children,
+        }
+    }
+
+    /// Links with no parent joint, in document order.
+    pub fn roots(&self) -> Vec<Handle<Link>> {
+        self.robot
+            .links
+            .handles()
+            .filter(|h| self.parents.get(h.index()).is_some_and(Vec::is_empty))
+            .filter(|&h| self.is_first_definition(h))
+            .collect()
+    }
+
+    /// Whether the link is the one its name resolves to (a duplicate is not).
+    pub fn is_first_definition(&self, h: Handle<Link>) -> bool {
+        self.robot
+            .links
+            .get(h)
+            .is_some_and(|l| self.robot.link(&l.name.value) == Some(h))
+    }
+
+    /// Whether the link moves relative to the root: some joint on its path
+    /// to the root is not fixed. Follows the first parent; bounded by the
+    /// number of links so cycles end.
+    pub fn is_moving(&self, link: Handle<Link>) -> bool {
+        let mut cur = link;
+        for _ in 0..=self.robot.links.len() {
+            let Some(&j) = self.parents.get(cur.index()).and_then(|p| p.first()) else {
+                return false;
+            };
+            let Some(joint) = self.robot.joints.get(j) else {
+                return false;
+            };
+            if joint
+                .kind
+                .is_some_and(|k| k != crate::model::JointKind::Fixed)
+            {
+                return true;
+            }
+            match joint.parent {
+                Some(p) => cur = p,
+                None => return false,
+            }
+        }
+        false
+    }
+}

@@ -1,0 +1,54 @@
+//! Lint: the rule registry and the passes that check a robot.
+//!
+//! Every rule has a stable code (see [`codes`]), a severity, a status and
+//! a doc with fixed sections (what it checks, why, an example that
+//! triggers it, the fix, and what urdfdom's `check_urdf` does with the
+//! same input). `capstan rule CODE` prints the doc; `docs/rules.md` is
+//! generated from the same text.
+
+pub mod codes;
+mod context;
+mod registry;
+pub mod rules;
+
+pub use context::LintContext;
+pub use registry::{CheckUrdf, Rule, Status, all_rules, find_rule};
+
+use crate::diag::Diagnostic;
+
+/// Runs every rule pass on a robot already read.
+pub fn check(cx: &LintContext<'_>) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    for rule in all_rules() {
+        if let Some(f) = rule.check {
+            f(cx, &mut out);
+        }
+    }
+    out
+}
+
+/// Declares a rule: its doc comment becomes the rule's documentation.
+macro_rules! declare_rule {
+    (
+        $(#[doc = $doc:literal])*
+        pub static RULE = {
+            code: $code:expr,
+            name: $name:literal,
+            severity: $sev:ident,
+            check_urdf: $cu:ident,
+            check: $check:expr $(,)?
+        }
+    ) => {
+        $(#[doc = $doc])*
+        pub static RULE: $crate::lint::Rule = $crate::lint::Rule {
+            code: $code,
+            name: $name,
+            severity: $crate::diag::Severity::$sev,
+            status: $crate::lint::Status::Stable,
+            check_urdf: $crate::lint::CheckUrdf::$cu,
+            doc: concat!($($doc, "\n"),*),
+            check: $check,
+        };
+    };
+}
+pub(crate) use declare_rule;

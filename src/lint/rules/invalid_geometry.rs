@@ -1,0 +1,38 @@
+use crate::lint::{codes, declare_rule};
+
+declare_rule! {
+    /// A `<geometry>` holds no shape, an unknown shape, or a non-positive size.
+    ///
+    /// ## What it checks
+    /// `<geometry>` must hold exactly one of `<box>`, `<cylinder>`,
+    /// `<sphere>`, `<mesh>` (or the common extension `<capsule>`), with
+    /// positive sizes and a non-zero mesh scale.
+    ///
+    /// ## Why
+    /// urdfdom refuses unknown or empty geometry; zero-sized shapes break
+    /// collision checking and mass computation from geometry.
+    ///
+    /// ## Example
+    /// ```xml
+    /// <robot name="r">
+    ///   <link name="a">
+    ///     <collision>
+    ///       <geometry><cone radius="1" length="1"/></geometry>
+    ///     </collision>
+    ///   </link>
+    /// </robot>
+    /// ```
+    ///
+    /// ## Fix
+    /// Use a URDF shape or a mesh.
+    ///
+    /// ## check_urdf
+    /// Rejects the file ("Unknown geometry type 'cone'").
+    pub static RULE = {
+        code: codes::INVALID_GEOMETRY,
+        name: "invalid-geometry",
+        severity: Error,
+        check_urdf: Rejects,
+        check: None,
+    }
+}

@@ -1,0 +1,84 @@
+use crate::diag::Diagnostic;
+use crate::lint::{LintContext, codes, declare_rule};
+use crate::model::{Shape, Spanned};
+
+declare_rule! {
+    /// A mesh file does not resolve, or does not exist.
+    ///
+    /// ## What it checks
+    /// Every `<mesh filename>` (and `<texture filename>`) must resolve —
+    /// `package://NAME/…` through `--package`, `ROS_PACKAGE_PATH`,
+    /// `AMENT_PREFIX_PATH` and the `package.xml` files above the URDF;
+    /// relative paths against the URDF's folder — to a file that exists.
+    ///
+    /// ## Why
+    /// A missing mesh shows as nothing in RViz and makes MuJoCo refuse the
+    /// whole model; the typo is usually a renamed file or package.
+    ///
+    /// ## Example
+    /// ```xml
+    /// <robot name="r">
+    ///   <link name="a">
+    ///     <visual>
+    ///       <geometry><mesh filename="meshes/missing_part.stl"/></geometry>
+    ///     </visual>
+    ///   </link>
+    /// </robot>
+    /// ```
+    ///
+    /// ## Fix
+    /// Fix the path, or tell capstan where the package lives with
+    /// `--package NAME=DIR`.
+    ///
+    /// ## check_urdf
+    /// Accepts the file (urdfdom never opens meshes).
+    pub static RULE = {
+        code: codes::MESH_NOT_FOUND,
+        name: "mesh-not-found",
+        severity: Error,
+        check_urdf: Accepts,
+        check: Some(check),
+    }
+}
+
+fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    for l in cx.robot.links.values() {
+        let shapes = l
+            .visuals
+            .iter()
+            .filter_map(|v| v.geometry.as_ref())
+            .chain(l.collisions.iter().filter_map(|c| c.geometry.as_ref()));
+        for g in shapes {
+            if let Shape::Mesh { filename, .. } = &g.shape {
+                check_file(cx, filename, "mesh", out);
+            }
+        }
+        for v in &l.visuals {
+            if let Some(t) = v.material.as_ref().and_then(|m| m.texture.as_ref()) {
+                check_file(cx, t, "texture", out);
+            }
+        }
+    }
+}
+
+fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut Vec<Diagnostic>) {
+    match cx.resolver.resolve_uri(&f.value, cx.base_dir) {
+        Err(e) => out.push(
+            Diagnostic::error(
+                codes::MESH_NOT_FOUND,
+                format!("{what} `{}` does not resolve: {e}", f.value),
+            )
+            .at(f.span)
+            .help("point capstan at the package with --package NAME=DIR"),
+        ),
+        Ok(path) if !path.is_file() => out.push(
+            Diagnostic::error(
+                codes::MESH_NOT_FOUND,
+                format!("{what} file `{}` does not exist", path.display()),
+            )
+            .at(f.span)
+            .with_label(format!("resolved from `{}`", f.value)),
+        ),
+        Ok(_) => {}
+    }
+}

@@ -1,0 +1,113 @@
+//! Links, their inertial, visual and collision elements, and materials.
+
+use super::{Num, Pose, Spanned};
+use crate::source::Span;
+use crate::xml::NodeId;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    pub name: Spanned<String>,
+    pub span: Span,
+    pub node: NodeId,
+    pub inertial: Option<Inertial>,
+    pub visuals: Vec<Visual>,
+    pub collisions: Vec<Collision>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inertial {
+    pub span: Span,
+    pub origin: Pose,
+    pub mass: Num,
+    pub mass_span: Option<Span>,
+    pub inertia: Option<Inertia>,
+}
+
+/// Inertia about the centre of mass, in the inertial frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inertia {
+    pub span: Span,
+    pub ixx: f64,
+    pub ixy: f64,
+    pub ixz: f64,
+    pub iyy: f64,
+    pub iyz: f64,
+    pub izz: f64,
+}
+
+impl Inertia {
+    /// The symmetric 3×3 matrix, row-major.
+    pub fn matrix(&self) -> [[f64; 3]; 3] {
+        [
+            [self.ixx, self.ixy, self.ixz],
+            [self.ixy, self.iyy, self.iyz],
+            [self.ixz, self.iyz, self.izz],
+        ]
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Visual {
+    pub span: Span,
+    pub name: Option<String>,
+    pub origin: Pose,
+    pub geometry: Option<Geometry>,
+    pub material: Option<MaterialRef>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Collision {
+    pub span: Span,
+    pub name: Option<String>,
+    pub origin: Pose,
+    pub geometry: Option<Geometry>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Geometry {
+    pub span: Span,
+    pub shape: Shape,
+}
+
+/// Sizes as URDF states them (full box extents, cylinder length).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    Box {
+        size: [f64; 3],
+    },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
+    Sphere {
+        radius: f64,
+    },
+    /// The common extension (Drake, MuJoCo, Gazebo).
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
+    Mesh {
+        filename: Spanned<String>,
+        scale: [f64; 3],
+    },
+}
+
+/// A `<material>` inside a `<visual>`: a reference to a global material,
+/// an inline definition, or both.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MaterialRef {
+    pub span: Span,
+    pub name: Option<Spanned<String>>,
+    pub color: Option<[f64; 4]>,
+    pub texture: Option<Spanned<String>>,
+}
+
+/// A global `<material>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    pub span: Span,
+    pub name: Spanned<String>,
+    pub color: Option<[f64; 4]>,
+    pub texture: Option<Spanned<String>>,
+}

@@ -1,0 +1,200 @@
+//! The IR: a robot as arenas of links, joints and materials, with
+//! transmissions, ros2_control blocks and every other element kept.
+//!
+//! Every item carries the [`Span`] it was read from. Names are resolved
+//! to [`Handle`]s once, by the reader.
+
+mod arena;
+mod link;
+mod transmission;
+
+pub use arena::{Arena, Handle};
+pub use link::*;
+pub use transmission::*;
+
+use crate::source::{FileId, Span};
+use crate::xml::NodeId;
+use std::collections::BTreeMap;
+
+/// A value with the span it was read from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spanned<T> {
+    pub value: T,
+    pub span: Span,
+}
+
+impl<T> Spanned<T> {
+    pub fn new(value: T, span: Span) -> Spanned<T> {
+        Spanned { value, span }
+    }
+}
+
+/// A number read from an attribute (`None` when it was missing or bad;
+/// the reader reported that).
+pub type Num = Option<Spanned<f64>>;
+
+/// `<origin xyz rpy>`; identity when absent.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Pose {
+    pub xyz: [f64; 3],
+    pub rpy: [f64; 3],
+    pub span: Option<Span>,
+}
+
+/// A whole URDF robot.
+#[derive(Debug, Clone, Default)]
+pub struct Robot {
+    pub file: FileId,
+    /// The `<robot>` element's start tag.
+    pub span: Span,
+    pub name: Option<Spanned<String>>,
+    pub version: Option<Spanned<String>>,
+    pub links: Arena<Link>,
+    pub joints: Arena<Joint>,
+    /// Global `<material>` definitions.
+    pub materials: Arena<Material>,
+    pub transmissions: Vec<Transmission>,
+    pub ros2_control: Vec<Ros2Control>,
+    /// Top-level elements the URDF reader does not model (`<gazebo>`,
+    /// other namespaces, the tendon extension before its reader runs).
+    pub other: Vec<NodeId>,
+    /// Names resolved once; the first definition of a name wins.
+    pub link_names: BTreeMap<String, Handle<Link>>,
+    pub joint_names: BTreeMap<String, Handle<Joint>>,
+    pub material_names: BTreeMap<String, Handle<Material>>,
+}
+
+impl Robot {
+    pub fn link(&self, name: &str) -> Option<Handle<Link>> {
+        self.link_names.get(name).copied()
+    }
+    pub fn joint(&self, name: &str) -> Option<Handle<Joint>> {
+        self.joint_names.get(name).copied()
+    }
+    pub fn link_name(&self, h: Handle<Link>) -> &str {
+        self.links.get(h).map_or("?", |l| l.name.value.as_str())
+    }
+    pub fn joint_name(&self, h: Handle<Joint>) -> &str {
+        self.joints.get(h).map_or("?", |j| j.name.value.as_str())
+    }
+}
+
+/// The six URDF joint types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    Revolute,
+    Continuous,
+    Prismatic,
+    Fixed,
+    Floating,
+    Planar,
+}
+
+impl JointKind {
+    pub fn parse(s: &str) -> Option<JointKind> {
+        Some(match s {
+            "revolute" => JointKind::Revolute,
+            "continuous" => JointKind::Continuous,
+            "prismatic" => JointKind::Prismatic,
+            "fixed" => JointKind::Fixed,
+            "floating" => JointKind::Floating,
+            "planar" => JointKind::Planar,
+            _ => return None,
+        })
+    }
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Continuous => "continuous",
+            JointKind::Prismatic => "prismatic",
+            JointKind::Fixed => "fixed",
+            JointKind::Floating => "floating",
+            JointKind::Planar => "planar",
+        }
+    }
+    /// Joints with one coordinate (the ones mimic and transmissions take).
+    pub fn is_scalar(self) -> bool {
+        matches!(
+            self,
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic
+        )
+    }
+    pub fn is_rotational(self) -> bool {
+        matches!(self, JointKind::Revolute | JointKind::Continuous)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    pub name: Spanned<String>,
+    /// The `<joint>` start tag.
+    pub span: Span,
+    pub node: NodeId,
+    /// `None` when the type was missing or unknown (reported).
+    pub kind: Option<JointKind>,
+    pub kind_span: Option<Span>,
+    pub origin: Pose,
+    /// `<axis xyz>`, default (1, 0, 0); the span is the `xyz` attribute's.
+    pub axis: [f64; 3],
+    pub axis_span: Option<Span>,
+    pub parent: Option<Handle<Link>>,
+    pub parent_name: Option<Spanned<String>>,
+    pub child: Option<Handle<Link>>,
+    pub child_name: Option<Spanned<String>>,
+    pub limit: Option<Limit>,
+    pub dynamics: Option<Dynamics>,
+    pub mimic: Option<Mimic>,
+    pub safety: Option<SafetyController>,
+    pub calibration: Option<Calibration>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Limit {
+    pub span: Span,
+    pub lower: Num,
+    pub upper: Num,
+    pub effort: Num,
+    pub velocity: Num,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dynamics {
+    pub span: Span,
+    pub damping: Num,
+    pub friction: Num,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mimic {
+    pub span: Span,
+    pub joint_name: Option<Spanned<String>>,
+    pub joint: Option<Handle<Joint>>,
+    pub multiplier: Num,
+    pub offset: Num,
+}
+
+impl Mimic {
+    pub fn multiplier(&self) -> f64 {
+        self.multiplier.as_ref().map_or(1.0, |m| m.value)
+    }
+    pub fn offset(&self) -> f64 {
+        self.offset.as_ref().map_or(0.0, |m| m.value)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SafetyController {
+    pub span: Span,
+    pub soft_lower_limit: Num,
+    pub soft_upper_limit: Num,
+    pub k_position: Num,
+    pub k_velocity: Num,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Calibration {
+    pub span: Span,
+    pub rising: Num,
+    pub falling: Num,
+    pub reference_position: Num,
+}

@@ -1,0 +1,164 @@
+//! A run's state: the source map, the package resolver and the limits,
+//! and the steps every command shares (read a file, parse it, read the
+//! robot, lint it).
+
+use crate::diag::Diagnostic;
+use crate::lint::{self, LintContext, codes};
+use crate::model::Robot;
+use crate::source::{FileId, PackageResolver, SourceMap, Span, decode};
+use crate::xml::{self, Document, ParseOptions};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Resource limits (each has a CLI flag).
+#[derive(Clone, Copy, Debug)]
+pub struct Limits {
+    /// Largest input file in bytes (`--max-file-size`).
+    pub max_file_size: u64,
+    pub xml: ParseOptions,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_file_size: 256 * 1024 * 1024,
+            xml: ParseOptions::default(),
+        }
+    }
+}
+
+/// What reading one file produced.
+#[derive(Debug)]
+pub struct Loaded {
+    pub file: Option<FileId>,
+    pub path: PathBuf,
+    pub doc: Option<Document>,
+    pub robot: Option<Robot>,
+    /// Diagnostics from decoding, parsing and reading.
+    pub diags: Vec<Diagnostic>,
+    /// The file could not be read at all (missing, unreadable, too large).
+    pub io_error: bool,
+}
+
+#[derive(Debug, Default)]
+pub struct Session {
+    pub sources: SourceMap,
+    pub resolver: PackageResolver,
+    pub limits: Limits,
+}
+
+impl Session {
+    pub fn new(resolver: PackageResolver, limits: Limits) -> Session {
+        Session {
+            sources: SourceMap::new(),
+            resolver,
+            limits,
+        }
+    }
+
+    /// Reads, decodes, parses and reads the robot of a file on disk.
+    pub fn load_file(&mut self, path: &Path) -> Loaded {
+        let name = path.display().to_string();
+        let fail = |msg: String, code: &'static str| Loaded {
+            file: None,
+            path: path.to_path_buf(),
+            doc: None,
+            robot: None,
+            diags: vec![Diagnostic::error(code, msg).in_file(name.clone())],
+            io_error: true,
+        };
+        match std::fs::metadata(path) {
+            Ok(m) if m.is_dir() => return fail(format!("{name}: is a directory"), codes::IO_ERROR),
+            Ok(m) if m.len() > self.limits.max_file_size => {
+                return fail(
+                    format!(
+                        "{name}: limit `max-file-size` exceeded: {} bytes (limit {}); raise it with --max-file-size",
+                        m.len(),
+                        self.limits.max_file_size
+                    ),
+                    codes::RESOURCE_LIMIT,
+                );
+            }
+            Ok(_) => {}
+            Err(e) => return fail(format!("{name}: {e}"), codes::IO_ERROR),
+        }
+        match std::fs::read(path) {
+            Ok(bytes) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
+            Err(e) => fail(format!("{name}: {e}"), codes::IO_ERROR),
+        }
+    }
+
+    /// Same as [`Session::load_file`] for bytes already in memory.
+    pub fn load_bytes(&mut self, name: String, path: Option<PathBuf>, bytes: &[u8]) -> Loaded {
+        let shown = path.clone().unwrap_or_else(|| PathBuf::from(&name));
+        match decode(bytes) {
+            Ok((text, bom)) => self.load_text(name, path, text, bom),
+            Err(e) => {
+                // Keep the valid prefix so the diagnostic can show a position.
+                let prefix =
+                    String::from_utf8_lossy(bytes.get(..e.offset).unwrap_or(&[])).into_owned();
+                let id = self.sources.add(name, path, prefix);
+                let span = Span::point(
+                    id,
+                    e.offset
+                        .min(self.sources.get(id).map_or(0, |f| f.text.len())),
+                );
+                Loaded {
+                    file: Some(id),
+                    path: shown,
+                    doc: None,
+                    robot: None,
+                    diags: vec![Diagnostic::error(codes::NOT_UTF8, e.message).at(span)],
+                    io_error: false,
+                }
+            }
+        }
+    }
+
+    /// Parses text and reads the robot.
+    pub fn load_text(
+        &mut self,
+        name: String,
+        path: Option<PathBuf>,
+        text: String,
+        bom: bool,
+    ) -> Loaded {
+        let shown = path.clone().unwrap_or_else(|| PathBuf::from(&name));
+        let text: Arc<str> = Arc::from(text);
+        let id = self.sources.add(name, path, text.clone());
+        let (doc, mut diags) = xml::parse(&text, id, &self.limits.xml);
+        let doc = doc.map(|mut d| {
+            d.bom = bom;
+            d
+        });
+        let robot = doc.as_ref().map(|d| {
+            let (robot, rd) = crate::urdf::read(d);
+            diags.extend(rd);
+            robot
+        });
+        Loaded {
+            file: Some(id),
+            path: shown,
+            doc,
+            robot,
+            diags,
+            io_error: false,
+        }
+    }
+
+    /// All diagnostics for a loaded file: reading plus every lint rule,
+    /// in stable order.
+    pub fn lint(&self, loaded: &Loaded) -> Vec<Diagnostic> {
+        let mut out = loaded.diags.clone();
+        if let (Some(doc), Some(robot)) = (&loaded.doc, &loaded.robot) {
+            let base = loaded
+                .file
+                .and_then(|f| self.sources.get(f))
+                .and_then(|f| f.dir());
+            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base);
+            out.extend(lint::check(&cx));
+        }
+        crate::diag::sort(&mut out);
+        out
+    }
+}

@@ -1,0 +1,237 @@
+//! `<link>`, `<inertial>`, `<visual>`, `<collision>`, `<geometry>` and materials.
+
+use super::values::Ctx;
+use crate::diag::Diagnostic;
+use crate::lint::codes;
+use crate::model::{
+    Collision, Geometry, Inertia, Inertial, Link, Material, MaterialRef, Shape, Spanned, Visual,
+};
+use crate::xml::{Element, NodeId};
+
+pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
+    let name = cx.req_str(el, "name", "a <link>")?;
+    let inertial = cx
+        .child(id, "inertial")
+        .map(|(iid, iel)| read_inertial(cx, iid, iel));
+    let visuals = cx
+        .children(id, "visual")
+        .collect::<Vec<_>>()
+        .into_iter()
+        .map(|(vid, vel)| Visual {
+            span: vel.start_tag,
+            name: vel.attr_value("name").map(str::to_string),
+            origin: cx.origin(vid),
+            geometry: read_geometry(cx, vid, vel),
+            material: cx
+                .child(vid, "material")
+                .map(|(mid, mel)| read_material_ref(cx, mid, mel)),
+        })
+        .collect();
+    let collisions = cx
+        .children(id, "collision")
+        .collect::<Vec<_>>()
+        .into_iter()
+        .map(|(cid, cel)| Collision {
+            span: cel.start_tag,
+            name: cel.attr_value("name").map(str::to_string),
+            origin: cx.origin(cid),
+            geometry: read_geometry(cx, cid, cel),
+        })
+        .collect();
+    Some(Link {
+        name,
+        span: el.start_tag,
+        node: id,
+        inertial,
+        visuals,
+        collisions,
+    })
+}
+
+fn read_inertial(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Inertial {
+    let origin = cx.origin(id);
+    let (mass, mass_span) = match cx.child(id, "mass") {
+        Some((_, mel)) => (cx.req_num(mel, "value", "<mass>"), Some(mel.start_tag)),
+        None => {
+            cx.missing(el, "<mass> element", "an <inertial>");
+            (None, None)
+        }
+    };
+    let inertia = match cx.child(id, "inertia") {
+        Some((_, iel)) => read_inertia(cx, iel),
+        None => {
+            cx.missing(el, "<inertia> element", "an <inertial>");
+            None
+        }
+    };
+    Inertial {
+        span: el.start_tag,
+        origin,
+        mass,
+        mass_span,
+        inertia,
+    }
+}
+
+fn read_inertia(cx: &mut Ctx<'_>, el: &Element) -> Option<Inertia> {
+    let mut v = [0.0; 6];
+    let mut ok = true;
+    for (slot, name) in v.iter_mut().zip(["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]) {
+        match cx.req_num(el, name, "<inertia>") {
+            Some(n) => *slot = n.value,
+            None => ok = false,
+        }
+    }
+    ok.then_some(Inertia {
+        span: el.start_tag,
+        ixx: v[0],
+        ixy: v[1],
+        ixz: v[2],
+        iyy: v[3],
+        iyz: v[4],
+        izz: v[5],
+    })
+}
+
+fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: &Element) -> Option<Geometry> {
+    let Some((gid, gel)) = cx.child(parent, "geometry") else {
+        let what = format!("a <{}>", parent_el.name);
+        cx.missing(parent_el, "<geometry> element", &what);
+        return None;
+    };
+    let shapes: Vec<(NodeId, &Element)> = cx.doc.child_elements(gid).collect();
+    let Some(&(_, sel)) = shapes.first() else {
+        cx.push(
+            Diagnostic::error(codes::INVALID_GEOMETRY, "<geometry> holds no shape")
+                .at(gel.start_tag)
+                .help("add one of <box>, <cylinder>, <sphere>, <mesh> or <capsule>"),
+        );
+        return None;
+    };
+    if let Some(&(_, extra)) = shapes.get(1) {
+        cx.push(
+            Diagnostic::warning(
+                codes::INVALID_GEOMETRY,
+                format!(
+                    "<geometry> holds more than one shape; `<{}>` is ignored",
+                    extra.name
+                ),
+            )
+            .at(extra.start_tag)
+            .help("give each <visual> or <collision> one shape"),
+        );
+    }
+    let shape = read_shape(cx, sel)?;
+    Some(Geometry {
+        span: sel.start_tag,
+        shape,
+    })
+}
+
+fn read_shape(cx: &mut Ctx<'_>, el: &Element) -> Option<Shape> {
+    let what = format!("a <{}>", el.name);
+    let shape = match (el.ns.is_none(), el.name.as_str()) {
+        (true, "box") => {
+            if el.attr("size").is_none() {
+                cx.missing(el, "attribute `size`", &what);
+            }
+            Shape::Box {
+                size: cx.vec::<3>(el, "size")?.0,
+            }
+        }
+        (true, "cylinder") => {
+            let radius = cx.req_num(el, "radius", &what);
+            let length = cx.req_num(el, "length", &what);
+            Shape::Cylinder {
+                radius: radius?.value,
+                length: length?.value,
+            }
+        }
+        (true, "capsule") => {
+            let radius = cx.req_num(el, "radius", &what);
+            let length = cx.req_num(el, "length", &what);
+            Shape::Capsule {
+                radius: radius?.value,
+                length: length?.value,
+            }
+        }
+        (true, "sphere") => Shape::Sphere {
+            radius: cx.req_num(el, "radius", &what)?.value,
+        },
+        (true, "mesh") => {
+            let filename = cx.req_str(el, "filename", &what);
+            let scale = match el.attr("scale") {
+                Some(_) => cx.vec::<3>(el, "scale").map_or([1.0; 3], |v| v.0),
+                None => [1.0; 3],
+            };
+            Shape::Mesh {
+                filename: filename?,
+                scale,
+            }
+        }
+        _ => {
+            cx.push(
+                Diagnostic::error(codes::INVALID_GEOMETRY, format!("unknown geometry `<{}>`", el.name))
+                    .at(el.start_tag)
+                    .help("URDF knows <box>, <cylinder>, <sphere> and <mesh>; <capsule> is a common extension"),
+            );
+            return None;
+        }
+    };
+    check_sizes(cx, el, &shape);
+    Some(shape)
+}
+
+fn check_sizes(cx: &mut Ctx<'_>, el: &Element, shape: &Shape) {
+    let bad = match shape {
+        Shape::Box { size } => size.iter().any(|&s| s <= 0.0),
+        Shape::Cylinder { radius, length } | Shape::Capsule { radius, length } => {
+            *radius <= 0.0 || *length < 0.0
+        }
+        Shape::Sphere { radius } => *radius <= 0.0,
+        Shape::Mesh { scale, .. } => scale.contains(&0.0),
+    };
+    if bad {
+        cx.push(
+            Diagnostic::error(
+                codes::INVALID_GEOMETRY,
+                format!("<{}> has a zero or negative size", el.name),
+            )
+            .at(el.start_tag)
+            .help("sizes and radii must be positive (mesh scales non-zero)"),
+        );
+    }
+}
+
+fn read_color(cx: &mut Ctx<'_>, id: NodeId) -> Option<[f64; 4]> {
+    let (_, cel) = cx.child(id, "color")?;
+    if cel.attr("rgba").is_none() {
+        cx.missing(cel, "attribute `rgba`", "a <color>");
+        return None;
+    }
+    cx.vec::<4>(cel, "rgba").map(|v| v.0)
+}
+
+fn read_texture(cx: &mut Ctx<'_>, id: NodeId) -> Option<Spanned<String>> {
+    let (_, tel) = cx.child(id, "texture")?;
+    cx.str(tel, "filename")
+}
+
+fn read_material_ref(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> MaterialRef {
+    MaterialRef {
+        span: el.start_tag,
+        name: cx.str(el, "name"),
+        color: read_color(cx, id),
+        texture: read_texture(cx, id),
+    }
+}
+
+pub fn read_global_material(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Material> {
+    let name = cx.req_str(el, "name", "a global <material>")?;
+    Some(Material {
+        span: el.start_tag,
+        name,
+        color: read_color(cx, id),
+        texture: read_texture(cx, id),
+    })
+}
