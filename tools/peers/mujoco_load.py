@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Load files with MuJoCo's own loader and report what it built.
+
+Usage: python tools/peers/mujoco_load.py [--summary] FILE...
+
+For each FILE (MJCF, or URDF through MuJoCo's built-in URDF importer) runs
+``mujoco.MjModel.from_xml_path(FILE)`` in a child process (so a crash or a
+hang in one file cannot take the others down) and prints one JSON line:
+
+  {"file": abs path, "ok": bool, "error": str|null, "mujoco": version,
+   "nbody": int, "njnt": int, "ngeom": int, "ntendon": int, "neq": int,
+   "nu": int, "mass": total body mass}
+
+The counts are null when the load failed. Exit code: 0 when every file
+loaded, 1 when any failed, 2 on bad usage.
+--summary: also print to stderr how many loaded and the failures grouped by
+their message with paths, names and numbers blanked out.
+"""
+
+import json
+import os
+import re
+import subprocess
+import sys
+
+TIMEOUT = 300
+
+ONE = r"""
+import json, sys
+import mujoco
+path = sys.argv[1]
+out = {"file": path, "ok": False, "error": None, "mujoco": mujoco.__version__,
+       "nbody": None, "njnt": None, "ngeom": None, "ntendon": None, "neq": None,
+       "nu": None, "mass": None}
+try:
+    m = mujoco.MjModel.from_xml_path(path)
+except Exception as e:
+    out["error"] = " ".join(str(e).split()) or type(e).__name__
+else:
+    out.update(ok=True, nbody=int(m.nbody), njnt=int(m.njnt), ngeom=int(m.ngeom),
+               ntendon=int(m.ntendon), neq=int(m.neq), nu=int(m.nu),
+               mass=float(m.body_mass.sum()))
+print(json.dumps(out, sort_keys=True))
+"""
+
+
+def load(path):
+    path = os.path.abspath(path)
+    blank = {"file": path, "ok": False, "error": None, "mujoco": None}
+    try:
+        p = subprocess.run(
+            [sys.executable, "-c", ONE, path], capture_output=True, timeout=TIMEOUT
+        )
+    except subprocess.TimeoutExpired:
+        blank["error"] = "timeout after %ds" % TIMEOUT
+        return blank
+    lines = p.stdout.decode("utf-8", "replace").strip().splitlines()
+    if p.returncode == 0 and lines:
+        try:
+            return json.loads(lines[-1])
+        except ValueError:
+            pass
+    err = " ".join(p.stderr.decode("utf-8", "replace").split())[-500:]
+    blank["error"] = "loader process exited %d: %s" % (p.returncode, err)
+    return blank
+
+
+def reason(error):
+    """A failure message with the specifics blanked, for grouping."""
+    s = re.sub(r"'[^']*'", "'…'", error)
+    s = re.sub(r"/\S+", "<path>", s)
+    s = re.sub(r"\b(line|column|Element|Object)\s+(name\s+)?'?\S+'?", r"\1 …", s)
+    s = re.sub(r"\d+", "N", s)
+    return s
+
+
+def main(argv):
+    summary = False
+    if argv and argv[0] == "--summary":
+        summary, argv = True, argv[1:]
+    if not argv or any(a.startswith("-") for a in argv):
+        print("usage: mujoco_load.py [--summary] FILE...", file=sys.stderr)
+        return 2
+    results = []
+    for path in argv:
+        r = load(path)
+        results.append(r)
+        print(json.dumps(r, sort_keys=True), flush=True)
+    failed = [r for r in results if not r["ok"]]
+    if summary:
+        groups = {}
+        for r in failed:
+            groups.setdefault(reason(r["error"] or ""), []).append(r["file"])
+        print("mujoco_load: %d of %d loaded" % (len(results) - len(failed), len(results)), file=sys.stderr)
+        for msg, files in sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0])):
+            print("  %3d  %s" % (len(files), msg), file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
