@@ -9,7 +9,7 @@ hang in one file cannot take the others down) and prints one JSON line:
 
   {"file": abs path, "ok": bool, "error": str|null, "mujoco": version,
    "nbody": int, "njnt": int, "ngeom": int, "ntendon": int, "neq": int,
-   "nu": int, "mass": total body mass}
+   "nu": int, "mass": total body mass, "warnings": [MUJOCO_LOG.TXT lines]}
 
 The counts are null when the load failed. Exit code: 0 when every file
 loaded, 1 when any failed, 2 on bad usage.
@@ -22,6 +22,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 
 TIMEOUT = 300
 
@@ -44,20 +45,46 @@ print(json.dumps(out, sort_keys=True))
 """
 
 
+def read_warnings(log):
+    """The messages in a MUJOCO_LOG.TXT, without their time stamps."""
+    try:
+        with open(log, encoding="utf-8", errors="replace") as fh:
+            text = fh.read()
+    except OSError:
+        return []
+    out = []
+    for line in text.splitlines():
+        line = line.strip()
+        if line:
+            out.append(re.sub(r"^(\w+) [^:]*\d\d:\d\d:\d\d \d{4}: ", r"\1: ", line))
+    return out
+
+
 def load(path):
     path = os.path.abspath(path)
-    blank = {"file": path, "ok": False, "error": None, "mujoco": None}
-    try:
-        p = subprocess.run(
-            [sys.executable, "-c", ONE, path], capture_output=True, timeout=TIMEOUT
-        )
-    except subprocess.TimeoutExpired:
-        blank["error"] = "timeout after %ds" % TIMEOUT
-        return blank
+    blank = {"file": path, "ok": False, "error": None, "mujoco": None, "warnings": []}
+    # MuJoCo appends its warnings to MUJOCO_LOG.TXT in the cwd: run in a
+    # scratch folder and hand them back instead of littering the caller's.
+    with tempfile.TemporaryDirectory(prefix="mujoco_load.") as tmp:
+        try:
+            p = subprocess.run(
+                [sys.executable, "-c", ONE, path],
+                cwd=tmp,
+                stdin=subprocess.DEVNULL,
+                capture_output=True,
+                timeout=TIMEOUT,
+            )
+        except subprocess.TimeoutExpired:
+            blank["error"] = "timeout after %ds" % TIMEOUT
+            return blank
+        warnings = read_warnings(os.path.join(tmp, "MUJOCO_LOG.TXT"))
+    blank["warnings"] = warnings
     lines = p.stdout.decode("utf-8", "replace").strip().splitlines()
     if p.returncode == 0 and lines:
         try:
-            return json.loads(lines[-1])
+            out = json.loads(lines[-1])
+            out["warnings"] = warnings
+            return out
         except ValueError:
             pass
     err = " ".join(p.stderr.decode("utf-8", "replace").split())[-500:]
