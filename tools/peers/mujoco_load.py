@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Load files with MuJoCo's own loader and report what it built.
 
-Usage: python tools/peers/mujoco_load.py [--summary] FILE...
+Usage: python tools/peers/mujoco_load.py [--summary] [--package NAME=DIR]... FILE...
 
 For each FILE (MJCF, or URDF through MuJoCo's built-in URDF importer) runs
 ``mujoco.MjModel.from_xml_path(FILE)`` in a child process (so a crash or a
@@ -13,6 +13,9 @@ hang in one file cannot take the others down) and prints one JSON line:
 
 The counts are null when the load failed. Exit code: 0 when every file
 loaded, 1 when any failed, 2 on bad usage.
+--package NAME=DIR: load a copy of each file (in a scratch folder) with every
+``package://NAME/`` replaced by ``DIR/`` -- MuJoCo itself does not resolve
+package:// URIs. Only for files whose other paths are absolute (or absent).
 --summary: also print to stderr how many loaded and the failures grouped by
 their message with paths, names and numbers blanked out.
 """
@@ -60,15 +63,29 @@ def read_warnings(log):
     return out
 
 
-def load(path):
+def rewrite(path, packages, tmp):
+    """A copy of path in tmp with package://NAME/ replaced by DIR/."""
+    with open(path, encoding="utf-8", errors="surrogateescape") as fh:
+        text = fh.read()
+    for name, folder in packages.items():
+        text = text.replace("package://%s/" % name, os.path.abspath(folder).rstrip("/") + "/")
+    copy = os.path.join(tmp, "rewritten", os.path.basename(path))
+    os.makedirs(os.path.dirname(copy), exist_ok=True)
+    with open(copy, "w", encoding="utf-8", errors="surrogateescape") as fh:
+        fh.write(text)
+    return copy
+
+
+def load(path, packages=None):
     path = os.path.abspath(path)
     blank = {"file": path, "ok": False, "error": None, "mujoco": None, "warnings": []}
     # MuJoCo appends its warnings to MUJOCO_LOG.TXT in the cwd: run in a
     # scratch folder and hand them back instead of littering the caller's.
     with tempfile.TemporaryDirectory(prefix="mujoco_load.") as tmp:
+        target = rewrite(path, packages, tmp) if packages else path
         try:
             p = subprocess.run(
-                [sys.executable, "-c", ONE, path],
+                [sys.executable, "-c", ONE, target],
                 cwd=tmp,
                 stdin=subprocess.DEVNULL,
                 capture_output=True,
@@ -83,6 +100,7 @@ def load(path):
     if p.returncode == 0 and lines:
         try:
             out = json.loads(lines[-1])
+            out["file"] = path
             out["warnings"] = warnings
             return out
         except ValueError:
@@ -102,15 +120,30 @@ def reason(error):
 
 
 def main(argv):
-    summary = False
-    if argv and argv[0] == "--summary":
-        summary, argv = True, argv[1:]
-    if not argv or any(a.startswith("-") for a in argv):
-        print("usage: mujoco_load.py [--summary] FILE...", file=sys.stderr)
+    summary, packages, files = False, {}, []
+    usage = "usage: mujoco_load.py [--summary] [--package NAME=DIR]... FILE..."
+    args = iter(argv)
+    for a in args:
+        if a == "--summary":
+            summary = True
+        elif a == "--package" or a.startswith("--package="):
+            spec = a.split("=", 1)[1] if a.startswith("--package=") else next(args, "")
+            name, sep, folder = spec.partition("=")
+            if not sep or not name or not folder:
+                print(usage, file=sys.stderr)
+                return 2
+            packages[name] = folder
+        elif a.startswith("-"):
+            print(usage, file=sys.stderr)
+            return 2
+        else:
+            files.append(a)
+    if not files:
+        print(usage, file=sys.stderr)
         return 2
     results = []
-    for path in argv:
-        r = load(path)
+    for path in files:
+        r = load(path, packages)
         results.append(r)
         print(json.dumps(r, sort_keys=True), flush=True)
     failed = [r for r in results if not r["ok"]]
