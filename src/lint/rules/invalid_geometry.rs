@@ -27,12 +27,13 @@ declare_rule! {
     /// Use a URDF shape or a mesh.
     ///
     /// ## check_urdf
-    /// Rejects the file ("Unknown geometry type 'cone'").
+    /// Prints "Unknown geometry type 'cone'" and "Could not parse collision
+    /// element for Link [a]" but exits 0: the collision is silently dropped.
     pub static RULE = {
         code: codes::INVALID_GEOMETRY,
         name: "invalid-geometry",
         severity: Error,
-        check_urdf: Rejects,
+        check_urdf: Accepts,
         check: None,
     }
 }

@@ -29,13 +29,14 @@ declare_rule! {
     /// Remove the joint that closes the loop.
     ///
     /// ## check_urdf
-    /// Rejects this file (link `a` gets two parents); a cycle detached from
-    /// the root is reported only as "No root link found".
+    /// Does not terminate on this example: it prints "Successfully Parsed
+    /// XML" and then the tree `a → b → a → …` forever (1.2 GB of output in
+    /// 20 s here). A cycle detached from the root gives "No root link found".
     pub static RULE = {
         code: codes::KINEMATIC_CYCLE,
         name: "kinematic-cycle",
         severity: Error,
-        check_urdf: Rejects,
+        check_urdf: NotApplicable,
         check: Some(check),
     }
 }

@@ -30,12 +30,15 @@ declare_rule! {
     /// Add what the message names (here `ixy="0" ixz="0" iyz="0"`).
     ///
     /// ## check_urdf
-    /// Rejects the file (e.g. "Inertial: inertia element missing ixy attribute").
+    /// Depends on the item. For this example it prints "Inertial: inertia
+    /// element missing ixy attribute" and "Could not parse inertial element
+    /// for Link [a]" but still exits 0, dropping the link's inertial; a
+    /// joint without `type` or a link without `name` makes it fail.
     pub static RULE = {
         code: codes::MISSING_ATTRIBUTE,
         name: "missing-attribute",
         severity: Error,
-        check_urdf: Rejects,
+        check_urdf: Accepts,
         check: None,
     }
 }
