@@ -1,0 +1,112 @@
+//! The plain input description: links are indices, joints connect them.
+
+/// The kind of a joint, as in URDF `<joint type=…>`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    /// Rotation about the axis by `q` radians, limited (limits are not used here).
+    Revolute,
+    /// Rotation about the axis by `q` radians, unlimited.
+    Continuous,
+    /// Translation along the axis by `q` metres.
+    Prismatic,
+    /// No motion; the axis is ignored.
+    Fixed,
+    /// Free motion, 7 values `x y z qw qx qy qz`; the axis is ignored.
+    Floating,
+    /// Motion in the plane normal to the axis, 3 values `tx ty rz`.
+    Planar,
+}
+
+impl JointKind {
+    /// Number of configuration values: 1, 1, 1, 0, 7, 3.
+    pub fn nq(self) -> usize {
+        match self {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
+            JointKind::Fixed => 0,
+            JointKind::Floating => 7,
+            JointKind::Planar => 3,
+        }
+    }
+
+    /// Number of velocity values (degrees of freedom): as [`nq`](Self::nq)
+    /// except floating has 6.
+    pub fn nv(self) -> usize {
+        match self {
+            JointKind::Floating => 6,
+            k => k.nq(),
+        }
+    }
+
+    /// Whether the joint's motion uses its axis (all but fixed and floating).
+    pub fn uses_axis(self) -> bool {
+        !matches!(self, JointKind::Fixed | JointKind::Floating)
+    }
+
+    /// Whether the joint has exactly one degree of freedom along or about its
+    /// axis (revolute, continuous, prismatic).
+    pub fn is_single_dof(self) -> bool {
+        self.nq() == 1
+    }
+
+    /// Whether the single degree of freedom is a rotation.
+    pub fn is_rotational(self) -> bool {
+        matches!(self, JointKind::Revolute | JointKind::Continuous)
+    }
+}
+
+/// One joint: moves `child` relative to `parent`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KinJoint {
+    /// Name, for messages only.
+    pub name: String,
+    /// Parent link index.
+    pub parent: usize,
+    /// Child link index.
+    pub child: usize,
+    /// Joint type.
+    pub kind: JointKind,
+    /// Origin translation: parent-link frame → joint (= child-link) frame.
+    pub origin_xyz: [f64; 3],
+    /// Origin rotation as URDF fixed-axis roll, pitch, yaw (radians).
+    pub origin_rpy: [f64; 3],
+    /// Axis in the joint frame; need not be unit length.
+    pub axis: [f64; 3],
+}
+
+impl KinJoint {
+    /// A joint with identity origin and axis +X (the URDF default).
+    pub fn new(name: impl Into<String>, parent: usize, child: usize, kind: JointKind) -> Self {
+        KinJoint {
+            name: name.into(),
+            parent,
+            child,
+            kind,
+            origin_xyz: [0.0; 3],
+            origin_rpy: [0.0; 3],
+            axis: [1.0, 0.0, 0.0],
+        }
+    }
+
+    /// Builder: set the origin.
+    pub fn with_origin(mut self, xyz: [f64; 3], rpy: [f64; 3]) -> Self {
+        self.origin_xyz = xyz;
+        self.origin_rpy = rpy;
+        self
+    }
+
+    /// Builder: set the axis.
+    pub fn with_axis(mut self, axis: [f64; 3]) -> Self {
+        self.axis = axis;
+        self
+    }
+}
+
+/// A kinematic tree (or forest): `links` links numbered `0..links` and the
+/// joints between them. Each link has at most one parent joint.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct KinTree {
+    /// Number of links.
+    pub links: usize,
+    /// The joints, in declaration order (this order defines the q layout).
+    pub joints: Vec<KinJoint>,
+}
