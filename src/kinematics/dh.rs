@@ -122,10 +122,14 @@ struct Frame {
 }
 
 impl Frame {
+    /// The frame as a transform. x and z are unit and orthogonal by
+    /// construction; x is re-orthogonalised against float drift.
     fn iso(&self) -> Iso3 {
-        let y = self.z.cross(&self.x);
-        let m = nalgebra::Matrix3::from_columns(&[self.x, y, self.z]);
-        let rot = UnitQuat::from_matrix(&m);
+        let x =
+            orthogonal_part(Some(self.x), &self.z).unwrap_or_else(|| any_perpendicular(&self.z));
+        let y = self.z.cross(&x);
+        let m = nalgebra::Matrix3::from_columns(&[x, y, self.z]);
+        let rot = UnitQuat::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(m));
         Iso3::from_parts(self.origin.coords.into(), rot)
     }
 }
@@ -157,7 +161,18 @@ impl KinModel {
             .iter()
             .map(|&j| Ok(self.joint_frame(&poses, j)?.rotation * Vec3::x()))
             .collect::<Result<Vec<Vec3>, KinError>>()?;
-        let frames = dh_frames(&lines, &own_x);
+        let motion = movable
+            .iter()
+            .map(|&j| {
+                let i = self.layout().q_index(j)?;
+                let q = *q_ref.get(i).ok_or(KinError::NonFiniteQ { index: i })?;
+                Ok(Motion {
+                    prismatic: !self.kind(j)?.is_rotational(),
+                    q,
+                })
+            })
+            .collect::<Result<Vec<Motion>, KinError>>()?;
+        let frames = dh_frames(&lines, &own_x, &motion);
         let rows = self.dh_rows(&movable, &frames, q_ref)?;
         let tip_pose = *poses.get(tip).ok_or(KinError::NoSuchLink {
             link: tip,
@@ -264,15 +279,44 @@ impl KinModel {
 fn row_between(prev: &Frame, cur: &Frame) -> (f64, f64, f64, f64) {
     let foot = prev.origin + prev.x * (cur.origin - prev.origin).dot(&prev.x);
     let a = (foot - prev.origin).dot(&prev.x);
+    // a ≥ 0 by construction; clear float noise around zero.
+    let a = if a.abs() < DH_DISTANCE_EPS { 0.0 } else { a };
     let alpha = prev.z.cross(&cur.z).dot(&prev.x).atan2(prev.z.dot(&cur.z));
     let d = (cur.origin - foot).dot(&cur.z);
     let theta = prev.x.cross(&cur.x).dot(&cur.z).atan2(prev.x.dot(&cur.x));
     (a, alpha, d, theta)
 }
 
+/// A joint's own motion at the reference configuration.
+#[derive(Clone, Copy)]
+struct Motion {
+    prismatic: bool,
+    q: f64,
+}
+
+impl Motion {
+    /// Where geometry leaves the origin free: `d_i = 0` at `q_i = 0`.
+    fn free_origin(&self, foot: Point3, z: &Vec3) -> Point3 {
+        if self.prismatic {
+            foot + z * self.q
+        } else {
+            foot
+        }
+    }
+
+    /// Where geometry leaves x free: `θ_i = 0` at `q_i = 0`.
+    fn free_x(&self, x: Vec3, z: &Vec3) -> Vec3 {
+        if self.prismatic {
+            x
+        } else {
+            x * self.q.cos() + z.cross(&x) * self.q.sin()
+        }
+    }
+}
+
 /// The DH frames of consecutive joint axes `lines`; `own_x[i]` is the world
 /// x axis of joint i's frame, used when the common normal does not fix x.
-fn dh_frames(lines: &[Line], own_x: &[Vec3]) -> Vec<Frame> {
+fn dh_frames(lines: &[Line], own_x: &[Vec3], motion: &[Motion]) -> Vec<Frame> {
     let mut frames: Vec<Frame> = Vec::with_capacity(lines.len());
     // Foot on the current axis of the normal from the previous one.
     let Some(mut foot) = lines.first().map(|l| l.point) else {
@@ -280,17 +324,23 @@ fn dh_frames(lines: &[Line], own_x: &[Vec3]) -> Vec<Frame> {
     };
     for (i, line) in lines.iter().enumerate() {
         let z = line.dir;
+        let m = motion.get(i).copied().unwrap_or(Motion {
+            prismatic: false,
+            q: 0.0,
+        });
         let fallback = orthogonal_part(frames.last().map(|f| f.x), &z)
             .or_else(|| orthogonal_part(own_x.get(i).copied(), &z))
             .unwrap_or_else(|| any_perpendicular(&z));
+        let fallback = m.free_x(fallback, &z);
+        let free_origin = m.free_origin(foot, &z);
         let frame = match lines.get(i + 1) {
             Some(next) => {
-                let (frame, next_foot) = frame_toward(line, next, foot, fallback);
+                let (frame, next_foot) = frame_toward(line, next, free_origin, fallback);
                 foot = next_foot;
                 frame
             }
             None => Frame {
-                origin: foot,
+                origin: free_origin,
                 x: fallback,
                 z,
             },
@@ -301,9 +351,9 @@ fn dh_frames(lines: &[Line], own_x: &[Vec3]) -> Vec<Frame> {
 }
 
 /// Frame on `line` with x along the common normal toward `next`; also the
-/// normal's foot on `next`. Parallel axes: the normal through `foot`;
+/// normal's foot on `next`. Parallel axes: the normal through `free_origin`;
 /// coincident axes: x = `fallback`.
-fn frame_toward(line: &Line, next: &Line, foot: Point3, fallback: Vec3) -> (Frame, Point3) {
+fn frame_toward(line: &Line, next: &Line, free_origin: Point3, fallback: Vec3) -> (Frame, Point3) {
     let z = line.dir;
     let cross = z.cross(&next.dir);
     if cross.norm() > DH_PARALLEL_EPS {
@@ -317,14 +367,21 @@ fn frame_toward(line: &Line, next: &Line, foot: Point3, fallback: Vec3) -> (Fram
         };
         return (Frame { origin: o, x, z }, c);
     }
-    let c = next.project(&foot);
-    let w = c - foot;
+    let c = next.project(&free_origin);
+    let w = c - free_origin;
     let x = if w.norm() > DH_DISTANCE_EPS {
         w.normalize()
     } else {
         fallback
     };
-    (Frame { origin: foot, x, z }, c)
+    (
+        Frame {
+            origin: free_origin,
+            x,
+            z,
+        },
+        c,
+    )
 }
 
 /// The unit component of `v` perpendicular to the unit vector `z`, if any.

@@ -94,6 +94,13 @@ impl KinJoint {
         self
     }
 
+    /// Builder: set the parent and child links.
+    pub fn with_links(mut self, parent: usize, child: usize) -> Self {
+        self.parent = parent;
+        self.child = child;
+        self
+    }
+
     /// Builder: set the axis.
     pub fn with_axis(mut self, axis: [f64; 3]) -> Self {
         self.axis = axis;
