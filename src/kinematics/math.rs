@@ -125,3 +125,6 @@ impl Line {
         }
     }
 }
+
+/// A 6×N matrix: Jacobians with linear rows 0..3 and angular rows 3..6.
+pub type Mat6xN = na::Matrix6xX<f64>;

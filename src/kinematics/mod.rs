@@ -11,6 +11,7 @@ mod coaxial;
 mod dh;
 mod error;
 mod fk;
+mod jacobian;
 pub mod math;
 mod model;
 mod motion;

@@ -12,7 +12,8 @@ use super::{JointKind, KinError, KinTree, Topology};
 /// `KinTree::joints`: revolute/continuous/prismatic 1 value, planar 3
 /// (`tx ty rz`), floating 7 (`x y z qw qx qy qz`), fixed 0. Velocities use the
 /// same order with floating taking 6 (`vx vy vz` of the child origin in the
-/// parent frame, then `wx wy wz` in the child frame, like MuJoCo's free joint).
+/// joint frame — the world frame for a root floating joint with identity
+/// origin — then `wx wy wz` in the child frame, like MuJoCo's free joint).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct QLayout {
     q_start: Vec<usize>,

@@ -6,6 +6,10 @@
 use super::{KinError, KinTree};
 
 /// The validated structure of a [`KinTree`].
+///
+/// Invariant (established by [`Topology::new`]): every stored link index is
+/// `< links()` and every stored joint index `< joints()`, so internal
+/// indexing cannot go out of bounds; public queries check their arguments.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Topology {
     parent_joint: Vec<Option<usize>>,

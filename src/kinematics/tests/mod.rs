@@ -4,6 +4,7 @@ mod coaxial;
 mod deep;
 mod dh;
 mod fk;
+mod jacobian;
 mod math;
 mod topology;
 
