@@ -2,12 +2,15 @@
 //!
 //! The crate is a compiler: files go through the [`source`] map into the
 //! lossless [`xml`] tree, readers ([`urdf`]) build the [`model`] IR, the
-//! [`lint`] rules and the analysis check it, and writers emit other
-//! formats. Every stage reports [`diag::Diagnostic`]s and keeps going.
-//! See ARCHITECTURE.md.
+//! [`lint`] rules and the analysis ([`kinematics`], [`graph`],
+//! [`coupling`]) check it, and writers emit other formats. Every stage
+//! reports [`diag::Diagnostic`]s and keeps going. See ARCHITECTURE.md.
 
 pub mod cli;
+
 pub mod diag;
+
+pub mod kinematics;
 pub mod lint;
 pub mod model;
 pub mod session;
