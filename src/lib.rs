@@ -1,1 +1,4 @@
 //! capstan: robot descriptions with tendon-driven and coupled mechanisms.
+
+pub mod coupling;
+pub mod graph;

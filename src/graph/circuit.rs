@@ -1,0 +1,138 @@
+//! Fundamental circuits (paper §4 iii–vi): the tree path closing each pulley
+//! pair and its transfer vertex.
+
+use super::build::{MechanismGraph, Vertex};
+use super::problem::Problem;
+
+/// The f-circuit of one pair edge.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FCircuit {
+    /// Index of the pair edge.
+    pub pair: usize,
+    /// Vertices of the tree path, from the proximal pulley's vertex to the distal one's.
+    pub path: Vec<usize>,
+    /// Thin edges along the path (one fewer than `path`).
+    pub edges: Vec<usize>,
+    /// The transfer vertex (the carrier), when characteristic (vi) holds.
+    pub transfer: Option<usize>,
+}
+
+/// Parent thin edge and depth of every vertex.
+struct VertexTree {
+    parent_edge: Vec<Option<usize>>,
+    depth: Vec<usize>,
+}
+
+fn vertex_tree(g: &MechanismGraph) -> VertexTree {
+    let links = g.tree.depth.len();
+    let mut parent_edge: Vec<Option<usize>> = g.tree.parent_joint.clone();
+    let mut depth = g.tree.depth.clone();
+    parent_edge.resize(g.vertices.len(), None);
+    depth.resize(g.vertices.len(), 0);
+    for (e, edge) in g.thin_edges.iter().enumerate() {
+        if edge.child >= links && edge.child < parent_edge.len() {
+            parent_edge[edge.child] = Some(e);
+            depth[edge.child] = g.tree.depth.get(edge.parent).map_or(0, |d| d + 1);
+        }
+    }
+    VertexTree { parent_edge, depth }
+}
+
+impl VertexTree {
+    fn up(&self, g: &MechanismGraph, v: usize) -> Option<(usize, usize)> {
+        let e = (*self.parent_edge.get(v)?)?;
+        Some((e, g.thin_edges.get(e)?.parent))
+    }
+
+    /// Tree path from `u` to `v`: vertices and edges.
+    fn path(&self, g: &MechanismGraph, u: usize, v: usize) -> Option<(Vec<usize>, Vec<usize>)> {
+        let (mut a, mut b) = (u, v);
+        let (mut va, mut ea, mut vb, mut eb) = (vec![a], Vec::new(), vec![b], Vec::new());
+        let depth = |x: usize| self.depth.get(x).copied().unwrap_or(0);
+        while a != b {
+            if depth(a) >= depth(b) {
+                let (e, p) = self.up(g, a)?;
+                ea.push(e);
+                va.push(p);
+                a = p;
+            } else {
+                let (e, p) = self.up(g, b)?;
+                eb.push(e);
+                vb.push(p);
+                b = p;
+            }
+        }
+        vb.pop();
+        va.extend(vb.into_iter().rev());
+        ea.extend(eb.into_iter().rev());
+        Some((va, ea))
+    }
+}
+
+/// The f-circuit of every pair edge, with problems for characteristics (iii), (iv), (vi).
+pub(crate) fn circuits(g: &MechanismGraph, problems: &mut Vec<Problem>) -> Vec<FCircuit> {
+    let vt = vertex_tree(g);
+    let mut out = Vec::with_capacity(g.pair_edges.len());
+    for (k, pair) in g.pair_edges.iter().enumerate() {
+        let [u, v] = pair.vertices;
+        let Some((path, edges)) = vt.path(g, u, v) else {
+            problems.push(Problem::MissingCircuit {
+                pulleys: pair.pulleys,
+            });
+            continue;
+        };
+        if edges.is_empty() {
+            problems.push(Problem::DegeneratePair {
+                pulleys: pair.pulleys,
+                vertex: u,
+            });
+        }
+        let levels: Vec<usize> = edges
+            .iter()
+            .filter_map(|&e| g.thin_edges.get(e).map(|t| t.joint))
+            .collect();
+        let transfer = transfer_vertex(&path, &levels, pair.carrier);
+        if transfer.is_none() {
+            problems.push(Problem::NoTransferVertex {
+                pulleys: pair.pulleys,
+            });
+        }
+        out.push(FCircuit {
+            pair: k,
+            path,
+            edges,
+            transfer,
+        });
+    }
+    out
+}
+
+/// A vertex of `path` with all edges on one side at one level and all on the
+/// other side at another level; the carrier when it qualifies.
+pub fn transfer_vertex(path: &[usize], levels: &[usize], carrier: usize) -> Option<usize> {
+    if levels.is_empty() {
+        return path.first().copied();
+    }
+    let uniform = |s: &[usize]| s.windows(2).all(|w| w[0] == w[1]);
+    let candidates: Vec<usize> = (0..=levels.len())
+        .filter(|&s| {
+            let (left, right) = levels.split_at(s);
+            let split = match (left.last(), right.first()) {
+                (Some(l), Some(r)) => l != r,
+                _ => true,
+            };
+            split && uniform(left) && uniform(right)
+        })
+        .filter_map(|s| path.get(s).copied())
+        .collect();
+    candidates
+        .iter()
+        .copied()
+        .find(|&v| v == carrier)
+        .or(candidates.first().copied())
+}
+
+/// True when vertex `v` of `g` is the link `link`.
+pub fn is_link(g: &MechanismGraph, v: usize, link: usize) -> bool {
+    g.vertices.get(v) == Some(&Vertex::Link(link))
+}
