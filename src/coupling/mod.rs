@@ -1,1 +1,23 @@
-//! placeholder
+//! Coupling analysis of a tendon mechanism (spec §3): the displacement and
+//! rotation matrices A and A_rot, passive constraints C, factorisations,
+//! controllability and tension distribution, all by elimination over the
+//! mechanism graph. See `docs/analysis.md` for the conventions.
+
+mod analysis;
+pub mod bench;
+mod control;
+mod eliminate;
+mod equations;
+mod factor;
+mod idlers;
+pub mod linalg;
+pub mod lp;
+mod sparse;
+mod tension;
+
+pub use analysis::{Analysis, Coupling, InputInfo, OpenTendonRule, analyze};
+pub use control::{Controllability, controllability};
+pub use eliminate::{Elimination, InputKind, InputRow, eliminate, theta_joints};
+pub use factor::{Factorization, NotFactorable, factor_rotation};
+pub use sparse::SparseRow;
+pub use tension::TensionFailure;

@@ -1,0 +1,243 @@
+//! The whole analysis of a mechanism: validation, graph, elimination, matrices, verdicts.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::control::{Controllability, controllability};
+use super::eliminate::{InputKind, eliminate};
+use super::factor::{Factorization, NotFactorable, factor_displacement, factor_rotation};
+use super::linalg::{Inverse, inverse, rref};
+use super::tension::{TensionFailure, solve_tensions};
+use crate::graph::{Dof, Mechanism, MechanismGraph, Problem, validate};
+
+/// One row of A_rot / M: an actuated tendon or a drive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputInfo {
+    /// Index into `Mechanism::elements`.
+    pub element: usize,
+    /// Open, endless or drive.
+    pub kind: InputKind,
+}
+
+/// The n + 1 rule for mechanisms driven only by open tendons.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OpenTendonRule {
+    /// Number of allowed motions n.
+    pub joints: usize,
+    /// Number of open tendons.
+    pub tendons: usize,
+    /// `tendons ≥ joints + 1`.
+    pub satisfied: bool,
+}
+
+/// The coupling matrices and verdicts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Coupling {
+    /// Joint index of each θ column.
+    pub joints: Vec<usize>,
+    /// Rows of A_rot and M, document order.
+    pub inputs: Vec<InputInfo>,
+    /// Element index of each row of A (actuated tendons only).
+    pub tendon_rows: Vec<usize>,
+    /// s = A θ, metres per radian.
+    pub a: DMatrix<f64>,
+    /// φ = A_rot θ: tendon rows A/(σ_first R_first), drive rows unit.
+    pub a_rot: DMatrix<f64>,
+    /// M: A's rows and unit drive rows, in `inputs` order.
+    pub m: DMatrix<f64>,
+    /// C θ = 0, independent rows in reduced row echelon form.
+    pub constraints: DMatrix<f64>,
+    /// N: basis of null(C) as columns; `None` means the identity (no constraints).
+    pub motions: Option<DMatrix<f64>>,
+    /// rank(A_rot).
+    pub rank_a_rot: usize,
+    /// Inverse or pseudo-inverse of A_rot (`None` only if a solver failed).
+    pub inverse: Option<Inverse>,
+    /// Basis of null(Mᵀ) (columns): tensions that load no joint.
+    pub tension_null_space: DMatrix<f64>,
+    /// A = B R.
+    pub factor: Result<Factorization, NotFactorable>,
+    /// A_rot = B_rot R_rot.
+    pub factor_rot: Result<Factorization, NotFactorable>,
+    /// Controllability verdict.
+    pub controllability: Controllability,
+    /// n + 1 rule, when every input is an open tendon.
+    pub open_rule: Option<OpenTendonRule>,
+    /// Degrees of freedom.
+    pub dof: Dof,
+}
+
+/// Everything found about a mechanism.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analysis {
+    /// Every problem, validation first.
+    pub problems: Vec<Problem>,
+    /// The graph, unless a blocking problem prevented it.
+    pub graph: Option<MechanismGraph>,
+    /// The coupling analysis, unless a blocking problem prevented it.
+    pub coupling: Option<Coupling>,
+}
+
+/// Analyses `m`. Never panics; blocking problems stop before the graph.
+pub fn analyze(m: &Mechanism) -> Analysis {
+    let mut problems = validate(m);
+    if problems.iter().any(Problem::blocks_analysis) {
+        return Analysis {
+            problems,
+            graph: None,
+            coupling: None,
+        };
+    }
+    let graph = match MechanismGraph::build(m) {
+        Ok((g, p)) => {
+            problems.extend(p);
+            g
+        }
+        Err(p) => {
+            problems.extend(p);
+            return Analysis {
+                problems,
+                graph: None,
+                coupling: None,
+            };
+        }
+    };
+    let coupling = couple(m, &graph, &mut problems);
+    Analysis {
+        problems,
+        graph: Some(graph),
+        coupling: Some(coupling),
+    }
+}
+
+fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Coupling {
+    let el = eliminate(m, g);
+    let flagged = |t: usize| {
+        problems
+            .iter()
+            .any(|p| matches!(p, Problem::EndsOnIdler { tendon, .. } if *tendon == t))
+    };
+    let unanchored: Vec<Problem> = el
+        .problems
+        .iter()
+        .filter(|p| !matches!(p, Problem::Unanchored { tendon } if flagged(*tendon)))
+        .cloned()
+        .collect();
+    problems.extend(unanchored);
+    let dof = Dof::new(m, g, el.pair_rank);
+    if dof.dof != dof.paper_dof {
+        problems.push(Problem::DependentPairs {
+            dof: dof.dof,
+            paper_dof: dof.paper_dof,
+        });
+    }
+    let nt = el.theta.len();
+    let dense = |row: &[(usize, f64)], k: f64| {
+        DVector::from_vec(super::sparse::to_dense(row, nt)).transpose() / k
+    };
+    let rows_m: Vec<_> = el.inputs.iter().map(|i| dense(&i.row, 1.0)).collect();
+    let rows_rot: Vec<_> = el.inputs.iter().map(|i| dense(&i.row, i.scale)).collect();
+    let tendon_idx: Vec<usize> = (0..el.inputs.len())
+        .filter(|&i| el.inputs[i].kind != InputKind::Drive)
+        .collect();
+    let mm = stack(&rows_m, nt);
+    let a_rot = stack(&rows_rot, nt);
+    let a = stack(
+        &tendon_idx
+            .iter()
+            .map(|&i| rows_m[i].clone())
+            .collect::<Vec<_>>(),
+        nt,
+    );
+    let tendon_rows: Vec<usize> = tendon_idx.iter().map(|&i| el.inputs[i].element).collect();
+    let mut col = vec![None; m.joints.len()];
+    for (c, &j) in el.theta.iter().enumerate() {
+        col[j] = Some(c);
+    }
+    let mt = rref(&mm.transpose());
+    let rank_a_rot = mt.rank();
+    let motions = (el.constraints.nrows() > 0).then(|| rref(&el.constraints).null_space());
+    let open: Vec<bool> = el
+        .inputs
+        .iter()
+        .map(|i| i.kind == InputKind::Open)
+        .collect();
+    let control = match &motions {
+        None => controllability(&mm, &DMatrix::identity(nt, nt), &open),
+        Some(n) => controllability(&(&mm * n), n, &open),
+    };
+    if !control.controllable {
+        problems.push(Problem::NotControllable {
+            direction: control.direction.clone().unwrap_or_default(),
+        });
+    }
+    let n_motions = control.motions;
+    let open_rule = open.iter().all(|&o| o).then(|| OpenTendonRule {
+        joints: n_motions,
+        tendons: open.len(),
+        satisfied: open.len() > n_motions,
+    });
+    Coupling {
+        joints: el.theta.clone(),
+        inputs: el
+            .inputs
+            .iter()
+            .map(|i| InputInfo {
+                element: i.element,
+                kind: i.kind,
+            })
+            .collect(),
+        factor: factor_displacement(m, &col, &tendon_rows, &a),
+        factor_rot: factor_rotation(&a_rot),
+        inverse: inverse(&a_rot, rank_a_rot),
+        tension_null_space: mt.null_space(),
+        tendon_rows,
+        a,
+        a_rot,
+        m: mm,
+        constraints: el.constraints,
+        motions,
+        rank_a_rot,
+        controllability: control,
+        open_rule,
+        dof,
+    }
+}
+
+fn stack(rows: &[nalgebra::RowDVector<f64>], ncols: usize) -> DMatrix<f64> {
+    DMatrix::from_fn(rows.len(), ncols, |i, j| rows[i][j])
+}
+
+impl Coupling {
+    /// Tensions f (one per input row) with f ≥ `f_min` on open rows and Mᵀ f = τ,
+    /// minimising the total open tension. With passive constraints, τ need only
+    /// be met along the allowed motions: Nᵀ Mᵀ f = Nᵀ τ (the constraint forces of
+    /// the passive tendons take the rest). Drives and endless tendons are free in sign.
+    pub fn distribute_tensions(&self, tau: &[f64], f_min: f64) -> Result<Vec<f64>, TensionFailure> {
+        let nt = self.joints.len();
+        if tau.len() != nt {
+            return Err(TensionFailure::WrongLength {
+                expected: nt,
+                got: tau.len(),
+            });
+        }
+        if !(f_min.is_finite() && f_min >= 0.0) || tau.iter().any(|t| !t.is_finite()) {
+            return Err(TensionFailure::BadMinimum);
+        }
+        let open: Vec<bool> = self
+            .inputs
+            .iter()
+            .map(|i| i.kind == InputKind::Open)
+            .collect();
+        let t = DVector::from_column_slice(tau);
+        let (p, b, basis) = match &self.motions {
+            None => (self.m.clone(), t, DMatrix::identity(nt, nt)),
+            Some(n) => (&self.m * n, n.transpose() * t, n.clone()),
+        };
+        solve_tensions(&p, b.as_slice(), &open, f_min).map_err(|cert| match cert {
+            Some(y) => TensionFailure::Infeasible {
+                direction: (basis * DVector::from_vec(y)).as_slice().to_vec(),
+            },
+            None => TensionFailure::Numerical,
+        })
+    }
+}
