@@ -12,7 +12,11 @@ fn assert_matrix(m: &nalgebra::DMatrix<f64>, expected: &[&[f64]]) {
     for (i, row) in expected.iter().enumerate() {
         assert_eq!(m.ncols(), row.len());
         for (j, &v) in row.iter().enumerate() {
-            assert!(close(m[(i, j)], v), "entry ({i},{j}) = {} expected {v} in {m}", m[(i, j)]);
+            assert!(
+                close(m[(i, j)], v),
+                "entry ({i},{j}) = {} expected {v} in {m}",
+                m[(i, j)]
+            );
         }
     }
 }
@@ -54,9 +58,25 @@ fn finger_spec_radii_matches_eq_25_to_28_and_is_controllable() {
     assert!(an.problems.is_empty(), "{:?}", an.problems);
     let c = an.coupling.unwrap();
     let (r4, r2, r3) = (0.010, 0.008, 0.006);
-    assert_matrix(&c.a, &[&[r4, r2, 0.0], &[r4, -r2, 0.0], &[-r4, r2, r3], &[-r4, -r2, -r3]]);
+    assert_matrix(
+        &c.a,
+        &[
+            &[r4, r2, 0.0],
+            &[r4, -r2, 0.0],
+            &[-r4, r2, r3],
+            &[-r4, -r2, -r3],
+        ],
+    );
     let f = c.factor.as_ref().unwrap();
-    assert_matrix(&f.b, &[&[1.0, 1.0, 0.0], &[1.0, -1.0, 0.0], &[-1.0, 1.0, 1.0], &[-1.0, -1.0, -1.0]]);
+    assert_matrix(
+        &f.b,
+        &[
+            &[1.0, 1.0, 0.0],
+            &[1.0, -1.0, 0.0],
+            &[-1.0, 1.0, 1.0],
+            &[-1.0, -1.0, -1.0],
+        ],
+    );
     assert_eq!(f.r, vec![r4, r2, r3]);
     assert!(c.controllability.controllable);
     assert_eq!(c.controllability.tensions, Some(vec![1.0, 1.0, 1.0, 1.0]));
@@ -76,11 +96,18 @@ fn finger_spec_radii_matches_eq_25_to_28_and_is_controllable() {
 
 #[test]
 fn finger_distinct_radii_matches_eq_19_and_25() {
-    let r = [0.0, 0.0, 0.0083, 0.0061, 0.0104, 0.0113, 0.0127, 0.0131, 0.0089];
+    let r = [
+        0.0, 0.0, 0.0083, 0.0061, 0.0104, 0.0113, 0.0127, 0.0131, 0.0089,
+    ];
     let c = analyze(&finger(r)).coupling.unwrap();
     assert_matrix(
         &c.a,
-        &[&[r[4], r[2], 0.0], &[r[5], -r[2], 0.0], &[-r[6], r[8], r[3]], &[-r[7], -r[8], -r[3]]],
+        &[
+            &[r[4], r[2], 0.0],
+            &[r[5], -r[2], 0.0],
+            &[-r[6], r[8], r[3]],
+            &[-r[7], -r[8], -r[3]],
+        ],
     );
     // Eq. 19: rotation form, each row divided by σ_first R_first.
     assert_matrix(
@@ -103,19 +130,34 @@ fn fig4_single_tendon_eq_7_and_circuits() {
     let pj = m.add_pulley("j", j[0], rj, None);
     let pj1 = m.add_pulley("j+1", j[1], rj1, None);
     let pj2 = m.add_pulley("j+2", j[2], rj2, Some(3));
-    m.elements.push(capstan::graph::Element::Tendon(capstan::graph::TendonSpec {
-        name: "t".into(),
-        kind: TendonKind::Endless,
-        wraps: vec![
-            capstan::graph::Wrap { pulley: pj, sense: 1 },
-            capstan::graph::Wrap { pulley: pj1, sense: 1 },
-            capstan::graph::Wrap { pulley: pj2, sense: 1 },
-        ],
-        actuator: None,
-    }));
+    m.elements.push(capstan::graph::Element::Tendon(
+        capstan::graph::TendonSpec {
+            name: "t".into(),
+            kind: TendonKind::Endless,
+            wraps: vec![
+                capstan::graph::Wrap {
+                    pulley: pj,
+                    sense: 1,
+                },
+                capstan::graph::Wrap {
+                    pulley: pj1,
+                    sense: 1,
+                },
+                capstan::graph::Wrap {
+                    pulley: pj2,
+                    sense: 1,
+                },
+            ],
+            actuator: None,
+        },
+    ));
     let an = analyze(&m);
     // One tendon cannot control three joints: the only problem is that verdict.
-    assert!(matches!(an.problems.as_slice(), [Problem::NotControllable { .. }]), "{:?}", an.problems);
+    assert!(
+        matches!(an.problems.as_slice(), [Problem::NotControllable { .. }]),
+        "{:?}",
+        an.problems
+    );
     let c = an.coupling.unwrap();
     assert_matrix(&c.a_rot, &[&[1.0, rj1 / rj, rj2 / rj]]);
     assert_eq!(c.controllability.rank, 1);
@@ -151,14 +193,21 @@ fn example1_eq_12_and_circuits() {
     let c = an.coupling.unwrap();
     assert_matrix(
         &c.a_rot,
-        &[&[1.0, 0.0, 0.0], &[1.0, r[2] / r[4], 0.0], &[1.0, r[6] / r[5], r[3] / r[5]]],
+        &[
+            &[1.0, 0.0, 0.0],
+            &[1.0, r[2] / r[4], 0.0],
+            &[1.0, r[6] / r[5], r[3] / r[5]],
+        ],
     );
     assert_eq!(c.inputs[0].kind, InputKind::Drive);
     let g = an.graph.unwrap();
     // f-circuits (2,4,1), (5,6,1), (3,6,2): pairs and carriers.
     let carriers: Vec<usize> = g.circuits.iter().map(|f| f.transfer.unwrap()).collect();
     assert_eq!(carriers, vec![1, 1, 2]);
-    assert_eq!(g.pair_edges.iter().map(|e| e.pulleys).collect::<Vec<_>>(), vec![[0, 2], [1, 3], [3, 4]]);
+    assert_eq!(
+        g.pair_edges.iter().map(|e| e.pulleys).collect::<Vec<_>>(),
+        vec![[0, 2], [1, 3], [3, 4]]
+    );
     assert_eq!((c.dof.dof, c.dof.paper_dof), (3, 3));
     assert!(c.controllability.controllable);
 }
@@ -168,10 +217,16 @@ fn example1_special_proportions_eq_13_14() {
     let (r2, r3) = (0.0091, 0.0067);
     let r = [0.0, 0.0, r2, r3, r2, r3, r3];
     let c = analyze(&example1(r)).coupling.unwrap();
-    assert_matrix(&c.a_rot, &[&[1.0, 0.0, 0.0], &[1.0, 1.0, 0.0], &[1.0, 1.0, 1.0]]);
+    assert_matrix(
+        &c.a_rot,
+        &[&[1.0, 0.0, 0.0], &[1.0, 1.0, 0.0], &[1.0, 1.0, 1.0]],
+    );
     let inv = c.inverse.unwrap();
     assert!(matches!(inv, capstan::coupling::linalg::Inverse::Exact(_)));
-    assert_matrix(inv.matrix(), &[&[1.0, 0.0, 0.0], &[-1.0, 1.0, 0.0], &[0.0, -1.0, 1.0]]);
+    assert_matrix(
+        inv.matrix(),
+        &[&[1.0, 0.0, 0.0], &[-1.0, 1.0, 0.0], &[0.0, -1.0, 1.0]],
+    );
     let fr = c.factor_rot.unwrap();
     assert_eq!(fr.r, vec![1.0, 1.0, 1.0]);
 }
@@ -234,7 +289,10 @@ fn example3_eq_31_and_counts() {
     assert_eq!(g.vertices.len(), 22);
     assert_eq!(g.thin_edges.len(), 21);
     assert_eq!(g.pair_edges.len(), 15);
-    assert_eq!((c.dof.dof, c.dof.paper_dof, c.dof.turning_pairs), (6, 6, 21));
+    assert_eq!(
+        (c.dof.dof, c.dof.paper_dof, c.dof.turning_pairs),
+        (6, 6, 21)
+    );
     assert!(c.factor_rot.is_err());
 }
 
@@ -277,5 +335,8 @@ fn example3_equal_radii_eq_32() {
     // The displacement form also factors: the first column holds r7 on tendon rows.
     let fd = c.factor.unwrap();
     assert_eq!(fd.r, vec![r7, r2, r3, r4, r5, r6]);
-    assert!(matches!(c.inverse, Some(capstan::coupling::linalg::Inverse::Exact(_))));
+    assert!(matches!(
+        c.inverse,
+        Some(capstan::coupling::linalg::Inverse::Exact(_))
+    ));
 }
