@@ -77,7 +77,7 @@ fn endless_tendons_and_drives_act_both_ways() {
 fn finger() -> capstan::coupling::Coupling {
     let (mut m, j) = serial(3);
     let p: Vec<usize> = (0..4)
-        .map(|k| m.add_pulley("i", j[0], 0.010, None))
+        .map(|_| m.add_pulley("i", j[0], 0.010, None))
         .collect();
     let p2 = m.add_pulley("p2", j[1], 0.008, Some(2));
     let p8 = m.add_pulley("p8", j[1], 0.008, None);

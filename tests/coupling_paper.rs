@@ -89,7 +89,7 @@ fn finger_spec_radii_matches_eq_25_to_28_and_is_controllable() {
     let shared = g.pair_edges.iter().find(|e| e.tendons.len() == 2).unwrap();
     assert_eq!(shared.tendons, vec![2, 3]);
     assert_eq!(shared.routing, Routing::Parallel);
-    assert_eq!(c.open_rule.unwrap().satisfied, true);
+    assert!(c.open_rule.unwrap().satisfied);
     assert_eq!(c.constraints.nrows(), 0);
     assert_eq!(c.rank_a_rot, 3);
 }
@@ -300,9 +300,7 @@ fn example3_eq_31_and_counts() {
 fn example3_equal_radii_eq_32() {
     let mut r = [0.0; 22];
     let (r7, r2, r3, r4, r5, r6) = (0.0131, 0.0113, 0.0097, 0.0083, 0.0071, 0.0059);
-    for k in 7..=11 {
-        r[k] = r7;
-    }
+    r[7..=11].fill(r7);
     for k in [2, 12, 13, 14, 15] {
         r[k] = r2;
     }

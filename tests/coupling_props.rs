@@ -290,7 +290,9 @@ proptest! {
             _ => if let Some(p) = m.pulleys.first_mut() { p.fixed_to = Some(r.below(9)) },
         }
         let an = analyze(&m);
-        let _ = an.problems.iter().map(|p| (p.code(), p.to_string())).count();
+        for p in &an.problems {
+            prop_assert!(!p.code().is_empty() && !p.to_string().is_empty());
+        }
     }
 }
 

@@ -171,7 +171,7 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Cou
         });
     }
     let n_motions = control.motions;
-    let open_rule = open.iter().all(|&o| o).then(|| OpenTendonRule {
+    let open_rule = open.iter().all(|&o| o).then_some(OpenTendonRule {
         joints: n_motions,
         tendons: open.len(),
         satisfied: open.len() > n_motions,

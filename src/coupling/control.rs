@@ -38,7 +38,7 @@ pub fn controllability(p: &DMatrix<f64>, basis: &DMatrix<f64>, open: &[bool]) ->
         let y = rref(p).null_space();
         let y: Vec<f64> = y.column(0).iter().copied().collect();
         out.direction = Some(normalise(
-            &(basis * nalgebra::DVector::from_vec(y)).as_slice().to_vec(),
+            (basis * nalgebra::DVector::from_vec(y)).as_slice(),
         ));
         return out;
     }
@@ -57,7 +57,7 @@ pub fn controllability(p: &DMatrix<f64>, basis: &DMatrix<f64>, open: &[bool]) ->
         None => {
             let y = alternative(p, None, open).unwrap_or_else(|| vec![0.0; n]);
             out.direction = Some(normalise(
-                &(basis * nalgebra::DVector::from_vec(y)).as_slice().to_vec(),
+                (basis * nalgebra::DVector::from_vec(y)).as_slice(),
             ));
         }
     }

@@ -97,13 +97,13 @@ pub fn minimize(c: &[f64], a: &DMatrix<f64>, b: &[f64]) -> LpResult {
     }
     let width = n + m;
     let mut t = Vec::with_capacity(m + 1);
-    for i in 0..m {
-        let scale = a.row(i).iter().fold(b[i].abs(), |s, v| s.max(v.abs()));
-        let sign = if b[i] < 0.0 { -1.0 } else { 1.0 };
+    for (i, &bi) in b.iter().enumerate() {
+        let scale = a.row(i).iter().fold(bi.abs(), |s, v| s.max(v.abs()));
+        let sign = if bi < 0.0 { -1.0 } else { 1.0 };
         let k = if scale > 0.0 { sign / scale } else { 1.0 };
         let mut row: Vec<f64> = a.row(i).iter().map(|v| v * k).collect();
         row.extend((0..m).map(|j| if j == i { 1.0 } else { 0.0 }));
-        row.push(b[i] * k);
+        row.push(bi * k);
         t.push(row);
     }
     let mut cost = vec![0.0; width + 1];
