@@ -7,9 +7,9 @@
 //! reports [`diag::Diagnostic`]s and keeps going. See ARCHITECTURE.md.
 
 pub mod cli;
-
+pub mod coupling;
 pub mod diag;
-
+pub mod graph;
 pub mod kinematics;
 pub mod lint;
 pub mod model;
