@@ -110,7 +110,7 @@ fn erd_urdfs_are_listed_and_their_package_uris_resolve() {
         }
     }
     assert!(missing.is_empty(), "unresolved:\n{}", missing.join("\n"));
-    assert!(resolved > 2000, "resolved {resolved}");
+    assert_eq!(resolved, 2149);
     // talos_full_v2*.urdf use package:///example-robot-data/... (empty name).
     assert_eq!(empty_name, 186);
 }

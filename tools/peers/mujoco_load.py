@@ -79,6 +79,9 @@ def rewrite(path, packages, tmp):
 def load(path, packages=None):
     path = os.path.abspath(path)
     blank = {"file": path, "ok": False, "error": None, "mujoco": None, "warnings": []}
+    if not os.path.isfile(path):
+        blank["error"] = "no such file: %s" % path
+        return blank
     # MuJoCo appends its warnings to MUJOCO_LOG.TXT in the cwd: run in a
     # scratch folder and hand them back instead of littering the caller's.
     with tempfile.TemporaryDirectory(prefix="mujoco_load.") as tmp:
