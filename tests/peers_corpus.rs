@@ -29,6 +29,13 @@ fn corpus_xacros(corpus: &std::path::Path) -> Vec<PathBuf> {
     out
 }
 
+/// Real defects capstan reports in the expanded corpus, with the reason.
+const CORPUS_DEFECTS: &[(&str, &[&str], &str)] = &[(
+    "example_11/urdf/carlikebot.urdf.xacro",
+    &["U025"],
+    "virtual steering/drive links on moving joints have no mass (MuJoCo refuses it: 'mass and inertia of moving bodies must be larger than mjMINVAL')",
+)];
+
 #[test]
 fn corpus_xacros_expand_with_reference_xacro_and_pass_check_urdf() {
     let Some(py) = require_peer("python with mujoco", python()) else {
@@ -62,6 +69,28 @@ fn corpus_xacros_expand_with_reference_xacro_and_pass_check_urdf() {
         let out = run(&check, [&out_path]);
         if !out.status.success() {
             failures.push(format!("check_urdf {}: {}", file.display(), describe(&out)));
+        }
+        // capstan lints the expansion: no error but the real defects listed.
+        let mut resolver = capstan::source::PackageResolver::new();
+        resolver.set_ros_package_path(&corpus.to_string_lossy());
+        let mut session = capstan::session::Session::new(resolver, Default::default());
+        let loaded = session.load_file(&out_path);
+        let errors: Vec<String> = session
+            .lint(&loaded)
+            .iter()
+            .filter(|d| d.is_error())
+            .map(|d| format!("{} {}", d.code, d.message))
+            .collect();
+        let shown = file.display().to_string();
+        let expected: &[&str] = CORPUS_DEFECTS
+            .iter()
+            .find(|(f, _, _)| shown.ends_with(f))
+            .map_or(&[], |(_, codes, _)| codes);
+        let codes: Vec<&str> = errors.iter().filter_map(|e| e.split(' ').next()).collect();
+        let mut uniq = codes.clone();
+        uniq.dedup();
+        if uniq != expected {
+            failures.push(format!("capstan lint {shown}: {errors:?}, expected {expected:?}"));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));

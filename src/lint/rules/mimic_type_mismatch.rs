@@ -8,7 +8,9 @@ declare_rule! {
     /// ## What it checks
     /// Both the follower and the leader must be single-coordinate joints
     /// (revolute, continuous or prismatic), and a rotational joint may not
-    /// follow a prismatic one or the other way round.
+    /// follow a prismatic one or the other way round. A `<mimic>` on a
+    /// fixed joint is only a warning: it is meaningless and every tool
+    /// ignores it.
     ///
     /// ## Why
     /// `q_f = m·q_l + o` mixes radians and metres, or has no meaning for a
@@ -59,6 +61,18 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let (Some(fk), Some(lk)) = (j.kind, l.kind) else {
             continue;
         };
+        if fk == JointKind::Fixed {
+            // Harmless but meaningless: every tool ignores it.
+            out.push(
+                Diagnostic::warning(
+                    codes::MIMIC_TYPE_MISMATCH,
+                    format!("joint `{}` is fixed; its <mimic> is ignored", j.name.value),
+                )
+                .at(m.span)
+                .help("remove the <mimic>, or make the joint move"),
+            );
+            continue;
+        }
         let why = if !fk.is_scalar() {
             format!("a {} joint cannot mimic", fk.as_str())
         } else if !lk.is_scalar() {
