@@ -1,0 +1,3 @@
+<robot name="r" name="s">
+  <link name="a"/>
+</robot>

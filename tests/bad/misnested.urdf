@@ -1,0 +1,6 @@
+<robot name="r">
+  <link name="a">
+    <visual>
+  </link>
+    </visual>
+</robot>

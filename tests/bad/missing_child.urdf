@@ -1,0 +1,7 @@
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="fixed">
+    <parent link="a"/>
+  </joint>
+</robot>

@@ -1,0 +1,7 @@
+<robot name="r">
+  <link name="a">
+    <visual>
+      <origin xyz="0 0 0"/>
+    </visual>
+  </link>
+</robot>

@@ -1,0 +1,10 @@
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/>
+    <child link="b"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    <safety_controller soft_lower_limit="-1"/>
+  </joint>
+</robot>

@@ -1,0 +1,6 @@
+<robot name="r">
+  <material>
+    <color rgba="1 0 0 1"/>
+  </material>
+  <link name="a"/>
+</robot>

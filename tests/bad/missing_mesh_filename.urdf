@@ -1,0 +1,7 @@
+<robot name="r">
+  <link name="a">
+    <visual>
+      <geometry><mesh/></geometry>
+    </visual>
+  </link>
+</robot>

@@ -1,0 +1,8 @@
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="fixed">
+    <parent/>
+    <child link="b"/>
+  </joint>
+</robot>

@@ -1,0 +1,3 @@
+<robot>
+  <link name="a"/>
+</robot>

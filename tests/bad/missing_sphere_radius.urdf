@@ -1,0 +1,7 @@
+<robot name="r">
+  <link name="a">
+    <collision>
+      <geometry><sphere/></geometry>
+    </collision>
+  </link>
+</robot>

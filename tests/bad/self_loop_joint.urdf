@@ -1,0 +1,4 @@
+<robot name="r">
+  <link name="a"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint>
+</robot>

@@ -1,0 +1,9 @@
+<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+  <joint name="j" type="fixed">
+    <origin xyz="0 0" rpy="0 0 0 0"/>
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>
