@@ -17,7 +17,7 @@ for f in tests/bad/*.urdf; do
   "$timer" -f '%e %M' -o "$log" "$bin" lint "$f" > /dev/null 2>&1
   rc=$?
   set -e
-  read -r wall kb < "$log"; rm -f "$log"
+  read -r wall kb < <(tail -n 1 "$log"); rm -f "$log"
   mb=$(awk -v k="$kb" 'BEGIN{printf "%.1f", k/1024}')
   echo "| $(basename "$f") | $rc | $wall | $mb |"
   worst_t=$(awk -v a="$worst_t" -v b="$wall" 'BEGIN{print (b>a)?b:a}')
