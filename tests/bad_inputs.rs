@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn bad_files() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests").join("bad");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("bad");
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap()
         .filter_map(Result::ok)
@@ -71,7 +73,10 @@ fn a_missing_file_is_an_io_error_and_the_run_goes_on() {
     assert_eq!(out.status.code(), Some(2));
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("/nonexistent/robot.urdf"), "{text}");
-    assert!(text.contains(&*bad[0].to_string_lossy()), "the second file was linted too: {text}");
+    assert!(
+        text.contains(&*bad[0].to_string_lossy()),
+        "the second file was linted too: {text}"
+    );
 }
 
 #[test]
@@ -89,7 +94,12 @@ fn exit_zero_on_a_clean_file_and_json_is_documented_shape() {
         .arg(&f)
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stdout));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["version"], 1);
     assert_eq!(v["summary"]["errors"], 0);

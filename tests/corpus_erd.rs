@@ -13,32 +13,136 @@ use std::process::Command;
 
 /// Files with errors, the codes, and why each is a real defect.
 const EXPECTED: &[(&str, &[&str], &str)] = &[
-    ("alex_psyonic_hands.urdf", &["U020", "U024"], "mimics joints named without the `Left_` prefix; hand base inertias fail A+B>=C (MuJoCo refuses)"),
-    ("allegro_left_hand.urdf", &["U024", "U029"], "finger inertias fail A+B>=C (MuJoCo refuses); material `black` never defined (urdfdom warns)"),
-    ("allegro_right_hand.urdf", &["U024", "U029"], "finger inertias fail A+B>=C (MuJoCo refuses); material `black` never defined (urdfdom warns)"),
-    ("anymal-kinova.urdf", &["U024"], "base inertia has two zero principal moments (MuJoCo: 'inertia must have positive eigenvalues')"),
-    ("anymal.urdf", &["U024"], "base inertia has two zero principal moments (MuJoCo refuses)"),
-    ("anymal_c_simple_description/urdf/anymal.urdf", &["U024"], "camera inertias fail A+B>=C (MuJoCo refuses)"),
-    ("b1-z1.urdf", &["U024"], "base inertia has two zero principal moments (MuJoCo refuses)"),
-    ("b1.urdf", &["U024"], "base inertia has two zero principal moments (MuJoCo refuses)"),
-    ("finger_edu.urdf", &["U024"], "lower link inertia has a zero principal moment (MuJoCo refuses)"),
-    ("go1.urdf", &["U024"], "base inertia has two zero principal moments (MuJoCo refuses)"),
-    ("human.urdf", &["U025"], "massless virtual links on moving joints (MuJoCo: 'mass and inertia of moving bodies must be larger than mjMINVAL')"),
-    ("hyq_no_sensors.urdf", &["U024"], "base inertia has two zero principal moments"),
-    ("icub.urdf", &["U024"], "head and other inertias are ~1e-35, effectively zero, on links with mass"),
-    ("icub_reduced.urdf", &["U024"], "head and other inertias are ~1e-35, effectively zero, on links with mass"),
-    ("pr2.urdf", &["U024"], "sensor_mount_link inertia fails A+B>=C (MuJoCo refuses)"),
-    ("romeo.urdf", &["U025"], "finger links on moving joints have no mass"),
-    ("romeo_laas_small.urdf", &["U024", "U025", "U028"], "inertias with negative eigenvalues (MuJoCo refuses); massless gripper; meshes at absolute paths of the authors' machine (/usr/Romeo/...)"),
-    ("romeo_small.urdf", &["U024"], "shoulder inertias fail A+B>=C"),
-    ("talos_full_v2.urdf", &["U028"], "mesh URIs `package:///…` with an empty package name (MuJoCo: 'Error opening file')"),
-    ("talos_full_v2_box.urdf", &["U028"], "mesh URIs `package:///…` with an empty package name"),
-    ("talos_left_arm.urdf", &["U030"], "transmissions for joints this arm-only model does not contain"),
-    ("talos_reduced_corrected.urdf", &["U029"], "material `FlatBlack` never defined"),
-    ("tiago.urdf", &["U024"], "antenna inertias have a negative eigenvalue"),
-    ("tiago_dual.urdf", &["U024"], "antenna inertias have a negative eigenvalue"),
-    ("tiago_no_hand.urdf", &["U024"], "antenna inertias have a negative eigenvalue"),
-    ("ur3.urdf", &["U002", "U014"], "an empty <robot> with no name (the issue's known defect)"),
+    (
+        "alex_psyonic_hands.urdf",
+        &["U020", "U024"],
+        "mimics joints named without the `Left_` prefix; hand base inertias fail A+B>=C (MuJoCo refuses)",
+    ),
+    (
+        "allegro_left_hand.urdf",
+        &["U024", "U029"],
+        "finger inertias fail A+B>=C (MuJoCo refuses); material `black` never defined (urdfdom warns)",
+    ),
+    (
+        "allegro_right_hand.urdf",
+        &["U024", "U029"],
+        "finger inertias fail A+B>=C (MuJoCo refuses); material `black` never defined (urdfdom warns)",
+    ),
+    (
+        "anymal-kinova.urdf",
+        &["U024"],
+        "base inertia has two zero principal moments (MuJoCo: 'inertia must have positive eigenvalues')",
+    ),
+    (
+        "anymal.urdf",
+        &["U024"],
+        "base inertia has two zero principal moments (MuJoCo refuses)",
+    ),
+    (
+        "anymal_c_simple_description/urdf/anymal.urdf",
+        &["U024"],
+        "camera inertias fail A+B>=C (MuJoCo refuses)",
+    ),
+    (
+        "b1-z1.urdf",
+        &["U024"],
+        "base inertia has two zero principal moments (MuJoCo refuses)",
+    ),
+    (
+        "b1.urdf",
+        &["U024"],
+        "base inertia has two zero principal moments (MuJoCo refuses)",
+    ),
+    (
+        "finger_edu.urdf",
+        &["U024"],
+        "lower link inertia has a zero principal moment (MuJoCo refuses)",
+    ),
+    (
+        "go1.urdf",
+        &["U024"],
+        "base inertia has two zero principal moments (MuJoCo refuses)",
+    ),
+    (
+        "human.urdf",
+        &["U025"],
+        "massless virtual links on moving joints (MuJoCo: 'mass and inertia of moving bodies must be larger than mjMINVAL')",
+    ),
+    (
+        "hyq_no_sensors.urdf",
+        &["U024"],
+        "base inertia has two zero principal moments",
+    ),
+    (
+        "icub.urdf",
+        &["U024"],
+        "head and other inertias are ~1e-35, effectively zero, on links with mass",
+    ),
+    (
+        "icub_reduced.urdf",
+        &["U024"],
+        "head and other inertias are ~1e-35, effectively zero, on links with mass",
+    ),
+    (
+        "pr2.urdf",
+        &["U024"],
+        "sensor_mount_link inertia fails A+B>=C (MuJoCo refuses)",
+    ),
+    (
+        "romeo.urdf",
+        &["U025"],
+        "finger links on moving joints have no mass",
+    ),
+    (
+        "romeo_laas_small.urdf",
+        &["U024", "U025", "U028"],
+        "inertias with negative eigenvalues (MuJoCo refuses); massless gripper; meshes at absolute paths of the authors' machine (/usr/Romeo/...)",
+    ),
+    (
+        "romeo_small.urdf",
+        &["U024"],
+        "shoulder inertias fail A+B>=C",
+    ),
+    (
+        "talos_full_v2.urdf",
+        &["U028"],
+        "mesh URIs `package:///…` with an empty package name (MuJoCo: 'Error opening file')",
+    ),
+    (
+        "talos_full_v2_box.urdf",
+        &["U028"],
+        "mesh URIs `package:///…` with an empty package name",
+    ),
+    (
+        "talos_left_arm.urdf",
+        &["U030"],
+        "transmissions for joints this arm-only model does not contain",
+    ),
+    (
+        "talos_reduced_corrected.urdf",
+        &["U029"],
+        "material `FlatBlack` never defined",
+    ),
+    (
+        "tiago.urdf",
+        &["U024"],
+        "antenna inertias have a negative eigenvalue",
+    ),
+    (
+        "tiago_dual.urdf",
+        &["U024"],
+        "antenna inertias have a negative eigenvalue",
+    ),
+    (
+        "tiago_no_hand.urdf",
+        &["U024"],
+        "antenna inertias have a negative eigenvalue",
+    ),
+    (
+        "ur3.urdf",
+        &["U002", "U014"],
+        "an empty <robot> with no name (the issue's known defect)",
+    ),
 ];
 
 fn expected_for(path: &str) -> BTreeSet<&'static str> {
@@ -56,7 +160,11 @@ fn erd(py: &PathBuf, arg: Option<&str>) -> String {
         cmd.arg(a);
     }
     let out = cmd.output().expect("run erd_urdfs.py");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
@@ -67,19 +175,30 @@ struct Tree {
 }
 
 fn urdfdom_tree(py: &PathBuf, file: &str) -> Option<Tree> {
-    let out = Command::new(py).arg(peer_script("urdfdom_tree.py")).arg(file).output().ok()?;
+    let out = Command::new(py)
+        .arg(peer_script("urdfdom_tree.py"))
+        .arg(file)
+        .output()
+        .ok()?;
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).ok()?;
     if v["ok"] != serde_json::Value::Bool(true) {
         return None;
     }
-    let links = v["links"].as_array()?.iter().filter_map(|l| l.as_str().map(String::from)).collect();
+    let links = v["links"]
+        .as_array()?
+        .iter()
+        .filter_map(|l| l.as_str().map(String::from))
+        .collect();
     let joints = v["joints"]
         .as_array()?
         .iter()
         .filter_map(|j| {
             Some((
                 j["name"].as_str()?.to_string(),
-                (j["parent"].as_str()?.to_string(), j["child"].as_str()?.to_string()),
+                (
+                    j["parent"].as_str()?.to_string(),
+                    j["child"].as_str()?.to_string(),
+                ),
             ))
         })
         .collect();
@@ -93,7 +212,9 @@ fn capstan_tree(robot: &capstan::model::Robot) -> Tree {
             .joints
             .values()
             .map(|j| {
-                let n = |s: &Option<capstan::model::Spanned<String>>| s.as_ref().map(|s| s.value.clone()).unwrap_or_default();
+                let n = |s: &Option<capstan::model::Spanned<String>>| {
+                    s.as_ref().map(|s| s.value.clone()).unwrap_or_default()
+                };
                 (j.name.value.clone(), (n(&j.parent_name), n(&j.child_name)))
             })
             .collect(),
@@ -116,10 +237,19 @@ fn example_robot_data_matches_urdfdom_and_errors_are_real() {
     for f in &files {
         let loaded = session.load_file(std::path::Path::new(f));
         let diags = session.lint(&loaded);
-        let got: BTreeSet<&str> = diags.iter().filter(|d| d.is_error()).map(|d| d.code).collect();
+        let got: BTreeSet<&str> = diags
+            .iter()
+            .filter(|d| d.is_error())
+            .map(|d| d.code)
+            .collect();
         let want = expected_for(f);
         if got != want {
-            let msgs: Vec<String> = diags.iter().filter(|d| d.is_error()).take(3).map(|d| d.message.clone()).collect();
+            let msgs: Vec<String> = diags
+                .iter()
+                .filter(|d| d.is_error())
+                .take(3)
+                .map(|d| d.message.clone())
+                .collect();
             problems.push(format!("{f}: errors {got:?}, expected {want:?}: {msgs:?}"));
         }
         if let (Some(ours), Some(theirs)) = (loaded.robot.as_ref(), urdfdom_tree(&py, f)) {

@@ -90,7 +90,9 @@ fn corpus_xacros_expand_with_reference_xacro_and_pass_check_urdf() {
         let mut uniq = codes.clone();
         uniq.dedup();
         if uniq != expected {
-            failures.push(format!("capstan lint {shown}: {errors:?}, expected {expected:?}"));
+            failures.push(format!(
+                "capstan lint {shown}: {errors:?}, expected {expected:?}"
+            ));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));

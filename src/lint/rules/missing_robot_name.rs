@@ -36,7 +36,11 @@ declare_rule! {
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let r = cx.robot;
     let missing = r.name.as_ref().is_none_or(|n| n.value.trim().is_empty());
-    let is_robot = cx.doc.root.and_then(|id| cx.doc.element(id)).is_some_and(|e| e.name == "robot" && e.ns.is_none());
+    let is_robot = cx
+        .doc
+        .root
+        .and_then(|id| cx.doc.element(id))
+        .is_some_and(|e| e.name == "robot" && e.ns.is_none());
     if missing && is_robot {
         out.push(
             Diagnostic::error(codes::MISSING_ROBOT_NAME, "the robot has no name")
