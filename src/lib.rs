@@ -1,1 +1,3 @@
 //! capstan: robot descriptions with tendon-driven and coupled mechanisms.
+
+pub mod xacro;
