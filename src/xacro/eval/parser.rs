@@ -351,13 +351,13 @@ impl Parser {
         ops: &[(&str, BinOp)],
         next: fn(&mut Self) -> EvalResult<Expr>,
     ) -> EvalResult<Expr> {
-        let pos = self.pos();
         let mut left = next(self)?;
         'outer: loop {
             for (sym, op) in ops {
+                let op_pos = self.pos();
                 if self.eat_op(sym) {
                     let right = next(self)?;
-                    left = self.mk(ExprKind::Binary(*op, Box::new(left), Box::new(right)), pos)?;
+                    left = self.mk(ExprKind::Binary(*op, Box::new(left), Box::new(right)), op_pos)?;
                     continue 'outer;
                 }
             }
@@ -416,8 +416,8 @@ impl Parser {
     }
 
     fn power(&mut self) -> EvalResult<Expr> {
-        let pos = self.pos();
         let base = self.primary()?;
+        let pos = self.pos();
         if !self.eat_op("**") {
             return Ok(base);
         }
