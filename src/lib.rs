@@ -16,4 +16,5 @@ pub mod model;
 pub mod session;
 pub mod source;
 pub mod urdf;
+pub mod xacro;
 pub mod xml;
