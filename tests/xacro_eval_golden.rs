@@ -32,7 +32,10 @@ impl TestScope {
             ("a", Value::Int(1)),
             ("b", Value::Float(2.5)),
             ("s", Value::str("hello")),
-            ("l", Value::list(vec![Value::Int(1), Value::Int(2), Value::Int(3)])),
+            (
+                "l",
+                Value::list(vec![Value::Int(1), Value::Int(2), Value::Int(3)]),
+            ),
             ("d", Value::dict(d)),
             ("t", Value::tuple(vec![Value::Int(1), Value::str("a")])),
             ("flag", Value::Bool(true)),
@@ -87,7 +90,11 @@ fn type_name(v: &Value) -> String {
     v.type_name().to_string()
 }
 
-fn run_case(kind: &str, input: &str, scope: &TestScope) -> Result<(String, Option<String>), String> {
+fn run_case(
+    kind: &str,
+    input: &str,
+    scope: &TestScope,
+) -> Result<(String, Option<String>), String> {
     let r = match kind {
         "expr" => eval_expr(input, scope, &TestArgs).map(|v| (py_str(&v), None)),
         "text" => eval_text(input, scope, &TestArgs).map(|v| (py_str(&v), Some(type_name(&v)))),
@@ -100,8 +107,8 @@ fn run_case(kind: &str, input: &str, scope: &TestScope) -> Result<(String, Optio
 
 #[test]
 fn golden_cases_match_reference() {
-    let text = std::fs::read_to_string(data_path().join("xacro_eval_cases.jsonl"))
-        .unwrap_or_default();
+    let text =
+        std::fs::read_to_string(data_path().join("xacro_eval_cases.jsonl")).unwrap_or_default();
     let scope = TestScope::new();
     let mut failures = Vec::new();
     let mut count = 0;
@@ -152,7 +159,10 @@ fn python() -> Option<PathBuf> {
 fn oracle_agrees_with_committed_cases() {
     let Some(py) = python() else {
         let msg = "reference xacro not available (set CAPSTAN_PYTHON)";
-        assert!(std::env::var("CAPSTAN_REQUIRE_PEERS").as_deref() != Ok("1"), "{msg}");
+        assert!(
+            std::env::var("CAPSTAN_REQUIRE_PEERS").as_deref() != Ok("1"),
+            "{msg}"
+        );
         eprintln!("skipping oracle re-check: {msg}");
         return;
     };

@@ -458,6 +458,521 @@ python.ord('ab')
 {}
 {1: 'x', 'y': 2.5}
 dict(d, z=3)
+'%.0f' % 0.5
+'%.0f' % 1.5
+'%.0f' % 2.5
+'%.1f' % 0.25
+'%.1f' % 0.35
+'%.2f' % 1.005
+'%.3e' % 12345.6789
+'%10.4f|' % -3.14159
+'% d' % 5
+'%#x' % 255
+'%o' % 8
+'%5s|' % 'ab'
+'%-5s|' % 'ab'
+'{:10.3e}'.format(-12345.678)
+'{:=+10.2f}'.format(3.5)
+'{:*^11}'.format('mid')
+'{:_}'.format(10**9)
+'{:,.2f}'.format(1234567.891)
+'{:.0%}'.format(0.125)
+'{:g}'.format(1e16)
+'{:g}'.format(123456.0)
+'{:g}'.format(1234567.0)
+'{:.10g}'.format(0.1)
+'{:G}'.format(1e-10)
+'{:.2}'.format(0.0001234)
+'{:.1}'.format(0.05)
+'{:n}'.format(1234)
+'{:08.3f}'.format(-1.5)
+'{:+}'.format(1.5)
+'{:}'.format(2.0)
+'{:5}'.format(1.5)
+'{:5}'.format(True)
+'{:d}'.format(True)
+'{:.2f}'.format(1)
+'{:x}'.format(-255)
+'{:c}'.format(97)
+'{0[0]}'.format([5, 6])
+'{0[k]}'.format(dict(k='v'))
+round(1e300, 2)
+round(-0.5)
+round(0.5, 0)
+round(-1.5, 0)
+round(2.5, -1)
+round(15, -1)
+round(-25, -1)
+round(1.23456789e-5, 8)
+round(123.456, -1)
+round(5e-324, 400)
+str(round(1.0000000000000002, 15))
+1e22
+1e21
+123456789012345678.0
+0.1 + 0.7
+1/3*3
+2**0.5 * 2**0.5
+10 / 3
+-1e-7
+1.7976931348623157e308
+2.2250738585072014e-308
+float('1e400')
+-float('nan')
+int(1e18)
+int(-1e18)
+int(9.2e18)
+9223372036854775807 + 0
+(-2)**63
+abs(-9223372036854775807-1)
+7 // -1
+-9223372036854775807 // 2
+5 % -3
+-5 % 3
+-5.5 % 3
+5.5 % -3
+0.0 % 5
+-0.0 % 5
+-1 % 5.0
+divmod(-7, 2)
+python.divmod(-7.5, 2)
+python.divmod(7, 0.5)
+1e300 * 1e300
+-(1e300 * 1e300)
+(1e300*1e300) - (1e300*1e300)
+2.0 ** 1024
+0 ** 0
+0.0 ** 0
+2 ** -2
+(-2) ** -1
+True ** 2
+'%s' % None
+'%s' % [1, 'a']
+'%s' % (1,)
+'%s %s' % [1, 2]
+'%(x)s-%(y)d' % dict(x='a', y=2)
+'%d%%' % 50
+'%.2f' % True
+'%i' % 3
+'%5.1s|' % 'abc'
+'%*d' % (5, 3)
+'%-+5d|' % 3
+'%e' % 0
+'%g' % 0
+'%g' % 100000
+'%g' % 1000000
+'%g' % 1.5e-5
+'%#g' % 1.0
+'%.0e' % 12345
+'a' < 'B'
+'abc' < 'abd'
+[1, 2] < [1, 2, 3]
+(1, 'a') < (1, 'b')
+[1] < ['a']
+1 < 2.5
+2.5 < 1
+float('nan') < 1
+float('nan') == float('nan')
+[float('nan')] == [float('nan')]
+1 == True
+1.0 == True
+'1' == 1
+None < 1
+[] == []
+() == []
+dict(a=1) == dict(a=1.0)
+1 in [1.0]
+'a' in ['a', 'b']
+'' in 'abc'
+3 in python.range(0, 10, 3)
+4 in python.range(0, 10, 3)
+[] is []
+() is ()
+'abc' is 'abc'
+1 is 1
+True is 1
+None is not None
+not []
+[] or 0
+[] and 0
+1 and 2 and 3
+0 or 0 or 'z'
+'x' if [] else 'y'
+'x' if [0] else 'y'
+list(python.zip())
+list(python.zip([1, 2, 3], [4, 5]))
+list(python.enumerate([]))
+python.sorted([])
+python.sorted('cba')
+python.sorted([3, 1.5, 2])
+python.sorted([[2, 1], [1, 2]])
+python.sorted([1, 'a'])
+python.sorted(dict(b=1, a=2))
+python.sorted([(1, 'b'), (1, 'a')])
+python.sorted([-1, 3, -2], key=abs)
+max(1, 2.0)
+max(2.0, 2)
+min(2, 2.0)
+max([], default=5)
+max(3, key=lambda x: x)
+min('bca')
+max([[1, 2], [1, 3]])
+python.sum([1.5, 2])
+python.sum([[1], [2]], [])
+python.sum([], 0.0)
+python.any([])
+python.all([])
+python.all('')
+len(dict(a=1, b=2))
+len(python.range(0, 10, 3))
+len(python.range(10, 0))
+len('héllo')
+len([])
+python.range(5)[-1]
+python.range(5)[1:3]
+python.range(0, 20, 2)[::-1]
+python.range(-5)
+list(python.range(-3, 3))
+list(python.range(3, -3, -1))
+python.tuple('ab')
+list(dict(a=1, b=2))
+list(dict(a=1).items())
+dict(a=1).items()
+dict(a=1).values()
+list(python.reversed('abc'))
+python.isinstance([], list)
+python.isinstance(dict(), dict)
+python.isinstance(1, float)
+python.isinstance(1, bool)
+python.isinstance(True, bool)
+python.issubclass(bool, int)
+python.issubclass(int, bool)
+python.type('a')
+python.type([]) == list
+python.type(True) is bool
+str
+int
+len
+math.sqrt
+python.type
+python.range
+'héllo'.upper()
+'ß'.upper()
+'HELLO wORLD'.swapcase()
+"they're bill's".title()
+'hello world'.capitalize()
+'HELLO'.capitalize()
+'  a b  '.split(' ')
+' a  b '.split()
+'a\tb\nc'.split()
+'a,b,c'.split(',', 1)
+'a,b,c'.rsplit(',')
+' a b c '.rsplit(None, 1)
+''.split()
+''.split(',')
+'abc'.split('')
+'a b'.split(maxsplit=0)
+'aXbXc'.replace('X', '')
+'abc'.replace('', '-')
+'abcabc'.find('c', 3)
+'abcabc'.rfind('a', 0, 3)
+'abcabc'.index('z')
+'aaaa'.count('aa')
+'abc'.count('')
+'héllo'.find('l')
+'abc'.startswith('bc', 1)
+'abc'.endswith(('x', 'c'))
+'abc'.startswith(1)
+','.join('abc')
+','.join([1, 2])
+','.join(python.map(str, [1, 2]))
+'   '.isspace()
+''.isdigit()
+'12a'.isalnum()
+'abc'.islower()
+'ABC1'.isupper()
+'x'.center(4)
+'x'.center(5, '-')
+'ab'.center(5)
+'abc'.zfill(2)
+'+12'.zfill(5)
+'a:b:c'.rpartition(':')
+'abc'.partition('z')
+'abc'.removeprefix('ab')
+'abc'.removesuffix('x')
+'a\nb\n'.splitlines()
+'TeSt'.casefold()
+(5).bit_length()
+(2.0).is_integer()
+(2.5).is_integer()
+1.5.real
+(3).real
+True.real
+[1, 2].count(1)
+[1, 2, 1].index(1, 1)
+(1, 2).index(3)
+dict(a=1).get('a', 5)
+dict(a=1).copy()
+dict([(1, 2)])
+dict([(1, 2, 3)])
+dict(dict(a=1), b=2)
+dict(a=1)['a']
+dict(a=1)['b']
+dict()[[]]
+[1, 2, 3][-4]
+[1, 2, 3][True]
+'abc'[1.0]
+[1, 2, 3][::-1][0]
+[1, 2, 3, 4, 5][-2:-5:-1]
+[1, 2, 3, 4, 5][10:-10:-1]
+'abcdef'[-100:100]
+'abcdef'[4:1]
+[x for x in []]
+[x + y for x, y in [(1, 2), (3, 4)]]
+[x for x, in [(1,), (2,)]]
+[(a, b) for a, b in dict(x=1).items()]
+[x for x in 'abc' if x != 'b' if x != 'c']
+[y for x in [[1, 2], [3]] for y in x]
+[[y for y in python.range(x)] for x in python.range(3)]
+[x for x in python.range(3)][-1]
+list(x for x in 'ab')
+python.tuple(x * 2 for x in [1, 2])
+[a, b] = 1
+[i for i in python.range(3) if i > 0][0]
+(lambda x, y: x - y)(y=1, x=5)
+(lambda x: lambda y: x + y)(1)(2)
+[(lambda x: x * k)(2) for k in [1, 2]]
+[f(1) for f in [lambda x: x + 1, lambda x: x * 10]]
+python.sorted([3, 1, 2], key=lambda v: -v)
+list(map(lambda v: v ** 2, python.range(4)))
+list(python.filter(lambda v: v % 2, python.range(6)))
+(lambda: undefined)()
+(lambda x=1, y: x)(2)
+(lambda x, x: x)(1, 1)
+math.floor(float('inf'))
+math.ceil(-0.5)
+math.trunc(5)
+math.sqrt(4)
+math.sqrt(True)
+math.sqrt('4')
+math.exp(1000)
+math.log(-1)
+math.log(1, 1)
+math.log(100, 10)
+math.log(2.718281828459045)
+math.log1p(-1)
+math.acos(2)
+math.atanh(1)
+math.pow(0, -1)
+math.pow(-8, 1/3)
+math.pow(2, 0.5)
+math.pow(10, 400)
+math.fmod(5, 0)
+math.fmod(5.5, float('inf'))
+math.remainder(5, 2)
+math.remainder(-5, 2)
+math.remainder(6, 4)
+math.copysign(1, -0.0)
+math.frexp(0.1)
+math.frexp(-3)
+math.frexp(5e-324)
+math.ldexp(1, 1024)
+math.ldexp(1, -1075)
+math.ldexp(3, -1074)
+math.modf(-2.5)
+math.modf(float('inf'))
+math.hypot()
+math.hypot(5)
+math.hypot(-5)
+math.hypot(3, 4, 12)
+math.hypot(0.1, 0.2)
+math.hypot(1e308, 1e308)
+math.hypot(1e-310, 1e-310)
+math.hypot(float('inf'), float('nan'))
+math.hypot(2.5, 3.7, 8.1)
+math.dist((1, 2), (4, 6))
+math.dist([1.5], [0.2])
+math.fsum([1e100, 1.0, -1e100, 1e-100])
+math.fsum([0.1, 0.2, 0.3])
+math.fsum([])
+math.fsum([float('inf'), 1])
+math.prod([])
+math.prod([1.5, 2])
+math.prod([2, 3], start=2)
+math.isclose(1, 1.1, rel_tol=0.2)
+math.isclose(0, 1e-10, abs_tol=1e-9)
+math.gcd()
+math.gcd(0, 0)
+math.gcd(-4, 6)
+math.lcm(4, 6)
+math.lcm()
+math.factorial(20)
+math.factorial(2.0)
+math.isqrt(0)
+math.isqrt(99)
+math.comb(10, 3)
+math.comb(3, 5)
+math.perm(5, 2)
+math.perm(4)
+math.nextafter(1, 2)
+math.nextafter(0, -1)
+math.ulp(1)
+math.ulp(0)
+math.exp2(10)
+math.expm1(1e-10)
+math.degrees(1)
+math.radians(1)
+math.tau / 2 == math.pi
+math.inf > 1e308
+math.e ** 2
+sin(1)
+cos(1)
+tan(1)
+asin(0.5)
+acos(0.5)
+atan(1)
+sinh(1)
+cosh(1)
+tanh(0.5)
+asinh(1)
+acosh(2)
+atanh(0.5)
+log(10)
+log10(2)
+log2(10)
+exp(0.5)
+fabs(-0.0)
+pow(2, 3)
+floor(-0.0)
+python.ord('é')
+python.repr(1.0)
+python.repr([1, 'a'])
+python.repr('a\nb')
+python.repr('a"b')
+python.repr('a\'b"')
+python.repr('\x00\x7f\xa0é')
+python.repr('\u2028')
+python.repr('\\')
+str('\\')
+'\101'
+'\0'
+'\q'
+f'x'
+1if 1else 2
+1 if 1 else 2 if 0 else 3
+not 1 == 2
+-2 ** -2
+2 ** -2 ** 2
+3 - -3
+3--3
++-+3
+~-1
+~True
+-(-0.0)
+1 < 2 == 2
+1 == 1 in [True]
+(1 < 2) < 3
+'ab' 'cd' 'ef'
+'a' "b"
+"a'b"
+'a"b'
+[1, 2,]
+(1, 2,)
+[,]
+(,)
+1,
+1, 2
+(1)
+((1,),)
+[[]]
+[()]
+dict(a=[1, (2, 3)], b=dict(c=None))
+{'a': 1, 'a': 2}
+{1: 1, 1.0: 2, True: 3}
+{(1, 2): 'x'}
+{[1]: 2}
+{'a': 1}.keys()
+list({'b': 1, 'a': 2})
+python.sorted({'b': 1, 'a': 2}.items())
+{}.get(1)
+{'x': {'y': 5}}['x']['y']
+xacro.tokenize('a,b;c d')
+xacro.tokenize('a,,b', skip_empty=False)
+xacro.tokenize('a|b', '|')
+xacro.message('hi')
+xacro.warning('w')
+xacro.dotify(dict(a=1)).a
+xacro.dotify(dict(a=1)).b
+xacro.dotify(dict(a=1))['a']
+xacro.dotify(dict(a=1))
+xacro.dotify(dict(a=dict(b=2))).a.b
+xacro.fatal('x')
+python.True
+python.len([1])
+python.foo
+math.foo
+xacro.foo
+dotify(dict(a=1)).a
+python.sorted([2, 1], reverse=1)
+python.sorted(python.sorted)
+list(5)
+list(None)
+list(dict(a=1).keys())
+str(dict(a=1).keys())
+int(True)
+int('  0x1f  ', 16)
+int('1e3')
+int('12', base=8)
+int(3.0, 2)
+int('z', 36)
+int('1', 1)
+int(float('nan'))
+int([1])
+int()
+float()
+float('  -1_0.5 ')
+float('1__0')
+float('.')
+float('infinity')
+float('-iNF')
+float('1e')
+float(True)
+float([1])
+str()
+str(-0.0)
+str(1e100)
+str(0.000123)
+str(12345678901234567890.0)
+bool()
+bool(None)
+bool(0.0)
+bool(-0.0)
+bool(float('nan'))
+bool(dict())
+bool(python.range(0))
+bool(' ')
+round(True)
+round(1.5, None)
+round(1, 2)
+round('1')
+round(float('inf'))
+round(float('nan'), 2)
+round(-0.0)
+round(-0.4)
+round(0.5000000000000001)
+round(2**52 + 0.5)
+round(1234.5678, 2)
+round(-1234.5678, 1)
+round(0.1 + 0.2, 16)
+round(1e-320, 322)
+round(1.5, -1)
+round(55, -1)
+round(65, -1)
+round(-55, -1)
+round(123, -5)
+abs(True)
+python.abs(-0.0)
+python.abs('x')
 """.strip().split("\n")
 
 TEXT = r"""

@@ -332,7 +332,9 @@ fn b_int(_: &mut Ctx<'_>, mut a: CallArgs) -> EvalResult<Value> {
             ));
         };
         if b != 0 && !(2..=36).contains(&b) {
-            return Err(EvalError::value_err("int() base must be >= 2 and <= 36, or 0"));
+            return Err(EvalError::value_err(
+                "int() base must be >= 2 and <= 36, or 0",
+            ));
         }
         let b = b as u32;
         return parse_py_int(s, b)?
@@ -382,7 +384,10 @@ fn b_abs(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     match a.arg(0) {
         Value::Float(f) => Ok(Value::Float(f.abs())),
         v => match v.as_int() {
-            Some(i) => i.checked_abs().map(Value::Int).ok_or_else(EvalError::int_overflow),
+            Some(i) => i
+                .checked_abs()
+                .map(Value::Int)
+                .ok_or_else(EvalError::int_overflow),
             None => Err(EvalError::type_err(format!(
                 "bad operand type for abs(): '{}'",
                 v.type_name()
@@ -413,7 +418,9 @@ fn b_round(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
 fn b_sum(ctx: &mut Ctx<'_>, mut a: CallArgs) -> EvalResult<Value> {
     let start_kw = a.take_kw("start");
     a.arity("sum", 1, 2)?;
-    let mut acc = start_kw.or_else(|| a.pos.get(1).cloned()).unwrap_or(Value::Int(0));
+    let mut acc = start_kw
+        .or_else(|| a.pos.get(1).cloned())
+        .unwrap_or(Value::Int(0));
     if matches!(acc, Value::Str(_)) {
         return Err(EvalError::type_err(
             "sum() can't sum strings [use ''.join(seq) instead]",
@@ -503,21 +510,32 @@ fn b_ord(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
 
 fn b_all(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.arity("all", 1, 1)?;
-    Ok(Value::Bool(ctx.iterate(a.arg(0))?.iter().all(Value::truthy)))
+    Ok(Value::Bool(
+        ctx.iterate(a.arg(0))?.iter().all(Value::truthy),
+    ))
 }
 
 fn b_any(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.arity("any", 1, 1)?;
-    Ok(Value::Bool(ctx.iterate(a.arg(0))?.iter().any(Value::truthy)))
+    Ok(Value::Bool(
+        ctx.iterate(a.arg(0))?.iter().any(Value::truthy),
+    ))
 }
 
 fn b_map(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.no_kw("map")?;
     if a.pos.len() < 2 {
-        return Err(EvalError::type_err("map() must have at least two arguments."));
+        return Err(EvalError::type_err(
+            "map() must have at least two arguments.",
+        ));
     }
     let f = a.arg(0).clone();
-    let lists: Vec<Vec<Value>> = a.pos.iter().skip(1).map(|v| ctx.iterate(v)).collect::<EvalResult<_>>()?;
+    let lists: Vec<Vec<Value>> = a
+        .pos
+        .iter()
+        .skip(1)
+        .map(|v| ctx.iterate(v))
+        .collect::<EvalResult<_>>()?;
     let n = lists.iter().map(Vec::len).min().unwrap_or(0);
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
@@ -534,7 +552,9 @@ fn b_filter(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     for item in ctx.iterate(a.arg(1))? {
         let keep = match &f {
             Value::None => item.truthy(),
-            f => ctx.call(f, CallArgs::positional(vec![item.clone()]))?.truthy(),
+            f => ctx
+                .call(f, CallArgs::positional(vec![item.clone()]))?
+                .truthy(),
         };
         if keep {
             out.push(item);
@@ -545,7 +565,11 @@ fn b_filter(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
 
 fn b_zip(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.no_kw("zip")?;
-    let lists: Vec<Vec<Value>> = a.pos.iter().map(|v| ctx.iterate(v)).collect::<EvalResult<_>>()?;
+    let lists: Vec<Vec<Value>> = a
+        .pos
+        .iter()
+        .map(|v| ctx.iterate(v))
+        .collect::<EvalResult<_>>()?;
     let n = if lists.is_empty() {
         0
     } else {
@@ -564,7 +588,9 @@ fn b_enumerate(ctx: &mut Ctx<'_>, mut a: CallArgs) -> EvalResult<Value> {
     let items = ctx.iterate(a.arg(0))?;
     let mut out = Vec::with_capacity(items.len());
     for (i, v) in items.into_iter().enumerate() {
-        let idx = start.checked_add(i as i64).ok_or_else(EvalError::int_overflow)?;
+        let idx = start
+            .checked_add(i as i64)
+            .ok_or_else(EvalError::int_overflow)?;
         out.push(Value::tuple(vec![Value::Int(idx), v]));
     }
     Ok(iter_of(IterKind::Enumerate, out))
@@ -572,7 +598,10 @@ fn b_enumerate(ctx: &mut Ctx<'_>, mut a: CallArgs) -> EvalResult<Value> {
 
 fn b_reversed(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.arity("reversed", 1, 1)?;
-    if matches!(a.arg(0), Value::Dict(_) | Value::YamlDict(_) | Value::Iter(..)) {
+    if matches!(
+        a.arg(0),
+        Value::Dict(_) | Value::YamlDict(_) | Value::Iter(..)
+    ) {
         return Err(EvalError::type_err(format!(
             "'{}' object is not reversible",
             a.arg(0).type_name()
@@ -625,7 +654,10 @@ pub fn sort_by_keys(items: Vec<Value>, keys: &[Value], reverse: bool) -> EvalRes
     if let Some(e) = err {
         return Err(e);
     }
-    Ok(idx.into_iter().filter_map(|i| items.get(i).cloned()).collect())
+    Ok(idx
+        .into_iter()
+        .filter_map(|i| items.get(i).cloned())
+        .collect())
 }
 
 // ---------------------------------------------------------------------------
@@ -693,7 +725,9 @@ fn class_list(v: &Value, fname: &str) -> EvalResult<Vec<&'static BuiltinDef>> {
 fn b_isinstance(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.arity("isinstance", 2, 2)?;
     let classes = class_list(a.arg(1), "isinstance")?;
-    Ok(Value::Bool(classes.iter().any(|c| is_instance_of(a.arg(0), c))))
+    Ok(Value::Bool(
+        classes.iter().any(|c| is_instance_of(a.arg(0), c)),
+    ))
 }
 
 fn b_issubclass(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
@@ -747,7 +781,9 @@ fn message_text(a: &CallArgs) -> String {
 
 fn emit(ctx: &mut Ctx<'_>, mut a: CallArgs, level: MessageLevel) -> EvalResult<Value> {
     let default_loc = matches!(level, MessageLevel::Warning | MessageLevel::Error);
-    let loc = a.take_kw("print_location").map_or(default_loc, |v| v.truthy());
+    let loc = a
+        .take_kw("print_location")
+        .map_or(default_loc, |v| v.truthy());
     let _ = a.take_kw("file");
     let _ = a.take_kw("color");
     let _ = a.take_kw("alt_text");
@@ -829,7 +865,12 @@ fn s_arg(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     ctx.subst
         .arg(&name)
         .map(|v| super::literal::convert_auto(&v))
-        .ok_or_else(|| EvalError::new(ErrorKind::Subst, format!("Undefined substitution argument {name}")))
+        .ok_or_else(|| {
+            EvalError::new(
+                ErrorKind::Subst,
+                format!("Undefined substitution argument {name}"),
+            )
+        })
 }
 
 fn s_dirname(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {

@@ -276,7 +276,11 @@ fn float_body(f: f64, ty: Option<char>, prec: Option<usize>, alt: bool) -> Strin
             None => float_repr(f.abs()),
             Some(p) => {
                 let s = general(f, p, false, alt);
-                if s.contains(['.', 'e']) { s } else { format!("{s}.0") }
+                if s.contains(['.', 'e']) {
+                    s
+                } else {
+                    format!("{s}.0")
+                }
             }
         },
     }
@@ -392,7 +396,10 @@ fn pad(sign: &str, body: &str, spec: &Spec, default_align: char) -> String {
     let (fill, align) = if spec.zero && spec.align.is_none() {
         (spec.fill.unwrap_or('0'), '=')
     } else {
-        (spec.fill.unwrap_or(' '), spec.align.unwrap_or(default_align))
+        (
+            spec.fill.unwrap_or(' '),
+            spec.align.unwrap_or(default_align),
+        )
     };
     let len = sign.chars().count() + body.chars().count();
     let n = spec.width.saturating_sub(len);
@@ -422,7 +429,6 @@ pub fn format_value(v: &Value, spec_str: &str, max_size: usize) -> EvalResult<St
     let spec = parse_spec(spec_str, max_size)?;
     match v {
         Value::Str(s) => format_str(s, &spec),
-        Value::Bool(_) if spec.ty.is_none() => format_str(&py_str(v), &spec),
         Value::Int(_) | Value::Bool(_) => format_int(v.as_int().unwrap_or(0), &spec),
         Value::Float(f) => format_float(*f, &spec),
         other => Err(EvalError::type_err(format!(
@@ -461,7 +467,12 @@ fn format_int(i: i64, spec: &Spec) -> EvalResult<String> {
         Some('b') => with_prefix(format!("{mag:b}"), "0b", spec.alt),
         Some('c') => char::from_u32(u32::try_from(i).unwrap_or(u32::MAX))
             .map(String::from)
-            .ok_or_else(|| EvalError::new(super::error::ErrorKind::Overflow, "%c arg not in range(0x110000)"))?,
+            .ok_or_else(|| {
+                EvalError::new(
+                    super::error::ErrorKind::Overflow,
+                    "%c arg not in range(0x110000)",
+                )
+            })?,
         Some('e' | 'E' | 'f' | 'F' | 'g' | 'G' | '%') => return format_float(i as f64, spec),
         Some(c) => {
             return Err(EvalError::value_err(format!(
@@ -473,7 +484,11 @@ fn format_int(i: i64, spec: &Spec) -> EvalResult<String> {
 }
 
 fn with_prefix(digits: String, prefix: &str, alt: bool) -> String {
-    if alt { format!("{prefix}{digits}") } else { digits }
+    if alt {
+        format!("{prefix}{digits}")
+    } else {
+        digits
+    }
 }
 
 fn format_float(f: f64, spec: &Spec) -> EvalResult<String> {
@@ -541,9 +556,10 @@ pub fn percent_format(fmt: &str, args: &Value, max_size: usize) -> EvalResult<St
                 .cloned()
                 .ok_or_else(|| super::value::key_error(&Value::str(key)))?
         } else {
-            let a = positional.get(next).cloned().ok_or_else(|| {
-                EvalError::type_err("not enough arguments for format string")
-            })?;
+            let a = positional
+                .get(next)
+                .cloned()
+                .ok_or_else(|| EvalError::type_err("not enough arguments for format string"))?;
             next += 1;
             a
         };
@@ -662,12 +678,19 @@ fn pct_one(s: &PctSpec, arg: &Value) -> EvalResult<String> {
     };
     match s.ty {
         's' | 'r' | 'a' => {
-            let text = if s.ty == 's' { py_str(arg) } else { py_repr(arg) };
+            let text = if s.ty == 's' {
+                py_str(arg)
+            } else {
+                py_repr(arg)
+            };
             let body: String = match s.prec {
                 Some(p) => text.chars().take(p).collect(),
                 None => text,
             };
-            let spec = Spec { zero: false, ..spec };
+            let spec = Spec {
+                zero: false,
+                ..spec
+            };
             Ok(pad("", &body, &spec, '>'))
         }
         'd' | 'i' | 'u' => {
@@ -690,10 +713,7 @@ fn pct_one(s: &PctSpec, arg: &Value) -> EvalResult<String> {
         }
         'e' | 'E' | 'f' | 'F' | 'g' | 'G' => {
             let f = arg.as_f64().ok_or_else(|| {
-                EvalError::type_err(format!(
-                    "must be real number, not {}",
-                    arg.type_name()
-                ))
+                EvalError::type_err(format!("must be real number, not {}", arg.type_name()))
             })?;
             let body = float_body(f, Some(s.ty), Some(s.prec.unwrap_or(6)), s.alt);
             let neg = f.is_sign_negative() && !f.is_nan();
@@ -709,7 +729,15 @@ fn pct_one(s: &PctSpec, arg: &Value) -> EvalResult<String> {
                     .map(String::from)
                     .ok_or_else(|| EvalError::type_err("%c requires int or char"))?,
             };
-            Ok(pad("", &body, &Spec { zero: false, ..spec }, '>'))
+            Ok(pad(
+                "",
+                &body,
+                &Spec {
+                    zero: false,
+                    ..spec
+                },
+                '>',
+            ))
         }
         other => Err(EvalError::value_err(format!(
             "unsupported format character '{other}' (0x{:x})",
@@ -768,12 +796,16 @@ mod tests {
 
     #[test]
     fn percent() {
-        let r = percent_format("%.2f|%5d|%-3s|%x", &Value::tuple(vec![
-            Value::Float(0.125),
-            Value::Int(42),
-            Value::str("a"),
-            Value::Int(255),
-        ]), 1000);
+        let r = percent_format(
+            "%.2f|%5d|%-3s|%x",
+            &Value::tuple(vec![
+                Value::Float(0.125),
+                Value::Int(42),
+                Value::str("a"),
+                Value::Int(255),
+            ]),
+            1000,
+        );
         assert_eq!(r.ok().as_deref(), Some("0.12|   42|a  |ff"));
     }
 }

@@ -71,7 +71,10 @@ pub struct CallArgs {
 impl CallArgs {
     /// Positional-only call.
     pub fn positional(pos: Vec<Value>) -> Self {
-        CallArgs { pos, kw: Vec::new() }
+        CallArgs {
+            pos,
+            kw: Vec::new(),
+        }
     }
 
     /// Remove and return a keyword argument.
@@ -127,6 +130,7 @@ pub struct Ctx<'a> {
     pub limits: Limits,
     steps: u64,
     depth: usize,
+    calls: usize,
 }
 
 impl<'a> Ctx<'a> {
@@ -139,6 +143,7 @@ impl<'a> Ctx<'a> {
             limits,
             steps: 0,
             depth: 0,
+            calls: 0,
         }
     }
 
@@ -182,59 +187,97 @@ impl<'a> Ctx<'a> {
         match &e.kind {
             ExprKind::Const(v) => Ok(v.clone()),
             ExprKind::Name(n) => self.lookup(n, env),
-            ExprKind::List(items) => Ok(Value::list(self.eval_all(items, env)?)),
-            ExprKind::Tuple(items) => Ok(Value::tuple(self.eval_all(items, env)?)),
+            ExprKind::List(items) => self.eval_all(items, env).map(Value::list),
+            ExprKind::Tuple(items) => self.eval_all(items, env).map(Value::tuple),
             ExprKind::Dict(items) => self.eval_dict(items, env),
-            ExprKind::Unary(op, a) => ops::unary(*op, &self.eval(a, env)?),
-            ExprKind::Binary(op, a, b) => {
-                let x = self.eval(a, env)?;
-                let y = self.eval(b, env)?;
-                ops::binary(*op, &x, &y, self.limits.max_size)
-            }
-            ExprKind::And(a, b) => {
-                let x = self.eval(a, env)?;
-                if x.truthy() { self.eval(b, env) } else { Ok(x) }
-            }
-            ExprKind::Or(a, b) => {
-                let x = self.eval(a, env)?;
-                if x.truthy() { Ok(x) } else { self.eval(b, env) }
-            }
-            ExprKind::Not(a) => Ok(Value::Bool(!self.eval(a, env)?.truthy())),
+            ExprKind::Unary(op, a) => self.eval_unary(*op, a, env),
+            ExprKind::Binary(op, a, b) => self.eval_binary(*op, a, b, env),
+            ExprKind::And(a, b) => self.eval_bool_op(true, a, b, env),
+            ExprKind::Or(a, b) => self.eval_bool_op(false, a, b, env),
+            ExprKind::Not(a) => self.eval_not(a, env),
             ExprKind::Compare(first, rest) => self.eval_compare(first, rest, env),
-            ExprKind::IfElse(c, t, o) => {
-                if self.eval(c, env)?.truthy() {
-                    self.eval(t, env)
-                } else {
-                    self.eval(o, env)
-                }
-            }
-            ExprKind::Attr(obj, name) => {
-                let v = self.eval(obj, env)?;
-                self.getattr(&v, name)
-            }
-            ExprKind::Subscript(obj, sub) => {
-                let v = self.eval(obj, env)?;
-                self.eval_subscript(&v, sub, env)
-            }
-            ExprKind::Call(f, args) => {
-                let fv = self.eval(f, env)?;
-                let args = self.eval_args(args, env)?;
-                self.call(&fv, args)
-            }
-            ExprKind::ListComp(elt, comps) => Ok(Value::list(self.eval_comp(elt, comps, env)?)),
-            ExprKind::GenExp(elt, comps) => Ok(Value::Iter(
-                IterKind::Generator,
-                Rc::new(self.eval_comp(elt, comps, env)?),
-            )),
-            ExprKind::Lambda(def) => {
-                let defaults = self.eval_all(&def.defaults, env)?;
-                Ok(Value::Lambda(Rc::new(Closure {
-                    def: def.clone(),
-                    defaults,
-                    env: env.clone(),
-                })))
-            }
+            ExprKind::IfElse(c, t, o) => self.eval_if(c, t, o, env),
+            ExprKind::Attr(obj, name) => self.eval_attr(obj, name, env),
+            ExprKind::Subscript(obj, sub) => self.eval_sub(obj, sub, env),
+            ExprKind::Call(f, args) => self.eval_call(f, args, env),
+            ExprKind::ListComp(elt, comps) => self.eval_comp(elt, comps, env).map(Value::list),
+            ExprKind::GenExp(elt, comps) => self
+                .eval_comp(elt, comps, env)
+                .map(|v| Value::Iter(IterKind::Generator, Rc::new(v))),
+            ExprKind::Lambda(def) => self.eval_lambda(def, env),
         }
+    }
+
+    #[inline(never)]
+    fn eval_unary(&mut self, op: super::ast::UnOp, a: &Expr, env: &Env) -> EvalResult<Value> {
+        let v = self.eval(a, env)?;
+        ops::unary(op, &v)
+    }
+
+    #[inline(never)]
+    fn eval_binary(
+        &mut self,
+        op: super::ast::BinOp,
+        a: &Expr,
+        b: &Expr,
+        env: &Env,
+    ) -> EvalResult<Value> {
+        let x = self.eval(a, env)?;
+        let y = self.eval(b, env)?;
+        ops::binary(op, &x, &y, self.limits.max_size)
+    }
+
+    #[inline(never)]
+    fn eval_bool_op(&mut self, is_and: bool, a: &Expr, b: &Expr, env: &Env) -> EvalResult<Value> {
+        let x = self.eval(a, env)?;
+        if x.truthy() == is_and {
+            self.eval(b, env)
+        } else {
+            Ok(x)
+        }
+    }
+
+    #[inline(never)]
+    fn eval_not(&mut self, a: &Expr, env: &Env) -> EvalResult<Value> {
+        Ok(Value::Bool(!self.eval(a, env)?.truthy()))
+    }
+
+    #[inline(never)]
+    fn eval_if(&mut self, c: &Expr, t: &Expr, o: &Expr, env: &Env) -> EvalResult<Value> {
+        if self.eval(c, env)?.truthy() {
+            self.eval(t, env)
+        } else {
+            self.eval(o, env)
+        }
+    }
+
+    #[inline(never)]
+    fn eval_attr(&mut self, obj: &Expr, name: &str, env: &Env) -> EvalResult<Value> {
+        let v = self.eval(obj, env)?;
+        self.getattr(&v, name)
+    }
+
+    #[inline(never)]
+    fn eval_sub(&mut self, obj: &Expr, sub: &Subscript, env: &Env) -> EvalResult<Value> {
+        let v = self.eval(obj, env)?;
+        self.eval_subscript(&v, sub, env)
+    }
+
+    #[inline(never)]
+    fn eval_call(&mut self, f: &Expr, args: &[Arg], env: &Env) -> EvalResult<Value> {
+        let fv = self.eval(f, env)?;
+        let args = self.eval_args(args, env)?;
+        self.call(&fv, args)
+    }
+
+    #[inline(never)]
+    fn eval_lambda(&mut self, def: &Rc<super::ast::LambdaDef>, env: &Env) -> EvalResult<Value> {
+        let defaults = self.eval_all(&def.defaults, env)?;
+        Ok(Value::Lambda(Rc::new(Closure {
+            def: def.clone(),
+            defaults,
+            env: env.clone(),
+        })))
     }
 
     fn eval_all(&mut self, items: &[Expr], env: &Env) -> EvalResult<Vec<Value>> {
@@ -280,9 +323,8 @@ impl<'a> Ctx<'a> {
             },
             Mode::SubstEval => self.subst_eval_name(name),
         };
-        found.ok_or_else(|| {
-            EvalError::new(ErrorKind::Name, format!("name '{name}' is not defined"))
-        })
+        found
+            .ok_or_else(|| EvalError::new(ErrorKind::Name, format!("name '{name}' is not defined")))
     }
 
     fn subst_eval_name(&self, name: &str) -> Option<Value> {
@@ -302,7 +344,8 @@ impl<'a> Ctx<'a> {
                 Arg::Pos(e) => out.pos.push(self.eval(e, env)?),
                 Arg::Star(e) => {
                     let v = self.eval(e, env)?;
-                    out.pos.extend(self.iterate(&v).map_err(|err| err.or_at(e.pos))?);
+                    out.pos
+                        .extend(self.iterate(&v).map_err(|err| err.or_at(e.pos))?);
                 }
                 Arg::Kw(k, e) => {
                     let v = self.eval(e, env)?;
@@ -376,9 +419,11 @@ impl<'a> Ctx<'a> {
                 }
                 None => match args.take_kw(p) {
                     Some(v) => v,
-                    None if i >= first_default => {
-                        c.defaults.get(i - first_default).cloned().unwrap_or(Value::None)
-                    }
+                    None if i >= first_default => c
+                        .defaults
+                        .get(i - first_default)
+                        .cloned()
+                        .unwrap_or(Value::None),
                     None => {
                         return Err(EvalError::type_err(format!(
                             "<lambda>() missing 1 required positional argument: '{p}'"
@@ -389,7 +434,16 @@ impl<'a> Ctx<'a> {
             frame.set(p, v);
         }
         args.no_kw("<lambda>")?;
-        self.eval(&def.body, &Some(frame))
+        if self.calls >= self.limits.max_call_depth {
+            return Err(EvalError::limit(format!(
+                "maximum lambda recursion depth exceeded ({})",
+                self.limits.max_call_depth
+            )));
+        }
+        self.calls += 1;
+        let r = self.eval(&def.body, &Some(frame));
+        self.calls -= 1;
+        r
     }
 
     /// `obj.name`.
@@ -459,12 +513,19 @@ impl<'a> Ctx<'a> {
             Value::List(items) | Value::Tuple(items) | Value::YamlList(items) => {
                 let i = seq_index(v, key, items.len())?;
                 let item = items.get(i).cloned().unwrap_or(Value::None);
-                Ok(if matches!(v, Value::YamlList(_)) { item.yaml_wrap() } else { item })
+                Ok(if matches!(v, Value::YamlList(_)) {
+                    item.yaml_wrap()
+                } else {
+                    item
+                })
             }
             Value::Str(s) => {
                 let n = s.chars().count();
                 let i = seq_index(v, key, n)?;
-                Ok(s.chars().nth(i).map(|c| Value::str(c.to_string())).unwrap_or(Value::None))
+                Ok(s.chars()
+                    .nth(i)
+                    .map(|c| Value::str(c.to_string()))
+                    .unwrap_or(Value::None))
             }
             Value::Range(a, b, st) => {
                 let n = usize::try_from(range_len(*a, *b, *st)).unwrap_or(usize::MAX);
@@ -473,7 +534,9 @@ impl<'a> Ctx<'a> {
             }
             Value::Dict(d) => {
                 key.check_hashable()?;
-                d.get(key).cloned().ok_or_else(|| super::value::key_error(key))
+                d.get(key)
+                    .cloned()
+                    .ok_or_else(|| super::value::key_error(key))
             }
             Value::YamlDict(d) => d
                 .get(key)
@@ -512,7 +575,12 @@ impl<'a> Ctx<'a> {
         Ok(items)
     }
 
-    fn eval_comp(&mut self, elt: &Expr, comps: &[Comprehension], env: &Env) -> EvalResult<Vec<Value>> {
+    fn eval_comp(
+        &mut self,
+        elt: &Expr,
+        comps: &[Comprehension],
+        env: &Env,
+    ) -> EvalResult<Vec<Value>> {
         let frame = Frame::new(env);
         let inner: Env = Some(frame.clone());
         let mut out = Vec::new();
@@ -627,7 +695,11 @@ fn seq_index(v: &Value, key: &Value, len: usize) -> EvalResult<usize> {
         _ => "list",
     };
     let Some(i) = key.as_int() else {
-        let what = if matches!(v, Value::Range(..)) { "range" } else { tn };
+        let what = if matches!(v, Value::Range(..)) {
+            "range"
+        } else {
+            tn
+        };
         return Err(EvalError::type_err(format!(
             "{what} indices must be integers or slices, not {}",
             key.type_name()
@@ -645,7 +717,12 @@ fn seq_index(v: &Value, key: &Value, len: usize) -> EvalResult<usize> {
 }
 
 /// Python's `slice.indices(len)`.
-fn slice_indices(lo: Option<i64>, hi: Option<i64>, step: Option<i64>, len: i64) -> EvalResult<(i64, i64, i64)> {
+fn slice_indices(
+    lo: Option<i64>,
+    hi: Option<i64>,
+    step: Option<i64>,
+    len: i64,
+) -> EvalResult<(i64, i64, i64)> {
     let step = step.unwrap_or(1);
     if step == 0 {
         return Err(EvalError::value_err("slice step cannot be zero"));

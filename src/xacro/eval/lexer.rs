@@ -159,14 +159,17 @@ impl Lexer<'_> {
                     start,
                 ));
             }
-            if lower.contains('f') {
+            let s = self.string(&lower)?;
+            // `}` can never reach an expression (xacro's lexer stops at it),
+            // so only placeholder-free f-strings are meaningful.
+            if lower.contains('f') && (s.contains('{') || s.contains('}')) {
                 return Err(EvalError::at(
                     ErrorKind::Unsupported,
-                    "f-strings are not supported",
+                    "f-string placeholders are not supported",
                     start,
                 ));
             }
-            return Ok(Tok::Str(self.string(&lower)?));
+            return Ok(Tok::Str(s));
         }
         Ok(Tok::Name(name.to_string()))
     }
@@ -431,7 +434,10 @@ mod tests {
     fn strings() {
         assert_eq!(toks(r"'a\nb'"), vec![Tok::Str("a\nb".into()), Tok::End]);
         assert_eq!(toks(r"r'a\nb'"), vec![Tok::Str("a\\nb".into()), Tok::End]);
-        assert_eq!(toks(r#""\x41\u00e9""#), vec![Tok::Str("Aé".into()), Tok::End]);
+        assert_eq!(
+            toks(r#""\x41\u00e9""#),
+            vec![Tok::Str("Aé".into()), Tok::End]
+        );
         assert!(tokenize("'abc").is_err());
     }
 

@@ -73,9 +73,36 @@ fn apply_unary(name: &str, x: f64) -> EvalResult<f64> {
 }
 
 const OTHER_FNS: [&str; 31] = [
-    "atan2", "ceil", "comb", "copysign", "dist", "erf", "erfc", "factorial", "floor", "fmod",
-    "frexp", "fsum", "gamma", "gcd", "hypot", "isclose", "isfinite", "isinf", "isnan", "isqrt",
-    "lcm", "ldexp", "lgamma", "log", "modf", "pow", "remainder", "trunc", "prod", "perm",
+    "atan2",
+    "ceil",
+    "comb",
+    "copysign",
+    "dist",
+    "erf",
+    "erfc",
+    "factorial",
+    "floor",
+    "fmod",
+    "frexp",
+    "fsum",
+    "gamma",
+    "gcd",
+    "hypot",
+    "isclose",
+    "isfinite",
+    "isinf",
+    "isnan",
+    "isqrt",
+    "lcm",
+    "ldexp",
+    "lgamma",
+    "log",
+    "modf",
+    "pow",
+    "remainder",
+    "trunc",
+    "prod",
+    "perm",
     "nextafter",
 ];
 
@@ -96,7 +123,11 @@ fn math_fn(ctx: &mut Ctx<'_>, name: &str, a: CallArgs) -> EvalResult<Value> {
         "dist" => dist(ctx, &a),
         "fsum" => {
             a.arity("fsum", 1, 1)?;
-            let xs: Vec<f64> = ctx.iterate(a.arg(0))?.iter().map(real).collect::<EvalResult<_>>()?;
+            let xs: Vec<f64> = ctx
+                .iterate(a.arg(0))?
+                .iter()
+                .map(real)
+                .collect::<EvalResult<_>>()?;
             fsum(&xs).map(Value::Float)
         }
         "prod" => prod(ctx, a),
@@ -113,13 +144,20 @@ fn math_fn(ctx: &mut Ctx<'_>, name: &str, a: CallArgs) -> EvalResult<Value> {
         "frexp" => {
             a.arity("frexp", 1, 1)?;
             let (m, e) = frexp(real(a.arg(0))?);
-            Ok(Value::tuple(vec![Value::Float(m), Value::Int(i64::from(e))]))
+            Ok(Value::tuple(vec![
+                Value::Float(m),
+                Value::Int(i64::from(e)),
+            ]))
         }
         "modf" => {
             a.arity("modf", 1, 1)?;
             let x = real(a.arg(0))?;
             let ip = if x.is_infinite() { x } else { x.trunc() };
-            let fp = if x.is_infinite() { 0.0_f64.copysign(x) } else { (x - ip).copysign(x) };
+            let fp = if x.is_infinite() {
+                0.0_f64.copysign(x)
+            } else {
+                (x - ip).copysign(x)
+            };
             Ok(Value::tuple(vec![Value::Float(fp), Value::Float(ip)]))
         }
         "ldexp" => {
@@ -144,9 +182,8 @@ fn math_fn(ctx: &mut Ctx<'_>, name: &str, a: CallArgs) -> EvalResult<Value> {
 }
 
 fn real(v: &Value) -> EvalResult<f64> {
-    v.as_f64().ok_or_else(|| {
-        EvalError::type_err(format!("must be real number, not {}", v.type_name()))
-    })
+    v.as_f64()
+        .ok_or_else(|| EvalError::type_err(format!("must be real number, not {}", v.type_name())))
 }
 
 fn integer(v: &Value) -> EvalResult<i64> {
@@ -229,7 +266,10 @@ fn log(a: &CallArgs) -> EvalResult<Value> {
     }
     let den = ln(a.arg(1))?;
     if den == 0.0 {
-        return Err(EvalError::new(ErrorKind::ZeroDivision, "float division by zero"));
+        return Err(EvalError::new(
+            ErrorKind::ZeroDivision,
+            "float division by zero",
+        ));
     }
     Ok(Value::Float(num / den))
 }
@@ -342,7 +382,10 @@ fn dl_mul(x: f64, y: f64) -> DoubleLength {
 
 fn dl_fast_sum(a: f64, b: f64) -> DoubleLength {
     let x = a + b;
-    DoubleLength { hi: x, lo: (a - x) + b }
+    DoubleLength {
+        hi: x,
+        lo: (a - x) + b,
+    }
 }
 
 /// CPython's `math.hypot` over coordinates.
@@ -501,8 +544,16 @@ fn prod(ctx: &mut Ctx<'_>, mut a: CallArgs) -> EvalResult<Value> {
 }
 
 fn isclose(mut a: CallArgs) -> EvalResult<Value> {
-    let rel = a.take_kw("rel_tol").map(|v| real(&v)).transpose()?.unwrap_or(1e-9);
-    let abs_tol = a.take_kw("abs_tol").map(|v| real(&v)).transpose()?.unwrap_or(0.0);
+    let rel = a
+        .take_kw("rel_tol")
+        .map(|v| real(&v))
+        .transpose()?
+        .unwrap_or(1e-9);
+    let abs_tol = a
+        .take_kw("abs_tol")
+        .map(|v| real(&v))
+        .transpose()?
+        .unwrap_or(0.0);
     a.arity("isclose", 2, 2)?;
     let (x, y) = (real(a.arg(0))?, real(a.arg(1))?);
     if rel < 0.0 || abs_tol < 0.0 {
@@ -547,9 +598,14 @@ fn int_fn(name: &str, a: &CallArgs) -> EvalResult<Value> {
         }
         ("factorial", [n]) => {
             if *n < 0 {
-                return Err(EvalError::value_err("factorial() not defined for negative values"));
+                return Err(EvalError::value_err(
+                    "factorial() not defined for negative values",
+                ));
             }
-            (1..=*n).try_fold(1i64, |acc, k| acc.checked_mul(k)).map(Value::Int).ok_or_else(ovf)
+            (1..=*n)
+                .try_fold(1i64, |acc, k| acc.checked_mul(k))
+                .map(Value::Int)
+                .ok_or_else(ovf)
         }
         ("isqrt", [n]) => {
             if *n < 0 {
@@ -566,7 +622,9 @@ fn int_fn(name: &str, a: &CallArgs) -> EvalResult<Value> {
         }
         ("comb", [n, k]) | ("perm", [n, k]) => comb_perm(name == "comb", *n, *k),
         ("perm", [n]) => comb_perm(false, *n, *n),
-        _ => Err(EvalError::type_err(format!("{name}() takes a different number of arguments"))),
+        _ => Err(EvalError::type_err(format!(
+            "{name}() takes a different number of arguments"
+        ))),
     }
 }
 
@@ -590,7 +648,9 @@ fn comb_perm(comb: bool, n: i64, k: i64) -> EvalResult<Value> {
             return Err(EvalError::int_overflow());
         }
     }
-    i64::try_from(acc).map(Value::Int).map_err(|_| EvalError::int_overflow())
+    i64::try_from(acc)
+        .map(Value::Int)
+        .map_err(|_| EvalError::int_overflow())
 }
 
 /// Python `round(x, ndigits)`.
@@ -666,15 +726,60 @@ const fn build_defs() -> [BuiltinDef; MATH_FNS] {
         };
     }
     [
-        d!("acos"), d!("acosh"), d!("asin"), d!("asinh"), d!("atan"), d!("atanh"), d!("cbrt"),
-        d!("cos"), d!("cosh"), d!("exp"), d!("exp2"), d!("expm1"), d!("fabs"), d!("log1p"),
-        d!("log10"), d!("log2"), d!("sin"), d!("sinh"), d!("sqrt"), d!("tan"), d!("tanh"),
-        d!("degrees"), d!("radians"),
-        d!("atan2"), d!("ceil"), d!("comb"), d!("copysign"), d!("dist"), d!("erf"), d!("erfc"),
-        d!("factorial"), d!("floor"), d!("fmod"), d!("frexp"), d!("fsum"), d!("gamma"), d!("gcd"),
-        d!("hypot"), d!("isclose"), d!("isfinite"), d!("isinf"), d!("isnan"), d!("isqrt"),
-        d!("lcm"), d!("ldexp"), d!("lgamma"), d!("log"), d!("modf"), d!("pow"), d!("remainder"),
-        d!("trunc"), d!("prod"), d!("perm"), d!("nextafter"),
+        d!("acos"),
+        d!("acosh"),
+        d!("asin"),
+        d!("asinh"),
+        d!("atan"),
+        d!("atanh"),
+        d!("cbrt"),
+        d!("cos"),
+        d!("cosh"),
+        d!("exp"),
+        d!("exp2"),
+        d!("expm1"),
+        d!("fabs"),
+        d!("log1p"),
+        d!("log10"),
+        d!("log2"),
+        d!("sin"),
+        d!("sinh"),
+        d!("sqrt"),
+        d!("tan"),
+        d!("tanh"),
+        d!("degrees"),
+        d!("radians"),
+        d!("atan2"),
+        d!("ceil"),
+        d!("comb"),
+        d!("copysign"),
+        d!("dist"),
+        d!("erf"),
+        d!("erfc"),
+        d!("factorial"),
+        d!("floor"),
+        d!("fmod"),
+        d!("frexp"),
+        d!("fsum"),
+        d!("gamma"),
+        d!("gcd"),
+        d!("hypot"),
+        d!("isclose"),
+        d!("isfinite"),
+        d!("isinf"),
+        d!("isnan"),
+        d!("isqrt"),
+        d!("lcm"),
+        d!("ldexp"),
+        d!("lgamma"),
+        d!("log"),
+        d!("modf"),
+        d!("pow"),
+        d!("remainder"),
+        d!("trunc"),
+        d!("prod"),
+        d!("perm"),
+        d!("nextafter"),
         d!("ulp"),
     ]
 }

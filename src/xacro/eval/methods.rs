@@ -12,18 +12,60 @@ use super::interp::{CallArgs, Ctx};
 use super::value::{Dict, IterKind, Value};
 
 const STR_METHODS: [&str; 38] = [
-    "upper", "lower", "capitalize", "title", "swapcase", "casefold", "strip", "lstrip", "rstrip",
-    "split", "rsplit", "splitlines", "join", "replace", "startswith", "endswith", "find", "rfind",
-    "index", "rindex", "count", "format", "isdigit", "isalpha", "isalnum", "isspace", "isupper",
-    "islower", "isnumeric", "isdecimal", "zfill", "center", "ljust", "rjust", "partition",
-    "rpartition", "removeprefix", "removesuffix",
+    "upper",
+    "lower",
+    "capitalize",
+    "title",
+    "swapcase",
+    "casefold",
+    "strip",
+    "lstrip",
+    "rstrip",
+    "split",
+    "rsplit",
+    "splitlines",
+    "join",
+    "replace",
+    "startswith",
+    "endswith",
+    "find",
+    "rfind",
+    "index",
+    "rindex",
+    "count",
+    "format",
+    "isdigit",
+    "isalpha",
+    "isalnum",
+    "isspace",
+    "isupper",
+    "islower",
+    "isnumeric",
+    "isdecimal",
+    "zfill",
+    "center",
+    "ljust",
+    "rjust",
+    "partition",
+    "rpartition",
+    "removeprefix",
+    "removesuffix",
 ];
 const SEQ_METHODS: [&str; 2] = ["index", "count"];
 const LIST_MUTATORS: [&str; 9] = [
     "append", "extend", "insert", "pop", "remove", "sort", "reverse", "clear", "copy",
 ];
 const DICT_METHODS: [&str; 10] = [
-    "get", "keys", "values", "items", "copy", "pop", "update", "setdefault", "clear", "popitem",
+    "get",
+    "keys",
+    "values",
+    "items",
+    "copy",
+    "pop",
+    "update",
+    "setdefault",
+    "clear",
+    "popitem",
 ];
 
 /// Whether `v.name` is a method.
@@ -42,7 +84,12 @@ pub fn has_method(v: &Value, name: &str) -> bool {
 }
 
 /// Call `recv.name(args)`.
-pub fn call_method(ctx: &mut Ctx<'_>, recv: &Value, name: &str, args: CallArgs) -> EvalResult<Value> {
+pub fn call_method(
+    ctx: &mut Ctx<'_>,
+    recv: &Value,
+    name: &str,
+    args: CallArgs,
+) -> EvalResult<Value> {
     match recv {
         Value::Str(s) => str_method(ctx, s, name, args),
         Value::List(items) | Value::YamlList(items) | Value::Tuple(items) => {
@@ -77,7 +124,12 @@ fn immutable(tn: &str, name: &str) -> EvalError {
     ))
 }
 
-fn seq_method(recv: &Value, items: &Rc<Vec<Value>>, name: &str, args: CallArgs) -> EvalResult<Value> {
+fn seq_method(
+    recv: &Value,
+    items: &Rc<Vec<Value>>,
+    name: &str,
+    args: CallArgs,
+) -> EvalResult<Value> {
     match name {
         "count" => {
             args.arity("count", 1, 1)?;
@@ -88,7 +140,11 @@ fn seq_method(recv: &Value, items: &Rc<Vec<Value>>, name: &str, args: CallArgs) 
             args.arity("index", 1, 3)?;
             let start = args.pos.get(1).and_then(Value::as_int).unwrap_or(0);
             let n = items.len() as i64;
-            let start = if start < 0 { (start + n).max(0) } else { start.min(n) } as usize;
+            let start = if start < 0 {
+                (start + n).max(0)
+            } else {
+                start.min(n)
+            } as usize;
             items
                 .iter()
                 .enumerate()
@@ -99,7 +155,11 @@ fn seq_method(recv: &Value, items: &Rc<Vec<Value>>, name: &str, args: CallArgs) 
                     EvalError::value_err(format!(
                         "{} is not in {}",
                         py_repr(args.arg(0)),
-                        if matches!(recv, Value::Tuple(_)) { "tuple" } else { "list" }
+                        if matches!(recv, Value::Tuple(_)) {
+                            "tuple"
+                        } else {
+                            "list"
+                        }
                     ))
                 })
         }
@@ -135,7 +195,10 @@ fn dict_method(recv: &Value, d: &Rc<Dict>, name: &str, args: CallArgs) -> EvalRe
         }
         "values" => {
             args.arity("values", 0, 0)?;
-            Ok(view(IterKind::DictValues, d.entries().iter().map(|(_, v)| v.clone()).collect()))
+            Ok(view(
+                IterKind::DictValues,
+                d.entries().iter().map(|(_, v)| v.clone()).collect(),
+            ))
         }
         "items" => {
             args.arity("items", 0, 0)?;
@@ -235,7 +298,11 @@ fn str_method(ctx: &mut Ctx<'_>, s: &Rc<str>, name: &str, mut args: CallArgs) ->
             if sep.is_empty() {
                 return Err(EvalError::value_err("empty separator"));
             }
-            let found = if name == "partition" { s.split_once(sep) } else { s.rsplit_once(sep) };
+            let found = if name == "partition" {
+                s.split_once(sep)
+            } else {
+                s.rsplit_once(sep)
+            };
             let parts = match (found, name) {
                 (Some((a, b)), _) => [a, sep, b],
                 (None, "partition") => [&**s, "", ""],
@@ -283,7 +350,10 @@ fn case_change(s: &str, name: &str) -> String {
         "capitalize" => {
             let mut cs = s.chars();
             match cs.next() {
-                Some(f) => f.to_uppercase().chain(cs.as_str().to_lowercase().chars()).collect(),
+                Some(f) => f
+                    .to_uppercase()
+                    .chain(cs.as_str().to_lowercase().chars())
+                    .collect(),
                 None => String::new(),
             }
         }
@@ -332,15 +402,25 @@ fn split(s: &str, from_right: bool, mut args: CallArgs) -> EvalResult<Value> {
         .or(args.pos.get(1))
         .and_then(Value::as_int)
         .unwrap_or(-1);
-    let limit = if maxsplit < 0 { usize::MAX } else { maxsplit as usize };
+    let limit = if maxsplit < 0 {
+        usize::MAX
+    } else {
+        maxsplit as usize
+    };
     let parts: Vec<String> = match &sep {
         Some(sep) if sep.is_empty() => return Err(EvalError::value_err("empty separator")),
         Some(sep) if from_right => {
-            let mut v: Vec<String> = s.rsplitn(limit.saturating_add(1), sep.as_str()).map(String::from).collect();
+            let mut v: Vec<String> = s
+                .rsplitn(limit.saturating_add(1), sep.as_str())
+                .map(String::from)
+                .collect();
             v.reverse();
             v
         }
-        Some(sep) => s.splitn(limit.saturating_add(1), sep.as_str()).map(String::from).collect(),
+        Some(sep) => s
+            .splitn(limit.saturating_add(1), sep.as_str())
+            .map(String::from)
+            .collect(),
         None => split_whitespace(s, limit, from_right),
     };
     Ok(Value::list(parts.into_iter().map(Value::str).collect()))
@@ -381,8 +461,17 @@ fn affix(s: &str, prefix: bool, args: &CallArgs) -> EvalResult<Value> {
         (if x < 0 { x + n } else { x }).clamp(0, n) as usize
     };
     let (start, end) = (norm(args.pos.get(1), 0), norm(args.pos.get(2), n));
-    let sub: String = chars.get(start..end.max(start)).map(|c| c.iter().collect()).unwrap_or_default();
-    let test = |p: &str| if prefix { sub.starts_with(p) } else { sub.ends_with(p) };
+    let sub: String = chars
+        .get(start..end.max(start))
+        .map(|c| c.iter().collect())
+        .unwrap_or_default();
+    let test = |p: &str| {
+        if prefix {
+            sub.starts_with(p)
+        } else {
+            sub.ends_with(p)
+        }
+    };
     match args.arg(0) {
         Value::Str(p) => Ok(Value::Bool(test(p))),
         Value::Tuple(ps) => {
@@ -436,10 +525,18 @@ fn search(s: &str, name: &str, args: &CallArgs) -> EvalResult<Value> {
     let (bs, be) = (byte(cs), byte(ce.max(cs)));
     let hay = s.get(bs..be).unwrap_or("");
     if name == "count" {
-        let c = if sub.is_empty() { hay.chars().count() + 1 } else { hay.matches(sub).count() };
+        let c = if sub.is_empty() {
+            hay.chars().count() + 1
+        } else {
+            hay.matches(sub).count()
+        };
         return Ok(Value::Int(c as i64));
     }
-    let found = if name.starts_with('r') { hay.rfind(sub) } else { hay.find(sub) };
+    let found = if name.starts_with('r') {
+        hay.rfind(sub)
+    } else {
+        hay.find(sub)
+    };
     match found {
         Some(b) => Ok(Value::Int(char_pos(s, bs + b))),
         None if name.ends_with("find") => Ok(Value::Int(-1)),
@@ -509,7 +606,9 @@ fn str_format(ctx: &mut Ctx<'_>, fmt: &str, args: CallArgs) -> EvalResult<Value>
             continue;
         }
         if tail.starts_with('}') {
-            return Err(EvalError::value_err("Single '}' encountered in format string"));
+            return Err(EvalError::value_err(
+                "Single '}' encountered in format string",
+            ));
         }
         let end = field_end(tail)
             .ok_or_else(|| EvalError::value_err("expected '}' before end of string"))?;
@@ -540,9 +639,17 @@ fn field_end(s: &str) -> Option<usize> {
     None
 }
 
-fn format_field(ctx: &mut Ctx<'_>, field: &str, args: &CallArgs, auto: &mut usize) -> EvalResult<String> {
+fn format_field(
+    ctx: &mut Ctx<'_>,
+    field: &str,
+    args: &CallArgs,
+    auto: &mut usize,
+) -> EvalResult<String> {
     let (head, spec) = match field.find(':') {
-        Some(i) => (field.get(..i).unwrap_or(""), field.get(i + 1..).unwrap_or("")),
+        Some(i) => (
+            field.get(..i).unwrap_or(""),
+            field.get(i + 1..).unwrap_or(""),
+        ),
         None => (field, ""),
     };
     let (name, conv) = match head.find('!') {
@@ -557,7 +664,10 @@ fn format_field(ctx: &mut Ctx<'_>, field: &str, args: &CallArgs, auto: &mut usiz
         v.ok_or_else(|| {
             EvalError::new(
                 ErrorKind::Index,
-                format!("Replacement index {} out of range for positional args tuple", *auto - 1),
+                format!(
+                    "Replacement index {} out of range for positional args tuple",
+                    *auto - 1
+                ),
             )
         })?
     } else if let Ok(i) = first.parse::<usize>() {
@@ -586,7 +696,14 @@ fn format_field(ctx: &mut Ctx<'_>, field: &str, args: &CallArgs, auto: &mut usiz
         }
     };
     let spec = if spec.contains('{') {
-        match str_format(ctx, spec, CallArgs { pos: args.pos.clone(), kw: args.kw.clone() })? {
+        match str_format(
+            ctx,
+            spec,
+            CallArgs {
+                pos: args.pos.clone(),
+                kw: args.kw.clone(),
+            },
+        )? {
             Value::Str(s) => s.to_string(),
             other => py_str(&other),
         }
@@ -607,9 +724,14 @@ fn apply_accessors(ctx: &mut Ctx<'_>, mut v: Value, mut acc: &str) -> EvalResult
             v = ctx.getattr(&v, attr)?;
             acc = r.get(end..).unwrap_or("");
         } else if let Some(r) = acc.strip_prefix('[') {
-            let end = r.find(']').ok_or_else(|| EvalError::value_err("Missing ']' in format string"))?;
+            let end = r
+                .find(']')
+                .ok_or_else(|| EvalError::value_err("Missing ']' in format string"))?;
             let key = r.get(..end).unwrap_or("");
-            let k = key.parse::<i64>().map(Value::Int).unwrap_or_else(|_| Value::str(key));
+            let k = key
+                .parse::<i64>()
+                .map(Value::Int)
+                .unwrap_or_else(|_| Value::str(key));
             v = ctx.getitem(&v, &k)?;
             acc = r.get(end + 1..).unwrap_or("");
         } else {

@@ -7,6 +7,9 @@ use super::error::{ErrorKind, EvalError, EvalResult};
 use super::format::percent_format;
 use super::value::{Value, cmp_int_float, range_len};
 
+/// 2^63 as a float: the first value past the `i64` range.
+const TWO_POW_63: f64 = 9_223_372_036_854_775_808.0;
+
 fn zero_div(msg: &str) -> EvalError {
     EvalError::new(ErrorKind::ZeroDivision, msg)
 }
@@ -32,7 +35,7 @@ pub fn float_to_int(f: f64) -> EvalResult<i64> {
         ));
     }
     let t = f.trunc();
-    if !(-9.223_372_036_854_775_808e18..9.223_372_036_854_775_808e18).contains(&t) {
+    if !(-TWO_POW_63..TWO_POW_63).contains(&t) {
         return Err(EvalError::int_overflow());
     }
     Ok(t as i64)
@@ -64,10 +67,12 @@ fn sequence_op(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<V
             check_size(x.len() + y.len(), max_size)?;
             Ok(Value::list(x.iter().chain(y.iter()).cloned().collect()))
         }
-        (BinOp::Add, Value::List(_) | Value::YamlList(_), other) => Err(EvalError::type_err(format!(
-            "can only concatenate list (not \"{}\") to list",
-            other.type_name()
-        ))),
+        (BinOp::Add, Value::List(_) | Value::YamlList(_), other) => {
+            Err(EvalError::type_err(format!(
+                "can only concatenate list (not \"{}\") to list",
+                other.type_name()
+            )))
+        }
         (BinOp::Add, Value::Tuple(x), Value::Tuple(y)) => {
             check_size(x.len() + y.len(), max_size)?;
             Ok(Value::tuple(x.iter().chain(y.iter()).cloned().collect()))
@@ -76,9 +81,7 @@ fn sequence_op(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<V
             "can only concatenate tuple (not \"{}\") to tuple",
             other.type_name()
         ))),
-        (BinOp::Mul, seq, n) | (BinOp::Mul, n, seq)
-            if is_repeatable(seq) && !is_repeatable(n) =>
-        {
+        (BinOp::Mul, seq, n) | (BinOp::Mul, n, seq) if is_repeatable(seq) && !is_repeatable(n) => {
             match n.as_int() {
                 Some(count) => repeat(seq, count, max_size),
                 None => Err(EvalError::type_err(format!(
@@ -87,9 +90,7 @@ fn sequence_op(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<V
                 ))),
             }
         }
-        (BinOp::Mod, Value::Str(fmt), args) => {
-            percent_format(fmt, args, max_size).map(Value::str)
-        }
+        (BinOp::Mod, Value::Str(fmt), args) => percent_format(fmt, args, max_size).map(Value::str),
         _ => Err(unsupported(op, a, b)),
     }
 }
@@ -193,7 +194,11 @@ fn shl(a: i64, b: i64) -> EvalResult<i64> {
 pub fn floor_div(a: i64, b: i64) -> EvalResult<i64> {
     let q = a.checked_div(b).ok_or_else(EvalError::int_overflow)?;
     let r = a.wrapping_rem(b);
-    Ok(if r != 0 && ((r < 0) != (b < 0)) { q - 1 } else { q })
+    Ok(if r != 0 && ((r < 0) != (b < 0)) {
+        q - 1
+    } else {
+        q
+    })
 }
 
 /// Python `a % b` for ints (`b != 0`).
@@ -218,7 +223,9 @@ fn int_pow(a: i64, b: i64) -> EvalResult<Value> {
     let mut e = b;
     while e > 0 {
         if e & 1 == 1 {
-            result = result.checked_mul(base).ok_or_else(EvalError::int_overflow)?;
+            result = result
+                .checked_mul(base)
+                .ok_or_else(EvalError::int_overflow)?;
         }
         e >>= 1;
         if e > 0 {
@@ -363,6 +370,7 @@ pub fn compare(op: CmpOp, a: &Value, b: &Value) -> EvalResult<bool> {
 
 /// Ordering for `<` and friends: `Err` if the types are not orderable,
 /// `Ok(None)` if unordered (NaN).
+#[allow(clippy::result_unit_err)]
 pub fn py_cmp(a: &Value, b: &Value) -> Result<Option<Ordering>, ()> {
     use Value as V;
     match (a, b) {
@@ -371,7 +379,9 @@ pub fn py_cmp(a: &Value, b: &Value) -> Result<Option<Ordering>, ()> {
             Ok(cmp_int_float(o.as_int().unwrap_or(0), *x).map(Ordering::reverse))
         }
         (o, V::Float(y)) if o.as_int().is_some() => Ok(cmp_int_float(o.as_int().unwrap_or(0), *y)),
-        (x, y) if x.as_int().is_some() && y.as_int().is_some() => Ok(x.as_int().partial_cmp(&y.as_int())),
+        (x, y) if x.as_int().is_some() && y.as_int().is_some() => {
+            Ok(x.as_int().partial_cmp(&y.as_int()))
+        }
         (V::Str(x), V::Str(y)) => Ok(Some(x.cmp(y))),
         (V::List(x) | V::YamlList(x), V::List(y) | V::YamlList(y)) | (V::Tuple(x), V::Tuple(y)) => {
             seq_cmp(x, y)
@@ -408,9 +418,9 @@ pub fn contains(container: &Value, item: &Value) -> EvalResult<bool> {
         }
         Value::Range(start, stop, step) => Ok(match item.as_int() {
             Some(i) => range_contains(*start, *stop, *step, i),
-            None => item
-                .as_f64()
-                .is_some_and(|f| f.fract() == 0.0 && range_contains(*start, *stop, *step, f as i64)),
+            None => item.as_f64().is_some_and(|f| {
+                f.fract() == 0.0 && range_contains(*start, *stop, *step, f as i64)
+            }),
         }),
         Value::Object(o) => o.contains(item),
         other => Err(EvalError::type_err(format!(
@@ -434,9 +444,16 @@ pub fn length(v: &Value) -> EvalResult<i64> {
     let n = match v {
         Value::Str(s) => s.chars().count(),
         Value::List(x) | Value::Tuple(x) | Value::YamlList(x) => x.len(),
-        Value::Iter(k, x) if matches!(k, super::value::IterKind::DictKeys | super::value::IterKind::DictValues | super::value::IterKind::DictItems) => x.len(),
+        Value::Iter(
+            super::value::IterKind::DictKeys
+            | super::value::IterKind::DictValues
+            | super::value::IterKind::DictItems,
+            x,
+        ) => x.len(),
         Value::Dict(d) | Value::YamlDict(d) => d.len(),
-        Value::Range(a, b, s) => return i64::try_from(range_len(*a, *b, *s)).map_err(|_| EvalError::int_overflow()),
+        Value::Range(a, b, s) => {
+            return i64::try_from(range_len(*a, *b, *s)).map_err(|_| EvalError::int_overflow());
+        }
         other => {
             return Err(EvalError::type_err(format!(
                 "object of type '{}' has no len()",

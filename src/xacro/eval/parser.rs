@@ -202,32 +202,32 @@ impl Parser {
     }
 
     fn at_expr_end(&self) -> bool {
-        matches!(self.peek().tok, Tok::End | Tok::Op(")" | "]" | "}" | "=" | ":"))
-            || self.is_kw("for")
+        matches!(
+            self.peek().tok,
+            Tok::End | Tok::Op(")" | "]" | "}" | "=" | ":")
+        ) || self.is_kw("for")
             || self.is_kw("in")
     }
 
     /// `lambda | or_test ['if' or_test 'else' test]`
     fn test(&mut self) -> EvalResult<Expr> {
-        self.nested(|p| {
-            if p.is_kw("lambda") {
-                return p.lambda();
-            }
-            let pos = p.pos();
-            let then = p.or_test()?;
-            if !p.eat_kw("if") {
-                return Ok(then);
-            }
-            let cond = p.or_test()?;
-            if !p.eat_kw("else") {
-                return p.syntax_here();
-            }
-            let other = p.test()?;
-            p.mk(
-                ExprKind::IfElse(Box::new(cond), Box::new(then), Box::new(other)),
-                pos,
-            )
-        })
+        if self.is_kw("lambda") {
+            return self.nested(|p| p.lambda());
+        }
+        let pos = self.pos();
+        let then = self.or_test()?;
+        if !self.eat_kw("if") {
+            return Ok(then);
+        }
+        let cond = self.or_test()?;
+        if !self.eat_kw("else") {
+            return self.syntax_here();
+        }
+        let other = self.nested(|p| p.test())?;
+        self.mk(
+            ExprKind::IfElse(Box::new(cond), Box::new(then), Box::new(other)),
+            pos,
+        )
     }
 
     fn lambda(&mut self) -> EvalResult<Expr> {
@@ -346,61 +346,56 @@ impl Parser {
         self.mk(ExprKind::Compare(Box::new(first), rest), pos)
     }
 
-    fn binary_level(
-        &mut self,
-        ops: &[(&str, BinOp)],
-        next: fn(&mut Self) -> EvalResult<Expr>,
-    ) -> EvalResult<Expr> {
-        let mut left = next(self)?;
-        'outer: loop {
-            for (sym, op) in ops {
-                let op_pos = self.pos();
-                if self.eat_op(sym) {
-                    let right = next(self)?;
-                    left = self.mk(ExprKind::Binary(*op, Box::new(left), Box::new(right)), op_pos)?;
-                    continue 'outer;
-                }
-            }
-            return Ok(left);
-        }
+    /// Binary operators by precedence (higher binds tighter), parsed by
+    /// precedence climbing to keep the parser's stack use per nesting
+    /// level small.
+    fn binop_at(&self) -> Option<(BinOp, u8)> {
+        let Tok::Op(op) = self.peek().tok else {
+            return None;
+        };
+        Some(match op {
+            "|" => (BinOp::BitOr, 1),
+            "^" => (BinOp::BitXor, 2),
+            "&" => (BinOp::BitAnd, 3),
+            "<<" => (BinOp::LShift, 4),
+            ">>" => (BinOp::RShift, 4),
+            "+" => (BinOp::Add, 5),
+            "-" => (BinOp::Sub, 5),
+            "*" => (BinOp::Mul, 6),
+            "/" => (BinOp::Div, 6),
+            "//" => (BinOp::FloorDiv, 6),
+            "%" => (BinOp::Mod, 6),
+            _ => return None,
+        })
     }
 
     fn bitor(&mut self) -> EvalResult<Expr> {
-        self.binary_level(&[("|", BinOp::BitOr)], Self::bitxor)
+        self.binary(1)
     }
 
-    fn bitxor(&mut self) -> EvalResult<Expr> {
-        self.binary_level(&[("^", BinOp::BitXor)], Self::bitand)
-    }
-
-    fn bitand(&mut self) -> EvalResult<Expr> {
-        self.binary_level(&[("&", BinOp::BitAnd)], Self::shift)
-    }
-
-    fn shift(&mut self) -> EvalResult<Expr> {
-        self.binary_level(
-            &[("<<", BinOp::LShift), (">>", BinOp::RShift)],
-            Self::arith,
-        )
-    }
-
-    fn arith(&mut self) -> EvalResult<Expr> {
-        self.binary_level(&[("+", BinOp::Add), ("-", BinOp::Sub)], Self::term)
-    }
-
-    fn term(&mut self) -> EvalResult<Expr> {
+    fn binary(&mut self, min_prec: u8) -> EvalResult<Expr> {
         if self.is_op("@") {
             return self.syntax_here();
         }
-        self.binary_level(
-            &[
-                ("*", BinOp::Mul),
-                ("//", BinOp::FloorDiv),
-                ("/", BinOp::Div),
-                ("%", BinOp::Mod),
-            ],
-            Self::factor,
-        )
+        let mut left = self.factor()?;
+        while let Some((op, prec)) = self.binop_at() {
+            if prec < min_prec {
+                break;
+            }
+            let op_pos = self.advance().pos;
+            if self.is_op("@") {
+                return self.syntax_here();
+            }
+            let right = self.nested(|p| p.binary(prec + 1))?;
+            left = self.mk(
+                ExprKind::Binary(op, Box::new(left), Box::new(right)),
+                op_pos,
+            )?;
+        }
+        if self.is_op("@") {
+            return self.syntax_here();
+        }
+        Ok(left)
     }
 
     fn factor(&mut self) -> EvalResult<Expr> {
@@ -422,7 +417,10 @@ impl Parser {
             return Ok(base);
         }
         let exp = self.nested(|p| p.factor())?;
-        self.mk(ExprKind::Binary(BinOp::Pow, Box::new(base), Box::new(exp)), pos)
+        self.mk(
+            ExprKind::Binary(BinOp::Pow, Box::new(base), Box::new(exp)),
+            pos,
+        )
     }
 
     fn primary(&mut self) -> EvalResult<Expr> {
@@ -458,7 +456,13 @@ impl Parser {
             } else if self.eat_op("*") {
                 Arg::Star(self.test()?)
             } else if matches!(self.peek().tok, Tok::Name(_))
-                && matches!(self.toks.get(self.i + 1), Some(Token { tok: Tok::Op("="), .. }))
+                && matches!(
+                    self.toks.get(self.i + 1),
+                    Some(Token {
+                        tok: Tok::Op("="),
+                        ..
+                    })
+                )
             {
                 let name = self.ident()?;
                 self.i += 1;

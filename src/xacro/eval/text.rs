@@ -53,7 +53,11 @@ fn next_piece(s: &str) -> Option<(Piece<'_>, usize)> {
     }
     if b.first() == Some(&b'$') {
         match b.get(1) {
-            Some(b'{') => return s.find('}').map(|e| (Piece::Expr(s.get(2..e).unwrap_or("")), e + 1)),
+            Some(b'{') => {
+                return s
+                    .find('}')
+                    .map(|e| (Piece::Expr(s.get(2..e).unwrap_or("")), e + 1));
+            }
             Some(b'(') => {
                 return s
                     .find(')')
@@ -151,7 +155,8 @@ fn handle_expr(
     limits: &Limits,
 ) -> EvalResult<Value> {
     let ctx_line = format!("when evaluating expression '{body}'");
-    let inner = eval_text_with(body, scope, subst, limits).map_err(|e| e.with_context(&ctx_line))?;
+    let inner =
+        eval_text_with(body, scope, subst, limits).map_err(|e| e.with_context(&ctx_line))?;
     let src = py_str(&inner);
     eval_expr_with(&src, scope, subst, limits).map_err(|e| e.with_context(ctx_line))
 }
@@ -239,9 +244,9 @@ fn run_command(command: &str, a: &str, args: &[&str], subst: &dyn SubstArgs) -> 
                     "$(env var) command only accepts one argument [{a}]"
                 )));
             };
-            subst.env(name).ok_or_else(|| {
-                subst_err(format!("environment variable '{name}' is not set"))
-            })
+            subst
+                .env(name)
+                .ok_or_else(|| subst_err(format!("environment variable '{name}' is not set")))
         }
         "optenv" => {
             let Some((name, default)) = args.split_first() else {
@@ -258,10 +263,12 @@ fn run_command(command: &str, a: &str, args: &[&str], subst: &dyn SubstArgs) -> 
             [] => Err(subst_err(format!(
                 "$(arg var) must specify a variable name [{a}]"
             ))),
-            [name] => subst.arg(name).ok_or_else(|| {
-                subst_err(format!("Undefined substitution argument {name}"))
-            }),
-            _ => Err(subst_err(format!("$(arg var) may only specify one arg [{a}]"))),
+            [name] => subst
+                .arg(name)
+                .ok_or_else(|| subst_err(format!("Undefined substitution argument {name}"))),
+            _ => Err(subst_err(format!(
+                "$(arg var) may only specify one arg [{a}]"
+            ))),
         },
         _ => {
             let [pkg] = args else {

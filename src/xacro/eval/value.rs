@@ -373,7 +373,9 @@ impl Value {
             (V::Tuple(a), V::Tuple(b)) => seq_eq(a, b),
             (V::List(a) | V::YamlList(a), V::List(b) | V::YamlList(b)) => seq_eq(a, b),
             (V::Dict(a) | V::YamlDict(a), V::Dict(b) | V::YamlDict(b)) => dict_eq(a, b),
-            (V::Range(a1, b1, s1), V::Range(a2, b2, s2)) => range_eq((*a1, *b1, *s1), (*a2, *b2, *s2)),
+            (V::Range(a1, b1, s1), V::Range(a2, b2, s2)) => {
+                range_eq((*a1, *b1, *s1), (*a2, *b2, *s2))
+            }
             (V::Iter(_, a), V::Iter(_, b)) => Rc::ptr_eq(a, b),
             (V::Builtin(a), V::Builtin(b)) => std::ptr::eq(a.def, b.def),
             (V::Module(a), V::Module(b)) => a == b,
@@ -396,7 +398,9 @@ impl Value {
             (V::List(a) | V::YamlList(a), V::List(b) | V::YamlList(b)) => Rc::ptr_eq(a, b),
             (V::Tuple(a), V::Tuple(b)) => Rc::ptr_eq(a, b) || (a.is_empty() && b.is_empty()),
             (V::Dict(a) | V::YamlDict(a), V::Dict(b) | V::YamlDict(b)) => Rc::ptr_eq(a, b),
-            (V::Builtin(_) | V::Module(_) | V::Lambda(_) | V::Method(_) | V::Object(_), _) => self.py_eq(other),
+            (V::Builtin(_) | V::Module(_) | V::Lambda(_) | V::Method(_) | V::Object(_), _) => {
+                self.py_eq(other)
+            }
             _ => false,
         }
     }
@@ -408,8 +412,7 @@ fn seq_eq(a: &[Value], b: &[Value]) -> bool {
 
 fn dict_eq(a: &Dict, b: &Dict) -> bool {
     a.len() == b.len()
-        && a
-            .entries()
+        && a.entries()
             .iter()
             .all(|(k, v)| b.get(k).is_some_and(|w| w.py_eq(v)))
 }
@@ -422,6 +425,9 @@ fn range_eq(a: (i64, i64, i64), b: (i64, i64, i64)) -> bool {
     la == 0 || (a.0 == b.0 && (la == 1 || a.2 == b.2))
 }
 
+/// 2^63 as a float: the first value past the `i64` range.
+const TWO_POW_63: f64 = 9_223_372_036_854_775_808.0;
+
 /// Exact comparison of an integer with a float, as Python does.
 pub fn int_eq_float(i: i64, f: f64) -> bool {
     cmp_int_float(i, f) == Some(std::cmp::Ordering::Equal)
@@ -433,10 +439,10 @@ pub fn cmp_int_float(i: i64, f: f64) -> Option<std::cmp::Ordering> {
     if f.is_nan() {
         return None;
     }
-    if f >= 9.223_372_036_854_775_808e18 {
+    if f >= TWO_POW_63 {
         return Some(Ordering::Less);
     }
-    if f < -9.223_372_036_854_775_808e18 {
+    if f < -TWO_POW_63 {
         return Some(Ordering::Greater);
     }
     let t = f.trunc();

@@ -110,7 +110,8 @@ impl Builder {
                 Ok(())
             }
             Event::MappingStart(anchor, _) => {
-                self.stack.push(Node::Map(Dict::new(), None, anchor, Vec::new()));
+                self.stack
+                    .push(Node::Map(Dict::new(), None, anchor, Vec::new()));
                 Ok(())
             }
             Event::SequenceEnd => match self.stack.pop() {
@@ -125,9 +126,11 @@ impl Builder {
                 _ => Err(EvalError::new(ErrorKind::Yaml, "unbalanced mapping")),
             },
             Event::Alias(id) => {
-                let v = self.anchors.get(&id).cloned().ok_or_else(|| {
-                    EvalError::new(ErrorKind::Yaml, "found undefined alias")
-                })?;
+                let v = self
+                    .anchors
+                    .get(&id)
+                    .cloned()
+                    .ok_or_else(|| EvalError::new(ErrorKind::Yaml, "found undefined alias"))?;
                 self.push_value(v, 0)
             }
             _ => Ok(()),
@@ -202,7 +205,12 @@ fn tagged(text: &str, tag: &Tag) -> EvalResult<Value> {
             ),
         ));
     }
-    let bad = || EvalError::new(ErrorKind::Yaml, format!("invalid !!{} value: {text}", tag.suffix));
+    let bad = || {
+        EvalError::new(
+            ErrorKind::Yaml,
+            format!("invalid !!{} value: {text}", tag.suffix),
+        )
+    };
     match tag.suffix.as_str() {
         "str" => Ok(Value::str(text)),
         "int" => yaml_int(text).map(Value::Int).ok_or_else(bad),
@@ -281,9 +289,12 @@ fn all_of(s: &str, f: impl Fn(char) -> bool) -> bool {
 }
 
 fn is_sexagesimal_tail(parts: &[&str]) -> bool {
-    parts
-        .iter()
-        .all(|p| !p.is_empty() && p.len() <= 2 && p.chars().all(|c| c.is_ascii_digit()) && p.chars().next().is_some_and(|c| c <= '5' || p.len() == 1))
+    parts.iter().all(|p| {
+        !p.is_empty()
+            && p.len() <= 2
+            && p.chars().all(|c| c.is_ascii_digit())
+            && p.chars().next().is_some_and(|c| c <= '5' || p.len() == 1)
+    })
 }
 
 /// PyYAML's int regex.
@@ -308,7 +319,8 @@ fn is_yaml_int(t: &str) -> bool {
             && all_of(head, |c| c.is_ascii_digit() || c == '_')
             && is_sexagesimal_tail(parts.get(1..).unwrap_or(&[]));
     }
-    b.starts_with(|c: char| ('1'..='9').contains(&c)) && all_of(b, |c| c.is_ascii_digit() || c == '_')
+    b.starts_with(|c: char| ('1'..='9').contains(&c))
+        && all_of(b, |c| c.is_ascii_digit() || c == '_')
 }
 
 /// PyYAML's `construct_yaml_int`.
@@ -349,7 +361,9 @@ fn is_yaml_float(t: &str) -> bool {
     };
     if let Some(e) = exp {
         let (_, digits) = split_sign(e);
-        if !matches!(e.as_bytes().first(), Some(b'+' | b'-')) || !all_of(digits, |c| c.is_ascii_digit()) {
+        if !matches!(e.as_bytes().first(), Some(b'+' | b'-'))
+            || !all_of(digits, |c| c.is_ascii_digit())
+        {
             return false;
         }
     }
@@ -380,7 +394,9 @@ fn is_yaml_float(t: &str) -> bool {
     let frac_ok = fp.chars().all(|c| c.is_ascii_digit() || c == '_');
     if ip.is_empty() {
         // `\.[0-9][0-9_]*` (no sign allowed by PyYAML's regex here)
-        return !t.starts_with(['+', '-']) && fp.starts_with(|c: char| c.is_ascii_digit()) && frac_ok;
+        return !t.starts_with(['+', '-'])
+            && fp.starts_with(|c: char| c.is_ascii_digit())
+            && frac_ok;
     }
     ip.starts_with(|c: char| c.is_ascii_digit())
         && ip.chars().all(|c| c.is_ascii_digit() || c == '_')
@@ -389,7 +405,11 @@ fn is_yaml_float(t: &str) -> bool {
 
 /// PyYAML's `construct_yaml_float`.
 fn yaml_float(t: &str) -> Option<f64> {
-    let clean: String = t.chars().filter(|c| *c != '_').collect::<String>().to_lowercase();
+    let clean: String = t
+        .chars()
+        .filter(|c| *c != '_')
+        .collect::<String>()
+        .to_lowercase();
     let (neg, b) = split_sign(&clean);
     let sign = if neg { -1.0 } else { 1.0 };
     if b == ".inf" {
@@ -422,20 +442,29 @@ mod tests {
 
     #[test]
     fn resolution() {
-        assert_eq!(y("a: 1\nb: 1.5\nc: yes\nd: ~\ne: '1'\nf: 1e3\ng: 1.0e+3\nh: 0x1f\ni: 017"),
-            "{'a': 1, 'b': 1.5, 'c': True, 'd': None, 'e': '1', 'f': '1e3', 'g': 1000.0, 'h': 31, 'i': 15}");
-        assert_eq!(y("- 1:30\n- .inf\n- -.5\n- 1_000"), "[90, inf, '-.5', 1000]");
+        assert_eq!(
+            y("a: 1\nb: 1.5\nc: yes\nd: ~\ne: '1'\nf: 1e3\ng: 1.0e+3\nh: 0x1f\ni: 017"),
+            "{'a': 1, 'b': 1.5, 'c': True, 'd': None, 'e': '1', 'f': '1e3', 'g': 1000.0, 'h': 31, 'i': 15}"
+        );
+        assert_eq!(
+            y("- 1:30\n- .inf\n- -.5\n- 1_000"),
+            "[90, inf, '-.5', 1000]"
+        );
     }
 
     #[test]
     fn units() {
-        assert_eq!(y("a: !degrees 180\nb: !millimeters 5\nc: !degrees 90*2"),
-            "{'a': 3.141592653589793, 'b': 0.005, 'c': 3.141592653589793}");
+        assert_eq!(
+            y("a: !degrees 180\nb: !millimeters 5\nc: !degrees 90*2"),
+            "{'a': 3.141592653589793, 'b': 0.005, 'c': 3.141592653589793}"
+        );
     }
 
     #[test]
     fn merge_and_alias() {
-        assert_eq!(y("base: &b {x: 1, y: 2}\nd:\n  <<: *b\n  y: 3"),
-            "{'base': {'x': 1, 'y': 2}, 'd': {'x': 1, 'y': 3}}");
+        assert_eq!(
+            y("base: &b {x: 1, y: 2}\nd:\n  <<: *b\n  y: 3"),
+            "{'base': {'x': 1, 'y': 2}, 'd': {'x': 1, 'y': 3}}"
+        );
     }
 }
