@@ -7,12 +7,14 @@
 //! reports [`diag::Diagnostic`]s and keeps going. See ARCHITECTURE.md.
 
 pub mod cli;
+pub mod config;
 pub mod coupling;
 pub mod diag;
 pub mod graph;
 pub mod kinematics;
 pub mod lint;
 pub mod model;
+pub mod report;
 pub mod session;
 pub mod source;
 pub mod urdf;

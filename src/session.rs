@@ -43,12 +43,18 @@ pub struct Loaded {
 #[derive(Debug, Default)]
 pub struct Session {
     pub sources: SourceMap,
-    pub resolver: PackageResolver,
+    pub resolver: Arc<PackageResolver>,
     pub limits: Limits,
 }
 
 impl Session {
     pub fn new(resolver: PackageResolver, limits: Limits) -> Session {
+        Session::with_shared(Arc::new(resolver), limits)
+    }
+
+    /// A session sharing a resolver (and its package scan cache) with others,
+    /// e.g. one session per file on worker threads.
+    pub fn with_shared(resolver: Arc<PackageResolver>, limits: Limits) -> Session {
         Session {
             sources: SourceMap::new(),
             resolver,
@@ -157,6 +163,7 @@ impl Session {
                 .and_then(|f| f.dir());
             let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base);
             out.extend(lint::check(&cx));
+            out = lint::suppress::apply(doc, out);
         }
         crate::diag::sort(&mut out);
         out

@@ -4,6 +4,7 @@
 //! reports problems as [`Diagnostic`] values and keeps going; only the CLI
 //! decides what they mean for the exit code.
 
+pub mod located;
 pub mod render;
 
 use crate::source::Span;

@@ -1,5 +1,5 @@
 //! Stable diagnostic codes. A code never changes meaning; a retired code
-//! stays reserved. X: XML, U: URDF.
+//! stays reserved. X: XML, U: URDF, S: suppressions and configuration.
 
 pub const XML_SYNTAX: &str = "X001";
 pub const NOT_UTF8: &str = "X002";
@@ -35,6 +35,7 @@ pub const INVALID_GEOMETRY: &str = "U027";
 pub const MESH_NOT_FOUND: &str = "U028";
 pub const UNDEFINED_MATERIAL: &str = "U029";
 pub const TRANSMISSION_UNKNOWN_JOINT: &str = "U030";
+pub const INVALID_SUPPRESSION: &str = "S001";
 
 /// A file could not be read (not a rule: I/O errors exit with status 2).
 pub const IO_ERROR: &str = "E001";

@@ -10,6 +10,7 @@ pub mod codes;
 mod context;
 mod registry;
 pub mod rules;
+pub mod suppress;
 
 pub use context::LintContext;
 pub use registry::{CheckUrdf, Rule, Status, all_rules, find_rule};

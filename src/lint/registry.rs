@@ -75,6 +75,7 @@ pub fn find_rule(key: &str) -> Option<&'static Rule> {
 }
 
 static RULES: &[&Rule] = &[
+    &rules::invalid_suppression::RULE,
     &rules::not_a_robot::RULE,
     &rules::missing_robot_name::RULE,
     &rules::invalid_version::RULE,

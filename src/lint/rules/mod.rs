@@ -7,6 +7,7 @@ pub mod duplicate_material;
 pub mod invalid_geometry;
 pub mod invalid_inertia;
 pub mod invalid_number;
+pub mod invalid_suppression;
 pub mod invalid_version;
 pub mod joint_missing_link;
 pub mod kinematic_cycle;

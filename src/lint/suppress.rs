@@ -1,0 +1,138 @@
+//! Inline suppression comments.
+//!
+//! `<!-- capstan: ignore U024 -->` just before an element (only whitespace
+//! and other comments between) silences those codes for diagnostics inside
+//! that element. `<!-- capstan: ignore-file U028 -->` anywhere silences them
+//! in the whole file. Codes may be names or prefixes, separated by commas
+//! or spaces. A code that names no rule is itself an error (S001).
+
+use super::codes;
+use crate::config::{check_selector, matches};
+use crate::diag::Diagnostic;
+use crate::xml::{Document, NodeId, NodeKind};
+
+struct Suppression {
+    start: u32,
+    end: u32,
+    codes: Vec<String>,
+}
+
+/// Removes suppressed diagnostics; adds S001 for malformed suppressions.
+pub fn apply(doc: &Document, diags: Vec<Diagnostic>) -> Vec<Diagnostic> {
+    let (sups, mut bad) = collect(doc);
+    if sups.is_empty() && bad.is_empty() {
+        return diags;
+    }
+    let mut out: Vec<Diagnostic> = diags
+        .into_iter()
+        .filter(|d| !suppressed(doc, &sups, d))
+        .collect();
+    out.append(&mut bad);
+    out
+}
+
+fn suppressed(doc: &Document, sups: &[Suppression], d: &Diagnostic) -> bool {
+    let Some(span) = d.span.filter(|s| s.file == doc.file) else {
+        return false;
+    };
+    sups.iter().any(|s| {
+        s.start <= span.start && span.start <= s.end && s.codes.iter().any(|c| matches(c, d.code))
+    })
+}
+
+fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
+    let mut sups = Vec::new();
+    let mut bad = Vec::new();
+    let mut ids: Vec<NodeId> = doc.top.clone();
+    if let Some(root) = doc.root {
+        ids.extend(doc.descendants(root));
+    }
+    for id in ids {
+        let Some(node) = doc.node(id) else { continue };
+        let NodeKind::Comment(text) = &node.kind else {
+            continue;
+        };
+        let Some(rest) = text.trim().strip_prefix("capstan:") else {
+            continue;
+        };
+        let rest = rest.trim();
+        let (whole_file, list) = if let Some(l) = rest.strip_prefix("ignore-file") {
+            (true, l)
+        } else if let Some(l) = rest.strip_prefix("ignore") {
+            (false, l)
+        } else {
+            bad.push(
+                Diagnostic::error(
+                    codes::INVALID_SUPPRESSION,
+                    "a `capstan:` comment must say `ignore` or `ignore-file`",
+                )
+                .at(node.span)
+                .help("write <!-- capstan: ignore U024 --> before the element"),
+            );
+            continue;
+        };
+        let list: Vec<String> = list
+            .split(|c: char| c == ',' || c.is_whitespace())
+            .filter(|s| !s.is_empty())
+            .map(str::to_string)
+            .collect();
+        if list.is_empty() {
+            bad.push(
+                Diagnostic::error(
+                    codes::INVALID_SUPPRESSION,
+                    "a suppression comment names no rule",
+                )
+                .at(node.span)
+                .help("name the codes to silence: <!-- capstan: ignore U024 -->"),
+            );
+            continue;
+        }
+        if let Some(e) = list.iter().find_map(|c| check_selector(c).err()) {
+            bad.push(Diagnostic::error(codes::INVALID_SUPPRESSION, e).at(node.span));
+            continue;
+        }
+        let range = if whole_file {
+            Some((0, u32::MAX))
+        } else {
+            next_element(doc, id)
+                .and_then(|e| doc.node(e))
+                .map(|n| (n.span.start, n.span.end))
+        };
+        match range {
+            Some((start, end)) => sups.push(Suppression {
+                start,
+                end,
+                codes: list,
+            }),
+            None => bad.push(
+                Diagnostic::error(
+                    codes::INVALID_SUPPRESSION,
+                    "a suppression comment must come just before an element",
+                )
+                .at(node.span)
+                .help("use `ignore-file` to silence a rule in the whole file"),
+            ),
+        }
+    }
+    (sups, bad)
+}
+
+/// The element after a comment among its siblings, skipping whitespace
+/// and comments.
+fn next_element(doc: &Document, comment: NodeId) -> Option<NodeId> {
+    let parent = doc.node(comment)?.parent;
+    let siblings: &[NodeId] = match parent {
+        Some(p) => &doc.element(p)?.children,
+        None => &doc.top,
+    };
+    let pos = siblings.iter().position(|&s| s == comment)?;
+    for &s in siblings.get(pos + 1..)? {
+        match &doc.node(s)?.kind {
+            NodeKind::Element(_) => return Some(s),
+            NodeKind::Text { value, .. } if value.trim().is_empty() => {}
+            NodeKind::Comment(_) => {}
+            _ => return None,
+        }
+    }
+    None
+}

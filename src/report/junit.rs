@@ -1,0 +1,52 @@
+//! JUnit XML: one test suite per file, one failing test case per
+//! diagnostic (a clean file is one passing case), as ruff does.
+
+use super::FileReport;
+use crate::xml::{escape_attr, escape_text};
+
+pub fn junit(files: &[FileReport]) -> String {
+    let s = super::summarize(files);
+    let failures: usize = files
+        .iter()
+        .map(|f| f.diagnostics.len().max(usize::from(f.io_error)))
+        .sum();
+    let tests: usize = files.iter().map(|f| f.diagnostics.len().max(1)).sum();
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    out.push_str(&format!(
+        "<testsuites name=\"capstan\" tests=\"{tests}\" failures=\"{failures}\" errors=\"{}\">\n",
+        s.errors
+    ));
+    for f in files {
+        let n = f.diagnostics.len();
+        out.push_str(&format!(
+            "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{n}\">\n",
+            escape_attr(&f.path),
+            n.max(1)
+        ));
+        if n == 0 {
+            out.push_str(&format!(
+                "    <testcase name=\"lint\" classname=\"{}\"/>\n",
+                escape_attr(&f.path)
+            ));
+        }
+        for d in &f.diagnostics {
+            let at = match (d.line, d.column) {
+                (Some(l), Some(c)) => format!("{l}:{c}"),
+                _ => "file".to_string(),
+            };
+            out.push_str(&format!(
+                "    <testcase name=\"{} at {at}\" classname=\"{}\">\n      <failure message=\"{}\" type=\"{}\">{}:{at}: {} {}</failure>\n    </testcase>\n",
+                escape_attr(d.code),
+                escape_attr(&f.path),
+                escape_attr(&d.message),
+                escape_attr(d.severity.as_str()),
+                escape_text(&d.file),
+                escape_text(d.code),
+                escape_text(&d.message),
+            ));
+        }
+        out.push_str("  </testsuite>\n");
+    }
+    out.push_str("</testsuites>\n");
+    out
+}
