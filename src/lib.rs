@@ -15,5 +15,6 @@ pub mod lint;
 pub mod model;
 pub mod session;
 pub mod source;
+pub mod tendon;
 pub mod urdf;
 pub mod xml;

@@ -149,7 +149,28 @@ impl Session {
     /// All diagnostics for a loaded file: reading plus every lint rule,
     /// in stable order.
     pub fn lint(&self, loaded: &Loaded) -> Vec<Diagnostic> {
+        let report = self.tendon(loaded);
+        self.lint_with(loaded, report.as_ref())
+    }
+
+    /// Reads and analyses the tendon extension of a loaded file, if it has one.
+    pub fn tendon(&self, loaded: &Loaded) -> Option<crate::tendon::Report> {
+        match (&loaded.doc, &loaded.robot) {
+            (Some(doc), Some(robot)) => crate::tendon::check(doc, robot),
+            _ => None,
+        }
+    }
+
+    /// [`Session::lint`] with the tendon report already computed.
+    pub fn lint_with(
+        &self,
+        loaded: &Loaded,
+        report: Option<&crate::tendon::Report>,
+    ) -> Vec<Diagnostic> {
         let mut out = loaded.diags.clone();
+        if let Some(r) = report {
+            out.extend(r.diags.iter().cloned());
+        }
         if let (Some(doc), Some(robot)) = (&loaded.doc, &loaded.robot) {
             let base = loaded
                 .file

@@ -1,5 +1,5 @@
 //! Stable diagnostic codes. A code never changes meaning; a retired code
-//! stays reserved. X: XML, U: URDF.
+//! stays reserved. X: XML, U: URDF, T: the tendon extension and its analysis.
 
 pub const XML_SYNTAX: &str = "X001";
 pub const NOT_UTF8: &str = "X002";
@@ -35,6 +35,23 @@ pub const INVALID_GEOMETRY: &str = "U027";
 pub const MESH_NOT_FOUND: &str = "U028";
 pub const UNDEFINED_MATERIAL: &str = "U029";
 pub const TRANSMISSION_UNKNOWN_JOINT: &str = "U030";
+pub const TENDON_UNKNOWN_NAME: &str = "T001";
+pub const PULLEY_BAD_RADIUS: &str = "T002";
+pub const TENDON_BAD_ATTRIBUTE: &str = "T003";
+pub const TENDON_DUPLICATE_NAME: &str = "T004";
+pub const TENDON_JOINT_NOT_REVOLUTE: &str = "T005";
+pub const PULLEY_FIXED_TO_NOT_ON_JOINT: &str = "T006";
+pub const TENDON_EMPTY_ROUTE: &str = "T007";
+pub const TENDON_SINGLE_WRAP_NOT_FIXED: &str = "T008";
+pub const TENDON_NO_CARRIER: &str = "T009";
+pub const TENDON_END_NOT_ANCHORED: &str = "T010";
+pub const PASSIVE_TENDON_WITH_ACTUATOR: &str = "T011";
+pub const TENDON_OPPOSITE_ROUTING: &str = "T012";
+pub const LINK_PULLEY_NOT_COAXIAL: &str = "T013";
+pub const NOT_CONTROLLABLE: &str = "T014";
+pub const TENDON_CHAIN_NOT_TREE: &str = "T015";
+pub const DEGENERATE_PULLEY_PAIR: &str = "T016";
+pub const DEPENDENT_PULLEY_PAIRS: &str = "T017";
 
 /// A file could not be read (not a rule: I/O errors exit with status 2).
 pub const IO_ERROR: &str = "E001";

@@ -75,6 +75,23 @@ pub fn find_rule(key: &str) -> Option<&'static Rule> {
 }
 
 static RULES: &[&Rule] = &[
+    &rules::tendon_unknown_name::RULE,
+    &rules::pulley_bad_radius::RULE,
+    &rules::tendon_bad_attribute::RULE,
+    &rules::tendon_duplicate_name::RULE,
+    &rules::tendon_joint_not_revolute::RULE,
+    &rules::pulley_fixed_to_not_on_joint::RULE,
+    &rules::tendon_empty_route::RULE,
+    &rules::tendon_single_wrap_not_fixed::RULE,
+    &rules::tendon_no_carrier::RULE,
+    &rules::tendon_end_not_anchored::RULE,
+    &rules::passive_tendon_with_actuator::RULE,
+    &rules::tendon_opposite_routing::RULE,
+    &rules::link_pulley_not_coaxial::RULE,
+    &rules::not_controllable::RULE,
+    &rules::tendon_chain_not_tree::RULE,
+    &rules::degenerate_pulley_pair::RULE,
+    &rules::dependent_pulley_pairs::RULE,
     &rules::not_a_robot::RULE,
     &rules::missing_robot_name::RULE,
     &rules::invalid_version::RULE,

@@ -6,10 +6,12 @@
 
 mod arena;
 mod link;
+mod tendon;
 mod transmission;
 
 pub use arena::{Arena, Handle};
 pub use link::*;
+pub use tendon::*;
 pub use transmission::*;
 
 use crate::source::{FileId, Span};

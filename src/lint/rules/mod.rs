@@ -1,6 +1,8 @@
 //! One file per rule: its doc (what, why, example, fix, check_urdf) and, for
 //! rules checked on the IR, the pass.
 
+pub mod degenerate_pulley_pair;
+pub mod dependent_pulley_pairs;
 pub mod duplicate_joint;
 pub mod duplicate_link;
 pub mod duplicate_material;
@@ -11,6 +13,7 @@ pub mod invalid_version;
 pub mod joint_missing_link;
 pub mod kinematic_cycle;
 pub mod limit_order;
+pub mod link_pulley_not_coaxial;
 pub mod mesh_not_found;
 pub mod mimic_cycle;
 pub mod mimic_self;
@@ -27,8 +30,22 @@ pub mod no_root;
 pub mod non_unit_axis;
 pub mod nonpositive_mass;
 pub mod not_a_robot;
+pub mod not_controllable;
 pub mod not_utf8;
+pub mod passive_tendon_with_actuator;
+pub mod pulley_bad_radius;
+pub mod pulley_fixed_to_not_on_joint;
 pub mod resource_limit;
+pub mod tendon_bad_attribute;
+pub mod tendon_chain_not_tree;
+pub mod tendon_duplicate_name;
+pub mod tendon_empty_route;
+pub mod tendon_end_not_anchored;
+pub mod tendon_joint_not_revolute;
+pub mod tendon_no_carrier;
+pub mod tendon_opposite_routing;
+pub mod tendon_single_wrap_not_fixed;
+pub mod tendon_unknown_name;
 pub mod transmission_unknown_joint;
 pub mod unbound_prefix;
 pub mod undefined_material;

@@ -1,0 +1,136 @@
+//! The tendon-routing extension's IR (`urn:capstan:tendon:1`): pulleys,
+//! tendons with their wraps and actuators, and direct joint drives.
+//!
+//! Every item keeps its spans; names are resolved once by
+//! [`crate::tendon::read`] into handles of the robot's arenas.
+
+use super::{Arena, Handle, Joint, Link, Num, Spanned};
+use crate::source::Span;
+use crate::xml::NodeId;
+use std::collections::BTreeMap;
+
+/// The namespace URI of the extension, version 1.
+pub const TENDON_NS: &str = "urn:capstan:tendon:1";
+
+/// Everything the extension elements of one robot say.
+#[derive(Debug, Clone, Default)]
+pub struct Extension {
+    pub pulleys: Arena<Pulley>,
+    pub tendons: Arena<Tendon>,
+    pub drives: Arena<Drive>,
+    /// Tendons and drives in document order.
+    pub elements: Vec<ExtElement>,
+    /// Pulley names; the first definition wins.
+    pub pulley_names: BTreeMap<String, Handle<Pulley>>,
+}
+
+/// A tendon or a drive, in document order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExtElement {
+    Tendon(Handle<Tendon>),
+    Drive(Handle<Drive>),
+}
+
+/// How a pulley is mounted.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mount {
+    /// `joint="…"`: turns about this joint's axis.
+    Joint {
+        name: Spanned<String>,
+        joint: Option<Handle<Joint>>,
+    },
+    /// `link="…"`: the pulley is this URDF link; the arm joint is found by coaxiality.
+    Link {
+        name: Spanned<String>,
+        link: Option<Handle<Link>>,
+    },
+    /// Neither or both given (reported).
+    Invalid,
+}
+
+/// `<capstan:pulley>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pulley {
+    pub name: Spanned<String>,
+    /// The start tag.
+    pub span: Span,
+    pub node: NodeId,
+    pub mount: Mount,
+    /// Pitch radius (metres); `None` when missing or not a number (reported).
+    pub radius: Num,
+    /// `fixed_to` link name and its handle.
+    pub fixed_to: Option<(Spanned<String>, Option<Handle<Link>>)>,
+    pub offset: Num,
+    pub width: Num,
+}
+
+/// `type="open|endless"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TendonType {
+    Open,
+    Endless,
+}
+
+/// `<capstan:tendon>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tendon {
+    pub name: Spanned<String>,
+    pub span: Span,
+    pub node: NodeId,
+    /// `None` when missing or unknown (reported).
+    pub kind: Option<TendonType>,
+    pub wraps: Vec<Wrap>,
+    pub actuator: Option<Actuator>,
+}
+
+/// `<capstan:wrap pulley sense>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wrap {
+    pub span: Span,
+    pub pulley_name: Option<Spanned<String>>,
+    pub pulley: Option<Handle<Pulley>>,
+    /// +1 or -1; `None` when missing or invalid (reported).
+    pub sense: Option<Spanned<i8>>,
+}
+
+/// `<capstan:actuator>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Actuator {
+    pub span: Span,
+    pub name: Option<Spanned<String>>,
+    pub reduction: Num,
+    pub max_tension: Num,
+    pub max_torque: Num,
+}
+
+/// `<capstan:drive joint name>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drive {
+    pub span: Span,
+    pub node: NodeId,
+    pub name: Option<Spanned<String>>,
+    pub joint_name: Option<Spanned<String>>,
+    pub joint: Option<Handle<Joint>>,
+}
+
+impl Extension {
+    /// The pulley called `name`.
+    pub fn pulley(&self, name: &str) -> Option<Handle<Pulley>> {
+        self.pulley_names.get(name).copied()
+    }
+
+    /// True when the robot has no extension element at all.
+    pub fn is_empty(&self) -> bool {
+        self.pulleys.is_empty() && self.elements.is_empty()
+    }
+}
+
+impl Drive {
+    /// The actuator name, or the joint name when absent.
+    pub fn display_name(&self) -> &str {
+        self.name
+            .as_ref()
+            .or(self.joint_name.as_ref())
+            .map_or("?", |n| n.value.as_str())
+    }
+}

@@ -1,0 +1,81 @@
+//! Attribute helpers for the extension reader: every problem is a T-coded
+//! diagnostic with the attribute's span.
+
+use crate::diag::Diagnostic;
+use crate::lint::codes;
+use crate::model::{Num, Spanned};
+use crate::urdf::values::parse_number;
+use crate::xml::Element;
+
+/// Collects the reader's diagnostics.
+#[derive(Default)]
+pub struct Sink {
+    pub diags: Vec<Diagnostic>,
+}
+
+impl Sink {
+    pub fn push(&mut self, d: Diagnostic) {
+        self.diags.push(d);
+    }
+
+    /// Reports a bad or missing attribute (T003) at `el`'s start tag.
+    pub fn missing(&mut self, el: &Element, attr: &str, what: &str) {
+        self.push(
+            Diagnostic::error(
+                codes::TENDON_BAD_ATTRIBUTE,
+                format!("{what} has no `{attr}` attribute"),
+            )
+            .at(el.start_tag)
+            .with_label(format!("`{attr}` required here")),
+        );
+    }
+
+    /// A required string attribute (T003 when missing).
+    pub fn req_str(&mut self, el: &Element, attr: &str, what: &str) -> Option<Spanned<String>> {
+        let v = str_attr(el, attr);
+        if v.is_none() {
+            self.missing(el, attr, what);
+        }
+        v
+    }
+
+    /// An optional finite number (T003 when malformed, `code` overrides).
+    pub fn num(&mut self, el: &Element, attr: &str, what: &str, code: &'static str) -> Num {
+        let a = el.attr(attr)?;
+        match parse_number(&a.value) {
+            Ok(v) => Some(Spanned::new(v, a.value_span)),
+            Err(why) => {
+                self.push(
+                    Diagnostic::error(code, format!("{what}: `{attr}` = \"{}\": {why}", a.value))
+                        .at(a.value_span)
+                        .with_label(why)
+                        .help("write a finite decimal number, e.g. `0.01`"),
+                );
+                None
+            }
+        }
+    }
+
+    /// An optional number that must be finite and > 0 (T003 otherwise).
+    pub fn positive(&mut self, el: &Element, attr: &str, what: &str) -> Num {
+        let v = self.num(el, attr, what, codes::TENDON_BAD_ATTRIBUTE)?;
+        if v.value > 0.0 {
+            return Some(v);
+        }
+        self.push(
+            Diagnostic::error(
+                codes::TENDON_BAD_ATTRIBUTE,
+                format!("{what}: `{attr}` is {}; it must be > 0", v.value),
+            )
+            .at(v.span)
+            .with_label("not > 0"),
+        );
+        None
+    }
+}
+
+/// A string attribute with its value span.
+pub fn str_attr(el: &Element, attr: &str) -> Option<Spanned<String>> {
+    el.attr(attr)
+        .map(|a| Spanned::new(a.value.clone(), a.value_span))
+}

@@ -1,0 +1,267 @@
+//! Reading the extension elements (`urn:capstan:tendon:1`) among the robot's
+//! `other` nodes into the [`Extension`] IR. Names are resolved afterwards by
+//! [`super::resolve`].
+
+use super::attrs::{Sink, str_attr};
+use crate::diag::Diagnostic;
+use crate::lint::codes;
+use crate::model::{
+    Actuator, Drive, ExtElement, Extension, Mount, Pulley, Robot, Spanned, TENDON_NS, Tendon,
+    TendonType, Wrap,
+};
+use crate::xml::{Document, Element, NodeId};
+
+/// Whether `el` is an element of the extension namespace.
+pub fn is_ext(el: &Element) -> bool {
+    el.ns.as_deref() == Some(TENDON_NS)
+}
+
+/// True when the robot has at least one extension element.
+pub fn present(doc: &Document, robot: &Robot) -> bool {
+    robot
+        .other
+        .iter()
+        .filter_map(|&id| doc.element(id))
+        .any(is_ext)
+}
+
+/// Reads every extension element in document order.
+pub fn read_elements(doc: &Document, robot: &Robot, sink: &mut Sink) -> Extension {
+    let mut ext = Extension::default();
+    for &id in &robot.other {
+        let Some(el) = doc.element(id) else { continue };
+        if !is_ext(el) {
+            continue;
+        }
+        match el.local_name() {
+            "pulley" => {
+                if let Some(p) = read_pulley(sink, id, el) {
+                    ext.pulleys.push(p);
+                }
+            }
+            "tendon" => {
+                if let Some(t) = read_tendon(doc, sink, id, el) {
+                    let h = ext.tendons.push(t);
+                    ext.elements.push(ExtElement::Tendon(h));
+                }
+            }
+            "drive" => {
+                let h = ext.drives.push(read_drive(sink, id, el));
+                ext.elements.push(ExtElement::Drive(h));
+            }
+            other => sink.push(unknown_element(el, other, "<robot>")),
+        }
+    }
+    ext
+}
+
+fn unknown_element(el: &Element, local: &str, parent: &str) -> Diagnostic {
+    Diagnostic::error(
+        codes::TENDON_BAD_ATTRIBUTE,
+        format!(
+            "`{}` is not an element of the tendon extension here",
+            el.name
+        ),
+    )
+    .at(el.start_tag)
+    .with_label(format!("unknown `{local}` in {parent}"))
+    .help("the extension has <pulley>, <tendon> (with <wrap>, <actuator>) and <drive>")
+}
+
+fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
+    let name = sink.req_str(el, "name", "a <capstan:pulley>")?;
+    let what = format!("pulley `{}`", name.value);
+    let mount = match (str_attr(el, "joint"), str_attr(el, "link")) {
+        (Some(j), None) => Mount::Joint {
+            name: j,
+            joint: None,
+        },
+        (None, Some(l)) => Mount::Link {
+            name: l,
+            link: None,
+        },
+        (j, _) => {
+            let both = j.is_some();
+            sink.push(
+                Diagnostic::error(
+                    codes::TENDON_BAD_ATTRIBUTE,
+                    format!(
+                        "{what} has {} of `joint` and `link`; give exactly one",
+                        if both { "both" } else { "neither" }
+                    ),
+                )
+                .at(el.start_tag)
+                .help("`joint=\"J\"` for a pulley on J's axis, `link=\"L\"` for a pulley modelled as link L"),
+            );
+            Mount::Invalid
+        }
+    };
+    let radius = read_radius(sink, el, &what);
+    let fixed_to = str_attr(el, "fixed_to").map(|n| (n, None));
+    if fixed_to.is_some() && matches!(mount, Mount::Link { .. }) {
+        sink.push(
+            Diagnostic::error(
+                codes::TENDON_BAD_ATTRIBUTE,
+                format!("{what}: `fixed_to` is for pulleys given by `joint`"),
+            )
+            .at(el.start_tag)
+            .help("a `link` pulley is an idler on its arm joint; remove `fixed_to`"),
+        );
+    }
+    let offset = sink.num(el, "offset", &what, codes::TENDON_BAD_ATTRIBUTE);
+    let width = sink.positive(el, "width", &what);
+    Some(Pulley {
+        name,
+        span: el.start_tag,
+        node: id,
+        mount,
+        radius,
+        fixed_to,
+        offset,
+        width,
+    })
+}
+
+/// `radius`: required, finite, > 0 (T002 otherwise).
+fn read_radius(sink: &mut Sink, el: &Element, what: &str) -> crate::model::Num {
+    let Some(a) = el.attr("radius") else {
+        sink.push(
+            Diagnostic::error(codes::PULLEY_BAD_RADIUS, format!("{what} has no `radius`"))
+                .at(el.start_tag)
+                .with_label("`radius` required here")
+                .help("give the pitch radius in metres, e.g. radius=\"0.01\""),
+        );
+        return None;
+    };
+    let v = sink.num(el, "radius", what, codes::PULLEY_BAD_RADIUS)?;
+    if v.value > 0.0 {
+        return Some(v);
+    }
+    sink.push(
+        Diagnostic::error(
+            codes::PULLEY_BAD_RADIUS,
+            format!("{what} has radius {}; it must be > 0", a.value),
+        )
+        .at(v.span)
+        .with_label("not > 0")
+        .help("give the pitch radius in metres, e.g. radius=\"0.01\""),
+    );
+    None
+}
+
+fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Option<Tendon> {
+    let name = sink.req_str(el, "name", "a <capstan:tendon>")?;
+    let what = format!("tendon `{}`", name.value);
+    let kind = match el.attr("type") {
+        None => {
+            sink.missing(el, "type", &what);
+            None
+        }
+        Some(a) => match a.value.as_str() {
+            "open" => Some(TendonType::Open),
+            "endless" => Some(TendonType::Endless),
+            other => {
+                sink.push(
+                    Diagnostic::error(
+                        codes::TENDON_BAD_ATTRIBUTE,
+                        format!("{what} has type `{other}`; use `open` or `endless`"),
+                    )
+                    .at(a.value_span),
+                );
+                None
+            }
+        },
+    };
+    let mut t = Tendon {
+        name,
+        span: el.start_tag,
+        node: id,
+        kind,
+        wraps: Vec::new(),
+        actuator: None,
+    };
+    for (_, child) in doc.child_elements(id) {
+        read_tendon_child(sink, &mut t, child, &what);
+    }
+    Some(t)
+}
+
+fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: &Element, what: &str) {
+    if !is_ext(child) {
+        sink.push(unknown_element(child, child.local_name(), what));
+        return;
+    }
+    match child.local_name() {
+        "wrap" => {
+            if t.actuator.is_some() {
+                sink.push(order_error(child, what, "a <wrap> after the <actuator>"));
+            }
+            t.wraps.push(read_wrap(sink, child, what));
+        }
+        "actuator" => {
+            if t.actuator.is_some() {
+                sink.push(order_error(child, what, "a second <actuator>"));
+                return;
+            }
+            t.actuator = Some(read_actuator(sink, child, what));
+        }
+        other => sink.push(unknown_element(child, other, what)),
+    }
+}
+
+fn order_error(el: &Element, what: &str, item: &str) -> Diagnostic {
+    Diagnostic::error(codes::TENDON_BAD_ATTRIBUTE, format!("{what} has {item}"))
+        .at(el.start_tag)
+        .help("list the wraps first, then at most one <actuator>")
+}
+
+fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
+    let pulley_name = sink.req_str(el, "pulley", &format!("a <wrap> of {what}"));
+    let sense = match el.attr("sense") {
+        None => {
+            sink.missing(el, "sense", &format!("a <wrap> of {what}"));
+            None
+        }
+        Some(a) => match a.value.trim() {
+            "+" | "+1" => Some(Spanned::new(1, a.value_span)),
+            "-" | "-1" => Some(Spanned::new(-1, a.value_span)),
+            other => {
+                sink.push(
+                    Diagnostic::error(
+                        codes::TENDON_BAD_ATTRIBUTE,
+                        format!("{what}: wrap sense `{other}`; use `+` or `-`"),
+                    )
+                    .at(a.value_span),
+                );
+                None
+            }
+        },
+    };
+    Wrap {
+        span: el.start_tag,
+        pulley_name,
+        pulley: None,
+        sense,
+    }
+}
+
+fn read_actuator(sink: &mut Sink, el: &Element, what: &str) -> Actuator {
+    let w = format!("the actuator of {what}");
+    Actuator {
+        span: el.start_tag,
+        name: sink.req_str(el, "name", &w),
+        reduction: sink.num(el, "reduction", &w, codes::TENDON_BAD_ATTRIBUTE),
+        max_tension: sink.num(el, "max_tension", &w, codes::TENDON_BAD_ATTRIBUTE),
+        max_torque: sink.num(el, "max_torque", &w, codes::TENDON_BAD_ATTRIBUTE),
+    }
+}
+
+fn read_drive(sink: &mut Sink, id: NodeId, el: &Element) -> Drive {
+    Drive {
+        span: el.start_tag,
+        node: id,
+        name: sink.req_str(el, "name", "a <capstan:drive>"),
+        joint_name: sink.req_str(el, "joint", "a <capstan:drive>"),
+        joint: None,
+    }
+}
