@@ -1,6 +1,8 @@
 //! The command line: one file per subcommand. `main.rs` only calls [`run`]
 //! and exits with the status it returns.
 
+mod analyze;
+mod graph;
 mod lint;
 mod output;
 mod rule;
@@ -32,6 +34,10 @@ pub enum Command {
     Lint(lint::LintArgs),
     /// Print the documentation of a rule (or list all rules).
     Rule(rule::RuleArgs),
+    /// Analyse tendon routing: coupling matrices, graph, controllability.
+    Analyze(analyze::AnalyzeArgs),
+    /// Write the mechanism graph of a robot with tendons as Graphviz DOT.
+    Graph(graph::GraphArgs),
 }
 
 /// Options every command that reads robots takes.
@@ -126,6 +132,8 @@ where
     let result = match cli.command {
         Command::Lint(a) => lint::run(&a),
         Command::Rule(a) => rule::run(&a),
+        Command::Analyze(a) => analyze::run(&a),
+        Command::Graph(a) => graph::run(&a),
     };
     match result {
         Ok(code) => code,

@@ -1,0 +1,159 @@
+//! `capstan analyze FILE`: the tendon analysis (coupling matrices, graph,
+//! equivalent chain, verdicts) as text, JSON or YAML.
+
+use super::output::{Failure, print};
+use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
+use crate::emit::analysis::{Input, TensionRequest, to_json};
+use crate::session::{Loaded, Session};
+use crate::tendon::Report;
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum AnalyzeFormat {
+    #[default]
+    Text,
+    Json,
+    Yaml,
+}
+
+#[derive(Args, Debug)]
+pub struct AnalyzeArgs {
+    /// A URDF file with capstan tendon elements.
+    pub file: PathBuf,
+    #[arg(long, value_enum, default_value_t)]
+    pub format: AnalyzeFormat,
+    /// Joint torques to distribute over the tendons (N·m), e.g. --torque j1=0.5 j2=-0.1;
+    /// joints not named get 0.
+    #[arg(long, value_name = "JOINT=NM", num_args = 1..)]
+    pub torque: Vec<String>,
+    /// Smallest tension on open tendons when distributing torques (N).
+    #[arg(long, value_name = "F", default_value_t = 0.0)]
+    pub min_tension: f64,
+    #[command(flatten)]
+    pub input: InputArgs,
+}
+
+/// A loaded file with its tendon report.
+pub(super) struct Analysed {
+    pub session: Session,
+    pub loaded: Loaded,
+    pub report: Report,
+}
+
+/// Loads `file` and analyses its tendons; `Err(status)` after printing why not.
+pub(super) fn load(
+    file: &std::path::Path,
+    input: &InputArgs,
+) -> Result<Result<Analysed, i32>, Failure> {
+    let resolver = input.resolver().map_err(Failure::Usage)?;
+    let mut session = Session::new(resolver, input.limits());
+    let loaded = session.load_file(file);
+    if loaded.io_error || loaded.robot.is_none() {
+        let diags = session.lint(&loaded);
+        let style = crate::diag::render::HumanStyle { color: false };
+        for d in &diags {
+            eprintln!("{}", crate::diag::render::human(d, &session.sources, style));
+        }
+        return Ok(Err(if loaded.io_error {
+            EXIT_ERROR
+        } else {
+            EXIT_FINDINGS
+        }));
+    }
+    match session.tendon(&loaded) {
+        Some(report) => Ok(Ok(Analysed {
+            session,
+            loaded,
+            report,
+        })),
+        None => {
+            eprintln!(
+                "capstan: {} has no elements of the tendon extension (urn:capstan:tendon:1)",
+                file.display()
+            );
+            Ok(Err(EXIT_FINDINGS))
+        }
+    }
+}
+
+fn request(a: &AnalyzeArgs, an: &Analysed) -> Result<Option<TensionRequest>, Failure> {
+    if a.torque.is_empty() {
+        return Ok(None);
+    }
+    let Some(c) = &an.report.analysis.coupling else {
+        return Ok(None);
+    };
+    let mech = &an.report.built.mech;
+    let names: Vec<&str> = c
+        .joints
+        .iter()
+        .map(|&j| mech.joints.get(j).map_or("", |x| x.name.as_str()))
+        .collect();
+    let mut torque = vec![0.0; names.len()];
+    for t in &a.torque {
+        let (name, value) = t
+            .split_once('=')
+            .ok_or_else(|| Failure::Usage(format!("--torque takes JOINT=NM, got `{t}`")))?;
+        let v: f64 = value
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| Failure::Usage(format!("--torque {t}: `{value}` is not a number")))?;
+        let k = names.iter().position(|n| *n == name).ok_or_else(|| {
+            Failure::Usage(format!(
+                "--torque {t}: `{name}` is not a joint of the analysis ({})",
+                names.join(", ")
+            ))
+        })?;
+        if let Some(slot) = torque.get_mut(k) {
+            *slot = v;
+        }
+    }
+    if !(a.min_tension.is_finite() && a.min_tension >= 0.0) {
+        return Err(Failure::Usage(
+            "--min-tension must be a finite number ≥ 0".into(),
+        ));
+    }
+    Ok(Some(TensionRequest {
+        torque,
+        min_tension: a.min_tension,
+    }))
+}
+
+pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
+    let an = match load(&a.file, &a.input)? {
+        Ok(an) => an,
+        Err(code) => return Ok(code),
+    };
+    let req = request(a, &an)?;
+    let diags = an.session.lint_with(&an.loaded, Some(&an.report));
+    let Some(robot) = &an.loaded.robot else {
+        return Ok(EXIT_ERROR);
+    };
+    let file = a.file.display().to_string();
+    let v = to_json(&Input {
+        file: &file,
+        robot,
+        report: &an.report,
+        diags: &diags,
+        sources: &an.session.sources,
+        request: req.as_ref(),
+    });
+    let text = match a.format {
+        AnalyzeFormat::Json => {
+            let mut t = serde_json::to_string_pretty(&v).unwrap_or_default();
+            t.push('\n');
+            t
+        }
+        AnalyzeFormat::Yaml => crate::emit::yaml::to_yaml(&v),
+        AnalyzeFormat::Text => crate::emit::text::to_text(&v),
+    };
+    print(&text)?;
+    Ok(if diags.iter().any(|d| d.is_error()) {
+        EXIT_FINDINGS
+    } else {
+        EXIT_CLEAN
+    })
+}

@@ -1,0 +1,75 @@
+//! The mechanism graph (Tsai & Lee §3c) as Graphviz DOT: thin edges are plain
+//! lines labelled with their axis (joint), parallel-type pulley pairs
+//! double lines (`color="black:invis:black"`), cross-type pairs heavy lines
+//! (`penwidth=3`); transfer vertices are drawn double-circled; idlers are boxes.
+
+use serde_json::Value;
+
+fn quote(s: &str) -> String {
+    let mut out = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+fn s<'a>(v: &'a Value, k: &str) -> &'a str {
+    v[k].as_str().unwrap_or("")
+}
+
+/// DOT text of the `graph` member of an analysis value.
+pub fn to_dot(name: &str, g: &Value) -> String {
+    let mut out = format!("graph {} {{\n  node [shape=circle];\n", quote(name));
+    let transfer: Vec<&str> = g["f_circuits"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(|f| f["transfer_vertex"].as_str())
+        .collect();
+    for v in g["vertices"].as_array().into_iter().flatten() {
+        let n = s(v, "name");
+        let mut attrs = Vec::new();
+        if s(v, "kind") == "idler" {
+            attrs.push("shape=box".to_string());
+        }
+        if transfer.contains(&n) {
+            attrs.push("peripheries=2".to_string());
+            attrs.push("xlabel=\"transfer\"".to_string());
+        }
+        let a = if attrs.is_empty() {
+            String::new()
+        } else {
+            format!(" [{}]", attrs.join(", "))
+        };
+        out.push_str(&format!("  {}{a};\n", quote(n)));
+    }
+    for e in g["edges"].as_array().into_iter().flatten() {
+        let (from, to) = (quote(s(e, "from")), quote(s(e, "to")));
+        let attrs = match s(e, "kind") {
+            "thin" => format!("label={}", quote(s(e, "axis"))),
+            kind => {
+                let pulleys: Vec<&str> = e["pulleys"]
+                    .as_array()
+                    .into_iter()
+                    .flatten()
+                    .filter_map(Value::as_str)
+                    .collect();
+                let style = if kind == "double" {
+                    "color=\"black:invis:black\""
+                } else {
+                    "penwidth=3"
+                };
+                format!("{style}, label={}", quote(&pulleys.join("-")))
+            }
+        };
+        out.push_str(&format!("  {from} -- {to} [{attrs}];\n"));
+    }
+    out.push_str("}\n");
+    out
+}
