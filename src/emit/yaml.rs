@@ -111,11 +111,11 @@ mod tests {
 
     #[test]
     fn nested_values() {
-        let v = json!({"a": [[1.0, 0.5], [1e-5, 2e20]], "b": [{"name": "t", "kind": "open"}], "c": null, "d": {}});
+        let v = json!({"a": [[1.0, 0.5], [1.5e-12, 2e20]], "b": [{"name": "t", "kind": "open"}], "c": null, "d": {}});
         let y = to_yaml(&v);
         assert_eq!(
             y,
-            "a:\n  - [1.0, 0.5]\n  - [1.0e-5, 2.0e+20]\nb:\n  - kind: \"open\"\n    name: \"t\"\nc: null\nd: {}\n"
+            "a:\n  - [1.0, 0.5]\n  - [1.5e-12, 2.0e+20]\nb:\n  - kind: \"open\"\n    name: \"t\"\nc: null\nd: {}\n"
         );
     }
 }

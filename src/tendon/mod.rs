@@ -10,12 +10,14 @@
 mod attrs;
 pub mod build;
 pub mod chain;
+mod extract;
 pub mod kin;
 pub mod problems;
 mod read;
 mod resolve;
 
 pub use build::Built;
+pub use extract::extension_document;
 pub use read::{is_ext, present};
 
 use crate::coupling::{Analysis, analyze};

@@ -68,7 +68,43 @@ fn unknown_element(el: &Element, local: &str, parent: &str) -> Diagnostic {
     .help("the extension has <pulley>, <tendon> (with <wrap>, <actuator>) and <drive>")
 }
 
+/// The attributes each element may carry (schema/capstan-tendon.xsd agrees).
+fn allowed(local: &str) -> &'static [&'static str] {
+    match local {
+        "pulley" => &[
+            "name", "joint", "link", "radius", "fixed_to", "offset", "width",
+        ],
+        "tendon" => &["name", "type"],
+        "wrap" => &["pulley", "sense"],
+        "actuator" => &["name", "reduction", "max_tension", "max_torque"],
+        "drive" => &["joint", "name"],
+        _ => &[],
+    }
+}
+
+/// Reports unqualified attributes the extension does not define (T003);
+/// attributes in other namespaces are left to their owners.
+fn check_attrs(sink: &mut Sink, el: &Element) {
+    let ok = allowed(el.local_name());
+    for a in &el.attrs {
+        let is_ns_decl = a.name == "xmlns" || a.name.starts_with("xmlns:");
+        if is_ns_decl || a.ns.is_some() || ok.contains(&a.name.as_str()) {
+            continue;
+        }
+        sink.push(
+            Diagnostic::error(
+                codes::TENDON_BAD_ATTRIBUTE,
+                format!("`<{}>` has no attribute `{}`", el.name, a.name),
+            )
+            .at(a.name_span)
+            .with_label("unknown attribute")
+            .help(format!("its attributes are: {}", ok.join(", "))),
+        );
+    }
+}
+
 fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
+    check_attrs(sink, el);
     let name = sink.req_str(el, "name", "a <capstan:pulley>")?;
     let what = format!("pulley `{}`", name.value);
     let mount = match (str_attr(el, "joint"), str_attr(el, "link")) {
@@ -150,6 +186,7 @@ fn read_radius(sink: &mut Sink, el: &Element, what: &str) -> crate::model::Num {
 }
 
 fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Option<Tendon> {
+    check_attrs(sink, el);
     let name = sink.req_str(el, "name", "a <capstan:tendon>")?;
     let what = format!("tendon `{}`", name.value);
     let kind = match el.attr("type") {
@@ -216,6 +253,7 @@ fn order_error(el: &Element, what: &str, item: &str) -> Diagnostic {
 }
 
 fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
+    check_attrs(sink, el);
     let pulley_name = sink.req_str(el, "pulley", &format!("a <wrap> of {what}"));
     let sense = match el.attr("sense") {
         None => {
@@ -223,8 +261,8 @@ fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
             None
         }
         Some(a) => match a.value.trim() {
-            "+" | "+1" => Some(Spanned::new(1, a.value_span)),
-            "-" | "-1" => Some(Spanned::new(-1, a.value_span)),
+            "+" => Some(Spanned::new(1, a.value_span)),
+            "-" => Some(Spanned::new(-1, a.value_span)),
             other => {
                 sink.push(
                     Diagnostic::error(
@@ -246,6 +284,7 @@ fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
 }
 
 fn read_actuator(sink: &mut Sink, el: &Element, what: &str) -> Actuator {
+    check_attrs(sink, el);
     let w = format!("the actuator of {what}");
     Actuator {
         span: el.start_tag,
@@ -257,6 +296,7 @@ fn read_actuator(sink: &mut Sink, el: &Element, what: &str) -> Actuator {
 }
 
 fn read_drive(sink: &mut Sink, id: NodeId, el: &Element) -> Drive {
+    check_attrs(sink, el);
     Drive {
         span: el.start_tag,
         node: id,

@@ -1,0 +1,147 @@
+//! The schemas agree with the program: every example's extension elements
+//! validate against `schema/capstan-tendon.xsd` (xmllint), files the reader
+//! rejects for attribute values fail it too, and every `capstan analyze
+//! --format json` output validates against `schema/analysis.schema.json`
+//! (Python `jsonschema`, draft 2020-12).
+
+mod common;
+
+use capstan::session::Session;
+use common::peers::{describe, python, repo_dir, require_peer, run, scratch_dir, tool};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn urdfs(dir: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(repo_dir().join(dir))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// The extracted extension document of a file, written to `dir`.
+fn extract(file: &Path, dir: &Path) -> PathBuf {
+    let mut s = Session::default();
+    let loaded = s.load_file(file);
+    let doc = capstan::tendon::extension_document(
+        loaded.doc.as_ref().unwrap(),
+        loaded.robot.as_ref().unwrap(),
+    )
+    .expect("has extension elements");
+    let out = dir.join(file.file_name().unwrap()).with_extension("xml");
+    std::fs::write(&out, doc).unwrap();
+    out
+}
+
+fn xmllint_ok(xmllint: &Path, doc: &Path) -> (bool, String) {
+    let xsd = repo_dir().join("schema/capstan-tendon.xsd");
+    let out = run(
+        xmllint,
+        [
+            "--noout".as_ref(),
+            "--schema".as_ref(),
+            xsd.as_os_str(),
+            doc.as_os_str(),
+        ],
+    );
+    (out.status.success(), describe(&out))
+}
+
+#[test]
+fn examples_validate_against_the_xsd() {
+    let Some(xmllint) = require_peer("xmllint", tool("xmllint")) else {
+        return;
+    };
+    let dir = scratch_dir("xsd-examples");
+    for f in urdfs("examples") {
+        let doc = extract(&f, &dir);
+        let (ok, why) = xmllint_ok(&xmllint, &doc);
+        assert!(ok, "{}: {why}", f.display());
+    }
+}
+
+#[test]
+fn bad_attribute_values_fail_the_xsd_too() {
+    let Some(xmllint) = require_peer("xmllint", tool("xmllint")) else {
+        return;
+    };
+    let dir = scratch_dir("xsd-bad");
+    for name in [
+        "T002-pulley-bad-radius.urdf",
+        "T003-tendon-bad-attribute.urdf",
+    ] {
+        let f = repo_dir().join("tests/bad/tendon").join(name);
+        let doc = extract(&f, &dir);
+        let (ok, why) = xmllint_ok(&xmllint, &doc);
+        assert!(!ok, "{name} should fail the schema: {why}");
+    }
+}
+
+fn has_jsonschema(py: &Path) -> bool {
+    Command::new(py)
+        .args(["-c", "import jsonschema"])
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+const VALIDATE: &str = r#"
+import json, sys, jsonschema
+schema = json.load(open(sys.argv[1]))
+jsonschema.Draft202012Validator.check_schema(schema)
+v = jsonschema.Draft202012Validator(schema)
+bad = 0
+for path in sys.argv[2:]:
+    for e in v.iter_errors(json.load(open(path))):
+        bad += 1
+        print(f"{path}: {'/'.join(map(str, e.absolute_path))}: {e.message[:200]}")
+sys.exit(1 if bad else 0)
+"#;
+
+#[test]
+fn analysis_json_validates_against_its_schema() {
+    let py = python().filter(|p| has_jsonschema(p));
+    let Some(py) = require_peer("python with jsonschema", py) else {
+        return;
+    };
+    let dir = scratch_dir("json-schema");
+    let bin = env!("CARGO_BIN_EXE_capstan");
+    let mut outputs = Vec::new();
+    let mut files = urdfs("examples");
+    files.extend(urdfs("tests/bad/tendon"));
+    for (k, f) in files.iter().enumerate() {
+        let mut args = vec![
+            "analyze".to_string(),
+            f.display().to_string(),
+            "--format".into(),
+            "json".into(),
+        ];
+        if f.ends_with("tsai-lee-finger.urdf") {
+            args.extend([
+                "--min-tension".into(),
+                "1".into(),
+                "--torque".into(),
+                "j1=0.1".into(),
+            ]);
+        }
+        let out = Command::new(bin).args(&args).output().unwrap();
+        assert!(
+            matches!(out.status.code(), Some(0 | 1)),
+            "{}: {}",
+            f.display(),
+            describe(&out)
+        );
+        let path = dir.join(format!("{k}.json"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        outputs.push(path);
+    }
+    let schema = repo_dir().join("schema/analysis.schema.json");
+    let out = Command::new(&py)
+        .args(["-c", VALIDATE])
+        .arg(&schema)
+        .args(&outputs)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", describe(&out));
+}
