@@ -1,5 +1,6 @@
-//! The tendon-routing extension (`urn:capstan:tendon:1`, spec in
-//! `docs/tendon.md`): reader, equivalent chain, mechanism and analysis.
+//! The tendon-routing extension (`urn:capstan:tendon:1`; the contract is the
+//! shared spec, the reader's own choices are in `docs/analysis.md`): reader,
+//! equivalent chain, mechanism and analysis.
 //!
 //! [`check`] reads the extension elements among the robot's `other` nodes,
 //! resolves names once, finds the arm joints of `link` pulleys by coaxiality,

@@ -1,0 +1,176 @@
+//! `capstan graph` and `capstan analyze` on the command line: DOT styles,
+//! YAML equal to JSON, exit statuses, and malformed extensions that must be
+//! reported, never panic.
+
+mod common;
+
+use common::peers::{describe, python, repo_dir, require_peer, scratch_dir};
+use std::process::{Command, Output};
+
+fn capstan(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_capstan"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn example(name: &str) -> String {
+    repo_dir().join("examples").join(name).display().to_string()
+}
+
+#[test]
+fn graph_uses_the_papers_edge_styles() {
+    let out = capstan(&["graph", &example("tsai-lee-finger.urdf")]);
+    assert_eq!(out.status.code(), Some(0), "{}", describe(&out));
+    let dot = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        dot.contains("\"base\" -- \"link1\" [label=\"j1\"]"),
+        "{dot}"
+    );
+    assert!(
+        dot.contains("\"p4\" -- \"link2\" [color=\"black:invis:black\""),
+        "{dot}"
+    );
+    assert!(dot.contains("\"p5\" -- \"link2\" [penwidth=3"), "{dot}");
+    assert!(
+        dot.contains("\"link1\" [peripheries=2, xlabel=\"transfer\"]"),
+        "{dot}"
+    );
+    assert!(dot.contains("\"p8\" [shape=box]"), "{dot}");
+}
+
+#[test]
+fn analyze_exit_statuses() {
+    let ok = capstan(&["analyze", &example("tsai-lee-finger.urdf")]);
+    assert_eq!(ok.status.code(), Some(0));
+    let bad = repo_dir().join("tests/bad/tendon/T009-tendon-no-carrier.urdf");
+    let out = capstan(&["analyze", &bad.display().to_string(), "--format", "json"]);
+    assert_eq!(out.status.code(), Some(1), "{}", describe(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["complete"], false);
+    assert_eq!(v["diagnostics"][0]["code"], "T009");
+    let missing = capstan(&["analyze", "/nonexistent/x.urdf"]);
+    assert_eq!(missing.status.code(), Some(2));
+    let usage = capstan(&[
+        "analyze",
+        &example("tsai-lee-finger.urdf"),
+        "--torque",
+        "nope=1",
+    ]);
+    assert_eq!(usage.status.code(), Some(2));
+    let plain = repo_dir().join("tests/bad/tendon/../../../Cargo.toml");
+    assert_ne!(
+        capstan(&["analyze", &plain.display().to_string()])
+            .status
+            .code(),
+        Some(0)
+    );
+}
+
+#[test]
+fn json_keys_of_the_spec() {
+    let out = capstan(&[
+        "analyze",
+        &example("tsai-lee-finger.urdf"),
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["joints"], serde_json::json!(["j1", "j2", "j3"]));
+    assert_eq!(
+        v["tendons"][0],
+        serde_json::json!({"name": "t1", "kind": "open"})
+    );
+    let row: Vec<f64> = v["A"][2]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    for (a, b) in row.iter().zip([-0.01, 0.008, 0.006]) {
+        assert!((a - b).abs() < 1e-15, "{row:?}");
+    }
+    assert_eq!(v["dof"], 3);
+    assert_eq!(v["controllable"], true);
+    assert_eq!(v["tensions"], serde_json::json!([1.0, 1.0, 1.0, 1.0]));
+    assert_eq!(v["constraints"], serde_json::json!([]));
+}
+
+#[test]
+fn yaml_reads_back_as_the_json() {
+    let has_yaml = |p: &std::path::Path| {
+        Command::new(p)
+            .args(["-c", "import yaml"])
+            .status()
+            .is_ok_and(|s| s.success())
+    };
+    let Some(py) = require_peer("python with yaml", python().filter(|p| has_yaml(p))) else {
+        return;
+    };
+    let dir = scratch_dir("yaml-json");
+    for name in ["tsai-lee-finger.urdf", "tsai-lee-example3.urdf"] {
+        let f = example(name);
+        let j = capstan(&["analyze", &f, "--format", "json"]).stdout;
+        let y = capstan(&["analyze", &f, "--format", "yaml"]).stdout;
+        let (jp, yp) = (
+            dir.join(format!("{name}.json")),
+            dir.join(format!("{name}.yaml")),
+        );
+        std::fs::write(&jp, j).unwrap();
+        std::fs::write(&yp, y).unwrap();
+        let script = "import json,sys,yaml\nj=json.load(open(sys.argv[1]))\ny=yaml.safe_load(open(sys.argv[2]))\nsys.exit(0 if j==y else 1)";
+        let out = Command::new(&py)
+            .args(["-c", script])
+            .arg(&jp)
+            .arg(&yp)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{name}: {}", describe(&out));
+    }
+}
+
+const MALFORMED: &[&str] = &[
+    r#"<capstan:pulley/>"#,
+    r#"<capstan:pulley name="p" joint="j1" link="l1" radius="nan"/>"#,
+    r#"<capstan:pulley name="p" radius="-1e999"/>"#,
+    r#"<capstan:tendon/>"#,
+    r#"<capstan:tendon name="t" type="x"><capstan:actuator name="a"/><capstan:wrap/><capstan:actuator/></capstan:tendon>"#,
+    r#"<capstan:tendon name="t" type="open"><capstan:wrap pulley="q" sense="+"/><other/></capstan:tendon>"#,
+    r#"<capstan:drive/><capstan:drive joint="j1" name="d"/><capstan:drive joint="j1" name="d"/>"#,
+    r#"<capstan:pulley name="w" link="base" radius="0.01"/><capstan:pulley name="w" link="l1" radius="0.01" fixed_to="base"/>"#,
+    r#"<capstan:pulley name="p" joint="j1" radius="0.01" fixed_to="nope" offset="x" width="0"/><capstan:bogus/>"#,
+    r#"<capstan:pulley name="p" joint="j1" radius="0.01"/><capstan:tendon name="t" type="endless"><capstan:wrap pulley="p" sense="+"/><capstan:wrap pulley="p" sense="-"/><capstan:actuator name="a" reduction="0" max_torque="-1"/></capstan:tendon>"#,
+];
+
+#[test]
+fn malformed_extensions_are_reported_not_panicked() {
+    let dir = scratch_dir("malformed");
+    for (k, ext) in MALFORMED.iter().enumerate() {
+        let text = format!(
+            r#"<robot name="r" xmlns:capstan="urn:capstan:tendon:1">
+  <link name="base"/><link name="l1"/>
+  <joint name="j1" type="continuous"><parent link="base"/><child link="l1"/></joint>
+  {ext}
+</robot>
+"#
+        );
+        let path = dir.join(format!("{k}.urdf"));
+        std::fs::write(&path, text).unwrap();
+        let p = path.display().to_string();
+        for args in [
+            vec!["lint", &p],
+            vec!["analyze", &p, "--format", "json"],
+            vec!["graph", &p],
+        ] {
+            let out = capstan(&args);
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert!(!stderr.contains("panicked"), "{k} {args:?}: {stderr}");
+            assert_eq!(
+                out.status.code(),
+                Some(1),
+                "{k} {args:?}: {}",
+                describe(&out)
+            );
+        }
+    }
+}
