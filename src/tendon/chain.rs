@@ -108,8 +108,9 @@ pub fn build(robot: &Robot, ext: &Extension, sink: &mut Sink) -> Chain {
 fn assign_bodies(robot: &Robot, chain: &mut Chain, tops: &[usize]) {
     chain.body = vec![None; robot.links.len()];
     for (l, &top) in tops.iter().enumerate() {
-        if top == l && !chain.dropped_links.get(l).copied().unwrap_or(true) {
-            chain.body[l] = Some(chain.links.len());
+        let kept = !chain.dropped_links.get(l).copied().unwrap_or(true);
+        if let (true, true, Some(slot)) = (top == l, kept, chain.body.get_mut(l)) {
+            *slot = Some(chain.links.len());
             chain.links.push(Handle::new(l));
         }
     }
