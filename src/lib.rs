@@ -10,6 +10,7 @@ pub mod cli;
 pub mod config;
 pub mod coupling;
 pub mod diag;
+pub mod discover;
 pub mod emit;
 pub mod graph;
 pub mod kinematics;

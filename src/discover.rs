@@ -1,0 +1,155 @@
+//! Finding the robot files of a repository: a walk that honours
+//! `.gitignore` (and `.ignore`, hidden files skipped), and the split of
+//! xacro files into top-level robots and the files they include.
+
+use crate::source::{PackageResolver, SourceMap};
+use crate::xml::{self, ParseOptions};
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Kind {
+    Urdf,
+    Xacro,
+}
+
+/// The kind of a robot file by its name, if it is one.
+pub fn kind_of(path: &Path) -> Option<Kind> {
+    let name = path.file_name()?.to_str()?;
+    if name.ends_with(".xacro") {
+        Some(Kind::Xacro)
+    } else if name.ends_with(".urdf") {
+        Some(Kind::Urdf)
+    } else {
+        None
+    }
+}
+
+/// Every URDF and xacro file under `root` (a file is returned as is),
+/// sorted, skipping what `.gitignore` and `excluded` leave out.
+pub fn walk(root: &Path, excluded: &dyn Fn(&Path) -> bool) -> Vec<(PathBuf, Kind)> {
+    let mut out = Vec::new();
+    let walker = ignore::WalkBuilder::new(root)
+        .require_git(false)
+        .hidden(true)
+        .sort_by_file_name(|a, b| a.cmp(b))
+        .build();
+    for entry in walker.filter_map(Result::ok) {
+        let p = entry.path();
+        if !entry.file_type().is_some_and(|t| t.is_file()) {
+            continue;
+        }
+        let Some(kind) = kind_of(p) else { continue };
+        let clean = p.strip_prefix("./").unwrap_or(p).to_path_buf();
+        if !excluded(&clean) {
+            out.push((clean, kind));
+        }
+    }
+    out.sort();
+    out
+}
+
+/// What the include scan found about a set of xacro files.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct XacroSplit {
+    /// Files to expand and lint as robots.
+    pub top_level: Vec<PathBuf>,
+    /// Files included by another file of the set (linted through it).
+    pub included: Vec<PathBuf>,
+    /// Files that are neither: macro libraries nobody in the set includes.
+    pub libraries: Vec<PathBuf>,
+}
+
+/// Splits xacro files into top-level robots (a `<robot>` root that is not
+/// included by another file of the set and instantiates something: has a
+/// child that is not a macro, property, arg or include definition), the
+/// files they include, and unused macro libraries.
+pub fn split_xacro(files: &[PathBuf], resolver: &PackageResolver) -> XacroSplit {
+    let mut includes: BTreeSet<PathBuf> = BTreeSet::new();
+    let mut instantiates = Vec::new();
+    for f in files {
+        let (inc, inst) = scan(f, resolver);
+        includes.extend(inc);
+        instantiates.push(inst);
+    }
+    let mut split = XacroSplit::default();
+    for (f, inst) in files.iter().zip(instantiates) {
+        let canon = canonical(f);
+        if includes.contains(&canon) {
+            split.included.push(f.clone());
+        } else if inst {
+            split.top_level.push(f.clone());
+        } else {
+            split.libraries.push(f.clone());
+        }
+    }
+    split
+}
+
+fn canonical(p: &Path) -> PathBuf {
+    std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
+}
+
+/// The files `f` includes (resolved where possible) and whether its root
+/// is a `<robot>` that instantiates something.
+fn scan(f: &Path, resolver: &PackageResolver) -> (Vec<PathBuf>, bool) {
+    let Ok(text) = std::fs::read_to_string(f) else {
+        return (Vec::new(), false);
+    };
+    let text: Arc<str> = Arc::from(text);
+    let mut sm = SourceMap::new();
+    let id = sm.add(f.display().to_string(), None, text.clone());
+    let (Some(doc), _) = xml::parse(&text, id, &ParseOptions::default()) else {
+        return (Vec::new(), false);
+    };
+    let dir = f.parent().unwrap_or(Path::new("."));
+    let mut out = Vec::new();
+    let Some(root) = doc.root else {
+        return (out, false);
+    };
+    for id in doc.descendants(root) {
+        let Some(e) = doc.element(id) else { continue };
+        if e.name == "xacro:include" {
+            if let Some(p) = e
+                .attr_value("filename")
+                .and_then(|v| resolve_include(v, dir, resolver))
+            {
+                out.push(canonical(&p));
+            }
+        }
+    }
+    let is_robot = doc.element(root).is_some_and(|e| e.local_name() == "robot");
+    let definitions = [
+        "xacro:macro",
+        "xacro:property",
+        "xacro:arg",
+        "xacro:include",
+    ];
+    let inst = is_robot
+        && doc
+            .child_elements(root)
+            .any(|(_, e)| !definitions.contains(&e.name.as_str()));
+    (out, inst)
+}
+
+/// Resolves an include filename written with `$(find pkg)` or a relative
+/// path; `None` when it depends on arguments or properties.
+fn resolve_include(v: &str, dir: &Path, resolver: &PackageResolver) -> Option<PathBuf> {
+    let v = v.trim();
+    if let Some(rest) = v.strip_prefix("$(find ") {
+        let (pkg, tail) = rest.split_once(')')?;
+        let base = resolver.find_package(pkg.trim(), Some(dir)).ok()?;
+        let tail = tail.trim_start_matches('/');
+        return (!tail.contains("$(") && !tail.contains("${")).then(|| base.join(tail));
+    }
+    if v.contains("$(") || v.contains("${") {
+        return None;
+    }
+    let p = Path::new(v);
+    Some(if p.is_absolute() {
+        p.to_path_buf()
+    } else {
+        dir.join(p)
+    })
+}
