@@ -9,6 +9,7 @@
 pub mod cli;
 pub mod coupling;
 pub mod diag;
+pub mod emit;
 pub mod graph;
 pub mod kinematics;
 pub mod lint;

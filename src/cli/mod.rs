@@ -1,6 +1,7 @@
 //! The command line: one file per subcommand. `main.rs` only calls [`run`]
 //! and exits with the status it returns.
 
+mod convert;
 mod lint;
 mod output;
 mod rule;
@@ -32,6 +33,8 @@ pub enum Command {
     Lint(lint::LintArgs),
     /// Print the documentation of a rule (or list all rules).
     Rule(rule::RuleArgs),
+    /// Convert a robot to another format (MJCF).
+    Convert(convert::ConvertArgs),
 }
 
 /// Options every command that reads robots takes.
@@ -103,6 +106,19 @@ impl ColorChoice {
             }
         }
     }
+
+    /// Whether to colour diagnostics written to stderr.
+    pub fn enabled_stderr(self) -> bool {
+        use std::io::IsTerminal;
+        match self {
+            ColorChoice::Always => true,
+            ColorChoice::Never => false,
+            ColorChoice::Auto => {
+                std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+                    && std::io::stderr().is_terminal()
+            }
+        }
+    }
 }
 
 /// Runs the command line and returns the exit status.
@@ -126,6 +142,7 @@ where
     let result = match cli.command {
         Command::Lint(a) => lint::run(&a),
         Command::Rule(a) => rule::run(&a),
+        Command::Convert(a) => convert::run(&a),
     };
     match result {
         Ok(code) => code,

@@ -38,3 +38,29 @@ pub const TRANSMISSION_UNKNOWN_JOINT: &str = "U030";
 
 /// A file could not be read (not a rule: I/O errors exit with status 2).
 pub const IO_ERROR: &str = "E001";
+
+// M: the MJCF writer (`capstan convert --to mjcf`). Not lint rules: they
+// come from the writer's own checks and repairs.
+/// The writer refuses: the robot has errors that would make bad MJCF.
+pub const MJCF_REFUSED: &str = "M001";
+/// `--fix-inertia` repaired an impossible inertia tensor.
+pub const MJCF_INERTIA_FIXED: &str = "M002";
+/// `--fix-inertia` gave a massless moving body a small mass and inertia.
+pub const MJCF_MASS_FIXED: &str = "M003";
+/// A moving body has mass but no rotational inertia.
+pub const MJCF_NO_INERTIA: &str = "M004";
+/// A mesh file is missing, unreadable, or in a format MuJoCo cannot read
+/// and capstan cannot convert.
+pub const MJCF_MESH: &str = "M005";
+/// A geom was left out (`--drop-missing-meshes`).
+pub const MJCF_MESH_DROPPED: &str = "M006";
+/// A URDF `<mimic>` has no MJCF equality (bad target or joint kind).
+pub const MJCF_MIMIC_SKIPPED: &str = "M007";
+/// A transmission has no MJCF actuator.
+pub const MJCF_TRANSMISSION_SKIPPED: &str = "M008";
+/// A URDF construct MJCF can only approximate (a non-root floating joint).
+pub const MJCF_APPROXIMATED: &str = "M009";
+/// A `package:///NAME/…` URI (empty package name) read as `package://NAME/…`.
+pub const MJCF_EMPTY_PACKAGE: &str = "M010";
+/// The output path is the input file.
+pub const MJCF_OUTPUT_IS_INPUT: &str = "M011";

@@ -1,0 +1,192 @@
+//! `capstan convert FILE --to mjcf [-o OUT]`: write a robot in another
+//! format. Diagnostics go to stderr (stdout may carry the output).
+
+use super::output::{Failure, print};
+use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
+use crate::diag::Diagnostic;
+use crate::diag::render::{HumanStyle, human};
+use crate::emit::mjcf::{self, GeneratedFile, Inputs, Options};
+use crate::lint::codes;
+use crate::session::Session;
+use clap::{Args, ValueEnum};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// MuJoCo XML.
+    Mjcf,
+}
+
+#[derive(Args, Debug)]
+pub struct ConvertArgs {
+    /// The URDF file to convert.
+    pub file: PathBuf,
+    /// Output format.
+    #[arg(long, value_enum)]
+    pub to: Target,
+    /// Output file (`-` or absent: stdout). Written to a temporary file
+    /// beside it, then renamed; never the input.
+    #[arg(short = 'o', long, value_name = "OUT")]
+    pub output: Option<PathBuf>,
+    /// Folder for meshes converted to OBJ (COLLADA, ASCII STL). Default
+    /// with -o: `<OUT stem>_meshes` beside OUT.
+    #[arg(long, value_name = "DIR")]
+    pub mesh_dir: Option<PathBuf>,
+    /// Give the root body a free joint instead of welding it to the world.
+    #[arg(long)]
+    pub floating_base: bool,
+    /// Leave out visual geoms.
+    #[arg(long)]
+    pub no_visual: bool,
+    /// Repair inertias MuJoCo refuses and massless moving bodies (docs/mjcf.md).
+    #[arg(long)]
+    pub fix_inertia: bool,
+    /// Leave out geoms whose mesh is missing or unreadable instead of refusing.
+    #[arg(long)]
+    pub skip_bad_meshes: bool,
+    #[arg(long, value_enum, default_value_t)]
+    pub color: ColorChoice,
+    #[command(flatten)]
+    pub input: InputArgs,
+}
+
+pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
+    let resolver = a.input.resolver().map_err(Failure::Usage)?;
+    let mut session = Session::new(resolver, a.input.limits());
+    let loaded = session.load_file(&a.file);
+    let style = HumanStyle {
+        color: a.color.enabled_stderr(),
+    };
+    let report = |s: &Session, ds: &[Diagnostic]| {
+        for d in ds {
+            eprintln!("{}", human(d, &s.sources, style));
+        }
+    };
+    let lint = session.lint(&loaded);
+    if loaded.io_error {
+        report(&session, &lint);
+        return Ok(EXIT_ERROR);
+    }
+    let out = a.output.as_deref().filter(|p| *p != Path::new("-"));
+    if let Some(o) = out.filter(|o| same_file(o, &a.file)) {
+        let d = Diagnostic::error(
+            codes::MJCF_OUTPUT_IS_INPUT,
+            format!("refusing to overwrite the input `{}`", o.display()),
+        );
+        report(&session, &[d]);
+        return Ok(EXIT_ERROR);
+    }
+    let Some(robot) = &loaded.robot else {
+        report(&session, &lint);
+        return Ok(EXIT_FINDINGS);
+    };
+    let opts = Options {
+        floating_base: a.floating_base,
+        no_visual: a.no_visual,
+        fix_inertia: a.fix_inertia,
+        skip_bad_meshes: a.skip_bad_meshes,
+        mesh_dir: mesh_dir(a.mesh_dir.as_deref(), out),
+    };
+    let v = match mjcf::validate(robot, &lint, &opts) {
+        Ok(v) => v,
+        Err(ds) => {
+            report(&session, &ds);
+            return Ok(EXIT_FINDINGS);
+        }
+    };
+    let base = loaded
+        .file
+        .and_then(|f| session.sources.get(f))
+        .and_then(|f| f.dir());
+    let stem = a
+        .file
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("robot")
+        .to_string();
+    let inputs = Inputs {
+        resolver: &session.resolver,
+        base_dir: base,
+        fallback_name: &stem,
+    };
+    let result = mjcf::emit(&v, &inputs, &opts);
+    let m = match result {
+        Ok(m) => m,
+        Err(ds) => {
+            report(&session, &ds);
+            return Ok(EXIT_FINDINGS);
+        }
+    };
+    report(&session, &m.diags);
+    if let Err(e) = write_all(&m.generated, out, &m.text) {
+        eprintln!("capstan: error: {e}");
+        return Ok(EXIT_ERROR);
+    }
+    if out.is_none() {
+        print(&m.text)?;
+    }
+    Ok(EXIT_CLEAN)
+}
+
+/// Whether `a` and `b` name the same existing file.
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// The absolute folder for converted meshes.
+fn mesh_dir(explicit: Option<&Path>, out: Option<&Path>) -> Option<PathBuf> {
+    let dir = explicit.map(Path::to_path_buf).or_else(|| {
+        let o = out?;
+        let stem = o.file_stem()?.to_string_lossy().into_owned();
+        Some(o.with_file_name(format!("{stem}_meshes")))
+    })?;
+    if dir.is_absolute() {
+        return Some(dir);
+    }
+    std::env::current_dir().ok().map(|c| c.join(dir))
+}
+
+/// Writes the generated meshes, then the document (if `out` is a file).
+fn write_all(files: &[GeneratedFile], out: Option<&Path>, text: &str) -> Result<(), String> {
+    for f in files {
+        if let Some(dir) = f.path.parent() {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create `{}`: {e}", dir.display()))?;
+        }
+        atomic_write(&f.path, &f.bytes)?;
+    }
+    if let Some(o) = out {
+        atomic_write(o, text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// Writes `bytes` to a temporary file in `path`'s folder, then renames it.
+pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .ok_or_else(|| format!("`{}` is not a file path", path.display()))?;
+    let tmp = dir.join(format!(
+        ".{}.{}.tmp",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let write = || -> std::io::Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    };
+    write().map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        format!("cannot write `{}`: {e}", path.display())
+    })
+}

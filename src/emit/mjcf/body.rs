@@ -1,0 +1,412 @@
+//! The MJCF document: compiler settings, assets, the body tree with
+//! joints, inertials and geoms, mimic equalities and actuators.
+
+use super::assets::Meshes;
+use super::names::NameSet;
+use super::physics::BodyInertial;
+use super::xml::{El, num, nums};
+use super::{Inputs, Options, Validated, actuator};
+use crate::diag::Diagnostic;
+use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
+use crate::lint::codes;
+use crate::model::{Geometry, Handle, Joint, JointKind, Link, Pose, Robot, Shape, Visual};
+
+/// The whole document.
+pub fn document(
+    v: &Validated<'_>,
+    meshes: &Meshes,
+    inputs: &Inputs<'_>,
+    opts: &Options,
+    diags: &mut Vec<Diagnostic>,
+) -> String {
+    let robot = v.robot;
+    let name = robot
+        .name
+        .as_ref()
+        .map_or(inputs.fallback_name, |n| n.value.as_str());
+    let mut root = El::new("mujoco").attr("model", name);
+    root.push(
+        El::new("compiler")
+            .attr("angle", "radian")
+            .attr("autolimits", "true")
+            .attr("inertiafromgeom", "false"),
+    );
+    let asset = assets_el(robot, meshes);
+    if asset.has_children() {
+        root.push(asset);
+    }
+    let mut joints = NameSet::with(robot.joints.values().map(|j| j.name.value.as_str()));
+    let mut b = Bodies {
+        v,
+        meshes,
+        opts,
+        joints: &mut joints,
+        diags,
+    };
+    root.push(b.worldbody());
+    let eq = mimic_equalities(robot, b.diags);
+    if eq.has_children() {
+        root.push(eq);
+    }
+    let act = actuator::actuators(robot, b.diags);
+    if act.has_children() {
+        root.push(act);
+    }
+    let mut text = String::from("<!-- written by capstan convert --to mjcf -->\n");
+    text.push_str(&root.render());
+    text
+}
+
+fn assets_el(robot: &Robot, meshes: &Meshes) -> El {
+    let mut asset = El::new("asset");
+    for m in robot.materials.values() {
+        let first = robot
+            .material_names
+            .get(&m.name.value)
+            .and_then(|h| robot.materials.get(*h));
+        if let (Some(rgba), true) = (m.color, first.is_some_and(|f| std::ptr::eq(f, m))) {
+            asset.push(
+                El::new("material")
+                    .attr("name", &m.name.value)
+                    .attr("rgba", nums(&rgba)),
+            );
+        }
+    }
+    for a in &meshes.assets {
+        let mut el = El::new("mesh")
+            .attr("name", &a.name)
+            .attr("file", a.file.to_string_lossy());
+        if a.scale != [1.0; 3] {
+            el.set("scale", nums(&a.scale));
+        }
+        asset.push(el);
+    }
+    asset
+}
+
+struct Bodies<'a, 'v> {
+    v: &'a Validated<'v>,
+    meshes: &'a Meshes,
+    opts: &'a Options,
+    joints: &'a mut NameSet,
+    diags: &'a mut Vec<Diagnostic>,
+}
+
+impl Bodies<'_, '_> {
+    /// `<worldbody>`: root links (or the children of a `world` link),
+    /// built children-first so any depth works without recursion.
+    fn worldbody(&mut self) -> El {
+        let robot = self.v.robot;
+        let tree = &self.v.tree;
+        // Pre-order of the links that become bodies.
+        let mut order: Vec<Handle<Link>> = Vec::new();
+        let mut stack: Vec<Handle<Link>> = tree.roots.iter().rev().copied().collect();
+        while let Some(l) = stack.pop() {
+            order.push(l);
+            for jh in tree.children_of(l).iter().rev() {
+                if let Some(c) = robot.joints.get(*jh).and_then(|j| j.child) {
+                    stack.push(c);
+                }
+            }
+        }
+        let mut built: Vec<Option<El>> = vec![None; robot.links.len()];
+        let mut world = El::new("worldbody");
+        let mut world_children: Vec<El> = Vec::new();
+        for &l in order.iter().rev() {
+            let mut kids: Vec<El> = Vec::new();
+            for jh in tree.children_of(l) {
+                let child = robot.joints.get(*jh).and_then(|j| j.child);
+                if let Some(el) = child
+                    .and_then(|c| built.get_mut(c.index()))
+                    .and_then(Option::take)
+                {
+                    kids.push(el);
+                }
+            }
+            if tree.is_world(robot, l) {
+                world_children.splice(0..0, kids);
+                continue;
+            }
+            let mut el = self.body(l);
+            for k in kids {
+                el.push(k);
+            }
+            if tree.parent_of(l).is_none() {
+                world_children.insert(0, el);
+            } else if let Some(slot) = built.get_mut(l.index()) {
+                *slot = Some(el);
+            }
+        }
+        for c in world_children {
+            world.push(c);
+        }
+        world
+    }
+
+    /// One body without its children.
+    fn body(&mut self, l: Handle<Link>) -> El {
+        let robot = self.v.robot;
+        let tree = &self.v.tree;
+        let mut el = El::new("body").attr("name", robot.link_name(l));
+        let parent_joint = tree.parent_of(l).and_then(|j| robot.joints.get(j));
+        if let Some(j) = parent_joint {
+            set_pose(&mut el, &j.origin);
+        }
+        if let Some(Some(i)) = self.v.inertials.get(l.index()) {
+            if let Some(ie) = inertial_el(i) {
+                el.push(ie);
+            }
+        }
+        let top = parent_joint
+            .and_then(|j| j.parent)
+            .is_none_or(|p| tree.is_world(robot, p));
+        match parent_joint {
+            Some(j) => self.joints_of(&mut el, j, top),
+            None if self.opts.floating_base => {
+                let name = self
+                    .joints
+                    .claim(&format!("{}_free_joint", robot.link_name(l)));
+                el.push(El::new("freejoint").attr("name", name));
+            }
+            None => {}
+        }
+        if let Some(link) = robot.links.get(l) {
+            self.geoms(&mut el, link);
+        }
+        el
+    }
+
+    /// The MJCF joints for a URDF joint (none for fixed).
+    fn joints_of(&mut self, el: &mut El, j: &Joint, top: bool) {
+        let name = j.name.value.as_str();
+        match j.kind {
+            Some(JointKind::Revolute) => el.push(scalar(j, "hinge", name, j.axis, true)),
+            Some(JointKind::Continuous) => el.push(scalar(j, "hinge", name, j.axis, false)),
+            Some(JointKind::Prismatic) => el.push(scalar(j, "slide", name, j.axis, true)),
+            Some(JointKind::Fixed) if top && self.opts.floating_base => {
+                let n = self.joints.claim(&format!("{name}_free_joint"));
+                el.push(El::new("freejoint").attr("name", n));
+            }
+            Some(JointKind::Fixed) | None => {}
+            Some(JointKind::Floating) if top => el.push(El::new("freejoint").attr("name", name)),
+            Some(JointKind::Floating) => {
+                self.diags.push(
+                    Diagnostic::warning(
+                        codes::MJCF_APPROXIMATED,
+                        format!(
+                            "joint `{name}`: MuJoCo allows free joints only on top-level bodies; written as slides `{name}_TX/_TY/_TZ` and a ball `{name}_ball`"
+                        ),
+                    )
+                    .at(j.span),
+                );
+                for (suffix, axis) in [
+                    ("_TX", [1.0, 0.0, 0.0]),
+                    ("_TY", [0.0, 1.0, 0.0]),
+                    ("_TZ", [0.0, 0.0, 1.0]),
+                ] {
+                    let n = self.joints.claim(&format!("{name}{suffix}"));
+                    el.push(scalar(j, "slide", &n, axis, false));
+                }
+                let n = self.joints.claim(&format!("{name}_ball"));
+                el.push(with_dynamics(
+                    El::new("joint").attr("name", n).attr("type", "ball"),
+                    j,
+                ));
+            }
+            Some(JointKind::Planar) => {
+                let q = z_to(&Vec3::from(j.axis).normalize());
+                let u = q * Vec3::x();
+                let v = q * Vec3::y();
+                let n = Vec3::from(j.axis);
+                for (suffix, kind, axis) in [
+                    ("_TX", "slide", u),
+                    ("_TY", "slide", v),
+                    ("_RZ", "hinge", n),
+                ] {
+                    let nm = self.joints.claim(&format!("{name}{suffix}"));
+                    el.push(scalar(j, kind, &nm, [axis.x, axis.y, axis.z], false));
+                }
+            }
+        }
+    }
+
+    fn geoms(&mut self, el: &mut El, link: &Link) {
+        for c in &link.collisions {
+            if let Some(g) = c.geometry.as_ref().and_then(|g| self.geom(g, &c.origin)) {
+                el.push(g);
+            }
+        }
+        if self.opts.no_visual {
+            return;
+        }
+        for vis in &link.visuals {
+            let Some(g) = vis
+                .geometry
+                .as_ref()
+                .and_then(|g| self.geom(g, &vis.origin))
+            else {
+                continue;
+            };
+            let g = g
+                .attr("contype", "0")
+                .attr("conaffinity", "0")
+                .attr("group", "1")
+                .attr("density", "0");
+            el.push(colour(g, self.v.robot, vis));
+        }
+    }
+
+    /// A geom for a URDF shape (`None`: its mesh was skipped).
+    fn geom(&self, g: &Geometry, origin: &Pose) -> Option<El> {
+        let mut el = El::new("geom");
+        match &g.shape {
+            Shape::Box { size } => {
+                el.set("type", "box");
+                el.set("size", nums(&size.map(|s| s / 2.0)));
+            }
+            Shape::Cylinder { radius, length } => {
+                el.set("type", "cylinder");
+                el.set("size", nums(&[*radius, length / 2.0]));
+            }
+            Shape::Capsule { radius, length } => {
+                el.set("type", "capsule");
+                el.set("size", nums(&[*radius, length / 2.0]));
+            }
+            Shape::Sphere { radius } => {
+                el.set("type", "sphere");
+                el.set("size", num(*radius));
+            }
+            Shape::Mesh { filename, scale } => {
+                let a = self.meshes.lookup(&filename.value, *scale)?;
+                el.set("type", "mesh");
+                el.set("mesh", &a.name);
+            }
+        }
+        set_pose(&mut el, origin);
+        Some(el)
+    }
+}
+
+/// `pos` and `quat` (w x y z) of a URDF origin, left out when identity.
+fn set_pose(el: &mut El, o: &Pose) {
+    if o.xyz != [0.0; 3] {
+        el.set("pos", nums(&o.xyz));
+    }
+    if o.rpy != [0.0; 3] {
+        let q = rpy_to_quat(o.rpy);
+        el.set("quat", nums(&[q.w, q.i, q.j, q.k]));
+    }
+}
+
+/// `<inertial>` in the body frame (`None` when there is nothing to say).
+fn inertial_el(i: &BodyInertial) -> Option<El> {
+    let m = &i.inertia;
+    if i.mass == 0.0 && m.iter().all(|&x| x == 0.0) {
+        return None;
+    }
+    let mut el = El::new("inertial")
+        .attr("pos", nums(&i.pos))
+        .attr("mass", num(i.mass));
+    let off = [m[(0, 1)], m[(0, 2)], m[(1, 2)]];
+    if off == [0.0; 3] {
+        el.set("diaginertia", nums(&[m[(0, 0)], m[(1, 1)], m[(2, 2)]]));
+    } else {
+        el.set(
+            "fullinertia",
+            nums(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], off[0], off[1], off[2]]),
+        );
+    }
+    Some(el)
+}
+
+/// A hinge or slide with the URDF joint's limits and dynamics.
+fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limited: bool) -> El {
+    let mut el = El::new("joint")
+        .attr("name", name)
+        .attr("type", kind.to_string())
+        .attr("axis", nums(&axis));
+    if let (true, Some(l)) = (limited, &j.limit) {
+        let lo = l.lower.as_ref().map_or(0.0, |n| n.value);
+        let hi = l.upper.as_ref().map_or(0.0, |n| n.value);
+        if lo < hi {
+            el.set("range", nums(&[lo, hi]));
+        }
+    }
+    if let Some(e) = j
+        .limit
+        .as_ref()
+        .and_then(|l| l.effort.as_ref())
+        .map(|e| e.value.abs())
+    {
+        if e > 0.0 {
+            el.set("actuatorfrcrange", nums(&[-e, e]));
+        }
+    }
+    with_dynamics(el, j)
+}
+
+fn with_dynamics(mut el: El, j: &Joint) -> El {
+    if let Some(d) = &j.dynamics {
+        if let Some(v) = d.damping.as_ref().map(|n| n.value).filter(|v| *v > 0.0) {
+            el.set("damping", num(v));
+        }
+        if let Some(v) = d.friction.as_ref().map(|n| n.value).filter(|v| *v > 0.0) {
+            el.set("frictionloss", num(v));
+        }
+    }
+    el
+}
+
+/// A visual's colour: its inline `rgba`, else its global material.
+fn colour(mut el: El, robot: &Robot, vis: &Visual) -> El {
+    let Some(m) = &vis.material else { return el };
+    if let Some(rgba) = m.color {
+        el.set("rgba", nums(&rgba));
+        return el;
+    }
+    let global = m
+        .name
+        .as_ref()
+        .and_then(|n| robot.material_names.get(&n.value))
+        .and_then(|h| robot.materials.get(*h));
+    if let Some(g) = global.filter(|g| g.color.is_some()) {
+        el.set("material", &g.name.value);
+    }
+    el
+}
+
+/// `<equality>`: one `<joint>` per usable URDF mimic.
+fn mimic_equalities(robot: &Robot, diags: &mut Vec<Diagnostic>) -> El {
+    let mut eq = El::new("equality");
+    for j in robot.joints.values() {
+        let Some(m) = &j.mimic else { continue };
+        let leader = m.joint.and_then(|h| robot.joints.get(h));
+        let scalar_kind = |k: Option<JointKind>| k.is_some_and(JointKind::is_scalar);
+        let usable = leader
+            .filter(|l| scalar_kind(l.kind) && scalar_kind(j.kind) && l.name.value != j.name.value);
+        let Some(leader) = usable else {
+            let target = m.joint_name.as_ref().map_or("?", |n| n.value.as_str());
+            diags.push(
+                Diagnostic::warning(
+                    codes::MJCF_MIMIC_SKIPPED,
+                    format!(
+                        "joint `{}` mimics `{target}`: no equality written (both must be revolute, continuous or prismatic joints of the robot)",
+                        j.name.value
+                    ),
+                )
+                .at(m.span),
+            );
+            continue;
+        };
+        let mult = m.multiplier.as_ref().map_or(1.0, |n| n.value);
+        let off = m.offset.as_ref().map_or(0.0, |n| n.value);
+        eq.push(
+            El::new("joint")
+                .attr("name", format!("{}_mimic", j.name.value))
+                .attr("joint1", &j.name.value)
+                .attr("joint2", &leader.name.value)
+                .attr("polycoef", nums(&[off, mult, 0.0, 0.0, 0.0])),
+        );
+    }
+    eq
+}

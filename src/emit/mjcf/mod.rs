@@ -1,0 +1,84 @@
+//! URDF robot → MJCF (MuJoCo XML). Conventions and choices are in
+//! `docs/mjcf.md`.
+//!
+//! Two steps: [`validate`] decides from the lint findings and its own
+//! physics checks whether the robot can be written (and applies the
+//! `--fix-inertia` repairs); [`emit`] resolves and converts meshes and
+//! builds the text. Neither writes files: [`Mjcf::generated`] lists the
+//! converted meshes for the caller to write.
+
+mod actuator;
+mod assets;
+mod body;
+pub mod collada;
+mod names;
+pub mod physics;
+mod tree;
+pub mod trimesh;
+mod validate;
+pub mod xml;
+
+pub use assets::GeneratedFile;
+pub use tree::{BodyTree, WORLD};
+pub use validate::{Validated, validate};
+
+use crate::diag::Diagnostic;
+use crate::source::PackageResolver;
+use std::path::{Path, PathBuf};
+
+/// What the writer does beyond the fixed mapping.
+#[derive(Debug, Clone, Default)]
+pub struct Options {
+    /// Give each root body a free joint instead of welding it to the world.
+    pub floating_base: bool,
+    /// Leave out visual geoms.
+    pub no_visual: bool,
+    /// Repair impossible inertias and massless moving bodies.
+    pub fix_inertia: bool,
+    /// Leave out geoms whose mesh is missing or unreadable (a warning each)
+    /// instead of refusing.
+    pub skip_bad_meshes: bool,
+    /// Where converted meshes (COLLADA, ASCII STL → OBJ) go; required when
+    /// there are any.
+    pub mesh_dir: Option<PathBuf>,
+}
+
+/// The writer's result.
+#[derive(Debug, Clone)]
+pub struct Mjcf {
+    /// The MJCF document.
+    pub text: String,
+    /// Files the document refers to that the caller must write.
+    pub generated: Vec<GeneratedFile>,
+    /// Warnings (repairs, skipped items).
+    pub diags: Vec<Diagnostic>,
+}
+
+/// Everything `emit` reads besides the validated robot.
+pub struct Inputs<'a> {
+    pub resolver: &'a PackageResolver,
+    /// The URDF's folder (relative mesh paths, upward package search).
+    pub base_dir: Option<&'a Path>,
+    /// Model name when the robot has none (the file stem).
+    pub fallback_name: &'a str,
+}
+
+/// Builds the MJCF text of a validated robot. Mesh problems that cannot be
+/// skipped are errors.
+pub fn emit(
+    v: &Validated<'_>,
+    inputs: &Inputs<'_>,
+    opts: &Options,
+) -> Result<Mjcf, Vec<Diagnostic>> {
+    let mut diags = v.diags.clone();
+    let meshes = assets::plan_meshes(v.robot, inputs, opts, &mut diags);
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags);
+    }
+    let text = body::document(v, &meshes, inputs, opts, &mut diags);
+    Ok(Mjcf {
+        text,
+        generated: meshes.generated,
+        diags,
+    })
+}

@@ -1,0 +1,6 @@
+//! Writers: the IR out to other formats. Each writer takes a robot the
+//! lint stage has checked, refuses (with diagnostics) what it cannot
+//! write faithfully, and returns text plus any files it generated; the
+//! CLI decides where they go.
+
+pub mod mjcf;
