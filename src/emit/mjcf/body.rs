@@ -31,6 +31,11 @@ pub fn document(
             .attr("autolimits", "true")
             .attr("inertiafromgeom", "false"),
     );
+    if !meshes.assets.is_empty() {
+        // Mesh inertia is never used (inertiafromgeom="false"), but MuJoCo
+        // still computes it; "shell" does not fail on thin, open meshes.
+        root.push(El::new("default").child(El::new("mesh").attr("inertia", "shell")));
+    }
     let asset = assets_el(robot, meshes);
     if asset.has_children() {
         root.push(asset);

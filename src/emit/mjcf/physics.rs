@@ -227,7 +227,8 @@ fn check_group(out: &mut Physics, robot: &Robot, group: &[Handle<Link>], fix: bo
         Diagnostic::warning(
             codes::MJCF_MASS_FIXED,
             format!(
-                "link `{name}` moves but has no mass or inertia; given mass {} kg and principal moments ≥ {:e} kg·m²",
+                "link `{name}` moves but has no {} (nor do the links fixed to it); given mass {} kg and principal moments ≥ {:e} kg·m²",
+                if mass <= MJ_MINVAL { "mass" } else { "rotational inertia" },
                 body.mass,
                 principal(&body.inertia).0[0]
             ),
