@@ -312,7 +312,10 @@ fn inertial_el(i: &BodyInertial) -> Option<El> {
     let mut el = El::new("inertial")
         .attr("pos", nums(&i.pos))
         .attr("mass", num(i.mass));
-    let off = [m[(0, 1)], m[(0, 2)], m[(1, 2)]];
+    // Rotating into the body frame leaves rounding noise (~1e-17 of the
+    // trace) in the off-diagonal terms; such terms are written as 0.
+    let noise = 1e-15 * m.trace().abs();
+    let off = [m[(0, 1)], m[(0, 2)], m[(1, 2)]].map(|x| if x.abs() <= noise { 0.0 } else { x });
     if off == [0.0; 3] {
         el.set("diaginertia", nums(&[m[(0, 0)], m[(1, 1)], m[(2, 2)]]));
     } else {
