@@ -126,11 +126,10 @@ fn massless_moving_body_is_refused_or_repaired() {
     assert!(text(&out.stderr).contains("U025"));
     let out = capstan(&["--fix-inertia"], &f);
     assert!(out.status.success(), "{}", text(&out.stderr));
+    let s = text(&out.stdout);
     assert!(
-        text(&out.stdout).contains(r#"mass="0.001" diaginertia="0.000001 0.000001 0.000001""#)
-            || text(&out.stdout).contains(r#"mass="0.001""#),
-        "{}",
-        text(&out.stdout)
+        s.contains(r#"mass="0.001" diaginertia="1e-6 1e-6 1e-6""#),
+        "{s}"
     );
 }
 
