@@ -20,7 +20,7 @@ const EXCEPTIONS: &[(&str, &str)] = &[(
     "an empty <robot> with no name and no links (check_urdf rejects it too)",
 )];
 
-/// Flags for the whole corpus: 26 files have inertias MuJoCo refuses,
+/// Flags for the whole corpus: 21 files have inertias or massless moving bodies MuJoCo refuses,
 /// romeo_laas_small.urdf names 20 .mesh files that do not exist.
 const FLAGS: &[&str] = &["--fix-inertia", "--skip-bad-meshes"];
 
