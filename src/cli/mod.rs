@@ -3,6 +3,7 @@
 
 mod analyze;
 mod graph;
+mod convert;
 mod lint;
 mod output;
 mod rule;
@@ -38,6 +39,8 @@ pub enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Write the mechanism graph of a robot with tendons as Graphviz DOT.
     Graph(graph::GraphArgs),
+    /// Convert a robot to another format (MJCF).
+    Convert(convert::ConvertArgs),
 }
 
 /// Options every command that reads robots takes.
@@ -109,6 +112,19 @@ impl ColorChoice {
             }
         }
     }
+
+    /// Whether to colour diagnostics written to stderr.
+    pub fn enabled_stderr(self) -> bool {
+        use std::io::IsTerminal;
+        match self {
+            ColorChoice::Always => true,
+            ColorChoice::Never => false,
+            ColorChoice::Auto => {
+                std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+                    && std::io::stderr().is_terminal()
+            }
+        }
+    }
 }
 
 /// Runs the command line and returns the exit status.
@@ -134,6 +150,7 @@ where
         Command::Rule(a) => rule::run(&a),
         Command::Analyze(a) => analyze::run(&a),
         Command::Graph(a) => graph::run(&a),
+        Command::Convert(a) => convert::run(&a),
     };
     match result {
         Ok(code) => code,
