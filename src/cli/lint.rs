@@ -1,109 +1,310 @@
-//! `capstan lint FILE…`: read each file, run every rule, print findings.
+//! `capstan lint [PATH…]`: find the robot files (a folder is walked
+//! honouring `.gitignore`; no path means the current folder), lint them in
+//! parallel, and print the findings in a stable order in one of the
+//! formats CI systems read.
 
 use super::output::{Failure, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
+use crate::config::{Config, RuleFilter, check_selector, find_config};
+use crate::diag::located::locate;
 use crate::diag::render::{HumanStyle, human, json_value};
-use crate::diag::{Diagnostic, Severity};
-use crate::session::Session;
+use crate::discover::{self, Kind};
+use crate::report::{self, FileReport};
+use crate::session::{Limits, Session};
+use crate::source::PackageResolver;
 use clap::{Args, ValueEnum};
-use std::path::PathBuf;
+use std::collections::BTreeMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum LintFormat {
     #[default]
     Human,
     Json,
+    Sarif,
+    Github,
+    Junit,
 }
 
 #[derive(Args, Debug)]
 pub struct LintArgs {
-    /// URDF files to check.
-    #[arg(required = true)]
-    pub files: Vec<PathBuf>,
+    /// Files or folders to check (default: the current folder).
+    pub paths: Vec<PathBuf>,
     #[arg(long, value_enum, default_value_t)]
     pub format: LintFormat,
     #[arg(long, value_enum, default_value_t)]
     pub color: ColorChoice,
+    /// Only these rules (codes, names or prefixes, comma separated); replaces the config's `select`.
+    #[arg(long, value_delimiter = ',')]
+    pub select: Vec<String>,
+    /// Also skip these rules (added to the config's `ignore`).
+    #[arg(long, value_delimiter = ',')]
+    pub ignore: Vec<String>,
+    /// Exit 0 even when errors are found (I/O and usage errors still exit 2).
+    #[arg(long)]
+    pub exit_zero: bool,
+    /// Use this configuration file instead of searching for capstan.toml.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Ignore every capstan.toml.
+    #[arg(long, conflicts_with = "config")]
+    pub no_config: bool,
     #[command(flatten)]
     pub input: InputArgs,
 }
 
-struct FileResult {
-    diags: Vec<Diagnostic>,
-    io_error: bool,
+/// One file to lint, with the settings that apply to it.
+struct Job {
+    path: PathBuf,
+    filter: RuleFilter,
+    resolver: Arc<PackageResolver>,
 }
 
 pub fn run(a: &LintArgs) -> Result<i32, Failure> {
-    let resolver = a.input.resolver().map_err(Failure::Usage)?;
-    let mut session = Session::new(resolver, a.input.limits());
-    let mut results = Vec::new();
-    for path in &a.files {
-        let loaded = session.load_file(path);
-        let diags = session.lint(&loaded);
-        results.push(FileResult {
-            diags,
-            io_error: loaded.io_error,
-        });
-    }
-    let errors = count(&results, Severity::Error);
-    let warnings = count(&results, Severity::Warning);
-    match a.format {
-        LintFormat::Human => print(&render_human(
-            &session,
-            &results,
-            a.color.enabled(),
-            errors,
-            warnings,
-        ))?,
-        LintFormat::Json => print(&render_json(
-            &session,
-            &results,
-            a.files.len(),
-            errors,
-            warnings,
-        ))?,
-    }
-    Ok(if results.iter().any(|r| r.io_error) {
+    let cli_filter = cli_filter(a)?;
+    let mut configs = Configs::new(a)?;
+    let jobs = plan(a, &mut configs, &cli_filter)?;
+    let color = a.color.enabled();
+    let reports = lint_all(jobs, a.input.limits(), color);
+    let summary = report::summarize(&reports);
+    let text = match a.format {
+        LintFormat::Human => human_report(&reports, summary),
+        LintFormat::Json => report::json(&reports),
+        LintFormat::Sarif => report::sarif(&reports),
+        LintFormat::Github => report::github(&reports),
+        LintFormat::Junit => report::junit(&reports),
+    };
+    print(&text)?;
+    Ok(if reports.iter().any(|r| r.io_error) {
         EXIT_ERROR
-    } else if errors > 0 {
+    } else if summary.errors > 0 && !a.exit_zero {
         EXIT_FINDINGS
     } else {
         EXIT_CLEAN
     })
 }
 
-fn count(results: &[FileResult], sev: Severity) -> usize {
-    results
-        .iter()
-        .flat_map(|r| &r.diags)
-        .filter(|d| d.severity == sev)
-        .count()
+fn cli_filter(a: &LintArgs) -> Result<RuleFilter, Failure> {
+    for s in a.select.iter().chain(&a.ignore) {
+        check_selector(s).map_err(Failure::Usage)?;
+    }
+    Ok(RuleFilter {
+        select: (!a.select.is_empty()).then(|| a.select.clone()),
+        ignore: a.ignore.clone(),
+    })
 }
 
-fn render_human(
-    s: &Session,
-    results: &[FileResult],
-    color: bool,
-    errors: usize,
-    warnings: usize,
-) -> String {
-    let style = HumanStyle { color };
-    let mut out = String::new();
-    for d in results.iter().flat_map(|r| &r.diags) {
-        out.push_str(&human(d, &s.sources, style));
-        out.push('\n');
+/// Configuration files and the resolvers built from them, loaded once.
+struct Configs<'a> {
+    args: &'a LintArgs,
+    /// Directory → nearest config (None: no config).
+    by_dir: BTreeMap<PathBuf, Option<Arc<(Config, Arc<PackageResolver>)>>>,
+    /// Config path → loaded config and its resolver.
+    loaded: BTreeMap<PathBuf, Arc<(Config, Arc<PackageResolver>)>>,
+    plain: Arc<PackageResolver>,
+}
+
+impl<'a> Configs<'a> {
+    fn new(args: &'a LintArgs) -> Result<Configs<'a>, Failure> {
+        let plain = Arc::new(args.input.resolver().map_err(Failure::Usage)?);
+        let mut c = Configs {
+            args,
+            by_dir: BTreeMap::new(),
+            loaded: BTreeMap::new(),
+            plain,
+        };
+        if let Some(p) = &args.config {
+            c.load(p)?;
+        }
+        Ok(c)
     }
-    let files = results.len();
-    if errors + warnings == 0 {
+
+    fn load(&mut self, path: &Path) -> Result<Arc<(Config, Arc<PackageResolver>)>, Failure> {
+        let key = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+        if let Some(c) = self.loaded.get(&key) {
+            return Ok(c.clone());
+        }
+        let cfg = Config::load(path).map_err(Failure::Usage)?;
+        let mut input = self.args.input.clone();
+        for (name, dir) in &cfg.packages {
+            input.packages.push(format!("{name}={}", dir.display()));
+        }
+        let resolver = Arc::new(input.resolver().map_err(Failure::Usage)?);
+        let entry = Arc::new((cfg, resolver));
+        self.loaded.insert(key, entry.clone());
+        Ok(entry)
+    }
+
+    /// The config that applies to a file.
+    fn for_file(
+        &mut self,
+        file: &Path,
+    ) -> Result<Option<Arc<(Config, Arc<PackageResolver>)>>, Failure> {
+        if self.args.no_config {
+            return Ok(None);
+        }
+        if let Some(p) = self.args.config.clone() {
+            return self.load(&p).map(Some);
+        }
+        let abs = std::path::absolute(file).unwrap_or_else(|_| file.to_path_buf());
+        let dir = abs.parent().map(Path::to_path_buf).unwrap_or_default();
+        if let Some(c) = self.by_dir.get(&dir) {
+            return Ok(c.clone());
+        }
+        let found = match find_config(&dir) {
+            Some(p) => Some(self.load(&p)?),
+            None => None,
+        };
+        self.by_dir.insert(dir, found.clone());
+        Ok(found)
+    }
+}
+
+/// The files to lint: explicit files as given, folders walked; xacro
+/// files reduced to the top-level robots (the rest is linted through them).
+fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec<Job>, Failure> {
+    let roots = if a.paths.is_empty() {
+        vec![PathBuf::from(".")]
+    } else {
+        a.paths.clone()
+    };
+    let mut files: Vec<(PathBuf, Kind, bool)> = Vec::new();
+    for root in &roots {
+        if root.is_dir() {
+            let mut found = Vec::new();
+            for (p, k) in discover::walk(root, &|_| false) {
+                let excluded = configs
+                    .for_file(&p)?
+                    .is_some_and(|c| c.0.excludes(&abs(&p)));
+                if !excluded {
+                    found.push((p, k, false));
+                }
+            }
+            files.extend(found);
+        } else {
+            let kind = discover::kind_of(root).unwrap_or(Kind::Urdf);
+            files.push((root.clone(), kind, true));
+        }
+    }
+    let walked_xacro: Vec<PathBuf> = files
+        .iter()
+        .filter(|(_, k, explicit)| *k == Kind::Xacro && !explicit)
+        .map(|(p, _, _)| p.clone())
+        .collect();
+    let split = discover::split_xacro(&walked_xacro, &configs.plain);
+    let mut jobs = Vec::new();
+    for (p, k, explicit) in files {
+        if k == Kind::Xacro && !explicit && !split.top_level.contains(&p) {
+            continue;
+        }
+        let cfg = configs.for_file(&p)?;
+        let (filter, resolver) = match &cfg {
+            Some(c) => (c.0.filter_for(&abs(&p)).then(cli), c.1.clone()),
+            None => (RuleFilter::default().then(cli), configs.plain.clone()),
+        };
+        jobs.push(Job {
+            path: p,
+            filter,
+            resolver,
+        });
+    }
+    jobs.sort_by(|x, y| x.path.cmp(&y.path));
+    jobs.dedup_by(|x, y| x.path == y.path);
+    Ok(jobs)
+}
+
+fn abs(p: &Path) -> PathBuf {
+    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
+}
+
+/// Lints every job on worker threads; results come back in job order.
+fn lint_all(jobs: Vec<Job>, limits: Limits, color: bool) -> Vec<FileReport> {
+    let n = jobs.len();
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<FileReport>>> = Mutex::new(vec![None; n]);
+    let progress = std::io::stderr().is_terminal() && n > 20;
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |p| p.get())
+        .min(n.max(1));
+    std::thread::scope(|s| {
+        for _ in 0..workers {
+            s.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(job) = jobs.get(i) else { break };
+                    let r = lint_one(job, limits, color);
+                    if let Ok(mut res) = results.lock() {
+                        if let Some(slot) = res.get_mut(i) {
+                            *slot = Some(r);
+                        }
+                    }
+                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+                    if progress {
+                        eprint!("\r\x1b[2K[{d}/{n}] {}", job.path.display());
+                    }
+                }
+            });
+        }
+    });
+    if progress {
+        eprint!("\r\x1b[2K");
+    }
+    results
+        .into_inner()
+        .unwrap_or_default()
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
+fn lint_one(job: &Job, limits: Limits, color: bool) -> FileReport {
+    let mut s = Session::with_shared(job.resolver.clone(), limits);
+    let loaded = s.load_file(&job.path);
+    let shown = job.path.display().to_string();
+    let diags: Vec<_> = s
+        .lint(&loaded)
+        .into_iter()
+        .filter(|d| job.filter.enabled(d.code))
+        .collect();
+    let style = HumanStyle { color };
+    let mut human_text = String::new();
+    for d in &diags {
+        human_text.push_str(&human(d, &s.sources, style));
+        human_text.push('\n');
+    }
+    FileReport {
+        path: shown.clone(),
+        diagnostics: diags
+            .iter()
+            .map(|d| locate(d, &s.sources, &shown))
+            .collect(),
+        human: human_text,
+        json: diags.iter().map(|d| json_value(d, &s.sources)).collect(),
+        io_error: loaded.io_error,
+    }
+}
+
+fn human_report(reports: &[FileReport], s: report::Summary) -> String {
+    let mut out: String = reports.iter().map(|r| r.human.as_str()).collect();
+    let files = s.files;
+    if files == 0 {
+        out.push_str("No URDF or xacro files found.\n");
+    } else if s.errors + s.warnings == 0 {
         out.push_str(&format!(
             "All checks passed ({files} file{}).\n",
             plural(files)
         ));
     } else {
         out.push_str(&format!(
-            "Found {errors} error{} and {warnings} warning{} in {files} file{}.\n",
-            plural(errors),
-            plural(warnings),
+            "Found {} error{} and {} warning{} in {files} file{}.\n",
+            s.errors,
+            plural(s.errors),
+            s.warnings,
+            plural(s.warnings),
             plural(files)
         ));
     }
@@ -112,26 +313,4 @@ fn render_human(
 
 fn plural(n: usize) -> &'static str {
     if n == 1 { "" } else { "s" }
-}
-
-fn render_json(
-    s: &Session,
-    results: &[FileResult],
-    files: usize,
-    errors: usize,
-    warnings: usize,
-) -> String {
-    let diags: Vec<serde_json::Value> = results
-        .iter()
-        .flat_map(|r| &r.diags)
-        .map(|d| json_value(d, &s.sources))
-        .collect();
-    let v = serde_json::json!({
-        "version": 1,
-        "diagnostics": diags,
-        "summary": { "files": files, "errors": errors, "warnings": warnings },
-    });
-    let mut text = serde_json::to_string_pretty(&v).unwrap_or_default();
-    text.push('\n');
-    text
 }

@@ -22,6 +22,9 @@ pub struct FileReport {
     pub diagnostics: Vec<Located>,
     /// The human rendering (snippets), made while the source was at hand.
     pub human: String,
+    /// Each diagnostic as its JSON object (docs/json-format.md), with
+    /// secondary labels and byte offsets.
+    pub json: Vec<serde_json::Value>,
     /// The file could not be read at all.
     pub io_error: bool,
 }
@@ -53,11 +56,7 @@ pub fn summarize(files: &[FileReport]) -> Summary {
 
 /// The JSON report (format version 1, see docs/json-format.md).
 pub fn json(files: &[FileReport]) -> String {
-    let diags: Vec<serde_json::Value> = files
-        .iter()
-        .flat_map(|f| &f.diagnostics)
-        .map(located_json)
-        .collect();
+    let diags: Vec<serde_json::Value> = files.iter().flat_map(|f| f.json.iter().cloned()).collect();
     let s = summarize(files);
     let v = serde_json::json!({
         "version": 1,
@@ -67,20 +66,4 @@ pub fn json(files: &[FileReport]) -> String {
     let mut text = serde_json::to_string_pretty(&v).unwrap_or_default();
     text.push('\n');
     text
-}
-
-fn located_json(d: &Located) -> serde_json::Value {
-    serde_json::json!({
-        "code": d.code,
-        "severity": d.severity.as_str(),
-        "message": d.message,
-        "location": {
-            "file": d.file,
-            "line": d.line,
-            "column": d.column,
-            "end_line": d.end_line,
-            "end_column": d.end_column,
-        },
-        "help": d.help,
-    })
 }
