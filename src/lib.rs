@@ -6,6 +6,7 @@
 //! [`coupling`]) check it, and writers emit other formats. Every stage
 //! reports [`diag::Diagnostic`]s and keeps going. See ARCHITECTURE.md.
 
+pub mod bench_gen;
 pub mod cli;
 pub mod coupling;
 pub mod diag;

@@ -10,7 +10,9 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("rules").join(name);
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("rules")
+        .join(name);
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
@@ -39,7 +41,11 @@ fn every_example_triggers_its_rule() {
         with_example += 1;
         let dir = scratch(r.code);
         let codes = codes_for(&example, &dir);
-        assert!(codes.contains(&r.code), "{} example gave {codes:?}:\n{example}", r.code);
+        assert!(
+            codes.contains(&r.code),
+            "{} example gave {codes:?}:\n{example}",
+            r.code
+        );
     }
     assert!(with_example >= 30);
 }

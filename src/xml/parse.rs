@@ -110,12 +110,9 @@ impl<'a> Builder<'a> {
                 Ok(ev) => ev,
                 Err(e) => {
                     let at = usize::try_from(reader.error_position()).unwrap_or(start);
-                    return Err(self.syntax(
-                        at.min(self.text.len()),
-                        1,
-                        format!("XML syntax error: {e}"),
-                    )
-                    .into());
+                    return Err(self
+                        .syntax(at.min(self.text.len()), 1, format!("XML syntax error: {e}"))
+                        .into());
                 }
             };
             let end = pos(&reader);
@@ -171,7 +168,8 @@ impl<'a> Builder<'a> {
                 ),
             )
             .at(self.span(at, at + 1))
-            .help("raise it with --max-xml-nodes if the file is genuine").into());
+            .help("raise it with --max-xml-nodes if the file is genuine")
+            .into());
         }
         Ok(())
     }
@@ -189,7 +187,8 @@ impl<'a> Builder<'a> {
             )
             .at(tag)
             .with_label("opened here")
-            .help("the file may be truncated").into());
+            .help("the file may be truncated")
+            .into());
         }
         if self.doc.root.is_none() {
             let at = self.text.len();
@@ -210,11 +209,13 @@ impl<'a> Builder<'a> {
             return Ok(());
         };
         let raw = self.text.get(s..e).unwrap_or("");
-        let value =
-            unescape(raw, false).map_err(|r| Box::new(self.syntax(s + r.offset, r.len, r.message)))?;
+        let value = unescape(raw, false)
+            .map_err(|r| Box::new(self.syntax(s + r.offset, r.len, r.message)))?;
         if self.stack.is_empty() && !value.trim().is_empty() {
             let lead = raw.len() - raw.trim_start().len();
-            return Err(self.syntax(s + lead, 1, "text outside the root element").into());
+            return Err(self
+                .syntax(s + lead, 1, "text outside the root element")
+                .into());
         }
         self.check_count(s)?;
         self.leaf(
@@ -283,7 +284,8 @@ impl<'a> Builder<'a> {
                 ),
             )
             .at(self.span(start, end))
-            .help("raise it with --max-xml-depth if the file is genuine").into());
+            .help("raise it with --max-xml-depth if the file is genuine")
+            .into());
         }
         let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
         let attrs = self.attributes(e, start, end)?;
@@ -351,7 +353,9 @@ impl<'a> Builder<'a> {
                 Ok(a) => a,
                 Err(err) => {
                     let at = attr_error_pos(&err).map_or(start, |p| start + p);
-                    return Err(self.syntax(at.min(end), 1, format!("bad attribute: {err}")).into());
+                    return Err(self
+                        .syntax(at.min(end), 1, format!("bad attribute: {err}"))
+                        .into());
                 }
             };
             let key = a.key.as_ref();
@@ -360,8 +364,8 @@ impl<'a> Builder<'a> {
             let raw_val: &[u8] = a.value.as_ref();
             let v0 = self.offset_of(raw_val).unwrap_or(k0);
             let raw = std::str::from_utf8(raw_val).unwrap_or("");
-            let value =
-                unescape(raw, true).map_err(|r| Box::new(self.syntax(v0 + r.offset, r.len, r.message)))?;
+            let value = unescape(raw, true)
+                .map_err(|r| Box::new(self.syntax(v0 + r.offset, r.len, r.message)))?;
             let quote = self
                 .text
                 .as_bytes()

@@ -34,11 +34,7 @@ pub fn write_node(doc: &Document, id: NodeId, out: &mut String) {
     }
 }
 
-fn raw_slice(
-    doc: &Document,
-    id: NodeId,
-    part: Option<crate::source::Span>,
-) -> Option<&str> {
+fn raw_slice(doc: &Document, id: NodeId, part: Option<crate::source::Span>) -> Option<&str> {
     let node = doc.node(id)?;
     let span = part?;
     (node.raw && span.file == doc.file)

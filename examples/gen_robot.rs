@@ -1,0 +1,51 @@
+//! Writes a large valid URDF to stdout, for benchmarks.
+//!
+//! ```sh
+//! cargo run --release --example gen_robot -- chain 20000 > chain.urdf
+//! cargo run --release --example gen_robot -- wide 20000 [BRANCHING=10] > wide.urdf
+//! cargo run --release --example gen_robot -- chain 20000 --mesh > chain_mesh.urdf
+//! ```
+//!
+//! `--mesh` makes each visual a `<mesh filename="meshes/link.stl"/>`
+//! relative to the URDF (create that file to keep the lint clean).
+//! See `capstan::bench_gen`.
+
+use capstan::bench_gen::{Options, urdf};
+use std::io::Write;
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mesh = args.iter().any(|a| a == "--mesh");
+    let pos: Vec<&str> = args
+        .iter()
+        .filter(|a| !a.starts_with("--"))
+        .map(String::as_str)
+        .collect();
+    let num = |i: usize, default: Option<usize>| -> Option<usize> {
+        pos.get(i).map_or(default, |s| s.parse().ok())
+    };
+    let opts = match (pos.first().copied(), num(1, None)) {
+        (Some("chain"), Some(n)) if pos.len() == 2 => Options::chain(n),
+        (Some("wide"), Some(n)) if pos.len() <= 3 => match num(2, Some(10)) {
+            Some(b) if b >= 1 => Options::wide(n, b),
+            _ => return usage(),
+        },
+        _ => return usage(),
+    };
+    let text = urdf(&Options { mesh, ..opts });
+    let mut out = std::io::stdout().lock();
+    if out
+        .write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .is_err()
+    {
+        return ExitCode::FAILURE;
+    }
+    ExitCode::SUCCESS
+}
+
+fn usage() -> ExitCode {
+    eprintln!("usage: gen_robot (chain N | wide N [BRANCHING]) [--mesh]");
+    ExitCode::from(2)
+}
