@@ -37,13 +37,21 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let resolver = a.input.resolver().map_err(Failure::Usage)?;
     let mut session = Session::new(resolver, a.input.limits());
     let mut results = Vec::new();
-    for path in &a.files {
+    for (i, path) in a.files.iter().enumerate() {
         let loaded = session.load_file(path);
         let diags = session.lint(&loaded);
         results.push(FileResult {
             diags,
             io_error: loaded.io_error,
         });
+        if i + 1 == a.files.len() {
+            // The process exits once the report is printed. Freeing the last
+            // file's XML tree and model is millions of small frees on a large
+            // file (a quarter of `capstan lint` on a 13 MB URDF, see
+            // BENCHMARKS.md), so leave that to the OS. Earlier files are
+            // dropped as usual, so memory stays bounded by one file.
+            std::mem::forget(loaded);
+        }
     }
     let errors = count(&results, Severity::Error);
     let warnings = count(&results, Severity::Warning);
