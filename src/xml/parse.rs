@@ -296,7 +296,7 @@ impl<'a> Builder<'a> {
             start,
             &name,
         );
-        let attrs = attrs
+        let mut attrs: Vec<Attr> = attrs
             .into_iter()
             .map(|mut a| {
                 if let Some((p, _)) = a.name.split_once(':') {
@@ -307,6 +307,10 @@ impl<'a> Builder<'a> {
                 a
             })
             .collect();
+        // A Vec grows to room for 4 attributes at its first push; most URDF
+        // elements have one or two, and the unused room (104 bytes each)
+        // was a fifth of the resident memory on large files.
+        attrs.shrink_to_fit();
         let el = Element {
             name,
             ns: el_ns,
