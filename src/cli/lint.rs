@@ -236,7 +236,7 @@ fn lint_all(jobs: Vec<Job>, limits: Limits, color: bool) -> Vec<FileReport> {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(job) = jobs.get(i) else { break };
-                    let r = lint_one(job, limits, color);
+                    let r = lint_one(job, limits, color, n == 1);
                     if let Ok(mut res) = results.lock() {
                         if let Some(slot) = res.get_mut(i) {
                             *slot = Some(r);
@@ -261,7 +261,7 @@ fn lint_all(jobs: Vec<Job>, limits: Limits, color: bool) -> Vec<FileReport> {
         .collect()
 }
 
-fn lint_one(job: &Job, limits: Limits, color: bool) -> FileReport {
+fn lint_one(job: &Job, limits: Limits, color: bool, last: bool) -> FileReport {
     let mut s = Session::with_shared(job.resolver.clone(), limits);
     let loaded = s.load_file(&job.path);
     let shown = job.path.display().to_string();
@@ -276,7 +276,7 @@ fn lint_one(job: &Job, limits: Limits, color: bool) -> FileReport {
         human_text.push_str(&human(d, &s.sources, style));
         human_text.push('\n');
     }
-    FileReport {
+    let report = FileReport {
         path: shown.clone(),
         diagnostics: diags
             .iter()
@@ -285,7 +285,16 @@ fn lint_one(job: &Job, limits: Limits, color: bool) -> FileReport {
         human: human_text,
         json: diags.iter().map(|d| json_value(d, &s.sources)).collect(),
         io_error: loaded.io_error,
+    };
+    if last {
+        // A one-file run exits once the report is printed: freeing a large
+        // file's tree and model is millions of small frees (a quarter of
+        // `capstan lint` on a 13 MB URDF, BENCHMARKS.md), so leave that to
+        // the OS. With several files every file is freed as usual.
+        std::mem::forget(loaded);
+        std::mem::forget(s);
     }
+    report
 }
 
 fn human_report(reports: &[FileReport], s: report::Summary) -> String {
