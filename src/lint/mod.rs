@@ -13,7 +13,7 @@ pub mod rules;
 pub mod suppress;
 
 pub use context::LintContext;
-pub use registry::{CheckUrdf, Rule, Status, all_rules, find_rule};
+pub use registry::{CheckUrdf, RENAMED, Rule, Status, all_rules, find_rule, rules_markdown};
 
 use crate::diag::Diagnostic;
 
