@@ -52,6 +52,9 @@ pub struct LintArgs {
     /// Ignore every capstan.toml.
     #[arg(long, conflicts_with = "config")]
     pub no_config: bool,
+    /// Worker threads (default: the number of cores). Output does not depend on it.
+    #[arg(long, short = 'j', value_name = "N")]
+    pub threads: Option<usize>,
     #[command(flatten)]
     pub input: InputArgs,
 }
@@ -68,7 +71,7 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let mut configs = Configs::new(a)?;
     let jobs = plan(a, &mut configs, &cli_filter)?;
     let color = a.color.enabled();
-    let reports = lint_all(jobs, a.input.limits(), color);
+    let reports = lint_all(jobs, a.input.limits(), color, a.threads);
     let summary = report::summarize(&reports);
     let text = match a.format {
         LintFormat::Human => human_report(&reports, summary),
@@ -221,15 +224,19 @@ fn abs(p: &Path) -> PathBuf {
 }
 
 /// Lints every job on worker threads; results come back in job order.
-fn lint_all(jobs: Vec<Job>, limits: Limits, color: bool) -> Vec<FileReport> {
+fn lint_all(
+    jobs: Vec<Job>,
+    limits: Limits,
+    color: bool,
+    threads: Option<usize>,
+) -> Vec<FileReport> {
     let n = jobs.len();
     let next = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<FileReport>>> = Mutex::new(vec![None; n]);
     let progress = std::io::stderr().is_terminal() && n > 20;
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |p| p.get())
-        .min(n.max(1));
+    let cores = std::thread::available_parallelism().map_or(1, |p| p.get());
+    let workers = threads.unwrap_or(cores).clamp(1, n.max(1));
     std::thread::scope(|s| {
         for _ in 0..workers {
             s.spawn(|| {
