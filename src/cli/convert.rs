@@ -45,6 +45,10 @@ pub struct ConvertArgs {
     /// Leave out geoms whose mesh is missing or unreadable instead of refusing.
     #[arg(long)]
     pub skip_bad_meshes: bool,
+    /// Add visual cylinders (group 1, no contact) for the tendon
+    /// extension's pulleys.
+    #[arg(long)]
+    pub pulley_geoms: bool,
     #[arg(long, value_enum, default_value_t)]
     pub color: ColorChoice,
     #[command(flatten)]
@@ -63,7 +67,8 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             eprintln!("{}", human(d, &s.sources, style));
         }
     };
-    let lint = session.lint(&loaded);
+    let tendon = session.tendon(&loaded);
+    let lint = session.lint_with(&loaded, tendon.as_ref());
     if loaded.io_error {
         report(&session, &lint);
         return Ok(EXIT_ERROR);
@@ -87,6 +92,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         fix_inertia: a.fix_inertia,
         skip_bad_meshes: a.skip_bad_meshes,
         mesh_dir: mesh_dir(a.mesh_dir.as_deref(), out),
+        pulley_geoms: a.pulley_geoms,
     };
     let v = match mjcf::validate(robot, &lint, &opts) {
         Ok(v) => v,
@@ -109,6 +115,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         resolver: &session.resolver,
         base_dir: base,
         fallback_name: &stem,
+        tendon: tendon.as_ref(),
     };
     let result = mjcf::emit(&v, &inputs, &opts);
     let m = match result {

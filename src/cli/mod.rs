@@ -2,8 +2,8 @@
 //! and exits with the status it returns.
 
 mod analyze;
-mod graph;
 mod convert;
+mod graph;
 mod lint;
 mod output;
 mod rule;

@@ -83,3 +83,5 @@ pub const MJCF_APPROXIMATED: &str = "M009";
 pub const MJCF_EMPTY_PACKAGE: &str = "M010";
 /// The output path is the input file.
 pub const MJCF_OUTPUT_IS_INPUT: &str = "M011";
+/// The tendon extension could not be analysed: no MJCF tendons written.
+pub const MJCF_TENDONS_SKIPPED: &str = "M012";

@@ -3,9 +3,10 @@
 
 use super::assets::Meshes;
 use super::names::NameSet;
+use super::parts::Parts;
 use super::physics::BodyInertial;
 use super::xml::{El, num, nums};
-use super::{Inputs, Options, Validated, actuator};
+use super::{Inputs, Options, Validated, actuator, tendons};
 use crate::diag::Diagnostic;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::lint::codes;
@@ -49,17 +50,35 @@ pub fn document(
         diags,
     };
     root.push(b.worldbody());
-    let eq = mimic_equalities(robot, b.diags);
+    let mut parts = Parts::default();
+    actuator::actuators(robot, &mut parts, b.diags);
+    if let Some(r) = inputs.tendon {
+        tendons::add(robot, r, &mut parts, b.diags);
+    }
+    push_section(&mut root, "tendon", parts.tendons);
+    let mut eq = mimic_equalities(robot, b.diags);
+    for e in parts.equalities {
+        eq.push(e);
+    }
     if eq.has_children() {
         root.push(eq);
     }
-    let act = actuator::actuators(robot, b.diags);
-    if act.has_children() {
-        root.push(act);
-    }
+    push_section(&mut root, "actuator", parts.actuators);
     let mut text = String::from("<!-- written by capstan convert --to mjcf -->\n");
     text.push_str(&root.render());
     text
+}
+
+/// Adds `<name>` with `children` unless there are none.
+fn push_section(root: &mut El, name: &'static str, children: Vec<El>) {
+    if children.is_empty() {
+        return;
+    }
+    let mut el = El::new(name);
+    for c in children {
+        el.push(c);
+    }
+    root.push(el);
 }
 
 fn assets_el(robot: &Robot, meshes: &Meshes) -> El {

@@ -12,7 +12,9 @@ mod assets;
 mod body;
 pub mod collada;
 mod names;
+mod parts;
 pub mod physics;
+mod tendons;
 mod tree;
 pub mod trimesh;
 mod validate;
@@ -41,6 +43,8 @@ pub struct Options {
     /// Where converted meshes (COLLADA, ASCII STL → OBJ) go; required when
     /// there are any.
     pub mesh_dir: Option<PathBuf>,
+    /// Add visual cylinders for the tendon extension's pulleys.
+    pub pulley_geoms: bool,
 }
 
 /// The writer's result.
@@ -61,6 +65,8 @@ pub struct Inputs<'a> {
     pub base_dir: Option<&'a Path>,
     /// Model name when the robot has none (the file stem).
     pub fallback_name: &'a str,
+    /// The tendon extension's analysis, when the robot has the extension.
+    pub tendon: Option<&'a crate::tendon::Report>,
 }
 
 /// Builds the MJCF text of a validated robot. Mesh problems that cannot be

@@ -1,0 +1,156 @@
+//! The tendon extension → MJCF fixed tendons, tendon and joint motors and
+//! tendon equalities (docs/mjcf.md, "Tendon extension").
+//!
+//! Signs and units: each actuated tendon t becomes `<fixed name=t>` with
+//! the coefficients of its row of A, so MuJoCo's tendon length is
+//! L = s = A θ (metres drawn out at the first end, positive when pulled).
+//! Its `<motor tendon=t gear=g>` has g = reduction / R_first, so the
+//! actuator length is the motor angle (rad, positive when pulling), the
+//! actuator force F the motor torque (N·m) and the tension f = g F:
+//! positive control pulls. Open tendons pull only (force and control
+//! range `[0, max_tension / g]`), endless ones both ways
+//! (`±max_torque / reduction`, the torque at the first pulley over the
+//! reduction). Drives become `<motor joint>`. Every row of C becomes a
+//! fixed tendon held at its length at `qpos0` (θ = 0) by a `<tendon>`
+//! equality with `polycoef="0 0 0 0 0"`.
+
+use super::parts::Parts;
+use super::xml::{El, nums};
+use crate::coupling::{Coupling, InputKind};
+use crate::diag::Diagnostic;
+use crate::graph::{Element, Mechanism, TendonKind, TendonSpec};
+use crate::lint::codes;
+use crate::model::Robot;
+use crate::tendon::Report;
+
+/// Adds the extension's tendons, actuators and constraints to `parts`.
+pub fn add(robot: &Robot, report: &Report, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {
+    let coupling = match &report.analysis.coupling {
+        Some(c) if !report.incomplete() => c,
+        _ => {
+            diags.push(Diagnostic::warning(
+                codes::MJCF_TENDONS_SKIPPED,
+                "the tendon extension has problems (see `capstan analyze`): no MJCF tendons or tendon actuators written",
+            ));
+            return;
+        }
+    };
+    let Some(columns) = column_joints(robot, report, coupling) else {
+        diags.push(Diagnostic::warning(
+            codes::MJCF_TENDONS_SKIPPED,
+            "the tendon extension names a joint the mechanism cannot map back to the robot: no MJCF tendons written",
+        ));
+        return;
+    };
+    let mech = &report.built.mech;
+    let mut tendon_row = 0;
+    for input in &coupling.inputs {
+        match (input.kind, mech.elements.get(input.element)) {
+            (InputKind::Drive, Some(Element::Drive { name, joint })) => {
+                if let Some(j) = mech_joint_name(robot, report, *joint) {
+                    let el = parts.motor(name, ("joint", j), 1.0);
+                    parts.actuators.push(el);
+                }
+            }
+            (_, Some(Element::Tendon(t))) => {
+                let row = row_coefs(&columns, coupling, tendon_row);
+                tendon_row += 1;
+                actuated(mech, t, &row, parts);
+            }
+            _ => {}
+        }
+    }
+    passive(&columns, coupling, parts);
+}
+
+/// MJCF joint name of every θ column (`None` if one has none).
+fn column_joints<'a>(robot: &'a Robot, report: &Report, c: &Coupling) -> Option<Vec<&'a str>> {
+    c.joints
+        .iter()
+        .map(|&j| mech_joint_name(robot, report, j))
+        .collect()
+}
+
+/// The robot joint name of mechanism joint `j`.
+fn mech_joint_name<'a>(robot: &'a Robot, report: &Report, j: usize) -> Option<&'a str> {
+    let h = report.built.chain.joints.get(j)?;
+    robot.joints.get(*h).map(|j| j.name.value.as_str())
+}
+
+/// Row `r` of A paired with the column joints.
+fn row_coefs<'a>(columns: &[&'a str], c: &Coupling, r: usize) -> Vec<(&'a str, f64)> {
+    if r >= c.a.nrows() {
+        return Vec::new();
+    }
+    let row = c.a.row(r);
+    columns
+        .iter()
+        .zip(row.iter())
+        .map(|(j, v)| (*j, *v))
+        .collect()
+}
+
+/// Motor gear of a tendon: reduction over the first pulley's radius.
+pub fn gear(mech: &Mechanism, t: &TendonSpec) -> Option<f64> {
+    let radius = mech.pulley(t.wraps.first()?.pulley)?.radius;
+    let reduction = t.actuator.as_ref().map_or(1.0, |a| a.reduction);
+    let g = reduction / radius;
+    g.is_finite().then_some(g)
+}
+
+/// The fixed tendon and motor of one actuated tendon.
+fn actuated(mech: &Mechanism, t: &TendonSpec, row: &[(&str, f64)], parts: &mut Parts) {
+    let Some(g) = gear(mech, t) else { return };
+    let tendon = parts.fixed(&t.name, row);
+    let act = t.actuator.as_ref();
+    let want = act
+        .map(|a| a.name.as_str())
+        .filter(|n| !n.is_empty())
+        .unwrap_or(&t.name);
+    let mut el = parts.motor(want, ("tendon", &tendon), g);
+    let reduction = act.map_or(1.0, |a| a.reduction);
+    let range = match t.kind {
+        TendonKind::Open => {
+            let hi = act
+                .and_then(|a| a.max_tension)
+                .map_or(f64::INFINITY, |f| f / g);
+            Some([0.0, hi])
+        }
+        TendonKind::Endless => act
+            .and_then(|a| a.max_torque)
+            .map(|m| [-m / reduction, m / reduction]),
+    };
+    if let Some(r) = range {
+        let text = range_text(r);
+        el.set("ctrlrange", text.clone());
+        el.set("forcerange", text);
+    }
+    parts.actuators.push(el);
+}
+
+/// A range as MJCF reads it (`inf` for an unbounded end).
+fn range_text(r: [f64; 2]) -> String {
+    if r[1].is_infinite() {
+        format!("{} inf", nums(&r[..1]))
+    } else {
+        nums(&r)
+    }
+}
+
+/// One fixed tendon and equality per row of C.
+fn passive(columns: &[&str], c: &Coupling, parts: &mut Parts) {
+    for (k, row) in c.constraints.row_iter().enumerate() {
+        let coefs: Vec<(&str, f64)> = columns
+            .iter()
+            .zip(row.iter())
+            .map(|(j, v)| (*j, *v))
+            .collect();
+        let name = parts.fixed(&format!("capstan_constraint_{}", k + 1), &coefs);
+        parts.equalities.push(
+            El::new("tendon")
+                .attr("name", format!("{name}_holds"))
+                .attr("tendon1", name)
+                .attr("polycoef", "0 0 0 0 0"),
+        );
+    }
+}

@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""What MuJoCo makes of capstan's fixed tendons and tendon actuators, many
+files in one process.
+
+Usage: python tools/peers/mjcf_tendon_check.py JOB.json > RESULT.json
+
+JOB: {"files": [{"name", "mjcf", "q": {joint: value}}]}
+For each file, compiled with ``MjModel.from_xml_path`` ("error" when it
+fails), at qpos0 and at the configuration ``q`` (named hinges/slides):
+  - ``ten_J``: every tendon's Jacobian row (``mj_fwdPosition``; 4.x keeps
+    it sparse: ``m.ten_J_rownnz/rowadr/colind`` + ``d.ten_J``), by joint
+    name; ``length0`` its ``m.tendon_length0``;
+  - ``actuators``: name, gear[0], ctrl and force ranges, the dense
+    moment row (``d.actuator_moment`` through ``d.moment_rownnz/rowadr/
+    colind``) and, with ctrl = 1 on that actuator alone (clamped by its
+    ctrlrange) after ``mj_forward``, ``d.actuator_force`` and
+    ``d.qfrc_actuator`` by joint name;
+  - ``equality``: when the model has tendon equalities, hold it under
+    gravity plus 0.05 N·m on every joint for 1 s of mj_step (contacts off)
+    and report the largest |L - L0| of the held tendons over the last
+    0.5 s, and how far the joints moved (the constraint must not freeze
+    them).
+Prints one JSON object {"mujoco": version, "files": [...]} on stdout.
+"""
+
+import json
+import sys
+
+import mujoco
+import numpy as np
+
+
+def name(m, kind, i):
+    return mujoco.mj_id2name(m, kind, i)
+
+
+def dof_names(m):
+    """Joint name of every dof (hinges and slides only have one)."""
+    return [name(m, mujoco.mjtObj.mjOBJ_JOINT, int(m.dof_jntid[i])) for i in range(m.nv)]
+
+
+def set_q(m, d, q):
+    for jn, value in q.items():
+        jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, jn)
+        if jid >= 0:
+            d.qpos[m.jnt_qposadr[jid]] = value
+
+
+def sparse_rows(nrow, rownnz, rowadr, colind, values, dofs):
+    out = []
+    for r in range(nrow):
+        row = {}
+        for k in range(int(rownnz[r])):
+            at = int(rowadr[r]) + k
+            row[dofs[int(colind[at])]] = float(values[at])
+        out.append(row)
+    return out
+
+
+def ten_j(m, d, dofs):
+    rows = sparse_rows(m.ntendon, m.ten_J_rownnz, m.ten_J_rowadr, m.ten_J_colind, d.ten_J, dofs)
+    return {
+        name(m, mujoco.mjtObj.mjOBJ_TENDON, t): {"J": rows[t], "length0": float(m.tendon_length0[t]),
+                                               "length": float(d.ten_length[t])}
+        for t in range(m.ntendon)
+    }
+
+
+def actuators(m, d, q, dofs):
+    out = []
+    for a in range(m.nu):
+        mujoco.mj_resetData(m, d)
+        set_q(m, d, q)
+        d.ctrl[:] = 0
+        lo, hi = m.actuator_ctrlrange[a] if m.actuator_ctrllimited[a] else (-np.inf, np.inf)
+        d.ctrl[a] = min(1.0, hi)
+        mujoco.mj_forward(m, d)
+        moment = sparse_rows(m.nu, d.moment_rownnz, d.moment_rowadr, d.moment_colind,
+                             d.actuator_moment, dofs)[a]
+        out.append({
+            "name": name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a),
+            "gear": float(m.actuator_gear[a][0]),
+            "ctrlrange": [float(x) for x in m.actuator_ctrlrange[a]] if m.actuator_ctrllimited[a] else None,
+            "forcerange": [float(x) for x in m.actuator_forcerange[a]] if m.actuator_forcelimited[a] else None,
+            "moment": moment,
+            "force": float(d.actuator_force[a]),
+            "qfrc": {dofs[i]: float(d.qfrc_actuator[i]) for i in range(m.nv) if d.qfrc_actuator[i] != 0},
+        })
+    return out
+
+
+def equality(m):
+    held = [int(m.eq_obj1id[i]) for i in range(m.neq) if int(m.eq_type[i]) == int(mujoco.mjtEq.mjEQ_TENDON)]
+    if not held:
+        return None
+    m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    m.opt.integrator = int(mujoco.mjtIntegrator.mjINT_IMPLICITFAST)
+    d = mujoco.MjData(m)
+    steps = int(round(1.0 / m.opt.timestep))
+    worst, moved = 0.0, 0.0
+    for s in range(steps):
+        d.qfrc_applied[:] = 0.05
+        mujoco.mj_step(m, d)
+        if not np.all(np.isfinite(d.qpos)):
+            return {"n": len(held), "residual": None, "unstable": True}
+        moved = max(moved, float(np.max(np.abs(d.qpos - m.qpos0))))
+        if s < steps // 2:
+            continue
+        for t in held:
+            worst = max(worst, abs(float(d.ten_length[t] - m.tendon_length0[t])))
+    return {"n": len(held), "residual": worst, "moved": moved, "unstable": False}
+
+
+def check(f):
+    out = {"name": f["name"], "ok": False, "error": None}
+    try:
+        m = mujoco.MjModel.from_xml_path(f["mjcf"])
+    except Exception as e:
+        out["error"] = " ".join(str(e).split())
+        return out
+    d = mujoco.MjData(m)
+    dofs = dof_names(m)
+    mujoco.mj_fwdPosition(m, d)
+    out.update(ok=True, ntendon=int(m.ntendon), nu=int(m.nu), neq=int(m.neq))
+    out["tendons0"] = ten_j(m, d, dofs)
+    set_q(m, d, f.get("q", {}))
+    mujoco.mj_fwdPosition(m, d)
+    out["tendons"] = ten_j(m, d, dofs)
+    out["actuators"] = actuators(m, d, f.get("q", {}), dofs)
+    out["equality"] = equality(m)
+    return out
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    with open(sys.argv[1], encoding="utf-8") as fh:
+        job = json.load(fh)
+    res = {"mujoco": mujoco.__version__, "files": [check(f) for f in job["files"]]}
+    json.dump(res, sys.stdout, sort_keys=True)
+    sys.stdout.write("\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
