@@ -224,7 +224,12 @@ fn tendons_and_transmissions_agree_with_mujoco() {
         let q: serde_json::Map<String, Value> = (1..=6)
             .map(|i| (format!("j{i}"), json!(0.1 * i as f64 - 0.25)))
             .collect();
-        jobs.push(json!({"name": name, "mjcf": out, "q": q}));
+        let pulleys = if name == "passive.urdf" {
+            json!({"pulley_pa": {"joint": "j2", "offset": 0.0}, "pulley_pb": {"joint": "j3", "offset": 0.01}})
+        } else {
+            json!({})
+        };
+        jobs.push(json!({"name": name, "mjcf": out, "q": q, "pulleys": pulleys}));
     }
     let job = dir.join("job.json");
     std::fs::write(
@@ -242,6 +247,17 @@ fn tendons_and_transmissions_agree_with_mujoco() {
     let files = res["files"].as_array().expect("files");
     for ((name, _, e), r) in cases.iter().zip(files) {
         judge(name, r, e);
+    }
+    let geoms = files[EXAMPLES.len()]["pulleys"]
+        .as_object()
+        .expect("pulleys");
+    assert_eq!(geoms.len(), 2);
+    for (g, v) in geoms {
+        let (p, a) = (v["pos"].as_f64(), v["axis"].as_f64());
+        assert!(
+            p.is_some_and(|p| p < TOL) && a.is_some_and(|a| a < TOL),
+            "{g}: {v}"
+        );
     }
     let eq = &files[EXAMPLES.len()]["equality"];
     assert_eq!(eq["n"], 1, "{eq}");

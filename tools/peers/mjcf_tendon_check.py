@@ -20,6 +20,9 @@ fails), at qpos0 and at the configuration ``q`` (named hinges/slides):
     and report the largest |L - L0| of the held tendons over the last
     0.5 s, and how far the joints moved (the constraint must not freeze
     them).
+  - ``pulleys``: for each {geom: {"joint", "offset"}} of the job, at ``q``
+    after ``mj_kinematics``, the distance of the geom's centre from the
+    joint anchor moved ``offset`` along the joint axis, and |z_geom × axis|.
 Prints one JSON object {"mujoco": version, "files": [...]} on stdout.
 """
 
@@ -111,6 +114,23 @@ def equality(m):
     return {"n": len(held), "residual": worst, "moved": moved, "unstable": False}
 
 
+def pulleys(m, d, want):
+    mujoco.mj_kinematics(m, d)
+    out = {}
+    for g, w in want.items():
+        gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, g)
+        jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, w["joint"])
+        if gid < 0 or jid < 0:
+            out[g] = None
+            continue
+        axis = d.xaxis[jid]
+        z = d.geom_xmat[gid].reshape(3, 3)[:, 2]
+        centre = d.xanchor[jid] + w["offset"] * axis
+        out[g] = {"pos": float(np.linalg.norm(d.geom_xpos[gid] - centre)),
+                  "axis": float(np.linalg.norm(np.cross(z, axis)))}
+    return out
+
+
 def check(f):
     out = {"name": f["name"], "ok": False, "error": None}
     try:
@@ -127,6 +147,9 @@ def check(f):
     mujoco.mj_fwdPosition(m, d)
     out["tendons"] = ten_j(m, d, dofs)
     out["actuators"] = actuators(m, d, f.get("q", {}), dofs)
+    mujoco.mj_resetData(m, d)
+    set_q(m, d, f.get("q", {}))
+    out["pulleys"] = pulleys(m, d, f.get("pulleys", {}))
     out["equality"] = equality(m)
     return out
 

@@ -6,7 +6,7 @@ use super::names::NameSet;
 use super::parts::Parts;
 use super::physics::BodyInertial;
 use super::xml::{El, num, nums};
-use super::{Inputs, Options, Validated, actuator, tendons};
+use super::{Inputs, Options, Validated, actuator, pulleys, tendons};
 use crate::diag::Diagnostic;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::lint::codes;
@@ -42,10 +42,15 @@ pub fn document(
         root.push(asset);
     }
     let mut joints = NameSet::with(robot.joints.values().map(|j| j.name.value.as_str()));
+    let pulley_geoms = match inputs.tendon.filter(|_| opts.pulley_geoms) {
+        Some(r) => pulleys::geoms(robot, r, |l| v.tree.is_world(robot, l)),
+        None => Vec::new(),
+    };
     let mut b = Bodies {
         v,
         meshes,
         opts,
+        pulley_geoms,
         joints: &mut joints,
         diags,
     };
@@ -113,6 +118,8 @@ struct Bodies<'a, 'v> {
     meshes: &'a Meshes,
     opts: &'a Options,
     joints: &'a mut NameSet,
+    /// `--pulley-geoms` cylinders per link index.
+    pulley_geoms: Vec<Vec<El>>,
     diags: &'a mut Vec<Diagnostic>,
 }
 
@@ -196,6 +203,11 @@ impl Bodies<'_, '_> {
         }
         if let Some(link) = robot.links.get(l) {
             self.geoms(&mut el, link);
+        }
+        if let Some(extra) = self.pulley_geoms.get_mut(l.index()) {
+            for g in extra.drain(..) {
+                el.push(g);
+            }
         }
         el
     }

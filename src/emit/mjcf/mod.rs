@@ -14,6 +14,7 @@ pub mod collada;
 mod names;
 mod parts;
 pub mod physics;
+mod pulleys;
 mod tendons;
 mod tree;
 pub mod trimesh;
