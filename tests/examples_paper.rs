@@ -364,6 +364,9 @@ fn examples_lint_clean_and_analyze_exits_0() {
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
+        // Only the robots with the tendon extension (examples/ also holds
+        // plain URDFs such as two_link_arm.urdf).
+        .filter(|p| std::fs::read_to_string(p).is_ok_and(|t| t.contains("urn:capstan:tendon:1")))
         .collect();
     files.sort();
     assert!(files.len() >= 4);
