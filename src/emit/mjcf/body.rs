@@ -3,9 +3,10 @@
 
 use super::assets::Meshes;
 use super::names::NameSet;
+use super::parts::Parts;
 use super::physics::BodyInertial;
 use super::xml::{El, num, nums};
-use super::{Inputs, Options, Validated, actuator};
+use super::{Inputs, Options, Validated, actuator, pulleys, tendons};
 use crate::diag::Diagnostic;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::lint::codes;
@@ -41,25 +42,48 @@ pub fn document(
         root.push(asset);
     }
     let mut joints = NameSet::with(robot.joints.values().map(|j| j.name.value.as_str()));
+    let pulley_geoms = match inputs.tendon.filter(|_| opts.pulley_geoms) {
+        Some(r) => pulleys::geoms(robot, r, |l| v.tree.is_world(robot, l)),
+        None => Vec::new(),
+    };
     let mut b = Bodies {
         v,
         meshes,
         opts,
+        pulley_geoms,
         joints: &mut joints,
         diags,
     };
     root.push(b.worldbody());
-    let eq = mimic_equalities(robot, b.diags);
+    let mut parts = Parts::default();
+    actuator::actuators(robot, &mut parts, b.diags);
+    if let Some(r) = inputs.tendon {
+        tendons::add(robot, r, &mut parts, b.diags);
+    }
+    push_section(&mut root, "tendon", parts.tendons);
+    let mut eq = mimic_equalities(robot, b.diags);
+    for e in parts.equalities {
+        eq.push(e);
+    }
     if eq.has_children() {
         root.push(eq);
     }
-    let act = actuator::actuators(robot, b.diags);
-    if act.has_children() {
-        root.push(act);
-    }
+    push_section(&mut root, "actuator", parts.actuators);
     let mut text = String::from("<!-- written by capstan convert --to mjcf -->\n");
     text.push_str(&root.render());
     text
+}
+
+/// Adds `<name>` with `children` unless there are none.
+fn push_section(root: &mut El, name: &'static str, children: Vec<El>) {
+    if children.is_empty() {
+        return;
+    }
+    let mut el = El::new(name);
+    for c in children {
+        el.push(c);
+    }
+    root.push(el);
 }
 
 fn assets_el(robot: &Robot, meshes: &Meshes) -> El {
@@ -94,6 +118,8 @@ struct Bodies<'a, 'v> {
     meshes: &'a Meshes,
     opts: &'a Options,
     joints: &'a mut NameSet,
+    /// `--pulley-geoms` cylinders per link index.
+    pulley_geoms: Vec<Vec<El>>,
     diags: &'a mut Vec<Diagnostic>,
 }
 
@@ -177,6 +203,11 @@ impl Bodies<'_, '_> {
         }
         if let Some(link) = robot.links.get(l) {
             self.geoms(&mut el, link);
+        }
+        if let Some(extra) = self.pulley_geoms.get_mut(l.index()) {
+            for g in extra.drain(..) {
+                el.push(g);
+            }
         }
         el
     }
