@@ -125,6 +125,23 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_FINDINGS);
         }
     };
+    // Findings the writer tolerated (a missing robot name, duplicate
+    // materials, …) are still problems of the file: show them, as warnings,
+    // unless --fix-inertia repaired them (its own warnings say so).
+    let tolerated: Vec<Diagnostic> = lint
+        .iter()
+        .filter(|d| !(a.fix_inertia && matches!(d.code, "U024" | "U025")))
+        .cloned()
+        .map(|mut d| {
+            if d.is_error() {
+                d.severity = crate::diag::Severity::Warning;
+                d.notes
+                    .push("convert wrote the model anyway (see docs/mjcf.md)".into());
+            }
+            d
+        })
+        .collect();
+    report(&session, &tolerated);
     report(&session, &m.diags);
     if let Err(e) = write_all(&m.generated, out, &m.text) {
         eprintln!("capstan: error: {e}");
