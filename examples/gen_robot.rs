@@ -4,6 +4,7 @@
 //! cargo run --release --example gen_robot -- chain 20000 > chain.urdf
 //! cargo run --release --example gen_robot -- wide 20000 [BRANCHING=10] > wide.urdf
 //! cargo run --release --example gen_robot -- chain 20000 --mesh > chain_mesh.urdf
+//! cargo run --release --example gen_robot -- tendon-chain 1000 > tendons.urdf  (n joints, n+1 open tendons)
 //! ```
 //!
 //! `--mesh` makes each visual a `<mesh filename="meshes/link.stl"/>`
@@ -25,6 +26,15 @@ fn main() -> ExitCode {
     let num = |i: usize, default: Option<usize>| -> Option<usize> {
         pos.get(i).map_or(default, |s| s.parse().ok())
     };
+    if let (Some("tendon-chain"), Some(n)) = (pos.first().copied(), num(1, None)) {
+        let m = capstan::coupling::bench::chain(n);
+        let text = capstan::bench_gen::mechanism_urdf(&m, &format!("tendon_chain_{n}"));
+        let mut out = std::io::stdout().lock();
+        return match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(_) => ExitCode::FAILURE,
+        };
+    }
     let opts = match (pos.first().copied(), num(1, None)) {
         (Some("chain"), Some(n)) if pos.len() == 2 => Options::chain(n),
         (Some("wide"), Some(n)) if pos.len() <= 3 => match num(2, Some(10)) {
@@ -46,6 +56,6 @@ fn main() -> ExitCode {
 }
 
 fn usage() -> ExitCode {
-    eprintln!("usage: gen_robot (chain N | wide N [BRANCHING]) [--mesh]");
+    eprintln!("usage: gen_robot (chain N | wide N [BRANCHING] | tendon-chain N) [--mesh]");
     ExitCode::from(2)
 }

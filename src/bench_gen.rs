@@ -178,3 +178,83 @@ mod tests {
         assert!((620 * n..700 * n).contains(&bytes), "{bytes}");
     }
 }
+
+/// A mechanism as a URDF with the tendon extension: every link a small
+/// cylinder with a valid inertia, every joint revolute about z (parents
+/// and children as the mechanism says, 0.1 m apart), pulleys, tendons and
+/// drives in the mechanism's order. Used to benchmark `capstan analyze` on
+/// [`crate::coupling::bench::chain`] and to write test mechanisms as files.
+pub fn mechanism_urdf(m: &crate::graph::Mechanism, name: &str) -> String {
+    use crate::graph::{Element, TendonKind};
+    use std::fmt::Write;
+    let mut s = String::with_capacity(128 * (m.links.len() + m.pulleys.len()));
+    let _ = writeln!(
+        s,
+        "<robot name=\"{name}\" xmlns:capstan=\"urn:capstan:tendon:1\">"
+    );
+    for l in &m.links {
+        let _ = writeln!(
+            s,
+            "  <link name=\"{l}\"><inertial><mass value=\"0.1\"/><inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial></link>"
+        );
+    }
+    for j in &m.joints {
+        let (Some(p), Some(c)) = (m.links.get(j.parent), m.links.get(j.child)) else {
+            continue;
+        };
+        let kind = if j.revolute { "revolute" } else { "prismatic" };
+        let _ = writeln!(
+            s,
+            "  <joint name=\"{}\" type=\"{kind}\"><origin xyz=\"0 0 0.1\"/><parent link=\"{p}\"/><child link=\"{c}\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint>",
+            j.name
+        );
+    }
+    for p in &m.pulleys {
+        let Some(j) = m.joints.get(p.joint) else {
+            continue;
+        };
+        let fixed = p
+            .fixed_to
+            .and_then(|l| m.links.get(l))
+            .map(|l| format!(" fixed_to=\"{l}\""))
+            .unwrap_or_default();
+        let _ = writeln!(
+            s,
+            "  <capstan:pulley name=\"{}\" joint=\"{}\" radius=\"{}\"{fixed}/>",
+            p.name, j.name, p.radius
+        );
+    }
+    for e in &m.elements {
+        match e {
+            Element::Tendon(t) => {
+                let kind = match t.kind {
+                    TendonKind::Open => "open",
+                    TendonKind::Endless => "endless",
+                };
+                let _ = write!(s, "  <capstan:tendon name=\"{}\" type=\"{kind}\">", t.name);
+                for w in &t.wraps {
+                    let Some(p) = m.pulleys.get(w.pulley) else {
+                        continue;
+                    };
+                    let sense = if w.sense < 0 { "-" } else { "+" };
+                    let _ = write!(s, "<capstan:wrap pulley=\"{}\" sense=\"{sense}\"/>", p.name);
+                }
+                if let Some(a) = &t.actuator {
+                    let _ = write!(
+                        s,
+                        "<capstan:actuator name=\"{}\" reduction=\"{}\"/>",
+                        a.name, a.reduction
+                    );
+                }
+                s.push_str("</capstan:tendon>\n");
+            }
+            Element::Drive { name, joint } => {
+                if let Some(j) = m.joints.get(*joint) {
+                    let _ = writeln!(s, "  <capstan:drive joint=\"{}\" name=\"{name}\"/>", j.name);
+                }
+            }
+        }
+    }
+    s.push_str("</robot>\n");
+    s
+}

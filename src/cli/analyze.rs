@@ -1,7 +1,7 @@
 //! `capstan analyze FILE`: the tendon analysis (coupling matrices, graph,
 //! equivalent chain, verdicts) as text, JSON or YAML.
 
-use super::output::{Failure, print};
+use super::output::{Failure, print, print_json};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::emit::analysis::{Input, TensionRequest, to_json};
 use crate::session::{Loaded, Session};
@@ -141,19 +141,19 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         sources: &an.session.sources,
         request: req.as_ref(),
     });
-    let text = match a.format {
-        AnalyzeFormat::Json => {
-            let mut t = serde_json::to_string_pretty(&v).unwrap_or_default();
-            t.push('\n');
-            t
-        }
-        AnalyzeFormat::Yaml => crate::emit::yaml::to_yaml(&v),
-        AnalyzeFormat::Text => crate::emit::text::to_text(&v),
-    };
-    print(&text)?;
-    Ok(if diags.iter().any(|d| d.is_error()) {
+    match a.format {
+        AnalyzeFormat::Json => print_json(&v)?,
+        AnalyzeFormat::Yaml => print(&crate::emit::yaml::to_yaml(&v))?,
+        AnalyzeFormat::Text => print(&crate::emit::text::to_text(&v))?,
+    }
+    let status = if diags.iter().any(|d| d.is_error()) {
         EXIT_FINDINGS
     } else {
         EXIT_CLEAN
-    })
+    };
+    // The process ends here: freeing a large report (millions of small
+    // allocations) costs more than building it; leave it to the OS.
+    std::mem::forget(v);
+    std::mem::forget(an);
+    Ok(status)
 }

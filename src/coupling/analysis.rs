@@ -109,6 +109,23 @@ pub fn analyze(m: &Mechanism) -> Analysis {
     }
 }
 
+/// Removes the last-bit noise that products of radius ratios leave
+/// (0.006000000000000001 for R3 = 0.006): a value within 4 ulps of a short
+/// decimal (at most 10 significant digits) becomes that decimal. Entries of
+/// A are signed sums of the radii the file states, so this recovers them
+/// exactly; values that are not near a short decimal are left alone.
+pub fn tidy(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let r: f64 = format!("{x:.9e}").parse().unwrap_or(x);
+    if (r - x).abs() <= 4.0 * f64::EPSILON * x.abs() {
+        r
+    } else {
+        x
+    }
+}
+
 fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Coupling {
     let el = eliminate(m, g);
     let flagged = |t: usize| {
@@ -132,7 +149,7 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Cou
     }
     let nt = el.theta.len();
     let dense = |row: &[(usize, f64)], k: f64| {
-        DVector::from_vec(super::sparse::to_dense(row, nt)).transpose() / k
+        (DVector::from_vec(super::sparse::to_dense(row, nt)).transpose() / k).map(tidy)
     };
     let rows_m: Vec<_> = el.inputs.iter().map(|i| dense(&i.row, 1.0)).collect();
     let rows_rot: Vec<_> = el.inputs.iter().map(|i| dense(&i.row, i.scale)).collect();
