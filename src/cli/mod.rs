@@ -1,6 +1,7 @@
 //! The command line: one file per subcommand. `main.rs` only calls [`run`]
 //! and exits with the status it returns.
 
+mod expand;
 mod lint;
 mod output;
 mod rule;
@@ -30,6 +31,8 @@ pub struct Cli {
 pub enum Command {
     /// Check URDF files: structure, physics, meshes, transmissions.
     Lint(lint::LintArgs),
+    /// Expand a xacro file into URDF, like the reference `xacro` command.
+    Expand(expand::ExpandArgs),
     /// Print the documentation of a rule (or list all rules).
     Rule(rule::RuleArgs),
 }
@@ -49,6 +52,26 @@ pub struct InputArgs {
     /// Most XML nodes accepted in one file.
     #[arg(long, value_name = "N", default_value_t = Limits::default().xml.max_nodes)]
     pub max_xml_nodes: usize,
+    /// A xacro substitution arg for xacro input (repeatable): --arg NAME:=VALUE.
+    #[arg(long = "arg", value_name = "NAME:=VALUE")]
+    pub xacro_args: Vec<String>,
+    /// Deepest xacro macro call nesting.
+    #[arg(long, value_name = "N", default_value_t = crate::xacro::expand::ExpandOptions::default().max_macro_depth)]
+    pub max_macro_depth: usize,
+    /// Deepest xacro include nesting.
+    #[arg(long, value_name = "N", default_value_t = crate::xacro::expand::ExpandOptions::default().max_include_depth)]
+    pub max_include_depth: usize,
+    /// Most nodes a xacro expansion may create.
+    #[arg(long, value_name = "N", default_value_t = crate::xacro::expand::ExpandOptions::default().max_nodes)]
+    pub max_expand_nodes: usize,
+}
+
+/// `NAME:=VALUE` → (NAME, VALUE).
+pub fn parse_mapping(m: &str) -> Result<(String, String), String> {
+    m.split_once(":=")
+        .filter(|(n, _)| !n.is_empty())
+        .map(|(n, v)| (n.to_string(), v.to_string()))
+        .ok_or_else(|| format!("expected NAME:=VALUE, got `{m}`"))
 }
 
 impl InputArgs {
@@ -71,6 +94,21 @@ impl InputArgs {
         Ok(r)
     }
 
+    /// Expansion options for xacro input (`--arg` and the limits).
+    pub fn expand_options(&self) -> Result<crate::xacro::expand::ExpandOptions, String> {
+        let mut o = crate::xacro::expand::ExpandOptions {
+            max_macro_depth: self.max_macro_depth,
+            max_include_depth: self.max_include_depth,
+            max_nodes: self.max_expand_nodes,
+            parse: self.limits().xml,
+            ..Default::default()
+        };
+        for a in &self.xacro_args {
+            o.args.push(parse_mapping(a)?);
+        }
+        Ok(o)
+    }
+
     pub fn limits(&self) -> Limits {
         Limits {
             max_file_size: self.max_file_size,
@@ -91,6 +129,19 @@ pub enum ColorChoice {
 }
 
 impl ColorChoice {
+    /// Whether to colour diagnostics on stderr.
+    pub fn enabled_stderr(self) -> bool {
+        use std::io::IsTerminal;
+        match self {
+            ColorChoice::Always => true,
+            ColorChoice::Never => false,
+            ColorChoice::Auto => {
+                std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+                    && std::io::stderr().is_terminal()
+            }
+        }
+    }
+
     /// Whether to colour output on stdout (`auto`: a terminal and no `NO_COLOR`).
     pub fn enabled(self) -> bool {
         use std::io::IsTerminal;
@@ -126,6 +177,7 @@ where
     let result = match cli.command {
         Command::Lint(a) => lint::run(&a),
         Command::Rule(a) => rule::run(&a),
+        Command::Expand(a) => expand::run(&a),
     };
     match result {
         Ok(code) => code,

@@ -38,3 +38,16 @@ pub const TRANSMISSION_UNKNOWN_JOINT: &str = "U030";
 
 /// A file could not be read (not a rule: I/O errors exit with status 2).
 pub const IO_ERROR: &str = "E001";
+
+/// xacro expansion failed (the reference xacro rejects the input too).
+pub const XACRO_ERROR: &str = "XA001";
+/// A warning the reference xacro also prints (unknown attributes, …).
+pub const XACRO_WARNING: &str = "XA002";
+/// An `xacro:arg` that nothing reads.
+pub const XACRO_UNUSED_ARG: &str = "XA003";
+/// A property in a macro hides an outer one of the same name.
+pub const XACRO_SHADOWED: &str = "XA004";
+/// The expansion produced a robot without links or joints.
+pub const XACRO_EMPTY: &str = "XA005";
+/// A message from `xacro.message()` / `xacro.warning()` / `xacro.error()`.
+pub const XACRO_MESSAGE: &str = "XA006";

@@ -59,6 +59,19 @@ pub struct PackageResolver {
     scans: Mutex<HashMap<(PathBuf, usize), Packages>>,
 }
 
+impl Clone for PackageResolver {
+    /// A copy with the same search paths (and the scans done so far).
+    fn clone(&self) -> Self {
+        let scans = self.scans.lock().map(|g| g.clone()).unwrap_or_default();
+        PackageResolver {
+            explicit: self.explicit.clone(),
+            ros_package_path: self.ros_package_path.clone(),
+            ament_prefix_path: self.ament_prefix_path.clone(),
+            scans: Mutex::new(scans),
+        }
+    }
+}
+
 impl PackageResolver {
     pub fn new() -> PackageResolver {
         PackageResolver::default()

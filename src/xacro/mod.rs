@@ -5,3 +5,4 @@
 //! typing of property values, Python `str()` formatting and `load_yaml`.
 
 pub mod eval;
+pub mod expand;

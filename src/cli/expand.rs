@@ -1,0 +1,96 @@
+//! `capstan expand FILE.xacro [-o OUT] [NAME:=VALUE …]`: expand xacro like
+//! the reference `xacro` command and write the URDF.
+
+use super::output::{Failure, print};
+use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, InputArgs, parse_mapping};
+use crate::diag::render::{HumanStyle, human};
+use crate::source::SourceMap;
+use crate::xacro::expand::{ExpandOptions, expand_file};
+use clap::Args;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(Args, Debug)]
+pub struct ExpandArgs {
+    /// The xacro file.
+    pub file: PathBuf,
+    /// `NAME:=VALUE` substitution args, as for the reference `xacro`.
+    #[arg(value_name = "NAME:=VALUE")]
+    pub mappings: Vec<String>,
+    /// Write to this file (atomically) instead of stdout.
+    #[arg(short, long, value_name = "OUT")]
+    pub output: Option<PathBuf>,
+    /// Print the files read (includes, YAML) instead of the document.
+    #[arg(long)]
+    pub deps: bool,
+    #[arg(long, value_enum, default_value_t)]
+    pub color: ColorChoice,
+    #[command(flatten)]
+    pub input: InputArgs,
+}
+
+pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
+    let resolver = a.input.resolver().map_err(Failure::Usage)?;
+    let mut opts: ExpandOptions = a.input.expand_options().map_err(Failure::Usage)?;
+    for m in &a.mappings {
+        opts.args.push(parse_mapping(m).map_err(Failure::Usage)?);
+    }
+    if let Some(out) = &a.output {
+        if same_file(out, &a.file) {
+            return Err(Failure::Usage(format!(
+                "refusing to overwrite the input file {}",
+                a.file.display()
+            )));
+        }
+    }
+    let mut sources = SourceMap::new();
+    let x = expand_file(&a.file, &mut sources, &resolver, &opts);
+    let style = HumanStyle {
+        color: a.color.enabled_stderr(),
+    };
+    let mut err = String::new();
+    for d in &x.diags {
+        err.push_str(&human(d, &sources, style));
+        err.push('\n');
+    }
+    let _ = std::io::stderr().write_all(err.as_bytes());
+    let Some(text) = x.text else {
+        return Ok(EXIT_ERROR);
+    };
+    if a.deps {
+        let deps: Vec<String> = x.deps.iter().map(|p| p.display().to_string()).collect();
+        print(&format!("{}\n", deps.join(" ")))?;
+        return Ok(EXIT_CLEAN);
+    }
+    match &a.output {
+        None => print(&text)?,
+        Some(out) => write_atomic(out, &text).map_err(Failure::Usage)?,
+    }
+    Ok(EXIT_CLEAN)
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// Write to a temporary file in the target folder, then rename.
+fn write_atomic(out: &Path, text: &str) -> Result<(), String> {
+    let dir = out
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".into());
+    let tmp = dir.join(format!(".{name}.capstan-{}.tmp", std::process::id()));
+    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, out).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        format!("cannot write {}: {e}", out.display())
+    })
+}

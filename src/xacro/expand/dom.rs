@@ -1,0 +1,348 @@
+//! A small mutable DOM that mirrors the parts of `xml.dom.minidom` the
+//! reference xacro relies on: ordered children with parent links,
+//! ordered attributes, in-place replacement, deep cloning.
+//!
+//! Every node keeps the span of the source node it came from and the id
+//! of the macro call chain that produced it ([`ChainId`]).
+
+use crate::source::Span;
+use crate::xml::{Document, NodeId, NodeKind};
+
+/// Index of a node in a [`Dom`].
+pub type Id = usize;
+
+/// Index into the expander's table of macro call chains (0 = top level).
+pub type ChainId = u32;
+
+/// One attribute, in document order.
+#[derive(Debug, Clone)]
+pub struct DAttr {
+    pub name: String,
+    pub value: String,
+    pub span: Span,
+}
+
+/// What a node is.
+#[derive(Debug, Clone)]
+pub enum DKind {
+    Element { name: String, attrs: Vec<DAttr> },
+    Text(String),
+    Comment(String),
+    Pi(String),
+}
+
+/// One node.
+#[derive(Debug, Clone)]
+pub struct DNode {
+    pub kind: DKind,
+    pub parent: Option<Id>,
+    pub children: Vec<Id>,
+    pub span: Span,
+    pub chain: ChainId,
+}
+
+/// The arena.
+#[derive(Debug, Default)]
+pub struct Dom {
+    nodes: Vec<DNode>,
+}
+
+impl Dom {
+    /// Number of nodes ever allocated.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether no node was allocated.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// A node (panics never: out-of-range ids give `None`).
+    pub fn get(&self, id: Id) -> Option<&DNode> {
+        self.nodes.get(id)
+    }
+
+    /// Allocate a detached node.
+    pub fn alloc(&mut self, kind: DKind, span: Span, chain: ChainId) -> Id {
+        self.nodes.push(DNode {
+            kind,
+            parent: None,
+            children: Vec::new(),
+            span,
+            chain,
+        });
+        self.nodes.len() - 1
+    }
+
+    /// The element name, if `id` is an element.
+    pub fn tag(&self, id: Id) -> Option<&str> {
+        match &self.nodes.get(id)?.kind {
+            DKind::Element { name, .. } => Some(name),
+            _ => None,
+        }
+    }
+
+    /// Whether `id` is an element.
+    pub fn is_element(&self, id: Id) -> bool {
+        self.tag(id).is_some()
+    }
+
+    /// The children of `id` (empty for unknown ids).
+    pub fn children(&self, id: Id) -> &[Id] {
+        self.nodes.get(id).map_or(&[], |n| n.children.as_slice())
+    }
+
+    /// The parent of `id`.
+    pub fn parent(&self, id: Id) -> Option<Id> {
+        self.nodes.get(id)?.parent
+    }
+
+    /// The attributes of an element (empty otherwise).
+    pub fn attrs(&self, id: Id) -> &[DAttr] {
+        match self.nodes.get(id).map(|n| &n.kind) {
+            Some(DKind::Element { attrs, .. }) => attrs,
+            _ => &[],
+        }
+    }
+
+    /// Attribute value by name.
+    pub fn attr(&self, id: Id, name: &str) -> Option<&str> {
+        self.attrs(id)
+            .iter()
+            .find(|a| a.name == name)
+            .map(|a| a.value.as_str())
+    }
+
+    /// Attribute span by name (falls back to the node span).
+    pub fn attr_span(&self, id: Id, name: &str) -> Span {
+        self.attrs(id)
+            .iter()
+            .find(|a| a.name == name)
+            .map_or_else(|| self.span(id), |a| a.span)
+    }
+
+    /// The node's span.
+    pub fn span(&self, id: Id) -> Span {
+        self.nodes.get(id).map(|n| n.span).unwrap_or_default()
+    }
+
+    /// The node's call chain.
+    pub fn chain(&self, id: Id) -> ChainId {
+        self.nodes.get(id).map_or(0, |n| n.chain)
+    }
+
+    /// Mutable kind.
+    pub fn kind_mut(&mut self, id: Id) -> Option<&mut DKind> {
+        self.nodes.get_mut(id).map(|n| &mut n.kind)
+    }
+
+    /// The node's kind.
+    pub fn kind(&self, id: Id) -> Option<&DKind> {
+        self.nodes.get(id).map(|n| &n.kind)
+    }
+
+    /// Set (or add at the end) an attribute, like `setAttribute`.
+    pub fn set_attr(&mut self, id: Id, name: &str, value: String, span: Span) {
+        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
+            if let Some(a) = attrs.iter_mut().find(|a| a.name == name) {
+                a.value = value;
+            } else {
+                attrs.push(DAttr {
+                    name: name.to_string(),
+                    value,
+                    span,
+                });
+            }
+        }
+    }
+
+    /// Remove an attribute, like `removeAttribute`.
+    pub fn remove_attr(&mut self, id: Id, name: &str) {
+        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
+            attrs.retain(|a| a.name != name);
+        }
+    }
+
+    /// Rename an element.
+    pub fn rename(&mut self, id: Id, new: String) {
+        if let Some(DKind::Element { name, .. }) = self.kind_mut(id) {
+            *name = new;
+        }
+    }
+
+    /// Position of `child` among its parent's children.
+    pub fn index_in_parent(&self, child: Id) -> Option<(Id, usize)> {
+        let p = self.parent(child)?;
+        let i = self.children(p).iter().position(|&c| c == child)?;
+        Some((p, i))
+    }
+
+    /// The sibling before `id`.
+    pub fn prev_sibling(&self, id: Id) -> Option<Id> {
+        let (p, i) = self.index_in_parent(id)?;
+        i.checked_sub(1)
+            .and_then(|j| self.children(p).get(j).copied())
+    }
+
+    /// The sibling after `id`.
+    pub fn next_sibling(&self, id: Id) -> Option<Id> {
+        let (p, i) = self.index_in_parent(id)?;
+        self.children(p).get(i + 1).copied()
+    }
+
+    /// Detach `id` from its parent (`removeChild`).
+    pub fn detach(&mut self, id: Id) {
+        if let Some((p, i)) = self.index_in_parent(id) {
+            if let Some(n) = self.nodes.get_mut(p) {
+                n.children.remove(i);
+            }
+        }
+        if let Some(n) = self.nodes.get_mut(id) {
+            n.parent = None;
+        }
+    }
+
+    /// Append a detached node as the last child.
+    pub fn append(&mut self, parent: Id, child: Id) {
+        self.detach(child);
+        if let Some(n) = self.nodes.get_mut(parent) {
+            n.children.push(child);
+        }
+        if let Some(n) = self.nodes.get_mut(child) {
+            n.parent = Some(parent);
+        }
+    }
+
+    /// Append, merging adjacent text (minidom coalesces character data
+    /// and CDATA sections into one text node).
+    fn append_merging_text(&mut self, parent: Id, child: Id) {
+        let last = self.children(parent).last().copied();
+        if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child).cloned()) {
+            if let Some(DKind::Text(prev)) = self.kind_mut(l) {
+                prev.push_str(&t);
+                return;
+            }
+        }
+        self.append(parent, child);
+    }
+
+    /// Insert `new` before `reference` (`insertBefore`); `new` is moved.
+    pub fn insert_before(&mut self, new: Id, reference: Id) {
+        self.detach(new);
+        let Some((p, i)) = self.index_in_parent(reference) else {
+            return;
+        };
+        if let Some(n) = self.nodes.get_mut(p) {
+            n.children.insert(i, new);
+        }
+        if let Some(n) = self.nodes.get_mut(new) {
+            n.parent = Some(p);
+        }
+    }
+
+    /// xacro's `replace_node(node, by, content_only)`.
+    pub fn replace_node(&mut self, node: Id, by: &[Id], content_only: bool) {
+        for &b in by {
+            if content_only {
+                let kids: Vec<Id> = self.children(b).to_vec();
+                for c in kids {
+                    self.insert_before(c, node);
+                }
+            } else {
+                self.insert_before(b, node);
+            }
+        }
+        self.detach(node);
+    }
+
+    /// Deep clone of a subtree; clones get `chain` when it is `Some`.
+    pub fn clone_deep(&mut self, id: Id, chain: Option<ChainId>) -> Id {
+        let Some(src) = self.nodes.get(id) else {
+            return id;
+        };
+        let kind = src.kind.clone();
+        let span = src.span;
+        let ch = chain.unwrap_or(src.chain);
+        let kids = src.children.clone();
+        let new = self.alloc(kind, span, ch);
+        for k in kids {
+            let c = self.clone_deep(k, chain);
+            self.append(new, c);
+        }
+        new
+    }
+
+    /// First element child.
+    pub fn first_child_element(&self, id: Id) -> Option<Id> {
+        self.children(id)
+            .iter()
+            .copied()
+            .find(|&c| self.is_element(c))
+    }
+
+    /// Next element sibling.
+    pub fn next_sibling_element(&self, id: Id) -> Option<Id> {
+        let (p, i) = self.index_in_parent(id)?;
+        self.children(p)
+            .get(i + 1..)?
+            .iter()
+            .copied()
+            .find(|&c| self.is_element(c))
+    }
+
+    /// Import a parsed [`Document`]: returns the ids of the top-level nodes
+    /// (declaration and doctype are dropped, as minidom does on output;
+    /// whitespace outside the root is dropped) and the root element.
+    pub fn import(&mut self, doc: &Document, chain: ChainId) -> (Vec<Id>, Option<Id>) {
+        let mut top = Vec::new();
+        let mut root = None;
+        for &t in &doc.top {
+            if let Some(id) = self.import_node(doc, t, chain, true) {
+                if Some(t) == doc.root {
+                    root = Some(id);
+                }
+                top.push(id);
+            }
+        }
+        (top, root)
+    }
+
+    fn import_node(
+        &mut self,
+        doc: &Document,
+        nid: NodeId,
+        chain: ChainId,
+        top: bool,
+    ) -> Option<Id> {
+        let n = doc.node(nid)?;
+        let kind = match &n.kind {
+            NodeKind::Element(e) => DKind::Element {
+                name: e.name.clone(),
+                attrs: e
+                    .attrs
+                    .iter()
+                    .map(|a| DAttr {
+                        name: a.name.clone(),
+                        value: a.value.clone(),
+                        span: a.span,
+                    })
+                    .collect(),
+            },
+            NodeKind::Text { value, .. } if top && value.trim().is_empty() => return None,
+            NodeKind::Text { value, .. } => DKind::Text(value.clone()),
+            NodeKind::Comment(c) => DKind::Comment(c.clone()),
+            NodeKind::Pi(p) => DKind::Pi(p.clone()),
+            NodeKind::Decl(_) | NodeKind::DocType(_) => return None,
+        };
+        let id = self.alloc(kind, n.span, chain);
+        if let NodeKind::Element(e) = &n.kind {
+            for &c in &e.children {
+                if let Some(cid) = self.import_node(doc, c, chain, false) {
+                    self.append_merging_text(id, cid);
+                }
+            }
+        }
+        Some(id)
+    }
+}

@@ -1,0 +1,231 @@
+//! `<xacro:include>` (`process_include`, `get_include_files`) and
+//! namespace lifting (`import_xml_namespaces`).
+
+use super::dom::{DAttr, Id};
+use super::error::{XError, XResult};
+use super::table::{Entry, TableRef, eval_in, new_table, set_item};
+use super::{Expander, MEntry, MTableRef, codes, new_mtable};
+use crate::xacro::eval::{Value, get_boolean_value, py_str};
+use std::path::{Path, PathBuf};
+
+impl Expander<'_> {
+    pub(super) fn process_include(
+        &mut self,
+        elt: Id,
+        macros: &MTableRef,
+        symbols: &TableRef,
+    ) -> XResult<()> {
+        let [spec] = self.check_attrs(elt, ["filename"], ["ns", "optional"])?;
+        let ns = self.dom.attr(elt, "ns").map(str::to_string);
+        let optional = self.dom.attr(elt, "optional").map(str::to_string);
+        let (ns_macros, ns_symbols) = match ns.filter(|s| !s.is_empty()) {
+            Some(ns) => {
+                let name = py_str(&self.eval_attr(elt, "ns", &ns, symbols)?);
+                let m = new_mtable(None);
+                self.ns_macro_tables.push(m.clone());
+                macros
+                    .borrow_mut()
+                    .map
+                    .insert(name.clone(), MEntry::Ns(m.clone()));
+                let s = new_table(Some(symbols.clone()), true);
+                set_item(symbols, &name, Entry::Ns(s.clone()), true, &self.sh);
+                (m, s)
+            }
+            None => (macros.clone(), symbols.clone()),
+        };
+        let optional = match &optional {
+            Some(o) => get_boolean_value(&Value::str(o), o)
+                .map_err(|e| self.eval_error(e, self.dom.attr_span(elt, "optional")))?,
+            None => false,
+        };
+        if self.dom.first_child_element(elt).is_some() {
+            self.warn_at(
+                codes::XACRO_WARNING,
+                elt,
+                "Child elements of a <xacro:include> tag are ignored",
+            );
+        }
+        let mut included = Vec::new();
+        for file in self.include_files(elt, &spec, symbols)? {
+            if self.sh.filestack.borrow().len() > self.opts.max_include_depth {
+                return Err(self.limit(
+                    elt,
+                    format!(
+                        "includes nested deeper than {} (recursive include?)",
+                        self.opts.max_include_depth
+                    ),
+                ));
+            }
+            let root = match self.load_include(elt, &file)? {
+                Some(r) => r,
+                None if optional => continue,
+                None => {
+                    return Err(self.err(
+                        elt,
+                        format!("No such file or directory: {}", file.display()),
+                    ));
+                }
+            };
+            self.sh.filestack.borrow_mut().push(file.clone());
+            let r = self.eval_all(root, &ns_macros, &ns_symbols);
+            self.sh.filestack.borrow_mut().pop();
+            r?;
+            included.push(root);
+            if let Some(p) = self.dom.parent(elt) {
+                let attrs = self.dom.attrs(root).to_vec();
+                self.import_xml_namespaces(p, &attrs);
+            }
+        }
+        self.remove_previous_comments(elt);
+        self.dom.replace_node(elt, &included, true);
+        Ok(())
+    }
+
+    fn include_files(&self, elt: Id, spec: &str, symbols: &TableRef) -> XResult<Vec<PathBuf>> {
+        let v = eval_in(spec, symbols, &self.sh)
+            .map_err(|e| self.eval_error(e, self.dom.attr_span(elt, "filename")))?;
+        let path = self.sh.abs_filename_spec(&py_str(&v));
+        let s = path.to_string_lossy();
+        if s.contains(['*', '[', '?']) {
+            let mut found = glob(&path);
+            found.sort();
+            if found.is_empty() {
+                self.sh.warn(format!(
+                    "Include tag's filename spec \"{s}\" matched no files."
+                ));
+            }
+            return Ok(found);
+        }
+        Ok(vec![path])
+    }
+
+    /// Read and parse an included file; `Ok(None)` if it does not exist.
+    fn load_include(&mut self, elt: Id, file: &Path) -> XResult<Option<Id>> {
+        let text = match std::fs::read_to_string(file) {
+            Ok(t) => t,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(e) => {
+                return Err(self.err(elt, format!("{}: {e}", file.display())));
+            }
+        };
+        self.sh.deps.borrow_mut().push(file.to_path_buf());
+        let chain = self.dom.chain(elt);
+        match self.parse_file(file, text, chain) {
+            Ok(root) => Ok(Some(root)),
+            Err(mut e) => {
+                e.notes.push(format!(
+                    "included from {}",
+                    self.describe_span(self.dom.span(elt))
+                ));
+                Err(e)
+            }
+        }
+    }
+
+    /// `import_xml_namespaces(parent, attributes)`.
+    pub(super) fn import_xml_namespaces(&mut self, parent: Id, attrs: &[DAttr]) {
+        for a in attrs {
+            if !a.name.starts_with("xmlns:") {
+                continue;
+            }
+            match self.dom.attr(parent, &a.name) {
+                Some(old) if old != a.value => {
+                    let msg = format!(
+                        "inconsistent namespace redefinitions for {}:\n old: {old}\n new: {}",
+                        a.name, a.value
+                    );
+                    self.warn_at(codes::XACRO_WARNING, parent, msg);
+                }
+                _ => self.dom.set_attr(parent, &a.name, a.value.clone(), a.span),
+            }
+        }
+    }
+}
+
+/// Python `glob.glob` for `*`, `?` and `[…]` (hidden files need an explicit dot).
+pub fn glob(pattern: &Path) -> Vec<PathBuf> {
+    let mut bases = vec![PathBuf::new()];
+    for comp in pattern.components() {
+        let c = comp.as_os_str().to_string_lossy().into_owned();
+        let magic = c.contains(['*', '?', '[']);
+        let mut next = Vec::new();
+        for b in &bases {
+            if !magic {
+                next.push(b.join(&c));
+                continue;
+            }
+            let dir = if b.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                b.as_path()
+            };
+            let Ok(rd) = std::fs::read_dir(dir) else {
+                continue;
+            };
+            for e in rd.flatten() {
+                let n = e.file_name().to_string_lossy().into_owned();
+                if n.starts_with('.') && !c.starts_with('.') {
+                    continue;
+                }
+                if fnmatch(
+                    &n.chars().collect::<Vec<_>>(),
+                    &c.chars().collect::<Vec<_>>(),
+                ) {
+                    next.push(b.join(&n));
+                }
+            }
+        }
+        bases = next;
+    }
+    bases.into_iter().filter(|p| p.exists()).collect()
+}
+
+/// Shell-style matching of one path component.
+fn fnmatch(name: &[char], pat: &[char]) -> bool {
+    match pat.first() {
+        None => name.is_empty(),
+        Some('*') => (0..=name.len())
+            .any(|i| fnmatch(name.get(i..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]))),
+        Some('?') => {
+            !name.is_empty() && fnmatch(name.get(1..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]))
+        }
+        Some('[') => {
+            let Some(close) = pat.iter().skip(2).position(|&c| c == ']').map(|p| p + 2) else {
+                return name.first() == Some(&'[')
+                    && fnmatch(name.get(1..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]));
+            };
+            let Some(&ch) = name.first() else {
+                return false;
+            };
+            let set = pat.get(1..close).unwrap_or(&[]);
+            let (neg, set) = match set.first() {
+                Some('!') => (true, set.get(1..).unwrap_or(&[])),
+                _ => (false, set),
+            };
+            let mut hit = false;
+            let mut i = 0;
+            while let Some(&a) = set.get(i) {
+                if set.get(i + 1) == Some(&'-') && set.get(i + 2).is_some() {
+                    let b = set.get(i + 2).copied().unwrap_or(a);
+                    hit |= a <= ch && ch <= b;
+                    i += 3;
+                } else {
+                    hit |= a == ch;
+                    i += 1;
+                }
+            }
+            hit != neg
+                && fnmatch(
+                    name.get(1..).unwrap_or(&[]),
+                    pat.get(close + 1..).unwrap_or(&[]),
+                )
+        }
+        Some(&c) => {
+            name.first() == Some(&c)
+                && fnmatch(name.get(1..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]))
+        }
+    }
+}
+
+#[allow(dead_code)]
+fn _types(_: XError) {}

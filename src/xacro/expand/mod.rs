@@ -1,0 +1,502 @@
+//! The xacro expander: a port of the reference xacro 2.1.1's in-order
+//! single pass (`eval_all`) onto a span-carrying DOM.
+//!
+//! Entry point: [`expand_file`]. The result keeps, for every output node,
+//! the span of the xacro source node that produced it and the chain of
+//! macro calls that led there ([`Expansion::call_chain`]).
+
+mod dom;
+mod error;
+mod include;
+mod macros;
+mod output;
+mod params;
+mod process;
+mod props;
+mod table;
+pub mod write;
+
+pub use error::XError;
+pub use params::parse_macro_arg;
+pub use props::is_valid_name;
+
+use crate::diag::Diagnostic;
+use crate::lint::codes;
+use crate::source::{PackageResolver, SourceMap, Span};
+use crate::xacro::eval::{Limits as EvalLimits, MessageLevel};
+use crate::xml::{Document, ParseOptions};
+use dom::{ChainId, DKind, Dom, Id};
+use error::XResult;
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use table::{Shared, TableRef};
+
+/// Options of one expansion.
+#[derive(Debug, Clone)]
+pub struct ExpandOptions {
+    /// `NAME:=VALUE` mappings (names starting with a single `_` are ignored, as in xacro).
+    pub args: Vec<(String, String)>,
+    /// Deepest element/expansion nesting.
+    pub max_depth: usize,
+    /// Deepest macro call nesting (recursion).
+    pub max_macro_depth: usize,
+    /// Deepest include nesting.
+    pub max_include_depth: usize,
+    /// Most DOM nodes created (output size).
+    pub max_nodes: usize,
+    /// Expression limits.
+    pub eval: EvalLimits,
+    /// XML parse limits for every file read.
+    pub parse: ParseOptions,
+    /// `--root-dir`: `$(cwd)`.
+    pub root_dir: PathBuf,
+    /// The file name shown in the banner (the path as given by default).
+    pub banner_name: Option<String>,
+}
+
+impl Default for ExpandOptions {
+    fn default() -> Self {
+        ExpandOptions {
+            args: Vec::new(),
+            max_depth: 2000,
+            max_macro_depth: 500,
+            max_include_depth: 100,
+            max_nodes: 5_000_000,
+            eval: EvalLimits::default(),
+            parse: ParseOptions::default(),
+            root_dir: PathBuf::from("."),
+            banner_name: None,
+        }
+    }
+}
+
+/// One macro call in a chain.
+#[derive(Debug, Clone)]
+pub struct Chain {
+    /// The enclosing chain (0 = top level).
+    pub parent: ChainId,
+    pub macro_name: String,
+    /// Where the macro was defined.
+    pub def_span: Span,
+    /// Where it was called.
+    pub call_span: Span,
+}
+
+/// The result of [`expand_file`].
+#[derive(Debug)]
+pub struct Expansion {
+    /// The expanded document (spans point into the xacro sources).
+    pub doc: Option<Document>,
+    /// The output text as the reference writes it (banner + pretty XML).
+    pub text: Option<String>,
+    /// Errors and warnings.
+    pub diags: Vec<Diagnostic>,
+    /// Macro call chains; index 0 is the top level.
+    pub chains: Vec<Chain>,
+    /// For each node of `doc` (by index), its chain.
+    pub node_chain: Vec<ChainId>,
+    /// Files read (includes and YAML).
+    pub deps: Vec<PathBuf>,
+}
+
+impl Expansion {
+    /// The call sites (innermost first) that produced node `id` of `doc`.
+    pub fn call_chain(&self, id: crate::xml::NodeId) -> Vec<&Chain> {
+        let mut out = Vec::new();
+        let mut c = self.node_chain.get(id.0 as usize).copied().unwrap_or(0);
+        while c != 0 {
+            let Some(ch) = self.chains.get(c as usize) else {
+                break;
+            };
+            out.push(ch);
+            c = ch.parent;
+        }
+        out
+    }
+}
+
+/// A macro definition.
+pub(crate) struct Macro {
+    name: String,
+    body: Id,
+    params: Vec<String>,
+    defaults: HashMap<String, (Option<String>, Option<String>)>,
+    def_span: Span,
+}
+
+pub(crate) enum MEntry {
+    Macro(Rc<Macro>),
+    Ns(MTableRef),
+}
+
+impl Clone for MEntry {
+    fn clone(&self) -> Self {
+        match self {
+            MEntry::Macro(m) => MEntry::Macro(m.clone()),
+            MEntry::Ns(t) => MEntry::Ns(t.clone()),
+        }
+    }
+}
+
+/// A macro table (macros are scoped like properties).
+#[derive(Default)]
+pub(crate) struct MTable {
+    map: HashMap<String, MEntry>,
+    parent: Option<MTableRef>,
+}
+
+pub(crate) type MTableRef = Rc<RefCell<MTable>>;
+
+fn new_mtable(parent: Option<MTableRef>) -> MTableRef {
+    Rc::new(RefCell::new(MTable {
+        map: HashMap::new(),
+        parent,
+    }))
+}
+
+fn mget(t: &MTableRef, name: &str) -> Option<MEntry> {
+    let mut cur = t.clone();
+    loop {
+        if let Some(e) = cur.borrow().map.get(name) {
+            return Some(e.clone());
+        }
+        let p = cur.borrow().parent.clone()?;
+        cur = p;
+    }
+}
+
+/// The expander state.
+pub(crate) struct Expander<'a> {
+    dom: Dom,
+    sh: Rc<Shared>,
+    sources: &'a mut SourceMap,
+    opts: ExpandOptions,
+    macrostack: Vec<(Rc<Macro>, Span)>,
+    chains: Vec<Chain>,
+    depth: usize,
+    singleton: Option<Id>,
+    diags: Vec<Diagnostic>,
+    declared_args: Vec<(String, Span)>,
+    ns_macro_tables: Vec<MTableRef>,
+}
+
+/// Expand the xacro file at `path`.
+pub fn expand_file(
+    path: &Path,
+    sources: &mut SourceMap,
+    resolver: &PackageResolver,
+    opts: &ExpandOptions,
+) -> Expansion {
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) => {
+            return Expansion {
+                doc: None,
+                text: None,
+                diags: vec![
+                    Diagnostic::error(codes::IO_ERROR, format!("{}: {e}", path.display()))
+                        .in_file(path.display().to_string()),
+                ],
+                chains: Vec::new(),
+                node_chain: Vec::new(),
+                deps: Vec::new(),
+            };
+        }
+    };
+    expand_text(path, text, sources, resolver, opts)
+}
+
+/// Expand xacro `text` that was read from `path`.
+pub fn expand_text(
+    path: &Path,
+    text: String,
+    sources: &mut SourceMap,
+    resolver: &PackageResolver,
+    opts: &ExpandOptions,
+) -> Expansion {
+    let args = opts
+        .args
+        .iter()
+        .filter(|(k, _)| !(k.starts_with('_') && !k.starts_with("__")))
+        .cloned()
+        .collect();
+    let sh = Rc::new(Shared {
+        args: RefCell::new(args),
+        used_args: RefCell::default(),
+        filestack: RefCell::new(vec![path.to_path_buf()]),
+        deps: RefCell::default(),
+        messages: RefCell::default(),
+        resolver: resolver.clone(),
+        limits: opts.eval,
+        root_dir: opts.root_dir.clone(),
+    });
+    let mut x = Expander {
+        dom: Dom::default(),
+        sh: sh.clone(),
+        sources,
+        opts: opts.clone(),
+        macrostack: Vec::new(),
+        chains: vec![Chain {
+            parent: 0,
+            macro_name: String::new(),
+            def_span: Span::default(),
+            call_span: Span::default(),
+        }],
+        depth: 0,
+        singleton: None,
+        diags: Vec::new(),
+        declared_args: Vec::new(),
+        ns_macro_tables: Vec::new(),
+    };
+    let result = x.run(path, text);
+    x.flush_messages(None);
+    let deps = sh.deps.borrow().clone();
+    match result {
+        Ok(top) => {
+            x.post_checks(&top);
+            let banner = opts
+                .banner_name
+                .clone()
+                .unwrap_or_else(|| path.display().to_string());
+            let text = write::to_pretty(&x.dom, &top, &banner);
+            let (doc, node_chain) = output::to_document(&x.dom, &top, x.sources, path);
+            Expansion {
+                doc: Some(doc),
+                text: Some(text),
+                diags: x.diags,
+                chains: x.chains,
+                node_chain,
+                deps,
+            }
+        }
+        Err(e) => {
+            let mut d = Diagnostic::error(e.code, e.message.clone()).at_opt(e.span);
+            if e.span.is_none() {
+                d = d.in_file(path.display().to_string());
+            }
+            for n in &e.notes {
+                d = d.note(n.clone());
+            }
+            if let Some(h) = &e.help {
+                d = d.help(h.clone());
+            }
+            x.diags.push(d);
+            Expansion {
+                doc: None,
+                text: None,
+                diags: x.diags,
+                chains: x.chains,
+                node_chain: Vec::new(),
+                deps,
+            }
+        }
+    }
+}
+
+impl Expander<'_> {
+    fn run(&mut self, path: &Path, text: String) -> XResult<Vec<Id>> {
+        let (top, root) = self.parse_top(path, text)?;
+        let symbols: TableRef = table::new_table(None, false);
+        let macros = new_mtable(None);
+        if let Some(tns) = self
+            .dom
+            .attr(root, "xacro:targetNamespace")
+            .map(str::to_string)
+        {
+            if !tns.is_empty() {
+                let span = self.dom.attr_span(root, "xacro:targetNamespace");
+                self.dom.remove_attr(root, "xacro:targetNamespace");
+                self.dom.set_attr(root, "xmlns", tns, span);
+            }
+        }
+        self.eval_all(root, &macros, &symbols)?;
+        Ok(top)
+    }
+
+    /// Parse the top-level file: all top-level nodes and the root.
+    fn parse_top(&mut self, path: &Path, text: String) -> XResult<(Vec<Id>, Id)> {
+        let (doc, id) = self.parse_doc(path, text)?;
+        let (top, root) = self.dom.import(&doc, 0);
+        let root = root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))?;
+        let _ = id;
+        Ok((top, root))
+    }
+
+    /// Parse an included file and return its root element.
+    fn parse_file(&mut self, path: &Path, text: String, chain: ChainId) -> XResult<Id> {
+        let (doc, _) = self.parse_doc(path, text)?;
+        let (_, root) = self.dom.import(&doc, chain);
+        root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))
+    }
+
+    fn parse_doc(
+        &mut self,
+        path: &Path,
+        text: String,
+    ) -> XResult<(Document, crate::source::FileId)> {
+        let text: std::sync::Arc<str> = std::sync::Arc::from(text);
+        let id = self.sources.add(
+            path.display().to_string(),
+            Some(path.to_path_buf()),
+            text.clone(),
+        );
+        let (doc, diags) = crate::xml::parse(&text, id, &self.opts.parse);
+        for d in diags {
+            if d.is_error() || d.code == codes::UNBOUND_PREFIX {
+                let mut e = XError::new(
+                    if d.code == codes::UNBOUND_PREFIX {
+                        codes::XML_SYNTAX
+                    } else {
+                        d.code
+                    },
+                    format!("XML parsing error: {}", d.message),
+                    d.span,
+                );
+                e.help = d.help.clone().or_else(|| {
+                    Some("check that the XML is well-formed and declares xmlns:xacro=\"http://www.ros.org/wiki/xacro\"".into())
+                });
+                return Err(e);
+            }
+            self.diags.push(d);
+        }
+        let doc = doc.ok_or_else(|| XError::new(codes::XML_SYNTAX, "XML parsing error", None))?;
+        Ok((doc, id))
+    }
+
+    /// An error at node `n` with the macro/include stack as notes.
+    fn err(&self, n: Id, msg: impl Into<String>) -> Box<XError> {
+        let mut e = XError::new(codes::XACRO_ERROR, msg, Some(self.dom.span(n)));
+        e.notes = self.location_notes();
+        e
+    }
+
+    /// A resource-limit error.
+    fn limit(&self, n: Id, msg: impl Into<String>) -> Box<XError> {
+        let mut e = self.err(n, msg);
+        e.code = codes::RESOURCE_LIMIT;
+        e
+    }
+
+    /// `when instantiating macro: m (file:line)` / `instantiated from: …`.
+    fn location_notes(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (i, (m, call)) in self.macrostack.iter().rev().enumerate() {
+            let lead = if i == 0 { "in macro" } else { "inside macro" };
+            out.push(format!(
+                "{lead} `{}` (defined at {}), called from {}",
+                m.name,
+                self.describe_span(m.def_span),
+                self.describe_span(*call)
+            ));
+        }
+        let stack = self.sh.filestack.borrow();
+        for (i, f) in stack.iter().rev().enumerate() {
+            if i > 0 {
+                out.push(format!("included from: {}", f.display()));
+            }
+        }
+        out
+    }
+
+    /// `file:line:col` of a span.
+    fn describe_span(&self, s: Span) -> String {
+        match self.sources.get(s.file) {
+            Some(f) => {
+                let lc = f.line_col(s.start as usize);
+                format!("{}:{}:{}", f.name, lc.line, lc.col)
+            }
+            None => "?".into(),
+        }
+    }
+
+    /// A warning at node `n`.
+    fn warn_at(&mut self, code: &'static str, n: Id, msg: impl Into<String>) {
+        let d = Diagnostic::warning(code, msg).at(self.dom.span(n));
+        self.diags.push(d);
+    }
+
+    /// Turn queued messages (`xacro.warning()`, table warnings) into diagnostics.
+    fn flush_messages(&mut self, at: Option<Id>) {
+        let msgs: Vec<_> = std::mem::take(&mut *self.sh.messages.borrow_mut());
+        for m in msgs {
+            let (code, sev_warn) = match m.level {
+                MessageLevel::Warning => (codes::XACRO_WARNING, true),
+                MessageLevel::Error => (codes::XACRO_MESSAGE, true),
+                _ => (codes::XACRO_MESSAGE, false),
+            };
+            if m.level == MessageLevel::Location {
+                continue;
+            }
+            let mut d = if sev_warn {
+                Diagnostic::warning(code, m.text)
+            } else {
+                Diagnostic::new(code, crate::diag::Severity::Info, m.text)
+            };
+            d = d.at_opt(at.map(|n| self.dom.span(n)));
+            self.diags.push(d);
+        }
+    }
+
+    /// The reference's single `_empty_text_node` ("\n\n").
+    fn singleton(&mut self) -> Id {
+        if let Some(s) = self.singleton {
+            return s;
+        }
+        let s = self
+            .dom
+            .alloc(DKind::Text("\n\n".into()), Span::default(), 0);
+        self.singleton = Some(s);
+        s
+    }
+
+    fn check_size(&mut self, n: Id) -> XResult<()> {
+        self.flush_messages(Some(n));
+        if self.dom.len() > self.opts.max_nodes {
+            return Err(self.limit(
+                n,
+                format!("expansion exceeds {} nodes", self.opts.max_nodes),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Warnings for what the reference silently accepts.
+    fn post_checks(&mut self, top: &[Id]) {
+        let used = self.sh.used_args.borrow().clone();
+        let mut seen = std::collections::HashSet::new();
+        for (name, span) in self.declared_args.clone() {
+            if !used.contains(&name) && seen.insert(name.clone()) {
+                self.diags.push(
+                    Diagnostic::warning(
+                        codes::XACRO_UNUSED_ARG,
+                        format!("xacro:arg `{name}` is never used"),
+                    )
+                    .at(span)
+                    .help(format!(
+                        "read it with $(arg {name}) or remove the declaration"
+                    )),
+                );
+            }
+        }
+        let Some(&root) = top.iter().find(|&&t| self.dom.is_element(t)) else {
+            return;
+        };
+        let has_content = self
+            .dom
+            .children(root)
+            .iter()
+            .any(|&c| matches!(self.dom.tag(c), Some("link" | "joint")));
+        if self.dom.tag(root) == Some("robot") && !has_content {
+            self.diags.push(
+                Diagnostic::warning(
+                    codes::XACRO_EMPTY,
+                    "the expansion produced a robot without links or joints",
+                )
+                .at(self.dom.span(root))
+                .help("a file that only defines macros must be included and its macros called"),
+            );
+        }
+    }
+}

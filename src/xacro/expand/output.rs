@@ -1,0 +1,104 @@
+//! The expanded DOM as an [`xml::Document`](crate::xml::Document) whose
+//! spans point into the xacro sources.
+
+use super::dom::{ChainId, DKind, Dom, Id};
+use crate::source::{FileId, SourceMap};
+use crate::xml::{Attr, Document, Element, NodeId, NodeKind};
+use std::path::Path;
+use std::sync::Arc;
+
+/// Convert; also returns the chain of every document node (by index).
+pub fn to_document(
+    dom: &Dom,
+    top: &[Id],
+    sources: &SourceMap,
+    _path: &Path,
+) -> (Document, Vec<ChainId>) {
+    let file = top
+        .iter()
+        .find(|&&t| dom.is_element(t))
+        .map_or(FileId::default(), |&t| dom.span(t).file);
+    let mut doc = Document::new(file);
+    if let Some(f) = sources.get(file) {
+        doc.source = f.text.clone();
+    }
+    let mut chains = Vec::new();
+    let mut ns: Vec<(String, Arc<str>)> = Vec::new();
+    for &t in top {
+        if let Some(id) = convert(dom, t, &mut doc, &mut chains, &mut ns) {
+            if dom.is_element(t) {
+                doc.root = Some(id);
+            }
+            doc.top.push(id);
+        }
+    }
+    (doc, chains)
+}
+
+fn resolve(ns: &[(String, Arc<str>)], prefix: &str) -> Option<Arc<str>> {
+    ns.iter()
+        .rev()
+        .find(|(p, _)| p == prefix)
+        .map(|(_, u)| u.clone())
+        .filter(|u| !u.is_empty())
+}
+
+fn convert(
+    dom: &Dom,
+    id: Id,
+    doc: &mut Document,
+    chains: &mut Vec<ChainId>,
+    ns: &mut Vec<(String, Arc<str>)>,
+) -> Option<NodeId> {
+    let span = dom.span(id);
+    let mark = ns.len();
+    let kind = match dom.kind(id)? {
+        DKind::Element { name, attrs } => {
+            for a in attrs {
+                if a.name == "xmlns" {
+                    ns.push((String::new(), Arc::from(a.value.as_str())));
+                } else if let Some(p) = a.name.strip_prefix("xmlns:") {
+                    ns.push((p.to_string(), Arc::from(a.value.as_str())));
+                }
+            }
+            let prefix = name.split_once(':').map_or("", |(p, _)| p);
+            NodeKind::Element(Element {
+                name: name.clone(),
+                ns: resolve(ns, prefix),
+                attrs: attrs
+                    .iter()
+                    .map(|a| Attr {
+                        name: a.name.clone(),
+                        ns: a
+                            .name
+                            .split_once(':')
+                            .and_then(|(p, _)| (p != "xmlns").then(|| resolve(ns, p)).flatten()),
+                        value: a.value.clone(),
+                        span: a.span,
+                        name_span: a.span,
+                        value_span: a.span,
+                        quote: b'"',
+                    })
+                    .collect(),
+                children: Vec::new(),
+                start_tag: span,
+                end_tag: None,
+            })
+        }
+        DKind::Text(t) => NodeKind::Text {
+            value: t.clone(),
+            cdata: false,
+        },
+        DKind::Comment(c) => NodeKind::Comment(c.clone()),
+        DKind::Pi(p) => NodeKind::Pi(p.clone()),
+    };
+    let nid = doc.push(kind, span);
+    chains.push(dom.chain(id));
+    for &c in dom.children(id) {
+        if let Some(cid) = convert(dom, c, doc, chains, ns) {
+            doc.append(nid, cid);
+        }
+    }
+    ns.truncate(mark);
+    Some(nid)
+}

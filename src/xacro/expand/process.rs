@@ -1,0 +1,287 @@
+//! The in-order single pass: a port of the reference's `eval_all` and
+//! the handlers it dispatches to.
+
+use super::dom::{DKind, Id};
+use super::error::{XError, XResult};
+use super::table::{self, Entry, TableRef, eval_in};
+use super::{Expander, MTableRef, codes};
+use crate::xacro::eval::{EvalError, Value, get_boolean_value, py_str};
+
+impl Expander<'_> {
+    /// `eval_all(node, macros, symbols)`.
+    pub(super) fn eval_all(
+        &mut self,
+        node: Id,
+        macros: &MTableRef,
+        symbols: &TableRef,
+    ) -> XResult<()> {
+        self.depth += 1;
+        if self.depth > self.opts.max_depth {
+            return Err(self.limit(
+                node,
+                format!(
+                    "expansion nested deeper than {} levels (macro recursion?)",
+                    self.opts.max_depth
+                ),
+            ));
+        }
+        let r = self.eval_all_inner(node, macros, symbols);
+        self.depth -= 1;
+        r
+    }
+
+    fn eval_all_inner(&mut self, node: Id, macros: &MTableRef, symbols: &TableRef) -> XResult<()> {
+        self.eval_attrs(node, symbols)?;
+        self.dom.remove_attr(node, "xmlns:xacro");
+        let mut cur = self.dom.children(node).first().copied();
+        let mut eval_comments = false;
+        while let Some(n) = cur {
+            self.check_size(n)?;
+            let next = self.dom.next_sibling(n);
+            match self.dom.kind(n).cloned() {
+                Some(DKind::Element { name, .. }) => {
+                    eval_comments = false;
+                    if self.element(n, &name, macros, symbols)? {
+                        continue; // xacro:element: re-process the renamed node
+                    }
+                }
+                Some(DKind::Text(t)) => {
+                    let v = self.eval_str(&t, symbols, n)?;
+                    if !v.trim().is_empty() {
+                        eval_comments = false;
+                    }
+                    if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
+                        *d = v;
+                    }
+                }
+                Some(DKind::Comment(c)) => {
+                    if c.contains("xacro:eval-comments") {
+                        eval_comments = !c.contains("xacro:eval-comments:off");
+                        self.dom.detach(n);
+                    } else if eval_comments {
+                        let v = self.eval_str(&c, symbols, n)?;
+                        if let Some(DKind::Comment(d)) = self.dom.kind_mut(n) {
+                            *d = v;
+                        }
+                    }
+                }
+                _ => {}
+            }
+            cur = next;
+        }
+        Ok(())
+    }
+
+    fn eval_attrs(&mut self, node: Id, symbols: &TableRef) -> XResult<()> {
+        let attrs = self.dom.attrs(node).to_vec();
+        for a in attrs {
+            if a.name.starts_with("xacro:") {
+                self.dom.remove_attr(node, &a.name);
+            } else {
+                let v =
+                    eval_in(&a.value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;
+                self.dom.set_attr(node, &a.name, py_str(&v), a.span);
+            }
+        }
+        Ok(())
+    }
+
+    /// Evaluate text to its `str()`.
+    pub(super) fn eval_str(&self, text: &str, symbols: &TableRef, at: Id) -> XResult<String> {
+        eval_in(text, symbols, &self.sh)
+            .map(|v| py_str(&v))
+            .map_err(|e| self.eval_error(e, self.dom.span(at)))
+    }
+
+    /// Evaluate an attribute of `node` (typed).
+    pub(super) fn eval_attr(
+        &self,
+        node: Id,
+        name: &str,
+        text: &str,
+        symbols: &TableRef,
+    ) -> XResult<Value> {
+        eval_in(text, symbols, &self.sh)
+            .map_err(|e| self.eval_error(e, self.dom.attr_span(node, name)))
+    }
+
+    /// Returns `true` when the node must be processed again.
+    fn element(
+        &mut self,
+        n: Id,
+        tag: &str,
+        macros: &MTableRef,
+        symbols: &TableRef,
+    ) -> XResult<bool> {
+        match tag {
+            "xacro:insert_block" => self.insert_block(n, macros, symbols)?,
+            "xacro:include" => self.process_include(n, macros, symbols)?,
+            "xacro:property" => self.grab_property(n, symbols)?,
+            "xacro:macro" => self.grab_macro(n, macros)?,
+            "xacro:arg" => self.xacro_arg(n, symbols)?,
+            "xacro:element" => {
+                let [raw] = self.reqd_attrs(n, ["xacro:name"])?;
+                let v = self.eval_attr(n, "xacro:name", &raw, symbols)?;
+                if !v.truthy() {
+                    return Err(self.err(n, "xacro:element: empty name"));
+                }
+                self.dom.remove_attr(n, "xacro:name");
+                self.dom.rename(n, py_str(&v));
+                return Ok(true);
+            }
+            "xacro:attribute" => {
+                let [name, value] = self.reqd_attrs(n, ["name", "value"])?;
+                let name = self.eval_attr(n, "name", &name, symbols)?;
+                let value = self.eval_attr(n, "value", &value, symbols)?;
+                if !name.truthy() {
+                    return Err(self.err(n, "xacro:attribute: empty name"));
+                }
+                if let Some(p) = self.dom.parent(n) {
+                    let span = self.dom.span(n);
+                    self.dom.set_attr(p, &py_str(&name), py_str(&value), span);
+                }
+                self.dom.detach(n);
+            }
+            "xacro:if" | "xacro:unless" => {
+                self.remove_previous_comments(n);
+                let [cond] = self.check_attrs(n, ["value"], [])?;
+                let v = self.eval_attr(n, "value", &cond, symbols)?;
+                let mut keep = get_boolean_value(&v, &cond)
+                    .map_err(|e| self.eval_error(e, self.dom.attr_span(n, "value")))?;
+                if tag == "xacro:unless" {
+                    keep = !keep;
+                }
+                if keep {
+                    self.eval_all(n, macros, symbols)?;
+                    self.dom.replace_node(n, &[n], true);
+                } else {
+                    self.dom.detach(n);
+                }
+            }
+            _ if tag == "xacro:call" || tag.starts_with("xacro:") => {
+                self.handle_macro_call(n, macros, symbols)?
+            }
+            _ => self.eval_all(n, macros, symbols)?,
+        }
+        Ok(false)
+    }
+
+    fn insert_block(&mut self, n: Id, macros: &MTableRef, symbols: &TableRef) -> XResult<()> {
+        let [name] = self.check_attrs(n, ["name"], [])?;
+        let (block, content_only) = match table::get_entry(symbols, &format!("**{name}")) {
+            Some(Entry::Block(b)) => (b, true),
+            _ => match table::get_entry(symbols, &format!("*{name}")) {
+                Some(Entry::Block(b)) => (b, false),
+                _ => {
+                    let e = self.err(n, format!("Undefined block \"{name}\""));
+                    return Err(e);
+                }
+            },
+        };
+        let copy = self.dom.clone_deep(block, None);
+        self.eval_all(copy, macros, symbols)?;
+        self.dom.replace_node(n, &[copy], content_only);
+        Ok(())
+    }
+
+    fn xacro_arg(&mut self, n: Id, symbols: &TableRef) -> XResult<()> {
+        let [name, default] = self.check_attrs(n, ["name", "default"], [])?;
+        self.declared_args.push((name.clone(), self.dom.span(n)));
+        if !self.sh.args.borrow().contains_key(&name) {
+            let v = self.eval_attr(n, "default", &default, symbols)?;
+            self.sh.args.borrow_mut().insert(name, py_str(&v));
+        }
+        self.remove_previous_comments(n);
+        self.dom.detach(n);
+        Ok(())
+    }
+
+    /// xacro's `remove_previous_comments`.
+    pub(super) fn remove_previous_comments(&mut self, node: Id) {
+        let next = self.dom.next_sibling(node);
+        let mut prev = self.dom.prev_sibling(node);
+        while let Some(p) = prev {
+            let mut q = Some(p);
+            if let Some(DKind::Text(t)) = self.dom.kind(p) {
+                if !t.is_empty() && t.trim().is_empty() && t.matches('\n').count() <= 1 {
+                    q = self.dom.prev_sibling(p);
+                }
+            }
+            match q {
+                Some(c) if matches!(self.dom.kind(c), Some(DKind::Comment(_))) => {
+                    prev = self.dom.prev_sibling(c);
+                    self.dom.detach(c);
+                }
+                _ => {
+                    if let Some(nx) = next {
+                        let s = self.singleton();
+                        if s != nx {
+                            self.dom.insert_before(s, nx);
+                        }
+                    }
+                    return;
+                }
+            }
+        }
+    }
+
+    /// Required attributes (`reqd_attrs`): missing ones are errors.
+    pub(super) fn reqd_attrs<const N: usize>(
+        &self,
+        n: Id,
+        names: [&str; N],
+    ) -> XResult<[String; N]> {
+        let mut out: [String; N] = std::array::from_fn(|_| String::new());
+        for (slot, name) in out.iter_mut().zip(names) {
+            match self.dom.attr(n, name) {
+                Some(v) => *slot = v.to_string(),
+                None => {
+                    let tag = self.dom.tag(n).unwrap_or("");
+                    return Err(self.err(n, format!("{tag}: missing attribute '{name}'")));
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// `check_attrs`: required ones, plus a warning for unknown attributes.
+    pub(super) fn check_attrs<const N: usize, const M: usize>(
+        &mut self,
+        n: Id,
+        required: [&str; N],
+        optional: [&str; M],
+    ) -> XResult<[String; N]> {
+        let out = self.reqd_attrs(n, required)?;
+        let extra: Vec<String> = self
+            .dom
+            .attrs(n)
+            .iter()
+            .map(|a| a.name.clone())
+            .filter(|a| {
+                !required.contains(&a.as_str())
+                    && !optional.contains(&a.as_str())
+                    && !a.starts_with("xmlns:")
+            })
+            .collect();
+        if !extra.is_empty() {
+            let tag = self.dom.tag(n).unwrap_or("").to_string();
+            self.warn_at(
+                codes::XACRO_WARNING,
+                n,
+                format!("{tag}: unknown attribute(s): {}", extra.join(", ")),
+            );
+        }
+        Ok(out)
+    }
+
+    /// An error for an evaluation failure at `span`.
+    pub(super) fn eval_error(&self, e: EvalError, span: crate::source::Span) -> Box<XError> {
+        let mut x = XError::new(codes::XACRO_ERROR, e.message.clone(), Some(span));
+        x.notes.extend(e.context.iter().cloned());
+        x.notes.extend(self.location_notes());
+        if e.kind == crate::xacro::eval::ErrorKind::Limit {
+            x.code = codes::RESOURCE_LIMIT;
+        }
+        x
+    }
+}

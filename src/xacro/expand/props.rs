@@ -1,0 +1,170 @@
+//! `<xacro:property>` (the reference's `grab_property`).
+
+use super::dom::Id;
+use super::error::XResult;
+use super::table::{self, Entry, TableRef, set_item};
+use super::{Expander, codes};
+use crate::xacro::eval::{Value, get_boolean_value, py_str};
+
+/// Python keywords that cannot be names (`ast.parse` rejects them).
+const KEYWORDS: [&str; 35] = [
+    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
+    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import",
+    "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while",
+    "with", "yield",
+];
+
+/// xacro's `is_valid_name`: a Python identifier that is not a keyword.
+pub fn is_valid_name(name: &str) -> bool {
+    let mut chars = name.chars();
+    let Some(first) = chars.next() else {
+        return false;
+    };
+    (first == '_' || first.is_alphabetic())
+        && chars.all(|c| c == '_' || c.is_alphanumeric())
+        && !KEYWORDS.contains(&name)
+}
+
+impl Expander<'_> {
+    pub(super) fn grab_property(&mut self, elt: Id, table: &TableRef) -> XResult<()> {
+        self.remove_previous_comments(elt);
+        let [name] = self.check_attrs(
+            elt,
+            ["name"],
+            ["value", "default", "remove", "scope", "lazy_eval"],
+        )?;
+        let opt = |k: &str| self.dom.attr(elt, k).map(str::to_string);
+        let (value, default, remove, scope, lazy) = (
+            opt("value"),
+            opt("default"),
+            opt("remove"),
+            opt("scope"),
+            opt("lazy_eval"),
+        );
+        let name = py_str(&self.eval_attr(elt, "name", &name, table)?);
+        if !is_valid_name(&name) {
+            return Err(self.err(
+                elt,
+                format!("Property names must be valid python identifiers: {name}"),
+            ));
+        }
+        if name.starts_with("__") {
+            return Err(self.err(
+                elt,
+                format!("Property names must not start with double underscore:{name}"),
+            ));
+        }
+        let rm_text = remove.clone().unwrap_or_else(|| "false".into());
+        let rm = self.bool_attr(elt, "remove", &rm_text, remove.as_deref(), table)?;
+        if usize::from(value.is_some()) + usize::from(default.is_some()) + usize::from(rm) > 1 {
+            return Err(self.err(
+                elt,
+                format!(
+                    "Property attributes default, value, and remove are mutually exclusive: {name}"
+                ),
+            ));
+        }
+        if rm && table::contains(table, &name) {
+            table::remove(table, &name, &self.sh);
+            self.dom.detach(elt);
+            return Ok(());
+        }
+        let mut value = value;
+        if let Some(d) = default {
+            if scope.is_some() {
+                self.warn_at(
+                    codes::XACRO_WARNING,
+                    elt,
+                    format!("{name}: default property value can only be defined on local scope"),
+                );
+            }
+            if table::contains(table, &name) {
+                self.dom.detach(elt);
+                return Ok(());
+            }
+            value = Some(d);
+        }
+        let (key, entry) = match value {
+            Some(v) => (name.clone(), Entry::Lazy(v)),
+            None => (format!("**{name}"), Entry::Block(elt)),
+        };
+        self.dom.detach(elt);
+        let lazy_text = lazy.clone().unwrap_or_else(|| "true".into());
+        let mut lazy_eval = self.bool_attr(elt, "lazy_eval", &lazy_text, lazy.as_deref(), table)?;
+        let target = match scope.as_deref() {
+            Some("global") => {
+                lazy_eval = false;
+                table::top(table)
+            }
+            Some("parent") => {
+                let parent = table.borrow().parent.clone();
+                let Some(mut t) = parent else {
+                    self.warn_at(
+                        codes::XACRO_WARNING,
+                        elt,
+                        format!("{name}: no parent scope at global scope "),
+                    );
+                    return Ok(());
+                };
+                lazy_eval = false;
+                if !table.borrow().is_ns {
+                    loop {
+                        let up = if t.borrow().is_ns {
+                            t.borrow().parent.clone()
+                        } else {
+                            None
+                        };
+                        match up {
+                            Some(u) => t = u,
+                            None => break,
+                        }
+                    }
+                }
+                t
+            }
+            _ => table.clone(),
+        };
+        let entry = match entry {
+            Entry::Lazy(raw) if !lazy_eval => {
+                Entry::Val(self.eval_attr(elt, "value", &raw, table)?)
+            }
+            e => e,
+        };
+        self.check_shadowing(elt, &key, &target);
+        set_item(&target, &key, entry, lazy_eval, &self.sh);
+        Ok(())
+    }
+
+    fn bool_attr(
+        &self,
+        elt: Id,
+        attr: &str,
+        text: &str,
+        raw: Option<&str>,
+        table: &TableRef,
+    ) -> XResult<bool> {
+        let v = self.eval_attr(elt, attr, text, table)?;
+        let cond = raw.map_or_else(|| py_str(&Value::None), str::to_string);
+        get_boolean_value(&v, &cond).map_err(|e| self.eval_error(e, self.dom.attr_span(elt, attr)))
+    }
+
+    /// Warn when a property defined inside a macro hides one of an outer scope.
+    fn check_shadowing(&mut self, elt: Id, key: &str, target: &TableRef) {
+        if self.macrostack.is_empty() || key.starts_with('*') {
+            return;
+        }
+        if table::defined_above(target, key) && !target.borrow().is_ns {
+            self.warn_at(
+                codes::XACRO_SHADOWED,
+                elt,
+                format!("property `{key}` defined in a macro shadows a property of an outer scope"),
+            );
+            if let Some(d) = self.diags.last_mut() {
+                d.help = Some(
+                    "the outer value is unchanged after the macro; use scope=\"parent\" or scope=\"global\" to set it"
+                        .into(),
+                );
+            }
+        }
+    }
+}
