@@ -25,8 +25,13 @@ pub struct DAttr {
 /// What a node is.
 #[derive(Debug, Clone)]
 pub enum DKind {
-    Element { name: String, attrs: Vec<DAttr> },
+    Element {
+        name: String,
+        attrs: Vec<DAttr>,
+    },
     Text(String),
+    /// A CDATA section: minidom keeps it apart and never evaluates it.
+    CData(String),
     Comment(String),
     Pi(String),
 }
@@ -330,6 +335,7 @@ impl Dom {
                     .collect(),
             },
             NodeKind::Text { value, .. } if top && value.trim().is_empty() => return None,
+            NodeKind::Text { value, cdata: true } => DKind::CData(value.clone()),
             NodeKind::Text { value, .. } => DKind::Text(value.clone()),
             NodeKind::Comment(c) => DKind::Comment(c.clone()),
             NodeKind::Pi(p) => DKind::Pi(p.clone()),

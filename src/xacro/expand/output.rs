@@ -89,6 +89,10 @@ fn convert(
             value: t.clone(),
             cdata: false,
         },
+        DKind::CData(t) => NodeKind::Text {
+            value: t.clone(),
+            cdata: true,
+        },
         DKind::Comment(c) => NodeKind::Comment(c.clone()),
         DKind::Pi(p) => NodeKind::Pi(p.clone()),
     };

@@ -136,9 +136,25 @@ impl Expander<'_> {
                 if !name.truthy() {
                     return Err(self.err(n, "xacro:attribute: empty name"));
                 }
+                let value = match &value {
+                    Value::Str(s) => s.to_string(),
+                    // minidom writes a falsy non-string as nothing and
+                    // crashes on a truthy one (`'int' object has no attribute 'replace'`)
+                    v if !v.truthy() => String::new(),
+                    v => {
+                        return Err(self.err(
+                            n,
+                            format!(
+                                "xacro:attribute value must be a string, not {} `{}` (the reference xacro crashes writing it); write it as text, e.g. value=\"${{str(...)}}\"",
+                                v.type_name(),
+                                py_str(v)
+                            ),
+                        ));
+                    }
+                };
                 if let Some(p) = self.dom.parent(n) {
                     let span = self.dom.span(n);
-                    self.dom.set_attr(p, &py_str(&name), py_str(&value), span);
+                    self.dom.set_attr(p, &py_str(&name), value, span);
                 }
                 self.dom.detach(n);
             }

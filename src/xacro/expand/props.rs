@@ -99,12 +99,11 @@ impl Expander<'_> {
             Some("parent") => {
                 let parent = table.borrow().parent.clone();
                 let Some(mut t) = parent else {
-                    self.warn_at(
-                        codes::XACRO_WARNING,
+                    // The reference fails here: `'dict' object has no attribute '_setitem'`.
+                    return Err(self.err(
                         elt,
-                        format!("{name}: no parent scope at global scope "),
-                    );
-                    return Ok(());
+                        format!("{name}: scope=\"parent\" at the document level: there is no parent scope"),
+                    ));
                 };
                 lazy_eval = false;
                 if !table.borrow().is_ns {

@@ -103,6 +103,11 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
             s.push('\n');
             escape(&s, out);
         }
+        Some(DKind::CData(c)) => {
+            out.push_str("<![CDATA[");
+            out.push_str(c);
+            out.push_str("]]>");
+        }
         Some(DKind::Comment(c)) => {
             out.push_str(indent);
             out.push_str("<!--");

@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<xacro:property name="a" value="1"/>
+<link name="x" v="${a}${a}" w="a${a+0.5}"/>
+</robot>

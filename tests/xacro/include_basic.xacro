@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<xacro:include filename="inc/part.xacro"/>
+<xacro:part n="p1"/>
+<link name="${part_prop}"/>
+</robot>

@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<xacro:macro name="m" params="n">
+<link name="${n}"/>
+</xacro:macro>
+<xacro:m n="a">
+<origin/>
+</xacro:m>
+</robot>

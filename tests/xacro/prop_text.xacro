@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<xacro:property name="a" value="hello"/>
+<link name="x">${a} world</link>
+</robot>

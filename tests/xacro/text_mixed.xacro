@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<link name="x">
+  some text
+  <visual/>
+  tail
+</link>
+</robot>

@@ -1,0 +1,353 @@
+//! Differential tests of `capstan expand` against the reference xacro 2.1.1.
+//!
+//! * `tests/xacro/NAME.xacro` (one feature or corner case each, optional
+//!   `NAME.args` with `NAME:=VALUE` lines) has a golden `NAME.urdf` (the
+//!   reference's output) or `NAME.err` (the reference rejected it), made by
+//!   `tools/peers/xacro_goldens.py`. capstan must produce the same output
+//!   (byte for byte; the canonical comparison gives the readable diff), or
+//!   fail with a located error diagnostic.
+//! * Every `*.urdf.xacro` of the shared ros2_control_demos corpus is
+//!   expanded by both tools and compared (needs the peer venv).
+//! * With the peer venv, the goldens are re-checked against the live oracle.
+
+mod common;
+
+use common::peers::*;
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use capstan::source::SourceMap;
+use capstan::xml::{self, Document, NodeId, NodeKind, ParseOptions};
+
+fn cases() -> Vec<PathBuf> {
+    let dir = repo_dir().join("tests").join("xacro");
+    let mut v: Vec<PathBuf> = fs::read_dir(&dir)
+        .expect("tests/xacro")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "xacro"))
+        .collect();
+    v.sort();
+    v
+}
+
+fn rel(p: &Path) -> String {
+    p.strip_prefix(repo_dir())
+        .unwrap_or(p)
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn args_of(case: &Path) -> Vec<String> {
+    fs::read_to_string(case.with_extension("args"))
+        .map(|s| {
+            s.lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .map(String::from)
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+fn capstan(case: &Path, extra: &[String]) -> Output {
+    let pkg = repo_dir().join("tests/xacro/inc/capstan_xt_pkg");
+    Command::new(env!("CARGO_BIN_EXE_capstan"))
+        .current_dir(repo_dir())
+        .arg("expand")
+        .arg(rel(case))
+        .args(extra)
+        .arg("--package")
+        .arg(format!("capstan_xt_pkg={}", pkg.display()))
+        .arg("--color=never")
+        .env("CAPSTAN_XT_VAR", "envval")
+        .env_remove("CAPSTAN_XT_NOPE")
+        .stdin(Stdio::null())
+        .output()
+        .expect("run capstan")
+}
+
+/// The canonical form: element names, sorted attributes, trimmed
+/// non-empty text and comments, with numbers compared to 1e-9; the
+/// banner (the first four top-level comments) is left out.
+#[derive(Debug)]
+enum Canon {
+    Elem(String, BTreeMap<String, String>, Vec<Canon>),
+    Text(String),
+    Comment(String),
+}
+
+fn canon(text: &str) -> Vec<Canon> {
+    let mut sm = SourceMap::new();
+    let t: std::sync::Arc<str> = std::sync::Arc::from(text);
+    let id = sm.add("out", None, t.clone());
+    let (doc, diags) = xml::parse(&t, id, &ParseOptions::default());
+    let doc = doc.unwrap_or_else(|| panic!("output does not parse: {diags:?}\n{text}"));
+    let mut top: Vec<Canon> = doc
+        .top
+        .iter()
+        .filter_map(|&n| canon_node(&doc, n))
+        .collect();
+    let banner = top
+        .iter()
+        .take(4)
+        .take_while(|c| matches!(c, Canon::Comment(_)))
+        .count();
+    top.drain(..banner);
+    top
+}
+
+fn canon_node(doc: &Document, id: NodeId) -> Option<Canon> {
+    match &doc.node(id)?.kind {
+        NodeKind::Element(e) => Some(Canon::Elem(
+            e.name.clone(),
+            e.attrs
+                .iter()
+                .map(|a| (a.name.clone(), a.value.clone()))
+                .collect(),
+            e.children
+                .iter()
+                .filter_map(|&c| canon_node(doc, c))
+                .collect(),
+        )),
+        NodeKind::Text { value, .. } if !value.trim().is_empty() => Some(Canon::Text(
+            value.split_whitespace().collect::<Vec<_>>().join(" "),
+        )),
+        NodeKind::Comment(c) => Some(Canon::Comment(c.trim().to_string())),
+        _ => None,
+    }
+}
+
+fn same_words(a: &str, b: &str) -> bool {
+    let (wa, wb): (Vec<&str>, Vec<&str>) = (
+        a.split_whitespace().collect(),
+        b.split_whitespace().collect(),
+    );
+    wa.len() == wb.len()
+        && wa.iter().zip(&wb).all(|(x, y)| {
+            x == y
+                || match (x.parse::<f64>(), y.parse::<f64>()) {
+                    (Ok(p), Ok(q)) => (p - q).abs() <= 1e-9 * p.abs().max(q.abs()).max(1.0),
+                    _ => false,
+                }
+        })
+}
+
+fn diff(a: &[Canon], b: &[Canon], path: &str, out: &mut Vec<String>) {
+    if a.len() != b.len() {
+        out.push(format!("{path}: {} vs {} children", a.len(), b.len()));
+    }
+    for (i, (x, y)) in a.iter().zip(b).enumerate() {
+        let here = format!("{path}/{i}");
+        match (x, y) {
+            (Canon::Elem(n1, a1, c1), Canon::Elem(n2, a2, c2)) => {
+                if n1 != n2 {
+                    out.push(format!("{here}: <{n1}> vs <{n2}>"));
+                    continue;
+                }
+                let keys1: Vec<_> = a1.keys().collect();
+                let keys2: Vec<_> = a2.keys().collect();
+                if keys1 != keys2 {
+                    out.push(format!("{here} <{n1}>: attributes {keys1:?} vs {keys2:?}"));
+                }
+                for (k, v) in a1 {
+                    if let Some(w) = a2.get(k) {
+                        if !same_words(v, w) {
+                            out.push(format!("{here} <{n1}> @{k}: {v:?} vs {w:?}"));
+                        }
+                    }
+                }
+                diff(c1, c2, &format!("{here}<{n1}>"), out);
+            }
+            (Canon::Text(t1), Canon::Text(t2)) if same_words(t1, t2) => {}
+            (Canon::Comment(t1), Canon::Comment(t2)) if t1 == t2 => {}
+            _ => out.push(format!("{here}: {x:?} vs {y:?}")),
+        }
+    }
+}
+
+fn canon_diff(ours: &str, theirs: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    diff(&canon(ours), &canon(theirs), "", &mut out);
+    out
+}
+
+fn normalize(s: &str) -> String {
+    s.replace(&repo_dir().to_string_lossy().into_owned(), "<REPO>")
+}
+
+#[test]
+fn feature_cases_match_the_reference_goldens() {
+    let cases = cases();
+    assert!(cases.len() >= 80, "only {} cases", cases.len());
+    let mut failures = Vec::new();
+    let mut exact = 0;
+    for case in &cases {
+        let out = capstan(case, &args_of(case));
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        let name = rel(case);
+        if let Ok(golden) = fs::read_to_string(case.with_extension("urdf")) {
+            if !out.status.success() {
+                failures.push(format!("{name}: capstan failed\n{stderr}"));
+                continue;
+            }
+            let (ours, theirs) = (normalize(&stdout), normalize(&golden));
+            if ours == theirs {
+                exact += 1;
+                continue;
+            }
+            let d = canon_diff(&ours, &theirs);
+            if !d.is_empty() {
+                failures.push(format!("{name}:\n  {}", d.join("\n  ")));
+            } else {
+                failures.push(format!("{name}: canonically equal but not byte-identical"));
+            }
+        } else {
+            let golden = fs::read_to_string(case.with_extension("err")).expect("golden .err");
+            if out.status.success() {
+                failures.push(format!(
+                    "{name}: reference rejects it ({}) but capstan accepted",
+                    golden.lines().nth(1).unwrap_or("")
+                ));
+                continue;
+            }
+            let located = stderr.contains(&format!("{name}:"))
+                || stderr.contains(".xml:")
+                || stderr.contains(".xacro:");
+            if !stderr.contains("error[") || !located {
+                failures.push(format!(
+                    "{name}: error without a located diagnostic:\n{stderr}"
+                ));
+            }
+        }
+    }
+    eprintln!(
+        "{exact} of {} cases byte-identical to the reference",
+        cases.len()
+    );
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+fn oracle(py: &Path, file: &Path, args: &[String], pkg_path: &Path, cwd: &Path) -> Output {
+    Command::new(py)
+        .current_dir(cwd)
+        .arg(peer_script("xacro.py"))
+        .arg(file)
+        .args(args)
+        .env("CAPSTAN_PACKAGE_PATH", pkg_path)
+        .env("CAPSTAN_XT_VAR", "envval")
+        .env_remove("CAPSTAN_XT_NOPE")
+        .stdin(Stdio::null())
+        .output()
+        .expect("run the reference xacro")
+}
+
+fn peer_python() -> Option<PathBuf> {
+    let p = env::var_os("CAPSTAN_PYTHON").map(PathBuf::from);
+    python().or(p.filter(|p| p.is_file()))
+}
+use std::env;
+
+#[test]
+fn goldens_are_current_with_the_live_oracle() {
+    let Some(py) = require_peer("python with the reference xacro", peer_python()) else {
+        return;
+    };
+    let inc = PathBuf::from("tests/xacro/inc");
+    let mut stale = Vec::new();
+    for case in cases() {
+        let out = oracle(
+            &py,
+            Path::new(&rel(&case)),
+            &args_of(&case),
+            &inc,
+            &repo_dir(),
+        );
+        let urdf = fs::read_to_string(case.with_extension("urdf")).ok();
+        match (out.status.success(), urdf) {
+            (true, Some(g)) if String::from_utf8_lossy(&out.stdout) == g => {}
+            (false, None) => {}
+            _ => stale.push(rel(&case)),
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "stale goldens (run tools/peers/xacro_goldens.py): {stale:?}"
+    );
+}
+
+fn corpus_xacros(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(rd) = fs::read_dir(dir) else { return };
+    for e in rd.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            corpus_xacros(&p, out);
+        } else if p.to_string_lossy().ends_with(".urdf.xacro") {
+            out.push(p);
+        }
+    }
+}
+
+#[test]
+fn ros2_control_demos_match_the_reference() {
+    let Some(shared) = require_peer("../shared", shared_dir()) else {
+        return;
+    };
+    let Some(py) = require_peer("python with the reference xacro", peer_python()) else {
+        return;
+    };
+    let corpus = shared.join("corpus").join("ros2_control_demos");
+    let mut files = Vec::new();
+    corpus_xacros(&corpus, &mut files);
+    files.sort();
+    assert!(
+        files.len() >= 17,
+        "corpus has {} .urdf.xacro files",
+        files.len()
+    );
+    let mut failures = Vec::new();
+    let mut exact = 0;
+    for f in &files {
+        let relf = f.strip_prefix(&corpus).expect("in corpus");
+        let theirs = oracle(&py, relf, &[], &corpus, &corpus);
+        let ours = Command::new(env!("CARGO_BIN_EXE_capstan"))
+            .current_dir(&corpus)
+            .arg("expand")
+            .arg(relf)
+            .stdin(Stdio::null())
+            .output()
+            .expect("run capstan");
+        assert!(
+            theirs.status.success(),
+            "reference failed on {}: {}",
+            relf.display(),
+            describe(&theirs)
+        );
+        if !ours.status.success() {
+            failures.push(format!("{}: {}", relf.display(), describe(&ours)));
+            continue;
+        }
+        let (a, b) = (
+            String::from_utf8_lossy(&ours.stdout),
+            String::from_utf8_lossy(&theirs.stdout),
+        );
+        if a == b {
+            exact += 1;
+        } else {
+            failures.push(format!(
+                "{}:\n  {}",
+                relf.display(),
+                canon_diff(&a, &b).join("\n  ")
+            ));
+        }
+    }
+    eprintln!("{exact} of {} corpus files byte-identical", files.len());
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""Regenerate the golden outputs of tests/xacro/*.xacro with the reference xacro.
+
+Usage (from the repository root, with the peer venv's Python):
+    python tools/peers/xacro_goldens.py
+
+For each tests/xacro/NAME.xacro (with optional NAME.args, one NAME:=VALUE per
+line) it writes NAME.urdf (the reference's output) or, when the reference
+fails, NAME.err (its exit status, then its stderr). The environment is fixed:
+CAPSTAN_XT_VAR=envval, and CAPSTAN_PACKAGE_PATH=tests/xacro/inc for $(find).
+"""
+
+import os
+import subprocess
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+xacro = os.path.join(here, "xacro.py")
+tests = os.path.join("tests", "xacro")
+
+env = dict(os.environ, CAPSTAN_XT_VAR="envval", CAPSTAN_PACKAGE_PATH=os.path.join(tests, "inc"))
+env.pop("CAPSTAN_XT_NOPE", None)
+for name in sorted(os.listdir(tests)):
+    if not name.endswith(".xacro"):
+        continue
+    base = os.path.join(tests, name[: -len(".xacro")])
+    args = []
+    if os.path.exists(base + ".args"):
+        args = [l.strip() for l in open(base + ".args") if l.strip()]
+    p = subprocess.run([sys.executable, xacro, os.path.join(tests, name)] + args,
+                       capture_output=True, text=True, env=env)
+    for ext in (".urdf", ".err"):
+        if os.path.exists(base + ext):
+            os.remove(base + ext)
+    if p.returncode == 0:
+        open(base + ".urdf", "w").write(p.stdout)
+    else:
+        open(base + ".err", "w").write(f"{p.returncode}\n{p.stderr}")
