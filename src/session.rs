@@ -38,6 +38,43 @@ pub struct Loaded {
     pub diags: Vec<Diagnostic>,
     /// The file could not be read at all (missing, unreadable, too large).
     pub io_error: bool,
+    /// For xacro input: the macro call chains of the expanded nodes.
+    pub xacro: Option<XacroInfo>,
+}
+
+/// What the xacro expansion of a loaded file left for later diagnostics.
+#[derive(Debug, Default)]
+pub struct XacroInfo {
+    /// Call chains (index 0 = top level).
+    pub chains: Vec<crate::xacro::expand::Chain>,
+    /// The chain of each node of the expanded document, by node index.
+    pub node_chain: Vec<u32>,
+}
+
+/// Whether a file is xacro: a `.xacro` name or an `xmlns:xacro` root.
+pub fn is_xacro(path: Option<&Path>, text: &str) -> bool {
+    if path.is_some_and(|p| p.extension().is_some_and(|e| e == "xacro")) {
+        return true;
+    }
+    root_start_tag(text).is_some_and(|t| t.contains("xmlns:xacro"))
+}
+
+/// The text of the first start tag that is not a declaration, comment or PI.
+fn root_start_tag(text: &str) -> Option<&str> {
+    let mut rest = text;
+    loop {
+        let i = rest.find('<')?;
+        rest = rest.get(i..)?;
+        if rest.starts_with("<?") {
+            rest = rest.get(rest.find("?>")? + 2..)?;
+        } else if rest.starts_with("<!--") {
+            rest = rest.get(rest.find("-->")? + 3..)?;
+        } else if rest.starts_with("<!") {
+            rest = rest.get(rest.find('>')? + 1..)?;
+        } else {
+            return rest.get(..rest.find('>')? + 1);
+        }
+    }
 }
 
 #[derive(Debug, Default)]
@@ -45,6 +82,8 @@ pub struct Session {
     pub sources: SourceMap,
     pub resolver: PackageResolver,
     pub limits: Limits,
+    /// Options (`--arg NAME:=VALUE`, limits) for xacro input.
+    pub expand: crate::xacro::expand::ExpandOptions,
 }
 
 impl Session {
@@ -53,6 +92,7 @@ impl Session {
             sources: SourceMap::new(),
             resolver,
             limits,
+            expand: crate::xacro::expand::ExpandOptions::default(),
         }
     }
 
@@ -66,6 +106,7 @@ impl Session {
             robot: None,
             diags: vec![Diagnostic::error(code, msg).in_file(name.clone())],
             io_error: true,
+            xacro: None,
         };
         match std::fs::metadata(path) {
             Ok(m) if m.is_dir() => return fail(format!("{name}: is a directory"), codes::IO_ERROR),
@@ -110,6 +151,7 @@ impl Session {
                     robot: None,
                     diags: vec![Diagnostic::error(codes::NOT_UTF8, e.message).at(span)],
                     io_error: false,
+                    xacro: None,
                 }
             }
         }
@@ -124,6 +166,9 @@ impl Session {
         bom: bool,
     ) -> Loaded {
         let shown = path.clone().unwrap_or_else(|| PathBuf::from(&name));
+        if is_xacro(path.as_deref(), &text) {
+            return self.load_xacro(shown, text);
+        }
         let text: Arc<str> = Arc::from(text);
         let id = self.sources.add(name, path, text.clone());
         let (doc, mut diags) = xml::parse(&text, id, &self.limits.xml);
@@ -143,6 +188,36 @@ impl Session {
             robot,
             diags,
             io_error: false,
+            xacro: None,
+        }
+    }
+
+    /// Expands xacro text (read from `path`) and reads the robot.
+    fn load_xacro(&mut self, path: PathBuf, text: String) -> Loaded {
+        let x = crate::xacro::expand::expand_text(
+            &path,
+            text,
+            &mut self.sources,
+            &self.resolver,
+            &self.expand,
+        );
+        let mut diags = x.diags;
+        let robot = x.doc.as_ref().map(|d| {
+            let (robot, rd) = crate::urdf::read(d);
+            diags.extend(rd);
+            robot
+        });
+        Loaded {
+            file: x.doc.as_ref().map(|d| d.file),
+            path,
+            doc: x.doc,
+            robot,
+            diags,
+            io_error: false,
+            xacro: Some(XacroInfo {
+                chains: x.chains,
+                node_chain: x.node_chain,
+            }),
         }
     }
 
@@ -156,9 +231,78 @@ impl Session {
                 .and_then(|f| self.sources.get(f))
                 .and_then(|f| f.dir());
             let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base);
-            out.extend(lint::check(&cx));
+            let found = lint::check(&cx);
+            match &loaded.xacro {
+                Some(info) => out.extend(
+                    found
+                        .into_iter()
+                        .map(|d| self.with_macro_notes(d, doc, info)),
+                ),
+                None => out.extend(found),
+            }
         }
         crate::diag::sort(&mut out);
         out
+    }
+
+    /// Add "expanded from macro …" notes to a finding on an expanded node.
+    fn with_macro_notes(&self, mut d: Diagnostic, doc: &Document, info: &XacroInfo) -> Diagnostic {
+        let Some(span) = d.span else {
+            return d;
+        };
+        let Some(root) = doc.root else {
+            return d;
+        };
+        let mut best: Option<(usize, Vec<u32>)> = None;
+        for id in std::iter::once(root).chain(doc.descendants(root)) {
+            let Some(n) = doc.node(id) else { continue };
+            let s = n.span;
+            if s.file != span.file || s.start > span.start || s.end < span.end {
+                continue;
+            }
+            let chain = info.node_chain.get(id.0 as usize).copied().unwrap_or(0);
+            match &mut best {
+                Some((len, chains)) if *len == s.len() => {
+                    if !chains.contains(&chain) {
+                        chains.push(chain);
+                    }
+                }
+                Some((len, _)) if *len < s.len() => {}
+                _ => best = Some((s.len(), vec![chain])),
+            }
+        }
+        let Some((_, chains)) = best else {
+            return d;
+        };
+        for c in chains.into_iter().filter(|&c| c != 0).take(3) {
+            d.notes.push(self.describe_chain(info, c));
+        }
+        d
+    }
+
+    fn describe_chain(&self, info: &XacroInfo, mut c: u32) -> String {
+        let mut parts = Vec::new();
+        while c != 0 {
+            let Some(ch) = info.chains.get(c as usize) else {
+                break;
+            };
+            parts.push(format!(
+                "macro `{}` called at {}",
+                ch.macro_name,
+                self.describe(ch.call_span)
+            ));
+            c = ch.parent;
+        }
+        format!("expanded from {}", parts.join(", inside "))
+    }
+
+    fn describe(&self, s: Span) -> String {
+        match self.sources.get(s.file) {
+            Some(f) => {
+                let lc = f.line_col(s.start as usize);
+                format!("{}:{}:{}", f.name, lc.line, lc.col)
+            }
+            None => "?".into(),
+        }
     }
 }

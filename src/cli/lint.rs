@@ -17,7 +17,7 @@ pub enum LintFormat {
 
 #[derive(Args, Debug)]
 pub struct LintArgs {
-    /// URDF files to check.
+    /// URDF or xacro files to check (xacro is expanded first; see --arg).
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     #[arg(long, value_enum, default_value_t)]
@@ -36,6 +36,7 @@ struct FileResult {
 pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let resolver = a.input.resolver().map_err(Failure::Usage)?;
     let mut session = Session::new(resolver, a.input.limits());
+    session.expand = a.input.expand_options().map_err(Failure::Usage)?;
     let mut results = Vec::new();
     for path in &a.files {
         let loaded = session.load_file(path);

@@ -219,7 +219,7 @@ pub fn expand_text(
     let args = opts
         .args
         .iter()
-        .filter(|(k, _)| !(k.starts_with('_') && !k.starts_with("__")))
+        .filter(|(k, _)| k.len() < 2 || !k.starts_with('_') || k.starts_with("__"))
         .cloned()
         .collect();
     let sh = Rc::new(Shared {
