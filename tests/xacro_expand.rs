@@ -213,6 +213,13 @@ fn feature_cases_match_the_reference_goldens() {
                 ));
                 continue;
             }
+            if let Some(key) = reference_error_key(&golden) {
+                if !REWORDED.contains(&case_name(case).as_str()) && !stderr.contains(&key) {
+                    failures.push(format!(
+                        "{name}: reference says {key:?}, capstan:\n{stderr}"
+                    ));
+                }
+            }
             let located = stderr.contains(&format!("{name}:"))
                 || stderr.contains(".xml:")
                 || stderr.contains(".xacro:");
@@ -233,6 +240,42 @@ fn feature_cases_match_the_reference_goldens() {
         failures.len(),
         failures.join("\n")
     );
+}
+
+/// Error cases where capstan words the error differently on purpose
+/// (documented in docs/xacro.md): a limit instead of Python's
+/// RecursionError, a clear message instead of a crash, or the parser's
+/// and the evaluator's own wording for syntax errors.
+const REWORDED: [&str; 7] = [
+    "attribute_basic",
+    "include_recursive",
+    "macro_runaway",
+    "prop_scope_parent_top",
+    "expr_syntax",
+    "include_broken_xml",
+    "xml_broken",
+];
+
+fn case_name(case: &Path) -> String {
+    case.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+/// The first 25 characters of the reference's error message.
+fn reference_error_key(golden: &str) -> Option<String> {
+    let line = golden
+        .lines()
+        .find(|l| l.starts_with("error: ") || l.starts_with("XML parsing error: "))?;
+    let msg = line.strip_prefix("error: ").unwrap_or(line);
+    let msg = match msg.find(">: ") {
+        Some(i) if msg.starts_with("<class") => &msg[i + 3..],
+        _ => msg,
+    };
+    let msg = msg.strip_prefix("XML parsing error: ").unwrap_or(msg);
+    let msg = msg.split(':').next().unwrap_or(msg).trim();
+    let key: String = msg.chars().take(25).collect();
+    (!key.is_empty()).then_some(key)
 }
 
 fn oracle(py: &Path, file: &Path, args: &[String], pkg_path: &Path, cwd: &Path) -> Output {

@@ -351,7 +351,11 @@ impl Expander<'_> {
                     } else {
                         d.code
                     },
-                    format!("XML parsing error: {}", d.message),
+                    if d.code == codes::UNBOUND_PREFIX {
+                        format!("XML parsing error: unbound prefix: {}", d.message)
+                    } else {
+                        format!("XML parsing error: {}", d.message)
+                    },
                     d.span,
                 );
                 e.help = d.help.clone().or_else(|| {

@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<xacro:property name="a" value="1"/>
+<!-- xacro:eval-comments -->
+text
+<!-- after text ${a} -->
+<link name="x"/>
+</robot>
