@@ -44,6 +44,9 @@ pub struct DNode {
     pub children: Vec<Id>,
     pub span: Span,
     pub chain: ChainId,
+    /// Where the node was last seen among its parent's children (a search
+    /// start: insertions and removals only shift positions a little).
+    hint: std::cell::Cell<usize>,
 }
 
 /// The arena.
@@ -76,6 +79,7 @@ impl Dom {
             children: Vec::new(),
             span,
             chain,
+            hint: std::cell::Cell::new(0),
         });
         self.nodes.len() - 1
     }
@@ -176,24 +180,48 @@ impl Dom {
         }
     }
 
+    /// Tell the node where it probably is among its siblings.
+    pub fn set_hint(&self, id: Id, i: usize) {
+        if let Some(n) = self.nodes.get(id) {
+            n.hint.set(i);
+        }
+    }
+
     /// Position of `child` among its parent's children.
     pub fn index_in_parent(&self, child: Id) -> Option<(Id, usize)> {
-        let p = self.parent(child)?;
-        let i = self.children(p).iter().position(|&c| c == child)?;
-        Some((p, i))
+        let node = self.nodes.get(child)?;
+        let p = node.parent?;
+        let kids = self.children(p);
+        let h = node.hint.get().min(kids.len());
+        // Search outwards from the hint.
+        let mut d = 0;
+        while d <= kids.len() {
+            for i in [h.checked_add(d), h.checked_sub(d)].into_iter().flatten() {
+                if kids.get(i) == Some(&child) {
+                    node.hint.set(i);
+                    return Some((p, i));
+                }
+            }
+            d += 1;
+        }
+        None
     }
 
     /// The sibling before `id`.
     pub fn prev_sibling(&self, id: Id) -> Option<Id> {
         let (p, i) = self.index_in_parent(id)?;
-        i.checked_sub(1)
-            .and_then(|j| self.children(p).get(j).copied())
+        let j = i.checked_sub(1)?;
+        let sib = self.children(p).get(j).copied()?;
+        self.set_hint(sib, j);
+        Some(sib)
     }
 
     /// The sibling after `id`.
     pub fn next_sibling(&self, id: Id) -> Option<Id> {
         let (p, i) = self.index_in_parent(id)?;
-        self.children(p).get(i + 1).copied()
+        let sib = self.children(p).get(i + 1).copied()?;
+        self.set_hint(sib, i + 1);
+        Some(sib)
     }
 
     /// Detach `id` from its parent (`removeChild`).
@@ -211,11 +239,14 @@ impl Dom {
     /// Append a detached node as the last child.
     pub fn append(&mut self, parent: Id, child: Id) {
         self.detach(child);
+        let mut at = 0;
         if let Some(n) = self.nodes.get_mut(parent) {
+            at = n.children.len();
             n.children.push(child);
         }
         if let Some(n) = self.nodes.get_mut(child) {
             n.parent = Some(parent);
+            n.hint.set(at);
         }
     }
 
@@ -243,7 +274,9 @@ impl Dom {
         }
         if let Some(n) = self.nodes.get_mut(new) {
             n.parent = Some(p);
+            n.hint.set(i);
         }
+        self.set_hint(reference, i + 1);
     }
 
     /// xacro's `replace_node(node, by, content_only)`.

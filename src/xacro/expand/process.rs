@@ -38,6 +38,8 @@ impl Expander<'_> {
         while let Some(n) = cur {
             self.check_size(n)?;
             let next = self.dom.next_sibling(n);
+            let before = self.dom.index_in_parent(n).map(|(_, i)| i);
+            let len0 = self.dom.children(node).len();
             match self.dom.kind(n).cloned() {
                 Some(DKind::Element { name, .. }) => {
                     eval_comments = false;
@@ -66,6 +68,10 @@ impl Expander<'_> {
                     }
                 }
                 _ => {}
+            }
+            if let (Some(nx), Some(i)) = (next, before) {
+                let len1 = self.dom.children(node).len();
+                self.dom.set_hint(nx, (i + 1 + len1).saturating_sub(len0));
             }
             cur = next;
         }
