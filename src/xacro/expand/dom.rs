@@ -34,6 +34,8 @@ pub enum DKind {
     CData(String),
     Comment(String),
     Pi(String),
+    /// `<!DOCTYPE …>` (content as written); only at the top level.
+    DocType(String),
 }
 
 /// One node.
@@ -372,7 +374,8 @@ impl Dom {
             NodeKind::Text { value, .. } => DKind::Text(value.clone()),
             NodeKind::Comment(c) => DKind::Comment(c.clone()),
             NodeKind::Pi(p) => DKind::Pi(p.clone()),
-            NodeKind::Decl(_) | NodeKind::DocType(_) => return None,
+            NodeKind::DocType(d) => DKind::DocType(d.clone()),
+            NodeKind::Decl(_) => return None,
         };
         let id = self.alloc(kind, n.span, chain);
         if let NodeKind::Element(e) = &n.kind {

@@ -456,7 +456,6 @@ impl Expander<'_> {
     }
 
     fn check_size(&mut self, n: Id) -> XResult<()> {
-        self.flush_messages(Some(n));
         if self.dom.len() > self.opts.max_nodes {
             return Err(self.limit(
                 n,

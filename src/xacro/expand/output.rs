@@ -95,6 +95,7 @@ fn convert(
         },
         DKind::Comment(c) => NodeKind::Comment(c.clone()),
         DKind::Pi(p) => NodeKind::Pi(p.clone()),
+        DKind::DocType(d) => NodeKind::DocType(d.clone()),
     };
     let nid = doc.push(kind, span);
     chains.push(dom.chain(id));

@@ -43,7 +43,9 @@ impl Expander<'_> {
             match self.dom.kind(n).cloned() {
                 Some(DKind::Element { name, .. }) => {
                     eval_comments = false;
-                    if self.element(n, &name, macros, symbols)? {
+                    let again = self.element(n, &name, macros, symbols)?;
+                    self.flush_messages(Some(n));
+                    if again {
                         continue; // xacro:element: re-process the renamed node
                     }
                 }

@@ -120,6 +120,11 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
             out.push_str(p);
             out.push_str("?>\n");
         }
+        Some(DKind::DocType(d)) => {
+            out.push_str("<!DOCTYPE ");
+            out.push_str(d.trim());
+            out.push_str(">\n");
+        }
         None => {}
     }
 }

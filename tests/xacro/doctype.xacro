@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<!DOCTYPE robot>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<link name="x"/>
+</robot>
