@@ -169,6 +169,16 @@ fn limits_stop_runaway_expansions_with_clear_errors() {
     let d = x.diags.iter().find(|d| d.is_error()).unwrap();
     assert!(d.message.contains("exceeds 10000 nodes"), "{}", d.message);
 
+    // Close to the nesting limit, from a test thread's small stack.
+    let nested = robot(
+        "<xacro:macro name=\"r\" params=\"n\"><a><b><xacro:if value=\"${n < 490}\"><xacro:r n=\"${n+1}\"/></xacro:if></b></a></xacro:macro>\n<xacro:r n=\"0\"/>\n",
+    );
+    let (x, _) = expand(&dir, &[("n.xacro", &nested)], &ExpandOptions::default());
+    assert!(x.doc.is_some(), "{:?}", x.diags);
+    let unbounded = nested.replace("${n < 490}", "1");
+    let (x, _) = expand(&dir, &[("u.xacro", &unbounded)], &ExpandOptions::default());
+    assert_eq!(x.diags.iter().find(|d| d.is_error()).unwrap().code, "X003");
+
     let deep = robot(&format!(
         "<link name=\"${{{}1{}}}\"/>\n",
         "(".repeat(150),

@@ -208,8 +208,61 @@ pub fn expand_file(
     expand_text(path, text, sources, resolver, opts)
 }
 
+/// Stack for the expansion thread: the pass is recursive (as the
+/// reference's is), bounded by [`ExpandOptions::max_depth`].
+const EXPAND_STACK: usize = 256 << 20;
+
 /// Expand xacro `text` that was read from `path`.
+///
+/// Runs on a thread of its own with a large stack, so that the depth
+/// limits, not the caller's stack size, bound the recursion.
 pub fn expand_text(
+    path: &Path,
+    text: String,
+    sources: &mut SourceMap,
+    resolver: &PackageResolver,
+    opts: &ExpandOptions,
+) -> Expansion {
+    std::thread::scope(|s| {
+        let job = std::thread::Builder::new()
+            .name("xacro-expand".into())
+            .stack_size(EXPAND_STACK)
+            .spawn_scoped(s, || expand_here(path, text, sources, resolver, opts));
+        match job {
+            Ok(h) => h.join().unwrap_or_else(|_| Expansion {
+                doc: None,
+                text: None,
+                diags: vec![
+                    Diagnostic::error(codes::XACRO_ERROR, "internal error while expanding xacro")
+                        .in_file(path.display().to_string()),
+                ],
+                chains: Vec::new(),
+                node_chain: Vec::new(),
+                deps: Vec::new(),
+            }),
+            Err(e) => {
+                let mut x = Expansion {
+                    doc: None,
+                    text: None,
+                    diags: vec![],
+                    chains: Vec::new(),
+                    node_chain: Vec::new(),
+                    deps: Vec::new(),
+                };
+                x.diags.push(
+                    Diagnostic::error(
+                        codes::XACRO_ERROR,
+                        format!("cannot start the expansion thread: {e}"),
+                    )
+                    .in_file(path.display().to_string()),
+                );
+                x
+            }
+        }
+    })
+}
+
+fn expand_here(
     path: &Path,
     text: String,
     sources: &mut SourceMap,
