@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<xacro:include filename="inc/sets_global.xacro" ns="g"/>
+<link name="${glob}"/>
+</robot>
