@@ -109,6 +109,12 @@ static RULES: &[&Rule] = &[
     &rules::not_utf8::RULE,
     &rules::resource_limit::RULE,
     &rules::unbound_prefix::RULE,
+    &rules::xacro_error::RULE,
+    &rules::xacro_warning::RULE,
+    &rules::xacro_unused_arg::RULE,
+    &rules::xacro_shadowed::RULE,
+    &rules::xacro_empty::RULE,
+    &rules::xacro_message::RULE,
 ];
 
 #[cfg(test)]
