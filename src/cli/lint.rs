@@ -12,6 +12,7 @@ use crate::discover::{self, Kind};
 use crate::report::{self, FileReport};
 use crate::session::{Limits, Session};
 use crate::source::PackageResolver;
+use crate::xacro::expand::ExpandOptions;
 use clap::{Args, ValueEnum};
 use std::collections::BTreeMap;
 use std::io::IsTerminal;
@@ -64,6 +65,8 @@ struct Job {
     path: PathBuf,
     filter: RuleFilter,
     resolver: Arc<PackageResolver>,
+    /// xacro arguments: the config's, then `--arg` (later ones win).
+    expand: ExpandOptions,
 }
 
 pub fn run(a: &LintArgs) -> Result<i32, Failure> {
@@ -198,20 +201,28 @@ fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec
         .map(|(p, _, _)| p.clone())
         .collect();
     let split = discover::split_xacro(&walked_xacro, &configs.plain);
+    let base = a.input.expand_options().map_err(Failure::Usage)?;
     let mut jobs = Vec::new();
     for (p, k, explicit) in files {
         if k == Kind::Xacro && !explicit && !split.top_level.contains(&p) {
             continue;
         }
         let cfg = configs.for_file(&p)?;
+        let mut expand = base.clone();
         let (filter, resolver) = match &cfg {
-            Some(c) => (c.0.filter_for(&abs(&p)).then(cli), c.1.clone()),
+            Some(c) => {
+                let mut args = c.0.xacro_args.clone();
+                args.append(&mut expand.args);
+                expand.args = args;
+                (c.0.filter_for(&abs(&p)).then(cli), c.1.clone())
+            }
             None => (RuleFilter::default().then(cli), configs.plain.clone()),
         };
         jobs.push(Job {
             path: p,
             filter,
             resolver,
+            expand,
         });
     }
     jobs.sort_by(|x, y| x.path.cmp(&y.path));
@@ -270,6 +281,7 @@ fn lint_all(
 
 fn lint_one(job: &Job, limits: Limits, color: bool, last: bool) -> FileReport {
     let mut s = Session::with_shared(job.resolver.clone(), limits);
+    s.expand = job.expand.clone();
     let loaded = s.load_file(&job.path);
     let shown = job.path.display().to_string();
     let diags: Vec<_> = s

@@ -85,3 +85,15 @@ pub const MJCF_EMPTY_PACKAGE: &str = "M010";
 pub const MJCF_OUTPUT_IS_INPUT: &str = "M011";
 /// The tendon extension could not be analysed: no MJCF tendons written.
 pub const MJCF_TENDONS_SKIPPED: &str = "M012";
+/// xacro expansion failed (the reference xacro rejects the input too).
+pub const XACRO_ERROR: &str = "XA001";
+/// A warning the reference xacro also prints (unknown attributes, …).
+pub const XACRO_WARNING: &str = "XA002";
+/// An `xacro:arg` that nothing reads.
+pub const XACRO_UNUSED_ARG: &str = "XA003";
+/// A property in a macro hides an outer one of the same name.
+pub const XACRO_SHADOWED: &str = "XA004";
+/// The expansion produced a robot without links or joints.
+pub const XACRO_EMPTY: &str = "XA005";
+/// A message from `xacro.message()` / `xacro.warning()` / `xacro.error()`.
+pub const XACRO_MESSAGE: &str = "XA006";
