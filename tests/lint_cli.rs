@@ -247,3 +247,36 @@ fn sarif_validates_against_the_sarif_2_1_0_schema() {
         String::from_utf8_lossy(&v.stderr)
     );
 }
+
+#[test]
+fn ros2_control_demos_lint_as_a_repository() {
+    let Some(shared) = require_peer("shared dir", common::peers::shared_dir()) else {
+        return;
+    };
+    let corpus = shared.join("corpus").join("ros2_control_demos");
+    let out = capstan(&corpus, &["--format", "json", "-j", "2"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["summary"]["files"], 16, "the 16 top-level robots");
+    let errors: Vec<(String, String)> = v["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|d| d["severity"] == "error")
+        .map(|d| {
+            (
+                d["location"]["file"].as_str().unwrap_or("").to_string(),
+                d["code"].as_str().unwrap_or("").to_string(),
+            )
+        })
+        .collect();
+    // The only errors are the real defect of example_11: massless virtual
+    // wheels on moving joints (MuJoCo refuses such bodies), reported in the
+    // included carlikebot description where the links are written.
+    assert!(!errors.is_empty());
+    for (file, code) in &errors {
+        assert!(
+            file.contains("carlikebot") && code == "U025",
+            "unexpected error {code} in {file}"
+        );
+    }
+}
