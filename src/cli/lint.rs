@@ -103,13 +103,16 @@ fn cli_filter(a: &LintArgs) -> Result<RuleFilter, Failure> {
     })
 }
 
+/// A loaded configuration and the resolver built from it.
+type Loaded = Arc<(Config, Arc<PackageResolver>)>;
+
 /// Configuration files and the resolvers built from them, loaded once.
 struct Configs<'a> {
     args: &'a LintArgs,
     /// Directory → nearest config (None: no config).
-    by_dir: BTreeMap<PathBuf, Option<Arc<(Config, Arc<PackageResolver>)>>>,
+    by_dir: BTreeMap<PathBuf, Option<Loaded>>,
     /// Config path → loaded config and its resolver.
-    loaded: BTreeMap<PathBuf, Arc<(Config, Arc<PackageResolver>)>>,
+    loaded: BTreeMap<PathBuf, Loaded>,
     plain: Arc<PackageResolver>,
 }
 
@@ -128,7 +131,7 @@ impl<'a> Configs<'a> {
         Ok(c)
     }
 
-    fn load(&mut self, path: &Path) -> Result<Arc<(Config, Arc<PackageResolver>)>, Failure> {
+    fn load(&mut self, path: &Path) -> Result<Loaded, Failure> {
         let key = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
         if let Some(c) = self.loaded.get(&key) {
             return Ok(c.clone());
@@ -145,10 +148,7 @@ impl<'a> Configs<'a> {
     }
 
     /// The config that applies to a file.
-    fn for_file(
-        &mut self,
-        file: &Path,
-    ) -> Result<Option<Arc<(Config, Arc<PackageResolver>)>>, Failure> {
+    fn for_file(&mut self, file: &Path) -> Result<Option<Loaded>, Failure> {
         if self.args.no_config {
             return Ok(None);
         }
