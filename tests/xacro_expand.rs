@@ -315,7 +315,7 @@ fn goldens_are_current_with_the_live_oracle() {
         );
         let urdf = fs::read_to_string(case.with_extension("urdf")).ok();
         match (out.status.success(), urdf) {
-            (true, Some(g)) if String::from_utf8_lossy(&out.stdout) == g => {}
+            (true, Some(g)) if normalize(&String::from_utf8_lossy(&out.stdout)) == g => {}
             (false, None) => {}
             _ => stale.push(rel(&case)),
         }

@@ -5,6 +5,6 @@
 <!-- =================================================================================== -->
 <robot name="t">
   <link name="x">
-    <mesh filename="/work/wt-xacro/tests/xacro/inc/capstan_xt_pkg/m.stl"/>
+    <mesh filename="<REPO>/tests/xacro/inc/capstan_xt_pkg/m.stl"/>
   </link>
 </robot>

@@ -10,9 +10,12 @@ fails, NAME.err (its exit status, then its stderr). The environment is fixed:
 CAPSTAN_XT_VAR=envval, and CAPSTAN_PACKAGE_PATH=tests/xacro/inc for $(find).
 """
 
+import os as _os
 import os
 import subprocess
 import sys
+
+REPO_ABS = _os.path.abspath(_os.path.join(_os.path.dirname(__file__), '..', '..'))
 
 here = os.path.dirname(os.path.abspath(__file__))
 xacro = os.path.join(here, "xacro.py")
@@ -33,6 +36,8 @@ for name in sorted(os.listdir(tests)):
         if os.path.exists(base + ext):
             os.remove(base + ext)
     if p.returncode == 0:
-        open(base + ".urdf", "w").write(p.stdout)
+        # Absolute paths of this checkout become <REPO>, so goldens do not
+        # depend on where the repository is cloned.
+        open(base + ".urdf", "w").write(p.stdout.replace(REPO_ABS, "<REPO>"))
     else:
-        open(base + ".err", "w").write(f"{p.returncode}\n{p.stderr}")
+        open(base + ".err", "w").write(f"{p.returncode}\n{p.stderr}".replace(REPO_ABS, "<REPO>"))
