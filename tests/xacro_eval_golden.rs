@@ -147,7 +147,7 @@ fn golden_cases_match_reference() {
 fn python() -> Option<PathBuf> {
     let p = std::env::var_os("CAPSTAN_PYTHON")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/tmp/peervenv/bin/python"));
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".venv/bin/python"));
     let ok = std::process::Command::new(&p)
         .args(["-c", "import xacro"])
         .output()
