@@ -16,6 +16,25 @@ use std::path::{Path, PathBuf};
 pub enum Target {
     /// MuJoCo XML.
     Mjcf,
+    /// URDF with the tendon extension compiled into mimic joints and
+    /// transmissions (docs/urdf-output.md).
+    Urdf,
+    /// A ros2 parameter file for a coupling-aware controller.
+    Yaml,
+    /// The whole analysis (as `capstan analyze --format json`).
+    Json,
+}
+
+/// Transmission format of `--to urdf`.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum RosVersion {
+    /// ROS 1 `<transmission>` blocks.
+    #[value(name = "1")]
+    One,
+    /// `<ros2_control>` transmissions.
+    #[default]
+    #[value(name = "2")]
+    Two,
 }
 
 #[derive(Args, Debug)]
@@ -45,6 +64,15 @@ pub struct ConvertArgs {
     /// Leave out geoms whose mesh is missing or unreadable instead of refusing.
     #[arg(long)]
     pub skip_bad_meshes: bool,
+    /// `--to urdf`: ROS 1 or ros2_control transmissions.
+    #[arg(long, value_enum, default_value_t)]
+    pub ros: RosVersion,
+    /// `--to urdf`: drop the `capstan:` elements.
+    #[arg(long)]
+    pub strip_extension: bool,
+    /// `--to yaml`: the node name of the parameter file.
+    #[arg(long, default_value = "capstan_coupling_controller")]
+    pub node: String,
     #[arg(long, value_enum, default_value_t)]
     pub color: ColorChoice,
     #[command(flatten)]
@@ -52,6 +80,9 @@ pub struct ConvertArgs {
 }
 
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
+    if a.to != Target::Mjcf {
+        return super::convert_urdf::run(a);
+    }
     let resolver = a.input.resolver().map_err(Failure::Usage)?;
     let mut session = Session::new(resolver, a.input.limits());
     let loaded = session.load_file(&a.file);
@@ -130,7 +161,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
 }
 
 /// Whether `a` and `b` name the same existing file.
-fn same_file(a: &Path, b: &Path) -> bool {
+pub fn same_file(a: &Path, b: &Path) -> bool {
     match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
         (Ok(x), Ok(y)) => x == y,
         _ => false,

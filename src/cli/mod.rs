@@ -3,6 +3,7 @@
 
 mod analyze;
 mod convert;
+mod convert_urdf;
 mod graph;
 mod lint;
 mod output;

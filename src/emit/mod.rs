@@ -7,4 +7,5 @@ pub mod analysis;
 pub mod dot;
 pub mod mjcf;
 pub mod text;
+pub mod urdf;
 pub mod yaml;

@@ -83,3 +83,14 @@ pub const MJCF_APPROXIMATED: &str = "M009";
 pub const MJCF_EMPTY_PACKAGE: &str = "M010";
 /// The output path is the input file.
 pub const MJCF_OUTPUT_IS_INPUT: &str = "M011";
+
+// C: the URDF writer (`capstan convert --to urdf|yaml|json`). Not lint rules.
+/// The writer refuses: the tendon extension has errors.
+pub const URDF_REFUSED: &str = "C001";
+/// A passive constraint ties a joint to several joints (or locks it):
+/// `<mimic>` cannot say it.
+pub const URDF_CONSTRAINT_NOT_MIMIC: &str = "C002";
+/// A joint already has a `<mimic>` that the passive tendons contradict.
+pub const URDF_MIMIC_KEPT: &str = "C003";
+/// The output path is the input file.
+pub const URDF_OUTPUT_IS_INPUT: &str = "C004";

@@ -213,6 +213,24 @@ impl Document {
         }
     }
 
+    /// The child list of element `id`, for inserting or removing children.
+    /// Unlike [`Document::element_mut`] the element's own start and end tags
+    /// stay raw (the writer writes children from the list), so an element
+    /// whose children change keeps its tags byte for byte. A self-closing
+    /// source element has no end tag to keep and is marked changed.
+    pub fn children_mut(&mut self, id: NodeId) -> Option<&mut Vec<NodeId>> {
+        let node = self.node_mut(id)?;
+        if let NodeKind::Element(e) = &node.kind
+            && e.end_tag.is_none()
+        {
+            node.raw = false;
+        }
+        match &mut node.kind {
+            NodeKind::Element(e) => Some(&mut e.children),
+            _ => None,
+        }
+    }
+
     /// Iterates over all nodes below `id` (not including it) in document order.
     pub fn descendants(&self, id: NodeId) -> Descendants<'_> {
         let mut stack = Vec::new();

@@ -1,0 +1,133 @@
+//! `capstan convert FILE --to urdf|yaml|json`: the robot with its tendon
+//! extension compiled (docs/urdf-output.md). Diagnostics go to stderr.
+
+use super::convert::{ConvertArgs, RosVersion, Target, atomic_write, same_file};
+use super::output::{Failure, print};
+use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
+use crate::diag::Diagnostic;
+use crate::diag::render::{HumanStyle, human};
+use crate::emit::analysis::{Input, to_json};
+use crate::emit::urdf::{self, Options, Ros, params::params};
+use crate::lint::codes;
+use crate::session::{Loaded, Session};
+use std::path::Path;
+
+/// Runs the conversion; `a.to` is not `Mjcf`.
+pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
+    let resolver = a.input.resolver().map_err(Failure::Usage)?;
+    let mut session = Session::new(resolver, a.input.limits());
+    let loaded = session.load_file(&a.file);
+    let style = HumanStyle {
+        color: a.color.enabled_stderr(),
+    };
+    let report = |s: &Session, ds: &[Diagnostic]| {
+        for d in ds {
+            eprintln!("{}", human(d, &s.sources, style));
+        }
+    };
+    let errors: Vec<Diagnostic> = loaded
+        .diags
+        .iter()
+        .filter(|d| d.is_error())
+        .cloned()
+        .collect();
+    if loaded.io_error {
+        report(&session, &errors);
+        return Ok(EXIT_ERROR);
+    }
+    let out = a.output.as_deref().filter(|p| *p != Path::new("-"));
+    if let Some(o) = out.filter(|o| same_file(o, &a.file)) {
+        let d = Diagnostic::error(
+            codes::URDF_OUTPUT_IS_INPUT,
+            format!("refusing to overwrite the input `{}`", o.display()),
+        );
+        report(&session, &[d]);
+        return Ok(EXIT_ERROR);
+    }
+    let result = match a.to {
+        Target::Urdf => to_urdf(a, &session, &loaded),
+        _ => to_values(a, &session, &loaded),
+    };
+    let (text, diags) = match result {
+        Ok(t) => t,
+        Err(ds) => {
+            report(&session, &errors);
+            report(&session, &ds);
+            return Ok(EXIT_FINDINGS);
+        }
+    };
+    report(&session, &diags);
+    if let Some(o) = out {
+        if let Err(e) = atomic_write(o, text.as_bytes()) {
+            eprintln!("capstan: error: {e}");
+            return Ok(EXIT_ERROR);
+        }
+    } else {
+        print(&text)?;
+    }
+    Ok(EXIT_CLEAN)
+}
+
+type Written = Result<(String, Vec<Diagnostic>), Vec<Diagnostic>>;
+
+fn not_a_robot() -> Vec<Diagnostic> {
+    vec![Diagnostic::error(
+        codes::URDF_REFUSED,
+        "cannot convert: the file is not a readable robot",
+    )]
+}
+
+fn to_urdf(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
+    let (Some(doc), Some(robot)) = (&loaded.doc, &loaded.robot) else {
+        return Err(not_a_robot());
+    };
+    let opts = Options {
+        ros: match a.ros {
+            RosVersion::One => Ros::One,
+            RosVersion::Two => Ros::Two,
+        },
+        strip_extension: a.strip_extension,
+    };
+    let tendon = session.tendon(loaded);
+    let w = urdf::emit(doc, robot, tendon.as_ref(), &opts)?;
+    Ok((w.text, w.diags))
+}
+
+/// `--to yaml` (controller parameters) and `--to json` (the analysis).
+fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
+    let Some(robot) = &loaded.robot else {
+        return Err(not_a_robot());
+    };
+    let Some(rep) = session.tendon(loaded) else {
+        return Err(vec![Diagnostic::error(
+            codes::URDF_REFUSED,
+            "cannot convert: the file has no elements of the tendon extension (urn:capstan:tendon:1)",
+        )]);
+    };
+    if a.to == Target::Json {
+        let diags = session.lint_with(loaded, Some(&rep));
+        let file = a.file.display().to_string();
+        let v = to_json(&Input {
+            file: &file,
+            robot,
+            report: &rep,
+            diags: &diags,
+            sources: &session.sources,
+            request: None,
+        });
+        let mut t = serde_json::to_string_pretty(&v).unwrap_or_default();
+        t.push('\n');
+        return Ok((t, Vec::new()));
+    }
+    if rep.incomplete() || rep.analysis.coupling.is_none() {
+        let mut ds: Vec<Diagnostic> = rep.diags.iter().filter(|d| d.is_error()).cloned().collect();
+        ds.push(Diagnostic::error(
+            codes::URDF_REFUSED,
+            "cannot write parameters: the tendon extension has errors",
+        ));
+        return Err(ds);
+    }
+    let plan = urdf::plan(robot, &rep).unwrap_or_default();
+    let v = params(robot, &rep, &plan, &a.node).unwrap_or_default();
+    Ok((crate::emit::yaml::to_yaml(&v), plan.diags))
+}

@@ -1,0 +1,245 @@
+//! `capstan convert --to urdf`: the input document, edited in place, with
+//! the tendon extension compiled into standard URDF (docs/urdf-output.md).
+//!
+//! Edits: `link` pulleys and their joints removed (the equivalent
+//! open-loop chain); a `<mimic>` for each passive constraint between two
+//! joints; transmissions (ros2_control or ROS 1) for the inputs; with
+//! `--strip-extension` the `capstan:` elements removed. Everything else is
+//! copied byte for byte.
+
+mod blocks;
+pub mod params;
+pub mod plan;
+pub mod recognize;
+pub mod tree;
+
+pub use blocks::fmt_num;
+pub use plan::{Plan, plan};
+pub use recognize::{Form, GENERAL_PLUGIN, recognize};
+
+use crate::diag::Diagnostic;
+use crate::lint::codes;
+use crate::model::{Robot, TENDON_NS};
+use crate::tendon::Report;
+use crate::xml::{Document, NodeId, write};
+use tree::Spec;
+
+/// Which transmission format to write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Ros {
+    /// ROS 1 `<transmission>` blocks.
+    One,
+    /// `<ros2_control>` transmissions.
+    #[default]
+    Two,
+}
+
+/// Options of the URDF writer.
+#[derive(Debug, Clone, Default)]
+pub struct Options {
+    pub ros: Ros,
+    pub strip_extension: bool,
+}
+
+/// The written document and what the writer noticed.
+#[derive(Debug, Clone)]
+pub struct UrdfOut {
+    pub text: String,
+    pub diags: Vec<Diagnostic>,
+}
+
+/// Writes `doc` (read as `robot`) with the extension compiled.
+/// Refuses when the extension has errors (its analysis is incomplete).
+pub fn emit(
+    doc: &Document,
+    robot: &Robot,
+    report: Option<&Report>,
+    opts: &Options,
+) -> Result<UrdfOut, Vec<Diagnostic>> {
+    let mut doc = doc.clone();
+    let mut diags = Vec::new();
+    let Some(root) = doc.root else {
+        return Err(vec![refused("the file has no root element")]);
+    };
+    if let Some(r) = report {
+        if r.incomplete() || r.analysis.coupling.is_none() {
+            let mut ds: Vec<Diagnostic> =
+                r.diags.iter().filter(|d| d.is_error()).cloned().collect();
+            ds.push(refused("the tendon extension has errors"));
+            return Err(ds);
+        }
+        drop_link_pulleys(&mut doc, root, robot, r)?;
+        if let Some(p) = plan(robot, r) {
+            diags.extend(p.diags.iter().cloned());
+            add_mimics(&mut doc, robot, &p, &mut diags);
+            add_transmissions(&mut doc, root, robot, &p, opts.ros);
+        }
+    }
+    if opts.strip_extension {
+        strip(&mut doc, root);
+    }
+    Ok(UrdfOut {
+        text: write::to_string(&doc),
+        diags,
+    })
+}
+
+fn refused(why: &str) -> Diagnostic {
+    Diagnostic::error(codes::URDF_REFUSED, format!("cannot write URDF: {why}"))
+}
+
+/// Removes each `link` pulley's link and own joint; refuses when something
+/// hangs from a pulley link (it is not part of the open-loop chain).
+fn drop_link_pulleys(
+    doc: &mut Document,
+    root: NodeId,
+    robot: &Robot,
+    r: &Report,
+) -> Result<(), Vec<Diagnostic>> {
+    let chain = &r.built.chain;
+    for (h, j) in robot.joints.iter() {
+        let from_dropped = j
+            .parent
+            .is_some_and(|p| chain.dropped_links.get(p.index()).copied().unwrap_or(false));
+        let dropped = chain
+            .dropped_joints
+            .get(h.index())
+            .copied()
+            .unwrap_or(false);
+        if from_dropped && !dropped {
+            return Err(vec![
+                refused(&format!(
+                    "joint `{}` hangs from pulley link `{}`",
+                    j.name.value,
+                    j.parent.map_or("?", |l| robot.link_name(l))
+                ))
+                .at(j.span),
+            ]);
+        }
+    }
+    for (h, l) in robot.links.iter() {
+        if chain.dropped_links.get(h.index()).copied().unwrap_or(false) {
+            tree::remove(doc, root, l.node);
+        }
+    }
+    for (h, j) in robot.joints.iter() {
+        if chain
+            .dropped_joints
+            .get(h.index())
+            .copied()
+            .unwrap_or(false)
+        {
+            tree::remove(doc, root, j.node);
+        }
+    }
+    Ok(())
+}
+
+/// Adds the planned `<mimic>`s; a joint that already has one keeps it
+/// (with a warning when it disagrees).
+fn add_mimics(doc: &mut Document, robot: &Robot, p: &Plan, diags: &mut Vec<Diagnostic>) {
+    for m in &p.mimics {
+        let Some(j) = robot.joints.get(m.follower) else {
+            continue;
+        };
+        let leader = robot.joint_name(m.leader);
+        if let Some(old) = &j.mimic {
+            let same = old.joint == Some(m.leader)
+                && (old.multiplier() - m.multiplier).abs() <= 1e-9 * m.multiplier.abs().max(1.0)
+                && old.offset() == 0.0;
+            if !same {
+                diags.push(
+                    Diagnostic::warning(
+                        codes::URDF_MIMIC_KEPT,
+                        format!(
+                            "joint `{}` keeps its <mimic>; the passive tendons say multiplier {} of `{leader}`",
+                            j.name.value,
+                            fmt_num(m.multiplier)
+                        ),
+                    )
+                    .at(old.span),
+                );
+            }
+            continue;
+        }
+        let unit = tree::unit(doc, j.node);
+        let spec = Spec::new("mimic")
+            .attr("joint", leader)
+            .attr("multiplier", fmt_num(m.multiplier))
+            .attr("offset", "0");
+        tree::append_spec(doc, j.node, &spec, &unit);
+    }
+}
+
+/// Adds the transmissions: ROS 1 blocks, or into the first `<ros2_control>`
+/// block (created when there is none).
+fn add_transmissions(doc: &mut Document, root: NodeId, robot: &Robot, p: &Plan, ros: Ros) {
+    if p.blocks.is_empty() {
+        return;
+    }
+    let unit = tree::unit(doc, root);
+    match ros {
+        Ros::One => {
+            for b in &p.blocks {
+                let spec = blocks::ros1(robot, p, b, "hardware_interface/PositionJointInterface");
+                tree::append_spec(doc, root, &spec, &unit);
+            }
+        }
+        Ros::Two => ros2_control(doc, root, robot, p, &unit),
+    }
+}
+
+fn ros2_control(doc: &mut Document, root: NodeId, robot: &Robot, p: &Plan, unit: &str) {
+    let existing = robot.ros2_control.first();
+    let declared: Vec<&str> = existing
+        .map(|rc| {
+            rc.joints
+                .iter()
+                .filter_map(|j| j.name.as_ref().map(|n| n.value.as_str()))
+                .collect()
+        })
+        .unwrap_or_default();
+    let mut joints: Vec<Spec> = Vec::new();
+    for b in &p.blocks {
+        for &h in &b.joints {
+            let name = robot.joint_name(h);
+            if !declared.contains(&name) {
+                joints.push(
+                    Spec::new("joint")
+                        .attr("name", name)
+                        .child(Spec::new("command_interface").attr("name", "position"))
+                        .child(Spec::new("state_interface").attr("name", "position")),
+                );
+            }
+        }
+    }
+    let trans: Vec<Spec> = p.blocks.iter().map(|b| blocks::ros2(robot, p, b)).collect();
+    if let Some(rc) = existing {
+        for s in joints.iter().chain(&trans) {
+            tree::append_spec(doc, rc.node, s, unit);
+        }
+        return;
+    }
+    let robot_name = robot.name.as_ref().map_or("robot", |n| n.value.as_str());
+    let mut block = Spec::new("ros2_control")
+        .attr("name", format!("{robot_name}_tendons"))
+        .attr("type", "system")
+        .child(
+            Spec::new("hardware").child(Spec::new("plugin").text("mock_components/GenericSystem")),
+        );
+    block.children.extend(joints);
+    block.children.extend(trans);
+    tree::append_spec(doc, root, &block, unit);
+}
+
+/// Removes every top-level element in the extension's namespace.
+fn strip(doc: &mut Document, root: NodeId) {
+    let ext: Vec<NodeId> = doc
+        .child_elements(root)
+        .filter(|(_, e)| e.ns.as_deref() == Some(TENDON_NS))
+        .map(|(id, _)| id)
+        .collect();
+    for id in ext {
+        tree::remove(doc, root, id);
+    }
+}

@@ -1,0 +1,262 @@
+//! What the extension compiles to: mimic joints from the passive
+//! constraints, and transmission blocks from the inputs.
+//!
+//! With `C θ = 0` in reduced row echelon form, each pivot joint is a
+//! follower: `θ_p = −Σ_k C_pk θ_k` over the free (non-pivot) joints. A row
+//! with one other joint is a `<mimic>`; the free joints are the
+//! transmission joints, and `x_a = D · A_rot · N · θ_free` (D: actuator
+//! reductions, N: free → all joints) is split into independent blocks.
+
+use super::recognize::{Form, recognize};
+use crate::coupling::{Coupling, InputKind};
+use crate::diag::Diagnostic;
+use crate::lint::codes;
+use crate::model::{ExtElement, Handle, Joint, Robot};
+use crate::tendon::Report;
+use nalgebra::DMatrix;
+
+/// Entries below this (relative to the row's largest) are zero.
+const EPS: f64 = 1e-12;
+
+/// `<mimic joint=leader multiplier/>` on `follower`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MimicPlan {
+    pub follower: Handle<Joint>,
+    pub leader: Handle<Joint>,
+    pub multiplier: f64,
+}
+
+/// An actuator: a tendon's `<capstan:actuator>` or a drive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ActuatorPlan {
+    pub name: String,
+    /// Motor turns per turn of the input (1 for drives).
+    pub reduction: f64,
+    pub kind: InputKind,
+    /// `max_tension` (open) or `max_torque` (endless), when given.
+    pub limit: Option<f64>,
+}
+
+/// One transmission: actuators, joints and `x_a = matrix · x_j`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Block {
+    pub name: String,
+    pub actuators: Vec<usize>,
+    pub joints: Vec<Handle<Joint>>,
+    pub matrix: DMatrix<f64>,
+    pub form: Form,
+}
+
+/// Everything to write.
+#[derive(Debug, Clone, Default)]
+pub struct Plan {
+    pub mimics: Vec<MimicPlan>,
+    pub actuators: Vec<ActuatorPlan>,
+    pub blocks: Vec<Block>,
+    pub diags: Vec<Diagnostic>,
+}
+
+/// The robot joint of θ column `k`.
+fn column_joint(report: &Report, c: &Coupling, k: usize) -> Option<Handle<Joint>> {
+    let idx = *c.joints.get(k)?;
+    report.built.chain.joints.get(idx).copied()
+}
+
+/// Builds the plan (`None` without a coupling).
+pub fn plan(robot: &Robot, report: &Report) -> Option<Plan> {
+    let c = report.analysis.coupling.as_ref()?;
+    let mut p = Plan::default();
+    let n = c.joints.len();
+    let (pivots, rows) = pivots(&c.constraints);
+    mimics(robot, report, c, &pivots, &rows, &mut p);
+    let free: Vec<usize> = (0..n).filter(|k| !pivots.contains(k)).collect();
+    let nmat = free_map(&c.constraints, &pivots, &free, n);
+    p.actuators = actuators(report, c);
+    let d = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+        p.actuators.len(),
+        p.actuators.iter().map(|a| a.reduction),
+    ));
+    if d.ncols() != c.a_rot.nrows() {
+        return Some(p);
+    }
+    let eff = d * &c.a_rot * nmat;
+    p.blocks = blocks(report, c, &free, &eff);
+    Some(p)
+}
+
+/// Pivot column of each constraint row (its first nonzero entry).
+fn pivots(cm: &DMatrix<f64>) -> (Vec<usize>, Vec<usize>) {
+    let mut piv = Vec::new();
+    let mut rows = Vec::new();
+    for r in 0..cm.nrows() {
+        let row = cm.row(r);
+        let scale = row.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        if let Some(k) = (0..cm.ncols()).find(|&k| row[k].abs() > EPS * scale) {
+            piv.push(k);
+            rows.push(r);
+        }
+    }
+    (piv, rows)
+}
+
+/// N: columns of the free joints, pivot rows `−C_row` (RREF pivots are 1).
+fn free_map(cm: &DMatrix<f64>, pivots: &[usize], free: &[usize], n: usize) -> DMatrix<f64> {
+    let mut m = DMatrix::zeros(n, free.len());
+    for (j, &f) in free.iter().enumerate() {
+        m[(f, j)] = 1.0;
+    }
+    for (r, &pv) in pivots.iter().enumerate() {
+        if r >= cm.nrows() {
+            break;
+        }
+        let lead = cm[(r, pv)];
+        for (j, &f) in free.iter().enumerate() {
+            m[(pv, j)] = -cm[(r, f)] / lead;
+        }
+    }
+    m
+}
+
+/// One mimic per constraint row that ties its pivot to exactly one joint.
+fn mimics(
+    robot: &Robot,
+    report: &Report,
+    c: &Coupling,
+    pivots: &[usize],
+    rows: &[usize],
+    p: &mut Plan,
+) {
+    let cm = &c.constraints;
+    for (&pv, &r) in pivots.iter().zip(rows) {
+        let row = cm.row(r);
+        let scale = row.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        let others: Vec<usize> = (0..cm.ncols())
+            .filter(|&k| k != pv && row[k].abs() > EPS * scale)
+            .collect();
+        let name = |k: usize| column_joint(report, c, k).map_or("?", |h| robot.joint_name(h));
+        let (Some(follower), [other]) = (column_joint(report, c, pv), others.as_slice()) else {
+            let msg = if others.is_empty() {
+                format!(
+                    "passive tendons lock joint `{}`; URDF has no way to say so",
+                    name(pv)
+                )
+            } else {
+                let names: Vec<&str> = others.iter().map(|&k| name(k)).collect();
+                format!(
+                    "passive tendons tie joint `{}` to {} joints ({}); <mimic> follows one joint, so this constraint is not in the output",
+                    name(pv),
+                    others.len(),
+                    names.join(", ")
+                )
+            };
+            p.diags
+                .push(Diagnostic::warning(codes::URDF_CONSTRAINT_NOT_MIMIC, msg));
+            continue;
+        };
+        let Some(leader) = column_joint(report, c, *other) else {
+            continue;
+        };
+        p.mimics.push(MimicPlan {
+            follower,
+            leader,
+            multiplier: -row[*other] / row[pv],
+        });
+    }
+}
+
+/// The actuator of each input row.
+fn actuators(report: &Report, c: &Coupling) -> Vec<ActuatorPlan> {
+    let ext = &report.ext;
+    c.inputs
+        .iter()
+        .map(|i| {
+            let el = report.built.elements.get(i.element).copied();
+            let (name, reduction, limit) = match el {
+                Some(ExtElement::Tendon(h)) => {
+                    let t = ext.tendons.get(h);
+                    let a = t.and_then(|t| t.actuator.as_ref());
+                    let name = a
+                        .and_then(|a| a.name.as_ref())
+                        .map(|n| n.value.clone())
+                        .or_else(|| t.map(|t| format!("{}_actuator", t.name.value)))
+                        .unwrap_or_default();
+                    let red = a
+                        .and_then(|a| a.reduction.as_ref())
+                        .map_or(1.0, |r| r.value);
+                    let lim = a
+                        .and_then(|a| a.max_tension.as_ref().or(a.max_torque.as_ref()))
+                        .map(|v| v.value);
+                    (name, red, lim)
+                }
+                Some(ExtElement::Drive(h)) => {
+                    let name = ext
+                        .drives
+                        .get(h)
+                        .map(|d| d.display_name().to_string())
+                        .unwrap_or_default();
+                    (name, 1.0, None)
+                }
+                None => (String::new(), 1.0, None),
+            };
+            ActuatorPlan {
+                name,
+                reduction,
+                kind: i.kind,
+                limit,
+            }
+        })
+        .collect()
+}
+
+/// Splits `eff` (inputs × free joints) into connected blocks.
+fn blocks(report: &Report, c: &Coupling, free: &[usize], eff: &DMatrix<f64>) -> Vec<Block> {
+    let (m, n) = eff.shape();
+    let scale = eff.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+    let nz = |i: usize, j: usize| eff[(i, j)].abs() > EPS * scale.max(f64::MIN_POSITIVE);
+    // Union-find over rows 0..m and columns m..m+n.
+    let mut parent: Vec<usize> = (0..m + n).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for i in 0..m {
+        for j in 0..n {
+            if nz(i, j) {
+                let (a, b) = (find(&mut parent, i), find(&mut parent, m + j));
+                parent[a] = b;
+            }
+        }
+    }
+    let mut out: Vec<Block> = Vec::new();
+    let mut seen: Vec<usize> = Vec::new();
+    for i in 0..m {
+        let root = find(&mut parent, i);
+        if seen.contains(&root) {
+            continue;
+        }
+        seen.push(root);
+        let rows: Vec<usize> = (0..m).filter(|&r| find(&mut parent, r) == root).collect();
+        let cols: Vec<usize> = (0..n)
+            .filter(|&k| find(&mut parent, m + k) == root)
+            .collect();
+        if cols.is_empty() {
+            continue;
+        }
+        let sub = DMatrix::from_fn(rows.len(), cols.len(), |r, k| eff[(rows[r], cols[k])]);
+        let joints = cols
+            .iter()
+            .filter_map(|&k| free.get(k).and_then(|&col| column_joint(report, c, col)))
+            .collect();
+        out.push(Block {
+            name: String::new(),
+            actuators: rows,
+            joints,
+            form: recognize(&sub),
+            matrix: sub,
+        });
+    }
+    out
+}

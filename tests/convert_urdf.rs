@@ -1,0 +1,496 @@
+//! `capstan convert --to urdf`: lossless output, mimic joints from passive
+//! tendons, transmissions that reproduce the coupling, recognition of the
+//! standard forms, and a model round trip.
+
+mod common;
+
+use capstan::model::Robot;
+use capstan::session::{Loaded, Session};
+use common::peers::{describe, repo_dir, require_peer, run, scratch_dir, tool};
+use nalgebra::{DMatrix, DVector};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn capstan() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_capstan"))
+}
+
+/// Runs `capstan convert FILE --to urdf ARGS…`; (status, stdout, stderr).
+fn convert(file: &Path, args: &[&str]) -> (i32, String, String) {
+    let out = capstan()
+        .arg("convert")
+        .arg(file)
+        .args(["--to", "urdf"])
+        .args(args)
+        .output()
+        .expect("run capstan");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn load_text(text: &str) -> (Session, Loaded) {
+    let mut s = Session::default();
+    let l = s.load_bytes("out.urdf".into(), None, text.as_bytes());
+    (s, l)
+}
+
+/// Debug text without spans and node ids (they move when the text does).
+fn normalise(debug: &str) -> String {
+    let mut out = String::new();
+    let mut rest = debug;
+    loop {
+        let span = rest.find("Span { file: FileId(");
+        let node = rest.find("NodeId(");
+        let next = match (span, node) {
+            (Some(a), Some(b)) => a.min(b),
+            (Some(a), None) | (None, Some(a)) => a,
+            (None, None) => break,
+        };
+        out.push_str(&rest[..next]);
+        let tail = &rest[next..];
+        let close = if tail.starts_with("Span") { '}' } else { ')' };
+        let end = tail.find(close).map_or(tail.len(), |e| e + 1);
+        out.push('_');
+        rest = &tail[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Compares two robots link by link and joint by joint (names, geometry,
+/// inertials, origins, axes, limits…; not spans). `mimic_added` joints may
+/// have gained a `<mimic>`; `dropped` links and joints may be missing.
+fn compare_models(a: &Robot, b: &Robot, mimic_added: &[&str], dropped: &[&str]) -> Vec<String> {
+    let mut diffs = Vec::new();
+    if a.name.as_ref().map(|n| &n.value) != b.name.as_ref().map(|n| &n.value) {
+        diffs.push("robot name".to_string());
+    }
+    for (_, l) in a.links.iter() {
+        let name = &l.name.value;
+        match b.link(name).and_then(|h| b.links.get(h)) {
+            Some(m) if normalise(&format!("{l:?}")) == normalise(&format!("{m:?}")) => {}
+            Some(_) => diffs.push(format!("link {name} differs")),
+            None if dropped.contains(&name.as_str()) => {}
+            None => diffs.push(format!("link {name} missing")),
+        }
+    }
+    for (_, j) in a.joints.iter() {
+        let name = &j.name.value;
+        let Some(m) = b.joint(name).and_then(|h| b.joints.get(h)) else {
+            if !dropped.contains(&name.as_str()) {
+                diffs.push(format!("joint {name} missing"));
+            }
+            continue;
+        };
+        let mut m = m.clone();
+        if mimic_added.contains(&name.as_str()) && j.mimic.is_none() {
+            m.mimic = None;
+        }
+        let (x, y) = (normalise(&format!("{j:?}")), normalise(&format!("{m:?}")));
+        if x != y {
+            diffs.push(format!("joint {name} differs:\n{x}\n{y}"));
+        }
+    }
+    let count = |r: &Robot| r.links.len() + r.joints.len() + r.materials.len();
+    if count(a) != count(b) + dropped.len() {
+        diffs.push(format!("item counts {} vs {}", count(a), count(b)));
+    }
+    diffs
+}
+
+fn examples() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(repo_dir().join("examples"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// The output lints clean and keeps the input's model.
+fn check_output(input: &Path, text: &str, mimic_added: &[&str], dropped: &[&str]) {
+    let (s, out) = load_text(text);
+    let errors: Vec<String> = s
+        .lint(&out)
+        .iter()
+        .filter(|d| d.is_error() || d.code.starts_with('R'))
+        .map(|d| format!("{} {}", d.code, d.message))
+        .collect();
+    assert!(errors.is_empty(), "{}: {errors:?}\n{text}", input.display());
+    let mut s2 = Session::default();
+    let orig = s2.load_file(input);
+    let diffs = compare_models(
+        orig.robot.as_ref().unwrap(),
+        out.robot.as_ref().unwrap(),
+        mimic_added,
+        dropped,
+    );
+    assert!(diffs.is_empty(), "{}: {diffs:?}", input.display());
+}
+
+#[test]
+fn plain_urdf_is_copied_byte_for_byte() {
+    let dir = repo_dir().join("examples/plain");
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_none_or(|x| x != "urdf") {
+            continue;
+        }
+        let (code, out, err) = convert(&p, &[]);
+        assert_eq!(code, 0, "{}: {err}", p.display());
+        assert_eq!(
+            out.as_bytes(),
+            std::fs::read(&p).unwrap(),
+            "{}",
+            p.display()
+        );
+    }
+}
+
+#[test]
+fn paper_examples_convert_lint_clean_and_keep_their_model() {
+    let check = tool("check_urdf");
+    let dir = scratch_dir("convert-urdf-examples");
+    for f in examples() {
+        for args in [&[][..], &["--ros", "1"], &["--strip-extension"]] {
+            let (code, out, err) = convert(&f, args);
+            assert_eq!(code, 0, "{} {args:?}: {err}", f.display());
+            check_output(&f, &out, &[], &[]);
+            if let Some(c) = &check {
+                let p = dir.join(f.file_name().unwrap());
+                std::fs::write(&p, &out).unwrap();
+                let r = run(c, [&p]);
+                assert!(
+                    r.status.success(),
+                    "check_urdf {}: {}",
+                    f.display(),
+                    describe(&r)
+                );
+            }
+            if args.contains(&"--strip-extension") {
+                assert!(!out.contains("capstan:pulley"), "{}", f.display());
+            }
+        }
+    }
+    require_peer("check_urdf", check);
+}
+
+/// One ros2_control transmission read back: plugin, actuator and joint
+/// names with reductions and offsets (document order), params.
+#[derive(Debug)]
+struct Trans {
+    plugin: String,
+    actuators: Vec<(String, f64)>,
+    joints: Vec<(String, f64, f64)>,
+    params: Vec<(String, String)>,
+}
+
+fn transmissions(robot: &Robot, doc: &capstan::xml::Document) -> Vec<Trans> {
+    let mut out = Vec::new();
+    for rc in &robot.ros2_control {
+        for (tid, t) in doc.child_elements(rc.node) {
+            if t.name != "transmission" {
+                continue;
+            }
+            let mut tr = Trans {
+                plugin: String::new(),
+                actuators: vec![],
+                joints: vec![],
+                params: vec![],
+            };
+            for (cid, c) in doc.child_elements(tid) {
+                let child = |n: &str, d: f64| {
+                    doc.child_elements(cid)
+                        .find(|(_, e)| e.name == n)
+                        .map_or(d, |(i, _)| doc.text(i).trim().parse().unwrap())
+                };
+                let name = c.attr_value("name").unwrap_or("").to_string();
+                match c.name.as_str() {
+                    "plugin" => tr.plugin = doc.text(cid).trim().to_string(),
+                    "actuator" => tr
+                        .actuators
+                        .push((name, child("mechanical_reduction", 1.0))),
+                    "joint" => tr.joints.push((
+                        name,
+                        child("mechanical_reduction", 1.0),
+                        child("offset", 0.0),
+                    )),
+                    "param" => tr.params.push((name, doc.text(cid))),
+                    _ => {}
+                }
+            }
+            out.push(tr);
+        }
+    }
+    out
+}
+
+fn param(t: &Trans, n: &str) -> Vec<f64> {
+    let v = &t.params.iter().find(|(k, _)| k == n).unwrap().1;
+    v.split_whitespace().map(|x| x.parse().unwrap()).collect()
+}
+
+/// Joint positions from actuator positions with the ros2_control formulas
+/// (formats.md §3.7) or the general form's inverse.
+fn actuator_to_joint(t: &Trans, xa: &[f64]) -> Vec<f64> {
+    let ar: Vec<f64> = t.actuators.iter().map(|a| a.1).collect();
+    let jr: Vec<f64> = t.joints.iter().map(|j| j.1).collect();
+    let off: Vec<f64> = t.joints.iter().map(|j| j.2).collect();
+    match t.plugin.as_str() {
+        "transmission_interface/SimpleTransmission" => vec![xa[0] / jr[0] + off[0]],
+        "transmission_interface/DifferentialTransmission" => vec![
+            (xa[0] / ar[0] + xa[1] / ar[1]) / (2.0 * jr[0]) + off[0],
+            (xa[0] / ar[0] - xa[1] / ar[1]) / (2.0 * jr[1]) + off[1],
+        ],
+        "transmission_interface/FourBarLinkageTransmission" => {
+            let j1 = xa[0] / (jr[0] * ar[0]);
+            vec![j1 + off[0], (xa[1] / ar[1] - j1) / jr[1] + off[1]]
+        }
+        "capstan/CoupledTransmission" => {
+            let (r, c) = (t.actuators.len(), t.joints.len());
+            let inv = DMatrix::from_row_slice(c, r, &param(t, "inverse"));
+            (inv * DVector::from_column_slice(xa))
+                .iter()
+                .copied()
+                .collect()
+        }
+        p => panic!("unknown plugin {p}"),
+    }
+}
+
+/// A small deterministic generator (no rand dependency).
+fn lcg(seed: &mut u64) -> f64 {
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+}
+
+/// Random θ (free joints; followers from the constraints) → actuator
+/// positions through A_rot and the reductions → joint positions through
+/// the written transmissions and mimics; they must give θ back.
+fn transmissions_reproduce_coupling(file: &Path, text: &str) {
+    let mut s = Session::default();
+    let input = s.load_file(file);
+    let rep = s.tendon(&input).unwrap();
+    let robot = input.robot.as_ref().unwrap();
+    let c = rep.analysis.coupling.as_ref().unwrap();
+    let plan = capstan::emit::urdf::plan(robot, &rep).unwrap();
+    let names: Vec<String> = c
+        .joints
+        .iter()
+        .map(|&j| robot.joint_name(rep.built.chain.joints[j]).to_string())
+        .collect();
+    let (_, out) = load_text(text);
+    let orobot = out.robot.as_ref().unwrap();
+    let trs = transmissions(orobot, out.doc.as_ref().unwrap());
+    assert!(!trs.is_empty(), "{}", file.display());
+    let motions = c
+        .motions
+        .clone()
+        .unwrap_or_else(|| DMatrix::identity(names.len(), names.len()));
+    let mut seed = 7u64;
+    for _ in 0..20 {
+        let z = DVector::from_fn(motions.ncols(), |_, _| lcg(&mut seed));
+        let theta = &motions * z;
+        let phi = &c.a_rot * &theta;
+        let xa: Vec<f64> = plan
+            .actuators
+            .iter()
+            .zip(phi.iter())
+            .map(|(a, p)| a.reduction * p)
+            .collect();
+        let mut got: Vec<Option<f64>> = vec![None; names.len()];
+        for t in &trs {
+            let x: Vec<f64> = t
+                .actuators
+                .iter()
+                .map(|(n, _)| xa[plan.actuators.iter().position(|a| &a.name == n).unwrap()])
+                .collect();
+            for ((n, _, _), v) in t.joints.iter().zip(actuator_to_joint(t, &x)) {
+                got[names.iter().position(|m| m == n).unwrap()] = Some(v);
+            }
+        }
+        for (k, n) in names.iter().enumerate() {
+            let j = orobot.joints.get(orobot.joint(n).unwrap()).unwrap();
+            if let Some(m) = &j.mimic {
+                let leader = orobot.joint_name(m.joint.unwrap());
+                let l = names.iter().position(|x| x == leader).unwrap();
+                got[k] = Some(m.multiplier() * got[l].unwrap() + m.offset());
+            }
+        }
+        for (k, n) in names.iter().enumerate() {
+            let g = got[k].unwrap_or_else(|| panic!("{}: joint {n} not driven", file.display()));
+            assert!(
+                (g - theta[k]).abs() < 1e-9,
+                "{}: joint {n}: {g} vs {}",
+                file.display(),
+                theta[k]
+            );
+        }
+    }
+}
+
+#[test]
+fn paper_examples_transmissions_reproduce_a_rot() {
+    for f in examples() {
+        let (code, out, err) = convert(&f, &[]);
+        assert_eq!(code, 0, "{err}");
+        transmissions_reproduce_coupling(&f, &out);
+    }
+}
+
+const ARM: &str = r#"<?xml version="1.0"?>
+<robot name="arm" xmlns:capstan="urn:capstan:tendon:1">
+  <!-- a comment that must survive -->
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <link name="l2"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <link name="l3"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="l1"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <parent link="l1"/>
+    <child link="l2"/>
+    <origin xyz="0 0 0.1"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="j3" type="revolute">
+    <parent link="l2"/>
+    <child link="l3"/>
+    <origin xyz="0.1 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+EXT
+</robot>
+"#;
+
+fn robot_file(name: &str, ext: &str) -> PathBuf {
+    let dir = scratch_dir("convert-urdf-robots");
+    let p = dir.join(format!("{name}.urdf"));
+    std::fs::write(&p, ARM.replace("EXT", ext)).unwrap();
+    p
+}
+
+/// Simple on j1 (reduction 50), Differential on j2/j3 (reductions 3, 5).
+const MIXED: &str = r#"  <capstan:pulley name="p1" joint="j1" radius="0.01" fixed_to="l1"/>
+  <capstan:pulley name="pa" joint="j2" radius="0.01"/>
+  <capstan:pulley name="pb" joint="j2" radius="0.01"/>
+  <capstan:pulley name="q3" joint="j3" radius="0.02" fixed_to="l3"/>
+  <capstan:pulley name="r3" joint="j3" radius="0.02" fixed_to="l3"/>
+  <capstan:tendon name="t1" type="endless">
+    <capstan:wrap pulley="p1" sense="+"/>
+    <capstan:actuator name="m1" reduction="50"/>
+  </capstan:tendon>
+  <capstan:tendon name="t2" type="endless">
+    <capstan:wrap pulley="pa" sense="+"/><capstan:wrap pulley="q3" sense="+"/>
+    <capstan:actuator name="m2" reduction="3"/>
+  </capstan:tendon>
+  <capstan:tendon name="t3" type="endless">
+    <capstan:wrap pulley="pb" sense="+"/><capstan:wrap pulley="r3" sense="-"/>
+    <capstan:actuator name="m3" reduction="5"/>
+  </capstan:tendon>"#;
+
+/// FourBar on j2/j3: a drive on j2 and a tendon over j2 and j3.
+const FOURBAR: &str = r#"  <capstan:drive joint="j2" name="d2"/>
+  <capstan:pulley name="pa" joint="j2" radius="0.01"/>
+  <capstan:pulley name="q3" joint="j3" radius="0.02" fixed_to="l3"/>
+  <capstan:tendon name="t2" type="endless">
+    <capstan:wrap pulley="pa" sense="+"/><capstan:wrap pulley="q3" sense="+"/>
+    <capstan:actuator name="m2" reduction="4"/>
+  </capstan:tendon>"#;
+
+/// A passive tendon ties j3 to j2; drives on j1 and j2.
+const PASSIVE: &str = r#"  <capstan:drive joint="j1" name="d1"/>
+  <capstan:drive joint="j2" name="d2"/>
+  <capstan:pulley name="pf" joint="j2" radius="0.01" fixed_to="l1"/>
+  <capstan:pulley name="pg" joint="j3" radius="0.02" fixed_to="l3"/>
+  <capstan:tendon name="couple" type="endless">
+    <capstan:wrap pulley="pf" sense="+"/><capstan:wrap pulley="pg" sense="+"/>
+  </capstan:tendon>"#;
+
+fn plugins(text: &str) -> Vec<String> {
+    let (_, out) = load_text(text);
+    transmissions(out.robot.as_ref().unwrap(), out.doc.as_ref().unwrap())
+        .into_iter()
+        .map(|t| t.plugin)
+        .collect()
+}
+
+#[test]
+fn simple_differential_and_fourbar_are_recognised() {
+    for (name, ext, want) in [
+        (
+            "mixed",
+            MIXED,
+            &[
+                "transmission_interface/SimpleTransmission",
+                "transmission_interface/DifferentialTransmission",
+            ][..],
+        ),
+        (
+            "fourbar",
+            FOURBAR,
+            &["transmission_interface/FourBarLinkageTransmission"],
+        ),
+    ] {
+        let f = robot_file(name, ext);
+        let (code, out, err) = convert(&f, &[]);
+        assert_eq!(code, 0, "{err}");
+        assert_eq!(plugins(&out), want, "{out}");
+        check_output(&f, &out, &[], &[]);
+        transmissions_reproduce_coupling(&f, &out);
+        assert!(out.contains("<!-- a comment that must survive -->"));
+    }
+}
+
+#[test]
+fn passive_tendon_becomes_a_mimic() {
+    let f = robot_file("passive", PASSIVE);
+    let (code, out, err) = convert(&f, &[]);
+    assert_eq!(code, 0, "{err}");
+    // R_f θ2 + R_g θ3 = 0 → θ2 = −2 θ3 (the pivot joint follows).
+    assert!(
+        out.contains(r#"<mimic joint="j3" multiplier="-2" offset="0"/>"#),
+        "{out}"
+    );
+    check_output(&f, &out, &["j2"], &[]);
+    transmissions_reproduce_coupling(&f, &out);
+}
+
+#[test]
+fn ros1_transmissions_have_hardware_interfaces() {
+    let f = robot_file("mixed1", MIXED);
+    let (code, out, err) = convert(&f, &["--ros", "1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!out.contains("<ros2_control"));
+    assert!(out.contains("<type>transmission_interface/DifferentialTransmission</type>"));
+    assert!(out.contains("<hardwareInterface>hardware_interface/PositionJointInterface"));
+    check_output(&f, &out, &[], &[]);
+}
+
+#[test]
+fn output_path_is_written_atomically_and_never_the_input() {
+    let f = robot_file("outpath", MIXED);
+    let o = f.with_extension("out.urdf");
+    let (code, _, err) = convert(&f, &["-o", o.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        std::fs::read_to_string(&o)
+            .unwrap()
+            .contains("<ros2_control")
+    );
+    let (code, _, err) = convert(&f, &["-o", f.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("C004"), "{err}");
+}
