@@ -494,3 +494,81 @@ fn output_path_is_written_atomically_and_never_the_input() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("C004"), "{err}");
 }
+
+/// `--to urdf` of a file without the extension through the library: the
+/// text must be the input's, byte for byte.
+fn identical_through_library(
+    p: &Path,
+    resolver: capstan::source::PackageResolver,
+) -> Option<String> {
+    let mut s = Session::new(resolver, Default::default());
+    let l = s.load_file(p);
+    let (doc, robot) = (l.doc.as_ref()?, l.robot.as_ref()?);
+    let opts = capstan::emit::urdf::Options::default();
+    let out = match capstan::emit::urdf::emit(doc, robot, s.tendon(&l).as_ref(), &opts) {
+        Ok(o) => o,
+        Err(d) => return Some(format!("{}: refused {d:?}", p.display())),
+    };
+    let orig = std::fs::read(p).ok()?;
+    (out.text.as_bytes() != orig.as_slice()).then(|| format!("{}: output differs", p.display()))
+}
+
+#[test]
+fn example_robot_data_round_trips_byte_for_byte() {
+    let Some(py) = require_peer("python", common::peers::python()) else {
+        return;
+    };
+    let out = run(&py, [common::peers::peer_script("erd_urdfs.py")]);
+    assert!(out.status.success(), "{}", describe(&out));
+    let files: Vec<PathBuf> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(PathBuf::from)
+        .collect();
+    assert_eq!(files.len(), 69);
+    let bad: Vec<String> = files
+        .iter()
+        .filter_map(|f| identical_through_library(f, Default::default()))
+        .collect();
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+fn ros2_control_demos_round_trip_byte_for_byte() {
+    let Some(py) = require_peer("python", common::peers::python()) else {
+        return;
+    };
+    let Some(shared) = require_peer("shared dir", common::peers::shared_dir()) else {
+        return;
+    };
+    let corpus = shared.join("corpus").join("ros2_control_demos");
+    let dir = scratch_dir("convert-urdf-demos");
+    let mut n = 0;
+    let mut bad = Vec::new();
+    for pkg in std::fs::read_dir(&corpus).unwrap() {
+        let Ok(entries) = std::fs::read_dir(pkg.unwrap().path().join("urdf")) else {
+            continue;
+        };
+        for e in entries {
+            let x = e.unwrap().path();
+            if !x.to_string_lossy().ends_with(".urdf.xacro") {
+                continue;
+            }
+            let o = dir.join(format!("{n:02}.urdf"));
+            n += 1;
+            let r = Command::new(&py)
+                .arg(common::peers::peer_script("xacro.py"))
+                .arg(&x)
+                .arg("-o")
+                .arg(&o)
+                .env("CAPSTAN_PACKAGE_PATH", &corpus)
+                .output()
+                .unwrap();
+            assert!(r.status.success(), "{}", describe(&r));
+            let mut res = capstan::source::PackageResolver::new();
+            res.set_ros_package_path(&corpus.to_string_lossy());
+            bad.extend(identical_through_library(&o, res));
+        }
+    }
+    assert_eq!(n, 16);
+    assert!(bad.is_empty(), "{bad:#?}");
+}
