@@ -145,3 +145,65 @@ fn analysis_json_validates_against_its_schema() {
         .unwrap();
     assert!(out.status.success(), "{}", describe(&out));
 }
+
+const VALIDATE_CONVERT: &str = r#"
+import json, sys, yaml, jsonschema
+schema = json.load(open(sys.argv[1]))
+params = dict(schema["$defs"]["controller_parameters"])
+params["$defs"] = schema["$defs"]
+bad = 0
+for path in sys.argv[2:]:
+    if path.endswith(".yaml"):
+        doc, s = yaml.safe_load(open(path)), params
+    else:
+        doc, s = json.load(open(path)), schema
+    for e in jsonschema.Draft202012Validator(s).iter_errors(doc):
+        bad += 1
+        print(f"{path}: {'/'.join(map(str, e.absolute_path))}: {e.message[:200]}")
+sys.exit(1 if bad else 0)
+"#;
+
+#[test]
+fn convert_yaml_and_json_validate_against_the_schema() {
+    let py = python().filter(|p| {
+        has_jsonschema(p)
+            && Command::new(p)
+                .args(["-c", "import yaml"])
+                .status()
+                .is_ok_and(|s| s.success())
+    });
+    let Some(py) = require_peer("python with jsonschema and yaml", py) else {
+        return;
+    };
+    let dir = scratch_dir("convert-schema");
+    let bin = env!("CARGO_BIN_EXE_capstan");
+    let mut outputs = Vec::new();
+    for (k, f) in urdfs("examples").iter().enumerate() {
+        for to in ["yaml", "json"] {
+            let out = Command::new(bin)
+                .arg("convert")
+                .arg(f)
+                .args(["--to", to])
+                .output()
+                .unwrap();
+            assert_eq!(
+                out.status.code(),
+                Some(0),
+                "{}: {}",
+                f.display(),
+                describe(&out)
+            );
+            let path = dir.join(format!("{k}.{to}"));
+            std::fs::write(&path, &out.stdout).unwrap();
+            outputs.push(path);
+        }
+    }
+    let schema = repo_dir().join("schema/analysis.schema.json");
+    let out = Command::new(&py)
+        .args(["-c", VALIDATE_CONVERT])
+        .arg(&schema)
+        .args(&outputs)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", describe(&out));
+}

@@ -3,7 +3,8 @@
 //! schema can describe it and the YAML writer can print it.
 //!
 //! Matrices are flat row-major arrays with `rows` and `cols` (ros2
-//! parameters hold no nested arrays). Unknown values are left out, since
+//! parameters hold no nested arrays; `data` is left out when empty, as
+//! ros2 parameters hold no empty arrays). Unknown values are left out, since
 //! parameters cannot be null; a tension limit not given is `-1.0`.
 
 use super::plan::Plan;
@@ -30,6 +31,9 @@ fn flat(m: &DMatrix<f64>) -> Value {
         .flat_map(|r| (0..m.ncols()).map(move |c| (r, c)))
         .map(|(r, c)| num(m[(r, c)]))
         .collect();
+    if data.is_empty() {
+        return json!({"rows": m.nrows(), "cols": m.ncols()});
+    }
     json!({"rows": m.nrows(), "cols": m.ncols(), "data": data})
 }
 
