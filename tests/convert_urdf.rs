@@ -572,3 +572,36 @@ fn ros2_control_demos_round_trip_byte_for_byte() {
     assert_eq!(n, 16);
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+fn tampered_transmissions_disagree_with_the_coupling() {
+    let f = robot_file("tampered", MIXED);
+    for (args, from, to) in [
+        (
+            &[][..],
+            "<mechanical_reduction>50<",
+            "<mechanical_reduction>40<",
+        ),
+        (
+            &["--ros", "1"][..],
+            "<mechanicalReduction>50<",
+            "<mechanicalReduction>40<",
+        ),
+    ] {
+        let (code, out, err) = convert(&f, args);
+        assert_eq!(code, 0, "{err}");
+        assert!(out.contains(from), "{out}");
+        let (s, l) = load_text(&out.replace(from, to));
+        let msgs: Vec<String> = s
+            .lint(&l)
+            .iter()
+            .filter(|d| d.code == "R009")
+            .map(|d| d.message.clone())
+            .collect();
+        assert_eq!(msgs.len(), 1, "{msgs:?}");
+        assert!(
+            msgs[0].contains("[[40]]") && msgs[0].contains("[[50]]"),
+            "{msgs:?}"
+        );
+    }
+}

@@ -1,5 +1,5 @@
 //! Stable diagnostic codes. A code never changes meaning; a retired code
-//! stays reserved. S: suppressions and configuration, T: the tendon
+//! stays reserved. R: transmissions, S: suppressions and configuration, T: the tendon
 //! extension and its analysis, U: URDF, X: XML.
 
 pub const XML_SYNTAX: &str = "X001";
@@ -36,6 +36,16 @@ pub const INVALID_GEOMETRY: &str = "U027";
 pub const MESH_NOT_FOUND: &str = "U028";
 pub const UNDEFINED_MATERIAL: &str = "U029";
 pub const TRANSMISSION_UNKNOWN_JOINT: &str = "U030";
+// R: transmissions (ROS 1 `<transmission>`, ros2_control).
+pub const TRANSMISSION_NO_HARDWARE_INTERFACE: &str = "R001";
+pub const TRANSMISSION_ZERO_REDUCTION: &str = "R002";
+pub const TRANSMISSION_DUPLICATE_ACTUATOR: &str = "R003";
+pub const TRANSMISSION_UNKNOWN_ACTUATOR: &str = "R004";
+pub const TRANSMISSION_UNKNOWN_PLUGIN: &str = "R005";
+pub const TRANSMISSION_BAD_ROLES: &str = "R006";
+pub const TRANSMISSION_JOINT_NOT_DECLARED: &str = "R007";
+pub const MIMIC_JOINT_COMMANDED: &str = "R008";
+pub const TRANSMISSION_DISAGREES: &str = "R009";
 pub const INVALID_SUPPRESSION: &str = "S001";
 pub const TENDON_UNKNOWN_NAME: &str = "T001";
 pub const PULLEY_BAD_RADIUS: &str = "T002";

@@ -125,6 +125,15 @@ pub fn rules_markdown() -> String {
 }
 
 static RULES: &[&Rule] = &[
+    &rules::transmission_no_hardware_interface::RULE,
+    &rules::transmission_zero_reduction::RULE,
+    &rules::transmission_duplicate_actuator::RULE,
+    &rules::transmission_unknown_actuator::RULE,
+    &rules::transmission_unknown_plugin::RULE,
+    &rules::transmission_bad_roles::RULE,
+    &rules::transmission_joint_not_declared::RULE,
+    &rules::mimic_joint_commanded::RULE,
+    &rules::transmission_disagrees::RULE,
     &rules::invalid_suppression::RULE,
     &rules::tendon_unknown_name::RULE,
     &rules::pulley_bad_radius::RULE,

@@ -61,6 +61,7 @@ pub struct Ros2Joint {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ros2Transmission {
     pub span: Span,
+    pub node: NodeId,
     pub name: Option<Spanned<String>>,
     pub plugin: Option<Spanned<String>>,
     pub joints: Vec<Ros2TransmissionItem>,

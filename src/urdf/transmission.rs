@@ -80,6 +80,7 @@ pub fn read_ros2(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Ros2Control {
         .into_iter()
         .map(|(tid, tel)| Ros2Transmission {
             span: tel.start_tag,
+            node: tid,
             name: cx.str(tel, "name"),
             plugin: cx.child_text(tid, "plugin"),
             joints: items(cx, tid, "joint"),
