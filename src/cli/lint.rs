@@ -97,11 +97,14 @@ fn cli_filter(a: &LintArgs) -> Result<RuleFilter, Failure> {
     })
 }
 
+/// A loaded config and the resolver built from it.
+type Loaded = Arc<(Config, Arc<PackageResolver>)>;
+
 /// Configuration files and the resolvers built from them, loaded once.
 struct Configs<'a> {
     args: &'a LintArgs,
     /// Directory → nearest config (None: no config).
-    by_dir: BTreeMap<PathBuf, Option<Arc<(Config, Arc<PackageResolver>)>>>,
+    by_dir: BTreeMap<PathBuf, Option<Loaded>>,
     /// Config path → loaded config and its resolver.
     loaded: BTreeMap<PathBuf, Arc<(Config, Arc<PackageResolver>)>>,
     plain: Arc<PackageResolver>,
@@ -142,7 +145,7 @@ impl<'a> Configs<'a> {
     fn for_file(
         &mut self,
         file: &Path,
-    ) -> Result<Option<Arc<(Config, Arc<PackageResolver>)>>, Failure> {
+    ) -> Result<Option<Loaded>, Failure> {
         if self.args.no_config {
             return Ok(None);
         }
