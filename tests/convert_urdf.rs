@@ -605,3 +605,43 @@ fn tampered_transmissions_disagree_with_the_coupling() {
         );
     }
 }
+
+/// A pulley modelled as a link (`wheel`, coaxial with j2, axis reversed)
+/// with a drive on j2: the link and its joint leave the output, the pulley
+/// is remounted on j2 with its senses flipped.
+const LINK_PULLEY: &str = r#"  <link name="wheel"><inertial><mass value="0.01"/><inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
+  <joint name="wheel_joint" type="continuous">
+    <parent link="l1"/>
+    <child link="wheel"/>
+    <origin xyz="0 0 0.1"/>
+    <axis xyz="0 -1 0"/>
+  </joint>
+  <capstan:drive joint="j2" name="d2"/>
+  <capstan:pulley name="pw" link="wheel" radius="0.01"/>
+  <capstan:pulley name="q3" joint="j3" radius="0.02" fixed_to="l3"/>
+  <capstan:tendon name="t" type="endless">
+    <capstan:wrap pulley="pw" sense="+"/><capstan:wrap pulley="q3" sense="+"/>
+    <capstan:actuator name="m"/>
+  </capstan:tendon>"#;
+
+#[test]
+fn link_pulleys_leave_the_chain() {
+    let f = robot_file("linkpulley", LINK_PULLEY);
+    for args in [&[][..], &["--strip-extension"]] {
+        let (code, out, err) = convert(&f, args);
+        assert_eq!(code, 0, "{err}");
+        assert!(!out.contains("name=\"wheel"), "{out}");
+        check_output(&f, &out, &[], &["wheel", "wheel_joint"]);
+        transmissions_reproduce_coupling(&f, &out);
+        if args.is_empty() {
+            assert!(
+                out.contains(r#"<capstan:pulley name="pw" joint="j2" radius="0.01"/>"#),
+                "{out}"
+            );
+            assert!(
+                out.contains(r#"<capstan:wrap pulley="pw" sense="-"/>"#),
+                "{out}"
+            );
+        }
+    }
+}

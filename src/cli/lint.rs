@@ -142,10 +142,7 @@ impl<'a> Configs<'a> {
     }
 
     /// The config that applies to a file.
-    fn for_file(
-        &mut self,
-        file: &Path,
-    ) -> Result<Option<Loaded>, Failure> {
+    fn for_file(&mut self, file: &Path) -> Result<Option<Loaded>, Failure> {
         if self.args.no_config {
             return Ok(None);
         }

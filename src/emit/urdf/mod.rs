@@ -69,6 +69,9 @@ pub fn emit(
             return Err(ds);
         }
         drop_link_pulleys(&mut doc, root, robot, r)?;
+        if !opts.strip_extension {
+            remount_link_pulleys(&mut doc, robot, r);
+        }
         if let Some(p) = plan(robot, r) {
             diags.extend(p.diags.iter().cloned());
             add_mimics(&mut doc, robot, &p, &mut diags);
@@ -241,5 +244,51 @@ fn strip(doc: &mut Document, root: NodeId) {
         .collect();
     for id in ext {
         tree::remove(doc, root, id);
+    }
+}
+
+/// Rewrites each kept `<capstan:pulley link=…>` to `joint="ARM"` (its link
+/// is gone from the output), flipping the senses of its wraps when the
+/// pulley's own axis pointed opposite to the arm joint's.
+fn remount_link_pulleys(doc: &mut Document, robot: &Robot, r: &Report) {
+    for lp in &r.built.chain.link_pulleys {
+        let Some(p) = r.ext.pulleys.get(lp.pulley) else {
+            continue;
+        };
+        let arm = robot.joint_name(lp.arm).to_string();
+        if let Some(e) = doc.element_mut(p.node) {
+            for a in e.attrs.iter_mut().filter(|a| a.name == "link") {
+                a.name = "joint".to_string();
+                a.value = arm.clone();
+            }
+        }
+        if lp.flip {
+            flip_wraps(doc, r, &p.name.value);
+        }
+    }
+}
+
+/// Flips `sense` of every wrap on pulley `name`.
+fn flip_wraps(doc: &mut Document, r: &Report, name: &str) {
+    let wraps: Vec<NodeId> = r
+        .ext
+        .tendons
+        .iter()
+        .flat_map(|(_, t)| {
+            doc.child_elements(t.node)
+                .map(|(id, _)| id)
+                .collect::<Vec<_>>()
+        })
+        .filter(|&id| {
+            doc.element(id)
+                .is_some_and(|e| e.local_name() == "wrap" && e.attr_value("pulley") == Some(name))
+        })
+        .collect();
+    for id in wraps {
+        if let Some(e) = doc.element_mut(id) {
+            for a in e.attrs.iter_mut().filter(|a| a.name == "sense") {
+                a.value = if a.value.trim() == "-" { "+" } else { "-" }.to_string();
+            }
+        }
     }
 }
