@@ -376,7 +376,7 @@ EXT
 "#;
 
 fn robot_file(name: &str, ext: &str) -> PathBuf {
-    let dir = scratch_dir("convert-urdf-robots");
+    let dir = scratch_dir(&format!("convert-urdf-{name}"));
     let p = dir.join(format!("{name}.urdf"));
     std::fs::write(&p, ARM.replace("EXT", ext)).unwrap();
     p
@@ -644,4 +644,42 @@ fn link_pulleys_leave_the_chain() {
             );
         }
     }
+}
+
+/// A passive tendon over three axes ties j1 to j2 and j3: no mimic (C002).
+const PASSIVE3: &str = r#"  <capstan:drive joint="j1" name="d1"/>
+  <capstan:drive joint="j2" name="d2"/>
+  <capstan:pulley name="pf" joint="j1" radius="0.01" fixed_to="base"/>
+  <capstan:pulley name="pi" joint="j2" radius="0.01"/>
+  <capstan:pulley name="pg" joint="j3" radius="0.02" fixed_to="l3"/>
+  <capstan:tendon name="couple" type="endless">
+    <capstan:wrap pulley="pf" sense="+"/><capstan:wrap pulley="pi" sense="+"/>
+    <capstan:wrap pulley="pg" sense="+"/>
+  </capstan:tendon>"#;
+
+#[test]
+fn a_constraint_on_three_joints_is_reported_not_mimicked() {
+    let f = robot_file("passive3", PASSIVE3);
+    let (code, out, err) = convert(&f, &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("C002") && err.contains("2 joints"), "{err}");
+    assert!(!out.contains("<mimic"), "{out}");
+    check_output(&f, &out, &[], &[]);
+}
+
+#[test]
+fn a_joint_offset_disagrees_with_the_coupling() {
+    let f = robot_file("offset", MIXED);
+    let (code, out, err) = convert(&f, &[]);
+    assert_eq!(code, 0, "{err}");
+    let from = "<mechanical_reduction>50</mechanical_reduction>";
+    let tampered = out.replace(from, &format!("{from}<offset>0.1</offset>"));
+    let (s, l) = load_text(&tampered);
+    let d: Vec<_> = s
+        .lint(&l)
+        .into_iter()
+        .filter(|d| d.code == "R009")
+        .collect();
+    assert_eq!(d.len(), 1, "{d:?}");
+    assert!(d[0].notes.iter().any(|n| n.contains("offset")), "{d:?}");
 }

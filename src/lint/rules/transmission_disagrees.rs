@@ -14,8 +14,8 @@ declare_rule! {
     /// `capstan/CoupledTransmission`) must equal the one the extension
     /// derives for those actuators and joints: reductions times A_rot, with
     /// passive constraints folded into mimic joints (docs/urdf-output.md).
-    /// An actuator that also moves joints outside the transmission
-    /// disagrees too. Both matrices are shown.
+    /// An actuator that also moves joints outside the transmission, and a
+    /// nonzero joint `offset`, disagree too. Both matrices are shown.
     ///
     /// ## Why
     /// The controller would convert joint commands with the wrong ratios:
@@ -88,6 +88,11 @@ fn outside(cx: &LintContext<'_>, d: &Derived, act: &str, joints: &[String]) -> V
     out
 }
 
+fn nonzero(n: &crate::model::Num) -> bool {
+    n.as_ref().is_some_and(|v| v.value != 0.0)
+}
+
+#[allow(clippy::too_many_arguments)]
 fn compare(
     cx: &LintContext<'_>,
     d: &Derived,
@@ -95,6 +100,7 @@ fn compare(
     declared: &DMatrix<f64>,
     acts: &[String],
     joints: &[String],
+    offset: bool,
     out: &mut Vec<Diagnostic>,
 ) {
     let mut want = DMatrix::zeros(acts.len(), joints.len());
@@ -117,7 +123,7 @@ fn compare(
             .iter()
             .zip(want.iter())
             .all(|(x, y)| (x - y).abs() <= 1e-6 * scale);
-    if same && extra.is_empty() {
+    if same && extra.is_empty() && !offset {
         return;
     }
     let mut diag = Diagnostic::error(
@@ -134,6 +140,9 @@ fn compare(
     .note("x_actuator = M · x_joint (formats §3.7); `capstan convert --to urdf` writes the derived one");
     if !extra.is_empty() {
         diag = diag.note(format!("these actuators also move {}", extra.join(", ")));
+    }
+    if offset {
+        diag = diag.note("a joint <offset> is not 0: the tendons measure every position from the zero configuration");
     }
     out.push(diag);
 }
@@ -155,7 +164,8 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for t in &cx.robot.transmissions {
         if let Some((m, acts, joints)) = ros1_matrix(cx.doc, t) {
             let owner = (name(&t.name), t.span);
-            compare(cx, &d, (&owner.0, owner.1), &m, &acts, &joints, out);
+            let off = t.joints.iter().any(|j| nonzero(&j.offset));
+            compare(cx, &d, (&owner.0, owner.1), &m, &acts, &joints, off, out);
         }
     }
     for t in cx
@@ -169,6 +179,16 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         };
         let acts: Vec<String> = t.actuators.iter().map(|a| name(&a.name)).collect();
         let joints: Vec<String> = t.joints.iter().map(|j| name(&j.name)).collect();
-        compare(cx, &d, (&name(&t.name), t.span), &m, &acts, &joints, out);
+        let off = t.joints.iter().any(|j| nonzero(&j.offset));
+        compare(
+            cx,
+            &d,
+            (&name(&t.name), t.span),
+            &m,
+            &acts,
+            &joints,
+            off,
+            out,
+        );
     }
 }
