@@ -111,8 +111,16 @@ fn examples() -> Vec<PathBuf> {
     v
 }
 
-/// The output lints clean and keeps the input's model.
+/// The output parses with check_urdf (when installed), lints clean and
+/// keeps the input's model.
 fn check_output(input: &Path, text: &str, mimic_added: &[&str], dropped: &[&str]) {
+    if let Some(c) = tool("check_urdf") {
+        let stem = input.file_stem().unwrap().to_string_lossy().to_string();
+        let p = scratch_dir(&format!("convert-urdf-check-{stem}")).join("out.urdf");
+        std::fs::write(&p, text).unwrap();
+        let r = run(&c, [&p]);
+        assert!(r.status.success(), "check_urdf {}: {}", input.display(), describe(&r));
+    }
     let (s, out) = load_text(text);
     let errors: Vec<String> = s
         .lint(&out)
