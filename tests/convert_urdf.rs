@@ -119,7 +119,12 @@ fn check_output(input: &Path, text: &str, mimic_added: &[&str], dropped: &[&str]
         let p = scratch_dir(&format!("convert-urdf-check-{stem}")).join("out.urdf");
         std::fs::write(&p, text).unwrap();
         let r = run(&c, [&p]);
-        assert!(r.status.success(), "check_urdf {}: {}", input.display(), describe(&r));
+        assert!(
+            r.status.success(),
+            "check_urdf {}: {}",
+            input.display(),
+            describe(&r)
+        );
     }
     let (s, out) = load_text(text);
     let errors: Vec<String> = s
