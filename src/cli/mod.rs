@@ -3,6 +3,7 @@
 
 mod analyze;
 mod convert;
+mod convert_urdf;
 mod expand;
 mod graph;
 mod lint;

@@ -1,5 +1,5 @@
 //! Stable diagnostic codes. A code never changes meaning; a retired code
-//! stays reserved. S: suppressions and configuration, T: the tendon
+//! stays reserved. R: transmissions, S: suppressions and configuration, T: the tendon
 //! extension and its analysis, U: URDF, X: XML.
 
 pub const XML_SYNTAX: &str = "X001";
@@ -36,6 +36,16 @@ pub const INVALID_GEOMETRY: &str = "U027";
 pub const MESH_NOT_FOUND: &str = "U028";
 pub const UNDEFINED_MATERIAL: &str = "U029";
 pub const TRANSMISSION_UNKNOWN_JOINT: &str = "U030";
+// R: transmissions (ROS 1 `<transmission>`, ros2_control).
+pub const TRANSMISSION_NO_HARDWARE_INTERFACE: &str = "R001";
+pub const TRANSMISSION_ZERO_REDUCTION: &str = "R002";
+pub const TRANSMISSION_DUPLICATE_ACTUATOR: &str = "R003";
+pub const TRANSMISSION_UNKNOWN_ACTUATOR: &str = "R004";
+pub const TRANSMISSION_UNKNOWN_PLUGIN: &str = "R005";
+pub const TRANSMISSION_BAD_ROLES: &str = "R006";
+pub const TRANSMISSION_JOINT_NOT_DECLARED: &str = "R007";
+pub const MIMIC_JOINT_COMMANDED: &str = "R008";
+pub const TRANSMISSION_DISAGREES: &str = "R009";
 pub const INVALID_SUPPRESSION: &str = "S001";
 pub const TENDON_UNKNOWN_NAME: &str = "T001";
 pub const PULLEY_BAD_RADIUS: &str = "T002";
@@ -97,3 +107,14 @@ pub const XACRO_SHADOWED: &str = "XA004";
 pub const XACRO_EMPTY: &str = "XA005";
 /// A message from `xacro.message()` / `xacro.warning()` / `xacro.error()`.
 pub const XACRO_MESSAGE: &str = "XA006";
+
+// C: the URDF writer (`capstan convert --to urdf|yaml|json`). Not lint rules.
+/// The writer refuses: the tendon extension has errors.
+pub const URDF_REFUSED: &str = "C001";
+/// A passive constraint ties a joint to several joints (or locks it):
+/// `<mimic>` cannot say it.
+pub const URDF_CONSTRAINT_NOT_MIMIC: &str = "C002";
+/// A joint already has a `<mimic>` that the passive tendons contradict.
+pub const URDF_MIMIC_KEPT: &str = "C003";
+/// The output path is the input file.
+pub const URDF_OUTPUT_IS_INPUT: &str = "C004";
