@@ -28,8 +28,8 @@
     <joint name="j2"><command_interface name="effort"/></joint>
     <transmission name="t12">
       <plugin>transmission_interface/FourBarLinkageTransmission</plugin>
-      <actuator name="a2" role="actuator2"><mechanical_reduction>-3</mechanical_reduction></actuator>
       <actuator name="a1" role="actuator1"><mechanical_reduction>10</mechanical_reduction></actuator>
+      <actuator name="a2" role="actuator2"><mechanical_reduction>-3</mechanical_reduction></actuator>
       <joint name="j1" role="joint1"><mechanical_reduction>2</mechanical_reduction></joint>
       <joint name="j2" role="joint2"><mechanical_reduction>0.5</mechanical_reduction></joint>
     </transmission>
