@@ -1,12 +1,15 @@
-//! Every file in `tests/bad/transmission/` (one per R rule, named
-//! `R###-name.urdf`) makes `capstan lint` exit 1 with a diagnostic of that
-//! code at a line:col, and never panics.
+//! Every file in `tests/bad/tendon/` (one per T rule) and
+//! `tests/bad/transmission/` (one per R rule), named `CODE-name.urdf`, makes
+//! `capstan lint` exit 1 with a diagnostic of that code at a line:col, and
+//! never panics.
 
 use std::path::PathBuf;
 use std::process::Command;
 
-fn bad_files() -> Vec<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/bad/transmission");
+fn bad_files(folder: &str) -> Vec<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/bad")
+        .join(folder);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -16,15 +19,16 @@ fn bad_files() -> Vec<PathBuf> {
     files
 }
 
-#[test]
-fn each_bad_file_exits_1_with_its_code_and_position() {
-    let files = bad_files();
+/// Every file of `tests/bad/FOLDER` is for one rule of the family `prefix`,
+/// in code order, and exits 1 with that code at a line:col.
+fn each_bad_file_exits_1_with_its_code_and_position(folder: &str, prefix: char) {
+    let files = bad_files(folder);
     let codes: Vec<&str> = capstan::lint::all_rules()
         .iter()
         .map(|r| r.code)
-        .filter(|c| c.starts_with('R'))
+        .filter(|c| c.starts_with(prefix))
         .collect();
-    assert_eq!(files.len(), codes.len(), "one bad file per R rule");
+    assert_eq!(files.len(), codes.len(), "one bad file per {prefix} rule");
     for (file, code) in files.iter().zip(&codes) {
         let name = file.file_name().unwrap().to_string_lossy().to_string();
         assert!(name.starts_with(code), "{name} should be for {code}");
@@ -52,9 +56,8 @@ fn each_bad_file_exits_1_with_its_code_and_position() {
     }
 }
 
-#[test]
-fn json_output_has_codes_and_positions() {
-    for file in bad_files() {
+fn json_output_has_codes(folder: &str, prefix: char) {
+    for file in bad_files(folder) {
         let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
             .args(["lint", "--format", "json"])
             .arg(&file)
@@ -65,7 +68,19 @@ fn json_output_has_codes_and_positions() {
         assert!(
             diags
                 .iter()
-                .any(|d| d["code"].as_str().is_some_and(|c| c.starts_with('R')))
+                .any(|d| d["code"].as_str().is_some_and(|c| c.starts_with(prefix)))
         );
     }
+}
+
+#[test]
+fn tendon_rules() {
+    each_bad_file_exits_1_with_its_code_and_position("tendon", 'T');
+    json_output_has_codes("tendon", 'T');
+}
+
+#[test]
+fn transmission_rules() {
+    each_bad_file_exits_1_with_its_code_and_position("transmission", 'R');
+    json_output_has_codes("transmission", 'R');
 }
