@@ -1,7 +1,7 @@
 //! `capstan convert FILE --to mjcf [-o OUT]`: write a robot in another
 //! format. Diagnostics go to stderr (stdout may carry the output).
 
-use super::output::{Failure, print};
+use super::output::{Failure, atomic_write, print, same_file};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::diag::Diagnostic;
 use crate::diag::render::{HumanStyle, human};
@@ -9,7 +9,6 @@ use crate::emit::mjcf::{self, GeneratedFile, Inputs, Options};
 use crate::lint::codes;
 use crate::session::Session;
 use clap::{Args, ValueEnum};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -184,14 +183,6 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     Ok(EXIT_CLEAN)
 }
 
-/// Whether `a` and `b` name the same existing file.
-pub fn same_file(a: &Path, b: &Path) -> bool {
-    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
-        (Ok(x), Ok(y)) => x == y,
-        _ => false,
-    }
-}
-
 /// The absolute folder for converted meshes.
 fn mesh_dir(explicit: Option<&Path>, out: Option<&Path>) -> Option<PathBuf> {
     let dir = explicit.map(Path::to_path_buf).or_else(|| {
@@ -218,30 +209,4 @@ fn write_all(files: &[GeneratedFile], out: Option<&Path>, text: &str) -> Result<
         atomic_write(o, text.as_bytes())?;
     }
     Ok(())
-}
-
-/// Writes `bytes` to a temporary file in `path`'s folder, then renames it.
-pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), String> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| format!("`{}` is not a file path", path.display()))?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let write = || -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    };
-    write().map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        format!("cannot write `{}`: {e}", path.display())
-    })
 }

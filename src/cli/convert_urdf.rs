@@ -1,8 +1,9 @@
 //! `capstan convert FILE --to urdf|yaml|json`: the robot with its tendon
 //! extension compiled (docs/urdf-output.md). Diagnostics go to stderr.
 
-use super::convert::{ConvertArgs, RosVersion, Target, atomic_write, same_file};
+use super::convert::{ConvertArgs, RosVersion, Target};
 use super::output::{Failure, print};
+use super::output::{atomic_write, same_file};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::render::{HumanStyle, human};

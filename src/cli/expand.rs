@@ -1,14 +1,14 @@
 //! `capstan expand FILE.xacro [-o OUT] [NAME:=VALUE …]`: expand xacro like
 //! the reference `xacro` command and write the URDF.
 
-use super::output::{Failure, print};
+use super::output::{Failure, atomic_write, print, same_file};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, InputArgs, parse_mapping};
 use crate::diag::render::{HumanStyle, human};
 use crate::source::SourceMap;
 use crate::xacro::expand::{ExpandOptions, expand_file};
 use clap::Args;
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 pub struct ExpandArgs {
@@ -64,33 +64,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     }
     match &a.output {
         None => print(&text)?,
-        Some(out) => write_atomic(out, &text).map_err(Failure::Usage)?,
+        Some(out) => atomic_write(out, text.as_bytes()).map_err(Failure::Usage)?,
     }
     Ok(EXIT_CLEAN)
-}
-
-fn same_file(a: &Path, b: &Path) -> bool {
-    match (a.canonicalize(), b.canonicalize()) {
-        (Ok(x), Ok(y)) => x == y,
-        _ => false,
-    }
-}
-
-/// Write to a temporary file in the target folder, then rename.
-fn write_atomic(out: &Path, text: &str) -> Result<(), String> {
-    let dir = out
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    let tmp = dir.join(format!(".{name}.capstan-{}.tmp", std::process::id()));
-    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, out).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        format!("cannot write {}: {e}", out.display())
-    })
 }
