@@ -1,7 +1,7 @@
 //! `capstan convert FILE --to mjcf [-o OUT]`: write a robot in another
 //! format. Diagnostics go to stderr (stdout may carry the output).
 
-use super::output::{Failure, atomic_write, print, same_file};
+use super::output::{Failure, atomic_write, output_target, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::diag::Diagnostic;
 use crate::diag::render::{HumanStyle, human};
@@ -103,15 +103,13 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         report(&session, &lint);
         return Ok(EXIT_ERROR);
     }
-    let out = a.output.as_deref().filter(|p| *p != Path::new("-"));
-    if let Some(o) = out.filter(|o| same_file(o, &a.file)) {
-        let d = Diagnostic::error(
-            codes::MJCF_OUTPUT_IS_INPUT,
-            format!("refusing to overwrite the input `{}`", o.display()),
-        );
-        report(&session, &[d]);
-        return Ok(EXIT_ERROR);
-    }
+    let out = match output_target(a.output.as_deref(), &a.file, codes::MJCF_OUTPUT_IS_INPUT) {
+        Ok(out) => out,
+        Err(d) => {
+            report(&session, &[*d]);
+            return Ok(EXIT_ERROR);
+        }
+    };
     let Some(robot) = &loaded.robot else {
         report(&session, &lint);
         return Ok(EXIT_FINDINGS);

@@ -3,7 +3,7 @@
 
 use super::convert::{ConvertArgs, RosVersion, Target};
 use super::output::{Failure, print};
-use super::output::{atomic_write, same_file};
+use super::output::{atomic_write, output_target};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::render::{HumanStyle, human};
@@ -11,7 +11,6 @@ use crate::emit::analysis::{Input, to_json};
 use crate::emit::urdf::{self, Options, Ros, params::params};
 use crate::lint::codes;
 use crate::session::{Loaded, Session};
-use std::path::Path;
 
 /// Runs the conversion; `a.to` is not `Mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
@@ -36,15 +35,13 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         report(&session, &errors);
         return Ok(EXIT_ERROR);
     }
-    let out = a.output.as_deref().filter(|p| *p != Path::new("-"));
-    if let Some(o) = out.filter(|o| same_file(o, &a.file)) {
-        let d = Diagnostic::error(
-            codes::URDF_OUTPUT_IS_INPUT,
-            format!("refusing to overwrite the input `{}`", o.display()),
-        );
-        report(&session, &[d]);
-        return Ok(EXIT_ERROR);
-    }
+    let out = match output_target(a.output.as_deref(), &a.file, codes::URDF_OUTPUT_IS_INPUT) {
+        Ok(out) => out,
+        Err(d) => {
+            report(&session, &[*d]);
+            return Ok(EXIT_ERROR);
+        }
+    };
     let result = match a.to {
         Target::Urdf => to_urdf(a, &session, &loaded),
         _ => to_values(a, &session, &loaded),

@@ -79,3 +79,20 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), String> {
         format!("cannot write `{}`: {e}", path.display())
     })
 }
+
+/// Where a command writes: `None` for stdout (`-o -` or no `-o`), or an
+/// error diagnostic with `code` when the output path is the input file.
+pub fn output_target<'a>(
+    output: Option<&'a Path>,
+    input: &Path,
+    code: &'static str,
+) -> Result<Option<&'a Path>, Box<crate::diag::Diagnostic>> {
+    let out = output.filter(|p| *p != Path::new("-"));
+    match out {
+        Some(o) if same_file(o, input) => Err(Box::new(crate::diag::Diagnostic::error(
+            code,
+            format!("refusing to overwrite the input `{}`", o.display()),
+        ))),
+        _ => Ok(out),
+    }
+}
