@@ -16,6 +16,8 @@ pub struct Limits {
     /// Largest input file in bytes (`--max-file-size`).
     pub max_file_size: u64,
     pub xml: ParseOptions,
+    /// Pulleys, wraps and analysis time of the tendon extension.
+    pub tendon: crate::tendon::TendonLimits,
 }
 
 impl Default for Limits {
@@ -23,6 +25,7 @@ impl Default for Limits {
         Limits {
             max_file_size: 256 * 1024 * 1024,
             xml: ParseOptions::default(),
+            tendon: crate::tendon::TendonLimits::default(),
         }
     }
 }
@@ -262,7 +265,7 @@ impl Session {
     /// Reads and analyses the tendon extension of a loaded file, if it has one.
     pub fn tendon(&self, loaded: &Loaded) -> Option<crate::tendon::Report> {
         match (&loaded.doc, &loaded.robot) {
-            (Some(doc), Some(robot)) => crate::tendon::check(doc, robot),
+            (Some(doc), Some(robot)) => crate::tendon::check_with(doc, robot, &self.limits.tendon),
             _ => None,
         }
     }
@@ -282,7 +285,7 @@ impl Session {
                 .file
                 .and_then(|f| self.sources.get(f))
                 .and_then(|f| f.dir());
-            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base);
+            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base, report);
             let found = lint::check(&cx);
             match &loaded.xacro {
                 Some(info) => out.extend(

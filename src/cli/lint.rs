@@ -74,7 +74,8 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let mut configs = Configs::new(a)?;
     let jobs = plan(a, &mut configs, &cli_filter)?;
     let color = a.color.enabled();
-    let reports = lint_all(jobs, a.input.limits(), color, a.threads);
+    let limits = a.input.limits().map_err(Failure::Usage)?;
+    let reports = lint_all(jobs, limits, color, a.threads);
     let summary = report::summarize(&reports);
     let text = match a.format {
         LintFormat::Human => human_report(&reports, summary),

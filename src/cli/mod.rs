@@ -11,6 +11,8 @@ mod output;
 mod rule;
 
 use crate::session::Limits;
+use crate::tendon::TendonLimits;
+use crate::xacro::eval::Limits as EvalLimits;
 use crate::source::PackageResolver;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -74,6 +76,27 @@ pub struct InputArgs {
     /// Most nodes a xacro expansion may create.
     #[arg(long, value_name = "N", default_value_t = crate::xacro::expand::ExpandOptions::default().max_nodes)]
     pub max_expand_nodes: usize,
+    /// Longest xacro expression in bytes.
+    #[arg(long, value_name = "BYTES", default_value_t = EvalLimits::default().max_expr_len)]
+    pub max_expr_len: usize,
+    /// Deepest nesting inside one xacro expression (brackets, operators).
+    #[arg(long, value_name = "N", default_value_t = EvalLimits::default().max_depth)]
+    pub max_expr_depth: usize,
+    /// Most evaluation steps of one xacro expression (nodes visited, loop iterations).
+    #[arg(long, value_name = "N", default_value_t = EvalLimits::default().max_steps)]
+    pub max_expr_steps: u64,
+    /// Largest string (bytes) or list (items) a xacro expression may build.
+    #[arg(long, value_name = "N", default_value_t = EvalLimits::default().max_size)]
+    pub max_expr_size: usize,
+    /// Most tendon-extension pulleys in one robot.
+    #[arg(long, value_name = "N", default_value_t = TendonLimits::default().max_pulleys)]
+    pub max_pulleys: usize,
+    /// Most wraps over all tendons of one robot.
+    #[arg(long, value_name = "N", default_value_t = TendonLimits::default().max_wraps)]
+    pub max_wraps: usize,
+    /// Longest tendon analysis of one robot, in seconds (0 for no limit).
+    #[arg(long, value_name = "SECONDS", default_value_t = TendonLimits::default().max_analysis_secs())]
+    pub max_analysis_time: f64,
 }
 
 /// `NAME:=VALUE` → (NAME, VALUE).
@@ -110,7 +133,14 @@ impl InputArgs {
             max_macro_depth: self.max_macro_depth,
             max_include_depth: self.max_include_depth,
             max_nodes: self.max_expand_nodes,
-            parse: self.limits().xml,
+            parse: self.parse_options(),
+            eval: EvalLimits {
+                max_expr_len: self.max_expr_len,
+                max_depth: self.max_expr_depth,
+                max_steps: self.max_expr_steps,
+                max_size: self.max_expr_size,
+                ..EvalLimits::default()
+            },
             ..Default::default()
         };
         for a in &self.xacro_args {
@@ -119,14 +149,31 @@ impl InputArgs {
         Ok(o)
     }
 
-    pub fn limits(&self) -> Limits {
-        Limits {
-            max_file_size: self.max_file_size,
-            xml: crate::xml::ParseOptions {
-                max_depth: self.max_xml_depth,
-                max_nodes: self.max_xml_nodes,
-            },
+    fn parse_options(&self) -> crate::xml::ParseOptions {
+        crate::xml::ParseOptions {
+            max_depth: self.max_xml_depth,
+            max_nodes: self.max_xml_nodes,
         }
+    }
+
+    /// The reading and analysis limits (`--max-…`).
+    pub fn limits(&self) -> Result<Limits, String> {
+        Ok(Limits {
+            max_file_size: self.max_file_size,
+            xml: self.parse_options(),
+            tendon: TendonLimits {
+                max_pulleys: self.max_pulleys,
+                max_wraps: self.max_wraps,
+                max_analysis_time: TendonLimits::analysis_time(self.max_analysis_time).ok_or_else(
+                    || {
+                        format!(
+                            "--max-analysis-time takes seconds (a number ≥ 0), got `{}`",
+                            self.max_analysis_time
+                        )
+                    },
+                )?,
+            },
+        })
     }
 }
 

@@ -77,6 +77,21 @@ pub struct Analysis {
     pub coupling: Option<Coupling>,
 }
 
+/// [`analyze`] under a wall-clock limit: past `limit`, the analysis stops
+/// early and reports [`Problem::OutOfTime`] with neither graph nor coupling.
+pub fn analyze_within(m: &Mechanism, limit: Option<std::time::Duration>) -> Analysis {
+    let (mut an, hit) = super::budget::run(limit, || analyze(m));
+    if hit {
+        an.problems.retain(|p| !p.needs_complete_analysis());
+        an.problems.push(Problem::OutOfTime {
+            limit_ms: limit.map_or(0, |l| u64::try_from(l.as_millis()).unwrap_or(u64::MAX)),
+        });
+        an.graph = None;
+        an.coupling = None;
+    }
+    an
+}
+
 /// Analyses `m`. Never panics; blocking problems stop before the graph.
 pub fn analyze(m: &Mechanism) -> Analysis {
     let mut problems = validate(m);
@@ -101,6 +116,13 @@ pub fn analyze(m: &Mechanism) -> Analysis {
             };
         }
     };
+    if super::budget::expired() {
+        return Analysis {
+            problems,
+            graph: Some(graph),
+            coupling: None,
+        };
+    }
     let coupling = couple(m, &graph, &mut problems);
     Analysis {
         problems,
@@ -205,7 +227,12 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Cou
             .collect(),
         factor: factor_displacement(m, &col, &tendon_rows, &a),
         factor_rot: factor_rotation(&a_rot),
-        inverse: inverse(&a_rot, rank_a_rot),
+        // An SVD cannot be stopped half-way: skip it once out of time.
+        inverse: if super::budget::expired() {
+            None
+        } else {
+            inverse(&a_rot, rank_a_rot)
+        },
         tension_null_space: mt.null_space(),
         tendon_rows,
         a,

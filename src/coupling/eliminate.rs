@@ -88,6 +88,9 @@ pub fn eliminate(m: &Mechanism, g: &MechanismGraph) -> Elimination {
     let mut problems = Vec::new();
     let mut inputs = Vec::new();
     for (e, element) in m.elements.iter().enumerate() {
+        if super::budget::expired() {
+            break;
+        }
         let input = match element {
             Element::Drive { joint, .. } => col.get(*joint).copied().flatten().map(|c| InputRow {
                 element: e,

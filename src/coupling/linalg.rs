@@ -77,7 +77,8 @@ pub fn rref_with(m: &DMatrix<f64>, tol: f64) -> Rref {
     let mut pivots = Vec::new();
     let mut r = 0;
     for c in 0..nc {
-        if r == nr {
+        // The O(n³) kernel of the analysis: stop at the wall-clock limit.
+        if r == nr || super::budget::expired() {
             break;
         }
         let Some(p) = pivot_row(&a, r, c, tol) else {

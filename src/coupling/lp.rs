@@ -58,6 +58,9 @@ impl Tableau {
     fn run(&mut self, allowed: usize, cost_tol: f64, cap: usize) -> Result<(), LpResult> {
         let m = self.basis.len();
         for _ in 0..cap {
+            if super::budget::expired() {
+                return Err(LpResult::IterationLimit);
+            }
             let cost = &self.t[m];
             let Some(c) = (0..allowed).find(|&j| cost[j] < -cost_tol) else {
                 return Ok(());

@@ -5,6 +5,7 @@
 
 mod analysis;
 pub mod bench;
+pub mod budget;
 mod control;
 mod eliminate;
 mod equations;
@@ -15,7 +16,7 @@ pub mod lp;
 mod sparse;
 mod tension;
 
-pub use analysis::{Analysis, Coupling, InputInfo, OpenTendonRule, analyze};
+pub use analysis::{Analysis, Coupling, InputInfo, OpenTendonRule, analyze, analyze_within};
 pub use control::{Controllability, controllability};
 pub use eliminate::{Elimination, InputKind, InputRow, eliminate, theta_joints};
 pub use factor::{Factorization, NotFactorable, factor_rotation};

@@ -127,3 +127,31 @@ pub fn sort(diags: &mut [Diagnostic]) {
         ka.cmp(&kb)
     });
 }
+
+/// Limits that a command-line flag of the same name raises (`--max-…`).
+const LIMIT_FLAGS: &[&str] = &[
+    "max-file-size",
+    "max-xml-depth",
+    "max-xml-nodes",
+    "max-macro-depth",
+    "max-include-depth",
+    "max-expand-nodes",
+    "max-expr-len",
+    "max-expr-depth",
+    "max-expr-steps",
+    "max-expr-size",
+    "max-pulleys",
+    "max-wraps",
+    "max-analysis-time",
+];
+
+/// The help line for a resource-limit message `limit `NAME` exceeded: …`:
+/// which flag raises it, or that it is a fixed guard.
+pub fn limit_help(message: &str) -> Option<String> {
+    let name = message.strip_prefix("limit `")?.split('`').next()?;
+    Some(if LIMIT_FLAGS.contains(&name) {
+        format!("raise it with --{name} if the file is genuine")
+    } else {
+        format!("`{name}` is a fixed guard against runaway input (docs/limits.md)")
+    })
+}

@@ -142,6 +142,9 @@ pub enum Problem {
     NotControllable { direction: Vec<f64> },
     /// A numerical procedure gave up (iteration limit); `what` names it.
     Numerical { what: &'static str },
+    /// The analysis ran past its wall-clock limit (`--max-analysis-time`)
+    /// and was stopped; nothing else it found is reported.
+    OutOfTime { limit_ms: u64 },
 }
 
 impl Problem {
@@ -174,6 +177,7 @@ impl Problem {
             Unanchored { .. } => "unanchored",
             NotControllable { .. } => "not-controllable",
             Numerical { .. } => "numerical",
+            OutOfTime { .. } => "out-of-time",
         }
     }
 
@@ -183,6 +187,19 @@ impl Problem {
             Problem::DependentPairs { .. } | Problem::DegeneratePair { .. } => Severity::Warning,
             _ => Severity::Error,
         }
+    }
+
+    /// Findings that only a finished analysis can make (verdicts from the
+    /// coupling matrices); dropped when the analysis was stopped early.
+    pub fn needs_complete_analysis(&self) -> bool {
+        use Problem::*;
+        matches!(
+            self,
+            DependentPairs { .. }
+                | Unanchored { .. }
+                | NotControllable { .. }
+                | Numerical { .. }
+        )
     }
 
     /// True when the analysis cannot go on past this problem.
@@ -330,6 +347,9 @@ impl fmt::Display for Problem {
                 )
             }
             Numerical { what } => write!(f, "numerical procedure gave up: {what}"),
+            OutOfTime { limit_ms } => {
+                write!(f, "the analysis ran longer than {limit_ms} ms and was stopped")
+            }
         }
     }
 }

@@ -21,7 +21,7 @@ pub use build::Built;
 pub use extract::extension_document;
 pub use read::{is_ext, present};
 
-use crate::coupling::{Analysis, analyze};
+use crate::coupling::{Analysis, analyze_within};
 use crate::diag::Diagnostic;
 use crate::graph::Problem;
 use crate::model::{Extension, Robot};
@@ -54,20 +54,82 @@ impl Report {
     }
 }
 
-/// Reads and analyses the extension; `None` when the robot has none.
+/// The resource limits of the extension reader and the analysis
+/// (`docs/limits.md`): past `max_pulleys` pulleys or `max_wraps` wraps the
+/// reader stops and nothing is analysed; past `max_analysis_time` the
+/// analysis is stopped. Each is reported as X003 with the limit's name.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TendonLimits {
+    /// Most `<capstan:pulley>` elements (`--max-pulleys`).
+    pub max_pulleys: usize,
+    /// Most `<capstan:wrap>` elements over all tendons (`--max-wraps`).
+    pub max_wraps: usize,
+    /// Longest analysis (`--max-analysis-time`); `None`: no limit.
+    pub max_analysis_time: Option<std::time::Duration>,
+}
+
+impl Default for TendonLimits {
+    fn default() -> Self {
+        TendonLimits {
+            max_pulleys: 1_000_000,
+            max_wraps: 2_000_000,
+            max_analysis_time: Some(std::time::Duration::from_secs(60)),
+        }
+    }
+}
+
+impl TendonLimits {
+    /// `max_analysis_time` in seconds, 0 for none (the CLI's form).
+    pub fn max_analysis_secs(&self) -> f64 {
+        self.max_analysis_time.map_or(0.0, |d| d.as_secs_f64())
+    }
+
+    /// The limit for `secs` seconds (0: none); `None` if `secs` is not a
+    /// finite number ≥ 0.
+    pub fn analysis_time(secs: f64) -> Option<Option<std::time::Duration>> {
+        if secs == 0.0 {
+            return Some(None);
+        }
+        std::time::Duration::try_from_secs_f64(secs).ok().map(Some)
+    }
+}
+
+/// Reads and analyses the extension under the default limits; `None` when
+/// the robot has none.
 pub fn check(doc: &Document, robot: &Robot) -> Option<Report> {
+    check_with(doc, robot, &TendonLimits::default())
+}
+
+/// Reads and analyses the extension under `limits`; `None` when the robot
+/// has none.
+pub fn check_with(doc: &Document, robot: &Robot, limits: &TendonLimits) -> Option<Report> {
     if !present(doc, robot) {
         return None;
     }
     let mut sink = attrs::Sink::default();
-    let mut ext = read::read_elements(doc, robot, &mut sink);
+    let (mut ext, limited) = read::read_elements(doc, robot, limits, &mut sink);
+    if limited {
+        return Some(Report {
+            ext,
+            built: Built {
+                incomplete: true,
+                ..Built::default()
+            },
+            analysis: crate::coupling::Analysis {
+                problems: Vec::new(),
+                graph: None,
+                coupling: None,
+            },
+            diags: sink.diags,
+        });
+    }
     resolve::resolve(robot, &mut ext, &mut sink);
     let chain = chain::build(robot, &ext, &mut sink);
     let mut built = build::build(robot, &ext, chain, &mut sink);
     if sink.diags.iter().any(Diagnostic::is_error) {
         built.incomplete = true;
     }
-    let mut analysis = analyze(&built.mech);
+    let mut analysis = analyze_within(&built.mech, limits.max_analysis_time);
     if built.incomplete {
         analysis.problems.retain(|p| {
             !matches!(

@@ -244,6 +244,18 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             None,
             n,
         ),
+        OutOfTime { limit_ms } => {
+            let msg = format!(
+                "limit `max-analysis-time` exceeded: the tendon analysis ran longer than {} s and was stopped",
+                *limit_ms as f64 / 1000.0
+            );
+            let help = crate::diag::limit_help(&msg);
+            let d = err(codes::RESOURCE_LIMIT, msg, None, n);
+            match help {
+                Some(h) => d.help(h),
+                None => d,
+            }
+        }
     }
 }
 

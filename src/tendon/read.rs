@@ -2,6 +2,7 @@
 //! `other` nodes into the [`Extension`] IR. Names are resolved afterwards by
 //! [`super::resolve`].
 
+use super::TendonLimits;
 use super::attrs::{Sink, str_attr};
 use crate::diag::Diagnostic;
 use crate::lint::codes;
@@ -25,9 +26,16 @@ pub fn present(doc: &Document, robot: &Robot) -> bool {
         .any(is_ext)
 }
 
-/// Reads every extension element in document order.
-pub fn read_elements(doc: &Document, robot: &Robot, sink: &mut Sink) -> Extension {
+/// Reads every extension element in document order. The bool is true when
+/// a count limit stopped the reader (reported as X003 at the element past it).
+pub fn read_elements(
+    doc: &Document,
+    robot: &Robot,
+    limits: &TendonLimits,
+    sink: &mut Sink,
+) -> (Extension, bool) {
     let mut ext = Extension::default();
+    let (mut pulleys, mut wraps) = (0usize, 0usize);
     for &id in &robot.other {
         let Some(el) = doc.element(id) else { continue };
         if !is_ext(el) {
@@ -35,12 +43,31 @@ pub fn read_elements(doc: &Document, robot: &Robot, sink: &mut Sink) -> Extensio
         }
         match el.local_name() {
             "pulley" => {
+                pulleys += 1;
+                if pulleys > limits.max_pulleys {
+                    sink.push(over_limit(
+                        el,
+                        "max-pulleys",
+                        format!("more than {} pulleys", limits.max_pulleys),
+                    ));
+                    return (ext, true);
+                }
                 if let Some(p) = read_pulley(sink, id, el) {
                     ext.pulleys.push(p);
                 }
             }
             "tendon" => {
+                let budget = limits.max_wraps.saturating_sub(wraps);
+                if let Some(over) = nth_wrap(doc, id, budget) {
+                    sink.push(over_limit(
+                        over,
+                        "max-wraps",
+                        format!("more than {} wraps over all tendons", limits.max_wraps),
+                    ));
+                    return (ext, true);
+                }
                 if let Some(t) = read_tendon(doc, sink, id, el) {
+                    wraps += t.wraps.len();
                     let h = ext.tendons.push(t);
                     ext.elements.push(ExtElement::Tendon(h));
                 }
@@ -52,7 +79,27 @@ pub fn read_elements(doc: &Document, robot: &Robot, sink: &mut Sink) -> Extensio
             other => sink.push(unknown_element(el, other, "<robot>")),
         }
     }
-    ext
+    (ext, false)
+}
+
+/// The wrap element of tendon `id` past the first `budget` wraps, if any.
+fn nth_wrap(doc: &Document, id: NodeId, budget: usize) -> Option<&Element> {
+    doc.child_elements(id)
+        .map(|(_, c)| c)
+        .filter(|c| is_ext(c) && c.local_name() == "wrap")
+        .nth(budget)
+}
+
+/// X003 for a count limit of the extension, at the element past it.
+fn over_limit(el: &Element, limit: &str, what: String) -> Diagnostic {
+    let msg = format!("limit `{limit}` exceeded: {what}; the tendon extension was not analysed");
+    let d = Diagnostic::error(codes::RESOURCE_LIMIT, msg.clone())
+        .at(el.start_tag)
+        .with_label("past the limit");
+    match crate::diag::limit_help(&msg) {
+        Some(h) => d.help(h),
+        None => d,
+    }
 }
 
 fn unknown_element(el: &Element, local: &str, parent: &str) -> Diagnostic {

@@ -144,18 +144,15 @@ pub fn tname(n: &Option<crate::model::Spanned<String>>) -> &str {
 
 /// The extension's analysis and what it compiles to (`None` without a
 /// complete extension).
-pub struct Derived {
-    pub report: crate::tendon::Report,
-    pub plan: crate::emit::urdf::Plan,
+pub struct Derived<'a> {
+    pub report: &'a crate::tendon::Report,
+    pub plan: &'a crate::emit::urdf::Plan,
 }
 
-/// Reads the extension of the linted robot, when it has one.
-pub fn derived(cx: &crate::lint::LintContext<'_>) -> Option<Derived> {
-    let report = crate::tendon::check(cx.doc, cx.robot)?;
-    if report.incomplete() {
-        return None;
-    }
-    let plan = crate::emit::urdf::plan(cx.robot, &report)?;
+/// The extension of the linted robot, when it has one (computed once per
+/// file by the session, see [`crate::lint::LintContext::tendon_plan`]).
+pub fn derived<'a>(cx: &'a crate::lint::LintContext<'_>) -> Option<Derived<'a>> {
+    let (report, plan) = cx.tendon_plan()?;
     Some(Derived { report, plan })
 }
 

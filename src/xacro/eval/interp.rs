@@ -152,7 +152,7 @@ impl<'a> Ctx<'a> {
         self.steps = self.steps.saturating_add(n);
         if self.steps > self.limits.max_steps {
             return Err(EvalError::limit(format!(
-                "evaluation step limit exceeded ({})",
+                "limit `max-expr-steps` exceeded: more than {} evaluation steps",
                 self.limits.max_steps
             )));
         }
@@ -171,7 +171,7 @@ impl<'a> Ctx<'a> {
             return Err(EvalError::at(
                 ErrorKind::Limit,
                 format!(
-                    "evaluation nested too deeply (limit {})",
+                    "limit `expr-eval-depth` exceeded: evaluation nested deeper than {}",
                     self.limits.max_eval_depth
                 ),
                 e.pos,
@@ -436,7 +436,7 @@ impl<'a> Ctx<'a> {
         args.no_kw("<lambda>")?;
         if self.calls >= self.limits.max_call_depth {
             return Err(EvalError::limit(format!(
-                "maximum lambda recursion depth exceeded ({})",
+                "limit `expr-call-depth` exceeded: lambda calls nested deeper than {}",
                 self.limits.max_call_depth
             )));
         }

@@ -106,7 +106,7 @@ fn is_repeatable(v: &Value) -> bool {
 pub fn check_size(n: usize, max_size: usize) -> EvalResult<()> {
     if n > max_size {
         return Err(EvalError::limit(format!(
-            "result too large ({n} > limit {max_size})"
+            "limit `max-expr-size` exceeded: result of {n} bytes or items (limit {max_size})"
         )));
     }
     Ok(())

@@ -30,7 +30,7 @@ const KEYWORDS: [&str; 35] = [
 pub fn parse_expr(src: &str, limits: &Limits) -> EvalResult<Expr> {
     if src.len() > limits.max_expr_len {
         return Err(EvalError::limit(format!(
-            "expression too long ({} bytes, limit {})",
+            "limit `max-expr-len` exceeded: expression of {} bytes (limit {})",
             src.len(),
             limits.max_expr_len
         )));
@@ -156,7 +156,7 @@ impl Parser {
             return Err(EvalError::at(
                 ErrorKind::Limit,
                 format!(
-                    "expression nested too deeply (limit {})",
+                    "limit `max-expr-depth` exceeded: expression nested deeper than {}",
                     self.limits.max_depth
                 ),
                 self.pos(),
@@ -175,7 +175,7 @@ impl Parser {
             return Err(EvalError::at(
                 ErrorKind::Limit,
                 format!(
-                    "expression too complex (tree height limit {})",
+                    "limit `expr-eval-depth` exceeded: expression tree higher than {}",
                     self.limits.max_eval_depth
                 ),
                 pos,

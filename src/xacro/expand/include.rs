@@ -51,7 +51,7 @@ impl Expander<'_> {
                 return Err(self.limit(
                     elt,
                     format!(
-                        "includes nested deeper than {} (recursive include?)",
+                        "limit `max-include-depth` exceeded: includes nested deeper than {} (recursive include?)",
                         self.opts.max_include_depth
                     ),
                 ));

@@ -127,7 +127,7 @@ impl Expander<'_> {
             return Err(self.limit(
                 node,
                 format!(
-                    "macro calls nested deeper than {} (runaway recursion in macro `{}`?)",
+                    "limit `max-macro-depth` exceeded: macro calls nested deeper than {} (runaway recursion in macro `{}`?)",
                     self.opts.max_macro_depth, m.name
                 ),
             ));

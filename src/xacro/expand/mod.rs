@@ -332,8 +332,12 @@ fn expand_here(
             for n in &e.notes {
                 d = d.note(n.clone());
             }
-            if let Some(h) = &e.help {
-                d = d.help(h.clone());
+            if let Some(h) = e
+                .help
+                .clone()
+                .or_else(|| crate::diag::limit_help(&e.message))
+            {
+                d = d.help(h);
             }
             x.diags.push(d);
             Expansion {
@@ -512,7 +516,10 @@ impl Expander<'_> {
         if self.dom.len() > self.opts.max_nodes {
             return Err(self.limit(
                 n,
-                format!("expansion exceeds {} nodes", self.opts.max_nodes),
+                format!(
+                    "limit `max-expand-nodes` exceeded: expansion exceeds {} nodes",
+                    self.opts.max_nodes
+                ),
             ));
         }
         Ok(())

@@ -20,7 +20,7 @@ impl Expander<'_> {
             return Err(self.limit(
                 node,
                 format!(
-                    "expansion nested deeper than {} levels (macro recursion?)",
+                    "limit `expand-depth` exceeded: expansion nested deeper than {} levels (macro recursion?)",
                     self.opts.max_depth
                 ),
             ));
