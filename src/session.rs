@@ -133,21 +133,29 @@ impl Session {
     /// Reads, decodes, parses and reads the robot of a file on disk.
     pub fn load_file(&mut self, path: &Path) -> Loaded {
         let name = path.display().to_string();
-        let fail = |msg: String, code: &'static str| Loaded {
-            file: None,
-            path: path.to_path_buf(),
-            doc: None,
-            robot: None,
-            diags: vec![Diagnostic::error(code, msg).in_file(name.clone())],
-            io_error: true,
-            xacro: None,
+        // A file over the size limit is a finding (exit 1) like every other
+        // limit; one that cannot be read at all is an I/O error (exit 2).
+        let fail = |msg: String, code: &'static str| {
+            let mut d = Diagnostic::error(code, msg).in_file(name.clone());
+            if let Some(h) = crate::diag::limit_help(&d.message) {
+                d = d.help(h);
+            }
+            Loaded {
+                file: None,
+                path: path.to_path_buf(),
+                doc: None,
+                robot: None,
+                diags: vec![d],
+                io_error: code == codes::IO_ERROR,
+                xacro: None,
+            }
         };
         match std::fs::metadata(path) {
             Ok(m) if m.is_dir() => return fail(format!("{name}: is a directory"), codes::IO_ERROR),
             Ok(m) if m.len() > self.limits.max_file_size => {
                 return fail(
                     format!(
-                        "{name}: limit `max-file-size` exceeded: {} bytes (limit {}); raise it with --max-file-size",
+                        "limit `max-file-size` exceeded: {name} is {} bytes (limit {})",
                         m.len(),
                         self.limits.max_file_size
                     ),

@@ -281,19 +281,40 @@ impl Dom {
         self.set_hint(reference, i + 1);
     }
 
-    /// xacro's `replace_node(node, by, content_only)`.
+    /// xacro's `replace_node(node, by, content_only)`: the nodes of `by`
+    /// (or, with `content_only`, their children) take `node`'s place, in
+    /// order, and `node` is detached. One splice into the parent, so a
+    /// macro that expands to k nodes costs O(k + siblings), not O(k²) as
+    /// one insertBefore per node would.
     pub fn replace_node(&mut self, node: Id, by: &[Id], content_only: bool) {
+        let mut moved: Vec<Id> = Vec::new();
         for &b in by {
             if content_only {
-                let kids: Vec<Id> = self.children(b).to_vec();
-                for c in kids {
-                    self.insert_before(c, node);
+                if let Some(n) = self.nodes.get_mut(b) {
+                    moved.append(&mut n.children);
                 }
             } else {
-                self.insert_before(b, node);
+                self.detach(b);
+                moved.push(b);
             }
         }
-        self.detach(node);
+        let place = self.index_in_parent(node);
+        for (k, &c) in moved.iter().enumerate() {
+            if let Some(n) = self.nodes.get_mut(c) {
+                n.parent = place.map(|(p, _)| p);
+                n.hint.set(place.map_or(0, |(_, i)| i + k));
+            }
+        }
+        if let Some((p, i)) = place {
+            if let Some(kids) = self.nodes.get_mut(p).map(|n| &mut n.children) {
+                if i < kids.len() {
+                    kids.splice(i..=i, moved);
+                }
+            }
+        }
+        if let Some(n) = self.nodes.get_mut(node) {
+            n.parent = None;
+        }
     }
 
     /// Deep clone of a subtree; clones get `chain` when it is `Some`.

@@ -63,7 +63,7 @@ impl Default for ExpandOptions {
             max_depth: 2000,
             max_macro_depth: 500,
             max_include_depth: 100,
-            max_nodes: 5_000_000,
+            max_nodes: 1_000_000,
             eval: EvalLimits::default(),
             parse: ParseOptions::default(),
             root_dir: PathBuf::from("."),
