@@ -1,7 +1,8 @@
 //! `capstan analyze FILE`: the tendon analysis (coupling matrices, graph,
-//! equivalent chain, verdicts) as text, JSON or YAML.
+//! equivalent chain, verdicts) as text, JSON, YAML or a self-contained HTML
+//! page, on stdout or (`-o`) into a file written atomically.
 
-use super::output::{Failure, print, print_json};
+use super::output::{Failure, print_json, report_target, write_report};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::emit::analysis::{Input, TensionRequest, to_json};
 use crate::session::{Loaded, Session};
@@ -15,6 +16,8 @@ pub enum AnalyzeFormat {
     Text,
     Json,
     Yaml,
+    /// One self-contained HTML page (inline CSS and SVG) for a design review.
+    Html,
 }
 
 #[derive(Args, Debug)]
@@ -23,6 +26,10 @@ pub struct AnalyzeArgs {
     pub file: PathBuf,
     #[arg(long, value_enum, default_value_t)]
     pub format: AnalyzeFormat,
+    /// Output file (`-` or absent: stdout). Written to a temporary file
+    /// beside it, then renamed; never the input.
+    #[arg(short = 'o', long, value_name = "OUT")]
+    pub output: Option<PathBuf>,
     /// Joint torques to distribute over the tendons (N·m), e.g. --torque j1=0.5 j2=-0.1;
     /// joints not named get 0.
     #[arg(long, value_name = "JOINT=NM", num_args = 1..)]
@@ -123,6 +130,10 @@ fn request(a: &AnalyzeArgs, an: &Analysed) -> Result<Option<TensionRequest>, Fai
 }
 
 pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
+    let out = match report_target(a.output.as_deref(), &a.file) {
+        Ok(o) => o,
+        Err(code) => return Ok(code),
+    };
     let an = match load(&a.file, &a.input)? {
         Ok(an) => an,
         Err(code) => return Ok(code),
@@ -141,10 +152,27 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         sources: &an.session.sources,
         request: req.as_ref(),
     });
-    match a.format {
-        AnalyzeFormat::Json => print_json(&v)?,
-        AnalyzeFormat::Yaml => print(&crate::emit::yaml::to_yaml(&v))?,
-        AnalyzeFormat::Text => print(&crate::emit::text::to_text(&v))?,
+    let text = match a.format {
+        AnalyzeFormat::Json if out.is_none() => {
+            print_json(&v)?;
+            None
+        }
+        AnalyzeFormat::Json => Some(
+            serde_json::to_string(&v)
+                .map(|t| t + "\n")
+                .map_err(|e| Failure::Usage(format!("cannot write output: {e}")))?,
+        ),
+        AnalyzeFormat::Yaml => Some(crate::emit::yaml::to_yaml(&v)),
+        AnalyzeFormat::Text => Some(crate::emit::text::to_text(&v)),
+        AnalyzeFormat::Html => Some(crate::emit::html::to_html(
+            &v,
+            &crate::emit::svg::Tree::of(robot),
+        )),
+    };
+    if let Some(text) = text
+        && let Err(code) = write_report(out, &text)?
+    {
+        return Ok(code);
     }
     let status = if diags.iter().any(|d| d.is_error()) {
         EXIT_FINDINGS

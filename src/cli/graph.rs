@@ -1,21 +1,43 @@
-//! `capstan graph FILE`: the mechanism graph as Graphviz DOT.
+//! `capstan graph FILE [--format dot|svg] [-o OUT]`: the mechanism graph and
+//! the kinematic tree, as Graphviz DOT (two graphs in one file, the
+//! mechanism graph first) or as an SVG drawn by capstan itself.
 
 use super::analyze::load;
-use super::output::{Failure, print};
+use super::output::{Failure, report_target, write_report};
 use super::{EXIT_CLEAN, EXIT_FINDINGS, InputArgs};
 use crate::emit::analysis::{Input, to_json};
-use clap::Args;
+use crate::emit::svg::{self, Tree};
+use clap::{Args, ValueEnum};
 use std::path::PathBuf;
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum GraphFormat {
+    /// Graphviz DOT: the mechanism graph, then the kinematic tree.
+    #[default]
+    Dot,
+    /// SVG with two panels, laid out by capstan (no Graphviz needed).
+    Svg,
+}
 
 #[derive(Args, Debug)]
 pub struct GraphArgs {
     /// A URDF file with capstan tendon elements.
     pub file: PathBuf,
+    #[arg(long, value_enum, default_value_t)]
+    pub format: GraphFormat,
+    /// Output file (`-` or absent: stdout). Written to a temporary file
+    /// beside it, then renamed; never the input.
+    #[arg(short = 'o', long, value_name = "OUT")]
+    pub output: Option<PathBuf>,
     #[command(flatten)]
     pub input: InputArgs,
 }
 
 pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
+    let out = match report_target(a.output.as_deref(), &a.file) {
+        Ok(o) => o,
+        Err(code) => return Ok(code),
+    };
     let an = match load(&a.file, &a.input)? {
         Ok(an) => an,
         Err(code) => return Ok(code),
@@ -47,7 +69,24 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
         .name
         .as_ref()
         .map_or("mechanism", |n| n.value.as_str());
-    print(&crate::emit::dot::to_dot(name, &v["graph"]))?;
+    let tree = Tree::of(robot);
+    let text = match a.format {
+        GraphFormat::Dot => {
+            let mut t = crate::emit::dot::to_dot(name, &v["graph"]);
+            t.push_str(&crate::emit::dot::tree_to_dot(name, &tree));
+            t
+        }
+        GraphFormat::Svg => svg::document(
+            &format!("{name}: mechanism graph and kinematic tree"),
+            &[
+                svg::mechanism_panel(name, &v["graph"]),
+                svg::tree_panel(name, &tree),
+            ],
+        ),
+    };
+    if let Err(code) = write_report(out, &text)? {
+        return Ok(code);
+    }
     Ok(if diags.iter().any(|d| d.is_error()) {
         EXIT_FINDINGS
     } else {

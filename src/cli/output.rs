@@ -96,3 +96,28 @@ pub fn output_target<'a>(
         _ => Ok(out),
     }
 }
+
+/// Writes a report's text to `out` (atomically) or to stdout; `Err(status)`
+/// after printing why not.
+pub fn write_report(out: Option<&Path>, text: &str) -> Result<Result<(), i32>, Failure> {
+    match out {
+        Some(o) => match atomic_write(o, text.as_bytes()) {
+            Ok(()) => Ok(Ok(())),
+            Err(e) => {
+                eprintln!("capstan: error: {e}");
+                Ok(Err(super::EXIT_ERROR))
+            }
+        },
+        None => print(text).map(Ok),
+    }
+}
+
+/// [`output_target`] for the report commands: the refusal printed, exit 2.
+pub fn report_target<'a>(output: Option<&'a Path>, input: &Path) -> Result<Option<&'a Path>, i32> {
+    output_target(output, input, crate::lint::codes::REPORT_OUTPUT_IS_INPUT).map_err(|d| {
+        let style = crate::diag::render::HumanStyle { color: false };
+        let sources = crate::source::SourceMap::default();
+        eprintln!("{}", crate::diag::render::human(&d, &sources, style));
+        super::EXIT_ERROR
+    })
+}

@@ -73,3 +73,35 @@ pub fn to_dot(name: &str, g: &Value) -> String {
     out.push_str("}\n");
     out
 }
+
+/// The kinematic tree as a second DOT graph (`digraph "NAME kinematic
+/// tree"`), written after the mechanism graph so that the first graph of
+/// the file stays what `capstan graph` always wrote: links as boxes,
+/// joints as edges parent → child labelled `name (type)`.
+pub fn tree_to_dot(name: &str, t: &super::svg::Tree) -> String {
+    let mut out = format!(
+        "digraph {} {{\n  node [shape=box, style=rounded];\n",
+        quote(&format!("{name} kinematic tree"))
+    );
+    for l in &t.links {
+        out.push_str(&format!("  {};\n", quote(l)));
+    }
+    for j in &t.joints {
+        let (Some(p), Some(c)) = (t.links.get(j.parent), t.links.get(j.child)) else {
+            continue;
+        };
+        let style = match j.kind.as_str() {
+            "prismatic" => ", style=dashed",
+            "fixed" => ", style=dotted",
+            _ => "",
+        };
+        out.push_str(&format!(
+            "  {} -> {} [label={}{style}];\n",
+            quote(p),
+            quote(c),
+            quote(&format!("{} ({})", j.name, j.kind))
+        ));
+    }
+    out.push_str("}\n");
+    out
+}

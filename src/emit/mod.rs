@@ -5,7 +5,10 @@
 
 pub mod analysis;
 pub mod dot;
+pub mod html;
+pub mod layout;
 pub mod mjcf;
+pub mod svg;
 pub mod text;
 pub mod urdf;
 pub mod yaml;
