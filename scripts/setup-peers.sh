@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Install the peer tools that judge capstan's output:
-#   - Debian: liburdfdom-tools (check_urdf, urdf_to_graphiz), libxml2-utils (xmllint)
+#   - Debian: liburdfdom-tools (check_urdf, urdf_to_graphiz), libxml2-utils (xmllint),
+#     chromium (headless screenshots of the HTML report and SVG pictures)
 #   - a Python venv with the pins in tools/peers/requirements.txt
-#     (mujoco, xacro, example-robot-data, jsonschema, pyyaml, trimesh, pycollada)
+#     (mujoco, xacro, example-robot-data, jsonschema, pyyaml, trimesh, pycollada, Pillow)
 #
 # Idempotent: work already done is skipped, so a re-run takes about a second.
 # Env:
@@ -45,6 +46,7 @@ for tool in check_urdf urdf_to_graphiz; do
     command -v "$tool" >/dev/null 2>&1 || { apt_pkgs+=(liburdfdom-tools); break; }
 done
 command -v xmllint >/dev/null 2>&1 || apt_pkgs+=(libxml2-utils)
+command -v chromium >/dev/null 2>&1 || apt_pkgs+=(chromium)
 if ! command -v "$PYTHON3" >/dev/null 2>&1; then
     apt_pkgs+=(python3 python3-venv)
     PYTHON3=python3
@@ -60,7 +62,7 @@ if [ "${#apt_pkgs[@]}" -gt 0 ]; then
         || fail "apt-get install ${apt_pkgs[*]} failed"
     : >"$log"
 fi
-for tool in check_urdf urdf_to_graphiz xmllint; do
+for tool in check_urdf urdf_to_graphiz xmllint chromium; do
     command -v "$tool" >/dev/null 2>&1 || fail "$tool still missing after apt-get install"
 done
 
@@ -68,7 +70,7 @@ done
 [ -f "$REQ" ] || fail "missing $REQ"
 want="$( { sha256sum "$REQ" | cut -d' ' -f1; "$PYTHON3" -c 'import sys; print(sys.version)'; } 2>/dev/null || true)"
 if [ -x "$VENV/bin/python" ] && [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want" ] \
-    && "$VENV/bin/python" -c 'import mujoco, xacro, jsonschema, yaml, trimesh, collada' >/dev/null 2>&1; then
+    && "$VENV/bin/python" -c 'import mujoco, xacro, jsonschema, yaml, trimesh, collada, PIL' >/dev/null 2>&1; then
     : # already done
 else
     if [ ! -x "$VENV/bin/python" ]; then
@@ -76,7 +78,7 @@ else
     fi
     "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$REQ" >>"$log" 2>&1 \
         || fail "pip install -r $REQ failed"
-    "$VENV/bin/python" -c 'import mujoco, xacro, jsonschema, yaml, trimesh, collada' >>"$log" 2>&1 \
+    "$VENV/bin/python" -c 'import mujoco, xacro, jsonschema, yaml, trimesh, collada, PIL' >>"$log" 2>&1 \
         || fail "venv installed but imports fail"
     printf '%s\n' "$want" >"$STAMP"
     : >"$log"
@@ -84,11 +86,16 @@ fi
 
 # ---- versions --------------------------------------------------------------
 deb_version() { dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo "?"; }
-echo "peers: liburdfdom-tools $(deb_version liburdfdom-tools), libxml2-utils $(deb_version libxml2-utils)"
+echo "peers: liburdfdom-tools $(deb_version liburdfdom-tools), libxml2-utils $(deb_version libxml2-utils), chromium $(deb_version chromium)"
+# `chromium --version` from a fresh profile: a first run writes into the
+# user-data folder, which must not be the user's.
+chromium_profile="$(mktemp -d)"
+echo "peers: $(chromium --headless --no-sandbox --user-data-dir="$chromium_profile" --version 2>/dev/null || echo 'chromium --version failed')"
+rm -rf "$chromium_profile"
 "$VENV/bin/python" - <<'EOF'
 import sys
 from importlib.metadata import version
-names = ["mujoco", "xacro", "example-robot-data", "jsonschema", "PyYAML", "trimesh", "pycollada"]
+names = ["mujoco", "xacro", "example-robot-data", "jsonschema", "PyYAML", "trimesh", "pycollada", "pillow"]
 print("peers: python %s at %s" % (sys.version.split()[0], sys.prefix))
 print("peers: " + ", ".join("%s %s" % (n, version(n)) for n in names))
 EOF

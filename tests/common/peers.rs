@@ -65,6 +65,29 @@ pub fn tool(name: &str) -> Option<PathBuf> {
         .find(|p| is_executable(p))
 }
 
+/// A headless-capable Chromium: `$CAPSTAN_CHROMIUM` if set (and present),
+/// else `chromium` (Debian's package) or `chromium-browser` on `PATH`.
+pub fn chromium() -> Option<PathBuf> {
+    if let Some(p) = env_path("CAPSTAN_CHROMIUM") {
+        return is_executable(&p).then_some(p);
+    }
+    tool("chromium").or_else(|| tool("chromium-browser"))
+}
+
+/// The peer venv's Python if it can also `import PIL` (Pillow, for PNG checks).
+pub fn python_with_pillow() -> Option<PathBuf> {
+    let p = python()?;
+    let ok = Command::new(&p)
+        .args(["-c", "import PIL"])
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
+    ok.then_some(p)
+}
+
 /// The shared folder (spec, reference docs, corpus): `$CAPSTAN_SHARED`, else
 /// `<repo>/../shared` if it exists.
 pub fn shared_dir() -> Option<PathBuf> {
