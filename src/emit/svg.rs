@@ -29,12 +29,12 @@ const LABEL_FS: f64 = 12.0;
 /// is in the element's `<title>`).
 const MAX_LABEL: usize = 32;
 
-/// Colours (the browser test looks for `LINK_FILL` and `TREE_FILL`).
+/// Colours (the browser test looks for the fills).
 pub const LINK_FILL: &str = "#fde68a";
 pub const TREE_FILL: &str = "#dbeafe";
 const LINK_STROKE: &str = "#92400e";
 const GROUND_FILL: &str = "#e5e7eb";
-const IDLER_FILL: &str = "#bbf7d0";
+pub const IDLER_FILL: &str = "#bbf7d0";
 const IDLER_STROKE: &str = "#166534";
 const TRANSFER: &str = "#7c3aed";
 const THIN: &str = "#475569";
