@@ -21,7 +21,7 @@ h2{font-size:18px;margin:0 0 10px}
 h3{font-size:14px;margin:16px 0 6px;color:#374151}
 section{background:#fff;border:1px solid #e5e7eb;border-radius:8px;padding:16px 20px;margin:16px 0}
 .verdicts{display:flex;flex-wrap:wrap;gap:12px;margin:16px 0}
-.verdict{background:#fff;border:1px solid #e5e7eb;border-left:6px solid #9ca3af;border-radius:8px;padding:10px 16px;min-width:150px}
+.verdict{background:#fff;border:1px solid #e5e7eb;border-left:6px solid #9ca3af;border-radius:8px;padding:10px 16px;flex:1 1 140px}
 .verdict .k{font-size:12px;color:#6b7280;text-transform:uppercase;letter-spacing:.04em}
 .verdict .v{font-size:22px;font-weight:bold}
 .verdict.good{border-left-color:#16a34a}.verdict.bad{border-left-color:#dc2626}.verdict.warn{border-left-color:#d97706}
@@ -161,11 +161,17 @@ fn verdicts(v: &Value, out: &mut String) {
     }
     verdict(out, "", "degrees of freedom", &cell(&v["dof"]));
     let tendons: Vec<&Value> = v["tendons"].as_array().into_iter().flatten().collect();
-    let open = tendons.iter().filter(|t| t["kind"] == "open").count();
-    let inputs = if tendons.is_empty() {
+    let mut kinds: Vec<String> = Vec::new();
+    for kind in ["open", "endless", "drive"] {
+        let k = tendons.iter().filter(|t| t["kind"] == kind).count();
+        if k > 0 {
+            kinds.push(format!("{k} {kind}"));
+        }
+    }
+    let inputs = if kinds.is_empty() {
         "0".to_string()
     } else {
-        format!("{} ({open} open)", tendons.len())
+        kinds.join(", ")
     };
     verdict(out, "", "tendons and drives", &inputs);
     verdict(out, "", "rank of A_rot", &cell(&v["rank"]));
@@ -186,12 +192,15 @@ fn verdicts(v: &Value, out: &mut String) {
     verdict(
         out,
         class,
-        "diagnostics",
-        &format!("{errors} errors, {warnings} warnings"),
+        "errors / warnings",
+        &format!("{errors} / {warnings}"),
     );
     out.push_str("</div>\n");
     // The sentence the text report prints, for the reader who wants why.
-    if v["controllable"].as_bool() == Some(true) {
+    let tensions: Vec<&Value> = v["tensions"].as_array().into_iter().flatten().collect();
+    if v["controllable"].as_bool() == Some(true) && tensions.iter().all(|t| is_zero(t)) {
+        out.push_str("<p class=\"note\">Controllable: no input is an open tendon (endless tendons and drives push and pull), so no pretension is needed.</p>\n");
+    } else if v["controllable"].as_bool() == Some(true) {
         let _ = writeln!(
             out,
             "<p class=\"note\">Controllable: the tensions {} load no joint, so every joint torque can be produced with positive tensions.</p>",

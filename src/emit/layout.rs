@@ -224,12 +224,21 @@ fn positions(layers: &[Vec<usize>], n: usize) -> Vec<usize> {
     pos
 }
 
+/// Above this many edges between adjacent layers, crossings are not
+/// counted (the count is quadratic) and the last sweep's order is kept.
+const COUNT_LIMIT: usize = 2000;
+
 /// Barycentre sweeps; keeps the ordering with the fewest crossings.
 fn order_layers(layers: &mut [Vec<usize>], up: &[Vec<usize>], down: &[Vec<usize>], n: usize) {
     const SWEEPS: usize = 12;
+    let count = down.iter().map(Vec::len).sum::<usize>() <= COUNT_LIMIT;
     let mut pos = positions(layers, n);
     let mut best = layers.to_vec();
-    let mut best_c = crossings(layers, down, &pos);
+    let mut best_c = if count {
+        crossings(layers, down, &pos)
+    } else {
+        usize::MAX
+    };
     for sweep in 0..SWEEPS {
         let going_down = sweep % 2 == 0;
         let idx: Vec<usize> = if going_down {
@@ -257,8 +266,12 @@ fn order_layers(layers: &mut [Vec<usize>], up: &[Vec<usize>], down: &[Vec<usize>
                 pos[v] = k;
             }
         }
-        let c = crossings(layers, down, &pos);
-        if c < best_c {
+        let c = if count {
+            crossings(layers, down, &pos)
+        } else {
+            0
+        };
+        if c < best_c || !count {
             best_c = c;
             best = layers.to_vec();
         }

@@ -29,6 +29,12 @@ const LABEL_FS: f64 = 12.0;
 /// is in the element's `<title>`).
 const MAX_LABEL: usize = 32;
 
+/// Largest graph drawn: a bigger one gets a panel that says so (a picture
+/// of thousands of vertices helps nobody, and its layout and file would
+/// grow without bound).
+pub const MAX_DRAWN_VERTICES: usize = 1500;
+pub const MAX_DRAWN_EDGES: usize = 5000;
+
 /// Colours (the browser test looks for the fills).
 pub const LINK_FILL: &str = "#fde68a";
 pub const TREE_FILL: &str = "#dbeafe";
@@ -335,8 +341,8 @@ impl Labels {
             let bx = Boxed {
                 cx: x,
                 cy: y,
-                hw: w / 2.0 + 2.0,
-                hh: h / 2.0 + 1.0,
+                hw: w / 2.0 + 5.0,
+                hh: h / 2.0 + 1.5,
             };
             first.get_or_insert(bx);
             if !self.check
@@ -461,9 +467,46 @@ fn plural(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
 }
 
+/// A panel that only says why there is no drawing.
+fn too_large(id: &'static str, title: String, what: &str) -> Panel {
+    let mut out = String::new();
+    title_block(&mut out, &title, what);
+    let note = format!(
+        "Too large to draw legibly (more than {MAX_DRAWN_VERTICES} vertices or {MAX_DRAWN_EDGES} edges); capstan analyze --format json lists them all."
+    );
+    plain_text(
+        &mut out,
+        24.0,
+        TOP + 20.0,
+        13.0,
+        "start",
+        " fill=\"#b91c1c\"",
+        &note,
+    );
+    Panel {
+        id,
+        width: text_width(&note, 13.0).max(text_width(&title, 17.0)) + 48.0,
+        height: TOP + 44.0,
+        title,
+        body: out,
+    }
+}
+
 /// The mechanism graph (the `graph` member of an analysis value).
 pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
     let vertices: Vec<&Value> = g["vertices"].as_array().into_iter().flatten().collect();
+    let n_edges = g["edges"].as_array().map_or(0, Vec::len);
+    if vertices.len() > MAX_DRAWN_VERTICES || n_edges > MAX_DRAWN_EDGES {
+        return too_large(
+            "mechanism-graph",
+            format!("Mechanism graph — {}", short(robot)),
+            &format!(
+                "{}, {}",
+                plural(vertices.len(), "vertex", "vertices"),
+                plural(n_edges, "edge", "edges")
+            ),
+        );
+    }
     let mut index: BTreeMap<&str, usize> = BTreeMap::new();
     for (i, v) in vertices.iter().enumerate() {
         index.entry(s(v, "name")).or_insert(i);
@@ -810,6 +853,17 @@ fn joint_style(kind: &str) -> (&'static str, &'static str, f64) {
 /// The kinematic tree: links as boxes, joints as edges parent → child.
 pub fn tree_panel(robot: &str, t: &Tree) -> Panel {
     let n = t.links.len();
+    if n > MAX_DRAWN_VERTICES || t.joints.len() > MAX_DRAWN_EDGES {
+        return too_large(
+            "kinematic-tree",
+            format!("Kinematic tree — {}", short(robot)),
+            &format!(
+                "{}, {}",
+                plural(n, "link", "links"),
+                plural(t.joints.len(), "joint", "joints")
+            ),
+        );
+    }
     let joints: Vec<&TreeJoint> = t
         .joints
         .iter()
@@ -949,6 +1003,16 @@ mod tests {
     fn long_labels_are_cut() {
         let l = "x".repeat(100);
         assert_eq!(short(&l).chars().count(), MAX_LABEL);
+    }
+
+    #[test]
+    fn huge_graphs_get_a_note_instead_of_a_drawing() {
+        let t = Tree {
+            links: (0..=MAX_DRAWN_VERTICES).map(|k| format!("l{k}")).collect(),
+            joints: Vec::new(),
+        };
+        let p = tree_panel("big", &t);
+        assert!(p.body.contains("Too large") && !p.body.contains("class=\"vertex"));
     }
 
     #[test]
