@@ -41,7 +41,7 @@ pub enum Command {
     Rule(rule::RuleArgs),
     /// Analyse tendon routing: coupling matrices, graph, controllability.
     Analyze(analyze::AnalyzeArgs),
-    /// Write the mechanism graph of a robot with tendons as Graphviz DOT.
+    /// Write the mechanism graph and kinematic tree of a robot with tendons (DOT or SVG).
     Graph(graph::GraphArgs),
     /// Convert a robot to another format (MJCF).
     Convert(convert::ConvertArgs),

@@ -1,6 +1,7 @@
 //! Stable diagnostic codes. A code never changes meaning; a retired code
 //! stays reserved. R: transmissions, S: suppressions and configuration, T: the tendon
-//! extension and its analysis, U: URDF, X: XML.
+//! extension and its analysis, U: URDF, X: XML; C (URDF writer), M (MJCF writer) and
+//! P (report writers) are not lint rules.
 
 pub const XML_SYNTAX: &str = "X001";
 pub const NOT_UTF8: &str = "X002";
