@@ -1,6 +1,7 @@
 //! Stable diagnostic codes. A code never changes meaning; a retired code
 //! stays reserved. R: transmissions, S: suppressions and configuration, T: the tendon
-//! extension and its analysis, U: URDF, X: XML.
+//! extension and its analysis, U: URDF, X: XML; C (URDF writer), M (MJCF writer) and
+//! P (report writers) are not lint rules.
 
 pub const XML_SYNTAX: &str = "X001";
 pub const NOT_UTF8: &str = "X002";
@@ -118,3 +119,7 @@ pub const URDF_CONSTRAINT_NOT_MIMIC: &str = "C002";
 pub const URDF_MIMIC_KEPT: &str = "C003";
 /// The output path is the input file.
 pub const URDF_OUTPUT_IS_INPUT: &str = "C004";
+
+// P: the report writers (`capstan analyze -o`, `capstan graph -o`). Not lint rules.
+/// The output path is the input file.
+pub const REPORT_OUTPUT_IS_INPUT: &str = "P001";
