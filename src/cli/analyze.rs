@@ -157,11 +157,20 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
             print_json(&v)?;
             None
         }
-        AnalyzeFormat::Json => Some(
-            serde_json::to_string(&v)
-                .map(|t| t + "\n")
-                .map_err(|e| Failure::Usage(format!("cannot write output: {e}")))?,
-        ),
+        AnalyzeFormat::Json => {
+            // Streamed into the temporary file: large reports are never
+            // built as one string.
+            let path = out.unwrap_or(std::path::Path::new("-"));
+            let streamed = super::output::atomic_write_with(path, |w| {
+                serde_json::to_writer(&mut *w, &v)?;
+                w.write_all(b"\n")
+            });
+            if let Err(e) = streamed {
+                eprintln!("capstan: error: {e}");
+                return Ok(EXIT_ERROR);
+            }
+            None
+        }
         AnalyzeFormat::Yaml => Some(crate::emit::yaml::to_yaml(&v)),
         AnalyzeFormat::Text => Some(crate::emit::text::to_text(&v)),
         AnalyzeFormat::Html => Some(crate::emit::html::to_html(

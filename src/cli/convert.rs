@@ -47,6 +47,10 @@ pub struct ConvertArgs {
     /// beside it, then renamed; never the input.
     #[arg(short = 'o', long, value_name = "OUT")]
     pub output: Option<PathBuf>,
+    /// With --to urdf: rewrite the input file itself (atomically: a
+    /// failure leaves it as it was).
+    #[arg(long, conflicts_with = "output")]
+    pub in_place: bool,
     /// Folder for meshes converted to OBJ (COLLADA, ASCII STL). Default
     /// with -o: `<OUT stem>_meshes` beside OUT.
     #[arg(long, value_name = "DIR")]
@@ -83,6 +87,11 @@ pub struct ConvertArgs {
 }
 
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
+    if a.in_place && a.to != Target::Urdf {
+        return Err(Failure::Usage(
+            "--in-place rewrites the input URDF, so it goes with --to urdf only; use -o for other formats".into(),
+        ));
+    }
     if a.to != Target::Mjcf {
         return super::convert_urdf::run(a);
     }

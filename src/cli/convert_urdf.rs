@@ -35,10 +35,20 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         report(&session, &errors);
         return Ok(EXIT_ERROR);
     }
-    let out = match output_target(a.output.as_deref(), &a.file, codes::URDF_OUTPUT_IS_INPUT) {
+    let target = if a.in_place {
+        Ok(Some(a.file.as_path()))
+    } else {
+        output_target(a.output.as_deref(), &a.file, codes::URDF_OUTPUT_IS_INPUT)
+    };
+    let out = match target {
         Ok(out) => out,
         Err(d) => {
-            report(&session, &[*d]);
+            let d = if a.to == Target::Urdf {
+                (*d).help("to rewrite the input itself, use --in-place instead of -o")
+            } else {
+                *d
+            };
+            report(&session, &[d]);
             return Ok(EXIT_ERROR);
         }
     };

@@ -55,6 +55,18 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 
 /// Writes `bytes` to a temporary file in `path`'s folder, then renames it.
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    atomic_write_with(path, |w| w.write_all(bytes))
+}
+
+/// Streams `write` into a temporary file in `path`'s folder (same file
+/// system, so the rename is atomic), syncs it and renames it over `path`.
+/// Any failure — in `write`, the sync or the rename — removes the
+/// temporary file and leaves `path` as it was; a process killed half-way
+/// leaves `path` as it was too (and at worst a `.NAME.PID.tmp` beside it).
+pub fn atomic_write_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), String> {
     let dir = path
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
@@ -62,19 +74,24 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), String> {
     let name = path
         .file_name()
         .ok_or_else(|| format!("`{}` is not a file path", path.display()))?;
+    if path.is_dir() {
+        return Err(format!("cannot write `{}`: it is a folder", path.display()));
+    }
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let tmp = dir.join(format!(
         ".{}.{}.tmp",
         name.to_string_lossy(),
         std::process::id()
     ));
-    let write = || -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
+    let run = || -> std::io::Result<()> {
+        let f = std::fs::File::create(&tmp)?;
+        let mut w = std::io::BufWriter::with_capacity(1 << 16, f);
+        write(&mut w)?;
+        let f = w.into_inner().map_err(|e| e.into_error())?;
         f.sync_all()?;
         std::fs::rename(&tmp, path)
     };
-    write().map_err(|e| {
+    run().map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         format!("cannot write `{}`: {e}", path.display())
     })
@@ -120,4 +137,59 @@ pub fn report_target<'a>(output: Option<&'a Path>, input: &Path) -> Result<Optio
         eprintln!("{}", crate::diag::render::human(&d, &sources, style));
         super::EXIT_ERROR
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("capstan-output-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn leftovers(dir: &Path) -> Vec<String> {
+        std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".tmp"))
+            .collect()
+    }
+
+    #[test]
+    fn a_writer_failing_half_way_leaves_the_old_file() {
+        let dir = scratch("fail");
+        let out = dir.join("robot.xml");
+        std::fs::write(&out, "OLD").unwrap();
+        let r = atomic_write_with(&out, |w| {
+            w.write_all(&[b'x'; 200_000])?;
+            Err(std::io::Error::other("disk full"))
+        });
+        assert!(r.unwrap_err().contains("disk full"));
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), "OLD");
+        assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    }
+
+    #[test]
+    fn a_successful_write_replaces_the_file_whole() {
+        let dir = scratch("ok");
+        let out = dir.join("robot.xml");
+        std::fs::write(&out, "OLD").unwrap();
+        atomic_write_with(&out, |w| w.write_all(b"NEW")).unwrap();
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), "NEW");
+        assert!(leftovers(&dir).is_empty());
+    }
+
+    #[test]
+    fn a_folder_is_never_replaced() {
+        let dir = scratch("dir");
+        let out = dir.join("robot.xml");
+        std::fs::create_dir(&out).unwrap();
+        std::fs::write(out.join("keep"), "K").unwrap();
+        assert!(atomic_write(&out, b"NEW").is_err());
+        assert_eq!(std::fs::read_to_string(out.join("keep")).unwrap(), "K");
+        assert!(leftovers(&dir).is_empty());
+    }
 }

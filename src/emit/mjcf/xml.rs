@@ -85,8 +85,14 @@ impl El {
     }
 }
 
+/// Deepest level that gets its own indentation. MJCF nests each body in
+/// its parent, so indenting every level makes the text quadratic in the
+/// depth of the tree (a 20,000-link chain was 2.4 GB); past this level
+/// lines keep the same indentation.
+const MAX_INDENT_LEVELS: usize = 40;
+
 fn indent(out: &mut String, depth: usize) {
-    for _ in 0..depth {
+    for _ in 0..depth.min(MAX_INDENT_LEVELS) {
         out.push_str("  ");
     }
 }

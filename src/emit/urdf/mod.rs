@@ -185,7 +185,7 @@ fn add_transmissions(doc: &mut Document, root: NodeId, robot: &Robot, p: &Plan, 
         Ros::One => {
             for b in &p.blocks {
                 let spec = blocks::ros1(robot, p, b, "hardware_interface/PositionJointInterface");
-                tree::append_spec(doc, root, &spec, &unit);
+                replace_spec(doc, root, &spec, &unit);
             }
         }
         Ros::Two => ros2_control(doc, root, robot, p, &unit),
@@ -219,7 +219,7 @@ fn ros2_control(doc: &mut Document, root: NodeId, robot: &Robot, p: &Plan, unit:
     let trans: Vec<Spec> = p.blocks.iter().map(|b| blocks::ros2(robot, p, b)).collect();
     if let Some(rc) = existing {
         for s in joints.iter().chain(&trans) {
-            tree::append_spec(doc, rc.node, s, unit);
+            replace_spec(doc, rc.node, s, unit);
         }
         return;
     }
@@ -233,6 +233,26 @@ fn ros2_control(doc: &mut Document, root: NodeId, robot: &Robot, p: &Plan, unit:
     block.children.extend(joints);
     block.children.extend(trans);
     tree::append_spec(doc, root, &block, unit);
+}
+
+/// Appends `spec` to `parent`, first removing any child of the same tag and
+/// `name` (a transmission capstan wrote on an earlier run), so converting a
+/// converted file again — `--in-place` twice — changes nothing.
+fn replace_spec(doc: &mut Document, parent: NodeId, spec: &tree::Spec, unit: &str) {
+    let name = spec
+        .attrs
+        .iter()
+        .find(|(k, _)| k == "name")
+        .map(|(_, v)| v.as_str());
+    let stale: Vec<NodeId> = doc
+        .child_elements(parent)
+        .filter(|(_, e)| e.name == spec.name && name.is_some() && e.attr_value("name") == name)
+        .map(|(id, _)| id)
+        .collect();
+    for id in stale {
+        tree::remove(doc, parent, id);
+    }
+    tree::append_spec(doc, parent, spec, unit);
 }
 
 /// Removes every top-level element in the extension's namespace.
