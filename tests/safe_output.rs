@@ -1,0 +1,241 @@
+//! Output is never half-written: every write goes to a temporary file
+//! beside the target and is renamed into place, so a process killed while
+//! writing leaves the old file whole; the input is refused as output unless
+//! `--in-place`, and `--in-place` twice changes nothing.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_capstan")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("safe_output")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn capstan(args: &[&str]) -> std::process::Output {
+    Command::new(bin())
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap()
+}
+
+/// Starts `args`, waits until its temporary output file appears in `dir`
+/// (the write has begun), then kills it with SIGKILL. True when it was
+/// killed while writing, false when it finished first.
+fn kill_while_writing(args: &[String], dir: &Path) -> bool {
+    let mut child = Command::new(bin())
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let tmp_prefix = ".";
+    let tmp_suffix = format!(".{}.tmp", child.id());
+    let start = Instant::now();
+    loop {
+        if let Ok(Some(_)) = child.try_wait() {
+            return false;
+        }
+        let writing = std::fs::read_dir(dir).unwrap().any(|e| {
+            let n = e.unwrap().file_name().to_string_lossy().into_owned();
+            n.starts_with(tmp_prefix) && n.ends_with(&tmp_suffix)
+        });
+        if writing {
+            child.kill().unwrap();
+            let status = child.wait().unwrap();
+            return status.code().is_none();
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "no temporary file appeared"
+        );
+        std::thread::sleep(Duration::from_micros(200));
+    }
+}
+
+fn remove_tmp_files(dir: &Path) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "tmp") {
+            std::fs::remove_file(p).unwrap();
+        }
+    }
+}
+
+#[test]
+fn killing_convert_mid_write_leaves_the_old_output() {
+    let dir = scratch("kill_mjcf");
+    let input = dir.join("chain.urdf");
+    std::fs::write(
+        &input,
+        capstan::bench_gen::urdf(&capstan::bench_gen::Options::chain(20_000)),
+    )
+    .unwrap();
+    let out = dir.join("chain.xml");
+    let args: Vec<String> = [
+        "convert",
+        input.to_str().unwrap(),
+        "--to",
+        "mjcf",
+        "-o",
+        out.to_str().unwrap(),
+    ]
+    .map(String::from)
+    .to_vec();
+    // The complete output, for comparison.
+    assert!(Command::new(bin()).args(&args).status().unwrap().success());
+    let complete = std::fs::read(&out).unwrap();
+    assert!(complete.ends_with(b"</mujoco>\n"));
+    let mut killed = 0;
+    for _ in 0..5 {
+        std::fs::write(&out, "OLD").unwrap();
+        if kill_while_writing(&args, &dir) {
+            killed += 1;
+            assert_eq!(
+                std::fs::read(&out).unwrap(),
+                b"OLD",
+                "killed while writing: the old file must be whole"
+            );
+        } else {
+            assert_eq!(std::fs::read(&out).unwrap(), complete);
+        }
+        remove_tmp_files(&dir);
+    }
+    assert!(killed > 0, "no run was killed while writing");
+}
+
+#[test]
+fn killing_an_in_place_rewrite_leaves_the_input() {
+    let dir = scratch("kill_in_place");
+    let input = dir.join("tendons.urdf");
+    let original = capstan::bench_gen::mechanism_urdf(
+        &capstan::coupling::bench::chain(150),
+        "tendon_chain_150",
+    );
+    let args: Vec<String> = ["convert", input.to_str().unwrap(), "--to", "urdf", "--in-place"]
+        .map(String::from)
+        .to_vec();
+    let mut killed = 0;
+    for _ in 0..5 {
+        std::fs::write(&input, &original).unwrap();
+        if kill_while_writing(&args, &dir) {
+            killed += 1;
+            assert_eq!(std::fs::read_to_string(&input).unwrap(), original);
+        } else {
+            let now = std::fs::read_to_string(&input).unwrap();
+            assert!(now.contains("<ros2_control"), "finished: converted whole");
+        }
+        remove_tmp_files(&dir);
+    }
+    assert!(killed > 0, "no run was killed while writing");
+}
+
+#[test]
+fn the_input_is_refused_as_output_unless_in_place() {
+    let dir = scratch("refuse");
+    let input = dir.join("finger.urdf");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/tsai-lee-finger.urdf"),
+        &input,
+    )
+    .unwrap();
+    let before = std::fs::read(&input).unwrap();
+    let i = input.to_str().unwrap();
+    for (to, code) in [("urdf", "C004"), ("mjcf", "M0"), ("yaml", "C004")] {
+        let o = capstan(&["convert", i, "--to", to, "-o", i]);
+        assert_eq!(o.status.code(), Some(2), "--to {to}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(code) && err.contains("refusing"), "{err}");
+        assert_eq!(std::fs::read(&input).unwrap(), before);
+    }
+    let o = capstan(&["convert", i, "--to", "urdf", "-o", i]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--in-place"));
+    for args in [
+        vec!["convert", i, "--to", "mjcf", "--in-place"],
+        vec!["convert", i, "--to", "urdf", "--in-place", "-o", "x.urdf"],
+        vec!["analyze", i, "--format", "json", "-o", i],
+        vec!["graph", i, "-o", i],
+        vec!["expand", i, "-o", i],
+    ] {
+        let o = capstan(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert_eq!(std::fs::read(&input).unwrap(), before, "{args:?}");
+    }
+}
+
+#[test]
+fn in_place_rewrites_once_and_then_changes_nothing() {
+    let dir = scratch("in_place");
+    for name in [
+        "tsai-lee-finger.urdf",
+        "tsai-lee-example1.urdf",
+        "tsai-lee-example3.urdf",
+        "tsai-lee-fig4.urdf",
+    ] {
+        for ros in ["1", "2"] {
+            let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples").join(name);
+            let input = dir.join(name);
+            std::fs::copy(&src, &input).unwrap();
+            let i = input.to_str().unwrap();
+            let expected = capstan(&["convert", src.to_str().unwrap(), "--to", "urdf", "--ros", ros]);
+            assert!(expected.status.success(), "{name}");
+            let first = capstan(&["convert", i, "--to", "urdf", "--ros", ros, "--in-place"]);
+            assert!(first.status.success(), "{name}: {first:?}");
+            assert!(first.stdout.is_empty());
+            let once = std::fs::read(&input).unwrap();
+            assert_eq!(once, expected.stdout, "{name} ros {ros}: same as stdout");
+            let second = capstan(&["convert", i, "--to", "urdf", "--ros", ros, "--in-place"]);
+            assert!(second.status.success(), "{name}: {second:?}");
+            assert_eq!(
+                std::fs::read(&input).unwrap(),
+                once,
+                "{name} ros {ros}: a second --in-place must change nothing"
+            );
+        }
+    }
+}
+
+#[test]
+fn output_over_a_folder_fails_and_keeps_it() {
+    let dir = scratch("folder");
+    let target = dir.join("out.xml");
+    std::fs::create_dir(&target).unwrap();
+    std::fs::write(target.join("keep"), "K").unwrap();
+    let o = capstan(&[
+        "convert",
+        "examples/tsai-lee-finger.urdf",
+        "--to",
+        "mjcf",
+        "-o",
+        target.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(target.join("keep")).unwrap(), "K");
+    let tmp: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .is_ok_and(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        })
+        .collect();
+    assert!(tmp.is_empty());
+}
+
+#[test]
+fn dash_writes_to_stdout() {
+    let a = capstan(&["convert", "examples/tsai-lee-finger.urdf", "--to", "mjcf", "-o", "-"]);
+    let b = capstan(&["convert", "examples/tsai-lee-finger.urdf", "--to", "mjcf"]);
+    assert!(a.status.success());
+    assert!(String::from_utf8_lossy(&a.stdout).contains("<mujoco model="));
+    assert_eq!(a.stdout, b.stdout);
+    assert!(!Path::new(env!("CARGO_MANIFEST_DIR")).join("-").exists());
+}
