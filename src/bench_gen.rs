@@ -124,7 +124,11 @@ fn joint(s: &mut String, k: usize, parent: usize, shape: Shape) {
             ((k - 1) % b) as f64 * std::f64::consts::TAU / b as f64
         ),
     };
-    let axis = ["0 0 1", "0 1 0", "1 0 0"][k % 3];
+    let axis = match k % 3 {
+        0 => "0 0 1",
+        1 => "0 1 0",
+        _ => "1 0 0",
+    };
     let _ = write!(
         s,
         " <joint name=\"joint_{k}\" type=\"revolute\">

@@ -53,8 +53,18 @@ fn cases(dir: &Path) -> Vec<Case> {
     let deep_expr = format!("{}1{}", "(".repeat(300), ")".repeat(300));
     let long_expr = format!("1{}", "+1".repeat(600_000));
     vec![
-        case("max-file-size", finger.clone(), &["--max-file-size", "1000"], false),
-        case("max-xml-depth", repo.join("tests/bad/deep_nesting.urdf"), &[], true),
+        case(
+            "max-file-size",
+            finger.clone(),
+            &["--max-file-size", "1000"],
+            false,
+        ),
+        case(
+            "max-xml-depth",
+            repo.join("tests/bad/deep_nesting.urdf"),
+            &[],
+            true,
+        ),
         case(
             "max-xml-nodes",
             write(dir, "chain.urdf", &chain),
@@ -76,9 +86,7 @@ fn cases(dir: &Path) -> Vec<Case> {
             write(
                 dir,
                 "recursive_macro.urdf.xacro",
-                &xacro_doc(
-                    "  <xacro:macro name=\"m\"><xacro:m/></xacro:macro>\n  <xacro:m/>",
-                ),
+                &xacro_doc("  <xacro:macro name=\"m\"><xacro:m/></xacro:macro>\n  <xacro:m/>"),
             ),
             &[],
             true,
@@ -226,7 +234,12 @@ fn every_limit_is_reported_by_name_and_bounded() {
 #[test]
 fn a_bad_analysis_time_is_a_usage_error() {
     let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
-        .args(["lint", "--max-analysis-time", "nan", "examples/tsai-lee-finger.urdf"])
+        .args([
+            "lint",
+            "--max-analysis-time",
+            "nan",
+            "examples/tsai-lee-finger.urdf",
+        ])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();

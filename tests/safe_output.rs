@@ -121,9 +121,15 @@ fn killing_an_in_place_rewrite_leaves_the_input() {
         &capstan::coupling::bench::chain(150),
         "tendon_chain_150",
     );
-    let args: Vec<String> = ["convert", input.to_str().unwrap(), "--to", "urdf", "--in-place"]
-        .map(String::from)
-        .to_vec();
+    let args: Vec<String> = [
+        "convert",
+        input.to_str().unwrap(),
+        "--to",
+        "urdf",
+        "--in-place",
+    ]
+    .map(String::from)
+    .to_vec();
     let mut killed = 0;
     for _ in 0..5 {
         std::fs::write(&input, &original).unwrap();
@@ -182,11 +188,20 @@ fn in_place_rewrites_once_and_then_changes_nothing() {
         "tsai-lee-fig4.urdf",
     ] {
         for ros in ["1", "2"] {
-            let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples").join(name);
+            let src = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("examples")
+                .join(name);
             let input = dir.join(name);
             std::fs::copy(&src, &input).unwrap();
             let i = input.to_str().unwrap();
-            let expected = capstan(&["convert", src.to_str().unwrap(), "--to", "urdf", "--ros", ros]);
+            let expected = capstan(&[
+                "convert",
+                src.to_str().unwrap(),
+                "--to",
+                "urdf",
+                "--ros",
+                ros,
+            ]);
             assert!(expected.status.success(), "{name}");
             let first = capstan(&["convert", i, "--to", "urdf", "--ros", ros, "--in-place"]);
             assert!(first.status.success(), "{name}: {first:?}");
@@ -232,7 +247,14 @@ fn output_over_a_folder_fails_and_keeps_it() {
 
 #[test]
 fn dash_writes_to_stdout() {
-    let a = capstan(&["convert", "examples/tsai-lee-finger.urdf", "--to", "mjcf", "-o", "-"]);
+    let a = capstan(&[
+        "convert",
+        "examples/tsai-lee-finger.urdf",
+        "--to",
+        "mjcf",
+        "-o",
+        "-",
+    ]);
     let b = capstan(&["convert", "examples/tsai-lee-finger.urdf", "--to", "mjcf"]);
     assert!(a.status.success());
     assert!(String::from_utf8_lossy(&a.stdout).contains("<mujoco model="));

@@ -1,6 +1,10 @@
 //! `capstan graph FILE [--format dot|svg] [-o OUT]`: the mechanism graph and
 //! the kinematic tree, as Graphviz DOT (two graphs in one file, the
 //! mechanism graph first) or as an SVG drawn by capstan itself.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
+)]
 
 use super::analyze::load;
 use super::output::{Failure, report_target, write_report};

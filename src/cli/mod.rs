@@ -11,9 +11,9 @@ mod output;
 mod rule;
 
 use crate::session::Limits;
+use crate::source::PackageResolver;
 use crate::tendon::TendonLimits;
 use crate::xacro::eval::Limits as EvalLimits;
-use crate::source::PackageResolver;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 

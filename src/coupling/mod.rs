@@ -2,6 +2,10 @@
 //! rotation matrices A and A_rot, passive constraints C, factorisations,
 //! controllability and tension distribution, all by elimination over the
 //! mechanism graph. See `docs/analysis.md` for the conventions.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "dense kernels index matrices and vectors they sized themselves; the mechanism's indices are checked by graph::validate (BadIndex blocks the analysis) before any kernel runs"
+)]
 
 mod analysis;
 pub mod bench;

@@ -1,6 +1,10 @@
 //! Renderers: human (rustc-style snippets, optional colour) and JSON.
 //!
 //! The JSON message format is documented in `docs/json-format.md`.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
+)]
 
 use super::{Diagnostic, Severity};
 use crate::source::{SourceMap, Span};

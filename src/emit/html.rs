@@ -6,6 +6,10 @@
 //! Written from the same JSON value as `--format json`, and every number is
 //! printed with `serde_json`'s own formatting, so the page shows exactly
 //! the numbers of the JSON document. All text goes through [`svg::esc`].
+#![allow(
+    clippy::indexing_slicing,
+    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
+)]
 
 use super::svg::{self, Tree, esc};
 use serde_json::Value;

@@ -16,6 +16,10 @@
 //! Everything is index based, with sorted, stable orders and no hash
 //! maps, so the same input gives the same picture bit for bit. Edges that
 //! name a node out of range are ignored.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "the layout indexes only vectors it built from the node and edge lists it was given, with indices it produced itself"
+)]
 
 /// The input: node sizes and edges by index.
 #[derive(Debug, Clone, Default)]

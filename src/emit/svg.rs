@@ -306,7 +306,7 @@ fn route_edges(edges: &[(usize, usize)], boxes: &[Boxed]) -> Vec<Route> {
             .copied()
             .find(|&bw| free(bw) && clear(&make(bw)))
             .or_else(|| BOWS.iter().copied().find(|&bw| free(bw)))
-            .unwrap_or(BOWS[BOWS.len() - 1] + 40.0 * taken.len() as f64);
+            .unwrap_or(BOWS.last().copied().unwrap_or(0.0) + 40.0 * taken.len() as f64);
         taken.push(bow);
         // Keep the orientation of the edge as given (from u to v).
         let mut r = make(bow);
@@ -638,8 +638,8 @@ pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
         let _ = writeln!(
             out,
             "<g class=\"edge {kind}\" data-from=\"{}\" data-to=\"{}\"><title>{}</title>",
-            esc(s(vertices[e.from], "name")),
-            esc(s(vertices[e.to], "name")),
+            esc(vertices.get(e.from).map_or("", |v| s(v, "name"))),
+            esc(vertices.get(e.to).map_or("", |v| s(v, "name"))),
             esc(&e.title)
         );
         let d = r.d();

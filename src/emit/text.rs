@@ -1,5 +1,9 @@
 //! The analysis for people: matrices with row and column names, written from
 //! the same JSON value as the machine formats.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
+)]
 
 use serde_json::Value;
 

@@ -1,4 +1,8 @@
 //! The mechanism graph of paper §3(c): vertices, thin edges, pulley-pair edges.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "the graph's own vectors are sized from the mechanism, whose indices graph::validate checked before MechanismGraph::build runs (analyze calls them in that order)"
+)]
 
 use std::collections::BTreeMap;
 

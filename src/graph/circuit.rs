@@ -1,5 +1,9 @@
 //! Fundamental circuits (paper §4 iii–vi): the tree path closing each pulley
 //! pair and its transfer vertex.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "the graph's own vectors are sized from the mechanism, whose indices graph::validate checked before MechanismGraph::build runs (analyze calls them in that order)"
+)]
 
 use super::build::{MechanismGraph, Vertex};
 use super::problem::Problem;

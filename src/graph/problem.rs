@@ -195,10 +195,7 @@ impl Problem {
         use Problem::*;
         matches!(
             self,
-            DependentPairs { .. }
-                | Unanchored { .. }
-                | NotControllable { .. }
-                | Numerical { .. }
+            DependentPairs { .. } | Unanchored { .. } | NotControllable { .. } | Numerical { .. }
         )
     }
 
@@ -348,7 +345,10 @@ impl fmt::Display for Problem {
             }
             Numerical { what } => write!(f, "numerical procedure gave up: {what}"),
             OutOfTime { limit_ms } => {
-                write!(f, "the analysis ran longer than {limit_ms} ms and was stopped")
+                write!(
+                    f,
+                    "the analysis ran longer than {limit_ms} ms and was stopped"
+                )
             }
         }
     }

@@ -1,4 +1,8 @@
 //! The open-loop link tree: parent joint and depth of every link.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "the graph's own vectors are sized from the mechanism, whose indices graph::validate checked before MechanismGraph::build runs (analyze calls them in that order)"
+)]
 
 use super::mechanism::Mechanism;
 use super::problem::Problem;

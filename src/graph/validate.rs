@@ -136,7 +136,8 @@ pub(crate) fn carrier_fault(m: &Mechanism, i: usize, k: usize) -> Option<Carrier
 
 fn check_route(m: &Mechanism, e: usize, t: &TendonSpec, out: &mut Vec<Problem>) {
     for (w, pair) in t.wraps.windows(2).enumerate() {
-        if let Some(fault) = carrier_fault(m, pair[0].pulley, pair[1].pulley) {
+        let [a, b] = pair else { continue };
+        if let Some(fault) = carrier_fault(m, a.pulley, b.pulley) {
             out.push(Problem::NoCarrier {
                 tendon: e,
                 wrap: w + 1,

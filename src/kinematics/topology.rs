@@ -2,6 +2,10 @@
 //!
 //! Everything here is iterative (no recursion), so arbitrarily deep chains
 //! are fine.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "Topology::new checks every stored index against links()/joints() (the invariant on the struct); public queries check their arguments"
+)]
 
 use super::{KinError, KinTree};
 

@@ -108,6 +108,10 @@ impl<T> std::ops::Index<Handle<T>> for Arena<T> {
     type Output = T;
     /// Handles come from the same arena (the reader resolves them), so
     /// indexing cannot fail for handles the IR holds.
+    #[allow(
+        clippy::indexing_slicing,
+        reason = "a handle is issued by the arena it indexes (the reader resolves names once); Arena::get is the checked form"
+    )]
     fn index(&self, h: Handle<T>) -> &T {
         &self.items[h.index()]
     }

@@ -1,5 +1,9 @@
 //! SARIF 2.1.0, the format GitHub code scanning uploads. Every rule that
 //! fired is described in `tool.driver.rules` with its documentation.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
+)]
 
 use super::FileReport;
 use crate::diag::Severity;

@@ -1,5 +1,9 @@
 //! Mass and inertia as MJCF `<inertial>` gets them, the checks MuJoCo's
 //! compiler makes, and the `--fix-inertia` repair rule (docs/mjcf.md).
+#![allow(
+    clippy::indexing_slicing,
+    reason = "fixed-size 3×3 matrices and 3-vectors indexed by constants in 0..3"
+)]
 
 use super::tree::BodyTree;
 use crate::diag::Diagnostic;

@@ -28,10 +28,10 @@ impl TriMesh {
 /// Whether `bytes` is a binary STL: 80-byte header, triangle count, and
 /// exactly 50 bytes per triangle.
 pub fn is_binary_stl(bytes: &[u8]) -> bool {
-    let Some(count) = bytes.get(80..84) else {
+    let Some(count) = bytes.get(80..84).and_then(|c| <[u8; 4]>::try_from(c).ok()) else {
         return false;
     };
-    let n = u32::from_le_bytes([count[0], count[1], count[2], count[3]]) as u64;
+    let n = u32::from_le_bytes(count) as u64;
     bytes.len() as u64 == 84 + 50 * n
 }
 

@@ -6,6 +6,10 @@
 //! with one other joint is a `<mimic>`; the free joints are the
 //! transmission joints, and `x_a = D · A_rot · N · θ_free` (D: actuator
 //! reductions, N: free → all joints) is split into independent blocks.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "matrix entries are read inside loops over the matrices' own shapes (the coupling from a finished analysis)"
+)]
 
 use super::recognize::{Form, recognize};
 use crate::coupling::{Coupling, InputKind};

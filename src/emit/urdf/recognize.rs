@@ -9,6 +9,10 @@
 //!
 //! The loaders take actuators and joints in document order, so a form may
 //! list them in any order; the recognised order is returned.
+#![allow(
+    clippy::indexing_slicing,
+    reason = "2×2 blocks (checked by shape before recognition) indexed by permutations of 0..2"
+)]
 
 use nalgebra::DMatrix;
 

@@ -1,3 +1,7 @@
+#![allow(
+    clippy::indexing_slicing,
+    reason = "fixed-size 3×3 matrices and 3-vectors indexed by constants in 0..3"
+)]
 use crate::diag::Diagnostic;
 use crate::lint::{LintContext, codes, declare_rule};
 use crate::model::Inertia;

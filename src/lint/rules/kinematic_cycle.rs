@@ -1,3 +1,7 @@
+#![allow(
+    clippy::indexing_slicing,
+    reason = "vectors sized to the robot's link or joint arena, indexed by handles of the same robot (the reader issues every handle)"
+)]
 use crate::diag::Diagnostic;
 use crate::lint::{LintContext, codes, declare_rule};
 use crate::model::{Handle, Link};

@@ -40,7 +40,8 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     }
     let names: Vec<&str> = roots.iter().map(|&h| cx.robot.link_name(h)).collect();
     let shown = if names.len() > 6 {
-        format!("{}, … ({} in all)", names[..6].join(", "), names.len())
+        let first: Vec<&str> = names.iter().take(6).copied().collect();
+        format!("{}, … ({} in all)", first.join(", "), names.len())
     } else {
         names.join(", ")
     };

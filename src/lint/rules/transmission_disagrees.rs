@@ -1,3 +1,7 @@
+#![allow(
+    clippy::indexing_slicing,
+    reason = "the comparison matrix is indexed inside loops over its own shape"
+)]
 use super::transmission_support::{Derived, derived, ros1_matrix, ros2_matrix, show};
 use crate::diag::Diagnostic;
 use crate::lint::{LintContext, codes, declare_rule};

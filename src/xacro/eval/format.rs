@@ -376,7 +376,9 @@ pub fn parse_spec(spec: &str, max_size: usize) -> EvalResult<Spec> {
         return Err(bad_spec());
     }
     if s.width > max_size || s.prec.unwrap_or(0) > max_size {
-        return Err(EvalError::limit("limit `max-expr-size` exceeded: format width or precision too large"));
+        return Err(EvalError::limit(
+            "limit `max-expr-size` exceeded: format width or precision too large",
+        ));
     }
     Ok(s)
 }
@@ -547,7 +549,9 @@ pub fn percent_format(fmt: &str, args: &Value, max_size: usize) -> EvalResult<St
             spec.prec = Some(take_star(&positional, &mut next)?);
         }
         if spec.width.unwrap_or(0) > max_size || spec.prec.unwrap_or(0) > max_size {
-            return Err(EvalError::limit("limit `max-expr-size` exceeded: format width or precision too large"));
+            return Err(EvalError::limit(
+                "limit `max-expr-size` exceeded: format width or precision too large",
+            ));
         }
         let arg = if let Some(key) = &spec.key {
             used_mapping = true;
@@ -565,7 +569,9 @@ pub fn percent_format(fmt: &str, args: &Value, max_size: usize) -> EvalResult<St
         };
         out.push_str(&pct_one(&spec, &arg)?);
         if out.len() > max_size {
-            return Err(EvalError::limit("limit `max-expr-size` exceeded: formatted string too large"));
+            return Err(EvalError::limit(
+                "limit `max-expr-size` exceeded: formatted string too large",
+            ));
         }
     }
     if !used_mapping && mapping.is_none() && next < positional.len() {

@@ -137,7 +137,9 @@ pub fn eval_text_with(
     for r in &results {
         out.push_str(&py_str(r));
         if out.len() > limits.max_size {
-            return Err(EvalError::limit("limit `max-expr-size` exceeded: substituted text too large"));
+            return Err(EvalError::limit(
+                "limit `max-expr-size` exceeded: substituted text too large",
+            ));
         }
     }
     Ok(Value::str(out))
