@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install the peer tools that judge capstan's output:
 #   - Debian: liburdfdom-tools (check_urdf, urdf_to_graphiz), libxml2-utils (xmllint),
-#     chromium (headless screenshots of the HTML report and SVG pictures)
+#     chromium (headless screenshots of the HTML report and SVG pictures),
+#     time (/usr/bin/time -v: peak memory of the limit tests)
 #   - a Python venv with the pins in tools/peers/requirements.txt
 #     (mujoco, xacro, example-robot-data, jsonschema, pyyaml, trimesh, pycollada, Pillow)
 #
@@ -47,6 +48,7 @@ for tool in check_urdf urdf_to_graphiz; do
 done
 command -v xmllint >/dev/null 2>&1 || apt_pkgs+=(libxml2-utils)
 command -v chromium >/dev/null 2>&1 || apt_pkgs+=(chromium)
+[ -x /usr/bin/time ] || apt_pkgs+=(time)
 if ! command -v "$PYTHON3" >/dev/null 2>&1; then
     apt_pkgs+=(python3 python3-venv)
     PYTHON3=python3
@@ -62,6 +64,7 @@ if [ "${#apt_pkgs[@]}" -gt 0 ]; then
         || fail "apt-get install ${apt_pkgs[*]} failed"
     : >"$log"
 fi
+[ -x /usr/bin/time ] || fail "/usr/bin/time still missing after apt-get install"
 for tool in check_urdf urdf_to_graphiz xmllint chromium; do
     command -v "$tool" >/dev/null 2>&1 || fail "$tool still missing after apt-get install"
 done

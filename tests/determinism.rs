@@ -74,7 +74,35 @@ fn analyze_and_convert_are_deterministic() {
         let c = run(&["convert", &f, "--to", "mjcf"]);
         assert_eq!(c.0, Some(0), "convert {f}");
         assert_eq!(c, run(&["convert", &f, "--to", "mjcf"]), "convert {f}");
-        let g = run(&["graph", &f]);
-        assert_eq!(g, run(&["graph", &f]), "graph {f}");
+        for fmt in ["dot", "svg"] {
+            let g = run(&["graph", &f, "--format", fmt]);
+            assert_eq!(g.0, Some(0), "graph {f} {fmt}");
+            assert_eq!(g, run(&["graph", &f, "--format", fmt]), "graph {f} {fmt}");
+        }
+        let h = run(&["analyze", &f, "--format", "html"]);
+        assert_eq!(h, run(&["analyze", &f, "--format", "html"]), "html {f}");
+        for to in ["urdf", "yaml", "json"] {
+            let c = run(&["convert", &f, "--to", to]);
+            assert_eq!(c.0, Some(0), "convert {f} --to {to}");
+            assert_eq!(c, run(&["convert", &f, "--to", to]), "convert {f} --to {to}");
+        }
+    }
+}
+
+#[test]
+fn xacro_expansion_is_deterministic() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/xacro");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.to_string_lossy().ends_with(".xacro"))
+        .map(|p| p.display().to_string())
+        .collect();
+    files.sort();
+    assert!(!files.is_empty());
+    for f in files.iter().take(40) {
+        let a = run(&["expand", f]);
+        assert_eq!(a, run(&["expand", f]), "expand {f}");
     }
 }
