@@ -84,7 +84,11 @@ fn analyze_and_convert_are_deterministic() {
         for to in ["urdf", "yaml", "json"] {
             let c = run(&["convert", &f, "--to", to]);
             assert_eq!(c.0, Some(0), "convert {f} --to {to}");
-            assert_eq!(c, run(&["convert", &f, "--to", to]), "convert {f} --to {to}");
+            assert_eq!(
+                c,
+                run(&["convert", &f, "--to", to]),
+                "convert {f} --to {to}"
+            );
         }
     }
 }

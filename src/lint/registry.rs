@@ -73,8 +73,15 @@ pub fn all_rules() -> &'static [&'static Rule] {
 pub static RENAMED: &[(&str, &str)] = &[];
 
 /// Finds a rule by code (`U004`), name (`duplicate-link`) or old code.
+/// Every place that accepts a code (config `select`/`ignore`, `--select`,
+/// suppression comments, `capstan rule`, SARIF rule lookup) goes through
+/// here, so an entry in [`RENAMED`] is all a rename needs.
 pub fn find_rule(key: &str) -> Option<&'static Rule> {
-    let key = RENAMED
+    find_rule_in(key, RENAMED)
+}
+
+fn find_rule_in(key: &str, renamed: &[(&str, &str)]) -> Option<&'static Rule> {
+    let key = renamed
         .iter()
         .find(|(old, _)| old.eq_ignore_ascii_case(key))
         .map_or(key, |(_, new)| new);
@@ -215,5 +222,18 @@ mod tests {
         let mut s2 = sorted.clone();
         s2.sort();
         assert_eq!(sorted, s2, "keep RULES in code order");
+    }
+
+    #[test]
+    fn an_old_code_resolves_to_its_new_rule() {
+        let renamed = [("U999", "U004"), ("OLD-NAME", "duplicate-link")];
+        let r = find_rule_in("u999", &renamed).map(|r| r.code);
+        assert_eq!(r, Some("U004"));
+        let r = find_rule_in("OLD-NAME", &renamed).map(|r| r.code);
+        assert_eq!(r, Some("U004"));
+        assert!(find_rule_in("U999", &[]).is_none());
+        for (old, new) in RENAMED {
+            assert!(find_rule(old).is_some_and(|r| r.code == *new || r.name == *new));
+        }
     }
 }
