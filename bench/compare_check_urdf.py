@@ -150,22 +150,24 @@ def git_rev():
     return (r.stdout.strip() or "?") + ("+dirty" if dirty else "")
 
 
-def write_section(md):
+def write_section(md, section=SECTION, who="compare_check_urdf"):
+    """Puts `md` in BENCHMARKS.md in place of the `section` heading and
+    everything up to the next `## ` heading (appended if absent)."""
     path = os.path.join(REPO, "BENCHMARKS.md")
     if os.path.exists(path):
         with open(path) as fh:
             text = fh.read()
     else:
         text = "# Benchmarks\n\n"
-    start = text.find(SECTION + "\n")
+    start = text.find(section + "\n")
     if start < 0:
         text = text.rstrip("\n") + "\n\n" + md
     else:
-        nxt = text.find("\n## ", start + len(SECTION))
+        nxt = text.find("\n## ", start + len(section))
         text = text[:start] + md + (text[nxt + 1:] if nxt >= 0 else "")
     with open(path, "w") as fh:
         fh.write(text.rstrip("\n") + "\n")
-    print("compare_check_urdf: wrote %s" % path, file=sys.stderr)
+    print("%s: wrote %s" % (who, path), file=sys.stderr)
 
 
 def main():
