@@ -583,10 +583,11 @@ def main():
         "nothing. Same run, the tools alternated in each repetition; medians of %d"
         % a.reps,
         "repetitions; CPU is user + system of the process and its children (wait4),",
-        "max RSS the largest single process, %s; output to /dev/null. Ratio = that" % (
-            "from GNU time's `%M` on an untimed warm-up run" if time_bin else
-            "from wait4 (it includes the harness's own Python, about 16 MB)"),
-        "row's time / `capstan lint`'s (the first row of its repository).",
+        "max RSS the largest single process, %s; output to" % (
+            "from GNU time's `%M` on an\nuntimed warm-up run" if time_bin else
+            "from wait4 (it includes the\nharness's own Python, about 16 MB)"),
+        "/dev/null. Ratio = that row's time / `capstan lint`'s (the first row of",
+        "its repository).",
         "",
     ] + table([("ros2_control_demos (%d robots)" % len(robots), corpus_rows),
                ("generated, %d files (%.1f MB, %s links)" % (len(files), gen_bytes / 1e6, format(gen_links, ",")),
@@ -667,9 +668,9 @@ def main():
             cc.cpu_model(), os.cpu_count() or 0, load_before, load_after,
             " ".join(os.uname()[i] for i in (0, 2)), cc.deb_version("liburdfdom-tools"), cc.git_rev()),
         "",
-        "Command: `python3 bench/lint_repo.py%s%s` (with `CAPSTAN_PYTHON` set to the peer"
+        "Command: `python3 bench/lint_repo.py --reps %d%s` (with `CAPSTAN_PYTHON` set to the peer"
         " venv's interpreter, the corpus under `$CAPSTAN_SHARED` or `../shared`) — %s." % (
-            "" if a.reps == 5 else " --reps %d" % a.reps, " --quick" if a.quick else "",
+            a.reps, " --quick" if a.quick else "",
             started.strftime("%Y-%m-%d %H:%M %Z")),
         "",
     ]
