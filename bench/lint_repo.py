@@ -584,10 +584,10 @@ def main():
         % a.reps,
         "repetitions; CPU is user + system of the process and its children (wait4),",
         "max RSS the largest single process, %s; output to" % (
-            "from GNU time's `%M` on an\nuntimed warm-up run" if time_bin else
-            "from wait4 (it includes the\nharness's own Python, about 16 MB)"),
-        "/dev/null. Ratio = that row's time / `capstan lint`'s (the first row of",
-        "its repository).",
+            "from GNU time's `%M` on an untimed\nwarm-up run" if time_bin else
+            "from wait4 (it includes the harness's\nown Python, about 16 MB)"),
+        "/dev/null. Ratio = that row's time / `capstan lint`'s (the first row of its",
+        "repository).",
         "",
     ] + table([("ros2_control_demos (%d robots)" % len(robots), corpus_rows),
                ("generated, %d files (%.1f MB, %s links)" % (len(files), gen_bytes / 1e6, format(gen_links, ",")),
@@ -607,9 +607,9 @@ def main():
             r(gloop, gcap), rc(gloop, gcap), r(gloop, gcap1), r(gx, gcap), rc(gx, gcap),
             gcap["rate"], gcap1["rate"], gloop["rate"], gx["rate"]),
         "",
-        "Per file: check_urdf spends %.1f ms of CPU per generated file and %.1f ms per"
-        " (small) expanded corpus file, most of it process start-up and loading its shared"
-        " libraries; capstan spends %.1f ms per generated file (%.0f ms per MB). Threads:"
+        "Per file: check_urdf spends %.1f ms of CPU per generated file, of which about"
+        " %.1f ms is its per-process floor (what it spends on a small expanded corpus file);"
+        " capstan spends %.1f ms per generated file (%.0f ms per MB) in one process. Threads:"
         " `capstan lint` on 2 threads took %.2f× the wall time of `-j 1` on the generated"
         " repository and `xargs -P 2` %.2f× the `for` loop's%s" % (
             1000 * gloop["cpu"] / len(files), 1000 * cchk["cpu"] / len(robots),
