@@ -596,7 +596,7 @@ def main():
         "Ratios. Corpus: reference xacro + check_urdf per robot takes **%.1f×** the wall"
         " time of `capstan lint` on the folder (%.1f× its CPU; %.1f× the wall time of"
         " `capstan lint -j 1`); check_urdf alone on the already-expanded files %.1f× "
-        "(CPU %.1f×), so %.0f%% of the peers' time is the reference xacro (a Python start-up"
+        "(CPU %.1f×), so %.0f%% of the peers' time is the reference xacro (one Python process"
         " per robot). Generated repository: the `for` loop of check_urdf takes **%.1f×**"
         " the wall time of `capstan lint` (CPU %.1f×; %.1f× `capstan lint -j 1`), and"
         " `xargs -P 2` %.1f× (CPU %.1f×). capstan lints %.0f files/s on the generated"
