@@ -206,6 +206,19 @@ fn svg_element<'a>(dom: &'a str, id: &str) -> &'a str {
 const PER_LINK: u64 = 1000;
 const PER_IDLER: u64 = 700;
 
+/// `capstan COMMAND FILE --format FORMAT -o OUT`, which must succeed.
+fn render(command: &str, file: &str, format: &str, out: &std::path::Path) {
+    let o = capstan(&[
+        command,
+        file,
+        "--format",
+        format,
+        "-o",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", describe(&o));
+}
+
 #[test]
 fn html_report_screenshots_show_both_pictures() {
     let Some(p) = peers() else { return };
@@ -214,15 +227,7 @@ fn html_report_screenshots_show_both_pictures() {
         let f = example(ex);
         let v = analysis(&f);
         let html = dir.join(ex.replace(".urdf", ".html"));
-        let out = capstan(&[
-            "analyze",
-            &f,
-            "--format",
-            "html",
-            "-o",
-            &html.display().to_string(),
-        ]);
-        assert_eq!(out.status.code(), Some(0), "{}", describe(&out));
+        render("analyze", &f, "html", &html);
         let shot = screenshot(&p, &dir, &html, (1280, 2000));
         // Below the title and verdicts, anywhere across the page.
         let facts = png_facts(
@@ -273,15 +278,7 @@ fn html_report_dom_has_every_vertex_and_edge() {
         let f = example(ex);
         let v = analysis(&f);
         let html = dir.join(ex.replace(".urdf", ".html"));
-        let out = capstan(&[
-            "analyze",
-            &f,
-            "--format",
-            "html",
-            "-o",
-            &html.display().to_string(),
-        ]);
-        assert_eq!(out.status.code(), Some(0), "{}", describe(&out));
+        render("analyze", &f, "html", &html);
         let dom = dump_dom(&p, &dir, &html);
         assert!(dom.contains("<table"), "{ex}: not the report:\n{dom}");
         let g = svg_element(&dom, "mechanism-graph");
@@ -336,15 +333,7 @@ fn svg_picture_loads_in_chromium() {
     let dir = scratch_dir("html_browser_svg");
     let f = example("tsai-lee-finger.urdf");
     let svg = dir.join("finger.svg");
-    let out = capstan(&[
-        "graph",
-        &f,
-        "--format",
-        "svg",
-        "-o",
-        &svg.display().to_string(),
-    ]);
-    assert_eq!(out.status.code(), Some(0), "{}", describe(&out));
+    render("graph", &f, "svg", &svg);
     let text = std::fs::read_to_string(&svg).unwrap();
     let num = |key: &str, from: &str| -> f64 {
         let at = from.find(key).unwrap() + key.len();

@@ -48,6 +48,34 @@ pub(super) struct Analysed {
     pub report: Report,
 }
 
+impl Analysed {
+    /// The robot, every finding (lint and analysis) and the analysis value
+    /// of `--format json` that every output is written from; `None` when
+    /// the file has no robot.
+    pub(super) fn value(
+        &self,
+        file: &std::path::Path,
+        request: Option<&TensionRequest>,
+    ) -> Option<(
+        &crate::model::Robot,
+        Vec<crate::diag::Diagnostic>,
+        serde_json::Value,
+    )> {
+        let robot = self.loaded.robot.as_ref()?;
+        let diags = self.session.lint_with(&self.loaded, Some(&self.report));
+        let file = file.display().to_string();
+        let v = to_json(&Input {
+            file: &file,
+            robot,
+            report: &self.report,
+            diags: &diags,
+            sources: &self.session.sources,
+            request,
+        });
+        Some((robot, diags, v))
+    }
+}
+
 /// Loads `file` and analyses its tendons; `Err(status)` after printing why not.
 pub(super) fn load(
     file: &std::path::Path,
@@ -139,19 +167,9 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         Err(code) => return Ok(code),
     };
     let req = request(a, &an)?;
-    let diags = an.session.lint_with(&an.loaded, Some(&an.report));
-    let Some(robot) = &an.loaded.robot else {
+    let Some((robot, diags, v)) = an.value(&a.file, req.as_ref()) else {
         return Ok(EXIT_ERROR);
     };
-    let file = a.file.display().to_string();
-    let v = to_json(&Input {
-        file: &file,
-        robot,
-        report: &an.report,
-        diags: &diags,
-        sources: &an.session.sources,
-        request: req.as_ref(),
-    });
     let text = match a.format {
         AnalyzeFormat::Json if out.is_none() => {
             print_json(&v)?;

@@ -9,7 +9,6 @@
 use super::analyze::load;
 use super::output::{Failure, report_target, write_report};
 use super::{EXIT_CLEAN, EXIT_FINDINGS, InputArgs};
-use crate::emit::analysis::{Input, to_json};
 use crate::emit::svg::{self, Tree};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
@@ -46,19 +45,9 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
         Ok(an) => an,
         Err(code) => return Ok(code),
     };
-    let diags = an.session.lint_with(&an.loaded, Some(&an.report));
-    let Some(robot) = &an.loaded.robot else {
+    let Some((robot, diags, v)) = an.value(&a.file, None) else {
         return Ok(EXIT_FINDINGS);
     };
-    let file = a.file.display().to_string();
-    let v = to_json(&Input {
-        file: &file,
-        robot,
-        report: &an.report,
-        diags: &diags,
-        sources: &an.session.sources,
-        request: None,
-    });
     if v["graph"].is_null() {
         let style = crate::diag::render::HumanStyle { color: false };
         for d in diags.iter().filter(|d| d.is_error()) {

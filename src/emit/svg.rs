@@ -48,25 +48,7 @@ const DOUBLE: &str = "#1d4ed8";
 const HEAVY: &str = "#b91c1c";
 const TREE_STROKE: &str = "#1e3a8a";
 
-/// Text for XML content and attribute values (double quotes): `& < > " '`
-/// escaped, and characters XML 1.0 cannot carry at all (control characters,
-/// unpaired surrogates cannot occur in `str`) replaced by U+FFFD.
-pub fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            '\t' | '\n' | '\r' => out.push(' '),
-            c if (c as u32) < 0x20 || c == '\u{FFFE}' || c == '\u{FFFF}' => out.push('\u{FFFD}'),
-            c => out.push(c),
-        }
-    }
-    out
-}
+pub use crate::xml::escape::escape_markup as esc;
 
 /// A label as drawn: at most [`MAX_LABEL`] characters.
 fn short(s: &str) -> String {

@@ -101,6 +101,27 @@ pub fn escape_text(s: &str) -> String {
     out
 }
 
+/// Text for generated markup (SVG, HTML): content and attribute values
+/// in double quotes: `& < > " '`
+/// escaped, and characters XML 1.0 cannot carry at all (control characters,
+/// unpaired surrogates cannot occur in `str`) replaced by U+FFFD.
+pub fn escape_markup(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            '\t' | '\n' | '\r' => out.push(' '),
+            c if (c as u32) < 0x20 || c == '\u{FFFE}' || c == '\u{FFFF}' => out.push('\u{FFFD}'),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 /// Escapes an attribute value for double quotes; whitespace that would be
 /// normalised away is written as character references.
 pub fn escape_attr(s: &str) -> String {

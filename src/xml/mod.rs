@@ -6,7 +6,7 @@
 //! unchanged document byte for byte. Nodes built or changed in memory
 //! lose their raw text and are written in a canonical form.
 
-mod escape;
+pub mod escape;
 mod parse;
 pub mod write;
 
