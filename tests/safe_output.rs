@@ -96,7 +96,7 @@ fn killing_convert_mid_write_leaves_the_old_output() {
     let complete = std::fs::read(&out).unwrap();
     assert!(complete.ends_with(b"</mujoco>\n"));
     let mut killed = 0;
-    for _ in 0..5 {
+    for _ in 0..8 {
         std::fs::write(&out, "OLD").unwrap();
         if kill_while_writing(&args, &dir) {
             killed += 1;
@@ -110,6 +110,7 @@ fn killing_convert_mid_write_leaves_the_old_output() {
         }
         remove_tmp_files(&dir);
     }
+    eprintln!("killed while writing: {killed} of 8");
     assert!(killed > 0, "no run was killed while writing");
 }
 
@@ -131,7 +132,7 @@ fn killing_an_in_place_rewrite_leaves_the_input() {
     .map(String::from)
     .to_vec();
     let mut killed = 0;
-    for _ in 0..5 {
+    for _ in 0..8 {
         std::fs::write(&input, &original).unwrap();
         if kill_while_writing(&args, &dir) {
             killed += 1;
@@ -142,6 +143,7 @@ fn killing_an_in_place_rewrite_leaves_the_input() {
         }
         remove_tmp_files(&dir);
     }
+    eprintln!("killed while writing: {killed} of 8");
     assert!(killed > 0, "no run was killed while writing");
 }
 
