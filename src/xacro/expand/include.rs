@@ -87,7 +87,7 @@ impl Expander<'_> {
         let path = self.sh.abs_filename_spec(&py_str(&v));
         let s = path.to_string_lossy();
         if s.contains(['*', '[', '?']) {
-            let mut found = glob(&path);
+            let mut found = self.sh.files.glob(&path);
             found.sort();
             if found.is_empty() {
                 self.sh.warn(format!(
@@ -101,7 +101,7 @@ impl Expander<'_> {
 
     /// Read and parse an included file; `Ok(None)` if it does not exist.
     fn load_include(&mut self, elt: Id, file: &Path) -> XResult<Option<Id>> {
-        let text = match std::fs::read_to_string(file) {
+        let text = match self.sh.files.read_to_string(file) {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => {
@@ -181,7 +181,7 @@ pub fn glob(pattern: &Path) -> Vec<PathBuf> {
 }
 
 /// Shell-style matching of one path component.
-fn fnmatch(name: &[char], pat: &[char]) -> bool {
+pub(super) fn fnmatch(name: &[char], pat: &[char]) -> bool {
     match pat.first() {
         None => name.is_empty(),
         Some('*') => (0..=name.len())

@@ -7,6 +7,7 @@
 
 mod dom;
 mod error;
+mod files;
 mod include;
 mod macros;
 mod output;
@@ -17,6 +18,7 @@ mod table;
 pub mod write;
 
 pub use error::XError;
+pub use files::{DiskFiles, Files, MemoryFiles};
 pub use params::parse_macro_arg;
 pub use props::is_valid_name;
 
@@ -31,6 +33,7 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
+use std::sync::Arc;
 use table::{Shared, TableRef};
 
 /// Options of one expansion.
@@ -54,6 +57,9 @@ pub struct ExpandOptions {
     pub root_dir: PathBuf,
     /// The file name shown in the banner (the path as given by default).
     pub banner_name: Option<String>,
+    /// Where included files, `load_yaml` files and `$(find)` packages come
+    /// from ([`DiskFiles`] by default; [`MemoryFiles`] for no disk access).
+    pub files: Arc<dyn Files>,
 }
 
 impl Default for ExpandOptions {
@@ -68,6 +74,7 @@ impl Default for ExpandOptions {
             parse: ParseOptions::default(),
             root_dir: PathBuf::from("."),
             banner_name: None,
+            files: Arc::new(DiskFiles),
         }
     }
 }
@@ -189,7 +196,7 @@ pub fn expand_file(
     resolver: &PackageResolver,
     opts: &ExpandOptions,
 ) -> Expansion {
-    let text = match std::fs::read_to_string(path) {
+    let text = match opts.files.read_to_string(path) {
         Ok(t) => t,
         Err(e) => {
             return Expansion {
@@ -284,6 +291,7 @@ fn expand_here(
         resolver: resolver.clone(),
         limits: opts.eval,
         root_dir: opts.root_dir.clone(),
+        files: opts.files.clone(),
     });
     let mut x = Expander {
         dom: Dom::default(),

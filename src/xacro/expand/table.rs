@@ -72,6 +72,8 @@ pub struct Shared {
     pub limits: Limits,
     /// The `--root-dir` (the process directory by default).
     pub root_dir: PathBuf,
+    /// Where files and packages come from.
+    pub files: std::sync::Arc<dyn super::Files>,
 }
 
 impl Shared {
@@ -117,10 +119,10 @@ impl SubstArgs for Shared {
 
     fn find(&self, pkg: &str) -> EvalResult<String> {
         let from = self.current_dir();
-        self.resolver
-            .find_package(pkg, from.as_deref())
+        self.files
+            .find_package(&self.resolver, pkg, from.as_deref())
             .map(|p| p.to_string_lossy().into_owned())
-            .map_err(|_| {
+            .ok_or_else(|| {
                 EvalError::new(
                     ErrorKind::Subst,
                     format!(
@@ -151,7 +153,9 @@ impl Scope for Env<'_> {
     fn load_file(&self, path: &str) -> EvalResult<String> {
         let p = self.sh.abs_filename_spec(path);
         self.sh.deps.borrow_mut().push(p.clone());
-        std::fs::read_to_string(&p)
+        self.sh
+            .files
+            .read_to_string(&p)
             .map_err(|e| EvalError::new(ErrorKind::Io, format!("[Errno 2] {e}: '{}'", p.display())))
     }
 
