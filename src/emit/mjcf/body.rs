@@ -69,7 +69,9 @@ pub fn document(
         root.push(eq);
     }
     push_section(&mut root, "actuator", parts.actuators);
-    let mut text = String::from("<!-- written by capstan convert --to mjcf -->\n");
+    // No `--` inside: XML comments may not contain it (the banner used to
+    // quote the command line, which made every document ill-formed).
+    let mut text = String::from("<!-- written by capstan convert (MJCF) -->\n");
     text.push_str(&root.render());
     text
 }
