@@ -28,6 +28,7 @@ impl Expander<'_> {
                     .map
                     .insert(name.clone(), MEntry::Ns(m.clone()));
                 let s = new_table(Some(symbols.clone()), true);
+                self.ns_symbol_tables.push(s.clone());
                 set_item(symbols, &name, Entry::Ns(s.clone()), true, &self.sh);
                 (m, s)
             }

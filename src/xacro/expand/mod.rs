@@ -187,6 +187,22 @@ pub(crate) struct Expander<'a> {
     diags: Vec<Diagnostic>,
     declared_args: Vec<(String, Span)>,
     ns_macro_tables: Vec<MTableRef>,
+    /// The symbol tables of `<xacro:include ns=…>`: each points at its
+    /// parent, which holds it, so they are emptied when the run ends.
+    ns_symbol_tables: Vec<TableRef>,
+}
+
+impl Drop for Expander<'_> {
+    /// Breaks the reference cycles of the namespace tables (table → parent
+    /// → `Entry::Ns(table)`, or a property holding its own namespace),
+    /// which would otherwise leak every table of the run.
+    fn drop(&mut self) {
+        for t in self.ns_symbol_tables.drain(..) {
+            if let Ok(mut t) = t.try_borrow_mut() {
+                t.clear();
+            }
+        }
+    }
 }
 
 /// Expand the xacro file at `path`.
@@ -310,6 +326,7 @@ fn expand_here(
         diags: Vec::new(),
         declared_args: Vec::new(),
         ns_macro_tables: Vec::new(),
+        ns_symbol_tables: Vec::new(),
     };
     let result = x.run(path, text);
     x.flush_messages(None);
@@ -326,8 +343,8 @@ fn expand_here(
             Expansion {
                 doc: Some(doc),
                 text: Some(text),
-                diags: x.diags,
-                chains: x.chains,
+                diags: std::mem::take(&mut x.diags),
+                chains: std::mem::take(&mut x.chains),
                 node_chain,
                 deps,
             }
@@ -347,8 +364,8 @@ fn expand_here(
             Expansion {
                 doc: None,
                 text: None,
-                diags: x.diags,
-                chains: x.chains,
+                diags: std::mem::take(&mut x.diags),
+                chains: std::mem::take(&mut x.chains),
                 node_chain: Vec::new(),
                 deps,
             }

@@ -37,6 +37,15 @@ pub struct Table {
     recursive: Vec<String>,
 }
 
+impl Table {
+    /// Drops every entry and the parent link (ends reference cycles).
+    pub fn clear(&mut self) {
+        self.vars.clear();
+        self.parent = None;
+        self.recursive.clear();
+    }
+}
+
 /// Shared handle to a table.
 pub type TableRef = Rc<RefCell<Table>>;
 
