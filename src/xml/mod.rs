@@ -315,6 +315,9 @@ mod tests {
             ("<a x=\"1\" x=\"2\"/>", "attribute"),
             ("<a>", "never closed"),
             ("<a/> junk", "outside"),
+            ("< />\n", "without a name"),
+            ("<a><1b/></a>", "not a valid element name"),
+            ("<a -x=\"1\"/>", "not a valid attribute name"),
         ] {
             let (doc, diags) = parse_str(src);
             assert!(doc.is_none(), "{src}");

@@ -288,6 +288,15 @@ impl<'a> Builder<'a> {
             .into());
         }
         let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+        if !is_name(&name) {
+            return Err(self
+                .syntax(
+                    start,
+                    (end - start).min(name.len() + 1).max(1),
+                    bad_name("element", &name),
+                )
+                .into());
+        }
         let attrs = self.attributes(e, start, end)?;
         let pushed = self.push_ns(&attrs);
         let el_ns = self.resolve_prefix(
@@ -365,6 +374,11 @@ impl<'a> Builder<'a> {
             let key = a.key.as_ref();
             let k0 = self.offset_of(key).unwrap_or(start);
             let name = String::from_utf8_lossy(key).into_owned();
+            if !is_name(&name) {
+                return Err(self
+                    .syntax(k0, key.len().max(1), bad_name("attribute", &name))
+                    .into());
+            }
             let raw_val: &[u8] = a.value.as_ref();
             let v0 = self.offset_of(raw_val).unwrap_or(k0);
             let raw = std::str::from_utf8(raw_val).unwrap_or("");
@@ -470,5 +484,27 @@ fn attr_error_pos(e: &quick_xml::events::attributes::AttrError) -> Option<usize>
         | E::UnquotedValue(p)
         | E::ExpectedQuote(p, _)
         | E::Duplicated(p, _) => Some(*p),
+    }
+}
+
+/// Whether `s` is an XML 1.0 `Name`: a letter, `_`, `:` or a non-ASCII
+/// character, then those, digits, `-` and `.` (non-ASCII characters are
+/// accepted without checking the Unicode classes). quick-xml takes `< />`
+/// or `<1/>` as elements; they are not well-formed, and the canonical
+/// writer could not write them back.
+fn is_name(s: &str) -> bool {
+    let mut chars = s.chars();
+    let Some(first) = chars.next() else {
+        return false;
+    };
+    let start = |c: char| c.is_ascii_alphabetic() || c == '_' || c == ':' || !c.is_ascii();
+    start(first) && chars.all(|c| start(c) || c.is_ascii_digit() || c == '-' || c == '.')
+}
+
+fn bad_name(what: &str, name: &str) -> String {
+    if name.is_empty() {
+        format!("XML syntax error: {what} without a name")
+    } else {
+        format!("XML syntax error: `{name}` is not a valid {what} name")
     }
 }
