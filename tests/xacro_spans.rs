@@ -270,3 +270,36 @@ fn cli_expand_writes_atomically_and_refuses_to_overwrite_the_input() {
     ]);
     assert_eq!(out.status.code(), Some(0), "{out:?}");
 }
+
+/// Regression inputs the fuzz targets found (`tests/xacro/fuzz/`), expanded
+/// from memory (no disk) with the limits the fuzzers use.
+#[test]
+fn fuzz_regressions_stop_quickly_with_a_diagnostic() {
+    use capstan::xacro::expand::{MemoryFiles, expand_text};
+    use std::sync::Arc;
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/xacro/fuzz");
+    // quadratic_splice: a doubly recursive macro whose body has a few
+    // nodes. Each splice of an expanded body searched for every node's
+    // place from a stale hint, O(k²) in the body size k: over 10 s to reach
+    // 100 000 nodes. Now it stops at the node limit at once.
+    let text = fs::read_to_string(dir.join("quadratic_splice.xacro")).unwrap();
+    let opts = ExpandOptions {
+        max_nodes: 100_000,
+        files: Arc::new(MemoryFiles::new()),
+        ..Default::default()
+    };
+    let t0 = std::time::Instant::now();
+    let mut sm = SourceMap::new();
+    let x = expand_text(
+        Path::new("quadratic_splice.xacro"),
+        text,
+        &mut sm,
+        &PackageResolver::new(),
+        &opts,
+    );
+    let secs = t0.elapsed().as_secs_f64();
+    let d = x.diags.iter().find(|d| d.is_error()).unwrap();
+    assert!(d.message.contains("exceeds 100000 nodes"), "{}", d.message);
+    assert!(d.span.is_some(), "{d:?}");
+    assert!(secs < 10.0, "took {secs:.1} s");
+}

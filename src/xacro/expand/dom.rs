@@ -281,19 +281,49 @@ impl Dom {
         self.set_hint(reference, i + 1);
     }
 
-    /// xacro's `replace_node(node, by, content_only)`.
+    /// xacro's `replace_node(node, by, content_only)`: `node` is replaced
+    /// by the nodes `by` (or, with `content_only`, by their children).
+    ///
+    /// The new nodes go in with one splice. Moving them one at a time
+    /// (`insert_before` each) searched for every child's place in its old
+    /// parent from a stale position hint, which made a macro or `xacro:if`
+    /// whose body had k nodes cost O(k²); recursive macros with large
+    /// bodies took minutes (found by the urdf_read fuzz target).
     pub fn replace_node(&mut self, node: Id, by: &[Id], content_only: bool) {
+        let mut new: Vec<Id> = Vec::new();
         for &b in by {
             if content_only {
-                let kids: Vec<Id> = self.children(b).to_vec();
-                for c in kids {
-                    self.insert_before(c, node);
+                let kids = self
+                    .nodes
+                    .get_mut(b)
+                    .map(|n| std::mem::take(&mut n.children))
+                    .unwrap_or_default();
+                for &c in &kids {
+                    if let Some(n) = self.nodes.get_mut(c) {
+                        n.parent = None;
+                    }
                 }
+                new.extend(kids);
             } else {
-                self.insert_before(b, node);
+                self.detach(b);
+                new.push(b);
             }
         }
-        self.detach(node);
+        let Some((p, i)) = self.index_in_parent(node) else {
+            return; // no parent: the nodes stay detached, as in minidom
+        };
+        for (k, &c) in new.iter().enumerate() {
+            if let Some(n) = self.nodes.get_mut(c) {
+                n.parent = Some(p);
+                n.hint.set(i + k);
+            }
+        }
+        if let Some(n) = self.nodes.get_mut(p) {
+            n.children.splice(i..=i, new);
+        }
+        if let Some(n) = self.nodes.get_mut(node) {
+            n.parent = None;
+        }
     }
 
     /// Deep clone of a subtree; clones get `chain` when it is `Some`.
