@@ -482,3 +482,26 @@ fn comprehensions_lambdas_and_calls() {
     assert_eq!(ev_ok("1 if 0 else 2 if 0 else 3"), "3");
     assert_eq!(ev_ok("0 < 1 < 2 > 1 != 3"), "True");
 }
+
+/// Precisions above Rust's formatter limit (65535) are Python's: exact
+/// digits, then zeros. The first input is the xacro_expr fuzz crash
+/// (`Formatting argument out of range`).
+#[test]
+fn huge_format_precisions_do_not_panic() {
+    let s = ev_ok("'%.99999G999999999999999999999999999999.re9999909' % 2345");
+    assert_eq!(s, "2345999999999999999999999999999999.re9999909");
+    let f = ev_ok("'%.70000f' % 1.5");
+    assert_eq!(f.len(), 70002);
+    assert!(f.starts_with("1.5000") && f.ends_with('0'), "{}", &f[..10]);
+    let e = ev_ok("'{:.70000e}'.format(0.1)");
+    assert!(
+        e.starts_with("1.000000000000000055511151231257827021181583404541015625000")
+            && e.ends_with("0e-01"),
+        "{}",
+        &e[..70]
+    );
+    assert_eq!(e.len(), 70000 + 6);
+    let g = ev_ok("'%#.70000g' % 0.5");
+    assert_eq!(g.len(), 70002); // "0." and 70000 significant digits
+    assert_eq!(ev_ok("'%.70000d' % 7").len(), 70000);
+}

@@ -198,15 +198,40 @@ fn is_printable(c: char) -> bool {
 // ---------------------------------------------------------------------------
 // Number rendering shared by format specs and `%`.
 
+/// Most digits Rust's formatter is asked for. Rust panics on a precision
+/// above `u16::MAX` (Python takes any); a double's exact decimal expansion
+/// has at most 1074 digits after the point and 767 significant digits, so
+/// every digit past this many is a zero and is appended instead (a
+/// `'%.99999f' % x` used to panic; found by the xacro_expr fuzz target).
+const MAX_RUST_PREC: usize = 1100;
+
+/// `s` followed by `n` zeros.
+fn zeros_after(mut s: String, n: usize) -> String {
+    s.extend(std::iter::repeat_n('0', n));
+    s
+}
+
 /// Fixed-point rendering of `|f|` with `prec` decimals (correctly rounded).
 pub fn fixed(f: f64, prec: usize) -> String {
-    format!("{:.*}", prec, f.abs())
+    let p = prec.min(MAX_RUST_PREC);
+    let s = format!("{:.*}", p, f.abs());
+    if f.is_finite() {
+        zeros_after(s, prec - p)
+    } else {
+        s
+    }
 }
 
 /// Exponent rendering of `|f|` with `prec` mantissa decimals, Python style.
 pub fn expo(f: f64, prec: usize, upper: bool) -> String {
-    let s = format!("{:.*e}", prec, f.abs());
+    let p = prec.min(MAX_RUST_PREC);
+    let s = format!("{:.*e}", p, f.abs());
     let (mant, exp) = s.split_once('e').unwrap_or((&s, "0"));
+    let mant = if f.is_finite() {
+        zeros_after(mant.to_string(), prec - p)
+    } else {
+        mant.to_string()
+    };
     let exp: i32 = exp.parse().unwrap_or(0);
     let r = format!("{mant}{}", exp_suffix(exp));
     if upper { r.to_uppercase() } else { r }
@@ -222,7 +247,7 @@ pub fn general(f: f64, prec: usize, upper: bool, alt: bool) -> String {
         }
         return s;
     }
-    let e = format!("{:.*e}", p - 1, f.abs());
+    let e = format!("{:.*e}", (p - 1).min(MAX_RUST_PREC), f.abs());
     let x: i32 = e
         .split_once('e')
         .and_then(|(_, x)| x.parse().ok())
@@ -697,7 +722,8 @@ fn pct_one(s: &PctSpec, arg: &Value) -> EvalResult<String> {
             let i = pct_int(arg, s.ty, true)?;
             let mut body = i.unsigned_abs().to_string();
             if let Some(p) = s.prec {
-                body = format!("{body:0>p$}");
+                let n = p.saturating_sub(body.len());
+                body = "0".repeat(n) + &body;
             }
             Ok(pad(sign_str(i < 0, &spec), &body, &spec, '>'))
         }
