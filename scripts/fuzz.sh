@@ -41,13 +41,15 @@ for t in $targets; do
     set -- -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
     [ -n "$dict" ] && set -- "$@" -dict="$dict"
     echo "== $t: ${secs}s, log $fuzz/$log"
+    t0=$(date +%s)
     # shellcheck disable=SC2086
     nice -n "$nice_level" cargo fuzz run -s "$san" -O "$t" "corpus/$t" "seeds/$t" -- "$@" ${FUZZ_JOBS_ARGS:-} >"$log" 2>&1
     rc=$?
+    wall=$(($(date +%s) - t0))
     after=$(ls "artifacts/$t" | wc -l)
     new=$((after - before))
     # The last status line (`#N DONE cov: … ft: … corp: N/… exec/s: … rss: …`).
-    last=$(grep -E '^#[0-9]+' "$log" | tail -n 1)
+    last=$(grep -aE '^#[0-9]+' "$log" | tail -n 1)
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
     eps=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
     rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -n 1)
@@ -55,15 +57,16 @@ for t in $targets; do
     ft=$(echo "$last" | sed -n 's/.* ft: \([0-9]*\).*/\1/p')
     corp=$(echo "$last" | sed -n 's/.* corp: \([0-9]*\).*/\1/p')
     done_in=$(sed -n 's/^Done \([0-9]*\) runs in \([0-9]*\) second.*/\2/p' "$log" | tail -n 1)
-    printf '   execs %s  exec/s %s  cov %s  ft %s  corpus %s  peak RSS %s MB  time %ss  exit %s\n' \
-        "${execs:-?}" "${eps:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "${rss:-?}" "${done_in:-?}" "$rc"
+    # `Done … in S seconds` only when the run was not stopped by a finding.
+    printf '   execs %s  exec/s %s  cov %s  ft %s  corpus %s  peak RSS %s MB  fuzzing %ss (wall %ss with the build)  exit %s\n' \
+        "${execs:-?}" "${eps:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "${rss:-?}" "${done_in:-?}" "$wall" "$rc"
     if [ "$new" -gt 0 ] || [ "$rc" -ne 0 ]; then
         status=1
         echo "   NEW ARTIFACTS ($new):"
         ls -t "artifacts/$t" | head -n "$new" | sed "s|^|     artifacts/$t/|"
-        grep -E 'ERROR: libFuzzer|panicked at|SUMMARY: ' "$log" | head -n 5 | sed 's/^/     /'
+        grep -aE 'ERROR: libFuzzer|panicked at|SUMMARY: ' "$log" | head -n 5 | sed 's/^/     /'
     fi
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date +%F.%T)" "$t" "${done_in:-$secs}" \
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date +%F.%T)" "$t" "${done_in:-stopped}" \
         "${execs:-}" "${eps:-}" "${cov:-}" "${ft:-}" "${corp:-}" "${rss:-}" "$new" >>"$summary"
 done
 exit $status
