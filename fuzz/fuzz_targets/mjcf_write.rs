@@ -306,11 +306,18 @@ fn urdf(m: &Model) -> String {
                     vel.v()
                 );
             }
-            (None, true) => s.push_str("<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"),
+            (None, true) => {
+                s.push_str("<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>")
+            }
             (None, false) => {}
         }
         if let Some((d, f)) = j.dynamics {
-            let _ = write!(s, "<dynamics damping=\"{}\" friction=\"{}\"/>", d.v(), f.v());
+            let _ = write!(
+                s,
+                "<dynamics damping=\"{}\" friction=\"{}\"/>",
+                d.v(),
+                f.v()
+            );
         }
         if let Some((k, mul, off)) = j.mimic
             && i > 0
@@ -356,7 +363,11 @@ fn urdf(m: &Model) -> String {
                     );
                 }
                 if let Some(a) = td.actuator {
-                    let _ = write!(s, "<capstan:actuator name=\"a{t}\" max_torque=\"{}\"/>", a.v());
+                    let _ = write!(
+                        s,
+                        "<capstan:actuator name=\"a{t}\" max_torque=\"{}\"/>",
+                        a.v()
+                    );
                 }
                 s.push_str("</capstan:tendon>\n");
             }
@@ -407,8 +418,14 @@ fuzz_target!(|m: Model| {
     let id = sm.add("out.xml", None, mjcf.clone());
     let (doc, diags) = parse(&mjcf, id, &ParseOptions::default());
     let Some(doc) = doc else {
-        panic!("MJCF output is not well-formed XML: {diags:?}\n{}\nfrom\n{text}", out.text);
+        panic!(
+            "MJCF output is not well-formed XML: {diags:?}\n{}\nfrom\n{text}",
+            out.text
+        );
     };
-    let root = doc.root.and_then(|r| doc.element(r)).map(|e| e.name.clone());
+    let root = doc
+        .root
+        .and_then(|r| doc.element(r))
+        .map(|e| e.name.clone());
     assert_eq!(root.as_deref(), Some("mujoco"), "{}", out.text);
 });

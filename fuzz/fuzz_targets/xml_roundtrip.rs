@@ -79,7 +79,11 @@ fuzz_target!(|data: &[u8]| {
     let c1 = canonical(&doc);
     let doc2 = parse_str(&mut sm, "b.xml", &c1)
         .unwrap_or_else(|| panic!("canonical output does not parse: {c1:?}"));
-    assert_eq!(shape(&doc), shape(&doc2), "canonical output changed the tree: {c1:?}");
+    assert_eq!(
+        shape(&doc),
+        shape(&doc2),
+        "canonical output changed the tree: {c1:?}"
+    );
     let c2 = canonical(&doc2);
     assert_eq!(c1, c2, "canonical write is not a fixed point");
     assert_eq!(write::to_string(&doc2), c1);
