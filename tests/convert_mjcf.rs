@@ -90,7 +90,10 @@ fn maps_links_joints_geoms_and_mimic_to_stdout() {
     let t: std::sync::Arc<str> = std::sync::Arc::from(s.as_str());
     let id = sm.add("out.xml", None, t.clone());
     let (doc, diags) = capstan::xml::parse(&t, id, &Default::default());
-    assert!(doc.is_some(), "MJCF output is not well-formed: {diags:?}\n{s}");
+    assert!(
+        doc.is_some(),
+        "MJCF output is not well-formed: {diags:?}\n{s}"
+    );
     // deterministic
     assert_eq!(text(&capstan(&[], &f).stdout), s);
     // --no-visual drops visual geoms, --floating-base frees the welded body
