@@ -281,36 +281,45 @@ impl Dom {
         self.set_hint(reference, i + 1);
     }
 
-    /// xacro's `replace_node(node, by, content_only)`: the nodes of `by`
-    /// (or, with `content_only`, their children) take `node`'s place, in
-    /// order, and `node` is detached. One splice into the parent, so a
-    /// macro that expands to k nodes costs O(k + siblings), not O(k²) as
-    /// one insertBefore per node would.
+    /// xacro's `replace_node(node, by, content_only)`: `node` is replaced
+    /// by the nodes `by` (or, with `content_only`, by their children).
+    ///
+    /// The new nodes go in with one splice. Moving them one at a time
+    /// (`insert_before` each) searched for every child's place in its old
+    /// parent from a stale position hint, which made a macro or `xacro:if`
+    /// whose body had k nodes cost O(k²); recursive macros with large
+    /// bodies took minutes (found by the urdf_read fuzz target).
     pub fn replace_node(&mut self, node: Id, by: &[Id], content_only: bool) {
-        let mut moved: Vec<Id> = Vec::new();
+        let mut new: Vec<Id> = Vec::new();
         for &b in by {
             if content_only {
-                if let Some(n) = self.nodes.get_mut(b) {
-                    moved.append(&mut n.children);
+                let kids = self
+                    .nodes
+                    .get_mut(b)
+                    .map(|n| std::mem::take(&mut n.children))
+                    .unwrap_or_default();
+                for &c in &kids {
+                    if let Some(n) = self.nodes.get_mut(c) {
+                        n.parent = None;
+                    }
                 }
+                new.extend(kids);
             } else {
                 self.detach(b);
-                moved.push(b);
+                new.push(b);
             }
         }
-        let place = self.index_in_parent(node);
-        for (k, &c) in moved.iter().enumerate() {
+        let Some((p, i)) = self.index_in_parent(node) else {
+            return; // no parent: the nodes stay detached, as in minidom
+        };
+        for (k, &c) in new.iter().enumerate() {
             if let Some(n) = self.nodes.get_mut(c) {
-                n.parent = place.map(|(p, _)| p);
-                n.hint.set(place.map_or(0, |(_, i)| i + k));
+                n.parent = Some(p);
+                n.hint.set(i + k);
             }
         }
-        if let Some((p, i)) = place {
-            if let Some(kids) = self.nodes.get_mut(p).map(|n| &mut n.children) {
-                if i < kids.len() {
-                    kids.splice(i..=i, moved);
-                }
-            }
+        if let Some(n) = self.nodes.get_mut(p) {
+            n.children.splice(i..=i, new);
         }
         if let Some(n) = self.nodes.get_mut(node) {
             n.parent = None;

@@ -7,6 +7,7 @@
 
 mod dom;
 mod error;
+mod files;
 mod include;
 mod macros;
 mod output;
@@ -17,6 +18,7 @@ mod table;
 pub mod write;
 
 pub use error::XError;
+pub use files::{DiskFiles, Files, MemoryFiles};
 pub use params::parse_macro_arg;
 pub use props::is_valid_name;
 
@@ -31,6 +33,7 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
+use std::sync::Arc;
 use table::{Shared, TableRef};
 
 /// Options of one expansion.
@@ -54,6 +57,9 @@ pub struct ExpandOptions {
     pub root_dir: PathBuf,
     /// The file name shown in the banner (the path as given by default).
     pub banner_name: Option<String>,
+    /// Where included files, `load_yaml` files and `$(find)` packages come
+    /// from ([`DiskFiles`] by default; [`MemoryFiles`] for no disk access).
+    pub files: Arc<dyn Files>,
 }
 
 impl Default for ExpandOptions {
@@ -68,6 +74,7 @@ impl Default for ExpandOptions {
             parse: ParseOptions::default(),
             root_dir: PathBuf::from("."),
             banner_name: None,
+            files: Arc::new(DiskFiles),
         }
     }
 }
@@ -180,6 +187,22 @@ pub(crate) struct Expander<'a> {
     diags: Vec<Diagnostic>,
     declared_args: Vec<(String, Span)>,
     ns_macro_tables: Vec<MTableRef>,
+    /// The symbol tables of `<xacro:include ns=…>`: each points at its
+    /// parent, which holds it, so they are emptied when the run ends.
+    ns_symbol_tables: Vec<TableRef>,
+}
+
+impl Drop for Expander<'_> {
+    /// Breaks the reference cycles of the namespace tables (table → parent
+    /// → `Entry::Ns(table)`, or a property holding its own namespace),
+    /// which would otherwise leak every table of the run.
+    fn drop(&mut self) {
+        for t in self.ns_symbol_tables.drain(..) {
+            if let Ok(mut t) = t.try_borrow_mut() {
+                t.clear();
+            }
+        }
+    }
 }
 
 /// Expand the xacro file at `path`.
@@ -189,7 +212,7 @@ pub fn expand_file(
     resolver: &PackageResolver,
     opts: &ExpandOptions,
 ) -> Expansion {
-    let text = match std::fs::read_to_string(path) {
+    let text = match opts.files.read_to_string(path) {
         Ok(t) => t,
         Err(e) => {
             return Expansion {
@@ -284,6 +307,7 @@ fn expand_here(
         resolver: resolver.clone(),
         limits: opts.eval,
         root_dir: opts.root_dir.clone(),
+        files: opts.files.clone(),
     });
     let mut x = Expander {
         dom: Dom::default(),
@@ -302,6 +326,7 @@ fn expand_here(
         diags: Vec::new(),
         declared_args: Vec::new(),
         ns_macro_tables: Vec::new(),
+        ns_symbol_tables: Vec::new(),
     };
     let result = x.run(path, text);
     x.flush_messages(None);
@@ -318,8 +343,8 @@ fn expand_here(
             Expansion {
                 doc: Some(doc),
                 text: Some(text),
-                diags: x.diags,
-                chains: x.chains,
+                diags: std::mem::take(&mut x.diags),
+                chains: std::mem::take(&mut x.chains),
                 node_chain,
                 deps,
             }
@@ -343,8 +368,8 @@ fn expand_here(
             Expansion {
                 doc: None,
                 text: None,
-                diags: x.diags,
-                chains: x.chains,
+                diags: std::mem::take(&mut x.diags),
+                chains: std::mem::take(&mut x.chains),
                 node_chain: Vec::new(),
                 deps,
             }
