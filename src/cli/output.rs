@@ -142,54 +142,61 @@ pub fn report_target<'a>(output: Option<&'a Path>, input: &Path) -> Result<Optio
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::io::Result;
 
-    fn scratch(name: &str) -> std::path::PathBuf {
+    fn scratch(name: &str) -> Result<std::path::PathBuf> {
         let d = std::env::temp_dir().join(format!("capstan-output-{name}-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
+        std::fs::create_dir_all(&d)?;
+        Ok(d)
     }
 
-    fn leftovers(dir: &Path) -> Vec<String> {
-        std::fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.ends_with(".tmp"))
-            .collect()
+    fn leftovers(dir: &Path) -> Result<Vec<String>> {
+        let mut out = Vec::new();
+        for e in std::fs::read_dir(dir)? {
+            let n = e?.file_name().to_string_lossy().into_owned();
+            if n.ends_with(".tmp") {
+                out.push(n);
+            }
+        }
+        Ok(out)
     }
 
     #[test]
-    fn a_writer_failing_half_way_leaves_the_old_file() {
-        let dir = scratch("fail");
+    fn a_writer_failing_half_way_leaves_the_old_file() -> Result<()> {
+        let dir = scratch("fail")?;
         let out = dir.join("robot.xml");
-        std::fs::write(&out, "OLD").unwrap();
+        std::fs::write(&out, "OLD")?;
         let r = atomic_write_with(&out, |w| {
             w.write_all(&[b'x'; 200_000])?;
             Err(std::io::Error::other("disk full"))
         });
-        assert!(r.unwrap_err().contains("disk full"));
-        assert_eq!(std::fs::read_to_string(&out).unwrap(), "OLD");
-        assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+        assert!(r.is_err_and(|e| e.contains("disk full")));
+        assert_eq!(std::fs::read_to_string(&out)?, "OLD");
+        assert_eq!(leftovers(&dir)?, Vec::<String>::new());
+        Ok(())
     }
 
     #[test]
-    fn a_successful_write_replaces_the_file_whole() {
-        let dir = scratch("ok");
+    fn a_successful_write_replaces_the_file_whole() -> Result<()> {
+        let dir = scratch("ok")?;
         let out = dir.join("robot.xml");
-        std::fs::write(&out, "OLD").unwrap();
-        atomic_write_with(&out, |w| w.write_all(b"NEW")).unwrap();
-        assert_eq!(std::fs::read_to_string(&out).unwrap(), "NEW");
-        assert!(leftovers(&dir).is_empty());
+        std::fs::write(&out, "OLD")?;
+        assert_eq!(atomic_write_with(&out, |w| w.write_all(b"NEW")), Ok(()));
+        assert_eq!(std::fs::read_to_string(&out)?, "NEW");
+        assert_eq!(leftovers(&dir)?, Vec::<String>::new());
+        Ok(())
     }
 
     #[test]
-    fn a_folder_is_never_replaced() {
-        let dir = scratch("dir");
+    fn a_folder_is_never_replaced() -> Result<()> {
+        let dir = scratch("dir")?;
         let out = dir.join("robot.xml");
-        std::fs::create_dir(&out).unwrap();
-        std::fs::write(out.join("keep"), "K").unwrap();
+        std::fs::create_dir(&out)?;
+        std::fs::write(out.join("keep"), "K")?;
         assert!(atomic_write(&out, b"NEW").is_err());
-        assert_eq!(std::fs::read_to_string(out.join("keep")).unwrap(), "K");
-        assert!(leftovers(&dir).is_empty());
+        assert_eq!(std::fs::read_to_string(out.join("keep"))?, "K");
+        assert_eq!(leftovers(&dir)?, Vec::<String>::new());
+        Ok(())
     }
 }
