@@ -273,7 +273,7 @@ impl Session {
     /// Reads and analyses the tendon extension of a loaded file, if it has one.
     pub fn tendon(&self, loaded: &Loaded) -> Option<crate::tendon::Report> {
         match (&loaded.doc, &loaded.robot) {
-            (Some(doc), Some(robot)) => crate::tendon::check_with(doc, robot, &self.limits.tendon),
+            (Some(doc), Some(robot)) => crate::tendon::check(doc, robot, &self.limits.tendon),
             _ => None,
         }
     }

@@ -15,14 +15,13 @@
 //! blow-ups are not. The expanded document is read as URDF too.
 #![no_main]
 
+mod common;
+
 use arbitrary::{Arbitrary, Unstructured};
 use capstan::source::{PackageResolver, SourceMap};
-use capstan::xacro::eval::Limits as EvalLimits;
 use capstan::xacro::expand::{ExpandOptions, MemoryFiles, expand_text};
-use capstan::xml::ParseOptions;
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
-use std::sync::Arc;
 
 const SEP: u8 = 0x1E;
 
@@ -68,25 +67,9 @@ fuzz_target!(|set: FileSet| {
     for p in packages {
         fs.add_package(p.clone(), p);
     }
-    let parse = ParseOptions {
-        max_depth: 200,
-        max_nodes: 100_000,
-    };
     let opts = ExpandOptions {
         args: set.args.clone(),
-        max_depth: 300,
-        max_macro_depth: 100,
-        max_include_depth: 10,
-        max_nodes: 100_000,
-        eval: EvalLimits {
-            max_expr_len: 1 << 16,
-            max_size: 1 << 20,
-            max_steps: 1_000_000,
-            ..EvalLimits::default()
-        },
-        parse,
-        files: Arc::new(fs),
-        ..ExpandOptions::default()
+        ..common::expand_options(fs)
     };
     let mut sources = SourceMap::new();
     let x = expand_text(

@@ -12,6 +12,7 @@
 )]
 
 use super::svg::{self, Tree, esc};
+use super::text::transpose;
 use serde_json::Value;
 use std::fmt::Write as _;
 
@@ -111,28 +112,6 @@ fn matrix(out: &mut String, title: &str, note: &str, m: &Value, rows: &[String],
         out.push_str("</tr>\n");
     }
     out.push_str("</table></div>\n");
-}
-
-/// Columns as a matrix of rows.
-fn transpose(cols: &Value) -> Value {
-    let c: Vec<Vec<Value>> = cols
-        .as_array()
-        .into_iter()
-        .flatten()
-        .map(|x| x.as_array().cloned().unwrap_or_default())
-        .collect();
-    let n = c.iter().map(Vec::len).max().unwrap_or(0);
-    Value::Array(
-        (0..n)
-            .map(|i| {
-                Value::Array(
-                    c.iter()
-                        .map(|col| col.get(i).cloned().unwrap_or(Value::Null))
-                        .collect(),
-                )
-            })
-            .collect(),
-    )
 }
 
 fn numbered(prefix: &str, n: usize) -> Vec<String> {

@@ -163,16 +163,16 @@ fn matrices(v: &Value, out: &mut String) {
     );
 }
 
-fn transpose(cols: &Value) -> Value {
+/// Columns (an array of arrays, as the analysis JSON writes bases) as a
+/// matrix of rows; a short column is padded with nulls.
+pub(super) fn transpose(cols: &Value) -> Value {
     let c: Vec<Vec<Value>> = cols
         .as_array()
-        .map(|a| {
-            a.iter()
-                .map(|x| x.as_array().cloned().unwrap_or_default())
-                .collect()
-        })
-        .unwrap_or_default();
-    let n = c.first().map_or(0, Vec::len);
+        .into_iter()
+        .flatten()
+        .map(|x| x.as_array().cloned().unwrap_or_default())
+        .collect();
+    let n = c.iter().map(Vec::len).max().unwrap_or(0);
     Value::Array(
         (0..n)
             .map(|i| {

@@ -94,15 +94,9 @@ impl TendonLimits {
     }
 }
 
-/// Reads and analyses the extension under the default limits; `None` when
-/// the robot has none.
-pub fn check(doc: &Document, robot: &Robot) -> Option<Report> {
-    check_with(doc, robot, &TendonLimits::default())
-}
-
 /// Reads and analyses the extension under `limits`; `None` when the robot
 /// has none.
-pub fn check_with(doc: &Document, robot: &Robot, limits: &TendonLimits) -> Option<Report> {
+pub fn check(doc: &Document, robot: &Robot, limits: &TendonLimits) -> Option<Report> {
     if !present(doc, robot) {
         return None;
     }
