@@ -240,6 +240,8 @@ fn tendons_and_transmissions_agree_with_mujoco() {
     let out = Command::new(py)
         .arg(peer_script("mjcf_tendon_check.py"))
         .arg(&job)
+        // MuJoCo appends warnings to MUJOCO_LOG.TXT in its cwd.
+        .current_dir(&dir)
         .output()
         .expect("run mjcf_tendon_check.py");
     assert!(out.status.success(), "{}", describe(&out));
