@@ -174,3 +174,90 @@ fn malformed_extensions_are_reported_not_panicked() {
         }
     }
 }
+
+/// The analysis files the streamed-document test runs on: the examples and
+/// every malformed extension (some stop before the graph, some after it).
+fn analysis_files() -> Vec<std::path::PathBuf> {
+    let mut files: Vec<std::path::PathBuf> = [
+        "tsai-lee-fig4.urdf",
+        "tsai-lee-example1.urdf",
+        "tsai-lee-finger.urdf",
+        "tsai-lee-example3.urdf",
+    ]
+    .iter()
+    .map(|n| repo_dir().join("examples").join(n))
+    .collect();
+    let bad = repo_dir().join("tests").join("bad").join("tendon");
+    for f in std::fs::read_dir(&bad).unwrap() {
+        files.push(f.unwrap().path());
+    }
+    files.sort();
+    files
+}
+
+/// `analyze --format json|yaml|text|html` and `convert --to json` write the
+/// graph section one edge at a time (`Document`); the bytes must equal those
+/// written from the collected value of `to_json`, the one `serde_json::Value`
+/// of the whole document, with and without a torque request, on files with
+/// and without a graph.
+#[test]
+fn streamed_documents_equal_the_collected_value() {
+    use capstan::emit::analysis::{Document, Input, TensionRequest, to_json};
+    let (mut with_graph, mut without) = (0, 0);
+    for path in analysis_files() {
+        let mut session = capstan::session::Session::new(
+            capstan::source::PackageResolver::new(),
+            capstan::session::Limits::default(),
+        );
+        let loaded = session.load_file(&path);
+        let (Some(robot), Some(report)) = (&loaded.robot, session.tendon(&loaded)) else {
+            continue;
+        };
+        let diags = session.lint_with(&loaded, Some(&report));
+        let file = path.display().to_string();
+        let request = report.analysis.coupling.as_ref().map(|c| TensionRequest {
+            torque: (0..c.joints.len()).map(|k| 0.1 * k as f64 - 0.05).collect(),
+            min_tension: 0.5,
+        });
+        for request in [None, request.as_ref()] {
+            let input = Input {
+                file: &file,
+                robot,
+                report: &report,
+                diags: &diags,
+                sources: &session.sources,
+                request,
+            };
+            let value = to_json(&input);
+            let doc = Document::of(&input);
+            let mut streamed = Vec::new();
+            doc.write_json(&mut streamed).unwrap();
+            assert!(
+                streamed == serde_json::to_vec(&value).unwrap(),
+                "{file}: streamed JSON differs from the collected value"
+            );
+            assert!(
+                doc.to_pretty_string() == serde_json::to_string_pretty(&value).unwrap() + "\n",
+                "{file}: streamed pretty JSON differs"
+            );
+            assert!(
+                capstan::emit::yaml::document_to_yaml(&doc) == capstan::emit::yaml::to_yaml(&value),
+                "{file}: streamed YAML differs"
+            );
+            if request.is_none() {
+                // The command line writes the same bytes.
+                let cli = capstan(&["analyze", &file, "--format", "json"]);
+                assert_eq!(cli.stdout, [streamed, b"\n".to_vec()].concat(), "{file}");
+                if value["graph"].is_null() {
+                    without += 1;
+                } else {
+                    with_graph += 1;
+                }
+            }
+        }
+    }
+    assert!(
+        with_graph >= 10 && without >= 1,
+        "{with_graph} files with a graph, {without} without"
+    );
+}

@@ -7,7 +7,7 @@
 
 mod common;
 
-use capstan::emit::analysis::{Input, TensionRequest, to_json};
+use capstan::emit::analysis::{Document, Input, TensionRequest, to_json};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -26,14 +26,17 @@ fuzz_target!(|data: &[u8]| {
             .collect(),
         min_tension: (data.len() % 3) as f64,
     });
-    let v = to_json(&Input {
+    let input = Input {
         file: "fuzz.urdf",
         robot,
         report: &report,
         diags: &diags,
         sources: &s.sources,
         request: request.as_ref(),
-    });
-    let _ = capstan::emit::yaml::to_yaml(&v);
-    let _ = capstan::emit::text::to_text(&v);
+    };
+    let _ = capstan::emit::yaml::to_yaml(&to_json(&input));
+    let doc = Document::of(&input);
+    let _ = capstan::emit::text::to_text(&doc);
+    let mut json = Vec::new();
+    let _ = doc.write_json(&mut json);
 });

@@ -4,7 +4,7 @@
 
 use super::output::{Failure, print_json, report_target, write_report};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
-use crate::emit::analysis::{Input, TensionRequest, to_json};
+use crate::emit::analysis::{Document, Input, TensionRequest};
 use crate::session::{Loaded, Session};
 use crate::tendon::Report;
 use clap::{Args, ValueEnum};
@@ -49,30 +49,15 @@ pub(super) struct Analysed {
 }
 
 impl Analysed {
-    /// The robot, every finding (lint and analysis) and the analysis value
-    /// of `--format json` that every output is written from; `None` when
-    /// the file has no robot.
-    pub(super) fn value(
-        &self,
-        file: &std::path::Path,
-        request: Option<&TensionRequest>,
-    ) -> Option<(
-        &crate::model::Robot,
-        Vec<crate::diag::Diagnostic>,
-        serde_json::Value,
-    )> {
+    /// Every finding of the file: lint rules and the analysis.
+    pub(super) fn diags(&self) -> Vec<crate::diag::Diagnostic> {
+        self.session.lint_with(&self.loaded, Some(&self.report))
+    }
+
+    /// The robot and every finding; `None` when the file has no robot.
+    pub(super) fn findings(&self) -> Option<(&crate::model::Robot, Vec<crate::diag::Diagnostic>)> {
         let robot = self.loaded.robot.as_ref()?;
-        let diags = self.session.lint_with(&self.loaded, Some(&self.report));
-        let file = file.display().to_string();
-        let v = to_json(&Input {
-            file: &file,
-            robot,
-            report: &self.report,
-            diags: &diags,
-            sources: &self.session.sources,
-            request,
-        });
-        Some((robot, diags, v))
+        Some((robot, self.diags()))
     }
 }
 
@@ -167,20 +152,30 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         Err(code) => return Ok(code),
     };
     let req = request(a, &an)?;
-    let Some((robot, diags, v)) = an.value(&a.file, req.as_ref()) else {
+    let Some((robot, diags)) = an.findings() else {
         return Ok(EXIT_ERROR);
     };
+    let file = a.file.display().to_string();
+    let input = Input {
+        file: &file,
+        robot,
+        report: &an.report,
+        diags: &diags,
+        sources: &an.session.sources,
+        request: req.as_ref(),
+    };
+    // The graph section of a large mechanism (hundreds of thousands of
+    // pulley pairs) is written one edge at a time, never held as one value.
+    let doc = Document::of(&input);
     let text = match a.format {
         AnalyzeFormat::Json if out.is_none() => {
-            print_json(&v)?;
+            print_json(|w| doc.write_json(w))?;
             None
         }
         AnalyzeFormat::Json => {
-            // Streamed into the temporary file: large reports are never
-            // built as one string.
             let path = out.unwrap_or(std::path::Path::new("-"));
             let streamed = super::output::atomic_write_with(path, |w| {
-                serde_json::to_writer(&mut *w, &v)?;
+                doc.write_json(&mut *w).map_err(std::io::Error::other)?;
                 w.write_all(b"\n")
             });
             if let Err(e) = streamed {
@@ -189,10 +184,10 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
             }
             None
         }
-        AnalyzeFormat::Yaml => Some(crate::emit::yaml::to_yaml(&v)),
-        AnalyzeFormat::Text => Some(crate::emit::text::to_text(&v)),
+        AnalyzeFormat::Yaml => Some(crate::emit::yaml::document_to_yaml(&doc)),
+        AnalyzeFormat::Text => Some(crate::emit::text::to_text(&doc)),
         AnalyzeFormat::Html => Some(crate::emit::html::to_html(
-            &v,
+            &doc,
             &crate::emit::svg::Tree::of(robot),
         )),
     };
@@ -208,7 +203,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
     };
     // The process ends here: freeing a large report (millions of small
     // allocations) costs more than building it; leave it to the OS.
-    std::mem::forget(v);
+    std::mem::forget(diags);
     std::mem::forget(an);
     Ok(status)
 }

@@ -7,7 +7,7 @@ use super::output::{atomic_write, output_target};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::render::{HumanStyle, human};
-use crate::emit::analysis::{Input, to_json};
+use crate::emit::analysis::{Document, Input};
 use crate::emit::urdf::{self, Options, Ros, params::params};
 use crate::lint::codes;
 use crate::session::{Loaded, Session};
@@ -115,7 +115,7 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
     if a.to == Target::Json {
         let diags = session.lint_with(loaded, Some(&rep));
         let file = a.file.display().to_string();
-        let v = to_json(&Input {
+        let doc = Document::of(&Input {
             file: &file,
             robot,
             report: &rep,
@@ -123,9 +123,7 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
             sources: &session.sources,
             request: None,
         });
-        let mut t = serde_json::to_string_pretty(&v).unwrap_or_default();
-        t.push('\n');
-        return Ok((t, Vec::new()));
+        return Ok((doc.to_pretty_string(), Vec::new()));
     }
     if rep.incomplete() || rep.analysis.coupling.is_none() {
         let mut ds: Vec<Diagnostic> = rep.diags.iter().filter(|d| d.is_error()).cloned().collect();

@@ -1,10 +1,6 @@
 //! `capstan graph FILE [--format dot|svg] [-o OUT]`: the mechanism graph and
 //! the kinematic tree, as Graphviz DOT (two graphs in one file, the
 //! mechanism graph first) or as an SVG drawn by capstan itself.
-#![allow(
-    clippy::indexing_slicing,
-    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
-)]
 
 use super::analyze::load;
 use super::output::{Failure, report_target, write_report};
@@ -45,10 +41,11 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
         Ok(an) => an,
         Err(code) => return Ok(code),
     };
-    let Some((robot, diags, v)) = an.value(&a.file, None) else {
+    let Some((robot, diags)) = an.findings() else {
         return Ok(EXIT_FINDINGS);
     };
-    if v["graph"].is_null() {
+    // Only the graph section: the matrices and their inverse are not drawn.
+    let Some(graph) = crate::emit::analysis::GraphSection::of(robot, &an.report) else {
         let style = crate::diag::render::HumanStyle { color: false };
         for d in diags.iter().filter(|d| d.is_error()) {
             eprintln!(
@@ -57,7 +54,7 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
             );
         }
         return Ok(EXIT_FINDINGS);
-    }
+    };
     let name = robot
         .name
         .as_ref()
@@ -65,14 +62,14 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
     let tree = Tree::of(robot);
     let text = match a.format {
         GraphFormat::Dot => {
-            let mut t = crate::emit::dot::to_dot(name, &v["graph"]);
+            let mut t = crate::emit::dot::to_dot(name, graph);
             t.push_str(&crate::emit::dot::tree_to_dot(name, &tree));
             t
         }
         GraphFormat::Svg => svg::document(
             &format!("{name}: mechanism graph and kinematic tree"),
             &[
-                svg::mechanism_panel(name, &v["graph"]),
+                svg::mechanism_panel_of(name, graph),
                 svg::tree_panel(name, &tree),
             ],
         ),

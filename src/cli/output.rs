@@ -27,13 +27,16 @@ pub fn print(text: &str) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Streams a JSON value to stdout, compact, with a final newline, without
-/// building the text in memory first (analysis reports of large mechanisms
-/// are hundreds of megabytes).
-pub fn print_json(v: &serde_json::Value) -> Result<(), Failure> {
+/// Streams the JSON document `write` writes to stdout, with a final newline,
+/// without building the text in memory first (analysis reports of large
+/// mechanisms are hundreds of megabytes); a closed pipe is
+/// [`Failure::BrokenPipe`].
+pub fn print_json(
+    write: impl FnOnce(&mut dyn Write) -> serde_json::Result<()>,
+) -> Result<(), Failure> {
     let out = std::io::stdout().lock();
     let mut w = std::io::BufWriter::with_capacity(1 << 16, out);
-    serde_json::to_writer(&mut w, v).map_err(|e| {
+    write(&mut w).map_err(|e| {
         if e.io_error_kind() == Some(std::io::ErrorKind::BrokenPipe) {
             Failure::BrokenPipe
         } else {

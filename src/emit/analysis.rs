@@ -10,6 +10,7 @@ use crate::model::Robot;
 use crate::source::SourceMap;
 use crate::tendon::{Report, kin::robot_kin, problems::Names};
 use nalgebra::DMatrix;
+use serde::ser::{Serialize, SerializeMap, Serializer};
 use serde_json::{Value, json};
 
 /// Version of the JSON document.
@@ -70,15 +71,26 @@ fn kind_str(k: InputKind) -> &'static str {
 
 /// The JSON document.
 pub fn to_json(inp: &Input<'_>) -> Value {
+    document(inp, true)
+}
+
+/// The document; with `with_graph` false its `graph` entry is null, for
+/// [`write_json`] to fill in as it writes.
+fn document(inp: &Input<'_>, with_graph: bool) -> Value {
     let r = inp.report;
     let names = r.names(inp.robot);
+    let graph_value = if with_graph {
+        GraphSection::of(inp.robot, r).map(GraphSection::to_value)
+    } else {
+        None
+    };
     let mut out = json!({
         "version": ANALYSIS_VERSION,
         "file": inp.file,
         "robot": inp.robot.name.as_ref().map(|n| n.value.clone()),
         "complete": !r.incomplete() && r.analysis.coupling.is_some(),
         "diagnostics": diagnostics(inp),
-        "graph": r.analysis.graph.as_ref().map(|g| graph(&names, g)),
+        "graph": graph_value,
         "equivalent_chain": chain(inp),
     });
     let body = match &r.analysis.coupling {
@@ -275,78 +287,224 @@ fn vertex_name(n: &Names<'_>, v: &Vertex) -> String {
     }
 }
 
-fn graph(n: &Names<'_>, g: &MechanismGraph) -> Value {
-    let vname = |v: usize| {
-        g.vertices
+/// The graph section of the document, one vertex, edge or f-circuit at a
+/// time, so that [`write_json`] and `capstan graph` can stream it and
+/// [`to_json`] collect it from the same code: a chain of 1000 joints has
+/// 500,000 pulley pairs, and the whole section as one value takes gigabytes.
+#[derive(Clone, Copy)]
+pub struct GraphSection<'a> {
+    n: Names<'a>,
+    g: &'a MechanismGraph,
+}
+
+impl<'a> GraphSection<'a> {
+    /// The section of `report`'s analysis; `None` when the analysis stopped
+    /// before building the graph.
+    pub fn of(robot: &'a Robot, report: &'a Report) -> Option<Self> {
+        let g = report.analysis.graph.as_ref()?;
+        Some(GraphSection {
+            n: report.names(robot),
+            g,
+        })
+    }
+
+    /// F = n − 1 − p of the graph (the paper's count: vertices, pulley pairs).
+    pub fn paper_dof(self) -> i64 {
+        self.g.paper_dof()
+    }
+
+    /// Numbers of vertices and of edges (thin and pulley-pair).
+    pub fn counts(self) -> (usize, usize) {
+        (
+            self.g.vertices.len(),
+            self.g.thin_edges.len() + self.g.pair_edges.len(),
+        )
+    }
+
+    /// The whole section as one value (the document's `graph` entry).
+    pub fn to_value(self) -> Value {
+        json!({
+            "vertices": self.vertices().collect::<Vec<_>>(),
+            "edges": self.edges().collect::<Vec<_>>(),
+            "f_circuits": self.circuits().collect::<Vec<_>>(),
+            "paper_F": self.g.paper_dof(),
+        })
+    }
+
+    fn vname(self, v: usize) -> String {
+        self.g
+            .vertices
             .get(v)
-            .map_or(String::new(), |x| vertex_name(n, x))
-    };
-    let jname = |j: usize| {
-        n.built
+            .map_or(String::new(), |x| vertex_name(&self.n, x))
+    }
+
+    fn jname(self, j: usize) -> String {
+        self.n
+            .built
             .mech
             .joints
             .get(j)
             .map_or(String::new(), |x| x.name.clone())
-    };
-    let pname = |p: usize| {
-        n.built
+    }
+
+    fn pname(self, p: usize) -> String {
+        self.n
+            .built
             .mech
             .pulleys
             .get(p)
             .map_or(String::new(), |x| x.name.clone())
-    };
-    let vertices: Vec<Value> = g
-        .vertices
-        .iter()
-        .map(|v| {
+    }
+
+    /// Each vertex as `{name, kind}`.
+    pub fn vertices(self) -> impl Iterator<Item = Value> + 'a {
+        self.g.vertices.iter().map(move |v| {
             let kind = if matches!(v, Vertex::Link(_)) {
                 "link"
             } else {
                 "idler"
             };
-            json!({"name": vertex_name(n, v), "kind": kind})
+            json!({"name": vertex_name(&self.n, v), "kind": kind})
         })
-        .collect();
-    let mut edges: Vec<Value> = g
-        .thin_edges
-        .iter()
-        .map(|e| json!({"kind": "thin", "from": vname(e.parent), "to": vname(e.child), "axis": jname(e.joint)}))
-        .collect();
-    edges.extend(g.pair_edges.iter().map(|e| {
-        let kind = if e.routing == Routing::Parallel {
-            "double"
-        } else {
-            "heavy"
-        };
-        let tendons: Vec<String> = e.tendons.iter().map(|&t| element_name(n, t)).collect();
-        json!({
-            "kind": kind,
-            "from": vname(e.vertices[0]),
-            "to": vname(e.vertices[1]),
-            "pulleys": [pname(e.pulleys[0]), pname(e.pulleys[1])],
-            "axes": [jname(e.axes[0]), jname(e.axes[1])],
-            "carrier": n.built.mech.links.get(e.carrier).cloned().unwrap_or_default(),
-            "tendons": tendons,
-        })
-    }));
-    let circuits: Vec<Value> = g
-        .circuits
-        .iter()
-        .map(|f| {
-            let pair = g.pair_edges.get(f.pair);
+    }
+
+    /// Each edge: the thin ones (turning pairs), then the pulley pairs.
+    pub fn edges(self) -> impl Iterator<Item = Value> + 'a {
+        let thin = self.g.thin_edges.iter().map(move |e| {
+            json!({"kind": "thin", "from": self.vname(e.parent), "to": self.vname(e.child), "axis": self.jname(e.joint)})
+        });
+        let pairs = self.g.pair_edges.iter().map(move |e| {
+            let kind = if e.routing == Routing::Parallel {
+                "double"
+            } else {
+                "heavy"
+            };
+            let tendons: Vec<String> = e
+                .tendons
+                .iter()
+                .map(|&t| element_name(&self.n, t))
+                .collect();
             json!({
-                "pulleys": pair.map(|p| vec![pname(p.pulleys[0]), pname(p.pulleys[1])]),
-                "vertices": f.path.iter().map(|&v| vname(v)).collect::<Vec<_>>(),
-                "transfer_vertex": f.transfer.map(vname),
+                "kind": kind,
+                "from": self.vname(e.vertices[0]),
+                "to": self.vname(e.vertices[1]),
+                "pulleys": [self.pname(e.pulleys[0]), self.pname(e.pulleys[1])],
+                "axes": [self.jname(e.axes[0]), self.jname(e.axes[1])],
+                "carrier": self.n.built.mech.links.get(e.carrier).cloned().unwrap_or_default(),
+                "tendons": tendons,
+            })
+        });
+        thin.chain(pairs)
+    }
+
+    /// Each f-circuit with its pulley pair and transfer vertex.
+    pub fn circuits(self) -> impl Iterator<Item = Value> + 'a {
+        self.g.circuits.iter().map(move |f| {
+            let pair = self.g.pair_edges.get(f.pair);
+            json!({
+                "pulleys": pair.map(|p| vec![self.pname(p.pulleys[0]), self.pname(p.pulleys[1])]),
+                "vertices": f.path.iter().map(|&v| self.vname(v)).collect::<Vec<_>>(),
+                "transfer_vertex": f.transfer.map(|v| self.vname(v)),
             })
         })
-        .collect();
-    json!({
-        "vertices": vertices,
-        "edges": edges,
-        "f_circuits": circuits,
-        "paper_F": g.paper_dof(),
-    })
+    }
+}
+
+/// A sequence serialized from a fresh iterator, never collected.
+struct Seq<F>(F);
+
+impl<F, I> Serialize for Seq<F>
+where
+    F: Fn() -> I,
+    I: Iterator<Item = Value>,
+{
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq((self.0)())
+    }
+}
+
+impl Serialize for GraphSection<'_> {
+    /// The keys in the order a `serde_json::Map` holds them (sorted), so the
+    /// bytes equal those of the collected value.
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let p = *self;
+        let mut m = s.serialize_map(Some(4))?;
+        m.serialize_entry("edges", &Seq(move || p.edges()))?;
+        m.serialize_entry("f_circuits", &Seq(move || p.circuits()))?;
+        m.serialize_entry("paper_F", &p.g.paper_dof())?;
+        m.serialize_entry("vertices", &Seq(move || p.vertices()))?;
+        m.end()
+    }
+}
+
+/// The document with its `graph` entry taken from `graph` instead.
+struct Streamed<'a> {
+    doc: &'a serde_json::Map<String, Value>,
+    graph: Option<GraphSection<'a>>,
+}
+
+impl Serialize for Streamed<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(self.doc.len()))?;
+        for (k, v) in self.doc {
+            match self.graph {
+                Some(g) if k == "graph" => m.serialize_entry(k, &g)?,
+                _ => m.serialize_entry(k, v)?,
+            }
+        }
+        m.end()
+    }
+}
+
+/// The document with its graph section kept apart, to be written one edge
+/// at a time: what `capstan analyze` writes every format from, so that a
+/// mechanism with 500,000 pulley pairs never holds its graph as one value.
+pub struct Document<'a> {
+    /// The document of [`to_json`] with `graph` null.
+    pub value: Value,
+    /// The graph section; `None` when the analysis stopped before the graph.
+    pub graph: Option<GraphSection<'a>>,
+}
+
+impl<'a> Document<'a> {
+    /// The document of `inp`.
+    pub fn of(inp: &Input<'a>) -> Self {
+        Document {
+            value: document(inp, false),
+            graph: GraphSection::of(inp.robot, inp.report),
+        }
+    }
+
+    /// Writes the document, compact and byte for byte what serializing
+    /// [`to_json`]'s value writes, with the graph section streamed.
+    pub fn write_json<W: std::io::Write>(&self, w: W) -> serde_json::Result<()> {
+        match &self.value {
+            Value::Object(map) => serde_json::to_writer(
+                w,
+                &Streamed {
+                    doc: map,
+                    graph: self.graph,
+                },
+            ),
+            other => serde_json::to_writer(w, other),
+        }
+    }
+
+    /// The document pretty-printed (two-space indent, as
+    /// `serde_json::to_string_pretty` writes [`to_json`]'s value), with a
+    /// final newline.
+    pub fn to_pretty_string(&self) -> String {
+        let streamed = Streamed {
+            doc: match &self.value {
+                Value::Object(map) => map,
+                _ => return format!("{:#}\n", self.value),
+            },
+            graph: self.graph,
+        };
+        let mut out = serde_json::to_string_pretty(&streamed).unwrap_or_default();
+        out.push('\n');
+        out
+    }
 }
 
 /// The modified-DH tables of the equivalent chain (pulley links removed).

@@ -3,7 +3,9 @@
 //! double lines (`color="black:invis:black"`), cross-type pairs heavy lines
 //! (`penwidth=3`); transfer vertices are drawn double-circled; idlers are boxes.
 
+use super::analysis::GraphSection;
 use serde_json::Value;
+use std::collections::HashSet;
 
 fn quote(s: &str) -> String {
     let mut out = String::from("\"");
@@ -23,22 +25,24 @@ fn s<'a>(v: &'a Value, k: &str) -> &'a str {
     v[k].as_str().unwrap_or("")
 }
 
-/// DOT text of the `graph` member of an analysis value.
-pub fn to_dot(name: &str, g: &Value) -> String {
+/// DOT text of the mechanism graph, written from the graph section one
+/// vertex and edge at a time.
+pub fn to_dot(name: &str, g: GraphSection<'_>) -> String {
     let mut out = format!("graph {} {{\n  node [shape=circle];\n", quote(name));
-    let transfer: Vec<&str> = g["f_circuits"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .filter_map(|f| f["transfer_vertex"].as_str())
+    // A set: a chain of n joints has about n²/2 f-circuits and as many
+    // idler vertices.
+    let transfer: HashSet<String> = g
+        .circuits()
+        .filter_map(|f| f.get("transfer_vertex")?.as_str().map(str::to_owned))
         .collect();
-    for v in g["vertices"].as_array().into_iter().flatten() {
+    for v in g.vertices() {
+        let v = &v;
         let n = s(v, "name");
         let mut attrs = Vec::new();
         if s(v, "kind") == "idler" {
             attrs.push("shape=box".to_string());
         }
-        if transfer.contains(&n) {
+        if transfer.contains(n) {
             attrs.push("peripheries=2".to_string());
             attrs.push("xlabel=\"transfer\"".to_string());
         }
@@ -49,7 +53,8 @@ pub fn to_dot(name: &str, g: &Value) -> String {
         };
         out.push_str(&format!("  {}{a};\n", quote(n)));
     }
-    for e in g["edges"].as_array().into_iter().flatten() {
+    for e in g.edges() {
+        let e = &e;
         let (from, to) = (quote(s(e, "from")), quote(s(e, "to")));
         let attrs = match s(e, "kind") {
             "thin" => format!("label={}", quote(s(e, "axis"))),

@@ -11,6 +11,7 @@
     reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
 )]
 
+use super::analysis::{Document, GraphSection};
 use super::svg::{self, Tree, esc};
 use super::text::transpose;
 use serde_json::Value;
@@ -208,23 +209,22 @@ fn verdicts(v: &Value, out: &mut String) {
     }
 }
 
-fn pictures(v: &Value, tree: &Tree, out: &mut String) {
-    let robot = v["robot"].as_str().unwrap_or("robot");
+fn pictures(doc: &Document<'_>, tree: &Tree, out: &mut String) {
+    let robot = doc.value["robot"].as_str().unwrap_or("robot");
     out.push_str("<section id=\"pictures\">\n<h2>Mechanism graph and kinematic tree</h2>\n<div class=\"pictures\">\n<figure>\n");
-    if v["graph"].is_object() {
-        out.push_str(&svg::mechanism_panel(robot, &v["graph"]).to_svg_element());
-    } else {
-        out.push_str("<p class=\"note\">No mechanism graph: the tendon extension could not be built (see the diagnostics).</p>\n");
+    match doc.graph {
+        Some(g) => out.push_str(&svg::mechanism_panel_of(robot, g).to_svg_element()),
+        None => out.push_str("<p class=\"note\">No mechanism graph: the tendon extension could not be built (see the diagnostics).</p>\n"),
     }
     out.push_str("</figure>\n<figure>\n");
     out.push_str(&svg::tree_panel(robot, tree).to_svg_element());
     out.push_str("</figure>\n</div>\n");
-    let circuits: Vec<&Value> = v["graph"]["f_circuits"]
-        .as_array()
+    let mut circuits = doc
+        .graph
         .into_iter()
-        .flatten()
-        .collect();
-    if !circuits.is_empty() {
+        .flat_map(GraphSection::circuits)
+        .peekable();
+    if circuits.peek().is_some() {
         out.push_str("<h3>f-circuits</h3>\n<table id=\"f-circuits\"><tr><th class=\"l\">pulley pair</th><th class=\"l\">tree path</th><th class=\"l\">transfer vertex</th></tr>\n");
         for c in circuits {
             let _ = writeln!(
@@ -465,9 +465,9 @@ fn diagnostics(d: &Value, out: &mut String) {
     out.push_str("</table>\n</section>\n");
 }
 
-/// The HTML page for an analysis value made by [`super::analysis::to_json`]
-/// and the robot's kinematic tree.
-pub fn to_html(v: &Value, tree: &Tree) -> String {
+/// The HTML page for an analysis document and the robot's kinematic tree.
+pub fn to_html(doc: &Document<'_>, tree: &Tree) -> String {
+    let v = &doc.value;
     let robot = v["robot"].as_str().unwrap_or("(unnamed robot)");
     let mut out = String::with_capacity(64 * 1024);
     let _ = write!(
@@ -479,7 +479,7 @@ pub fn to_html(v: &Value, tree: &Tree) -> String {
         esc(v["file"].as_str().unwrap_or(""))
     );
     verdicts(v, &mut out);
-    pictures(v, tree, &mut out);
+    pictures(doc, tree, &mut out);
     chain(&v["equivalent_chain"], &mut out);
     matrices(v, &mut out);
     diagnostics(&v["diagnostics"], &mut out);

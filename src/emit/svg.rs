@@ -474,20 +474,35 @@ fn too_large(id: &'static str, title: String, what: &str) -> Panel {
     }
 }
 
-/// The mechanism graph (the `graph` member of an analysis value).
-pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
-    let vertices: Vec<&Value> = g["vertices"].as_array().into_iter().flatten().collect();
-    let n_edges = g["edges"].as_array().map_or(0, Vec::len);
-    if vertices.len() > MAX_DRAWN_VERTICES || n_edges > MAX_DRAWN_EDGES {
-        return too_large(
+/// The note drawn instead of a mechanism graph too large to lay out, or
+/// `None` when it can be drawn.
+fn oversized(robot: &str, vertices: usize, edges: usize) -> Option<Panel> {
+    (vertices > MAX_DRAWN_VERTICES || edges > MAX_DRAWN_EDGES).then(|| {
+        too_large(
             "mechanism-graph",
             format!("Mechanism graph — {}", short(robot)),
             &format!(
                 "{}, {}",
-                plural(vertices.len(), "vertex", "vertices"),
-                plural(n_edges, "edge", "edges")
+                plural(vertices, "vertex", "vertices"),
+                plural(edges, "edge", "edges")
             ),
-        );
+        )
+    })
+}
+
+/// [`mechanism_panel`] of a graph section, which is built as a value only
+/// when it is small enough to draw.
+pub fn mechanism_panel_of(robot: &str, g: super::analysis::GraphSection<'_>) -> Panel {
+    let (vertices, edges) = g.counts();
+    oversized(robot, vertices, edges).unwrap_or_else(|| mechanism_panel(robot, &g.to_value()))
+}
+
+/// The mechanism graph (the `graph` member of an analysis value).
+pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
+    let vertices: Vec<&Value> = g["vertices"].as_array().into_iter().flatten().collect();
+    let n_edges = g["edges"].as_array().map_or(0, Vec::len);
+    if let Some(p) = oversized(robot, vertices.len(), n_edges) {
+        return p;
     }
     let mut index: BTreeMap<&str, usize> = BTreeMap::new();
     for (i, v) in vertices.iter().enumerate() {

@@ -5,10 +5,12 @@
     reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
 )]
 
+use super::analysis::{Document, GraphSection};
 use serde_json::Value;
 
-/// Text report of an analysis value made by [`super::analysis::to_json`].
-pub fn to_text(v: &Value) -> String {
+/// Text report of an analysis document.
+pub fn to_text(doc: &Document<'_>) -> String {
+    let v = &doc.value;
     let mut out = String::new();
     let robot = v["robot"].as_str().unwrap_or("?");
     out.push_str(&format!(
@@ -21,7 +23,9 @@ pub fn to_text(v: &Value) -> String {
         matrices(v, &mut out);
         verdicts(v, &mut out);
     }
-    graph(&v["graph"], &mut out);
+    if let Some(g) = doc.graph {
+        graph(g, &mut out);
+    }
     chain(&v["equivalent_chain"], &mut out);
     diagnostics(&v["diagnostics"], &mut out);
     out
@@ -263,14 +267,13 @@ fn verdicts(v: &Value, out: &mut String) {
     }
 }
 
-fn graph(g: &Value, out: &mut String) {
-    let Some(g) = g.as_object() else { return };
+fn graph(g: GraphSection<'_>, out: &mut String) {
     out.push_str("\ngraph\n  vertices:");
-    for v in g["vertices"].as_array().into_iter().flatten() {
+    for v in g.vertices() {
         out.push_str(&format!(" {}", v["name"].as_str().unwrap_or("")));
     }
     out.push('\n');
-    for e in g["edges"].as_array().into_iter().flatten() {
+    for e in g.edges() {
         let (from, to) = (
             e["from"].as_str().unwrap_or(""),
             e["to"].as_str().unwrap_or(""),
@@ -289,7 +292,7 @@ fn graph(g: &Value, out: &mut String) {
             None => {}
         }
     }
-    for f in g["f_circuits"].as_array().into_iter().flatten() {
+    for f in g.circuits() {
         out.push_str(&format!(
             "  f-circuit ({}) transfer vertex {}\n",
             strs(&f["vertices"]).join(", "),

@@ -2,6 +2,7 @@
 //! scalars). Strings are double-quoted JSON strings, which YAML reads as is;
 //! floats always carry a `.` and a signed exponent so YAML 1.1 readers see floats.
 
+use super::analysis::Document;
 use serde_json::Value;
 
 /// YAML text of `v`, ending in a newline.
@@ -80,28 +81,83 @@ fn block(v: &Value, indent: usize, out: &mut String) {
     match v {
         Value::Object(o) => {
             for (k, val) in o {
-                if is_flow(val) {
-                    out.push_str(&format!("{pad}{}: {}\n", key(k), flow(val)));
-                } else {
-                    out.push_str(&format!("{pad}{}:\n", key(k)));
-                    block(val, indent + 2, out);
-                }
+                map_entry(k, val, indent, out);
             }
         }
         Value::Array(a) => {
             for item in a {
-                if is_flow(item) {
-                    out.push_str(&format!("{pad}- {}\n", flow(item)));
-                    continue;
-                }
-                let mut inner = String::new();
-                block(item, indent + 2, &mut inner);
-                let rest = inner.get(indent + 2..).unwrap_or("");
-                out.push_str(&format!("{pad}- {rest}"));
+                seq_item(item, indent, out);
             }
         }
         _ => out.push_str(&format!("{pad}{}\n", flow(v))),
     }
+}
+
+/// One `key: value` of a block map at `indent`.
+fn map_entry(k: &str, val: &Value, indent: usize, out: &mut String) {
+    let pad = " ".repeat(indent);
+    if is_flow(val) {
+        out.push_str(&format!("{pad}{}: {}\n", key(k), flow(val)));
+    } else {
+        out.push_str(&format!("{pad}{}:\n", key(k)));
+        block(val, indent + 2, out);
+    }
+}
+
+/// One `- item` of a block sequence at `indent`.
+fn seq_item(item: &Value, indent: usize, out: &mut String) {
+    let pad = " ".repeat(indent);
+    if is_flow(item) {
+        out.push_str(&format!("{pad}- {}\n", flow(item)));
+        return;
+    }
+    let mut inner = String::new();
+    block(item, indent + 2, &mut inner);
+    let rest = inner.get(indent + 2..).unwrap_or("");
+    out.push_str(&format!("{pad}- {rest}"));
+}
+
+/// `key:` and the sequence of `items` at `indent`, as [`block`] writes an
+/// array of them, without collecting it.
+fn seq_entry(k: &str, items: impl Iterator<Item = Value>, indent: usize, out: &mut String) {
+    let pad = " ".repeat(indent);
+    let mut items = items.peekable();
+    let Some(first) = items.peek() else {
+        out.push_str(&format!("{pad}{}: []\n", key(k)));
+        return;
+    };
+    if is_scalar(first) {
+        // Scalars would make the whole array one flow line.
+        map_entry(k, &Value::Array(items.collect()), indent, out);
+        return;
+    }
+    out.push_str(&format!("{pad}{}:\n", key(k)));
+    for item in items {
+        seq_item(&item, indent + 2, out);
+    }
+}
+
+/// YAML text of an analysis document, byte for byte what [`to_yaml`] writes
+/// for [`to_json`](super::analysis::to_json)'s value, with the graph section
+/// written one vertex, edge and f-circuit at a time.
+pub fn document_to_yaml(doc: &Document<'_>) -> String {
+    let (Value::Object(o), Some(g)) = (&doc.value, doc.graph) else {
+        return to_yaml(&doc.value);
+    };
+    let mut out = String::new();
+    for (k, val) in o {
+        if k != "graph" {
+            map_entry(k, val, 0, &mut out);
+            continue;
+        }
+        // The section's keys in a map's (sorted) order.
+        out.push_str("graph:\n");
+        seq_entry("edges", g.edges(), 2, &mut out);
+        seq_entry("f_circuits", g.circuits(), 2, &mut out);
+        map_entry("paper_F", &Value::from(g.paper_dof()), 2, &mut out);
+        seq_entry("vertices", g.vertices(), 2, &mut out);
+    }
+    out
 }
 
 #[cfg(test)]

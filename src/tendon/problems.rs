@@ -9,6 +9,7 @@ use crate::model::{ExtElement, Extension, Robot, Tendon};
 use crate::source::Span;
 
 /// Names and spans of the mechanism's items.
+#[derive(Clone, Copy)]
 pub struct Names<'a> {
     pub robot: &'a Robot,
     pub ext: &'a Extension,
