@@ -1,25 +1,11 @@
 //! The paper's examples (Tsai & Lee 1988) as Mechanism values, entry by entry.
 
+mod common;
+
+use common::paper::{EQ32_B, assert_matrix, close};
+
 use capstan::coupling::{InputKind, analyze};
 use capstan::graph::{Mechanism, Problem, Routing, TendonKind, Vertex};
-
-fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-12 * (1.0 + a.abs().max(b.abs()))
-}
-
-fn assert_matrix(m: &nalgebra::DMatrix<f64>, expected: &[&[f64]]) {
-    assert_eq!(m.nrows(), expected.len(), "rows of {m}");
-    for (i, row) in expected.iter().enumerate() {
-        assert_eq!(m.ncols(), row.len());
-        for (j, &v) in row.iter().enumerate() {
-            assert!(
-                close(m[(i, j)], v),
-                "entry ({i},{j}) = {} expected {v} in {m}",
-                m[(i, j)]
-            );
-        }
-    }
-}
 
 /// A serial chain base-link1-...-link{n}; returns (mechanism, joints).
 fn serial(n: usize) -> (Mechanism, Vec<usize>) {
@@ -315,17 +301,7 @@ fn example3_equal_radii_eq_32() {
     r[6] = r6;
     let c = analyze(&example3(&r)).coupling.unwrap();
     let f = c.factor_rot.unwrap();
-    assert_matrix(
-        &f.b,
-        &[
-            &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            &[1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            &[1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
-            &[1.0, 1.0, 1.0, 1.0, 0.0, 0.0],
-            &[1.0, 1.0, 1.0, -1.0, -1.0, 0.0],
-            &[1.0, 1.0, -1.0, -1.0, -1.0, 1.0],
-        ],
-    );
+    assert_matrix(&f.b, EQ32_B);
     let expect = [1.0, r2 / r7, r3 / r7, r4 / r7, r5 / r7, r6 / r7];
     for (a, b) in f.r.iter().zip(expect) {
         assert!(close(*a, b), "{a} vs {b}");

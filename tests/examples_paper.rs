@@ -3,6 +3,10 @@
 //! entry and the f-circuits of Fig. 4(b) and 5(b). Variants with distinct radii
 //! are made by rewriting `radius` attributes in the file text.
 
+mod common;
+
+use common::paper::{EQ32_B, assert_matrix, close};
+
 use capstan::coupling::linalg::Inverse;
 use capstan::coupling::{Coupling, InputKind};
 use capstan::graph::{MechanismGraph, Routing, Vertex};
@@ -41,24 +45,6 @@ fn with_radii(text: &str, radii: &[(&str, f64)]) -> String {
         out.replace_range(rel..end, &r.to_string());
     }
     out
-}
-
-fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-12 * (1.0 + a.abs().max(b.abs()))
-}
-
-fn assert_matrix(m: &nalgebra::DMatrix<f64>, expected: &[&[f64]]) {
-    assert_eq!(m.nrows(), expected.len(), "rows of {m}");
-    for (i, row) in expected.iter().enumerate() {
-        assert_eq!(m.ncols(), row.len(), "columns of {m}");
-        for (j, &v) in row.iter().enumerate() {
-            assert!(
-                close(m[(i, j)], v),
-                "entry ({i},{j}) = {} expected {v} in {m}",
-                m[(i, j)]
-            );
-        }
-    }
 }
 
 fn coupling(r: &Report) -> &Coupling {
@@ -310,17 +296,7 @@ fn example3_eq_31_32_and_counts() {
     let c = coupling(&r);
     let (r7, r2, r3, r4, r5, r6) = (0.0131, 0.0113, 0.0097, 0.0083, 0.0071, 0.0059);
     let f = c.factor_rot.as_ref().expect("Eq. 32 factors");
-    assert_matrix(
-        &f.b,
-        &[
-            &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            &[1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            &[1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
-            &[1.0, 1.0, 1.0, 1.0, 0.0, 0.0],
-            &[1.0, 1.0, 1.0, -1.0, -1.0, 0.0],
-            &[1.0, 1.0, -1.0, -1.0, -1.0, 1.0],
-        ],
-    );
+    assert_matrix(&f.b, EQ32_B);
     for (a, b) in
         f.r.iter()
             .zip([1.0, r2 / r7, r3 / r7, r4 / r7, r5 / r7, r6 / r7])

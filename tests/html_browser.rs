@@ -13,6 +13,8 @@
 
 mod common;
 
+use common::{capstan, example};
+
 use common::peers::{
     chromium, describe, python_with_pillow, repo_dir, require_peer, scratch_dir, tool,
 };
@@ -38,17 +40,6 @@ fn peers() -> Option<Peers> {
     let chromium = require_peer("chromium", chromium())?;
     let python = require_peer("python with Pillow", python_with_pillow())?;
     Some(Peers { chromium, python })
-}
-
-fn capstan(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_capstan"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn example(name: &str) -> String {
-    repo_dir().join("examples").join(name).display().to_string()
 }
 
 /// `file://` URL of an absolute path (bytes outside [A-Za-z0-9/._~-] escaped).

@@ -7,22 +7,12 @@
 
 mod common;
 
+use common::{capstan, example};
+
 use capstan::xml::{Document, NodeId, ParseOptions, parse};
 use common::peers::{describe, repo_dir, scratch_dir};
 use serde_json::Value;
-use std::process::{Command, Output};
 use std::sync::Arc;
-
-fn capstan(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_capstan"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn example(name: &str) -> String {
-    repo_dir().join("examples").join(name).display().to_string()
-}
 
 const EXAMPLES: [&str; 4] = [
     "tsai-lee-finger.urdf",

@@ -4,19 +4,10 @@
 
 mod common;
 
+use common::{capstan, example};
+
 use common::peers::{describe, python, repo_dir, require_peer, scratch_dir};
-use std::process::{Command, Output};
-
-fn capstan(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_capstan"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn example(name: &str) -> String {
-    repo_dir().join("examples").join(name).display().to_string()
-}
+use std::process::Command;
 
 #[test]
 fn graph_uses_the_papers_edge_styles() {

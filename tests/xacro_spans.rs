@@ -1,13 +1,16 @@
 //! Spans, call chains, warnings and limits of the xacro expander, and the
 //! CLI around it (`capstan expand`, xacro input to `capstan lint`).
 
+mod common;
+
+use common::capstan;
+
 use capstan::session::Session;
 use capstan::source::{PackageResolver, SourceMap};
 use capstan::xacro::expand::{ExpandOptions, Expansion, expand_file};
 use capstan::xml::NodeKind;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn scratch(name: &str) -> PathBuf {
     let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
@@ -211,13 +214,6 @@ fn session_lints_xacro_and_points_into_the_macro() {
     );
     let f = s.sources.get(d.span.unwrap().file).unwrap();
     assert!(f.name.ends_with("r.urdf.xacro"));
-}
-
-fn capstan(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_capstan"))
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 #[test]

@@ -21,23 +21,16 @@ For each file:
 Prints one JSON object {"mujoco": version, "files": [...]} on stdout.
 """
 
-import json
 import sys
 
 import mujoco
 import numpy as np
 
+from mujoco_job import compile_model, hold, main, set_q
+
 
 def moving_mass(m):
     return float(sum(m.body_mass[i] for i in range(m.nbody) if m.body_weldid[i] != 0))
-
-
-def set_q(m, d, q):
-    for name, value in q.items():
-        jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
-        if jid < 0 or int(m.jnt_type[jid]) not in (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE)):
-            continue
-        d.qpos[m.jnt_qposadr[jid]] = value
 
 
 def body_poses(m, d):
@@ -129,10 +122,7 @@ def check_mimic(m):
     eqs = [i for i in range(m.neq) if int(m.eq_type[i]) == int(mujoco.mjtEq.mjEQ_JOINT)]
     if not eqs:
         return None
-    m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
-    m.opt.integrator = int(mujoco.mjtIntegrator.mjINT_IMPLICITFAST)
-    d = mujoco.MjData(m)
-    steps = int(round(1.0 / m.opt.timestep))
+    d, steps = hold(m)
     worst, counted = 0.0, 0
     for s in range(steps):
         for i in eqs:
@@ -155,13 +145,10 @@ def check_mimic(m):
 
 
 def check(f):
-    out = {"name": f["name"], "ok": False, "error": None}
-    try:
-        m = mujoco.MjModel.from_xml_path(f["mjcf"])
-    except Exception as e:
-        out["error"] = " ".join(str(e).split())
+    m, out = compile_model(f)
+    if m is None:
         return out
-    out.update(ok=True, nbody=int(m.nbody), njnt=int(m.njnt), neq=int(m.neq), nu=int(m.nu),
+    out.update(nbody=int(m.nbody), njnt=int(m.njnt), neq=int(m.neq), nu=int(m.nu),
                ntendon=int(m.ntendon), mass=float(m.body_mass.sum()))
     out["fk"] = check_fk(m, f["configs"])
     out["importer"] = check_importer(m, f["urdf"], f["configs"])
@@ -169,17 +156,5 @@ def check(f):
     return out
 
 
-def main():
-    if len(sys.argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    with open(sys.argv[1], encoding="utf-8") as fh:
-        job = json.load(fh)
-    res = {"mujoco": mujoco.__version__, "files": [check(f) for f in job["files"]]}
-    json.dump(res, sys.stdout, sort_keys=True)
-    sys.stdout.write("\n")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(__doc__, check))

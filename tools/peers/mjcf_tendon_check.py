@@ -26,11 +26,12 @@ fails), at qpos0 and at the configuration ``q`` (named hinges/slides):
 Prints one JSON object {"mujoco": version, "files": [...]} on stdout.
 """
 
-import json
 import sys
 
 import mujoco
 import numpy as np
+
+from mujoco_job import compile_model, hold, main, set_q
 
 
 def name(m, kind, i):
@@ -40,13 +41,6 @@ def name(m, kind, i):
 def dof_names(m):
     """Joint name of every dof (hinges and slides only have one)."""
     return [name(m, mujoco.mjtObj.mjOBJ_JOINT, int(m.dof_jntid[i])) for i in range(m.nv)]
-
-
-def set_q(m, d, q):
-    for jn, value in q.items():
-        jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, jn)
-        if jid >= 0:
-            d.qpos[m.jnt_qposadr[jid]] = value
 
 
 def sparse_rows(nrow, rownnz, rowadr, colind, values, dofs):
@@ -96,10 +90,7 @@ def equality(m):
     held = [int(m.eq_obj1id[i]) for i in range(m.neq) if int(m.eq_type[i]) == int(mujoco.mjtEq.mjEQ_TENDON)]
     if not held:
         return None
-    m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
-    m.opt.integrator = int(mujoco.mjtIntegrator.mjINT_IMPLICITFAST)
-    d = mujoco.MjData(m)
-    steps = int(round(1.0 / m.opt.timestep))
+    d, steps = hold(m)
     worst, moved = 0.0, 0.0
     for s in range(steps):
         d.qfrc_applied[:] = 0.05
@@ -132,16 +123,13 @@ def pulleys(m, d, want):
 
 
 def check(f):
-    out = {"name": f["name"], "ok": False, "error": None}
-    try:
-        m = mujoco.MjModel.from_xml_path(f["mjcf"])
-    except Exception as e:
-        out["error"] = " ".join(str(e).split())
+    m, out = compile_model(f)
+    if m is None:
         return out
     d = mujoco.MjData(m)
     dofs = dof_names(m)
     mujoco.mj_fwdPosition(m, d)
-    out.update(ok=True, ntendon=int(m.ntendon), nu=int(m.nu), neq=int(m.neq))
+    out.update(ntendon=int(m.ntendon), nu=int(m.nu), neq=int(m.neq))
     out["tendons0"] = ten_j(m, d, dofs)
     set_q(m, d, f.get("q", {}))
     mujoco.mj_fwdPosition(m, d)
@@ -154,17 +142,5 @@ def check(f):
     return out
 
 
-def main():
-    if len(sys.argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    with open(sys.argv[1], encoding="utf-8") as fh:
-        job = json.load(fh)
-    res = {"mujoco": mujoco.__version__, "files": [check(f) for f in job["files"]]}
-    json.dump(res, sys.stdout, sort_keys=True)
-    sys.stdout.write("\n")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(__doc__, check))
