@@ -1,21 +1,8 @@
 //! The plain input description: links are indices, joints connect them.
 
-/// The kind of a joint, as in URDF `<joint type=…>`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum JointKind {
-    /// Rotation about the axis by `q` radians, limited (limits are not used here).
-    Revolute,
-    /// Rotation about the axis by `q` radians, unlimited.
-    Continuous,
-    /// Translation along the axis by `q` metres.
-    Prismatic,
-    /// No motion; the axis is ignored.
-    Fixed,
-    /// Free motion, 7 values `x y z qw qx qy qz`; the axis is ignored.
-    Floating,
-    /// Motion in the plane normal to the axis, 3 values `tx ty rz`.
-    Planar,
-}
+/// The kind of a joint: the URDF model's type, with what the kinematics
+/// needs of it (configuration and velocity sizes) implemented here.
+pub use crate::model::JointKind;
 
 impl JointKind {
     /// Number of configuration values: 1, 1, 1, 0, 7, 3.
@@ -46,11 +33,6 @@ impl JointKind {
     /// axis (revolute, continuous, prismatic).
     pub fn is_single_dof(self) -> bool {
         self.nq() == 1
-    }
-
-    /// Whether the single degree of freedom is a rotation.
-    pub fn is_rotational(self) -> bool {
-        matches!(self, JointKind::Revolute | JointKind::Continuous)
     }
 }
 

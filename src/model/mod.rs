@@ -81,14 +81,20 @@ impl Robot {
     }
 }
 
-/// The six URDF joint types.
+/// The six URDF joint types (`<joint type=…>`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum JointKind {
+    /// Rotation about the axis by `q` radians, limited.
     Revolute,
+    /// Rotation about the axis by `q` radians, unlimited.
     Continuous,
+    /// Translation along the axis by `q` metres.
     Prismatic,
+    /// No motion; the axis is ignored.
     Fixed,
+    /// Free motion, 7 values `x y z qw qx qy qz`; the axis is ignored.
     Floating,
+    /// Motion in the plane normal to the axis, 3 values `tx ty rz`.
     Planar,
 }
 
@@ -121,6 +127,7 @@ impl JointKind {
             JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic
         )
     }
+    /// Whether the single degree of freedom is a rotation.
     pub fn is_rotational(self) -> bool {
         matches!(self, JointKind::Revolute | JointKind::Continuous)
     }

@@ -1,9 +1,7 @@
 //! The robot as a [`KinTree`]: world joint axes at the zero configuration
 //! (for `link` pulleys) and the DH table of the equivalent open-loop chain.
 
-use crate::kinematics::{
-    DhChain, JointKind as KinKind, KinError, KinJoint, KinModel, KinTree, Line,
-};
+use crate::kinematics::{DhChain, KinError, KinJoint, KinModel, KinTree, Line};
 use crate::model::{Joint, JointKind, Robot};
 
 /// A kinematic tree built from some of the robot's links and joints.
@@ -15,19 +13,8 @@ pub struct RobotKin {
     pub tree_joint: Vec<Option<usize>>,
 }
 
-fn kin_kind(k: JointKind) -> KinKind {
-    match k {
-        JointKind::Revolute => KinKind::Revolute,
-        JointKind::Continuous => KinKind::Continuous,
-        JointKind::Prismatic => KinKind::Prismatic,
-        JointKind::Fixed => KinKind::Fixed,
-        JointKind::Floating => KinKind::Floating,
-        JointKind::Planar => KinKind::Planar,
-    }
-}
-
 fn kin_joint(j: &Joint, parent: usize, child: usize, kind: JointKind) -> KinJoint {
-    KinJoint::new(j.name.value.clone(), parent, child, kin_kind(kind))
+    KinJoint::new(j.name.value.clone(), parent, child, kind)
         .with_origin(j.origin.xyz, j.origin.rpy)
         .with_axis(j.axis)
 }
