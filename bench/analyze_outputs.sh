@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Time and peak memory of every analysis output (analyze json/yaml/text/html,
-# convert --to json, graph dot/svg) and of lint, on the n-joint chain with
+# convert --to json/yaml/urdf/mjcf, graph dot/svg) and of lint, on the n-joint chain with
 # n + 1 open tendons (about n²/2 wraps), for capstan and, when BASELINE names
 # another capstan binary (an older build), for it in the same run,
 # alternating the two. Prints markdown.
@@ -54,6 +54,9 @@ analyze $f --format yaml
 analyze $f --format text
 analyze $f --format html
 convert $f --to json -o -
+convert $f --to yaml -o -
+convert $f --to urdf -o -
+convert $f --to mjcf -o -
 graph $f --format dot
 graph $f --format svg
 CMDS

@@ -315,3 +315,49 @@ fn output_files_are_written_whole_and_never_over_the_input() {
     }
     assert_eq!(std::fs::read(&copy).unwrap(), std::fs::read(&f).unwrap());
 }
+
+/// A mechanism too large to draw (a 60-joint chain with 61 open tendons:
+/// about 1,900 vertices) gets the note in the SVG and the HTML page, while
+/// DOT and the page's f-circuit table still list every vertex, edge and
+/// f-circuit of the analysis JSON: the graph section is streamed to them
+/// and only counted for the picture.
+#[test]
+fn large_mechanisms_get_a_note_but_every_edge_in_dot() {
+    let dir = scratch_dir("pictures_large");
+    let file = dir.join("chain60.urdf");
+    let m = capstan::coupling::bench::chain(60);
+    std::fs::write(&file, capstan::bench_gen::mechanism_urdf(&m, "chain60")).unwrap();
+    let f = file.display().to_string();
+    let v = analysis(&f);
+    let g = &v["graph"];
+    let (nv, ne, nc) = (
+        g["vertices"].as_array().unwrap().len(),
+        g["edges"].as_array().unwrap().len(),
+        g["f_circuits"].as_array().unwrap().len(),
+    );
+    assert!(nv > capstan::emit::svg::MAX_DRAWN_VERTICES, "{nv} vertices");
+
+    let svg = ok_stdout(&["graph", &f, "--format", "svg"]);
+    let doc = svg_doc(&svg);
+    let panel = by_id(&doc, "mechanism-graph");
+    assert!(classed(&doc, panel, "vertex").is_empty());
+    assert!(svg.contains("Too large to draw legibly"), "{svg}");
+    assert!(svg.contains(&format!("{nv} vertices")), "{svg}");
+    // The kinematic tree (61 links) is still drawn.
+    assert_eq!(classed(&doc, by_id(&doc, "kinematic-tree"), "vertex").len(), 61);
+
+    let dot = ok_stdout(&["graph", &f]);
+    let (mech, _tree) = dot.split_once("}\ndigraph ").expect("two graphs");
+    assert_eq!(mech.matches(" -- ").count(), ne);
+    assert_eq!(
+        mech.lines().filter(|l| l.ends_with(';') && !l.contains(" -- ")).count(),
+        nv + 1,
+        "the node default line and one line per vertex"
+    );
+
+    let html = ok_stdout(&["analyze", &f, "--format", "html"]);
+    assert!(html.contains("Too large to draw legibly"));
+    let table = html.split("<table id=\"f-circuits\">").nth(1).unwrap();
+    let table = table.split("</table>").next().unwrap();
+    assert_eq!(table.matches("<tr>").count(), nc + 1, "header and one row per f-circuit");
+}
