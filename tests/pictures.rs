@@ -344,13 +344,18 @@ fn large_mechanisms_get_a_note_but_every_edge_in_dot() {
     assert!(svg.contains("Too large to draw legibly"), "{svg}");
     assert!(svg.contains(&format!("{nv} vertices")), "{svg}");
     // The kinematic tree (61 links) is still drawn.
-    assert_eq!(classed(&doc, by_id(&doc, "kinematic-tree"), "vertex").len(), 61);
+    assert_eq!(
+        classed(&doc, by_id(&doc, "kinematic-tree"), "vertex").len(),
+        61
+    );
 
     let dot = ok_stdout(&["graph", &f]);
     let (mech, _tree) = dot.split_once("}\ndigraph ").expect("two graphs");
     assert_eq!(mech.matches(" -- ").count(), ne);
     assert_eq!(
-        mech.lines().filter(|l| l.ends_with(';') && !l.contains(" -- ")).count(),
+        mech.lines()
+            .filter(|l| l.ends_with(';') && !l.contains(" -- "))
+            .count(),
         nv + 1,
         "the node default line and one line per vertex"
     );
@@ -359,5 +364,9 @@ fn large_mechanisms_get_a_note_but_every_edge_in_dot() {
     assert!(html.contains("Too large to draw legibly"));
     let table = html.split("<table id=\"f-circuits\">").nth(1).unwrap();
     let table = table.split("</table>").next().unwrap();
-    assert_eq!(table.matches("<tr>").count(), nc + 1, "header and one row per f-circuit");
+    assert_eq!(
+        table.matches("<tr>").count(),
+        nc + 1,
+        "header and one row per f-circuit"
+    );
 }
