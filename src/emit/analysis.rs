@@ -75,7 +75,7 @@ pub fn to_json(inp: &Input<'_>) -> Value {
 }
 
 /// The document; with `with_graph` false its `graph` entry is null, for
-/// [`write_json`] to fill in as it writes.
+/// [`Document`] to fill in as it writes.
 fn document(inp: &Input<'_>, with_graph: bool) -> Value {
     let r = inp.report;
     let names = r.names(inp.robot);
@@ -288,7 +288,7 @@ fn vertex_name(n: &Names<'_>, v: &Vertex) -> String {
 }
 
 /// The graph section of the document, one vertex, edge or f-circuit at a
-/// time, so that [`write_json`] and `capstan graph` can stream it and
+/// time, so that [`Document::write_json`] and `capstan graph` can stream it and
 /// [`to_json`] collect it from the same code: a chain of 1000 joints has
 /// 500,000 pulley pairs, and the whole section as one value takes gigabytes.
 #[derive(Clone, Copy)]
