@@ -69,28 +69,28 @@ fn kind_str(k: InputKind) -> &'static str {
     }
 }
 
-/// The JSON document.
+/// The JSON document as one value, the graph section collected.
 pub fn to_json(inp: &Input<'_>) -> Value {
-    document(inp, true)
+    let doc = Document::of(inp);
+    let mut v = doc.value;
+    if let (Value::Object(o), Some(g)) = (&mut v, doc.graph) {
+        o.insert("graph".into(), g.to_value());
+    }
+    v
 }
 
-/// The document; with `with_graph` false its `graph` entry is null, for
-/// [`Document`] to fill in as it writes.
-fn document(inp: &Input<'_>, with_graph: bool) -> Value {
+/// The document with `graph` null, for [`Document`] to fill in as it
+/// writes.
+fn document(inp: &Input<'_>) -> Value {
     let r = inp.report;
     let names = r.names(inp.robot);
-    let graph_value = if with_graph {
-        GraphSection::of(inp.robot, r).map(GraphSection::to_value)
-    } else {
-        None
-    };
     let mut out = json!({
         "version": ANALYSIS_VERSION,
         "file": inp.file,
         "robot": inp.robot.name.as_ref().map(|n| n.value.clone()),
         "complete": !r.incomplete() && r.analysis.coupling.is_some(),
         "diagnostics": diagnostics(inp),
-        "graph": graph_value,
+        "graph": Value::Null,
         "equivalent_chain": chain(inp),
     });
     let body = match &r.analysis.coupling {
@@ -308,11 +308,6 @@ impl<'a> GraphSection<'a> {
         })
     }
 
-    /// F = n − 1 − p of the graph (the paper's count: vertices, pulley pairs).
-    pub fn paper_dof(self) -> i64 {
-        self.g.paper_dof()
-    }
-
     /// Numbers of vertices and of edges (thin and pulley-pair).
     pub fn counts(self) -> (usize, usize) {
         (
@@ -321,14 +316,28 @@ impl<'a> GraphSection<'a> {
         )
     }
 
+    /// The section's entries in the order a `serde_json::Map` holds them
+    /// (sorted by key), so that every writer of them, collected or streamed,
+    /// writes the same bytes: three lists and the paper's F = n − 1 − p.
+    pub fn entries(self) -> [(&'static str, Entry<'a>); 4] {
+        [
+            ("edges", Entry::List(Box::new(self.edges()))),
+            ("f_circuits", Entry::List(Box::new(self.circuits()))),
+            ("paper_F", Entry::Value(Value::from(self.g.paper_dof()))),
+            ("vertices", Entry::List(Box::new(self.vertices()))),
+        ]
+    }
+
     /// The whole section as one value (the document's `graph` entry).
     pub fn to_value(self) -> Value {
-        json!({
-            "vertices": self.vertices().collect::<Vec<_>>(),
-            "edges": self.edges().collect::<Vec<_>>(),
-            "f_circuits": self.circuits().collect::<Vec<_>>(),
-            "paper_F": self.g.paper_dof(),
-        })
+        let map = self.entries().into_iter().map(|(k, e)| {
+            let v = match e {
+                Entry::List(items) => Value::Array(items.collect()),
+                Entry::Value(v) => v,
+            };
+            (k.to_string(), v)
+        });
+        Value::Object(map.collect())
     }
 
     fn vname(self, v: usize) -> String {
@@ -410,46 +419,31 @@ impl<'a> GraphSection<'a> {
     }
 }
 
-/// A sequence serialized from a fresh iterator, never collected.
-struct Seq<F>(F);
+/// One entry of the graph section: a list made item by item, or a value.
+pub enum Entry<'a> {
+    List(Box<dyn Iterator<Item = Value> + 'a>),
+    Value(Value),
+}
 
-impl<F, I> Serialize for Seq<F>
-where
-    F: Fn() -> I,
-    I: Iterator<Item = Value>,
-{
+/// A list serialized as its iterator yields it, never collected.
+struct Streamed<'a>(std::cell::RefCell<Option<Box<dyn Iterator<Item = Value> + 'a>>>);
+
+impl Serialize for Streamed<'_> {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq((self.0)())
+        let items = self.0.borrow_mut().take().into_iter().flatten();
+        s.collect_seq(items)
     }
 }
 
 impl Serialize for GraphSection<'_> {
-    /// The keys in the order a `serde_json::Map` holds them (sorted), so the
-    /// bytes equal those of the collected value.
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let p = *self;
         let mut m = s.serialize_map(Some(4))?;
-        m.serialize_entry("edges", &Seq(move || p.edges()))?;
-        m.serialize_entry("f_circuits", &Seq(move || p.circuits()))?;
-        m.serialize_entry("paper_F", &p.g.paper_dof())?;
-        m.serialize_entry("vertices", &Seq(move || p.vertices()))?;
-        m.end()
-    }
-}
-
-/// The document with its `graph` entry taken from `graph` instead.
-struct Streamed<'a> {
-    doc: &'a serde_json::Map<String, Value>,
-    graph: Option<GraphSection<'a>>,
-}
-
-impl Serialize for Streamed<'_> {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(self.doc.len()))?;
-        for (k, v) in self.doc {
-            match self.graph {
-                Some(g) if k == "graph" => m.serialize_entry(k, &g)?,
-                _ => m.serialize_entry(k, v)?,
+        for (k, e) in self.entries() {
+            match e {
+                Entry::List(items) => {
+                    m.serialize_entry(k, &Streamed(std::cell::RefCell::new(Some(items))))?;
+                }
+                Entry::Value(v) => m.serialize_entry(k, &v)?,
             }
         }
         m.end()
@@ -470,7 +464,7 @@ impl<'a> Document<'a> {
     /// The document of `inp`.
     pub fn of(inp: &Input<'a>) -> Self {
         Document {
-            value: document(inp, false),
+            value: document(inp),
             graph: GraphSection::of(inp.robot, inp.report),
         }
     }
@@ -478,32 +472,33 @@ impl<'a> Document<'a> {
     /// Writes the document, compact and byte for byte what serializing
     /// [`to_json`]'s value writes, with the graph section streamed.
     pub fn write_json<W: std::io::Write>(&self, w: W) -> serde_json::Result<()> {
-        match &self.value {
-            Value::Object(map) => serde_json::to_writer(
-                w,
-                &Streamed {
-                    doc: map,
-                    graph: self.graph,
-                },
-            ),
-            other => serde_json::to_writer(w, other),
-        }
+        serde_json::to_writer(w, self)
     }
 
     /// The document pretty-printed (two-space indent, as
     /// `serde_json::to_string_pretty` writes [`to_json`]'s value), with a
     /// final newline.
     pub fn to_pretty_string(&self) -> String {
-        let streamed = Streamed {
-            doc: match &self.value {
-                Value::Object(map) => map,
-                _ => return format!("{:#}\n", self.value),
-            },
-            graph: self.graph,
-        };
-        let mut out = serde_json::to_string_pretty(&streamed).unwrap_or_default();
+        let mut out = serde_json::to_string_pretty(self).unwrap_or_default();
         out.push('\n');
         out
+    }
+}
+
+impl Serialize for Document<'_> {
+    /// The value's entries, the `graph` one taken from the section.
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let Value::Object(doc) = &self.value else {
+            return self.value.serialize(s);
+        };
+        let mut m = s.serialize_map(Some(doc.len()))?;
+        for (k, v) in doc {
+            match self.graph {
+                Some(g) if k == "graph" => m.serialize_entry(k, &g)?,
+                _ => m.serialize_entry(k, v)?,
+            }
+        }
+        m.end()
     }
 }
 

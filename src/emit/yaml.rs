@@ -2,7 +2,7 @@
 //! scalars). Strings are double-quoted JSON strings, which YAML reads as is;
 //! floats always carry a `.` and a signed exponent so YAML 1.1 readers see floats.
 
-use super::analysis::Document;
+use super::analysis::{Document, Entry};
 use serde_json::Value;
 
 /// YAML text of `v`, ending in a newline.
@@ -117,18 +117,14 @@ fn seq_item(item: &Value, indent: usize, out: &mut String) {
     out.push_str(&format!("{pad}- {rest}"));
 }
 
-/// `key:` and the sequence of `items` at `indent`, as [`block`] writes an
-/// array of them, without collecting it.
+/// `key:` and the sequence of `items` (maps, as the graph section's lists
+/// hold) at `indent`, as [`block`] writes an array of them, without
+/// collecting it.
 fn seq_entry(k: &str, items: impl Iterator<Item = Value>, indent: usize, out: &mut String) {
     let pad = " ".repeat(indent);
     let mut items = items.peekable();
-    let Some(first) = items.peek() else {
+    if items.peek().is_none() {
         out.push_str(&format!("{pad}{}: []\n", key(k)));
-        return;
-    };
-    if is_scalar(first) {
-        // Scalars would make the whole array one flow line.
-        map_entry(k, &Value::Array(items.collect()), indent, out);
         return;
     }
     out.push_str(&format!("{pad}{}:\n", key(k)));
@@ -150,12 +146,13 @@ pub fn document_to_yaml(doc: &Document<'_>) -> String {
             map_entry(k, val, 0, &mut out);
             continue;
         }
-        // The section's keys in a map's (sorted) order.
         out.push_str("graph:\n");
-        seq_entry("edges", g.edges(), 2, &mut out);
-        seq_entry("f_circuits", g.circuits(), 2, &mut out);
-        map_entry("paper_F", &Value::from(g.paper_dof()), 2, &mut out);
-        seq_entry("vertices", g.vertices(), 2, &mut out);
+        for (k, e) in g.entries() {
+            match e {
+                Entry::List(items) => seq_entry(k, items, 2, &mut out),
+                Entry::Value(v) => map_entry(k, &v, 2, &mut out),
+            }
+        }
     }
     out
 }

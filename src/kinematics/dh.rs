@@ -144,7 +144,7 @@ impl KinModel {
         let mut frozen = Vec::new();
         for &j in &path {
             let kind = self.kind(j)?;
-            if kind.is_single_dof() {
+            if kind.is_scalar() {
                 movable.push(j);
             } else if kind.nq() > 0 {
                 frozen.push(j);

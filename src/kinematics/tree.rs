@@ -28,12 +28,6 @@ impl JointKind {
     pub fn uses_axis(self) -> bool {
         !matches!(self, JointKind::Fixed | JointKind::Floating)
     }
-
-    /// Whether the joint has exactly one degree of freedom along or about its
-    /// axis (revolute, continuous, prismatic).
-    pub fn is_single_dof(self) -> bool {
-        self.nq() == 1
-    }
 }
 
 /// One joint: moves `child` relative to `parent`.
