@@ -19,7 +19,7 @@
 //! ignore = ["U024"]
 //! ```
 
-use crate::lint::{all_rules, find_rule};
+use crate::lint::{RuleFilter, check_selector};
 use globset::{Glob, GlobSet, GlobSetBuilder};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -50,63 +50,6 @@ struct RawOverride {
     paths: Vec<String>,
     select: Option<Vec<String>>,
     ignore: Option<Vec<String>>,
-}
-
-/// Which rules are on.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct RuleFilter {
-    /// `None`: every rule.
-    pub select: Option<Vec<String>>,
-    pub ignore: Vec<String>,
-}
-
-impl RuleFilter {
-    /// Whether diagnostics with `code` are shown. I/O errors always are.
-    pub fn enabled(&self, code: &str) -> bool {
-        if code == crate::lint::codes::IO_ERROR {
-            return true;
-        }
-        let selected = self
-            .select
-            .as_ref()
-            .is_none_or(|s| s.iter().any(|sel| matches(sel, code)));
-        selected && !self.ignore.iter().any(|sel| matches(sel, code))
-    }
-
-    /// `other` applied on top of `self` (command line over config).
-    pub fn then(&self, other: &RuleFilter) -> RuleFilter {
-        RuleFilter {
-            select: other.select.clone().or_else(|| self.select.clone()),
-            ignore: self.ignore.iter().chain(&other.ignore).cloned().collect(),
-        }
-    }
-}
-
-/// Whether selector `sel` (code, name, prefix or ALL) covers `code`.
-pub(crate) fn matches(sel: &str, code: &str) -> bool {
-    if sel.eq_ignore_ascii_case("ALL") {
-        return true;
-    }
-    if let Some(r) = find_rule(sel) {
-        return r.code == code;
-    }
-    code.starts_with(&sel.to_ascii_uppercase())
-}
-
-/// Checks that a selector names at least one rule.
-pub fn check_selector(sel: &str) -> Result<(), String> {
-    let ok = sel.eq_ignore_ascii_case("ALL")
-        || find_rule(sel).is_some()
-        || all_rules()
-            .iter()
-            .any(|r| r.code.starts_with(&sel.to_ascii_uppercase()) && !sel.is_empty());
-    if ok {
-        Ok(())
-    } else {
-        Err(format!(
-            "unknown rule code `{sel}` (run `capstan rule` for the list)"
-        ))
-    }
 }
 
 /// A loaded configuration file.
@@ -228,6 +171,7 @@ pub fn find_config(dir: &Path) -> Option<PathBuf> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::diag::codes;
 
     fn cfg(text: &str) -> Result<Config, String> {
         Config::parse(text, Path::new("/repo/capstan.toml"))
@@ -238,13 +182,13 @@ mod tests {
         let c = cfg("select = [\"U\"]\nignore = [\"U016\", \"duplicate-link\"]\n[[overrides]]\npaths = [\"legacy/**\"]\nignore = [\"U024\"]\n")
             .unwrap_or_else(|e| panic!("{e}"));
         let f = c.filter_for(Path::new("/repo/robot.urdf"));
-        assert!(f.enabled("U024"));
-        assert!(!f.enabled("U016"));
-        assert!(!f.enabled("U004"));
-        assert!(!f.enabled("X001"));
-        assert!(f.enabled("E001"));
+        assert!(f.enabled(codes::INVALID_INERTIA));
+        assert!(!f.enabled(codes::NON_UNIT_AXIS));
+        assert!(!f.enabled(codes::DUPLICATE_LINK));
+        assert!(!f.enabled(codes::XML_SYNTAX));
+        assert!(f.enabled(codes::IO_ERROR));
         let g = c.filter_for(Path::new("/repo/legacy/old.urdf"));
-        assert!(!g.enabled("U024"));
+        assert!(!g.enabled(codes::INVALID_INERTIA));
     }
 
     #[test]

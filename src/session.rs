@@ -2,8 +2,9 @@
 //! and the steps every command shares (read a file, parse it, read the
 //! robot, lint it).
 
-use crate::diag::Diagnostic;
-use crate::lint::{self, LintContext, codes};
+use crate::diag::codes;
+use crate::diag::{Diagnostic, Limit};
+use crate::lint::{self, LintContext};
 use crate::model::Robot;
 use crate::source::{FileId, PackageResolver, SourceMap, Span, decode};
 use crate::xml::{self, Document, ParseOptions};
@@ -105,6 +106,11 @@ fn root_start_tag(text: &str) -> Option<&str> {
     }
 }
 
+/// E001: a file that cannot be read at all.
+fn io_error(msg: String) -> Diagnostic {
+    Diagnostic::new(codes::IO_ERROR, msg)
+}
+
 #[derive(Debug, Default)]
 pub struct Session {
     pub sources: SourceMap,
@@ -135,39 +141,33 @@ impl Session {
         let name = path.display().to_string();
         // A file over the size limit is a finding (exit 1) like every other
         // limit; one that cannot be read at all is an I/O error (exit 2).
-        let fail = |msg: String, code: &'static str| {
-            let mut d = Diagnostic::error(code, msg).in_file(name.clone());
-            if let Some(h) = crate::diag::limit_help(&d.message) {
-                d = d.help(h);
-            }
+        let fail = |d: Diagnostic| {
+            let io_error = d.code == codes::IO_ERROR;
             Loaded {
                 file: None,
                 path: path.to_path_buf(),
                 doc: None,
                 robot: None,
-                diags: vec![d],
-                io_error: code == codes::IO_ERROR,
+                diags: vec![d.in_file(name.clone())],
+                io_error,
                 xacro: None,
             }
         };
         match std::fs::metadata(path) {
-            Ok(m) if m.is_dir() => return fail(format!("{name}: is a directory"), codes::IO_ERROR),
+            Ok(m) if m.is_dir() => return fail(io_error(format!("{name}: is a directory"))),
             Ok(m) if m.len() > self.limits.max_file_size => {
-                return fail(
-                    format!(
-                        "limit `max-file-size` exceeded: {name} is {} bytes (limit {})",
-                        m.len(),
-                        self.limits.max_file_size
-                    ),
-                    codes::RESOURCE_LIMIT,
-                );
+                return fail(Limit::MaxFileSize.exceeded(format!(
+                    "{name} is {} bytes (limit {})",
+                    m.len(),
+                    self.limits.max_file_size
+                )));
             }
             Ok(_) => {}
-            Err(e) => return fail(format!("{name}: {e}"), codes::IO_ERROR),
+            Err(e) => return fail(io_error(format!("{name}: {e}"))),
         }
         match std::fs::read(path) {
             Ok(bytes) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
-            Err(e) => fail(format!("{name}: {e}"), codes::IO_ERROR),
+            Err(e) => fail(io_error(format!("{name}: {e}"))),
         }
     }
 
@@ -191,7 +191,7 @@ impl Session {
                     path: shown,
                     doc: None,
                     robot: None,
-                    diags: vec![Diagnostic::error(codes::NOT_UTF8, e.message).at(span)],
+                    diags: vec![Diagnostic::new(codes::NOT_UTF8, e.message).at(span)],
                     io_error: false,
                     xacro: None,
                 }

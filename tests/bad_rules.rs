@@ -25,7 +25,7 @@ fn each_bad_file_exits_1_with_its_code_and_position(folder: &str, prefix: char) 
     let files = bad_files(folder);
     let codes: Vec<&str> = capstan::lint::all_rules()
         .iter()
-        .map(|r| r.code)
+        .map(|r| r.code.as_str())
         .filter(|c| c.starts_with(prefix))
         .collect();
     assert_eq!(files.len(), codes.len(), "one bad file per {prefix} rule");

@@ -130,7 +130,7 @@ fn check_output(input: &Path, text: &str, mimic_added: &[&str], dropped: &[&str]
     let errors: Vec<String> = s
         .lint(&out)
         .iter()
-        .filter(|d| d.is_error() || d.code.starts_with('R'))
+        .filter(|d| d.is_error() || d.code.as_str().starts_with('R'))
         .map(|d| format!("{} {}", d.code, d.message))
         .collect();
     assert!(errors.is_empty(), "{}: {errors:?}\n{text}", input.display());
@@ -608,7 +608,7 @@ fn tampered_transmissions_disagree_with_the_coupling() {
         let msgs: Vec<String> = s
             .lint(&l)
             .iter()
-            .filter(|d| d.code == "R009")
+            .filter(|d| d.code.as_str() == "R009")
             .map(|d| d.message.clone())
             .collect();
         assert_eq!(msgs.len(), 1, "{msgs:?}");
@@ -691,7 +691,7 @@ fn a_joint_offset_disagrees_with_the_coupling() {
     let d: Vec<_> = s
         .lint(&l)
         .into_iter()
-        .filter(|d| d.code == "R009")
+        .filter(|d| d.code.as_str() == "R009")
         .collect();
     assert_eq!(d.len(), 1, "{d:?}");
     assert!(d[0].notes.iter().any(|n| n.contains("offset")), "{d:?}");

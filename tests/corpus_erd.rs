@@ -240,7 +240,7 @@ fn example_robot_data_matches_urdfdom_and_errors_are_real() {
         let got: BTreeSet<&str> = diags
             .iter()
             .filter(|d| d.is_error())
-            .map(|d| d.code)
+            .map(|d| d.code.as_str())
             .collect();
         let want = expected_for(f);
         if got != want {

@@ -23,7 +23,7 @@ fn codes_for(text: &str, dir: &std::path::Path) -> Vec<&'static str> {
     std::fs::write(&path, text).unwrap();
     let mut s = Session::default();
     let loaded = s.load_file(&path);
-    s.lint(&loaded).iter().map(|d| d.code).collect()
+    s.lint(&loaded).iter().map(|d| d.code.as_str()).collect()
 }
 
 #[test]
@@ -32,17 +32,17 @@ fn every_example_triggers_its_rule() {
     for r in all_rules() {
         let Some(example) = r.example() else {
             assert!(
-                matches!(r.code, "X002" | "X003"),
+                matches!(r.code.as_str(), "X002" | "X003"),
                 "{} has no ```xml example",
                 r.code
             );
             continue;
         };
         with_example += 1;
-        let dir = scratch(r.code);
+        let dir = scratch(r.code.as_str());
         let codes = codes_for(&example, &dir);
         assert!(
-            codes.contains(&r.code),
+            codes.contains(&r.code.as_str()),
             "{} example gave {codes:?}:\n{example}",
             r.code
         );

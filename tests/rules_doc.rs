@@ -22,16 +22,19 @@ fn docs_rules_md_is_current() {
 fn rule_lookup_by_code_name_and_case() {
     use capstan::lint::{RENAMED, all_rules, find_rule};
     for r in all_rules() {
-        assert_eq!(find_rule(r.code).map(|x| x.code), Some(r.code));
+        assert_eq!(
+            find_rule(r.code.as_str()).map(|x| x.code.as_str()),
+            Some(r.code.as_str())
+        );
         assert_eq!(find_rule(r.name).map(|x| x.code), Some(r.code));
         assert_eq!(
-            find_rule(&r.code.to_ascii_lowercase()).map(|x| x.code),
-            Some(r.code)
+            find_rule(&r.code.as_str().to_ascii_lowercase()).map(|x| x.code.as_str()),
+            Some(r.code.as_str())
         );
     }
     for (old, new) in RENAMED {
         assert_eq!(
-            find_rule(old).map(|r| r.code),
+            find_rule(old).map(|r| r.code.as_str()),
             Some(*new),
             "renamed code {old} must resolve"
         );

@@ -112,7 +112,7 @@ fn warnings_for_unused_args_shadowing_and_empty_robots() {
     let codes: Vec<_> = x
         .diags
         .iter()
-        .map(|d| (d.code, d.message.clone()))
+        .map(|d| (d.code.as_str(), d.message.clone()))
         .collect();
     assert!(
         codes
@@ -133,7 +133,11 @@ fn warnings_for_unused_args_shadowing_and_empty_robots() {
         )],
         &ExpandOptions::default(),
     );
-    assert!(x.diags.iter().any(|d| d.code == "XA005"), "{:?}", x.diags);
+    assert!(
+        x.diags.iter().any(|d| d.code.as_str() == "XA005"),
+        "{:?}",
+        x.diags
+    );
 }
 
 #[test]
@@ -144,7 +148,7 @@ fn limits_stop_runaway_expansions_with_clear_errors() {
     );
     let (x, _) = expand(&dir, &[("r.xacro", &rec)], &ExpandOptions::default());
     let d = x.diags.iter().find(|d| d.is_error()).unwrap();
-    assert_eq!(d.code, "X003");
+    assert_eq!(d.code.as_str(), "X003");
     assert!(
         d.message.contains("macro calls nested deeper than"),
         "{}",
@@ -154,7 +158,7 @@ fn limits_stop_runaway_expansions_with_clear_errors() {
     let inc = robot("<xacro:include filename=\"i.xacro\"/>\n");
     let (x, _) = expand(&dir, &[("i.xacro", &inc)], &ExpandOptions::default());
     let d = x.diags.iter().find(|d| d.is_error()).unwrap();
-    assert_eq!(d.code, "X003");
+    assert_eq!(d.code.as_str(), "X003");
     assert!(
         d.message.contains("includes nested deeper"),
         "{}",
@@ -180,7 +184,10 @@ fn limits_stop_runaway_expansions_with_clear_errors() {
     assert!(x.doc.is_some(), "{:?}", x.diags);
     let unbounded = nested.replace("${n < 490}", "1");
     let (x, _) = expand(&dir, &[("u.xacro", &unbounded)], &ExpandOptions::default());
-    assert_eq!(x.diags.iter().find(|d| d.is_error()).unwrap().code, "X003");
+    assert_eq!(
+        x.diags.iter().find(|d| d.is_error()).unwrap().code.as_str(),
+        "X003"
+    );
 
     let deep = robot(&format!(
         "<link name=\"${{{}1{}}}\"/>\n",
@@ -203,7 +210,7 @@ fn session_lints_xacro_and_points_into_the_macro() {
     let diags = s.lint(&loaded);
     let d = diags
         .iter()
-        .find(|d| d.code == "U025")
+        .find(|d| d.code.as_str() == "U025")
         .expect("negative mass finding");
     assert!(
         d.notes

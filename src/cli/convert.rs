@@ -4,9 +4,10 @@
 use super::output::{Failure, atomic_write, output_target, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::diag::Diagnostic;
+use crate::diag::codes;
+use crate::diag::codes::{Effect, Output};
 use crate::diag::render::{HumanStyle, human};
 use crate::emit::mjcf::{self, GeneratedFile, Inputs, Options};
-use crate::lint::codes;
 use crate::session::Session;
 use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
@@ -165,9 +166,13 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     // Findings the writer tolerated (a missing robot name, duplicate
     // materials, …) are still problems of the file: show them, as warnings,
     // unless --fix-inertia repaired them (its own warnings say so).
+    let repaired = |d: &&Diagnostic| match d.code.effect(Output::Mjcf) {
+        Effect::Repairable(f) => opts.repairs(f),
+        _ => false,
+    };
     let tolerated: Vec<Diagnostic> = lint
         .iter()
-        .filter(|d| !(a.fix_inertia && matches!(d.code, "U024" | "U025")))
+        .filter(|d| !repaired(d))
         .cloned()
         .map(|mut d| {
             if d.is_error() {

@@ -6,10 +6,10 @@ use super::output::{Failure, print};
 use super::output::{atomic_write, output_target};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::diag::render::{HumanStyle, human};
 use crate::emit::analysis::{Document, Input};
 use crate::emit::urdf::{self, Options, Ros, params::params};
-use crate::lint::codes;
 use crate::session::{Loaded, Session};
 
 /// Runs the conversion; `a.to` is not `Mjcf`.
@@ -79,7 +79,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
 type Written = Result<(String, Vec<Diagnostic>), Vec<Diagnostic>>;
 
 fn not_a_robot() -> Vec<Diagnostic> {
-    vec![Diagnostic::error(
+    vec![Diagnostic::new(
         codes::URDF_REFUSED,
         "cannot convert: the file is not a readable robot",
     )]
@@ -107,7 +107,7 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
         return Err(not_a_robot());
     };
     let Some(rep) = session.tendon(loaded) else {
-        return Err(vec![Diagnostic::error(
+        return Err(vec![Diagnostic::new(
             codes::URDF_REFUSED,
             "cannot convert: the file has no elements of the tendon extension (urn:capstan:tendon:1)",
         )]);
@@ -127,7 +127,7 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
     }
     if rep.incomplete() || rep.analysis.coupling.is_none() {
         let mut ds: Vec<Diagnostic> = rep.diags.iter().filter(|d| d.is_error()).cloned().collect();
-        ds.push(Diagnostic::error(
+        ds.push(Diagnostic::new(
             codes::URDF_REFUSED,
             "cannot write parameters: the tendon extension has errors",
         ));

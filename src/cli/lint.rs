@@ -5,10 +5,11 @@
 
 use super::output::{Failure, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
-use crate::config::{Config, RuleFilter, check_selector, find_config};
+use crate::config::{Config, find_config};
 use crate::diag::located::locate;
 use crate::diag::render::{HumanStyle, human, json_value};
 use crate::discover::{self, Kind};
+use crate::lint::{RuleFilter, check_selector};
 use crate::report::{self, FileReport};
 use crate::session::{Limits, Session};
 use crate::source::PackageResolver;

@@ -105,11 +105,11 @@ pub fn atomic_write_with(
 pub fn output_target<'a>(
     output: Option<&'a Path>,
     input: &Path,
-    code: &'static str,
+    code: crate::diag::Code,
 ) -> Result<Option<&'a Path>, Box<crate::diag::Diagnostic>> {
     let out = output.filter(|p| *p != Path::new("-"));
     match out {
-        Some(o) if same_file(o, input) => Err(Box::new(crate::diag::Diagnostic::error(
+        Some(o) if same_file(o, input) => Err(Box::new(crate::diag::Diagnostic::new(
             code,
             format!("refusing to overwrite the input `{}`", o.display()),
         ))),
@@ -134,7 +134,7 @@ pub fn write_report(out: Option<&Path>, text: &str) -> Result<Result<(), i32>, F
 
 /// [`output_target`] for the report commands: the refusal printed, exit 2.
 pub fn report_target<'a>(output: Option<&'a Path>, input: &Path) -> Result<Option<&'a Path>, i32> {
-    output_target(output, input, crate::lint::codes::REPORT_OUTPUT_IS_INPUT).map_err(|d| {
+    output_target(output, input, crate::diag::codes::REPORT_OUTPUT_IS_INPUT).map_err(|d| {
         let style = crate::diag::render::HumanStyle { color: false };
         let sources = crate::source::SourceMap::default();
         eprintln!("{}", crate::diag::render::human(&d, &sources, style));

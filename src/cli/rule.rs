@@ -33,8 +33,8 @@ pub fn run(a: &RuleArgs) -> Result<i32, Failure> {
                     "{}  {:<30} {:<8} {:<7} {}\n",
                     r.code,
                     r.name,
-                    r.severity.as_str(),
-                    r.status.as_str(),
+                    r.severity().as_str(),
+                    r.status().as_str(),
                     r.summary()
                 ));
             }
@@ -47,8 +47,8 @@ pub fn run(a: &RuleArgs) -> Result<i32, Failure> {
                     "# {} {}\n\nSeverity: {} · status: {}\n\n{}",
                     r.code,
                     r.name,
-                    r.severity.as_str(),
-                    r.status.as_str(),
+                    r.severity().as_str(),
+                    r.status().as_str(),
                     r.doc
                 ))?;
                 Ok(0)

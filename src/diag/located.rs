@@ -23,7 +23,7 @@ pub struct Located {
 /// when the diagnostic has no span.
 pub fn locate(d: &Diagnostic, sources: &SourceMap, fallback: &str) -> Located {
     let mut l = Located {
-        code: d.code,
+        code: d.code.as_str(),
         severity: d.severity,
         message: d.message.clone(),
         file: d.file_name.clone().unwrap_or_else(|| fallback.to_string()),

@@ -4,8 +4,13 @@
 //! reports problems as [`Diagnostic`] values and keeps going; only the CLI
 //! decides what they mean for the exit code.
 
+pub mod codes;
+pub mod limit;
 pub mod located;
 pub mod render;
+
+pub use codes::Code;
+pub use limit::Limit;
 
 use crate::source::Span;
 
@@ -38,7 +43,8 @@ pub struct Label {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Diagnostic {
     /// Stable code, e.g. `U003` (see `capstan rule CODE`).
-    pub code: &'static str,
+    pub code: Code,
+    /// The code's declared severity (see [`Diagnostic::new`]).
     pub severity: Severity,
     pub message: String,
     /// Primary location. `None` for findings about a whole file that
@@ -54,7 +60,18 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    pub fn new(code: &'static str, severity: Severity, message: impl Into<String>) -> Diagnostic {
+    /// A finding with `code`, at the severity the code declares.
+    pub fn new(code: Code, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::at_severity(code, code.severity(), message)
+    }
+
+    /// A finding with `code` at the second severity it declares (see
+    /// [`Code::also`]); the declared one if it has none.
+    pub fn secondary(code: Code, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::at_severity(code, code.also().unwrap_or(code.severity()), message)
+    }
+
+    fn at_severity(code: Code, severity: Severity, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             code,
             severity,
@@ -66,14 +83,6 @@ impl Diagnostic {
             notes: Vec::new(),
             file_name: None,
         }
-    }
-
-    pub fn error(code: &'static str, message: impl Into<String>) -> Diagnostic {
-        Diagnostic::new(code, Severity::Error, message)
-    }
-
-    pub fn warning(code: &'static str, message: impl Into<String>) -> Diagnostic {
-        Diagnostic::new(code, Severity::Warning, message)
     }
 
     pub fn at(mut self, span: Span) -> Diagnostic {
@@ -126,32 +135,4 @@ pub fn sort(diags: &mut [Diagnostic]) {
         let kb = (b.span.map(|s| (s.file, s.start, s.end)), b.code, &b.message);
         ka.cmp(&kb)
     });
-}
-
-/// Limits that a command-line flag of the same name raises (`--max-…`).
-const LIMIT_FLAGS: &[&str] = &[
-    "max-file-size",
-    "max-xml-depth",
-    "max-xml-nodes",
-    "max-macro-depth",
-    "max-include-depth",
-    "max-expand-nodes",
-    "max-expr-len",
-    "max-expr-depth",
-    "max-expr-steps",
-    "max-expr-size",
-    "max-pulleys",
-    "max-wraps",
-    "max-analysis-time",
-];
-
-/// The help line for a resource-limit message `limit `NAME` exceeded: …`:
-/// which flag raises it, or that it is a fixed guard.
-pub fn limit_help(message: &str) -> Option<String> {
-    let name = message.strip_prefix("limit `")?.split('`').next()?;
-    Some(if LIMIT_FLAGS.contains(&name) {
-        format!("raise it with --{name} if the file is genuine")
-    } else {
-        format!("`{name}` is a fixed guard against runaway input (docs/limits.md)")
-    })
 }

@@ -1,19 +1,23 @@
 //! Lint: the rule registry and the passes that check a robot.
 //!
-//! Every rule has a stable code (see [`codes`]), a severity, a status and
-//! a doc with fixed sections (what it checks, why, an example that
+//! Every rule has a stable code (see [`crate::diag::codes`], which declares
+//! its severity, status and effect on each output) and a doc with fixed sections (what it checks, why, an example that
 //! triggers it, the fix, and what urdfdom's `check_urdf` does with the
 //! same input). `capstan rule CODE` prints the doc; `docs/rules.md` is
 //! generated from the same text.
 
-pub mod codes;
 mod context;
 mod registry;
 pub mod rules;
+pub mod select;
 pub mod suppress;
 
+#[cfg(test)]
+mod severity_tests;
+
 pub use context::LintContext;
-pub use registry::{CheckUrdf, RENAMED, Rule, Status, all_rules, find_rule, rules_markdown};
+pub use registry::{CheckUrdf, RENAMED, Rule, all_rules, find_rule, rules_markdown};
+pub use select::{RuleFilter, check_selector};
 
 use crate::diag::Diagnostic;
 
@@ -35,7 +39,6 @@ macro_rules! declare_rule {
         pub static RULE = {
             code: $code:expr,
             name: $name:literal,
-            severity: $sev:ident,
             check_urdf: $cu:ident,
             check: $check:expr $(,)?
         }
@@ -44,8 +47,6 @@ macro_rules! declare_rule {
         pub static RULE: $crate::lint::Rule = $crate::lint::Rule {
             code: $code,
             name: $name,
-            severity: $crate::diag::Severity::$sev,
-            status: $crate::lint::Status::Stable,
             check_urdf: $crate::lint::CheckUrdf::$cu,
             doc: concat!($($doc, "\n"),*),
             check: $check,

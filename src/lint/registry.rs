@@ -1,15 +1,7 @@
 //! The table of every rule.
 
 use super::{LintContext, rules};
-use crate::diag::{Diagnostic, Severity};
-
-/// Whether a rule is settled.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Status {
-    Preview,
-    Stable,
-    Deprecated,
-}
+use crate::diag::{Code, Diagnostic, Severity, codes::Status};
 
 /// What urdfdom's `check_urdf` does with a file that triggers the rule
 /// (checked against the real tool by `tests/rules_check_urdf.rs`).
@@ -25,10 +17,9 @@ pub enum CheckUrdf {
 
 /// One lint rule.
 pub struct Rule {
-    pub code: &'static str,
+    /// The rule's code, which declares its severity, status and effects.
+    pub code: Code,
     pub name: &'static str,
-    pub severity: Severity,
-    pub status: Status,
     pub check_urdf: CheckUrdf,
     /// Markdown: what, why, example, fix, check_urdf.
     pub doc: &'static str,
@@ -38,6 +29,16 @@ pub struct Rule {
 }
 
 impl Rule {
+    /// The severity its code declares.
+    pub fn severity(&self) -> Severity {
+        self.code.severity()
+    }
+
+    /// The status its code declares.
+    pub fn status(&self) -> Status {
+        self.code.status()
+    }
+
     /// The first line of the doc.
     pub fn summary(&self) -> &'static str {
         self.doc
@@ -88,17 +89,7 @@ fn find_rule_in(key: &str, renamed: &[(&str, &str)]) -> Option<&'static Rule> {
     RULES
         .iter()
         .copied()
-        .find(|r| r.code.eq_ignore_ascii_case(key) || r.name == key)
-}
-
-impl Status {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Status::Preview => "preview",
-            Status::Stable => "stable",
-            Status::Deprecated => "deprecated",
-        }
-    }
+        .find(|r| r.code.as_str().eq_ignore_ascii_case(key) || r.name == key)
 }
 
 /// `docs/rules.md`: every rule's documentation, generated from the same
@@ -111,10 +102,10 @@ pub fn rules_markdown() -> String {
         out.push_str(&format!(
             "| [{}](#{}) | {} | {} | {} | {} |\n",
             r.code,
-            r.code.to_ascii_lowercase(),
+            r.code.as_str().to_ascii_lowercase(),
             r.name,
-            r.severity.as_str(),
-            r.status.as_str(),
+            r.severity().as_str(),
+            r.status().as_str(),
             r.summary().replace('|', "\\|")
         ));
     }
@@ -123,8 +114,8 @@ pub fn rules_markdown() -> String {
             "\n## {}\n\n`{}` · {} · {}\n\n",
             r.code,
             r.name,
-            r.severity.as_str(),
-            r.status.as_str()
+            r.severity().as_str(),
+            r.status().as_str()
         ));
         out.push_str(&r.doc.replace("\n## ", "\n### "));
     }
@@ -227,13 +218,13 @@ mod tests {
     #[test]
     fn an_old_code_resolves_to_its_new_rule() {
         let renamed = [("U999", "U004"), ("OLD-NAME", "duplicate-link")];
-        let r = find_rule_in("u999", &renamed).map(|r| r.code);
+        let r = find_rule_in("u999", &renamed).map(|r| r.code.as_str());
         assert_eq!(r, Some("U004"));
-        let r = find_rule_in("OLD-NAME", &renamed).map(|r| r.code);
+        let r = find_rule_in("OLD-NAME", &renamed).map(|r| r.code.as_str());
         assert_eq!(r, Some("U004"));
         assert!(find_rule_in("U999", &[]).is_none());
         for (old, new) in RENAMED {
-            assert!(find_rule(old).is_some_and(|r| r.code == *new || r.name == *new));
+            assert!(find_rule(old).is_some_and(|r| r.code.as_str() == *new || r.name == *new));
         }
     }
 }

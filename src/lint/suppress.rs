@@ -6,9 +6,9 @@
 //! in the whole file. Codes may be names or prefixes, separated by commas
 //! or spaces. A code that names no rule is itself an error (S001).
 
-use super::codes;
-use crate::config::{check_selector, matches};
+use super::select::{check_selector, matches};
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::xml::{Document, NodeId, NodeKind};
 
 struct Suppression {
@@ -62,7 +62,7 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
             (false, l)
         } else {
             bad.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::INVALID_SUPPRESSION,
                     "a `capstan:` comment must say `ignore` or `ignore-file`",
                 )
@@ -78,7 +78,7 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
             .collect();
         if list.is_empty() {
             bad.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::INVALID_SUPPRESSION,
                     "a suppression comment names no rule",
                 )
@@ -88,7 +88,7 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
             continue;
         }
         if let Some(e) = list.iter().find_map(|c| check_selector(c).err()) {
-            bad.push(Diagnostic::error(codes::INVALID_SUPPRESSION, e).at(node.span));
+            bad.push(Diagnostic::new(codes::INVALID_SUPPRESSION, e).at(node.span));
             continue;
         }
         let range = if whole_file {
@@ -105,7 +105,7 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
                 codes: list,
             }),
             None => bad.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::INVALID_SUPPRESSION,
                     "a suppression comment must come just before an element",
                 )

@@ -5,6 +5,7 @@
 //! to [`Handle`]s once, by the reader.
 
 mod arena;
+mod inertia;
 mod link;
 mod tendon;
 mod transmission;

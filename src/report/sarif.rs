@@ -91,7 +91,7 @@ fn rule_json(code: &str) -> Value {
             "shortDescription": { "text": r.summary() },
             "fullDescription": { "text": r.summary() },
             "help": { "text": r.doc, "markdown": r.doc },
-            "defaultConfiguration": { "level": level(r.severity) },
+            "defaultConfiguration": { "level": level(r.severity()) },
         }),
         None => json!({ "id": code, "shortDescription": { "text": code } }),
     }

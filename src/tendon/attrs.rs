@@ -2,7 +2,7 @@
 //! diagnostic with the attribute's span.
 
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Num, Spanned};
 use crate::urdf::values::parse_number;
 use crate::xml::Element;
@@ -21,7 +21,7 @@ impl Sink {
     /// Reports a bad or missing attribute (T003) at `el`'s start tag.
     pub fn missing(&mut self, el: &Element, attr: &str, what: &str) {
         self.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::TENDON_BAD_ATTRIBUTE,
                 format!("{what} has no `{attr}` attribute"),
             )
@@ -40,13 +40,13 @@ impl Sink {
     }
 
     /// An optional finite number (T003 when malformed, `code` overrides).
-    pub fn num(&mut self, el: &Element, attr: &str, what: &str, code: &'static str) -> Num {
+    pub fn num(&mut self, el: &Element, attr: &str, what: &str, code: crate::diag::Code) -> Num {
         let a = el.attr(attr)?;
         match parse_number(&a.value) {
             Ok(v) => Some(Spanned::new(v, a.value_span)),
             Err(why) => {
                 self.push(
-                    Diagnostic::error(code, format!("{what}: `{attr}` = \"{}\": {why}", a.value))
+                    Diagnostic::new(code, format!("{what}: `{attr}` = \"{}\": {why}", a.value))
                         .at(a.value_span)
                         .with_label(why)
                         .help("write a finite decimal number, e.g. `0.01`"),
@@ -63,7 +63,7 @@ impl Sink {
             return Some(v);
         }
         self.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::TENDON_BAD_ATTRIBUTE,
                 format!("{what}: `{attr}` is {}; it must be > 0", v.value),
             )

@@ -4,8 +4,8 @@
 use super::attrs::Sink;
 use super::chain::Chain;
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::graph::{self, ActuatorSpec, ChainJoint, Element, Mechanism, PulleySpec, TendonSpec};
-use crate::lint::codes;
 use crate::model::{
     Drive, ExtElement, Extension, Handle, JointKind, Mount, Pulley, Robot, Tendon, TendonType,
 };
@@ -95,7 +95,7 @@ fn joint_problem(robot: &Robot, chain: &Chain, j: Handle<crate::model::Joint>) -
 }
 
 fn not_revolute(span: crate::source::Span, what: String, why: String) -> Diagnostic {
-    Diagnostic::error(
+    Diagnostic::new(
         codes::TENDON_JOINT_NOT_REVOLUTE,
         format!("{what} is on a joint that cannot turn: {why}"),
     )
@@ -162,7 +162,7 @@ fn add_pulley(
             Some(body) => Some(body),
             None => {
                 sink.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::PULLEY_FIXED_TO_NOT_ON_JOINT,
                         format!(
                             "pulley `{}` is fixed to link `{}`, which is a pulley link, not a link of the chain",

@@ -5,8 +5,8 @@
 use super::attrs::Sink;
 use super::kin::robot_kin;
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::kinematics::{CoaxialTol, Line, Sense, coaxial};
-use crate::lint::codes;
 use crate::model::{Extension, Handle, Joint, JointKind, Link, Mount, Pulley, Robot};
 
 /// A `link` pulley resolved to its arm joint.
@@ -141,7 +141,7 @@ fn assign_joints(robot: &Robot, chain: &mut Chain) {
 }
 
 fn not_coaxial(p: &Pulley, why: String) -> Diagnostic {
-    Diagnostic::error(
+    Diagnostic::new(
         codes::LINK_PULLEY_NOT_COAXIAL,
         format!("pulley `{}`: {why}", p.name.value),
     )

@@ -3,8 +3,8 @@
 use super::build::Built;
 use crate::coupling::Analysis;
 use crate::diag::Diagnostic;
-use crate::graph::{ActuatorField, CarrierFault, Problem, Severity, Site};
-use crate::lint::codes;
+use crate::diag::{Limit, codes};
+use crate::graph::{ActuatorField, CarrierFault, Problem, Site};
 use crate::model::{ExtElement, Extension, Robot, Tendon};
 use crate::source::Span;
 
@@ -98,18 +98,12 @@ pub fn diagnostics(n: &Names<'_>, an: &Analysis) -> Vec<Diagnostic> {
     let joints = an.coupling.as_ref().map(|c| c.joints.clone());
     an.problems
         .iter()
-        .map(|p| {
-            let mut d = one(n, p, joints.as_deref().unwrap_or(&[]));
-            if p.severity() == Severity::Warning {
-                d.severity = crate::diag::Severity::Warning;
-            }
-            d
-        })
+        .map(|p| one(n, p, joints.as_deref().unwrap_or(&[])))
         .collect()
 }
 
-fn err(code: &'static str, msg: String, span: Option<Span>, n: &Names<'_>) -> Diagnostic {
-    Diagnostic::error(code, msg).at(span.unwrap_or(n.first_span()))
+fn err(code: crate::diag::Code, msg: String, span: Option<Span>, n: &Names<'_>) -> Diagnostic {
+    Diagnostic::new(code, msg).at(span.unwrap_or(n.first_span()))
 }
 
 fn pair(n: &Names<'_>, p: &[usize; 2]) -> String {
@@ -246,16 +240,11 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             n,
         ),
         OutOfTime { limit_ms } => {
-            let msg = format!(
-                "limit `max-analysis-time` exceeded: the tendon analysis ran longer than {} s and was stopped",
+            let msg = Limit::MaxAnalysisTime.message(format!(
+                "the tendon analysis ran longer than {} s and was stopped",
                 *limit_ms as f64 / 1000.0
-            );
-            let help = crate::diag::limit_help(&msg);
-            let d = err(codes::RESOURCE_LIMIT, msg, None, n);
-            match help {
-                Some(h) => d.help(h),
-                None => d,
-            }
+            ));
+            err(codes::RESOURCE_LIMIT, msg, None, n).help(Limit::MaxAnalysisTime.help())
         }
     }
 }

@@ -5,7 +5,7 @@
 use super::TendonLimits;
 use super::attrs::{Sink, str_attr};
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::{Limit, codes};
 use crate::model::{
     Actuator, Drive, ExtElement, Extension, Mount, Pulley, Robot, Spanned, TENDON_NS, Tendon,
     TendonType, Wrap,
@@ -47,7 +47,7 @@ pub fn read_elements(
                 if pulleys > limits.max_pulleys {
                     sink.push(over_limit(
                         el,
-                        "max-pulleys",
+                        Limit::MaxPulleys,
                         format!("more than {} pulleys", limits.max_pulleys),
                     ));
                     return (ext, true);
@@ -61,7 +61,7 @@ pub fn read_elements(
                 if let Some(over) = nth_wrap(doc, id, budget) {
                     sink.push(over_limit(
                         over,
-                        "max-wraps",
+                        Limit::MaxWraps,
                         format!("more than {} wraps over all tendons", limits.max_wraps),
                     ));
                     return (ext, true);
@@ -91,19 +91,15 @@ fn nth_wrap(doc: &Document, id: NodeId, budget: usize) -> Option<&Element> {
 }
 
 /// X003 for a count limit of the extension, at the element past it.
-fn over_limit(el: &Element, limit: &str, what: String) -> Diagnostic {
-    let msg = format!("limit `{limit}` exceeded: {what}; the tendon extension was not analysed");
-    let d = Diagnostic::error(codes::RESOURCE_LIMIT, msg.clone())
+fn over_limit(el: &Element, limit: Limit, what: String) -> Diagnostic {
+    limit
+        .exceeded(format!("{what}; the tendon extension was not analysed"))
         .at(el.start_tag)
-        .with_label("past the limit");
-    match crate::diag::limit_help(&msg) {
-        Some(h) => d.help(h),
-        None => d,
-    }
+        .with_label("past the limit")
 }
 
 fn unknown_element(el: &Element, local: &str, parent: &str) -> Diagnostic {
-    Diagnostic::error(
+    Diagnostic::new(
         codes::TENDON_BAD_ATTRIBUTE,
         format!(
             "`{}` is not an element of the tendon extension here",
@@ -139,7 +135,7 @@ fn check_attrs(sink: &mut Sink, el: &Element) {
             continue;
         }
         sink.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::TENDON_BAD_ATTRIBUTE,
                 format!("`<{}>` has no attribute `{}`", el.name, a.name),
             )
@@ -166,7 +162,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
         (j, _) => {
             let both = j.is_some();
             sink.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::TENDON_BAD_ATTRIBUTE,
                     format!(
                         "{what} has {} of `joint` and `link`; give exactly one",
@@ -183,7 +179,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
     let fixed_to = str_attr(el, "fixed_to").map(|n| (n, None));
     if fixed_to.is_some() && matches!(mount, Mount::Link { .. }) {
         sink.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::TENDON_BAD_ATTRIBUTE,
                 format!("{what}: `fixed_to` is for pulleys given by `joint`"),
             )
@@ -209,7 +205,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
 fn read_radius(sink: &mut Sink, el: &Element, what: &str) -> crate::model::Num {
     let Some(a) = el.attr("radius") else {
         sink.push(
-            Diagnostic::error(codes::PULLEY_BAD_RADIUS, format!("{what} has no `radius`"))
+            Diagnostic::new(codes::PULLEY_BAD_RADIUS, format!("{what} has no `radius`"))
                 .at(el.start_tag)
                 .with_label("`radius` required here")
                 .help("give the pitch radius in metres, e.g. radius=\"0.01\""),
@@ -221,7 +217,7 @@ fn read_radius(sink: &mut Sink, el: &Element, what: &str) -> crate::model::Num {
         return Some(v);
     }
     sink.push(
-        Diagnostic::error(
+        Diagnostic::new(
             codes::PULLEY_BAD_RADIUS,
             format!("{what} has radius {}; it must be > 0", a.value),
         )
@@ -246,7 +242,7 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Opt
             "endless" => Some(TendonType::Endless),
             other => {
                 sink.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::TENDON_BAD_ATTRIBUTE,
                         format!("{what} has type `{other}`; use `open` or `endless`"),
                     )
@@ -294,7 +290,7 @@ fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: &Element, what: &st
 }
 
 fn order_error(el: &Element, what: &str, item: &str) -> Diagnostic {
-    Diagnostic::error(codes::TENDON_BAD_ATTRIBUTE, format!("{what} has {item}"))
+    Diagnostic::new(codes::TENDON_BAD_ATTRIBUTE, format!("{what} has {item}"))
         .at(el.start_tag)
         .help("list the wraps first, then at most one <actuator>")
 }
@@ -312,7 +308,7 @@ fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
             "-" => Some(Spanned::new(-1, a.value_span)),
             other => {
                 sink.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::TENDON_BAD_ATTRIBUTE,
                         format!("{what}: wrap sense `{other}`; use `+` or `-`"),
                     )

@@ -3,7 +3,7 @@
 
 use super::attrs::Sink;
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Extension, Mount, Robot, Spanned};
 use crate::source::Span;
 use std::collections::BTreeMap;
@@ -53,7 +53,7 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
 }
 
 fn unknown(what: &str, n: &Spanned<String>, help: &str) -> Diagnostic {
-    Diagnostic::error(
+    Diagnostic::new(
         codes::TENDON_UNKNOWN_NAME,
         format!("there is no {what} called `{}`", n.value),
     )
@@ -111,7 +111,7 @@ fn check_tendon_names(ext: &Extension, sink: &mut Sink) {
 }
 
 fn duplicate(what: &str, n: &Spanned<String>, first: Option<Span>) -> Diagnostic {
-    let mut d = Diagnostic::error(
+    let mut d = Diagnostic::new(
         codes::TENDON_DUPLICATE_NAME,
         format!("{what} name `{}` is used twice", n.value),
     )

@@ -2,7 +2,7 @@
 
 use super::values::Ctx;
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{
     Calibration, Dynamics, Joint, JointKind, Limit, Mimic, Robot, SafetyController,
 };
@@ -20,7 +20,7 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
             let k = JointKind::parse(&a.value);
             if k.is_none() {
                 cx.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::UNKNOWN_JOINT_TYPE,
                         format!("{what} has unknown type `{}`", a.value),
                     )
@@ -129,7 +129,7 @@ pub fn resolve_links(cx: &mut Ctx<'_>, robot: &mut Robot) {
             *slot = links.get(&n.value).copied();
             if slot.is_none() {
                 cx.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::JOINT_MISSING_LINK,
                         format!(
                             "joint `{}` names {which} link `{}`, which is not defined",

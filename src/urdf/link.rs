@@ -2,7 +2,7 @@
 
 use super::values::Ctx;
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{
     Collision, Geometry, Inertia, Inertial, Link, Material, MaterialRef, Shape, Spanned, Visual,
 };
@@ -102,7 +102,7 @@ fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: &Element) -> Optio
     let shapes: Vec<(NodeId, &Element)> = cx.doc.child_elements(gid).collect();
     let Some(&(_, sel)) = shapes.first() else {
         cx.push(
-            Diagnostic::error(codes::INVALID_GEOMETRY, "<geometry> holds no shape")
+            Diagnostic::new(codes::INVALID_GEOMETRY, "<geometry> holds no shape")
                 .at(gel.start_tag)
                 .help("add one of <box>, <cylinder>, <sphere>, <mesh> or <capsule>"),
         );
@@ -110,7 +110,7 @@ fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: &Element) -> Optio
     };
     if let Some(&(_, extra)) = shapes.get(1) {
         cx.push(
-            Diagnostic::warning(
+            Diagnostic::secondary(
                 codes::INVALID_GEOMETRY,
                 format!(
                     "<geometry> holds more than one shape; `<{}>` is ignored",
@@ -171,7 +171,7 @@ fn read_shape(cx: &mut Ctx<'_>, el: &Element) -> Option<Shape> {
         }
         _ => {
             cx.push(
-                Diagnostic::error(codes::INVALID_GEOMETRY, format!("unknown geometry `<{}>`", el.name))
+                Diagnostic::new(codes::INVALID_GEOMETRY, format!("unknown geometry `<{}>`", el.name))
                     .at(el.start_tag)
                     .help("URDF knows <box>, <cylinder>, <sphere> and <mesh>; <capsule> is a common extension"),
             );
@@ -193,7 +193,7 @@ fn check_sizes(cx: &mut Ctx<'_>, el: &Element, shape: &Shape) {
     };
     if bad {
         cx.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::INVALID_GEOMETRY,
                 format!("<{}> has a zero or negative size", el.name),
             )

@@ -11,7 +11,7 @@ mod transmission;
 pub mod values;
 
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Arena, Robot, Spanned};
 use crate::xml::Document;
 use std::collections::BTreeMap;
@@ -33,7 +33,7 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
     robot.span = rel.start_tag;
     if rel.name != "robot" || rel.ns.is_some() {
         cx.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::NOT_A_ROBOT,
                 format!("the root element is `<{}>`, not `<robot>`", rel.name),
             )
@@ -103,14 +103,14 @@ fn names<T>(
     arena: &Arena<T>,
     name: impl Fn(&T) -> &Spanned<String>,
     what: &str,
-    code: &'static str,
+    code: crate::diag::Code,
 ) -> BTreeMap<String, crate::model::Handle<T>> {
     let mut map: BTreeMap<String, crate::model::Handle<T>> = BTreeMap::new();
     for (h, item) in arena.iter() {
         let n = name(item);
         if let Some(&first) = map.get(&n.value) {
             let first_span = arena.get(first).map(|f| name(f).span);
-            let mut d = Diagnostic::error(code, format!("{what} name `{}` is used twice", n.value))
+            let mut d = Diagnostic::new(code, format!("{what} name `{}` is used twice", n.value))
                 .at(n.span)
                 .with_label("second definition")
                 .help(format!(

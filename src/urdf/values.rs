@@ -2,7 +2,7 @@
 //! diagnostics for what is missing or malformed.
 
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Num, Pose, Spanned};
 use crate::source::Span;
 use crate::xml::{Document, Element, NodeId};
@@ -43,7 +43,7 @@ impl<'d> Ctx<'d> {
     /// Reports a missing attribute or child element (U007).
     pub fn missing(&mut self, el: &Element, item: &str, what: &str) {
         self.push(
-            Diagnostic::error(codes::MISSING_ATTRIBUTE, format!("{what} has no {item}"))
+            Diagnostic::new(codes::MISSING_ATTRIBUTE, format!("{what} has no {item}"))
                 .at(el.start_tag)
                 .with_label(format!("{item} required here")),
         );
@@ -84,7 +84,7 @@ impl<'d> Ctx<'d> {
 
     pub fn bad_number(&mut self, span: Span, name: &str, value: &str, why: String) {
         self.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::INVALID_NUMBER,
                 format!("`{name}` = \"{}\": {why}", clip(value)),
             )

@@ -333,6 +333,6 @@ mod tests {
         let src = format!("{}{}", "<a>".repeat(n), "</a>".repeat(n));
         let (doc, diags) = parse_str(&src);
         assert!(doc.is_none());
-        assert_eq!(diags.last().unwrap().code, "X003");
+        assert_eq!(diags.last().unwrap().code.as_str(), "X003");
     }
 }

@@ -2,15 +2,13 @@
 
 use super::escape::unescape;
 use super::{Attr, Document, Element, NodeId, NodeKind};
-use crate::diag::Diagnostic;
+use crate::diag::{Diagnostic, Limit};
 use crate::source::{FileId, Span};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 use std::sync::Arc;
 
-use crate::lint::codes::{
-    RESOURCE_LIMIT as XML_LIMIT, UNBOUND_PREFIX as XML_UNBOUND_PREFIX, XML_SYNTAX,
-};
+use crate::diag::codes::{UNBOUND_PREFIX as XML_UNBOUND_PREFIX, XML_SYNTAX};
 
 /// A diagnostic that stops the parse (boxed: it travels through `?`).
 type Fatal = Box<Diagnostic>;
@@ -94,7 +92,7 @@ impl<'a> Builder<'a> {
     }
 
     fn syntax(&self, at: usize, len: usize, msg: impl Into<String>) -> Diagnostic {
-        Diagnostic::error(XML_SYNTAX, msg).at(self.span(at, at + len))
+        Diagnostic::new(XML_SYNTAX, msg).at(self.span(at, at + len))
     }
 
     fn run(&mut self) -> Result<(), Fatal> {
@@ -160,16 +158,10 @@ impl<'a> Builder<'a> {
 
     fn check_count(&self, at: usize) -> Result<(), Fatal> {
         if self.doc.len() >= self.opts.max_nodes {
-            return Err(Diagnostic::error(
-                XML_LIMIT,
-                format!(
-                    "limit `max-xml-nodes` exceeded: more than {} XML nodes",
-                    self.opts.max_nodes
-                ),
-            )
-            .at(self.span(at, at + 1))
-            .help("raise it with --max-xml-nodes if the file is genuine")
-            .into());
+            return Err(Limit::MaxXmlNodes
+                .exceeded(format!("more than {} XML nodes", self.opts.max_nodes))
+                .at(self.span(at, at + 1))
+                .into());
         }
         Ok(())
     }
@@ -181,14 +173,13 @@ impl<'a> Builder<'a> {
                 .element(open)
                 .map(|e| (e.name.clone(), e.start_tag))
                 .unwrap_or_default();
-            return Err(Diagnostic::error(
-                XML_SYNTAX,
-                format!("element `<{name}>` is never closed"),
-            )
-            .at(tag)
-            .with_label("opened here")
-            .help("the file may be truncated")
-            .into());
+            return Err(
+                Diagnostic::new(XML_SYNTAX, format!("element `<{name}>` is never closed"))
+                    .at(tag)
+                    .with_label("opened here")
+                    .help("the file may be truncated")
+                    .into(),
+            );
         }
         if self.doc.root.is_none() {
             let at = self.text.len();
@@ -276,16 +267,13 @@ impl<'a> Builder<'a> {
         empty: bool,
     ) -> Result<(), Fatal> {
         if self.stack.len() >= self.opts.max_depth {
-            return Err(Diagnostic::error(
-                XML_LIMIT,
-                format!(
-                    "limit `max-xml-depth` exceeded: elements nested more than {} deep",
+            return Err(Limit::MaxXmlDepth
+                .exceeded(format!(
+                    "elements nested more than {} deep",
                     self.opts.max_depth
-                ),
-            )
-            .at(self.span(start, end))
-            .help("raise it with --max-xml-depth if the file is genuine")
-            .into());
+                ))
+                .at(self.span(start, end))
+                .into());
         }
         let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
         if !is_name(&name) {
@@ -454,7 +442,7 @@ impl<'a> Builder<'a> {
             None => {
                 if !prefix.is_empty() {
                     self.diags.push(
-                        Diagnostic::warning(
+                        Diagnostic::new(
                             XML_UNBOUND_PREFIX,
                             format!("prefix `{prefix}` of `{name}` is not bound to a namespace"),
                         )

@@ -20,7 +20,7 @@
 
 use super::parts::Parts;
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Num, Robot, Ros2TransmissionItem, Spanned};
 use crate::source::Span;
 
@@ -120,7 +120,7 @@ pub fn actuators(robot: &Robot, parts: &mut Parts, diags: &mut Vec<Diagnostic>) 
             ))
         };
         if let Err(why) = done {
-            diags.push(Diagnostic::warning(codes::MJCF_TRANSMISSION_SKIPPED, why).at(t.span));
+            diags.push(Diagnostic::new(codes::MJCF_TRANSMISSION_SKIPPED, why).at(t.span));
         }
     }
 }

@@ -5,7 +5,7 @@ use super::names::NameSet;
 use super::trimesh::{TriMesh, is_binary_stl, read_ascii_stl};
 use super::{Inputs, Options, collada};
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Robot, Shape, Spanned};
 use crate::source::ResolveError;
 use std::collections::HashMap;
@@ -136,7 +136,7 @@ impl Planner<'_, '_> {
                 let p = r.resolve_uri(&fixed, base);
                 if p.is_ok() {
                     diags.push(
-                        Diagnostic::warning(
+                        Diagnostic::new(
                             codes::MJCF_EMPTY_PACKAGE,
                             format!(
                                 "`{}` has an empty package name; read as `{fixed}`",
@@ -175,12 +175,12 @@ impl Planner<'_, '_> {
     /// warning (its geoms are left out).
     fn bad(&self, uri: &Spanned<String>, msg: String, diags: &mut Vec<Diagnostic>) {
         let d = if self.opts.skip_bad_meshes {
-            Diagnostic::warning(
+            Diagnostic::new(
                 codes::MJCF_MESH_DROPPED,
                 format!("{msg}; its geoms are left out"),
             )
         } else {
-            Diagnostic::error(codes::MJCF_MESH, msg)
+            Diagnostic::new(codes::MJCF_MESH, msg)
                 .help("fix the path, or pass --skip-bad-meshes to leave such geoms out")
         };
         diags.push(d.at(uri.span));

@@ -8,8 +8,8 @@ use super::physics::BodyInertial;
 use super::xml::{El, num, nums};
 use super::{Inputs, Options, Validated, actuator, pulleys, tendons};
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
-use crate::lint::codes;
 use crate::model::{Geometry, Handle, Joint, JointKind, Link, Pose, Robot, Shape, Visual};
 
 /// The whole document.
@@ -229,7 +229,7 @@ impl Bodies<'_, '_> {
             Some(JointKind::Floating) if top => el.push(El::new("freejoint").attr("name", name)),
             Some(JointKind::Floating) => {
                 self.diags.push(
-                    Diagnostic::warning(
+                    Diagnostic::new(
                         codes::MJCF_APPROXIMATED,
                         format!(
                             "joint `{name}`: MuJoCo allows free joints only on top-level bodies; written as slides `{name}_TX/_TY/_TZ` and a ball `{name}_ball`"
@@ -428,7 +428,7 @@ fn mimic_equalities(robot: &Robot, diags: &mut Vec<Diagnostic>) -> El {
         let Some(leader) = usable else {
             let target = m.joint_name.as_ref().map_or("?", |n| n.value.as_str());
             diags.push(
-                Diagnostic::warning(
+                Diagnostic::new(
                     codes::MJCF_MIMIC_SKIPPED,
                     format!(
                         "joint `{}` mimics `{target}`: no equality written (both must be revolute, continuous or prismatic joints of the robot)",

@@ -48,6 +48,16 @@ pub struct Options {
     pub pulley_geoms: bool,
 }
 
+impl Options {
+    /// Whether `flag` is on.
+    pub fn repairs(&self, flag: crate::diag::codes::Flag) -> bool {
+        match flag {
+            crate::diag::codes::Flag::FixInertia => self.fix_inertia,
+            crate::diag::codes::Flag::SkipBadMeshes => self.skip_bad_meshes,
+        }
+    }
+}
+
 /// The writer's result.
 #[derive(Debug, Clone)]
 pub struct Mjcf {

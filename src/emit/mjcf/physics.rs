@@ -7,9 +7,8 @@
 
 use super::tree::BodyTree;
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::kinematics::math::{Mat3, rpy_to_quat};
-use crate::lint::codes;
-use crate::lint::rules::invalid_inertia::inertia_problem;
 use crate::model::{Handle, Link, Robot};
 use nalgebra::SymmetricEigen;
 
@@ -125,7 +124,7 @@ fn check_tensor(out: &mut Physics, h: Handle<Link>, link: &Link, fix: bool) {
     let Some(t) = link.inertial.as_ref().and_then(|i| i.inertia.as_ref()) else {
         return;
     };
-    let Some(why) = inertia_problem(t) else {
+    let Some(why) = t.problem() else {
         return;
     };
     let Some(Some(b)) = out.bodies.get_mut(h.index()) else {
@@ -135,7 +134,7 @@ fn check_tensor(out: &mut Physics, h: Handle<Link>, link: &Link, fix: bool) {
         b.inertia = repair_tensor(&b.inertia);
         let p = principal(&b.inertia).0;
         out.diags.push(
-            Diagnostic::warning(
+            Diagnostic::new(
                 codes::MJCF_INERTIA_FIXED,
                 format!(
                     "link `{}`: inertia {why}; repaired to principal moments {:e}, {:e}, {:e}",
@@ -158,7 +157,7 @@ fn clamp_negative_mass(out: &mut Physics, h: Handle<Link>, link: &Link) {
     };
     if b.mass < 0.0 {
         out.diags.push(
-            Diagnostic::warning(
+            Diagnostic::new(
                 codes::MJCF_MASS_FIXED,
                 format!(
                     "link `{}`: negative mass {} set to 0",
@@ -194,7 +193,7 @@ fn check_group(out: &mut Physics, robot: &Robot, group: &[Handle<Link>], fix: bo
         if mass > MJ_MINVAL && !has_negative {
             // U025 covers the massless case; this one lint does not see.
             out.diags.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::MJCF_NO_INERTIA,
                     format!(
                         "link `{name}` moves but has no rotational inertia (nor do the links fixed to it); MuJoCo refuses it"
@@ -228,7 +227,7 @@ fn check_group(out: &mut Physics, robot: &Robot, group: &[Handle<Link>], fix: bo
         }
     }
     out.diags.push(
-        Diagnostic::warning(
+        Diagnostic::new(
             codes::MJCF_MASS_FIXED,
             format!(
                 "link `{name}` moves but has no {} (nor do the links fixed to it); given mass {} kg and principal moments ≥ {:e} kg·m²",

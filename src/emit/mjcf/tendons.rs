@@ -18,8 +18,8 @@ use super::parts::Parts;
 use super::xml::{El, nums};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::graph::{Element, Mechanism, TendonKind, TendonSpec};
-use crate::lint::codes;
 use crate::model::Robot;
 use crate::tendon::Report;
 
@@ -28,7 +28,7 @@ pub fn add(robot: &Robot, report: &Report, parts: &mut Parts, diags: &mut Vec<Di
     let coupling = match &report.analysis.coupling {
         Some(c) if !report.incomplete() => c,
         _ => {
-            diags.push(Diagnostic::warning(
+            diags.push(Diagnostic::new(
                 codes::MJCF_TENDONS_SKIPPED,
                 "the tendon extension has problems (see `capstan analyze`): no MJCF tendons or tendon actuators written",
             ));
@@ -36,7 +36,7 @@ pub fn add(robot: &Robot, report: &Report, parts: &mut Parts, diags: &mut Vec<Di
         }
     };
     let Some(columns) = column_joints(robot, report, coupling) else {
-        diags.push(Diagnostic::warning(
+        diags.push(Diagnostic::new(
             codes::MJCF_TENDONS_SKIPPED,
             "the tendon extension names a joint the mechanism cannot map back to the robot: no MJCF tendons written",
         ));

@@ -1,38 +1,13 @@
-//! Whether a robot can be written as MJCF: which lint errors block, plus
-//! the writer's own physics checks.
+//! Whether a robot can be written as MJCF: the lint errors whose code
+//! declares that they block MJCF ([`Code::effect`]), plus the writer's own
+//! physics checks.
 
 use super::Options;
 use super::physics::{BodyInertial, physics};
 use super::tree::BodyTree;
-use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes::{self, Effect, Flag, Output};
+use crate::diag::{Code, Diagnostic};
 use crate::model::Robot;
-
-/// Lint errors the writer handles itself, so they do not block:
-/// several roots (several top-level bodies), limit problems (unlimited
-/// joint), mimic problems (no equality, a warning), undefined materials
-/// (no colour), transmissions naming unknown joints (no actuator), and
-/// meshes that do not resolve (the writer resolves meshes itself, with
-/// its own diagnostics).
-const HANDLED: &[&str] = &[
-    codes::MISSING_ROBOT_NAME,
-    codes::DUPLICATE_MATERIAL,
-    codes::MULTIPLE_ROOTS,
-    codes::NON_UNIT_AXIS,
-    codes::MISSING_LIMIT,
-    codes::LIMIT_ORDER,
-    codes::NEGATIVE_LIMIT,
-    codes::MIMIC_UNKNOWN_JOINT,
-    codes::MIMIC_SELF,
-    codes::MIMIC_CYCLE,
-    codes::MIMIC_TYPE_MISMATCH,
-    codes::MESH_NOT_FOUND,
-    codes::UNDEFINED_MATERIAL,
-    codes::TRANSMISSION_UNKNOWN_JOINT,
-];
-
-/// Lint errors `--fix-inertia` repairs.
-const REPAIRABLE: &[&str] = &[codes::INVALID_INERTIA, codes::NONPOSITIVE_MASS];
 
 /// A robot the MJCF writer accepts, with the inertials it will write.
 #[derive(Debug)]
@@ -59,7 +34,7 @@ pub fn validate<'r>(
         .cloned()
         .collect();
     if robot.links.is_empty() && blocking.is_empty() {
-        blocking.push(Diagnostic::error(
+        blocking.push(Diagnostic::new(
             codes::MJCF_REFUSED,
             "the robot has no links",
         ));
@@ -81,18 +56,16 @@ pub fn validate<'r>(
     })
 }
 
-fn blocks(code: &str, opts: &Options) -> bool {
-    if HANDLED.contains(&code) {
-        return false;
-    }
-    !(opts.fix_inertia && REPAIRABLE.contains(&code))
+/// Whether an error with `code` stops the writer under `opts`' repair flags.
+fn blocks(code: Code, opts: &Options) -> bool {
+    code.effect(Output::Mjcf).blocks(|f| opts.repairs(f))
 }
 
 fn refuse(mut blocking: Vec<Diagnostic>, opts: &Options) -> Vec<Diagnostic> {
     let fixable = blocking
         .iter()
-        .any(|d| REPAIRABLE.contains(&d.code) || d.code == codes::MJCF_NO_INERTIA);
-    let mut summary = Diagnostic::error(
+        .any(|d| d.code.effect(Output::Mjcf) == Effect::Repairable(Flag::FixInertia));
+    let mut summary = Diagnostic::new(
         codes::MJCF_REFUSED,
         format!(
             "not writing MJCF: {} error{} above would make a model MuJoCo refuses or misreads",

@@ -18,7 +18,7 @@ pub use plan::{Plan, plan};
 pub use recognize::{Form, GENERAL_PLUGIN, recognize};
 
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Robot, TENDON_NS};
 use crate::tendon::Report;
 use crate::xml::{Document, NodeId, write};
@@ -88,7 +88,7 @@ pub fn emit(
 }
 
 fn refused(why: &str) -> Diagnostic {
-    Diagnostic::error(codes::URDF_REFUSED, format!("cannot write URDF: {why}"))
+    Diagnostic::new(codes::URDF_REFUSED, format!("cannot write URDF: {why}"))
 }
 
 /// Removes each `link` pulley's link and own joint; refuses when something
@@ -152,7 +152,7 @@ fn add_mimics(doc: &mut Document, robot: &Robot, p: &Plan, diags: &mut Vec<Diagn
                 && old.offset() == 0.0;
             if !same {
                 diags.push(
-                    Diagnostic::warning(
+                    Diagnostic::new(
                         codes::URDF_MIMIC_KEPT,
                         format!(
                             "joint `{}` keeps its <mimic>; the passive tendons say multiplier {} of `{leader}`",

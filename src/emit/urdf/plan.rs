@@ -14,7 +14,7 @@
 use super::recognize::{Form, recognize};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{ExtElement, Handle, Joint, Robot};
 use crate::tendon::Report;
 use nalgebra::DMatrix;
@@ -154,7 +154,7 @@ fn mimics(
                 )
             };
             p.diags
-                .push(Diagnostic::warning(codes::URDF_CONSTRAINT_NOT_MIMIC, msg));
+                .push(Diagnostic::new(codes::URDF_CONSTRAINT_NOT_MIMIC, msg));
             continue;
         };
         let Some(leader) = column_joint(report, c, *other) else {

@@ -1,7 +1,8 @@
 //! T016: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The two pulleys of a pair are fixed to the same body.
@@ -44,7 +45,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::DEGENERATE_PULLEY_PAIR,
         name: "degenerate-pulley-pair",
-        severity: Warning,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T017: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The pulley-pair equations are dependent (special proportions).
@@ -50,7 +51,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::DEPENDENT_PULLEY_PAIRS,
         name: "dependent-pulley-pairs",
-        severity: Warning,
         check_urdf: Accepts,
         check: None,
     }

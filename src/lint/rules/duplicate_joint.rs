@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// Two joints have the same name.
@@ -29,7 +30,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::DUPLICATE_JOINT,
         name: "duplicate-joint",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// Two links have the same name.
@@ -27,7 +28,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::DUPLICATE_LINK,
         name: "duplicate-link",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// Two materials have the same name.
@@ -28,7 +29,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::DUPLICATE_MATERIAL,
         name: "duplicate-material",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A `<geometry>` holds no shape, an unknown shape, or a non-positive size.
@@ -32,7 +33,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::INVALID_GEOMETRY,
         name: "invalid-geometry",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,11 +1,6 @@
-#![allow(
-    clippy::indexing_slicing,
-    reason = "fixed-size 3×3 matrices and 3-vectors indexed by constants in 0..3"
-)]
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
-use crate::model::Inertia;
-use nalgebra::{Matrix3, SymmetricEigen};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// An inertia tensor is not physically possible.
@@ -42,48 +37,9 @@ declare_rule! {
     pub static RULE = {
         code: codes::INVALID_INERTIA,
         name: "invalid-inertia",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
-}
-
-/// Why an inertia is impossible, or `None` when it is fine.
-pub fn inertia_problem(i: &Inertia) -> Option<String> {
-    let m = i.matrix();
-    if m.iter().flatten().all(|&v| v == 0.0) {
-        return None;
-    }
-    let mat = Matrix3::from_fn(|r, c| m[r][c]);
-    let eig = SymmetricEigen::new(mat).eigenvalues;
-    let mut p = [eig[0], eig[1], eig[2]];
-    p.sort_by(f64::total_cmp);
-    let scale = p[2].abs().max(f64::MIN_POSITIVE);
-    let tol = 1e-9 * scale;
-    if p[0] <= tol {
-        return Some(format!(
-            "not positive definite: principal moments {}, {}, {}",
-            fmt(p[0]),
-            fmt(p[1]),
-            fmt(p[2])
-        ));
-    }
-    if p[0] + p[1] < p[2] - tol {
-        return Some(format!(
-            "principal moments {}, {}, {} violate the triangle inequality ({} + {} < {})",
-            fmt(p[0]),
-            fmt(p[1]),
-            fmt(p[2]),
-            fmt(p[0]),
-            fmt(p[1]),
-            fmt(p[2])
-        ));
-    }
-    None
-}
-
-fn fmt(v: f64) -> String {
-    format!("{v:.6e}")
 }
 
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
@@ -91,9 +47,9 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let Some(i) = l.inertial.as_ref().and_then(|i| i.inertia.as_ref()) else {
             continue;
         };
-        if let Some(why) = inertia_problem(i) {
+        if let Some(why) = i.problem() {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::INVALID_INERTIA,
                     format!("link `{}`: inertia {why}", l.name.value),
                 )
@@ -101,42 +57,5 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .help("recompute it from the geometry; MuJoCo refuses such a body"),
             );
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn inertia(v: [f64; 6]) -> Inertia {
-        Inertia {
-            span: Default::default(),
-            ixx: v[0],
-            ixy: v[1],
-            ixz: v[2],
-            iyy: v[3],
-            iyz: v[4],
-            izz: v[5],
-        }
-    }
-
-    #[test]
-    fn classifies() {
-        assert!(inertia_problem(&inertia([1.0, 0.0, 0.0, 1.0, 0.0, 1.0])).is_none());
-        assert!(inertia_problem(&inertia([0.0; 6])).is_none());
-        // a thin rod: A + B = C exactly is allowed
-        assert!(inertia_problem(&inertia([0.5, 0.0, 0.0, 0.5, 0.0, 1.0])).is_none());
-        assert!(
-            inertia_problem(&inertia([0.1, 0.0, 0.0, 0.1, 0.0, 0.5]))
-                .unwrap()
-                .contains("triangle")
-        );
-        assert!(
-            inertia_problem(&inertia([-1.0, 0.0, 0.0, 1.0, 0.0, 1.0]))
-                .unwrap()
-                .contains("definite")
-        );
-        // off-diagonal terms that make it indefinite
-        assert!(inertia_problem(&inertia([1.0, 2.0, 0.0, 1.0, 0.0, 1.0])).is_some());
     }
 }

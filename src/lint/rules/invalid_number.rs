@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A number is NaN, infinite, too large for a double, or not a number.
@@ -33,7 +34,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::INVALID_NUMBER,
         name: "invalid-number",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A `capstan:` suppression comment is malformed or names no rule.
@@ -29,7 +30,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::INVALID_SUPPRESSION,
         name: "invalid-suppression",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// `<robot version>` is not `1.0`.
@@ -26,7 +27,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::INVALID_VERSION,
         name: "invalid-version",
-        severity: Error,
         check_urdf: Rejects,
         check: Some(check),
     }
@@ -43,7 +43,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .is_some_and(|(a, b)| a.parse() != Ok(1u32) || b.parse() != Ok(0u32))
         {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::INVALID_VERSION,
                     format!("URDF version `{t}` is not supported"),
                 )

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A joint names a parent or child link that does not exist.
@@ -29,7 +30,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::JOINT_MISSING_LINK,
         name: "joint-missing-link",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

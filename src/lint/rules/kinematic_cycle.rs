@@ -3,7 +3,8 @@
     reason = "vectors sized to the robot's link or joint arena, indexed by handles of the same robot (the reader issues every handle)"
 )]
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::{Handle, Link};
 
 declare_rule! {
@@ -39,7 +40,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::KINEMATIC_CYCLE,
         name: "kinematic-cycle",
-        severity: Error,
         check_urdf: NotApplicable,
         check: Some(check),
     }
@@ -96,7 +96,7 @@ fn report(
         .collect();
     names.push(cx.robot.link_name(back_to));
     let joint = cx.robot.joints.get(closing);
-    Diagnostic::error(
+    Diagnostic::new(
         codes::KINEMATIC_CYCLE,
         format!("joints form a cycle: {}", names.join(" → ")),
     )

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::JointKind;
 
 declare_rule! {
@@ -33,7 +34,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::LIMIT_ORDER,
         name: "limit-order",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -50,7 +50,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         };
         if lo.value > hi.value {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::LIMIT_ORDER,
                     format!(
                         "joint `{}`: lower limit {} is above upper limit {}",

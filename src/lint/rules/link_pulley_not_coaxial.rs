@@ -1,7 +1,8 @@
 //! T013: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A `link` pulley is coaxial with no arm joint.
@@ -46,7 +47,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::LINK_PULLEY_NOT_COAXIAL,
         name: "link-pulley-not-coaxial",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::{Shape, Spanned};
 
 declare_rule! {
@@ -35,7 +36,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MESH_NOT_FOUND,
         name: "mesh-not-found",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -64,7 +64,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
 fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut Vec<Diagnostic>) {
     match cx.resolver.resolve_uri(&f.value, cx.base_dir) {
         Err(e) => out.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::MESH_NOT_FOUND,
                 format!("{what} `{}` does not resolve: {e}", f.value),
             )
@@ -72,7 +72,7 @@ fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut V
             .help("point capstan at the package with --package NAME=DIR"),
         ),
         Ok(path) if !path.is_file() => out.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::MESH_NOT_FOUND,
                 format!("{what} file `{}` does not exist", path.display()),
             )

@@ -3,7 +3,8 @@
     reason = "vectors sized to the robot's link or joint arena, indexed by handles of the same robot (the reader issues every handle)"
 )]
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::{Handle, Joint};
 
 declare_rule! {
@@ -40,7 +41,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MIMIC_CYCLE,
         name: "mimic-cycle",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -100,7 +100,7 @@ fn report(cx: &LintContext<'_>, cycle: &[Handle<Joint>], out: &mut Vec<Diagnosti
         .and_then(|j| j.mimic.as_ref())
         .map(|m| m.span);
     out.push(
-        Diagnostic::error(
+        Diagnostic::new(
             codes::MIMIC_CYCLE,
             format!("mimic joints form a cycle: {}", names.join(" → ")),
         )

@@ -1,6 +1,7 @@
 use super::transmission_support::tname;
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A URDF mimic joint is given command interfaces in ros2_control.
@@ -41,7 +42,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MIMIC_JOINT_COMMANDED,
         name: "mimic-joint-commanded",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -62,7 +62,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             };
             if is_mimic && !opted_out {
                 out.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::MIMIC_JOINT_COMMANDED,
                         format!(
                             "joint `{}` is a mimic joint but ros2_control `{}` gives it command interface `{}`",

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A joint mimics itself.
@@ -32,7 +33,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MIMIC_SELF,
         name: "mimic-self",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -43,7 +43,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let Some(m) = &j.mimic else { continue };
         if m.joint == Some(h) {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::MIMIC_SELF,
                     format!("joint `{}` mimics itself", j.name.value),
                 )

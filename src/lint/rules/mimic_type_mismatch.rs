@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::JointKind;
 
 declare_rule! {
@@ -7,15 +8,18 @@ declare_rule! {
     ///
     /// ## What it checks
     /// Both the follower and the leader must be single-coordinate joints
-    /// (revolute, continuous or prismatic), and a rotational joint may not
-    /// follow a prismatic one or the other way round. A `<mimic>` on a
-    /// fixed joint is only a warning: it is meaningless and every tool
-    /// ignores it.
+    /// (revolute, continuous or prismatic), and a rotational joint should
+    /// not follow a prismatic one or the other way round. A `<mimic>` on a
+    /// fixed joint is meaningless.
     ///
     /// ## Why
     /// `q_f = m·q_l + o` mixes radians and metres, or has no meaning for a
-    /// fixed, floating or planar joint; MuJoCo's equality constraints and
-    /// ros2_control accept scalar joints only.
+    /// fixed, floating or planar joint. It is a warning, not an error,
+    /// because no consumer refuses or misreads the file: urdfdom accepts
+    /// it, ros2_control applies `position = m·q_l + o` as written, and
+    /// MuJoCo's URDF import maps a mimic to a joint equality and skips,
+    /// with a warning, one whose joints are fixed, planar or floating (as
+    /// `capstan convert --to mjcf` does, M007).
     ///
     /// ## Example
     /// ```xml
@@ -43,7 +47,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MIMIC_TYPE_MISMATCH,
         name: "mimic-type-mismatch",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -64,7 +67,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if fk == JointKind::Fixed {
             // Harmless but meaningless: every tool ignores it.
             out.push(
-                Diagnostic::warning(
+                Diagnostic::new(
                     codes::MIMIC_TYPE_MISMATCH,
                     format!("joint `{}` is fixed; its <mimic> is ignored", j.name.value),
                 )
@@ -93,7 +96,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             continue;
         };
         out.push(
-            Diagnostic::error(codes::MIMIC_TYPE_MISMATCH, format!("joint `{}`: {why}", j.name.value))
+            Diagnostic::new(codes::MIMIC_TYPE_MISMATCH, format!("joint `{}`: {why}", j.name.value))
                 .at_opt(m.joint_name.as_ref().map(|n| n.span).or(Some(m.span)))
                 .help("mimic joints couple revolute/continuous to revolute/continuous, prismatic to prismatic"),
         );

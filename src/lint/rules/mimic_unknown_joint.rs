@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// `<mimic joint>` names a joint that does not exist.
@@ -32,7 +33,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MIMIC_UNKNOWN_JOINT,
         name: "mimic-unknown-joint",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -44,7 +44,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let Some(name) = &m.joint_name else { continue };
         if m.joint.is_none() {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::MIMIC_UNKNOWN_JOINT,
                     format!(
                         "joint `{}` mimics `{}`, which is not a joint",

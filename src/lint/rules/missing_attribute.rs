@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A required attribute or child element is missing.
@@ -37,7 +38,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MISSING_ATTRIBUTE,
         name: "missing-attribute",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

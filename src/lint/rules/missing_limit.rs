@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::JointKind;
 
 declare_rule! {
@@ -36,7 +37,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MISSING_LIMIT,
         name: "missing-limit",
-        severity: Error,
         check_urdf: Rejects,
         check: Some(check),
     }
@@ -47,7 +47,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let needs = matches!(j.kind, Some(JointKind::Revolute | JointKind::Prismatic));
         match &j.limit {
             None if needs => out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::MISSING_LIMIT,
                     format!(
                         "{} joint `{}` has no <limit>",
@@ -68,7 +68,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 for what in ["effort", "velocity"] {
                     if !written(what) {
                         out.push(
-                            Diagnostic::error(
+                            Diagnostic::new(
                                 codes::MISSING_LIMIT,
                                 format!("the <limit> of joint `{}` has no `{what}`", j.name.value),
                             )

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// `<robot>` has no `name`, or an empty one.
@@ -27,7 +28,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MISSING_ROBOT_NAME,
         name: "missing-robot-name",
-        severity: Error,
         check_urdf: Rejects,
         check: Some(check),
     }
@@ -43,7 +43,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         .is_some_and(|e| e.name == "robot" && e.ns.is_none());
     if missing && is_robot {
         out.push(
-            Diagnostic::error(codes::MISSING_ROBOT_NAME, "the robot has no name")
+            Diagnostic::new(codes::MISSING_ROBOT_NAME, "the robot has no name")
                 .at(r.span)
                 .with_label("`name` attribute missing or empty")
                 .help("add name=\"…\" to <robot>"),

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A link is the child of two or more joints.
@@ -35,7 +36,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MULTIPLE_PARENTS,
         name: "multiple-parents",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -50,7 +50,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             continue;
         }
         let names: Vec<&str> = ps.iter().map(|&j| cx.robot.joint_name(j)).collect();
-        let mut d = Diagnostic::error(
+        let mut d = Diagnostic::new(
             codes::MULTIPLE_PARENTS,
             format!("link `{}` is the child of {} joints: {}", link.name.value, ps.len(), names.join(", ")),
         )

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// More than one link has no parent joint.
@@ -27,7 +28,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MULTIPLE_ROOTS,
         name: "multiple-roots",
-        severity: Error,
         check_urdf: Rejects,
         check: Some(check),
     }
@@ -45,7 +45,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     } else {
         names.join(", ")
     };
-    let mut d = Diagnostic::error(
+    let mut d = Diagnostic::new(
         codes::MULTIPLE_ROOTS,
         format!("{} links have no parent joint: {shown}", roots.len()),
     )

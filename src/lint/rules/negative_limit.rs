@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A joint limit has a negative `effort` or `velocity`.
@@ -32,7 +33,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NEGATIVE_LIMIT,
         name: "negative-limit",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -44,7 +44,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         for (what, v) in [("effort", &l.effort), ("velocity", &l.velocity)] {
             if let Some(v) = v.as_ref().filter(|v| v.value < 0.0) {
                 out.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::NEGATIVE_LIMIT,
                         format!(
                             "joint `{}` has a negative {what} limit ({})",

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// The robot has no links.
@@ -25,7 +26,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NO_LINKS,
         name: "no-links",
-        severity: Error,
         check_urdf: Rejects,
         check: Some(check),
     }
@@ -38,6 +38,6 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         .and_then(|r| cx.doc.element(r))
         .is_some_and(|e| e.name == "robot" && e.ns.is_none());
     if is_robot && cx.robot.links.is_empty() {
-        out.push(Diagnostic::error(codes::NO_LINKS, "the robot has no links").at(cx.robot.span));
+        out.push(Diagnostic::new(codes::NO_LINKS, "the robot has no links").at(cx.robot.span));
     }
 }

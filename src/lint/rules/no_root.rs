@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// No link is free of a parent joint, so the tree has no root.
@@ -29,7 +30,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NO_ROOT,
         name: "no-root",
-        severity: Error,
         check_urdf: Rejects,
         check: Some(check),
     }
@@ -38,7 +38,7 @@ declare_rule! {
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if !cx.robot.links.is_empty() && cx.roots().is_empty() {
         out.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::NO_ROOT,
                 "no root link: every link is the child of a joint",
             )

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A joint axis is not a unit vector.
@@ -33,7 +34,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NON_UNIT_AXIS,
         name: "non-unit-axis",
-        severity: Warning,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -45,7 +45,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if super::zero_axis::axis_used(j.kind) && n >= 1e-12 && (n - 1.0).abs() > 1e-6 {
             let u: Vec<String> = j.axis.iter().map(|a| format!("{}", a / n)).collect();
             out.push(
-                Diagnostic::warning(
+                Diagnostic::new(
                     codes::NON_UNIT_AXIS,
                     format!("joint `{}` has an axis of length {n}, not 1", j.name.value),
                 )

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::{Handle, JointKind, Link};
 
 declare_rule! {
@@ -41,7 +42,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NONPOSITIVE_MASS,
         name: "nonpositive-mass",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -52,7 +52,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if let Some(m) = l.inertial.as_ref().and_then(|i| i.mass.as_ref()) {
             if m.value < 0.0 {
                 out.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::NONPOSITIVE_MASS,
                         format!("link `{}` has negative mass {}", l.name.value, m.value),
                     )
@@ -67,7 +67,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .as_ref()
                 .map_or(l.span, |i| i.mass_span.unwrap_or(i.span));
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::NONPOSITIVE_MASS,
                     format!("link `{}` moves but has no mass (nor do the links fixed to it)", l.name.value),
                 )

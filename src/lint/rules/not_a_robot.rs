@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The root element is not `<robot>`.
@@ -25,7 +26,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NOT_A_ROBOT,
         name: "not-a-robot",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T014: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The mechanism is not controllable.
@@ -45,7 +46,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NOT_CONTROLLABLE,
         name: "mechanism-not-controllable",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

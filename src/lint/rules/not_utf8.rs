@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The file is not UTF-8 text.
@@ -22,7 +23,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::NOT_UTF8,
         name: "not-utf8",
-        severity: Error,
         check_urdf: NotApplicable,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T002: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A pulley's radius is missing, zero, negative or not a number.
@@ -41,7 +42,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::PULLEY_BAD_RADIUS,
         name: "pulley-bad-radius",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

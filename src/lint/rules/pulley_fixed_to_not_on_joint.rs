@@ -1,7 +1,8 @@
 //! T006: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A pulley is fixed to a link that is not on its joint.
@@ -43,7 +44,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::PULLEY_FIXED_TO_NOT_ON_JOINT,
         name: "pulley-fixed-to-not-on-joint",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

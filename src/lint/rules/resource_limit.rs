@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The input exceeds a resource limit.
@@ -25,7 +26,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::RESOURCE_LIMIT,
         name: "resource-limit",
-        severity: Error,
         check_urdf: NotApplicable,
         check: None,
     }

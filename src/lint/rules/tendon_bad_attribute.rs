@@ -1,7 +1,8 @@
 //! T003: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// An extension element has a missing or invalid attribute, or an unknown child.
@@ -43,7 +44,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_BAD_ATTRIBUTE,
         name: "tendon-bad-attribute",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T015: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The links of a robot with tendons do not form one tree.
@@ -43,7 +44,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_CHAIN_NOT_TREE,
         name: "tendon-chain-not-tree",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T004: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// Two pulleys, or two tendons, have the same name.
@@ -39,7 +40,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_DUPLICATE_NAME,
         name: "tendon-duplicate-name",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

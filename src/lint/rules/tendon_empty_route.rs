@@ -1,7 +1,8 @@
 //! T007: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A tendon has no wrap.
@@ -37,7 +38,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_EMPTY_ROUTE,
         name: "tendon-empty-route",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

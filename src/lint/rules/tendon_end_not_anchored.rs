@@ -1,7 +1,8 @@
 //! T010: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A tendon ends on an idler: nothing anchors it.
@@ -43,7 +44,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_END_NOT_ANCHORED,
         name: "tendon-end-not-anchored",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T005: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A pulley or drive is on a joint that is not revolute or continuous.
@@ -46,7 +47,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_JOINT_NOT_REVOLUTE,
         name: "tendon-joint-not-revolute",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T009: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// Two consecutive wraps have no carrier.
@@ -46,7 +47,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_NO_CARRIER,
         name: "tendon-no-carrier",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T012: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// Two tendons wrap the same pulley pair with opposite routing.
@@ -48,7 +49,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_OPPOSITE_ROUTING,
         name: "tendon-opposite-routing",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T008: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A tendon with a single wrap is not on a pulley fixed to its joint's child link.
@@ -42,7 +43,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_SINGLE_WRAP_NOT_FIXED,
         name: "tendon-single-wrap-not-fixed",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,7 +1,8 @@
 //! T001: reported by the tendon extension reader and analysis
 //! (`crate::tendon`), not by a pass over the URDF IR.
 
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// An extension element names a joint, link or pulley that does not exist.
@@ -45,7 +46,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TENDON_UNKNOWN_NAME,
         name: "tendon-unknown-name",
-        severity: Error,
         check_urdf: Accepts,
         check: None,
     }

@@ -1,6 +1,7 @@
 use super::transmission_support::{arity, tname};
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::Ros2TransmissionItem;
 
 declare_rule! {
@@ -53,14 +54,13 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_BAD_ROLES,
         name: "transmission-bad-roles",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
 }
 
 fn err(msg: String) -> Diagnostic {
-    Diagnostic::error(codes::TRANSMISSION_BAD_ROLES, msg)
+    Diagnostic::new(codes::TRANSMISSION_BAD_ROLES, msg)
 }
 
 /// Roles in document order must be `{prefix}1`, `{prefix}2`, …

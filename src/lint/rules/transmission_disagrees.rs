@@ -4,7 +4,8 @@
 )]
 use super::transmission_support::{Derived, derived, ros1_matrix, ros2_matrix, show};
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::source::Span;
 use nalgebra::DMatrix;
 
@@ -53,7 +54,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_DISAGREES,
         name: "transmission-disagrees",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -130,7 +130,7 @@ fn compare(
     if same && extra.is_empty() && !offset {
         return;
     }
-    let mut diag = Diagnostic::error(
+    let mut diag = Diagnostic::new(
         codes::TRANSMISSION_DISAGREES,
         format!(
             "transmission `{name}` maps joints ({}) to actuators ({}) as {}, but the tendons give {}",

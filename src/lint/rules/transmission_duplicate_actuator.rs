@@ -1,6 +1,7 @@
 use super::transmission_support::{is_transmission_interface, tname};
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::Spanned;
 use std::collections::BTreeMap;
 
@@ -49,7 +50,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_DUPLICATE_ACTUATOR,
         name: "transmission-duplicate-actuator",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -64,7 +64,7 @@ fn dups<'a>(
     for (n, owner) in items {
         if let Some((first, first_owner)) = seen.get(n.value.as_str()) {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::TRANSMISSION_DUPLICATE_ACTUATOR,
                     format!(
                         "actuator `{}` of transmission `{owner}` is already used by transmission `{first_owner}`",

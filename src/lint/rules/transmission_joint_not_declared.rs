@@ -1,6 +1,7 @@
 use super::transmission_support::tname;
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A ros2_control transmission's joint is not declared in its block.
@@ -40,7 +41,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_JOINT_NOT_DECLARED,
         name: "transmission-joint-not-declared",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -60,7 +60,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     continue;
                 }
                 out.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::TRANSMISSION_JOINT_NOT_DECLARED,
                         format!(
                             "transmission `{}` drives joint `{}`, which ros2_control `{}` does not declare",

@@ -1,6 +1,7 @@
 use super::transmission_support::{is_transmission_interface, tname};
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A ROS 1 transmission joint has no `<hardwareInterface>`.
@@ -40,7 +41,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_NO_HARDWARE_INTERFACE,
         name: "transmission-no-hardware-interface",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -55,7 +55,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     {
         for j in t.joints.iter().filter(|j| j.hardware_interfaces.is_empty()) {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::TRANSMISSION_NO_HARDWARE_INTERFACE,
                     format!(
                         "joint `{}` of transmission `{}` has no <hardwareInterface>",

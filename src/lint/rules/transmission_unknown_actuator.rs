@@ -1,6 +1,7 @@
 use super::transmission_support::{derived, tname};
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::Spanned;
 
 declare_rule! {
@@ -39,7 +40,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_UNKNOWN_ACTUATOR,
         name: "transmission-unknown-actuator",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -51,7 +51,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let mut report = |n: &Option<Spanned<String>>, owner: &str| {
         if let Some(n) = n.as_ref().filter(|n| !known.contains(&n.value.as_str())) {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::TRANSMISSION_UNKNOWN_ACTUATOR,
                     format!(
                         "transmission `{owner}` names actuator `{}`, which the tendon extension does not declare",

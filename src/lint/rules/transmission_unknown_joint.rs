@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::Spanned;
 
 declare_rule! {
@@ -38,7 +39,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_UNKNOWN_JOINT,
         name: "transmission-unknown-joint",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -49,7 +49,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if let Some(n) = name {
             if cx.robot.joint(&n.value).is_none() {
                 out.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::TRANSMISSION_UNKNOWN_JOINT,
                         format!(
                             "{owner} names joint `{}`, which is not a joint of the robot",

@@ -1,6 +1,7 @@
 use super::transmission_support::{arity, tname};
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A ros2_control transmission names a plugin that does not exist.
@@ -44,7 +45,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_UNKNOWN_PLUGIN,
         name: "transmission-unknown-plugin",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -58,12 +58,12 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         .flat_map(|rc| &rc.transmissions)
     {
         let d = match &t.plugin {
-            None => Diagnostic::error(
+            None => Diagnostic::new(
                 codes::TRANSMISSION_UNKNOWN_PLUGIN,
                 format!("transmission `{}` has no <plugin>", tname(&t.name)),
             )
             .at(t.span),
-            Some(p) if arity(&p.value).is_none() => Diagnostic::error(
+            Some(p) if arity(&p.value).is_none() => Diagnostic::new(
                 codes::TRANSMISSION_UNKNOWN_PLUGIN,
                 format!(
                     "transmission `{}` uses plugin `{}`, which ros2_control does not export",

@@ -1,6 +1,7 @@
 use super::transmission_support::{SIMPLE, tname};
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::Num;
 
 declare_rule! {
@@ -45,7 +46,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::TRANSMISSION_ZERO_REDUCTION,
         name: "transmission-zero-reduction",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -54,7 +54,7 @@ declare_rule! {
 fn zero(n: &Num, what: &str, owner: &str, out: &mut Vec<Diagnostic>) {
     if let Some(v) = n.as_ref().filter(|v| v.value == 0.0) {
         out.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::TRANSMISSION_ZERO_REDUCTION,
                 format!("{what} of transmission `{owner}` has mechanical reduction 0"),
             )
@@ -81,7 +81,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             zero(&a.mechanical_reduction, &what, owner, out);
             if simple && a.mechanical_reduction.is_none() {
                 out.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::TRANSMISSION_ZERO_REDUCTION,
                         format!("{what} of simple transmission `{owner}` has no <mechanicalReduction>"),
                     )

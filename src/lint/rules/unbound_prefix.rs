@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// An element or attribute uses a namespace prefix that is not declared.
@@ -29,7 +30,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::UNBOUND_PREFIX,
         name: "unbound-prefix",
-        severity: Warning,
         check_urdf: Accepts,
         check: None,
     }

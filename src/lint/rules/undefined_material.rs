@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
     /// A visual uses a material name that is defined nowhere.
@@ -33,7 +34,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::UNDEFINED_MATERIAL,
         name: "undefined-material",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -47,7 +47,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             let inline = m.color.is_some() || m.texture.is_some();
             if !inline && !cx.robot.material_names.contains_key(&name.value) {
                 out.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::UNDEFINED_MATERIAL,
                         format!(
                             "link `{}` uses material `{}`, which is not defined",

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A joint's `type` is not one of the six URDF types.
@@ -30,7 +31,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::UNKNOWN_JOINT_TYPE,
         name: "unknown-joint-type",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

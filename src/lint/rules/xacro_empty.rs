@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The xacro expansion produced a robot without links or joints.
@@ -26,7 +27,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::XACRO_EMPTY,
         name: "xacro-empty-robot",
-        severity: Warning,
         check_urdf: NotApplicable,
         check: None,
     }

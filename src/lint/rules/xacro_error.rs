@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// xacro expansion failed.
@@ -28,7 +29,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::XACRO_ERROR,
         name: "xacro-error",
-        severity: Error,
         check_urdf: NotApplicable,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A message from `xacro.message()` or `xacro.error()`.
@@ -25,7 +26,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::XACRO_MESSAGE,
         name: "xacro-message",
-        severity: Info,
         check_urdf: NotApplicable,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A property in a macro hides an outer one.
@@ -30,7 +31,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::XACRO_SHADOWED,
         name: "xacro-shadowed-property",
-        severity: Warning,
         check_urdf: NotApplicable,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// An `xacro:arg` that nothing reads.
@@ -27,7 +28,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::XACRO_UNUSED_ARG,
         name: "xacro-unused-arg",
-        severity: Warning,
         check_urdf: NotApplicable,
         check: None,
     }

@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// A warning the reference xacro prints too.
@@ -28,7 +29,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::XACRO_WARNING,
         name: "xacro-warning",
-        severity: Warning,
         check_urdf: NotApplicable,
         check: None,
     }

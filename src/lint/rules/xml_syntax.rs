@@ -1,4 +1,5 @@
-use crate::lint::{codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::declare_rule;
 
 declare_rule! {
     /// The file is not well-formed XML.
@@ -27,7 +28,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::XML_SYNTAX,
         name: "xml-syntax",
-        severity: Error,
         check_urdf: Rejects,
         check: None,
     }

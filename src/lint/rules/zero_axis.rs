@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::JointKind;
 
 declare_rule! {
@@ -34,7 +35,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::ZERO_AXIS,
         name: "zero-axis",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -55,7 +55,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let n2: f64 = j.axis.iter().map(|a| a * a).sum();
         if axis_used(j.kind) && n2.sqrt() < 1e-12 {
             out.push(
-                Diagnostic::error(
+                Diagnostic::new(
                     codes::ZERO_AXIS,
                     format!("joint `{}` has a zero axis", j.name.value),
                 )

@@ -75,6 +75,8 @@ pub struct EvalError {
     pub offset: Option<usize>,
     /// Extra context lines, innermost first (e.g. `when evaluating expression 'a + b'`).
     pub context: Vec<String>,
+    /// The resource limit hit, for [`ErrorKind::Limit`].
+    pub limit: Option<crate::diag::Limit>,
 }
 
 /// Shorthand for results in this module.
@@ -88,6 +90,7 @@ impl EvalError {
             message: message.into(),
             offset: None,
             context: Vec::new(),
+            limit: None,
         }
     }
 
@@ -123,9 +126,12 @@ impl EvalError {
         EvalError::new(ErrorKind::Value, message)
     }
 
-    /// Resource-limit shorthand.
-    pub fn limit(message: impl Into<String>) -> Self {
-        EvalError::new(ErrorKind::Limit, message)
+    /// `limit` was exceeded: `what` says how.
+    pub fn limit(limit: crate::diag::Limit, what: impl std::fmt::Display) -> Self {
+        EvalError {
+            limit: Some(limit),
+            ..EvalError::new(ErrorKind::Limit, limit.message(what))
+        }
     }
 
     /// Integer overflow beyond the supported 64-bit range.

@@ -3,6 +3,7 @@
 
 use super::error::{EvalError, EvalResult};
 use super::value::{IterKind, Value};
+use crate::diag::Limit;
 
 /// Python `str(v)`.
 pub fn py_str(v: &Value) -> String {
@@ -402,7 +403,8 @@ pub fn parse_spec(spec: &str, max_size: usize) -> EvalResult<Spec> {
     }
     if s.width > max_size || s.prec.unwrap_or(0) > max_size {
         return Err(EvalError::limit(
-            "limit `max-expr-size` exceeded: format width or precision too large",
+            Limit::MaxExprSize,
+            "format width or precision too large",
         ));
     }
     Ok(s)
@@ -575,7 +577,8 @@ pub fn percent_format(fmt: &str, args: &Value, max_size: usize) -> EvalResult<St
         }
         if spec.width.unwrap_or(0) > max_size || spec.prec.unwrap_or(0) > max_size {
             return Err(EvalError::limit(
-                "limit `max-expr-size` exceeded: format width or precision too large",
+                Limit::MaxExprSize,
+                "format width or precision too large",
             ));
         }
         let arg = if let Some(key) = &spec.key {
@@ -595,7 +598,8 @@ pub fn percent_format(fmt: &str, args: &Value, max_size: usize) -> EvalResult<St
         out.push_str(&pct_one(&spec, &arg)?);
         if out.len() > max_size {
             return Err(EvalError::limit(
-                "limit `max-expr-size` exceeded: formatted string too large",
+                Limit::MaxExprSize,
+                "formatted string too large",
             ));
         }
     }

@@ -1,5 +1,6 @@
 //! Tree-walking evaluator.
 
+use crate::diag::Limit;
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -151,10 +152,10 @@ impl<'a> Ctx<'a> {
     pub fn step(&mut self, n: u64) -> EvalResult<()> {
         self.steps = self.steps.saturating_add(n);
         if self.steps > self.limits.max_steps {
-            return Err(EvalError::limit(format!(
-                "limit `max-expr-steps` exceeded: more than {} evaluation steps",
-                self.limits.max_steps
-            )));
+            return Err(EvalError::limit(
+                Limit::MaxExprSteps,
+                format!("more than {} evaluation steps", self.limits.max_steps),
+            ));
         }
         Ok(())
     }
@@ -168,14 +169,14 @@ impl<'a> Ctx<'a> {
     pub fn eval(&mut self, e: &Expr, env: &Env) -> EvalResult<Value> {
         self.step(1)?;
         if self.depth >= self.limits.max_eval_depth {
-            return Err(EvalError::at(
-                ErrorKind::Limit,
+            return Err(EvalError::limit(
+                Limit::ExprEvalDepth,
                 format!(
-                    "limit `expr-eval-depth` exceeded: evaluation nested deeper than {}",
+                    "evaluation nested deeper than {}",
                     self.limits.max_eval_depth
                 ),
-                e.pos,
-            ));
+            )
+            .or_at(e.pos));
         }
         self.depth += 1;
         let r = self.eval_kind(e, env).map_err(|err| err.or_at(e.pos));
@@ -435,10 +436,13 @@ impl<'a> Ctx<'a> {
         }
         args.no_kw("<lambda>")?;
         if self.calls >= self.limits.max_call_depth {
-            return Err(EvalError::limit(format!(
-                "limit `expr-call-depth` exceeded: lambda calls nested deeper than {}",
-                self.limits.max_call_depth
-            )));
+            return Err(EvalError::limit(
+                Limit::ExprCallDepth,
+                format!(
+                    "lambda calls nested deeper than {}",
+                    self.limits.max_call_depth
+                ),
+            ));
         }
         self.calls += 1;
         let r = self.eval(&def.body, &Some(frame));

@@ -1,5 +1,6 @@
 //! Arithmetic, comparison and membership with Python 3 semantics.
 
+use crate::diag::Limit;
 use std::cmp::Ordering;
 
 use super::ast::{BinOp, CmpOp, UnOp};
@@ -105,9 +106,10 @@ fn is_repeatable(v: &Value) -> bool {
 /// Enforce the size limit on a result of `n` bytes/items.
 pub fn check_size(n: usize, max_size: usize) -> EvalResult<()> {
     if n > max_size {
-        return Err(EvalError::limit(format!(
-            "limit `max-expr-size` exceeded: result of {n} bytes or items (limit {max_size})"
-        )));
+        return Err(EvalError::limit(
+            Limit::MaxExprSize,
+            format!("result of {n} bytes or items (limit {max_size})"),
+        ));
     }
     Ok(())
 }

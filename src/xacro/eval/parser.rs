@@ -9,6 +9,7 @@
 //! [`Limits::max_eval_depth`], so pathological input such as 100,000 open
 //! parentheses fails with an error instead of overflowing the stack.
 
+use crate::diag::Limit;
 use std::rc::Rc;
 
 use super::ast::{
@@ -29,11 +30,14 @@ const KEYWORDS: [&str; 35] = [
 /// Parse a complete expression (Python `eval` mode, after `strip()`).
 pub fn parse_expr(src: &str, limits: &Limits) -> EvalResult<Expr> {
     if src.len() > limits.max_expr_len {
-        return Err(EvalError::limit(format!(
-            "limit `max-expr-len` exceeded: expression of {} bytes (limit {})",
-            src.len(),
-            limits.max_expr_len
-        )));
+        return Err(EvalError::limit(
+            Limit::MaxExprLen,
+            format!(
+                "expression of {} bytes (limit {})",
+                src.len(),
+                limits.max_expr_len
+            ),
+        ));
     }
     let toks = tokenize(src)?;
     let mut p = Parser {
@@ -153,14 +157,11 @@ impl Parser {
     /// Run `f` one nesting level deeper, enforcing the depth limit.
     fn nested<T>(&mut self, f: impl FnOnce(&mut Self) -> EvalResult<T>) -> EvalResult<T> {
         if self.depth >= self.limits.max_depth {
-            return Err(EvalError::at(
-                ErrorKind::Limit,
-                format!(
-                    "limit `max-expr-depth` exceeded: expression nested deeper than {}",
-                    self.limits.max_depth
-                ),
-                self.pos(),
-            ));
+            return Err(EvalError::limit(
+                Limit::MaxExprDepth,
+                format!("expression nested deeper than {}", self.limits.max_depth),
+            )
+            .or_at(self.pos()));
         }
         self.depth += 1;
         let r = f(self);
@@ -172,14 +173,11 @@ impl Parser {
     fn mk(&self, kind: ExprKind, pos: usize) -> EvalResult<Expr> {
         let e = Expr::new(kind, pos);
         if e.height > self.limits.max_eval_depth {
-            return Err(EvalError::at(
-                ErrorKind::Limit,
-                format!(
-                    "limit `expr-eval-depth` exceeded: expression tree higher than {}",
-                    self.limits.max_eval_depth
-                ),
-                pos,
-            ));
+            return Err(EvalError::limit(
+                Limit::ExprEvalDepth,
+                format!("expression tree higher than {}", self.limits.max_eval_depth),
+            )
+            .or_at(pos));
         }
         Ok(e)
     }

@@ -18,6 +18,7 @@ use super::interp::{Ctx, Mode};
 use super::limits::Limits;
 use super::parser::parse_expr;
 use super::value::Value;
+use crate::diag::Limit;
 
 /// One lexed piece of a text.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -138,7 +139,8 @@ pub fn eval_text_with(
         out.push_str(&py_str(r));
         if out.len() > limits.max_size {
             return Err(EvalError::limit(
-                "limit `max-expr-size` exceeded: substituted text too large",
+                Limit::MaxExprSize,
+                "substituted text too large",
             ));
         }
     }

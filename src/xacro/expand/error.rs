@@ -7,7 +7,7 @@ use crate::source::Span;
 #[derive(Debug, Clone)]
 pub struct XError {
     /// Diagnostic code.
-    pub code: &'static str,
+    pub code: crate::diag::Code,
     pub message: String,
     pub span: Option<Span>,
     /// Context lines (`when evaluating expression …`, macro stack).
@@ -20,7 +20,11 @@ pub type XResult<T> = Result<T, Box<XError>>;
 
 impl XError {
     /// A new error.
-    pub fn new(code: &'static str, message: impl Into<String>, span: Option<Span>) -> Box<XError> {
+    pub fn new(
+        code: crate::diag::Code,
+        message: impl Into<String>,
+        span: Option<Span>,
+    ) -> Box<XError> {
         Box::new(XError {
             code,
             message: message.into(),

@@ -5,6 +5,7 @@ use super::dom::{DAttr, Id};
 use super::error::{XError, XResult};
 use super::table::{Entry, TableRef, eval_in, new_table, set_item};
 use super::{Expander, MEntry, MTableRef, codes, new_mtable};
+use crate::diag::Limit;
 use crate::xacro::eval::{Value, get_boolean_value, py_str};
 use std::path::{Path, PathBuf};
 
@@ -51,8 +52,9 @@ impl Expander<'_> {
             if self.sh.filestack.borrow().len() > self.opts.max_include_depth {
                 return Err(self.limit(
                     elt,
+                    Limit::MaxIncludeDepth,
                     format!(
-                        "limit `max-include-depth` exceeded: includes nested deeper than {} (recursive include?)",
+                        "includes nested deeper than {} (recursive include?)",
                         self.opts.max_include_depth
                     ),
                 ));

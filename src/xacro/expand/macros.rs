@@ -6,6 +6,7 @@ use super::error::XResult;
 use super::params::parse_macro_arg;
 use super::table::{self, Entry, TableRef, eval_in, new_table, set_item};
 use super::{Chain, Expander, MEntry, MTableRef, Macro, codes, new_mtable};
+use crate::diag::Limit;
 use crate::xacro::eval::py_str;
 use std::collections::HashMap;
 use std::rc::Rc;
@@ -126,8 +127,9 @@ impl Expander<'_> {
         if self.macrostack.len() >= self.opts.max_macro_depth {
             return Err(self.limit(
                 node,
+                Limit::MaxMacroDepth,
                 format!(
-                    "limit `max-macro-depth` exceeded: macro calls nested deeper than {} (runaway recursion in macro `{}`?)",
+                    "macro calls nested deeper than {} (runaway recursion in macro `{}`?)",
                     self.opts.max_macro_depth, m.name
                 ),
             ));

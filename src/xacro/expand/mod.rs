@@ -22,8 +22,8 @@ pub use files::{DiskFiles, Files, MemoryFiles};
 pub use params::parse_macro_arg;
 pub use props::is_valid_name;
 
-use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
+use crate::diag::{Diagnostic, Limit};
 use crate::source::{PackageResolver, SourceMap, Span};
 use crate::xacro::eval::{Limits as EvalLimits, MessageLevel};
 use crate::xml::{Document, ParseOptions};
@@ -219,7 +219,7 @@ pub fn expand_file(
                 doc: None,
                 text: None,
                 diags: vec![
-                    Diagnostic::error(codes::IO_ERROR, format!("{}: {e}", path.display()))
+                    Diagnostic::new(codes::IO_ERROR, format!("{}: {e}", path.display()))
                         .in_file(path.display().to_string()),
                 ],
                 chains: Vec::new(),
@@ -256,7 +256,7 @@ pub fn expand_text(
                 doc: None,
                 text: None,
                 diags: vec![
-                    Diagnostic::error(codes::XACRO_ERROR, "internal error while expanding xacro")
+                    Diagnostic::new(codes::XACRO_ERROR, "internal error while expanding xacro")
                         .in_file(path.display().to_string()),
                 ],
                 chains: Vec::new(),
@@ -273,7 +273,7 @@ pub fn expand_text(
                     deps: Vec::new(),
                 };
                 x.diags.push(
-                    Diagnostic::error(
+                    Diagnostic::new(
                         codes::XACRO_ERROR,
                         format!("cannot start the expansion thread: {e}"),
                     )
@@ -350,18 +350,14 @@ fn expand_here(
             }
         }
         Err(e) => {
-            let mut d = Diagnostic::error(e.code, e.message.clone()).at_opt(e.span);
+            let mut d = Diagnostic::new(e.code, e.message.clone()).at_opt(e.span);
             if e.span.is_none() {
                 d = d.in_file(path.display().to_string());
             }
             for n in &e.notes {
                 d = d.note(n.clone());
             }
-            if let Some(h) = e
-                .help
-                .clone()
-                .or_else(|| crate::diag::limit_help(&e.message))
-            {
+            if let Some(h) = e.help.clone() {
                 d = d.help(h);
             }
             x.diags.push(d);
@@ -459,9 +455,10 @@ impl Expander<'_> {
     }
 
     /// A resource-limit error.
-    fn limit(&self, n: Id, msg: impl Into<String>) -> Box<XError> {
-        let mut e = self.err(n, msg);
+    fn limit(&self, n: Id, limit: Limit, what: impl std::fmt::Display) -> Box<XError> {
+        let mut e = self.err(n, limit.message(what));
         e.code = codes::RESOURCE_LIMIT;
+        e.help = Some(limit.help());
         e
     }
 
@@ -498,8 +495,8 @@ impl Expander<'_> {
     }
 
     /// A warning at node `n`.
-    fn warn_at(&mut self, code: &'static str, n: Id, msg: impl Into<String>) {
-        let d = Diagnostic::warning(code, msg).at(self.dom.span(n));
+    fn warn_at(&mut self, code: crate::diag::Code, n: Id, msg: impl Into<String>) {
+        let d = Diagnostic::new(code, msg).at(self.dom.span(n));
         self.diags.push(d);
     }
 
@@ -507,18 +504,14 @@ impl Expander<'_> {
     fn flush_messages(&mut self, at: Option<Id>) {
         let msgs: Vec<_> = std::mem::take(&mut *self.sh.messages.borrow_mut());
         for m in msgs {
-            let (code, sev_warn) = match m.level {
-                MessageLevel::Warning => (codes::XACRO_WARNING, true),
-                MessageLevel::Error => (codes::XACRO_MESSAGE, true),
-                _ => (codes::XACRO_MESSAGE, false),
-            };
             if m.level == MessageLevel::Location {
                 continue;
             }
-            let mut d = if sev_warn {
-                Diagnostic::warning(code, m.text)
-            } else {
-                Diagnostic::new(code, crate::diag::Severity::Info, m.text)
+            let mut d = match m.level {
+                MessageLevel::Warning => Diagnostic::new(codes::XACRO_WARNING, m.text),
+                // `xacro.error()` does not stop the expansion: XA006's warning.
+                MessageLevel::Error => Diagnostic::secondary(codes::XACRO_MESSAGE, m.text),
+                _ => Diagnostic::new(codes::XACRO_MESSAGE, m.text),
             };
             d = d.at_opt(at.map(|n| self.dom.span(n)));
             self.diags.push(d);
@@ -541,10 +534,8 @@ impl Expander<'_> {
         if self.dom.len() > self.opts.max_nodes {
             return Err(self.limit(
                 n,
-                format!(
-                    "limit `max-expand-nodes` exceeded: expansion exceeds {} nodes",
-                    self.opts.max_nodes
-                ),
+                Limit::MaxExpandNodes,
+                format!("expansion exceeds {} nodes", self.opts.max_nodes),
             ));
         }
         Ok(())
@@ -557,7 +548,7 @@ impl Expander<'_> {
         for (name, span) in self.declared_args.clone() {
             if !used.contains(&name) && seen.insert(name.clone()) {
                 self.diags.push(
-                    Diagnostic::warning(
+                    Diagnostic::new(
                         codes::XACRO_UNUSED_ARG,
                         format!("xacro:arg `{name}` is never used"),
                     )
@@ -578,7 +569,7 @@ impl Expander<'_> {
             .any(|&c| matches!(self.dom.tag(c), Some("link" | "joint")));
         if self.dom.tag(root) == Some("robot") && !has_content {
             self.diags.push(
-                Diagnostic::warning(
+                Diagnostic::new(
                     codes::XACRO_EMPTY,
                     "the expansion produced a robot without links or joints",
                 )

@@ -5,6 +5,7 @@ use super::dom::{DKind, Id};
 use super::error::{XError, XResult};
 use super::table::{self, Entry, TableRef, eval_in};
 use super::{Expander, MTableRef, codes};
+use crate::diag::Limit;
 use crate::xacro::eval::{EvalError, Value, get_boolean_value, py_str};
 
 impl Expander<'_> {
@@ -19,8 +20,9 @@ impl Expander<'_> {
         if self.depth > self.opts.max_depth {
             return Err(self.limit(
                 node,
+                Limit::ExpandDepth,
                 format!(
-                    "limit `expand-depth` exceeded: expansion nested deeper than {} levels (macro recursion?)",
+                    "expansion nested deeper than {} levels (macro recursion?)",
                     self.opts.max_depth
                 ),
             ));
@@ -305,6 +307,7 @@ impl Expander<'_> {
         x.notes.extend(self.location_notes());
         if e.kind == crate::xacro::eval::ErrorKind::Limit {
             x.code = codes::RESOURCE_LIMIT;
+            x.help = e.limit.map(Limit::help);
         }
         x
     }

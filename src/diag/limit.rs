@@ -1,0 +1,100 @@
+//! The resource limits an input can hit (`docs/limits.md`), each reported as
+//! X003 naming it. Most have a `--max-…` flag of the same name that raises
+//! it; a few are fixed guards against runaway input.
+
+use super::{Diagnostic, codes};
+
+/// A resource limit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Limit {
+    MaxFileSize,
+    MaxXmlDepth,
+    MaxXmlNodes,
+    MaxMacroDepth,
+    MaxIncludeDepth,
+    MaxExpandNodes,
+    MaxExprLen,
+    MaxExprDepth,
+    MaxExprSteps,
+    MaxExprSize,
+    MaxPulleys,
+    MaxWraps,
+    MaxAnalysisTime,
+    /// Fixed: nesting of the xacro expansion itself.
+    ExpandDepth,
+    /// Fixed: nesting of one expression's evaluation.
+    ExprEvalDepth,
+    /// Fixed: nesting of lambda calls.
+    ExprCallDepth,
+}
+
+impl Limit {
+    /// The limit's name, as in `docs/limits.md` (and its flag, `--NAME`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Limit::MaxFileSize => "max-file-size",
+            Limit::MaxXmlDepth => "max-xml-depth",
+            Limit::MaxXmlNodes => "max-xml-nodes",
+            Limit::MaxMacroDepth => "max-macro-depth",
+            Limit::MaxIncludeDepth => "max-include-depth",
+            Limit::MaxExpandNodes => "max-expand-nodes",
+            Limit::MaxExprLen => "max-expr-len",
+            Limit::MaxExprDepth => "max-expr-depth",
+            Limit::MaxExprSteps => "max-expr-steps",
+            Limit::MaxExprSize => "max-expr-size",
+            Limit::MaxPulleys => "max-pulleys",
+            Limit::MaxWraps => "max-wraps",
+            Limit::MaxAnalysisTime => "max-analysis-time",
+            Limit::ExpandDepth => "expand-depth",
+            Limit::ExprEvalDepth => "expr-eval-depth",
+            Limit::ExprCallDepth => "expr-call-depth",
+        }
+    }
+
+    /// Whether a command-line flag (`--NAME`) raises it.
+    pub fn has_flag(self) -> bool {
+        !matches!(
+            self,
+            Limit::ExpandDepth | Limit::ExprEvalDepth | Limit::ExprCallDepth
+        )
+    }
+
+    /// The message of a finding past the limit: `limit `NAME` exceeded: WHAT`.
+    pub fn message(self, what: impl std::fmt::Display) -> String {
+        format!("limit `{}` exceeded: {what}", self.name())
+    }
+
+    /// The help line: which flag raises it, or that it is a fixed guard.
+    pub fn help(self) -> String {
+        let name = self.name();
+        if self.has_flag() {
+            format!("raise it with --{name} if the file is genuine")
+        } else {
+            format!("`{name}` is a fixed guard against runaway input (docs/limits.md)")
+        }
+    }
+
+    /// X003 for this limit, with its message and help (no position yet).
+    pub fn exceeded(self, what: impl std::fmt::Display) -> Diagnostic {
+        Diagnostic::new(codes::RESOURCE_LIMIT, self.message(what)).help(self.help())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn message_and_help() {
+        let d = Limit::MaxWraps.exceeded("more than 3 wraps");
+        assert_eq!(d.message, "limit `max-wraps` exceeded: more than 3 wraps");
+        assert_eq!(
+            d.help.as_deref(),
+            Some("raise it with --max-wraps if the file is genuine")
+        );
+        assert_eq!(
+            Limit::ExprCallDepth.help(),
+            "`expr-call-depth` is a fixed guard against runaway input (docs/limits.md)"
+        );
+    }
+}
