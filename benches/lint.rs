@@ -8,12 +8,14 @@
 //! Inputs: the largest example-robot-data URDF (found through
 //! `tools/peers/erd_urdfs.py` with `$CAPSTAN_PYTHON`, else `<repo>/.venv`;
 //! skipped with a message when neither works), and the generated
-//! 20,000-link chain and wide tree (`capstan::bench_gen`). Throughput is
+//! 20,000-link chain and wide tree (`bench/testgen/`). Throughput is
 //! in bytes of URDF text. `bench/compare_check_urdf.sh` times the CLI
 //! against `check_urdf`.
 
-use capstan::bench_gen::{Options, urdf};
-use capstan::session::Session;
+#[path = "../bench/testgen/mod.rs"]
+mod testgen;
+
+use capstan::driver::session::Session;
 use capstan::source::{PackageResolver, SourceMap};
 use capstan::xml::{self, ParseOptions};
 use criterion::{BatchSize, Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
@@ -22,6 +24,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Arc;
 use std::time::Duration;
+use testgen::robot::{Options, urdf};
 
 struct Input {
     name: String,

@@ -1,10 +1,15 @@
-//! Times the coupling analysis of `coupling::bench::chain(n)`.
+//! Times the coupling analysis of `testgen::mechanism::chain(n)`
+//! (`bench/testgen/`).
 //! Run: `cargo run --release --example coupling_bench [n...]`.
 
 use std::time::Instant;
 
-use capstan::coupling::{analyze, bench, eliminate};
+#[path = "../bench/testgen/mod.rs"]
+mod testgen;
+
+use capstan::coupling::{analyze, eliminate};
 use capstan::graph::{MechanismGraph, validate};
+use testgen::mechanism as bench;
 
 fn main() {
     let sizes: Vec<usize> = std::env::args()

@@ -9,11 +9,14 @@
 //!
 //! `--mesh` makes each visual a `<mesh filename="meshes/link.stl"/>`
 //! relative to the URDF (create that file to keep the lint clean).
-//! See `capstan::bench_gen`.
+//! See `bench/testgen/`.
 
-use capstan::bench_gen::{Options, urdf};
+#[path = "../bench/testgen/mod.rs"]
+mod testgen;
+
 use std::io::Write;
 use std::process::ExitCode;
+use testgen::robot::{Options, urdf};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -27,8 +30,8 @@ fn main() -> ExitCode {
         pos.get(i).map_or(default, |s| s.parse().ok())
     };
     if let (Some("tendon-chain"), Some(n)) = (pos.first().copied(), num(1, None)) {
-        let m = capstan::coupling::bench::chain(n);
-        let text = capstan::bench_gen::mechanism_urdf(&m, &format!("tendon_chain_{n}"));
+        let m = testgen::mechanism::chain(n);
+        let text = testgen::robot::mechanism_urdf(&m, &format!("tendon_chain_{n}"));
         let mut out = std::io::stdout().lock();
         return match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
             Ok(()) => ExitCode::SUCCESS,

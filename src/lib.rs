@@ -23,21 +23,21 @@
     )
 )]
 
-pub mod bench_gen;
+pub mod analysis;
 pub mod cli;
-pub mod config;
 pub mod coupling;
 pub mod diag;
-pub mod discover;
+pub mod driver;
 pub mod emit;
+pub mod extension;
 pub mod graph;
 pub mod kinematics;
+#[cfg(test)]
+mod layers;
 pub mod lint;
 pub mod model;
 pub mod report;
-pub mod session;
 pub mod source;
-pub mod tendon;
 pub mod urdf;
 pub mod xacro;
 pub mod xml;

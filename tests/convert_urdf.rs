@@ -4,8 +4,8 @@
 
 mod common;
 
+use capstan::driver::session::{Loaded, Session};
 use capstan::model::Robot;
-use capstan::session::{Loaded, Session};
 use common::peers::{describe, repo_dir, require_peer, run, scratch_dir, tool};
 use nalgebra::{DMatrix, DVector};
 use std::path::{Path, PathBuf};
@@ -289,14 +289,14 @@ fn lcg(seed: &mut u64) -> f64 {
 fn transmissions_reproduce_coupling(file: &Path, text: &str) {
     let mut s = Session::default();
     let input = s.load_file(file);
-    let rep = s.tendon(&input).unwrap();
+    let rep = s.analysis(&input).unwrap();
     let robot = input.robot.as_ref().unwrap();
-    let c = rep.analysis.coupling.as_ref().unwrap();
-    let plan = capstan::emit::urdf::plan(robot, &rep).unwrap();
+    let c = rep.coupling().unwrap();
+    let plan = rep.complete().unwrap().plan(robot);
     let names: Vec<String> = c
         .joints
         .iter()
-        .map(|&j| robot.joint_name(rep.built.chain.joints[j]).to_string())
+        .map(|&j| robot.joint_name(rep.built().chain.joints[j]).to_string())
         .collect();
     let (_, out) = load_text(text);
     let orobot = out.robot.as_ref().unwrap();
@@ -518,7 +518,7 @@ fn identical_through_library(
     let l = s.load_file(p);
     let (doc, robot) = (l.doc.as_ref()?, l.robot.as_ref()?);
     let opts = capstan::emit::urdf::Options::default();
-    let out = match capstan::emit::urdf::emit(doc, robot, s.tendon(&l).as_ref(), &opts) {
+    let out = match capstan::emit::urdf::emit(doc, robot, s.analysis(&l).as_ref(), &opts) {
         Ok(o) => o,
         Err(d) => return Some(format!("{}: refused {d:?}", p.display())),
     };

@@ -4,7 +4,7 @@
 
 mod common;
 
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use capstan::source::PackageResolver;
 use common::peers::{peer_script, python, require_peer};
 use std::collections::{BTreeMap, BTreeSet};

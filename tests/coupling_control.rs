@@ -1,8 +1,12 @@
 //! Controllability, tension distribution and bad-input problems.
 
-use capstan::coupling::{InputKind, TensionFailure, analyze, bench, controllability};
+#[path = "../bench/testgen/mod.rs"]
+mod testgen;
+
+use capstan::coupling::{InputKind, TensionFailure, analyze, controllability};
 use capstan::graph::{CarrierFault, Mechanism, Problem, TendonKind};
 use nalgebra::DMatrix;
+use testgen::mechanism as bench;
 
 /// Rows (r1,0), (−r2,r4), (r3,−r5): controllable iff r2·r5 > r3·r4.
 fn three_rows(r: [f64; 6]) -> capstan::coupling::Controllability {

@@ -7,11 +7,11 @@ mod common;
 
 use common::paper::{EQ32_B, assert_matrix, close};
 
+use capstan::analysis::Analysed as Report;
 use capstan::coupling::linalg::Inverse;
 use capstan::coupling::{Coupling, InputKind};
+use capstan::driver::session::Session;
 use capstan::graph::{MechanismGraph, Routing, Vertex};
-use capstan::session::Session;
-use capstan::tendon::Report;
 use std::path::PathBuf;
 
 fn example_path(name: &str) -> PathBuf {
@@ -28,7 +28,7 @@ fn read_example(name: &str) -> String {
 fn analyse(name: &str, text: &str) -> Report {
     let mut s = Session::default();
     let loaded = s.load_text(name.into(), None, text.to_string(), false);
-    let report = s.tendon(&loaded).expect("has the extension");
+    let report = s.analysis(&loaded).expect("has the extension");
     let diags = s.lint_with(&loaded, Some(&report));
     assert!(diags.is_empty(), "{name}: {diags:#?}");
     report
@@ -48,15 +48,15 @@ fn with_radii(text: &str, radii: &[(&str, f64)]) -> String {
 }
 
 fn coupling(r: &Report) -> &Coupling {
-    r.analysis.coupling.as_ref().expect("analysed")
+    r.coupling().expect("analysed")
 }
 
 fn graph(r: &Report) -> &MechanismGraph {
-    r.analysis.graph.as_ref().expect("graph")
+    r.graph().expect("graph")
 }
 
 fn joint_names(r: &Report) -> Vec<String> {
-    let m = &r.built.mech;
+    let m = &r.built().mech;
     coupling(r)
         .joints
         .iter()
@@ -67,8 +67,8 @@ fn joint_names(r: &Report) -> Vec<String> {
 /// Name of a graph vertex (link or idler pulley).
 fn vname(r: &Report, v: usize) -> String {
     match graph(r).vertices[v] {
-        Vertex::Link(l) => r.built.mech.links[l].clone(),
-        Vertex::Idler(p) => r.built.mech.pulleys[p].name.clone(),
+        Vertex::Link(l) => r.built().mech.links[l].clone(),
+        Vertex::Idler(p) => r.built().mech.pulleys[p].name.clone(),
     }
 }
 
@@ -284,7 +284,7 @@ fn finger_with_a_link_pulley_on_a_reversed_axis_is_the_same_mechanism() {
         9,
         "the pulley link is an idler, not a chain link"
     );
-    let lp = &r.built.chain.link_pulleys;
+    let lp = &r.built().chain.link_pulleys;
     assert_eq!(lp.len(), 1);
     assert!(lp[0].flip);
 }
@@ -309,7 +309,7 @@ fn example3_eq_31_32_and_counts() {
         (22, 21, 15)
     );
     assert_eq!((c.dof.dof, c.dof.paper_dof), (6, 6));
-    assert_eq!(r.ext.pulleys.len(), 20);
+    assert_eq!(r.ext().pulleys.len(), 20);
     // Eq. 31 with distinct radii.
     let radius = |k: usize| 0.005 + 0.00037 * k as f64 + 0.00011 * ((k * 7) % 5) as f64;
     let names: Vec<String> = (2..=21).map(|k| format!("p{k}")).collect();

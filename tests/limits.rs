@@ -6,6 +6,9 @@
 //! are printed and kept in BENCHMARKS.md (`bash bench/limits.sh`), not
 //! asserted.
 
+#[path = "../bench/testgen/mod.rs"]
+mod testgen;
+
 mod common;
 
 use common::peers::{require_peer, tool};
@@ -45,11 +48,9 @@ fn cases(dir: &Path) -> Vec<Case> {
         flags: flags.iter().map(|s| s.to_string()).collect(),
         located,
     };
-    let chain = capstan::bench_gen::urdf(&capstan::bench_gen::Options::chain(2000));
-    let tendon_chain = capstan::bench_gen::mechanism_urdf(
-        &capstan::coupling::bench::chain(200),
-        "tendon_chain_200",
-    );
+    let chain = testgen::robot::urdf(&testgen::robot::Options::chain(2000));
+    let tendon_chain =
+        testgen::robot::mechanism_urdf(&testgen::mechanism::chain(200), "tendon_chain_200");
     let deep_expr = format!("{}1{}", "(".repeat(300), ")".repeat(300));
     let long_expr = format!("1{}", "+1".repeat(600_000));
     vec![

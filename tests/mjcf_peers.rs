@@ -6,9 +6,9 @@
 
 mod common;
 
+use capstan::driver::session::Session;
 use capstan::kinematics::{self, JointKind as K, KinJoint, KinTree};
 use capstan::model::{JointKind, Robot};
-use capstan::session::Session;
 use common::peers::*;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};

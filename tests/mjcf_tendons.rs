@@ -9,8 +9,8 @@
 mod common;
 
 use capstan::coupling::InputKind;
+use capstan::driver::session::Session;
 use capstan::graph::Element;
-use capstan::session::Session;
 use common::peers::*;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
@@ -64,11 +64,11 @@ fn expect_tendons(path: &Path) -> Expect {
     let mut s = Session::default();
     let loaded = s.load_file(path);
     let robot = loaded.robot.as_ref().expect("robot");
-    let report = s.tendon(&loaded).expect("extension");
-    let c = report.analysis.coupling.as_ref().expect("coupling");
-    let mech = &report.built.mech;
+    let report = s.analysis(&loaded).expect("extension");
+    let c = report.coupling().expect("coupling");
+    let mech = &report.built().mech;
     let joint = |j: usize| {
-        let h = report.built.chain.joints[j];
+        let h = report.built().chain.joints[j];
         robot.joints.get(h).expect("joint").name.value.clone()
     };
     let cols: Vec<String> = c.joints.iter().map(|&j| joint(j)).collect();

@@ -73,7 +73,7 @@ fn corpus_xacros_expand_with_reference_xacro_and_pass_check_urdf() {
         // capstan lints the expansion: no error but the real defects listed.
         let mut resolver = capstan::source::PackageResolver::new();
         resolver.set_ros_package_path(&corpus.to_string_lossy());
-        let mut session = capstan::session::Session::new(resolver, Default::default());
+        let mut session = capstan::driver::session::Session::new(resolver, Default::default());
         let loaded = session.load_file(&out_path);
         let errors: Vec<String> = session
             .lint(&loaded)

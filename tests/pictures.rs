@@ -5,6 +5,9 @@
 //! the HTML page is self-contained; `-o` writes atomically and never over
 //! the input.
 
+#[path = "../bench/testgen/mod.rs"]
+mod testgen;
+
 mod common;
 
 use common::{capstan, example};
@@ -325,8 +328,8 @@ fn output_files_are_written_whole_and_never_over_the_input() {
 fn large_mechanisms_get_a_note_but_every_edge_in_dot() {
     let dir = scratch_dir("pictures_large");
     let file = dir.join("chain60.urdf");
-    let m = capstan::coupling::bench::chain(60);
-    std::fs::write(&file, capstan::bench_gen::mechanism_urdf(&m, "chain60")).unwrap();
+    let m = testgen::mechanism::chain(60);
+    std::fs::write(&file, testgen::robot::mechanism_urdf(&m, "chain60")).unwrap();
     let f = file.display().to_string();
     let v = analysis(&f);
     let g = &v["graph"];

@@ -3,8 +3,8 @@
 
 mod common;
 
+use capstan::driver::session::Session;
 use capstan::lint::{CheckUrdf, all_rules};
-use capstan::session::Session;
 use common::peers::{require_peer, tool};
 use std::path::PathBuf;
 use std::process::Command;

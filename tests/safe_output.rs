@@ -3,6 +3,9 @@
 //! writing leaves the old file whole; the input is refused as output unless
 //! `--in-place`, and `--in-place` twice changes nothing.
 
+#[path = "../bench/testgen/mod.rs"]
+mod testgen;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -77,7 +80,7 @@ fn killing_convert_mid_write_leaves_the_old_output() {
     let input = dir.join("chain.urdf");
     std::fs::write(
         &input,
-        capstan::bench_gen::urdf(&capstan::bench_gen::Options::chain(20_000)),
+        testgen::robot::urdf(&testgen::robot::Options::chain(20_000)),
     )
     .unwrap();
     let out = dir.join("chain.xml");
@@ -118,10 +121,8 @@ fn killing_convert_mid_write_leaves_the_old_output() {
 fn killing_an_in_place_rewrite_leaves_the_input() {
     let dir = scratch("kill_in_place");
     let input = dir.join("tendons.urdf");
-    let original = capstan::bench_gen::mechanism_urdf(
-        &capstan::coupling::bench::chain(150),
-        "tendon_chain_150",
-    );
+    let original =
+        testgen::robot::mechanism_urdf(&testgen::mechanism::chain(150), "tendon_chain_150");
     let args: Vec<String> = [
         "convert",
         input.to_str().unwrap(),

@@ -6,7 +6,7 @@
 
 mod common;
 
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use common::peers::{describe, python, repo_dir, require_peer, run, scratch_dir, tool};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -28,7 +28,7 @@ fn urdfs(dir: &str) -> Vec<PathBuf> {
 fn extract(file: &Path, dir: &Path) -> PathBuf {
     let mut s = Session::default();
     let loaded = s.load_file(file);
-    let doc = capstan::tendon::extension_document(
+    let doc = capstan::extension::extension_document(
         loaded.doc.as_ref().unwrap(),
         loaded.robot.as_ref().unwrap(),
     )

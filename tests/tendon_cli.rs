@@ -196,17 +196,17 @@ fn streamed_documents_equal_the_collected_value() {
     use capstan::emit::analysis::{Document, Input, TensionRequest, to_json};
     let (mut with_graph, mut without) = (0, 0);
     for path in analysis_files() {
-        let mut session = capstan::session::Session::new(
+        let mut session = capstan::driver::session::Session::new(
             capstan::source::PackageResolver::new(),
-            capstan::session::Limits::default(),
+            capstan::driver::session::Limits::default(),
         );
         let loaded = session.load_file(&path);
-        let (Some(robot), Some(report)) = (&loaded.robot, session.tendon(&loaded)) else {
+        let (Some(robot), Some(report)) = (&loaded.robot, session.analysis(&loaded)) else {
             continue;
         };
         let diags = session.lint_with(&loaded, Some(&report));
         let file = path.display().to_string();
-        let request = report.analysis.coupling.as_ref().map(|c| TensionRequest {
+        let request = report.coupling().map(|c| TensionRequest {
             torque: (0..c.joints.len()).map(|k| 0.1 * k as f64 - 0.05).collect(),
             min_tension: 0.5,
         });
@@ -214,7 +214,7 @@ fn streamed_documents_equal_the_collected_value() {
             let input = Input {
                 file: &file,
                 robot,
-                report: &report,
+                analysis: &report,
                 diags: &diags,
                 sources: &session.sources,
                 request,

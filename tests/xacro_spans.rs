@@ -5,7 +5,7 @@ mod common;
 
 use common::capstan;
 
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use capstan::source::{PackageResolver, SourceMap};
 use capstan::xacro::expand::{ExpandOptions, Expansion, expand_file};
 use capstan::xml::NodeKind;

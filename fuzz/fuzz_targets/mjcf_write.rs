@@ -10,7 +10,7 @@
 
 use arbitrary::Arbitrary;
 use capstan::emit::mjcf::{Inputs, Options, emit, validate};
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use capstan::source::{PackageResolver, SourceMap};
 use capstan::xml::{ParseOptions, parse};
 use libfuzzer_sys::fuzz_target;
@@ -391,8 +391,8 @@ fuzz_target!(|m: Model| {
     let Some(robot) = &loaded.robot else {
         panic!("generated URDF is not read: {:?}\n{text}", loaded.diags);
     };
-    let tendon = s.tendon(&loaded);
-    let lint = s.lint_with(&loaded, tendon.as_ref());
+    let analysis = s.analysis(&loaded);
+    let lint = s.lint_with(&loaded, analysis.as_ref());
     let opts = Options {
         floating_base: m.floating_base,
         no_visual: m.no_visual,
@@ -408,7 +408,7 @@ fuzz_target!(|m: Model| {
         resolver: &s.resolver,
         base_dir: None,
         fallback_name: "gen",
-        tendon: tendon.as_ref(),
+        analysis: analysis.as_ref(),
     };
     let Ok(out) = emit(&v, &inputs, &opts) else {
         return;

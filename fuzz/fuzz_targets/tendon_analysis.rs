@@ -13,14 +13,14 @@ use libfuzzer_sys::fuzz_target;
 fuzz_target!(|data: &[u8]| {
     let mut s = common::session();
     let loaded = s.load_bytes("fuzz.urdf".into(), None, data);
-    let Some(report) = s.tendon(&loaded) else {
+    let Some(report) = s.analysis(&loaded) else {
         return;
     };
     let Some(robot) = &loaded.robot else { return };
     let diags = s.lint_with(&loaded, Some(&report));
     // A torque on each joint of the analysis, from the input's length, so
     // the tension distribution runs with varied right-hand sides.
-    let request = report.analysis.coupling.as_ref().map(|c| TensionRequest {
+    let request = report.coupling().map(|c| TensionRequest {
         torque: (0..c.joints.len())
             .map(|k| ((data.len() + 3 * k) % 7) as f64 - 3.0)
             .collect(),
@@ -29,7 +29,7 @@ fuzz_target!(|data: &[u8]| {
     let input = Input {
         file: "fuzz.urdf",
         robot,
-        report: &report,
+        analysis: &report,
         diags: &diags,
         sources: &s.sources,
         request: request.as_ref(),

@@ -4,9 +4,9 @@
 
 use super::output::{Failure, print_json, report_target, write_report};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
+use crate::analysis::Analysed as Analysis;
+use crate::driver::session::{Loaded, Session};
 use crate::emit::analysis::{Document, Input, TensionRequest};
-use crate::session::{Loaded, Session};
-use crate::tendon::Report;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 
@@ -41,17 +41,17 @@ pub struct AnalyzeArgs {
     pub input: InputArgs,
 }
 
-/// A loaded file with its tendon report.
+/// A loaded file with its tendon extension analysed.
 pub(super) struct Analysed {
     pub session: Session,
     pub loaded: Loaded,
-    pub report: Report,
+    pub analysis: Analysis,
 }
 
 impl Analysed {
     /// Every finding of the file: lint rules and the analysis.
     pub(super) fn diags(&self) -> Vec<crate::diag::Diagnostic> {
-        self.session.lint_with(&self.loaded, Some(&self.report))
+        self.session.lint_with(&self.loaded, Some(&self.analysis))
     }
 
     /// The robot and every finding; `None` when the file has no robot.
@@ -81,11 +81,11 @@ pub(super) fn load(
             EXIT_FINDINGS
         }));
     }
-    match session.tendon(&loaded) {
-        Some(report) => Ok(Ok(Analysed {
+    match session.analysis(&loaded) {
+        Some(analysis) => Ok(Ok(Analysed {
             session,
             loaded,
-            report,
+            analysis,
         })),
         None => {
             eprintln!(
@@ -101,10 +101,10 @@ fn request(a: &AnalyzeArgs, an: &Analysed) -> Result<Option<TensionRequest>, Fai
     if a.torque.is_empty() {
         return Ok(None);
     }
-    let Some(c) = &an.report.analysis.coupling else {
+    let Some(c) = an.analysis.coupling() else {
         return Ok(None);
     };
-    let mech = &an.report.built.mech;
+    let mech = an.analysis.mechanism();
     let names: Vec<&str> = c
         .joints
         .iter()
@@ -159,7 +159,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
     let input = Input {
         file: &file,
         robot,
-        report: &an.report,
+        analysis: &an.analysis,
         diags: &diags,
         sources: &an.session.sources,
         request: req.as_ref(),

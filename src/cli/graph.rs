@@ -45,7 +45,7 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
         return Ok(EXIT_FINDINGS);
     };
     // Only the graph section: the matrices and their inverse are not drawn.
-    let Some(graph) = crate::emit::analysis::GraphSection::of(robot, &an.report) else {
+    let Some(graph) = crate::emit::analysis::GraphSection::of(robot, &an.analysis) else {
         let style = crate::diag::render::HumanStyle { color: false };
         for d in diags.iter().filter(|d| d.is_error()) {
             eprintln!(

@@ -5,13 +5,13 @@
 
 use super::output::{Failure, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
-use crate::config::{Config, find_config};
 use crate::diag::located::locate;
 use crate::diag::render::{HumanStyle, human, json_value};
-use crate::discover::{self, Kind};
+use crate::driver::config::{Config, find_config};
+use crate::driver::discover::{self, Kind};
+use crate::driver::session::{Limits, Session};
 use crate::lint::{RuleFilter, check_selector};
 use crate::report::{self, FileReport};
-use crate::session::{Limits, Session};
 use crate::source::PackageResolver;
 use crate::xacro::expand::ExpandOptions;
 use clap::{Args, ValueEnum};

@@ -3,16 +3,15 @@
 
 mod analyze;
 mod convert;
-mod convert_urdf;
 mod expand;
 mod graph;
 mod lint;
 mod output;
 mod rule;
 
-use crate::session::Limits;
+use crate::driver::session::Limits;
+use crate::extension::TendonLimits;
 use crate::source::PackageResolver;
-use crate::tendon::TendonLimits;
 use crate::xacro::eval::Limits as EvalLimits;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;

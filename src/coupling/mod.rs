@@ -8,7 +8,6 @@
 )]
 
 mod analysis;
-pub mod bench;
 pub mod budget;
 mod control;
 mod eliminate;

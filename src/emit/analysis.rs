@@ -2,13 +2,13 @@
 //! `schema/analysis.schema.json` describes). The YAML and text outputs are
 //! written from this value, so all three say the same thing.
 
+use crate::analysis::{Analysed, Names, kin::robot_kin};
 use crate::coupling::linalg::Inverse;
 use crate::coupling::{Coupling, InputKind, NotFactorable, TensionFailure};
 use crate::diag::Diagnostic;
 use crate::graph::{MechanismGraph, Routing, Vertex};
 use crate::model::Robot;
 use crate::source::SourceMap;
-use crate::tendon::{Report, kin::robot_kin, problems::Names};
 use nalgebra::DMatrix;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 use serde_json::{Value, json};
@@ -29,7 +29,7 @@ pub struct TensionRequest {
 pub struct Input<'a> {
     pub file: &'a str,
     pub robot: &'a Robot,
-    pub report: &'a Report,
+    pub analysis: &'a Analysed,
     pub diags: &'a [Diagnostic],
     pub sources: &'a SourceMap,
     pub request: Option<&'a TensionRequest>,
@@ -82,18 +82,18 @@ pub fn to_json(inp: &Input<'_>) -> Value {
 /// The document with `graph` null, for [`Document`] to fill in as it
 /// writes.
 fn document(inp: &Input<'_>) -> Value {
-    let r = inp.report;
+    let r = inp.analysis;
     let names = r.names(inp.robot);
     let mut out = json!({
         "version": ANALYSIS_VERSION,
         "file": inp.file,
         "robot": inp.robot.name.as_ref().map(|n| n.value.clone()),
-        "complete": !r.incomplete() && r.analysis.coupling.is_some(),
+        "complete": r.is_complete(),
         "diagnostics": diagnostics(inp),
         "graph": Value::Null,
         "equivalent_chain": chain(inp),
     });
-    let body = match &r.analysis.coupling {
+    let body = match r.coupling() {
         Some(c) => coupling(&names, c, inp.request),
         None => blocked(),
     };
@@ -300,10 +300,10 @@ pub struct GraphSection<'a> {
 impl<'a> GraphSection<'a> {
     /// The section of `report`'s analysis; `None` when the analysis stopped
     /// before building the graph.
-    pub fn of(robot: &'a Robot, report: &'a Report) -> Option<Self> {
-        let g = report.analysis.graph.as_ref()?;
+    pub fn of(robot: &'a Robot, analysis: &'a Analysed) -> Option<Self> {
+        let g = analysis.graph()?;
         Some(GraphSection {
-            n: report.names(robot),
+            n: analysis.names(robot),
             g,
         })
     }
@@ -465,7 +465,7 @@ impl<'a> Document<'a> {
     pub fn of(inp: &Input<'a>) -> Self {
         Document {
             value: document(inp),
-            graph: GraphSection::of(inp.robot, inp.report),
+            graph: GraphSection::of(inp.robot, inp.analysis),
         }
     }
 
@@ -504,7 +504,7 @@ impl Serialize for Document<'_> {
 
 /// The modified-DH tables of the equivalent chain (pulley links removed).
 fn chain(inp: &Input<'_>) -> Value {
-    let ch = &inp.report.built.chain;
+    let ch = &inp.analysis.built().chain;
     let kin = match robot_kin(inp.robot, &ch.dropped_links, &ch.dropped_joints) {
         Ok(k) => k,
         Err(e) => return json!({"error": e.to_string()}),

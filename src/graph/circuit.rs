@@ -5,21 +5,8 @@
     reason = "the graph's own vectors are sized from the mechanism, whose indices graph::validate checked before MechanismGraph::build runs (analyze calls them in that order)"
 )]
 
-use super::build::{MechanismGraph, Vertex};
 use super::problem::Problem;
-
-/// The f-circuit of one pair edge.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct FCircuit {
-    /// Index of the pair edge.
-    pub pair: usize,
-    /// Vertices of the tree path, from the proximal pulley's vertex to the distal one's.
-    pub path: Vec<usize>,
-    /// Thin edges along the path (one fewer than `path`).
-    pub edges: Vec<usize>,
-    /// The transfer vertex (the carrier), when characteristic (vi) holds.
-    pub transfer: Option<usize>,
-}
+use super::types::{FCircuit, MechanismGraph, Vertex};
 
 /// Parent thin edge and depth of every vertex.
 struct VertexTree {

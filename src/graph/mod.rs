@@ -8,15 +8,16 @@ mod circuit;
 mod mechanism;
 mod problem;
 mod tree;
+mod types;
 mod validate;
 
-pub use build::{MechanismGraph, PairEdge, Routing, ThinEdge, Vertex};
-pub use circuit::{FCircuit, is_link, transfer_vertex};
+pub use circuit::{is_link, transfer_vertex};
 pub use mechanism::{
     ActuatorSpec, ChainJoint, Element, Mechanism, PulleySpec, TendonKind, TendonSpec, Wrap,
 };
 pub use problem::{ActuatorField, CarrierFault, Problem, Severity, Site, Target};
 pub use tree::LinkTree;
+pub use types::{FCircuit, MechanismGraph, PairEdge, Routing, ThinEdge, Vertex};
 pub use validate::validate;
 
 /// Degrees of freedom, counted two ways (§4 i).

@@ -1,6 +1,8 @@
 //! What a rule pass sees: the robot, its document and sources, the
-//! package resolver, and the link tree computed once.
+//! package resolver, the tendon extension's analysis, and the link tree
+//! computed once.
 
+use crate::analysis::Analysed;
 use crate::model::{Handle, Joint, Link, Robot};
 use crate::source::{PackageResolver, SourceMap};
 use crate::xml::Document;
@@ -17,11 +19,9 @@ pub struct LintContext<'a> {
     pub parents: Vec<Vec<Handle<Joint>>>,
     /// For each link, the joints that name it as parent (document order).
     pub children: Vec<Vec<Handle<Joint>>>,
-    /// The tendon extension's report, computed once by the session (the
+    /// The tendon extension's analysis, computed once by the session (the
     /// analysis is the expensive part of a lint and runs under its limits).
-    pub tendon: Option<&'a crate::tendon::Report>,
-    /// What the extension compiles to, computed on first use by a rule.
-    plan: std::cell::OnceCell<Option<crate::emit::urdf::Plan>>,
+    pub analysis: Option<&'a Analysed>,
 }
 
 impl<'a> LintContext<'a> {
@@ -31,7 +31,7 @@ impl<'a> LintContext<'a> {
         sources: &'a SourceMap,
         resolver: &'a PackageResolver,
         base_dir: Option<&'a Path>,
-        tendon: Option<&'a crate::tendon::Report>,
+        analysis: Option<&'a Analysed>,
     ) -> LintContext<'a> {
         let n = robot.links.len();
         let mut parents = vec![Vec::new(); n];
@@ -52,20 +52,8 @@ impl<'a> LintContext<'a> {
             base_dir,
             parents,
             children,
-            tendon,
-            plan: std::cell::OnceCell::new(),
+            analysis,
         }
-    }
-
-    /// The extension's complete report and the plan it compiles to (`None`
-    /// without an extension, or when its items are incomplete).
-    pub fn tendon_plan(&self) -> Option<(&'a crate::tendon::Report, &crate::emit::urdf::Plan)> {
-        let report = self.tendon.filter(|r| !r.incomplete())?;
-        let plan = self
-            .plan
-            .get_or_init(|| crate::emit::urdf::plan(self.robot, report))
-            .as_ref()?;
-        Some((report, plan))
     }
 
     /// Links with no parent joint, in document order.

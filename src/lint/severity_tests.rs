@@ -3,7 +3,7 @@
 //! severity for.
 
 use crate::diag::{Code, Diagnostic, Severity, codes};
-use crate::session::Session;
+use crate::driver::session::Session;
 use std::path::{Path, PathBuf};
 
 fn lint_text(text: &str) -> Vec<Diagnostic> {

@@ -7,6 +7,7 @@
 //! lose their raw text and are written in a canonical form.
 
 pub mod escape;
+pub mod num;
 mod parse;
 pub mod write;
 

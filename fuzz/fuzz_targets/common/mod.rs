@@ -4,9 +4,9 @@
 //! file set, never touching the disk.
 #![allow(dead_code)]
 
-use capstan::session::{Limits, Session};
+use capstan::driver::session::{Limits, Session};
 use capstan::source::PackageResolver;
-use capstan::tendon::TendonLimits;
+use capstan::extension::TendonLimits;
 use capstan::xacro::eval::Limits as EvalLimits;
 use capstan::xacro::expand::{ExpandOptions, MemoryFiles};
 use capstan::xml::ParseOptions;

@@ -42,7 +42,7 @@ pub fn document(
         root.push(asset);
     }
     let mut joints = NameSet::with(robot.joints.values().map(|j| j.name.value.as_str()));
-    let pulley_geoms = match inputs.tendon.filter(|_| opts.pulley_geoms) {
+    let pulley_geoms = match inputs.analysis.filter(|_| opts.pulley_geoms) {
         Some(r) => pulleys::geoms(robot, r, |l| v.tree.is_world(robot, l)),
         None => Vec::new(),
     };
@@ -57,7 +57,7 @@ pub fn document(
     root.push(b.worldbody());
     let mut parts = Parts::default();
     actuator::actuators(robot, &mut parts, b.diags);
-    if let Some(r) = inputs.tendon {
+    if let Some(r) = inputs.analysis {
         tendons::add(robot, r, &mut parts, b.diags);
     }
     push_section(&mut root, "tendon", parts.tendons);

@@ -77,7 +77,7 @@ pub struct Inputs<'a> {
     /// Model name when the robot has none (the file stem).
     pub fallback_name: &'a str,
     /// The tendon extension's analysis, when the robot has the extension.
-    pub tendon: Option<&'a crate::tendon::Report>,
+    pub analysis: Option<&'a crate::analysis::Analysed>,
 }
 
 /// Builds the MJCF text of a validated robot. Mesh problems that cannot be

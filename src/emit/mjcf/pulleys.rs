@@ -11,19 +11,19 @@
 
 use super::names::NameSet;
 use super::xml::{El, nums};
+use crate::analysis::Analysed;
 use crate::kinematics::math::{UnitQuat, Vec3, rpy_to_quat, z_to};
 use crate::model::{Handle, Link, Mount, Pulley, Robot};
-use crate::tendon::Report;
 
 /// Geoms per robot link index.
 pub fn geoms(
     robot: &Robot,
-    report: &Report,
+    analysis: &Analysed,
     is_world: impl Fn(Handle<Link>) -> bool,
 ) -> Vec<Vec<El>> {
     let mut out: Vec<Vec<El>> = vec![Vec::new(); robot.links.len()];
     let mut names = NameSet::default();
-    for (_, p) in report.ext.pulleys.iter() {
+    for (_, p) in analysis.ext().pulleys.iter() {
         let Some((link, el)) = pulley(robot, p) else {
             continue;
         };

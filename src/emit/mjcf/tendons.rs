@@ -16,18 +16,18 @@
 
 use super::parts::Parts;
 use super::xml::{El, nums};
+use crate::analysis::{Analysed, Complete};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::graph::{Element, Mechanism, TendonKind, TendonSpec};
 use crate::model::Robot;
-use crate::tendon::Report;
 
 /// Adds the extension's tendons, actuators and constraints to `parts`.
-pub fn add(robot: &Robot, report: &Report, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {
-    let coupling = match &report.analysis.coupling {
-        Some(c) if !report.incomplete() => c,
-        _ => {
+pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {
+    let complete = match analysis.complete() {
+        Ok(c) => c,
+        Err(_) => {
             diags.push(Diagnostic::new(
                 codes::MJCF_TENDONS_SKIPPED,
                 "the tendon extension has problems (see `capstan analyze`): no MJCF tendons or tendon actuators written",
@@ -35,19 +35,20 @@ pub fn add(robot: &Robot, report: &Report, parts: &mut Parts, diags: &mut Vec<Di
             return;
         }
     };
-    let Some(columns) = column_joints(robot, report, coupling) else {
+    let coupling = complete.coupling();
+    let Some(columns) = column_joints(robot, complete, coupling) else {
         diags.push(Diagnostic::new(
             codes::MJCF_TENDONS_SKIPPED,
             "the tendon extension names a joint the mechanism cannot map back to the robot: no MJCF tendons written",
         ));
         return;
     };
-    let mech = &report.built.mech;
+    let mech = analysis.mechanism();
     let mut tendon_row = 0;
     for input in &coupling.inputs {
         match (input.kind, mech.elements.get(input.element)) {
             (InputKind::Drive, Some(Element::Drive { name, joint })) => {
-                if let Some(j) = mech_joint_name(robot, report, *joint) {
+                if let Some(j) = mech_joint_name(robot, complete, *joint) {
                     let el = parts.motor(name, ("joint", j), 1.0);
                     parts.actuators.push(el);
                 }
@@ -64,16 +65,16 @@ pub fn add(robot: &Robot, report: &Report, parts: &mut Parts, diags: &mut Vec<Di
 }
 
 /// MJCF joint name of every θ column (`None` if one has none).
-fn column_joints<'a>(robot: &'a Robot, report: &Report, c: &Coupling) -> Option<Vec<&'a str>> {
+fn column_joints<'a>(robot: &'a Robot, done: Complete<'_>, c: &Coupling) -> Option<Vec<&'a str>> {
     c.joints
         .iter()
-        .map(|&j| mech_joint_name(robot, report, j))
+        .map(|&j| mech_joint_name(robot, done, j))
         .collect()
 }
 
 /// The robot joint name of mechanism joint `j`.
-fn mech_joint_name<'a>(robot: &'a Robot, report: &Report, j: usize) -> Option<&'a str> {
-    let h = report.built.chain.joints.get(j)?;
+fn mech_joint_name<'a>(robot: &'a Robot, done: Complete<'_>, j: usize) -> Option<&'a str> {
+    let h = done.analysed().built().chain.joints.get(j)?;
     robot.joints.get(*h).map(|j| j.name.value.as_str())
 }
 

@@ -1,13 +1,13 @@
 //! Transmission blocks as XML specs: ros2_control `<transmission>` (in a
 //! `<ros2_control>` block) and ROS 1 `<transmission>`.
 
-use super::plan::{Block, Plan};
-use super::recognize::Form;
 use super::tree::Spec;
+use crate::analysis::Form;
+use crate::analysis::plan::{Block, Plan};
 use crate::model::Robot;
 
 /// Shortest round-trip form (exponent form when tiny or huge); `-0` as `0`.
-pub use crate::emit::mjcf::xml::num as fmt_num;
+pub use crate::xml::num::num as fmt_num;
 
 /// Row-major, space separated; rounding noise below 1e-12 of the largest
 /// entry is written 0.

@@ -9,18 +9,14 @@
 
 mod blocks;
 pub mod params;
-pub mod plan;
-pub mod recognize;
 pub mod tree;
 
 pub use blocks::fmt_num;
-pub use plan::{Plan, plan};
-pub use recognize::{Form, GENERAL_PLUGIN, recognize};
 
+use crate::analysis::{Analysed, Plan};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Robot, TENDON_NS};
-use crate::tendon::Report;
 use crate::xml::{Document, NodeId, write};
 use tree::Spec;
 
@@ -53,7 +49,7 @@ pub struct UrdfOut {
 pub fn emit(
     doc: &Document,
     robot: &Robot,
-    report: Option<&Report>,
+    analysis: Option<&Analysed>,
     opts: &Options,
 ) -> Result<UrdfOut, Vec<Diagnostic>> {
     let mut doc = doc.clone();
@@ -61,22 +57,19 @@ pub fn emit(
     let Some(root) = doc.root else {
         return Err(vec![refused("the file has no root element")]);
     };
-    if let Some(r) = report {
-        if r.incomplete() || r.analysis.coupling.is_none() {
-            let mut ds: Vec<Diagnostic> =
-                r.diags.iter().filter(|d| d.is_error()).cloned().collect();
-            ds.push(refused("the tendon extension has errors"));
-            return Err(ds);
-        }
+    if let Some(r) = analysis {
+        let complete = r.complete().map_err(|mut errors| {
+            errors.push(refused("the tendon extension has errors"));
+            errors
+        })?;
         drop_link_pulleys(&mut doc, root, robot, r)?;
         if !opts.strip_extension {
             remount_link_pulleys(&mut doc, robot, r);
         }
-        if let Some(p) = plan(robot, r) {
-            diags.extend(p.diags.iter().cloned());
-            add_mimics(&mut doc, robot, &p, &mut diags);
-            add_transmissions(&mut doc, root, robot, &p, opts.ros);
-        }
+        let p = complete.plan(robot);
+        diags.extend(p.diags.iter().cloned());
+        add_mimics(&mut doc, robot, p, &mut diags);
+        add_transmissions(&mut doc, root, robot, p, opts.ros);
     }
     if opts.strip_extension {
         strip(&mut doc, root);
@@ -97,9 +90,9 @@ fn drop_link_pulleys(
     doc: &mut Document,
     root: NodeId,
     robot: &Robot,
-    r: &Report,
+    r: &Analysed,
 ) -> Result<(), Vec<Diagnostic>> {
-    let chain = &r.built.chain;
+    let chain = &r.built().chain;
     for (h, j) in robot.joints.iter() {
         let from_dropped = j
             .parent
@@ -270,9 +263,9 @@ fn strip(doc: &mut Document, root: NodeId) {
 /// Rewrites each kept `<capstan:pulley link=…>` to `joint="ARM"` (its link
 /// is gone from the output), flipping the senses of its wraps when the
 /// pulley's own axis pointed opposite to the arm joint's.
-fn remount_link_pulleys(doc: &mut Document, robot: &Robot, r: &Report) {
-    for lp in &r.built.chain.link_pulleys {
-        let Some(p) = r.ext.pulleys.get(lp.pulley) else {
+fn remount_link_pulleys(doc: &mut Document, robot: &Robot, r: &Analysed) {
+    for lp in &r.built().chain.link_pulleys {
+        let Some(p) = r.ext().pulleys.get(lp.pulley) else {
             continue;
         };
         let arm = robot.joint_name(lp.arm).to_string();
@@ -289,9 +282,9 @@ fn remount_link_pulleys(doc: &mut Document, robot: &Robot, r: &Report) {
 }
 
 /// Flips `sense` of every wrap on pulley `name`.
-fn flip_wraps(doc: &mut Document, r: &Report, name: &str) {
+fn flip_wraps(doc: &mut Document, r: &Analysed, name: &str) {
     let wraps: Vec<NodeId> = r
-        .ext
+        .ext()
         .tendons
         .iter()
         .flat_map(|(_, t)| {

@@ -7,10 +7,9 @@
 //! ros2 parameters hold no empty arrays). Unknown values are left out, since
 //! parameters cannot be null; a tension limit not given is `-1.0`.
 
-use super::plan::Plan;
+use crate::analysis::{Complete, Plan};
 use crate::coupling::{Coupling, InputKind};
 use crate::model::Robot;
-use crate::tendon::Report;
 use nalgebra::DMatrix;
 use serde_json::{Map, Value, json};
 
@@ -46,14 +45,15 @@ fn kind(k: InputKind) -> &'static str {
 }
 
 /// The parameter file as a value: `{node: {ros__parameters: {…}}}`.
-pub fn params(robot: &Robot, report: &Report, plan: &Plan, node: &str) -> Option<Value> {
-    let c: &Coupling = report.analysis.coupling.as_ref()?;
+pub fn params(robot: &Robot, complete: Complete<'_>, plan: &Plan, node: &str) -> Option<Value> {
+    let c: &Coupling = complete.coupling();
+    let report = complete.analysed();
     let joints: Vec<String> = c
         .joints
         .iter()
         .map(|&j| {
             report
-                .built
+                .built()
                 .chain
                 .joints
                 .get(j)

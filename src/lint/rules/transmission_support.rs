@@ -1,14 +1,14 @@
 //! Shared by the R rules: the transmission plugins capstan knows, and the
 //! joint→actuator matrix a declared transmission states (formats.md §3.7).
 
-use crate::emit::urdf::recognize::form_matrix;
+use crate::analysis::recognize::form_matrix;
 use crate::model::{Num, Ros2Transmission, Transmission};
 use nalgebra::DMatrix;
 
 pub const SIMPLE: &str = "transmission_interface/SimpleTransmission";
 pub const DIFFERENTIAL: &str = "transmission_interface/DifferentialTransmission";
 pub const FOUR_BAR: &str = "transmission_interface/FourBarLinkageTransmission";
-pub use crate::emit::urdf::GENERAL_PLUGIN as GENERAL;
+pub use crate::analysis::GENERAL_PLUGIN as GENERAL;
 
 /// Number of (actuators, joints) a plugin takes (`None`: any, the general form).
 pub fn arity(plugin: &str) -> Option<Option<(usize, usize)>> {
@@ -129,7 +129,7 @@ pub fn show(m: &DMatrix<f64>) -> String {
     let rows: Vec<String> = (0..m.nrows())
         .map(|r| {
             let v: Vec<String> = (0..m.ncols())
-                .map(|c| crate::emit::urdf::fmt_num(m[(r, c)]))
+                .map(|c| crate::xml::num::num(m[(r, c)]))
                 .collect();
             format!("[{}]", v.join(", "))
         })
@@ -142,18 +142,17 @@ pub fn tname(n: &Option<crate::model::Spanned<String>>) -> &str {
     n.as_ref().map_or("?", |n| n.value.as_str())
 }
 
-/// The extension's analysis and what it compiles to (`None` without a
-/// complete extension).
+/// What the extension compiles to.
 pub struct Derived<'a> {
-    pub report: &'a crate::tendon::Report,
-    pub plan: &'a crate::emit::urdf::Plan,
+    pub plan: &'a crate::analysis::Plan,
 }
 
-/// The extension of the linted robot, when it has one (computed once per
-/// file by the session, see [`crate::lint::LintContext::tendon_plan`]).
-pub fn derived<'a>(cx: &'a crate::lint::LintContext<'_>) -> Option<Derived<'a>> {
-    let (report, plan) = cx.tendon_plan()?;
-    Some(Derived { report, plan })
+/// What the extension of the linted robot compiles to, when it has one and
+/// its analysis is complete (analysed once per file by the session, see
+/// [`crate::lint::LintContext::analysis`]).
+pub fn derived<'a>(cx: &crate::lint::LintContext<'a>) -> Option<Derived<'a>> {
+    let plan = cx.analysis?.complete().ok()?.plan(cx.robot);
+    Some(Derived { plan })
 }
 
 /// Whether a ROS 1 transmission is a `transmission_interface/…` class

@@ -2,6 +2,7 @@
 //! and the steps every command shares (read a file, parse it, read the
 //! robot, lint it).
 
+use crate::analysis::Analysed;
 use crate::diag::codes;
 use crate::diag::{Diagnostic, Limit};
 use crate::lint::{self, LintContext};
@@ -18,7 +19,7 @@ pub struct Limits {
     pub max_file_size: u64,
     pub xml: ParseOptions,
     /// Pulleys, wraps and analysis time of the tendon extension.
-    pub tendon: crate::tendon::TendonLimits,
+    pub tendon: crate::extension::TendonLimits,
 }
 
 impl Default for Limits {
@@ -26,7 +27,7 @@ impl Default for Limits {
         Limits {
             max_file_size: 256 * 1024 * 1024,
             xml: ParseOptions::default(),
-            tendon: crate::tendon::TendonLimits::default(),
+            tendon: crate::extension::TendonLimits::default(),
         }
     }
 }
@@ -266,34 +267,30 @@ impl Session {
     /// All diagnostics for a loaded file: reading plus every lint rule,
     /// in stable order.
     pub fn lint(&self, loaded: &Loaded) -> Vec<Diagnostic> {
-        let report = self.tendon(loaded);
-        self.lint_with(loaded, report.as_ref())
+        let analysis = self.analysis(loaded);
+        self.lint_with(loaded, analysis.as_ref())
     }
 
     /// Reads and analyses the tendon extension of a loaded file, if it has one.
-    pub fn tendon(&self, loaded: &Loaded) -> Option<crate::tendon::Report> {
+    pub fn analysis(&self, loaded: &Loaded) -> Option<Analysed> {
         match (&loaded.doc, &loaded.robot) {
-            (Some(doc), Some(robot)) => crate::tendon::check(doc, robot, &self.limits.tendon),
+            (Some(doc), Some(robot)) => crate::analysis::check(doc, robot, &self.limits.tendon),
             _ => None,
         }
     }
 
-    /// [`Session::lint`] with the tendon report already computed.
-    pub fn lint_with(
-        &self,
-        loaded: &Loaded,
-        report: Option<&crate::tendon::Report>,
-    ) -> Vec<Diagnostic> {
+    /// [`Session::lint`] with the tendon extension already analysed.
+    pub fn lint_with(&self, loaded: &Loaded, analysis: Option<&Analysed>) -> Vec<Diagnostic> {
         let mut out = loaded.diags.clone();
-        if let Some(r) = report {
-            out.extend(r.diags.iter().cloned());
+        if let Some(a) = analysis {
+            out.extend(a.diagnostics().iter().cloned());
         }
         if let (Some(doc), Some(robot)) = (&loaded.doc, &loaded.robot) {
             let base = loaded
                 .file
                 .and_then(|f| self.sources.get(f))
                 .and_then(|f| f.dir());
-            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base, report);
+            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base, analysis);
             let found = lint::check(&cx);
             match &loaded.xacro {
                 Some(info) => out.extend(

@@ -12,11 +12,11 @@
 )]
 
 use super::recognize::{Form, recognize};
+use super::{Analysed as Report, Complete};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{ExtElement, Handle, Joint, Robot};
-use crate::tendon::Report;
 use nalgebra::DMatrix;
 
 /// Entries below this (relative to the row's largest) are zero.
@@ -66,9 +66,9 @@ fn column_joint(report: &Report, c: &Coupling, k: usize) -> Option<Handle<Joint>
     report.built.chain.joints.get(idx).copied()
 }
 
-/// Builds the plan (`None` without a coupling).
-pub fn plan(robot: &Robot, report: &Report) -> Option<Plan> {
-    let c = report.analysis.coupling.as_ref()?;
+/// Builds the plan of a complete analysis.
+pub(super) fn plan(robot: &Robot, complete: Complete<'_>) -> Plan {
+    let (report, c) = (complete.analysed(), complete.coupling());
     let mut p = Plan::default();
     let n = c.joints.len();
     let (pivots, rows) = pivots(&c.constraints);
@@ -81,11 +81,11 @@ pub fn plan(robot: &Robot, report: &Report) -> Option<Plan> {
         p.actuators.iter().map(|a| a.reduction),
     ));
     if d.ncols() != c.a_rot.nrows() {
-        return Some(p);
+        return p;
     }
     let eff = d * &c.a_rot * nmat;
     p.blocks = blocks(report, c, &free, &eff);
-    Some(p)
+    p
 }
 
 /// Pivot column of each constraint row (its first nonzero entry).

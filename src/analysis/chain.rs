@@ -2,7 +2,6 @@
 //! are one body), moving joints, and `link` pulleys resolved to the arm joint
 //! they are coaxial with (and removed from the chain).
 
-use super::attrs::Sink;
 use super::kin::robot_kin;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
@@ -71,14 +70,14 @@ fn body_top(robot: &Robot, parents: &[Option<Handle<Joint>>], link: usize) -> us
 }
 
 /// Builds the chain; reports `link` pulleys that cannot be resolved (T013).
-pub fn build(robot: &Robot, ext: &Extension, sink: &mut Sink) -> Chain {
+pub fn build(robot: &Robot, ext: &Extension, diags: &mut Vec<Diagnostic>) -> Chain {
     let parents = parent_joints(robot);
     let mut chain = Chain {
         dropped_links: vec![false; robot.links.len()],
         dropped_joints: vec![false; robot.joints.len()],
         ..Chain::default()
     };
-    chain.link_pulleys = link_pulleys(robot, ext, &parents, sink);
+    chain.link_pulleys = link_pulleys(robot, ext, &parents, diags);
     for lp in &chain.link_pulleys {
         if let Some(d) = chain.dropped_joints.get_mut(lp.own.index()) {
             *d = true;
@@ -153,7 +152,7 @@ fn link_pulleys(
     robot: &Robot,
     ext: &Extension,
     parents: &[Option<Handle<Joint>>],
-    sink: &mut Sink,
+    diags: &mut Vec<Diagnostic>,
 ) -> Vec<LinkPulley> {
     let wanted: Vec<(Handle<Pulley>, Handle<Link>)> = ext
         .pulleys
@@ -174,7 +173,7 @@ fn link_pulleys(
         Err(e) => {
             for (h, _) in &wanted {
                 if let Some(p) = ext.pulleys.get(*h) {
-                    sink.push(not_coaxial(
+                    diags.push(not_coaxial(
                         p,
                         format!("cannot compute joint axes, the kinematic tree is invalid ({e})"),
                     ));
@@ -199,7 +198,7 @@ fn link_pulleys(
                 arm,
                 flip,
             }),
-            Err(why) => sink.push(not_coaxial(p, why)),
+            Err(why) => diags.push(not_coaxial(p, why)),
         }
     }
     out

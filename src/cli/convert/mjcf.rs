@@ -1,101 +1,19 @@
-//! `capstan convert FILE --to mjcf [-o OUT]`: write a robot in another
-//! format. Diagnostics go to stderr (stdout may carry the output).
+//! `capstan convert FILE --to mjcf [-o OUT]`: the robot as MJCF, converted
+//! meshes beside it. Diagnostics go to stderr (stdout may carry the output).
 
-use super::output::{Failure, atomic_write, output_target, print};
-use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
+use super::ConvertArgs;
+use crate::cli::output::{Failure, atomic_write, output_target, print};
+use crate::cli::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::diag::codes::{Effect, Output};
 use crate::diag::render::{HumanStyle, human};
+use crate::driver::session::Session;
 use crate::emit::mjcf::{self, GeneratedFile, Inputs, Options};
-use crate::session::Session;
-use clap::{Args, ValueEnum};
 use std::path::{Path, PathBuf};
 
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Target {
-    /// MuJoCo XML.
-    Mjcf,
-    /// URDF with the tendon extension compiled into mimic joints and
-    /// transmissions (docs/urdf-output.md).
-    Urdf,
-    /// A ros2 parameter file for a coupling-aware controller.
-    Yaml,
-    /// The whole analysis (as `capstan analyze --format json`).
-    Json,
-}
-
-/// Transmission format of `--to urdf`.
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum RosVersion {
-    /// ROS 1 `<transmission>` blocks.
-    #[value(name = "1")]
-    One,
-    /// `<ros2_control>` transmissions.
-    #[default]
-    #[value(name = "2")]
-    Two,
-}
-
-#[derive(Args, Debug)]
-pub struct ConvertArgs {
-    /// The URDF file to convert.
-    pub file: PathBuf,
-    /// Output format.
-    #[arg(long, value_enum)]
-    pub to: Target,
-    /// Output file (`-` or absent: stdout). Written to a temporary file
-    /// beside it, then renamed; never the input.
-    #[arg(short = 'o', long, value_name = "OUT")]
-    pub output: Option<PathBuf>,
-    /// With --to urdf: rewrite the input file itself (atomically: a
-    /// failure leaves it as it was).
-    #[arg(long, conflicts_with = "output")]
-    pub in_place: bool,
-    /// Folder for meshes converted to OBJ (COLLADA, ASCII STL). Default
-    /// with -o: `<OUT stem>_meshes` beside OUT.
-    #[arg(long, value_name = "DIR")]
-    pub mesh_dir: Option<PathBuf>,
-    /// Give the root body a free joint instead of welding it to the world.
-    #[arg(long)]
-    pub floating_base: bool,
-    /// Leave out visual geoms.
-    #[arg(long)]
-    pub no_visual: bool,
-    /// Repair inertias MuJoCo refuses and massless moving bodies (docs/mjcf.md).
-    #[arg(long)]
-    pub fix_inertia: bool,
-    /// Leave out geoms whose mesh is missing or unreadable instead of refusing.
-    #[arg(long)]
-    pub skip_bad_meshes: bool,
-    /// Add visual cylinders (group 1, no contact) for the tendon
-    /// extension's pulleys.
-    #[arg(long)]
-    pub pulley_geoms: bool,
-    /// `--to urdf`: ROS 1 or ros2_control transmissions.
-    #[arg(long, value_enum, default_value_t)]
-    pub ros: RosVersion,
-    /// `--to urdf`: drop the `capstan:` elements.
-    #[arg(long)]
-    pub strip_extension: bool,
-    /// `--to yaml`: the node name of the parameter file.
-    #[arg(long, default_value = "capstan_coupling_controller")]
-    pub node: String,
-    #[arg(long, value_enum, default_value_t)]
-    pub color: ColorChoice,
-    #[command(flatten)]
-    pub input: InputArgs,
-}
-
+/// `--to mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
-    if a.in_place && a.to != Target::Urdf {
-        return Err(Failure::Usage(
-            "--in-place rewrites the input URDF, so it goes with --to urdf only; use -o for other formats".into(),
-        ));
-    }
-    if a.to != Target::Mjcf {
-        return super::convert_urdf::run(a);
-    }
     let resolver = a.input.resolver().map_err(Failure::Usage)?;
     let mut session = Session::new(resolver, a.input.limits().map_err(Failure::Usage)?);
     let loaded = session.load_file(&a.file);
@@ -107,8 +25,8 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             eprintln!("{}", human(d, &s.sources, style));
         }
     };
-    let tendon = session.tendon(&loaded);
-    let lint = session.lint_with(&loaded, tendon.as_ref());
+    let analysis = session.analysis(&loaded);
+    let lint = session.lint_with(&loaded, analysis.as_ref());
     if loaded.io_error {
         report(&session, &lint);
         return Ok(EXIT_ERROR);
@@ -153,7 +71,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         resolver: &session.resolver,
         base_dir: base,
         fallback_name: &stem,
-        tendon: tendon.as_ref(),
+        analysis: analysis.as_ref(),
     };
     let result = mjcf::emit(&v, &inputs, &opts);
     let m = match result {

@@ -1,7 +1,6 @@
 //! From the extension IR and the chain to a [`graph::Mechanism`] in document
 //! order, keeping the maps back to the IR for diagnostics.
 
-use super::attrs::Sink;
 use super::chain::Chain;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
@@ -26,7 +25,7 @@ pub struct Built {
 }
 
 /// Builds the mechanism; items with reported problems are left out.
-pub fn build(robot: &Robot, ext: &Extension, chain: Chain, sink: &mut Sink) -> Built {
+pub fn build(robot: &Robot, ext: &Extension, chain: Chain, diags: &mut Vec<Diagnostic>) -> Built {
     let mut b = Built {
         chain,
         pulley_index: vec![None; ext.pulleys.len()],
@@ -51,12 +50,12 @@ pub fn build(robot: &Robot, ext: &Extension, chain: Chain, sink: &mut Sink) -> B
         })
         .collect();
     for (h, p) in ext.pulleys.iter() {
-        add_pulley(robot, ext, &mut b, h, p, sink);
+        add_pulley(robot, ext, &mut b, h, p, diags);
     }
     for &e in &ext.elements {
         let el = match e {
             ExtElement::Tendon(h) => ext.tendons.get(h).and_then(|t| tendon(&mut b, t)),
-            ExtElement::Drive(h) => ext.drives.get(h).and_then(|d| drive(robot, &b, d, sink)),
+            ExtElement::Drive(h) => ext.drives.get(h).and_then(|d| drive(robot, &b, d, diags)),
         };
         match el {
             Some(el) => {
@@ -103,11 +102,16 @@ fn not_revolute(span: crate::source::Span, what: String, why: String) -> Diagnos
     .help("pulleys and drives need a revolute or continuous joint of the chain")
 }
 
-fn mech_joint(robot: &Robot, b: &Built, p: &Pulley, sink: &mut Sink) -> Option<(usize, bool)> {
+fn mech_joint(
+    robot: &Robot,
+    b: &Built,
+    p: &Pulley,
+    diags: &mut Vec<Diagnostic>,
+) -> Option<(usize, bool)> {
     match &p.mount {
         Mount::Joint { joint: Some(j), .. } => {
             if let Some(why) = joint_problem(robot, &b.chain, *j) {
-                sink.push(not_revolute(
+                diags.push(not_revolute(
                     p.span,
                     format!("pulley `{}`", p.name.value),
                     why,
@@ -131,7 +135,7 @@ fn add_pulley(
     b: &mut Built,
     h: Handle<Pulley>,
     p: &Pulley,
-    sink: &mut Sink,
+    diags: &mut Vec<Diagnostic>,
 ) {
     let joint = match &p.mount {
         Mount::Link { .. } => {
@@ -150,7 +154,7 @@ fn add_pulley(
                     .map(|i| (i, lp.flip))
             })
         }
-        _ => mech_joint(robot, b, p, sink),
+        _ => mech_joint(robot, b, p, diags),
     };
     let (Some((joint, flip)), Some(radius)) = (joint, p.radius.as_ref()) else {
         return;
@@ -161,7 +165,7 @@ fn add_pulley(
         Some((n, Some(l))) => match b.chain.body.get(l.index()).copied().flatten() {
             Some(body) => Some(body),
             None => {
-                sink.push(
+                diags.push(
                     Diagnostic::new(
                         codes::PULLEY_FIXED_TO_NOT_ON_JOINT,
                         format!(
@@ -216,10 +220,10 @@ fn tendon(b: &mut Built, t: &Tendon) -> Option<Element> {
     }))
 }
 
-fn drive(robot: &Robot, b: &Built, d: &Drive, sink: &mut Sink) -> Option<Element> {
+fn drive(robot: &Robot, b: &Built, d: &Drive, diags: &mut Vec<Diagnostic>) -> Option<Element> {
     let j = d.joint?;
     if let Some(why) = joint_problem(robot, &b.chain, j) {
-        sink.push(not_revolute(
+        diags.push(not_revolute(
             d.span,
             format!("drive `{}`", d.display_name()),
             why,

@@ -1,5 +1,5 @@
 //! Large, valid URDFs for benchmarks (`benches/lint.rs`,
-//! `bench/compare_check_urdf.sh` through `examples/gen_robot.rs`).
+//! `bench/compare_check_urdf.py` through `examples/gen_robot.rs`) and tests.
 //!
 //! Every link looks like a real robot's: an `<inertial>` with a physically
 //! valid inertia tensor, a `<visual>` with a material and a `<collision>`,
@@ -146,9 +146,9 @@ fn joint(s: &mut String, k: usize, parent: usize, shape: Shape) {
 /// cylinder with a valid inertia, every joint revolute about z (parents
 /// and children as the mechanism says, 0.1 m apart), pulleys, tendons and
 /// drives in the mechanism's order. Used to benchmark `capstan analyze` on
-/// [`crate::coupling::bench::chain`] and to write test mechanisms as files.
-pub fn mechanism_urdf(m: &crate::graph::Mechanism, name: &str) -> String {
-    use crate::graph::{Element, TendonKind};
+/// [`super::mechanism::chain`] and to write test mechanisms as files.
+pub fn mechanism_urdf(m: &capstan::graph::Mechanism, name: &str) -> String {
+    use capstan::graph::{Element, TendonKind};
     use std::fmt::Write;
     let mut s = String::with_capacity(128 * (m.links.len() + m.pulleys.len()));
     let _ = writeln!(
@@ -220,45 +220,4 @@ pub fn mechanism_urdf(m: &crate::graph::Mechanism, name: &str) -> String {
     }
     s.push_str("</robot>\n");
     s
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::session::Session;
-
-    fn lint(text: String) -> Vec<crate::diag::Diagnostic> {
-        let mut s = Session::default();
-        let l = s.load_text("gen.urdf".into(), None, text, false);
-        s.lint(&l)
-    }
-
-    #[test]
-    fn chain_and_wide_lint_clean() {
-        for o in [Options::chain(50), Options::wide(50, 10), Options::chain(1)] {
-            let d = lint(urdf(&o));
-            assert!(d.is_empty(), "{o:?}: {d:#?}");
-        }
-    }
-
-    #[test]
-    fn shapes() {
-        let mut s = Session::default();
-        let l = s.load_text("w.urdf".into(), None, urdf(&Options::wide(111, 10)), false);
-        let r = l.robot.unwrap();
-        assert_eq!(r.links.len(), 111);
-        assert_eq!(r.joints.len(), 110);
-        let text = urdf(&Options::wide(111, 10));
-        assert!(text.contains("<parent link=\"link_10\"/>\n  <child link=\"link_110\"/>"));
-        let text = urdf(&Options::chain(3));
-        assert!(text.contains("<parent link=\"link_1\"/>\n  <child link=\"link_2\"/>"));
-    }
-
-    #[test]
-    fn size_per_link() {
-        let n = 2000;
-        let bytes = urdf(&Options::chain(n)).len();
-        // About 660 bytes a link + joint, so 20,000 links is about 13.3 MB.
-        assert!((620 * n..700 * n).contains(&bytes), "{bytes}");
-    }
 }

@@ -1,16 +1,15 @@
 //! `capstan convert FILE --to urdf|yaml|json`: the robot with its tendon
 //! extension compiled (docs/urdf-output.md). Diagnostics go to stderr.
 
-use super::convert::{ConvertArgs, RosVersion, Target};
-use super::output::{Failure, print};
-use super::output::{atomic_write, output_target};
-use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
+use super::{ConvertArgs, RosVersion, Target};
+use crate::cli::output::{Failure, atomic_write, output_target, print};
+use crate::cli::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::diag::render::{HumanStyle, human};
+use crate::driver::session::{Loaded, Session};
 use crate::emit::analysis::{Document, Input};
 use crate::emit::urdf::{self, Options, Ros, params::params};
-use crate::session::{Loaded, Session};
 
 /// Runs the conversion; `a.to` is not `Mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
@@ -96,8 +95,8 @@ fn to_urdf(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
         },
         strip_extension: a.strip_extension,
     };
-    let tendon = session.tendon(loaded);
-    let w = urdf::emit(doc, robot, tendon.as_ref(), &opts)?;
+    let analysis = session.analysis(loaded);
+    let w = urdf::emit(doc, robot, analysis.as_ref(), &opts)?;
     Ok((w.text, w.diags))
 }
 
@@ -106,7 +105,7 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
     let Some(robot) = &loaded.robot else {
         return Err(not_a_robot());
     };
-    let Some(rep) = session.tendon(loaded) else {
+    let Some(rep) = session.analysis(loaded) else {
         return Err(vec![Diagnostic::new(
             codes::URDF_REFUSED,
             "cannot convert: the file has no elements of the tendon extension (urn:capstan:tendon:1)",
@@ -118,22 +117,21 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
         let doc = Document::of(&Input {
             file: &file,
             robot,
-            report: &rep,
+            analysis: &rep,
             diags: &diags,
             sources: &session.sources,
             request: None,
         });
         return Ok((doc.to_pretty_string(), Vec::new()));
     }
-    if rep.incomplete() || rep.analysis.coupling.is_none() {
-        let mut ds: Vec<Diagnostic> = rep.diags.iter().filter(|d| d.is_error()).cloned().collect();
-        ds.push(Diagnostic::new(
+    let complete = rep.complete().map_err(|mut errors| {
+        errors.push(Diagnostic::new(
             codes::URDF_REFUSED,
             "cannot write parameters: the tendon extension has errors",
         ));
-        return Err(ds);
-    }
-    let plan = urdf::plan(robot, &rep).unwrap_or_default();
-    let v = params(robot, &rep, &plan, &a.node).unwrap_or_default();
-    Ok((crate::emit::yaml::to_yaml(&v), plan.diags))
+        errors
+    })?;
+    let plan = complete.plan(robot);
+    let v = params(robot, complete, plan, &a.node).unwrap_or_default();
+    Ok((crate::emit::yaml::to_yaml(&v), plan.diags.clone()))
 }

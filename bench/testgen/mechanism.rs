@@ -1,6 +1,7 @@
-//! Benchmark mechanisms.
+//! Benchmark mechanisms (`examples/coupling_bench.rs`, and through
+//! [`super::robot::mechanism_urdf`] the tendon-chain robots).
 
-use crate::graph::{Mechanism, TendonKind};
+use capstan::graph::{Mechanism, TendonKind};
 
 /// An n-joint serial chain with n + 1 open tendons. Tendon k (1 ≤ k ≤ n) runs
 /// over idlers of radius 0.010 on axes 1..k−1 to a pulley fixed to link k of
