@@ -3,8 +3,7 @@
 //! double lines (`color="black:invis:black"`), cross-type pairs heavy lines
 //! (`penwidth=3`); transfer vertices are drawn double-circled; idlers are boxes.
 
-use super::analysis::GraphSection;
-use serde_json::Value;
+use super::analysis::{EdgeItem, GraphSection, PairKind, VertexKind};
 use std::collections::HashSet;
 
 fn quote(s: &str) -> String {
@@ -21,28 +20,19 @@ fn quote(s: &str) -> String {
     out
 }
 
-fn s<'a>(v: &'a Value, k: &str) -> &'a str {
-    v[k].as_str().unwrap_or("")
-}
-
 /// DOT text of the mechanism graph, written from the graph section one
 /// vertex and edge at a time.
 pub fn to_dot(name: &str, g: GraphSection<'_>) -> String {
     let mut out = format!("graph {} {{\n  node [shape=circle];\n", quote(name));
     // A set: a chain of n joints has about n²/2 f-circuits and as many
     // idler vertices.
-    let transfer: HashSet<String> = g
-        .circuits()
-        .filter_map(|f| f.get("transfer_vertex")?.as_str().map(str::to_owned))
-        .collect();
+    let transfer: HashSet<String> = g.circuits().filter_map(|f| f.transfer_vertex).collect();
     for v in g.vertices() {
-        let v = &v;
-        let n = s(v, "name");
         let mut attrs = Vec::new();
-        if s(v, "kind") == "idler" {
+        if v.kind == VertexKind::Idler {
             attrs.push("shape=box".to_string());
         }
-        if transfer.contains(n) {
+        if transfer.contains(&v.name) {
             attrs.push("peripheries=2".to_string());
             attrs.push("xlabel=\"transfer\"".to_string());
         }
@@ -51,26 +41,18 @@ pub fn to_dot(name: &str, g: GraphSection<'_>) -> String {
         } else {
             format!(" [{}]", attrs.join(", "))
         };
-        out.push_str(&format!("  {}{a};\n", quote(n)));
+        out.push_str(&format!("  {}{a};\n", quote(&v.name)));
     }
     for e in g.edges() {
-        let e = &e;
-        let (from, to) = (quote(s(e, "from")), quote(s(e, "to")));
-        let attrs = match s(e, "kind") {
-            "thin" => format!("label={}", quote(s(e, "axis"))),
-            kind => {
-                let pulleys: Vec<&str> = e["pulleys"]
-                    .as_array()
-                    .into_iter()
-                    .flatten()
-                    .filter_map(Value::as_str)
-                    .collect();
-                let style = if kind == "double" {
-                    "color=\"black:invis:black\""
-                } else {
-                    "penwidth=3"
+        let (from, to) = (quote(e.from()), quote(e.to()));
+        let attrs = match &e {
+            EdgeItem::Thin(t) => format!("label={}", quote(&t.axis)),
+            EdgeItem::Pair(p) => {
+                let style = match p.kind {
+                    PairKind::Double => "color=\"black:invis:black\"",
+                    PairKind::Heavy => "penwidth=3",
                 };
-                format!("{style}, label={}", quote(&pulleys.join("-")))
+                format!("{style}, label={}", quote(&p.pulleys.join("-")))
             }
         };
         out.push_str(&format!("  {from} -- {to} [{attrs}];\n"));

@@ -3,18 +3,15 @@
 //! ([`super::svg`]), the equivalent chain's DH table, the matrices and the
 //! diagnostics. No scripts, no external resources: inline CSS only.
 //!
-//! Written from the same JSON value as `--format json`, and every number is
-//! printed with `serde_json`'s own formatting, so the page shows exactly
-//! the numbers of the JSON document. All text goes through [`svg::esc`].
-#![allow(
-    clippy::indexing_slicing,
-    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
-)]
+//! Written from the same typed document as `--format json`, and every number
+//! is printed as the JSON writes it, so the page shows exactly the numbers
+//! of the JSON document. All text goes through [`svg::esc`].
 
-use super::analysis::{Document, GraphSection};
+use super::analysis::{
+    Certificate, ChainDoc, CouplingDoc, DiagnosticDoc, Document, FactorDoc, GraphSection,
+    InverseKind, Kind, Matrix, Num,
+};
 use super::svg::{self, Tree, esc};
-use super::text::transpose;
-use serde_json::Value;
 use std::fmt::Write as _;
 
 const CSS: &str = "\
@@ -46,35 +43,29 @@ footer{color:#6b7280;font-size:12px;margin-top:24px}
 code{font-family:DejaVu Sans Mono,Menlo,Consolas,monospace;font-size:13px}
 ";
 
-/// A JSON value as the JSON document writes it (strings without quotes).
-fn cell(x: &Value) -> String {
-    match x {
-        Value::String(s) => s.clone(),
-        Value::Null => "–".into(),
-        other => other.to_string(),
-    }
+/// A number as the JSON document writes it, `–` for null.
+fn cell(x: Num) -> String {
+    x.json().unwrap_or_else(|| "–".into())
 }
 
-fn strs(v: &Value) -> Vec<String> {
-    v.as_array()
-        .into_iter()
-        .flatten()
-        .map(|x| x.as_str().unwrap_or("").to_string())
+/// Cells of a matrix: `None` is a null (a short column of a basis).
+type Rows = Vec<Vec<Option<Num>>>;
+
+fn grid(m: &Matrix) -> Rows {
+    m.0.iter()
+        .map(|r| r.iter().map(|&x| Some(x)).collect())
         .collect()
 }
 
-fn is_zero(x: &Value) -> bool {
-    x.as_f64() == Some(0.0)
-}
-
 /// A matrix with row and column headings.
-fn matrix(out: &mut String, title: &str, note: &str, m: &Value, rows: &[String], cols: &[String]) {
-    let data: Vec<&Vec<Value>> = m
-        .as_array()
-        .into_iter()
-        .flatten()
-        .filter_map(Value::as_array)
-        .collect();
+fn matrix(
+    out: &mut String,
+    title: &str,
+    note: &str,
+    data: &Rows,
+    rows: &[String],
+    cols: &[String],
+) {
     let _ = writeln!(out, "<h3>{}</h3>", esc(title));
     if !note.is_empty() {
         let _ = writeln!(out, "<p class=\"note\">{}</p>", esc(note));
@@ -83,7 +74,7 @@ fn matrix(out: &mut String, title: &str, note: &str, m: &Value, rows: &[String],
         out.push_str("<p class=\"note\">(none)</p>\n");
         return;
     }
-    let ncols = data.iter().map(|r| r.len()).max().unwrap_or(0);
+    let ncols = data.iter().map(Vec::len).max().unwrap_or(0);
     out.push_str("<div class=\"wrap\"><table class=\"matrix\">\n<tr><th></th>");
     for j in 0..ncols {
         let _ = write!(
@@ -101,11 +92,11 @@ fn matrix(out: &mut String, title: &str, note: &str, m: &Value, rows: &[String],
         );
         for j in 0..ncols {
             match r.get(j) {
-                Some(x) if is_zero(x) => {
-                    let _ = write!(out, "<td class=\"z\">{}</td>", esc(&cell(x)));
+                Some(Some(x)) if x.is_zero() => {
+                    let _ = write!(out, "<td class=\"z\">{}</td>", esc(&cell(*x)));
                 }
                 Some(x) => {
-                    let _ = write!(out, "<td>{}</td>", esc(&cell(x)));
+                    let _ = write!(out, "<td>{}</td>", esc(&x.map_or("–".into(), cell)));
                 }
                 None => out.push_str("<td></td>"),
             }
@@ -119,8 +110,8 @@ fn numbered(prefix: &str, n: usize) -> Vec<String> {
     (1..=n).map(|k| format!("{prefix}{k}")).collect()
 }
 
-fn vector(v: &Value) -> String {
-    let parts: Vec<String> = v.as_array().into_iter().flatten().map(cell).collect();
+fn vector(v: &[Num]) -> String {
+    let parts: Vec<String> = v.iter().map(|&x| cell(x)).collect();
     format!("({})", parts.join(", "))
 }
 
@@ -133,39 +124,53 @@ fn verdict(out: &mut String, class: &str, key: &str, value: &str) {
     );
 }
 
-fn verdicts(v: &Value, out: &mut String) {
-    let diags: Vec<&Value> = v["diagnostics"].as_array().into_iter().flatten().collect();
-    let errors = diags.iter().filter(|d| d["severity"] == "error").count();
-    let warnings = diags.iter().filter(|d| d["severity"] == "warning").count();
+/// `k open, k endless, k drive` (kinds present), or `0`.
+fn input_kinds(c: Option<&CouplingDoc>) -> String {
+    let tendons = c.map_or(&[][..], |c| c.tendons.as_slice());
+    let kinds: Vec<String> = [Kind::Open, Kind::Endless, Kind::Drive]
+        .iter()
+        .filter_map(|&kind| {
+            let k = tendons.iter().filter(|t| t.kind == kind).count();
+            (k > 0).then(|| format!("{k} {}", kind.as_str()))
+        })
+        .collect();
+    if kinds.is_empty() {
+        "0".to_string()
+    } else {
+        kinds.join(", ")
+    }
+}
+
+fn verdicts(doc: &Document<'_>, out: &mut String) {
+    let c = doc.coupling.as_ref();
+    let count = |sev: &str| doc.diagnostics.iter().filter(|d| d.severity == sev).count();
+    let (errors, warnings) = (count("error"), count("warning"));
     out.push_str("<div class=\"verdicts\" id=\"verdicts\">\n");
-    match v["controllable"].as_bool() {
+    match c.map(|c| c.controllable) {
         Some(true) => verdict(out, "good", "controllable", "yes"),
         Some(false) => verdict(out, "bad", "controllable", "no"),
         None => verdict(out, "warn", "controllable", "not analysed"),
     }
-    verdict(out, "", "degrees of freedom", &cell(&v["dof"]));
-    let tendons: Vec<&Value> = v["tendons"].as_array().into_iter().flatten().collect();
-    let mut kinds: Vec<String> = Vec::new();
-    for kind in ["open", "endless", "drive"] {
-        let k = tendons.iter().filter(|t| t["kind"] == kind).count();
-        if k > 0 {
-            kinds.push(format!("{k} {kind}"));
-        }
-    }
-    let inputs = if kinds.is_empty() {
-        "0".to_string()
-    } else {
-        kinds.join(", ")
-    };
-    verdict(out, "", "tendons and drives", &inputs);
-    verdict(out, "", "rank of A_rot", &cell(&v["rank"]));
-    let complete = v["complete"].as_bool() == Some(true);
+    let or_dash = |v: Option<String>| v.unwrap_or_else(|| "–".into());
     verdict(
         out,
-        if complete { "good" } else { "warn" },
-        "analysis",
-        if complete { "complete" } else { "incomplete" },
+        "",
+        "degrees of freedom",
+        &or_dash(c.map(|c| c.dof.to_string())),
     );
+    verdict(out, "", "tendons and drives", &input_kinds(c));
+    verdict(
+        out,
+        "",
+        "rank of A_rot",
+        &or_dash(c.map(|c| c.rank.to_string())),
+    );
+    let (class, text) = if doc.complete {
+        ("good", "complete")
+    } else {
+        ("warn", "incomplete")
+    };
+    verdict(out, class, "analysis", text);
     let class = if errors > 0 {
         "bad"
     } else if warnings > 0 {
@@ -180,26 +185,32 @@ fn verdicts(v: &Value, out: &mut String) {
         &format!("{errors} / {warnings}"),
     );
     out.push_str("</div>\n");
-    // The sentence the text report prints, for the reader who wants why.
-    let tensions: Vec<&Value> = v["tensions"].as_array().into_iter().flatten().collect();
-    if v["controllable"].as_bool() == Some(true) && tensions.iter().all(|t| is_zero(t)) {
+    if let Some(c) = c {
+        verdict_note(c, out);
+    }
+}
+
+/// The sentence the text report prints, for the reader who wants why.
+fn verdict_note(c: &CouplingDoc, out: &mut String) {
+    let (tensions, direction): (&[Num], &[Num]) = match &c.certificate {
+        Certificate::Tensions(t) => (t, &[]),
+        Certificate::Direction(x) => (&[], x),
+        Certificate::None => (&[], &[]),
+    };
+    if c.controllable && tensions.iter().all(|t| t.is_zero()) {
         out.push_str("<p class=\"note\">Controllable: no input is an open tendon (endless tendons and drives push and pull), so no pretension is needed.</p>\n");
-    } else if v["controllable"].as_bool() == Some(true) {
+    } else if c.controllable {
         let _ = writeln!(
             out,
             "<p class=\"note\">Controllable: the tensions {} load no joint, so every joint torque can be produced with positive tensions.</p>",
-            esc(&vector(&v["tensions"]))
+            esc(&vector(tensions))
         );
-    } else if v["controllable"].as_bool() == Some(false) {
-        let joints = strs(&v["joints"]);
-        let x: Vec<Value> = v["uncontrollable_direction"]
-            .as_array()
-            .cloned()
-            .unwrap_or_default();
-        let dir: Vec<String> = joints
+    } else {
+        let dir: Vec<String> = c
+            .joints
             .iter()
-            .zip(&x)
-            .map(|(j, x)| format!("{j} = {}", cell(x)))
+            .zip(direction)
+            .map(|(j, &x)| format!("{j} = {}", cell(x)))
             .collect();
         let _ = writeln!(
             out,
@@ -210,7 +221,7 @@ fn verdicts(v: &Value, out: &mut String) {
 }
 
 fn pictures(doc: &Document<'_>, tree: &Tree, out: &mut String) {
-    let robot = doc.value["robot"].as_str().unwrap_or("robot");
+    let robot = doc.robot.as_deref().unwrap_or("robot");
     out.push_str("<section id=\"pictures\">\n<h2>Mechanism graph and kinematic tree</h2>\n<div class=\"pictures\">\n<figure>\n");
     match doc.graph {
         Some(g) => out.push_str(&svg::mechanism_panel_of(robot, g).to_svg_element()),
@@ -230,9 +241,9 @@ fn pictures(doc: &Document<'_>, tree: &Tree, out: &mut String) {
             let _ = writeln!(
                 out,
                 "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td></tr>",
-                esc(&strs(&c["pulleys"]).join("–")),
-                esc(&strs(&c["vertices"]).join(" → ")),
-                esc(c["transfer_vertex"].as_str().unwrap_or("none"))
+                esc(&c.pulleys.map(|p| p.join("–")).unwrap_or_default()),
+                esc(&c.vertices.join(" → ")),
+                esc(c.transfer_vertex.as_deref().unwrap_or("none"))
             );
         }
         out.push_str("</table>\n");
@@ -240,33 +251,38 @@ fn pictures(doc: &Document<'_>, tree: &Tree, out: &mut String) {
     out.push_str("</section>\n");
 }
 
-fn chain(c: &Value, out: &mut String) {
+fn chain(c: &ChainDoc, out: &mut String) {
     out.push_str("<section id=\"dh\">\n<h2>Equivalent open-loop chain</h2>\n");
-    if let Some(e) = c["error"].as_str() {
-        let _ = writeln!(out, "<p class=\"note\">{}</p>", esc(e));
-    }
-    let chains: Vec<&Value> = c["chains"].as_array().into_iter().flatten().collect();
-    if chains.is_empty() && c["error"].is_null() {
-        out.push_str("<p class=\"note\">(no moving chain)</p>\n");
-    }
+    let chains = match c {
+        ChainDoc::Error { error } => {
+            let _ = writeln!(out, "<p class=\"note\">{}</p>", esc(error));
+            &[][..]
+        }
+        ChainDoc::Chains { chains } => {
+            if chains.is_empty() {
+                out.push_str("<p class=\"note\">(no moving chain)</p>\n");
+            }
+            chains.as_slice()
+        }
+    };
     for ch in chains {
         let _ = writeln!(
             out,
             "<h3>to <code>{}</code></h3>\n<p class=\"note\">{}</p>",
-            esc(ch["tip"].as_str().unwrap_or("")),
-            esc(ch["convention"].as_str().unwrap_or(""))
+            esc(&ch.tip),
+            esc(ch.convention)
         );
         out.push_str("<table class=\"dh\"><tr><th class=\"l\">joint</th><th class=\"l\">type</th><th>a<sub>i−1</sub> (m)</th><th>α<sub>i−1</sub> (rad)</th><th>d<sub>i</sub> (m)</th><th>θ<sub>i</sub> (rad)</th></tr>\n");
-        for r in ch["rows"].as_array().into_iter().flatten() {
+        for r in &ch.rows {
             let _ = write!(
                 out,
                 "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td>",
-                esc(&cell(&r["joint"])),
-                esc(&cell(&r["type"]))
+                esc(r.joint.as_deref().unwrap_or("–")),
+                esc(r.kind)
             );
-            for k in ["a", "alpha", "d", "theta"] {
-                let z = if is_zero(&r[k]) { " class=\"z\"" } else { "" };
-                let _ = write!(out, "<td{z}>{}</td>", esc(&cell(&r[k])));
+            for x in [r.a, r.alpha, r.d, r.theta] {
+                let z = if x.is_zero() { " class=\"z\"" } else { "" };
+                let _ = write!(out, "<td{z}>{}</td>", esc(&cell(x)));
             }
             out.push_str("</tr>\n");
         }
@@ -275,50 +291,37 @@ fn chain(c: &Value, out: &mut String) {
     out.push_str("</section>\n");
 }
 
-fn factor(out: &mut String, title: &str, f: &Value, rows: &[String], cols: &[String]) {
-    if let Some(reason) = f["reason"].as_str() {
-        let _ = writeln!(
-            out,
-            "<h3>{}</h3>\n<p class=\"note\">Does not factor: {}</p>",
-            esc(title),
-            esc(reason)
-        );
-        return;
+fn factor(out: &mut String, title: &str, f: &FactorDoc, rows: &[String], cols: &[String]) {
+    match f {
+        FactorDoc::Not { reason } => {
+            let _ = writeln!(
+                out,
+                "<h3>{}</h3>\n<p class=\"note\">Does not factor: {}</p>",
+                esc(title),
+                esc(reason)
+            );
+        }
+        FactorDoc::Factors { b, r } => {
+            matrix(out, &format!("{title}: B"), "", &grid(b), rows, cols);
+            let _ = writeln!(out, "<p class=\"note\">R = diag{}</p>", esc(&vector(r)));
+        }
     }
-    if f.is_null() {
-        return;
-    }
-    matrix(out, &format!("{title}: B"), "", &f["B"], rows, cols);
-    let _ = writeln!(
-        out,
-        "<p class=\"note\">R = diag{}</p>",
-        esc(&vector(&f["R"]))
-    );
 }
 
-fn matrices(v: &Value, out: &mut String) {
+fn matrices(doc: &Document<'_>, out: &mut String) {
     out.push_str("<section id=\"matrices\">\n<h2>Coupling</h2>\n");
-    if v["dof"].is_null() {
+    let Some(c) = &doc.coupling else {
         out.push_str(
             "<p class=\"note\">The analysis could not run; see the diagnostics.</p>\n</section>\n",
         );
         return;
-    }
-    let joints = strs(&v["joints"]);
-    let tendons: Vec<&Value> = v["tendons"].as_array().into_iter().flatten().collect();
-    let inputs: Vec<String> = tendons
+    };
+    let joints = &c.joints;
+    let inputs: Vec<String> = c.tendons.iter().map(|t| t.name.clone()).collect();
+    let described: Vec<String> = c
+        .tendons
         .iter()
-        .map(|t| t["name"].as_str().unwrap_or("").to_string())
-        .collect();
-    let described: Vec<String> = tendons
-        .iter()
-        .map(|t| {
-            format!(
-                "{} ({})",
-                t["name"].as_str().unwrap_or(""),
-                t["kind"].as_str().unwrap_or("")
-            )
-        })
+        .map(|t| format!("{} ({})", t.name, t.kind.as_str()))
         .collect();
     let _ = writeln!(
         out,
@@ -326,128 +329,111 @@ fn matrices(v: &Value, out: &mut String) {
         esc(&joints.join(", ")),
         esc(&described.join(", "))
     );
-    let dc = &v["dof_count"];
+    let dc = &c.dof_count;
     let _ = writeln!(
         out,
         "<p class=\"note\">dof = {} ({} turning pairs − pair rank {}; paper F = n − 1 − p = {}); rank(A_rot) = {}.</p>",
-        esc(&cell(&v["dof"])),
-        esc(&cell(&dc["turning_pairs"])),
-        esc(&cell(&dc["pair_rank"])),
-        esc(&cell(&dc["paper_F"])),
-        esc(&cell(&v["rank"]))
+        c.dof, dc.turning_pairs, dc.pair_rank, dc.paper_f, c.rank
     );
-    let a_rows = strs(&v["A_rows"]);
-    matrix(
-        out,
-        "A: s = A θ",
-        "tendon displacements per joint angle (m/rad)",
-        &v["A"],
-        &a_rows,
-        &joints,
-    );
-    factor(out, "A = B R", &v["factorization"], &a_rows, &joints);
+    coupling_matrices(c, &inputs, out);
+    bases(c, &inputs, out);
+    rule_and_tensions(c, out);
+    out.push_str("</section>\n");
+}
+
+/// A, A_rot, their factorisations, M and C.
+fn coupling_matrices(c: &CouplingDoc, inputs: &[String], out: &mut String) {
+    let joints = &c.joints;
+    let a_rows = &c.a_rows;
+    let note = "tendon displacements per joint angle (m/rad)";
+    matrix(out, "A: s = A θ", note, &grid(&c.a), a_rows, joints);
+    factor(out, "A = B R", &c.factorization, a_rows, joints);
+    let note = "input rotations per joint angle";
     matrix(
         out,
         "A_rot: φ = A_rot θ",
-        "input rotations per joint angle",
-        &v["A_rot"],
-        &inputs,
-        &joints,
+        note,
+        &grid(&c.a_rot),
+        inputs,
+        joints,
     );
     factor(
         out,
         "A_rot = B_rot R_rot",
-        &v["factorization_rot"],
-        &inputs,
-        &joints,
+        &c.factorization_rot,
+        inputs,
+        joints,
     );
-    matrix(
-        out,
-        "M: τ = Mᵀ f",
-        "tendon rows of A (m) and unit drive rows",
-        &v["M"],
-        &inputs,
-        &joints,
-    );
-    let nc = v["constraints"].as_array().map_or(0, Vec::len);
-    matrix(
-        out,
-        "C: passive constraints C θ = 0",
-        "",
-        &v["constraints"],
-        &numbered("c", nc),
-        &joints,
-    );
-    if !v["allowed_motions"].is_null() {
-        let nm = v["allowed_motions"].as_array().map_or(0, Vec::len);
-        matrix(
-            out,
-            "Allowed motions (columns)",
-            "a basis of the null space of C",
-            &transpose(&v["allowed_motions"]),
-            &joints,
-            &numbered("m", nm),
-        );
+    let note = "tendon rows of A (m) and unit drive rows";
+    matrix(out, "M: τ = Mᵀ f", note, &grid(&c.m), inputs, joints);
+    let cn = numbered("c", c.constraints.len());
+    let title = "C: passive constraints C θ = 0";
+    matrix(out, title, "", &grid(&c.constraints), &cn, joints);
+}
+
+/// The allowed motions, the inverse and the tension null space.
+fn bases(c: &CouplingDoc, inputs: &[String], out: &mut String) {
+    let joints = &c.joints;
+    if let Some(m) = &c.allowed_motions {
+        let title = "Allowed motions (columns)";
+        let mn = numbered("m", m.len());
+        let note = "a basis of the null space of C";
+        matrix(out, title, note, &m.transposed(), joints, &mn);
     }
-    if let Some(inv) = v["inverse"].as_object() {
-        let title = if inv.get("kind").and_then(Value::as_str) == Some("inverse") {
-            "Inverse of A_rot: θ = A_rot⁻¹ φ"
-        } else {
-            "Pseudo-inverse of A_rot"
+    if let Some(inv) = &c.inverse {
+        let title = match inv.kind {
+            InverseKind::Inverse => "Inverse of A_rot: θ = A_rot⁻¹ φ",
+            InverseKind::PseudoInverse => "Pseudo-inverse of A_rot",
         };
-        let m = inv.get("matrix").cloned().unwrap_or(Value::Null);
-        matrix(out, title, "", &m, &joints, &inputs);
+        matrix(out, title, "", &grid(&inv.matrix), joints, inputs);
     }
-    let ns = v["tension_null_space"].as_array().map_or(0, Vec::len);
-    matrix(
-        out,
-        "Null space of Mᵀ",
-        "columns: tensions that load no joint",
-        &transpose(&v["tension_null_space"]),
-        &inputs,
-        &numbered("n", ns),
-    );
-    if let Some(r) = v["open_tendon_rule"].as_object() {
-        let ok = r.get("satisfied").and_then(Value::as_bool) == Some(true);
+    let ns = &c.tension_null_space;
+    let note = "columns: tensions that load no joint";
+    let nn = numbered("n", ns.len());
+    matrix(out, "Null space of Mᵀ", note, &ns.transposed(), inputs, &nn);
+}
+
+fn rule_and_tensions(c: &CouplingDoc, out: &mut String) {
+    if let Some(r) = &c.open_tendon_rule {
         let _ = writeln!(
             out,
             "<p>n + 1 rule: {} open tendons for {} joints: <strong>{}</strong>.</p>",
-            esc(&cell(r.get("open_tendons").unwrap_or(&Value::Null))),
-            esc(&cell(r.get("joints").unwrap_or(&Value::Null))),
-            if ok { "satisfied" } else { "not satisfied" }
+            r.open_tendons,
+            r.joints,
+            if r.satisfied {
+                "satisfied"
+            } else {
+                "not satisfied"
+            }
         );
     }
-    if let Some(ts) = v["tension_solution"].as_object() {
-        let text = match ts.get("tensions") {
+    if let Some(ts) = &c.tension_solution {
+        let text = match &ts.tensions {
             Some(f) => vector(f),
-            None => ts
-                .get("error")
-                .and_then(Value::as_str)
-                .unwrap_or("failed")
-                .to_string(),
+            None => ts.error.clone().unwrap_or_else(|| "failed".into()),
         };
+        let min = serde_json::Number::from_f64(ts.min_tension)
+            .map_or("–".to_string(), |n| n.to_string());
         let _ = writeln!(
             out,
             "<p>Tensions for the torques {} (minimum {}): <code>{}</code></p>",
-            esc(&vector(ts.get("torque").unwrap_or(&Value::Null))),
-            esc(&cell(ts.get("min_tension").unwrap_or(&Value::Null))),
+            esc(&vector(&ts.torque)),
+            esc(&min),
             esc(&text)
         );
     }
-    out.push_str("</section>\n");
 }
 
-fn diagnostics(d: &Value, out: &mut String) {
+fn diagnostics(list: &[DiagnosticDoc], out: &mut String) {
     out.push_str("<section id=\"diagnostics\">\n<h2>Diagnostics</h2>\n");
-    let list: Vec<&Value> = d.as_array().into_iter().flatten().collect();
     if list.is_empty() {
         out.push_str("<p class=\"note\">None.</p>\n</section>\n");
         return;
     }
     out.push_str("<table><tr><th class=\"l\">severity</th><th class=\"l\">code</th><th>line:col</th><th class=\"l\">message</th></tr>\n");
+    let pos = |p: Option<usize>| p.map_or("–".to_string(), |p| p.to_string());
     for x in list {
-        let sev = x["severity"].as_str().unwrap_or("");
-        let class = match sev {
+        let class = match x.severity {
             "error" => "sev-error",
             "warning" => "sev-warning",
             _ => "",
@@ -455,11 +441,11 @@ fn diagnostics(d: &Value, out: &mut String) {
         let _ = writeln!(
             out,
             "<tr><td class=\"l {class}\">{}</td><td class=\"l\"><code>{}</code></td><td>{}:{}</td><td class=\"l\">{}</td></tr>",
-            esc(sev),
-            esc(x["code"].as_str().unwrap_or("")),
-            esc(&cell(&x["line"])),
-            esc(&cell(&x["column"])),
-            esc(x["message"].as_str().unwrap_or(""))
+            esc(x.severity),
+            esc(x.code.as_str()),
+            esc(&pos(x.line)),
+            esc(&pos(x.column)),
+            esc(&x.message)
         );
     }
     out.push_str("</table>\n</section>\n");
@@ -467,8 +453,7 @@ fn diagnostics(d: &Value, out: &mut String) {
 
 /// The HTML page for an analysis document and the robot's kinematic tree.
 pub fn to_html(doc: &Document<'_>, tree: &Tree) -> String {
-    let v = &doc.value;
-    let robot = v["robot"].as_str().unwrap_or("(unnamed robot)");
+    let robot = doc.robot.as_deref().unwrap_or("(unnamed robot)");
     let mut out = String::with_capacity(64 * 1024);
     let _ = write!(
         out,
@@ -476,18 +461,18 @@ pub fn to_html(doc: &Document<'_>, tree: &Tree) -> String {
         env!("CARGO_PKG_VERSION"),
         esc(robot),
         esc(robot),
-        esc(v["file"].as_str().unwrap_or(""))
+        esc(&doc.file)
     );
-    verdicts(v, &mut out);
+    verdicts(doc, &mut out);
     pictures(doc, tree, &mut out);
-    chain(&v["equivalent_chain"], &mut out);
-    matrices(v, &mut out);
-    diagnostics(&v["diagnostics"], &mut out);
+    chain(&doc.equivalent_chain, &mut out);
+    matrices(doc, &mut out);
+    diagnostics(&doc.diagnostics, &mut out);
     let _ = write!(
         out,
         "<footer>Written by capstan {} from the same data as <code>capstan analyze --format json</code> (analysis version {}).</footer>\n</main>\n</body>\n</html>\n",
         env!("CARGO_PKG_VERSION"),
-        esc(&cell(&v["version"]))
+        doc.version
     );
     out
 }

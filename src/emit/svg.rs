@@ -15,9 +15,9 @@
 //! All text goes through [`esc`]. Coordinates are written with one
 //! decimal, so the output is deterministic.
 
+use super::analysis::{CircuitItem, EdgeItem, GraphSection, PairKind, VertexItem, VertexKind};
 use super::layout::{self, Graph, Placed, Spacing};
 use crate::model::Robot;
-use serde_json::Value;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
@@ -441,8 +441,26 @@ const TOP: f64 = 62.0;
 
 // ---- the mechanism graph --------------------------------------------------
 
-fn s<'a>(v: &'a Value, k: &str) -> &'a str {
-    v[k].as_str().unwrap_or("")
+/// The graph section's items, collected to be laid out.
+#[derive(Debug, Clone, Default)]
+pub struct GraphItems {
+    pub vertices: Vec<VertexItem>,
+    pub edges: Vec<EdgeItem>,
+    pub circuits: Vec<CircuitItem>,
+    /// The paper's F = n − 1 − p.
+    pub paper_f: Option<i64>,
+}
+
+impl GraphItems {
+    /// Every item of `g`.
+    pub fn of(g: GraphSection<'_>) -> GraphItems {
+        GraphItems {
+            vertices: g.vertices().collect(),
+            edges: g.edges().collect(),
+            circuits: g.circuits().collect(),
+            paper_f: Some(g.paper_f()),
+        }
+    }
 }
 
 fn plural(n: usize, one: &str, many: &str) -> String {
@@ -490,29 +508,27 @@ fn oversized(robot: &str, vertices: usize, edges: usize) -> Option<Panel> {
     })
 }
 
-/// [`mechanism_panel`] of a graph section, which is built as a value only
+/// [`mechanism_panel`] of a graph section, whose items are collected only
 /// when it is small enough to draw.
-pub fn mechanism_panel_of(robot: &str, g: super::analysis::GraphSection<'_>) -> Panel {
+pub fn mechanism_panel_of(robot: &str, g: GraphSection<'_>) -> Panel {
     let (vertices, edges) = g.counts();
-    oversized(robot, vertices, edges).unwrap_or_else(|| mechanism_panel(robot, &g.to_value()))
+    oversized(robot, vertices, edges).unwrap_or_else(|| mechanism_panel(robot, &GraphItems::of(g)))
 }
 
-/// The mechanism graph (the `graph` member of an analysis value).
-pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
-    let vertices: Vec<&Value> = g["vertices"].as_array().into_iter().flatten().collect();
-    let n_edges = g["edges"].as_array().map_or(0, Vec::len);
-    if let Some(p) = oversized(robot, vertices.len(), n_edges) {
+/// The mechanism graph of an analysis.
+pub fn mechanism_panel(robot: &str, g: &GraphItems) -> Panel {
+    let vertices = &g.vertices;
+    if let Some(p) = oversized(robot, vertices.len(), g.edges.len()) {
         return p;
     }
     let mut index: BTreeMap<&str, usize> = BTreeMap::new();
     for (i, v) in vertices.iter().enumerate() {
-        index.entry(s(v, "name")).or_insert(i);
+        index.entry(v.name.as_str()).or_insert(i);
     }
-    let transfer: Vec<&str> = g["f_circuits"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .filter_map(|c| c["transfer_vertex"].as_str())
+    let transfer: Vec<&str> = g
+        .circuits
+        .iter()
+        .filter_map(|c| c.transfer_vertex.as_deref())
         .collect();
     struct E<'a> {
         from: usize,
@@ -521,47 +537,35 @@ pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
         label: String,
         title: String,
     }
-    let edges: Vec<E<'_>> = g["edges"]
-        .as_array()
-        .into_iter()
-        .flatten()
+    let edges: Vec<E<'_>> = g
+        .edges
+        .iter()
         .filter_map(|e| {
-            let from = *index.get(s(e, "from"))?;
-            let to = *index.get(s(e, "to"))?;
-            let kind = s(e, "kind");
-            let strs = |k: &str| -> Vec<&str> {
-                e[k].as_array()
-                    .into_iter()
-                    .flatten()
-                    .filter_map(Value::as_str)
-                    .collect()
-            };
-            let (label, title) = if kind == "thin" {
-                (
-                    s(e, "axis").to_string(),
-                    format!(
-                        "turning pair {} — {} on axis {}",
-                        s(e, "from"),
-                        s(e, "to"),
-                        s(e, "axis")
-                    ),
-                )
-            } else {
-                let routing = if kind == "double" {
-                    "parallel"
-                } else {
-                    "cross"
-                };
-                (
-                    strs("pulleys").join("–"),
-                    format!(
-                        "{routing}-type pulley pair {} on axes {}, carrier {}; tendons {}",
-                        strs("pulleys").join(", "),
-                        strs("axes").join(", "),
-                        s(e, "carrier"),
-                        strs("tendons").join(", ")
-                    ),
-                )
+            let from = *index.get(e.from())?;
+            let to = *index.get(e.to())?;
+            let (kind, label, title) = match e {
+                EdgeItem::Thin(t) => (
+                    "thin",
+                    t.axis.clone(),
+                    format!("turning pair {} — {} on axis {}", t.from, t.to, t.axis),
+                ),
+                EdgeItem::Pair(p) => {
+                    let routing = match p.kind {
+                        PairKind::Double => "parallel",
+                        PairKind::Heavy => "cross",
+                    };
+                    (
+                        p.kind.as_str(),
+                        p.pulleys.join("–"),
+                        format!(
+                            "{routing}-type pulley pair {} on axes {}, carrier {}; tendons {}",
+                            p.pulleys.join(", "),
+                            p.axes.join(", "),
+                            p.carrier,
+                            p.tendons.join(", ")
+                        ),
+                    )
+                }
             };
             Some(E {
                 from,
@@ -576,13 +580,13 @@ pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
     let sizes: Vec<(f64, f64)> = vertices
         .iter()
         .map(|v| {
-            let tw = text_width(&short(s(v, "name")), FS);
-            let ring = if transfer.contains(&s(v, "name")) {
+            let tw = text_width(&short(&v.name), FS);
+            let ring = if transfer.contains(&v.name.as_str()) {
                 10.0
             } else {
                 0.0
             };
-            if s(v, "kind") == "idler" {
+            if v.kind == VertexKind::Idler {
                 ((tw + 20.0).max(44.0) + ring, 32.0 + ring)
             } else {
                 ((tw + 28.0).max(48.0) + ring, 40.0 + ring)
@@ -605,14 +609,14 @@ pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
     let sp = Spacing::default();
     let p = layout::layout(&lg, &sp);
     let mut out = String::new();
-    let nf = g["f_circuits"].as_array().map_or(0, Vec::len);
+    let nf = g.circuits.len();
     let mut subtitle = format!(
         "{}, {}, {}",
         plural(vertices.len(), "vertex", "vertices"),
         plural(edges.len(), "edge", "edges"),
         plural(nf, "f-circuit", "f-circuits")
     );
-    if let Some(fv) = g["paper_F"].as_i64() {
+    if let Some(fv) = g.paper_f {
         let _ = write!(subtitle, "; F = {fv}");
     }
     title_block(
@@ -635,8 +639,8 @@ pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
         let _ = writeln!(
             out,
             "<g class=\"edge {kind}\" data-from=\"{}\" data-to=\"{}\"><title>{}</title>",
-            esc(vertices.get(e.from).map_or("", |v| s(v, "name"))),
-            esc(vertices.get(e.to).map_or("", |v| s(v, "name"))),
+            esc(vertices.get(e.from).map_or("", |v| v.name.as_str())),
+            esc(vertices.get(e.to).map_or("", |v| v.name.as_str())),
             esc(&e.title)
         );
         let d = r.d();
@@ -672,9 +676,9 @@ pub fn mechanism_panel(robot: &str, g: &Value) -> Panel {
     }
     out.push_str("</g>\n<g class=\"vertices\">\n");
     for (i, v) in vertices.iter().enumerate() {
-        let name = s(v, "name");
+        let name = v.name.as_str();
         let Some(b) = boxes.get(i) else { continue };
-        let idler = s(v, "kind") == "idler";
+        let idler = v.kind == VertexKind::Idler;
         let is_transfer = transfer.contains(&name);
         let ground = !idler && p.layer.get(i) == Some(&0);
         let mut classes = vec![if idler { "idler" } else { "link" }];
@@ -1014,7 +1018,7 @@ mod tests {
 
     #[test]
     fn empty_inputs_draw_empty_panels() {
-        let p = mechanism_panel("r", &Value::Null);
+        let p = mechanism_panel("r", &GraphItems::default());
         assert!(p.width > 0.0 && !p.body.contains("class=\"vertex"));
         let t = tree_panel("r", &Tree::default());
         assert!(t.height > 0.0);

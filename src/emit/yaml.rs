@@ -134,11 +134,12 @@ fn seq_entry(k: &str, items: impl Iterator<Item = Value>, indent: usize, out: &m
 }
 
 /// YAML text of an analysis document, byte for byte what [`to_yaml`] writes
-/// for [`to_json`](super::analysis::to_json)'s value, with the graph section
+/// for its collected value ([`Document::to_value`]), with the graph section
 /// written one vertex, edge and f-circuit at a time.
 pub fn document_to_yaml(doc: &Document<'_>) -> String {
-    let (Value::Object(o), Some(g)) = (&doc.value, doc.graph) else {
-        return to_yaml(&doc.value);
+    let value = doc.value_without_graph();
+    let (Value::Object(o), Some(g)) = (&value, doc.graph) else {
+        return to_yaml(&value);
     };
     let mut out = String::new();
     for (k, val) in o {

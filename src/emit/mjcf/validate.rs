@@ -9,15 +9,17 @@ use crate::diag::codes::{self, Effect, Flag, Output};
 use crate::diag::{Code, Diagnostic};
 use crate::model::Robot;
 
-/// A robot the MJCF writer accepts, with the inertials it will write.
+/// A robot the MJCF writer accepts, with the inertials it will write: the
+/// token [`super::emit`] takes. Only [`validate`] makes one (its fields are
+/// the writer's own).
 #[derive(Debug)]
 pub struct Validated<'r> {
-    pub robot: &'r Robot,
-    pub tree: BodyTree,
+    pub(super) robot: &'r Robot,
+    pub(super) tree: BodyTree,
     /// Per link (arena index), after repairs.
-    pub inertials: Vec<Option<BodyInertial>>,
+    pub(super) inertials: Vec<Option<BodyInertial>>,
     /// Warnings: what was repaired.
-    pub diags: Vec<Diagnostic>,
+    pub(super) diags: Vec<Diagnostic>,
 }
 
 /// Accepts `robot` for MJCF, or returns the errors that block it (the

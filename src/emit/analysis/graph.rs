@@ -1,0 +1,292 @@
+//! The graph section of the analysis document, one vertex, edge or
+//! f-circuit at a time, so that the JSON and YAML writers and `capstan
+//! graph` stream it and the collected value is made from the same items: a
+//! chain of 1000 joints has 500,000 pulley pairs, and the whole section as
+//! one value takes gigabytes.
+
+use super::coupling::element_name;
+use crate::analysis::{Analysed, Names};
+use crate::graph::{MechanismGraph, Routing, Vertex};
+use crate::model::Robot;
+use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
+use serde_json::Value;
+
+/// A vertex: a link or an idler pulley.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct VertexItem {
+    pub kind: VertexKind,
+    pub name: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum VertexKind {
+    Link,
+    Idler,
+}
+
+/// An edge: a turning pair (thin) or a pulley pair.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum EdgeItem {
+    Thin(ThinItem),
+    Pair(PairItem),
+}
+
+/// A turning pair, labelled by its axis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThinItem {
+    pub axis: String,
+    pub from: String,
+    pub kind: ThinKind,
+    pub to: String,
+}
+
+/// The `kind` of a thin edge.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ThinKind {
+    Thin,
+}
+
+/// A pulley pair: a double-line (parallel) or heavy (cross) edge.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PairItem {
+    pub axes: [String; 2],
+    pub carrier: String,
+    pub from: String,
+    pub kind: PairKind,
+    pub pulleys: [String; 2],
+    pub tendons: Vec<String>,
+    pub to: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PairKind {
+    /// Parallel routing.
+    Double,
+    /// Cross routing.
+    Heavy,
+}
+
+impl PairKind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PairKind::Double => "double",
+            PairKind::Heavy => "heavy",
+        }
+    }
+}
+
+impl EdgeItem {
+    pub fn from(&self) -> &str {
+        match self {
+            EdgeItem::Thin(t) => &t.from,
+            EdgeItem::Pair(p) => &p.from,
+        }
+    }
+
+    pub fn to(&self) -> &str {
+        match self {
+            EdgeItem::Thin(t) => &t.to,
+            EdgeItem::Pair(p) => &p.to,
+        }
+    }
+}
+
+/// An f-circuit: its pulley pair, tree path and transfer vertex.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CircuitItem {
+    pub pulleys: Option<[String; 2]>,
+    pub transfer_vertex: Option<String>,
+    pub vertices: Vec<String>,
+}
+
+/// The graph section of an analysis.
+#[derive(Clone, Copy)]
+pub struct GraphSection<'a> {
+    n: Names<'a>,
+    g: &'a MechanismGraph,
+}
+
+/// One entry of the section as values: a list made item by item, or a value.
+pub enum Entry<'a> {
+    List(Box<dyn Iterator<Item = Value> + 'a>),
+    Value(Value),
+}
+
+fn value(item: impl Serialize) -> Value {
+    serde_json::to_value(item).unwrap_or(Value::Null)
+}
+
+impl<'a> GraphSection<'a> {
+    /// The section of `analysis`; `None` when it stopped before the graph.
+    pub fn of(robot: &'a Robot, analysis: &'a Analysed) -> Option<Self> {
+        Some(GraphSection {
+            n: analysis.names(robot),
+            g: analysis.graph()?,
+        })
+    }
+
+    /// Numbers of vertices and of edges (thin and pulley-pair).
+    pub fn counts(self) -> (usize, usize) {
+        (
+            self.g.vertices.len(),
+            self.g.thin_edges.len() + self.g.pair_edges.len(),
+        )
+    }
+
+    /// The number of f-circuits.
+    pub fn circuit_count(self) -> usize {
+        self.g.circuits.len()
+    }
+
+    /// The paper's F = n − 1 − p.
+    pub fn paper_f(self) -> i64 {
+        self.g.paper_dof()
+    }
+
+    /// The section's entries as values, in the order a `serde_json::Map`
+    /// holds them (sorted by key), so that every writer of them, collected
+    /// or streamed, writes the same bytes: three lists and the paper's F.
+    pub fn entries(self) -> [(&'static str, Entry<'a>); 4] {
+        [
+            ("edges", Entry::List(Box::new(self.edges().map(value)))),
+            (
+                "f_circuits",
+                Entry::List(Box::new(self.circuits().map(value))),
+            ),
+            ("paper_F", Entry::Value(Value::from(self.paper_f()))),
+            (
+                "vertices",
+                Entry::List(Box::new(self.vertices().map(value))),
+            ),
+        ]
+    }
+
+    fn vname(self, v: usize) -> String {
+        self.g
+            .vertices
+            .get(v)
+            .map_or(String::new(), |x| vertex_name(&self.n, x))
+    }
+
+    fn jname(self, j: usize) -> String {
+        self.n
+            .built
+            .mech
+            .joints
+            .get(j)
+            .map_or(String::new(), |x| x.name.clone())
+    }
+
+    fn pname(self, p: usize) -> String {
+        self.n
+            .built
+            .mech
+            .pulleys
+            .get(p)
+            .map_or(String::new(), |x| x.name.clone())
+    }
+
+    /// Each vertex.
+    pub fn vertices(self) -> impl Iterator<Item = VertexItem> + 'a {
+        self.g.vertices.iter().map(move |v| VertexItem {
+            kind: match v {
+                Vertex::Link(_) => VertexKind::Link,
+                Vertex::Idler(_) => VertexKind::Idler,
+            },
+            name: vertex_name(&self.n, v),
+        })
+    }
+
+    /// Each edge: the thin ones (turning pairs), then the pulley pairs.
+    pub fn edges(self) -> impl Iterator<Item = EdgeItem> + 'a {
+        let thin = self.g.thin_edges.iter().map(move |e| {
+            EdgeItem::Thin(ThinItem {
+                axis: self.jname(e.joint),
+                from: self.vname(e.parent),
+                kind: ThinKind::Thin,
+                to: self.vname(e.child),
+            })
+        });
+        let pairs = self.g.pair_edges.iter().map(move |e| {
+            EdgeItem::Pair(PairItem {
+                axes: e.axes.map(|a| self.jname(a)),
+                carrier: self
+                    .n
+                    .built
+                    .mech
+                    .links
+                    .get(e.carrier)
+                    .cloned()
+                    .unwrap_or_default(),
+                from: self.vname(e.vertices[0]),
+                kind: match e.routing {
+                    Routing::Parallel => PairKind::Double,
+                    Routing::Cross => PairKind::Heavy,
+                },
+                pulleys: e.pulleys.map(|p| self.pname(p)),
+                tendons: e
+                    .tendons
+                    .iter()
+                    .map(|&t| element_name(&self.n, t))
+                    .collect(),
+                to: self.vname(e.vertices[1]),
+            })
+        });
+        thin.chain(pairs)
+    }
+
+    /// Each f-circuit with its pulley pair and transfer vertex.
+    pub fn circuits(self) -> impl Iterator<Item = CircuitItem> + 'a {
+        self.g.circuits.iter().map(move |f| CircuitItem {
+            pulleys: self
+                .g
+                .pair_edges
+                .get(f.pair)
+                .map(|p| p.pulleys.map(|k| self.pname(k))),
+            transfer_vertex: f.transfer.map(|v| self.vname(v)),
+            vertices: f.path.iter().map(|&v| self.vname(v)).collect(),
+        })
+    }
+}
+
+fn vertex_name(n: &Names<'_>, v: &Vertex) -> String {
+    let mech = &n.built.mech;
+    match v {
+        Vertex::Link(l) => mech.links.get(*l).cloned().unwrap_or_default(),
+        Vertex::Idler(p) => mech
+            .pulleys
+            .get(*p)
+            .map_or(String::new(), |p| p.name.clone()),
+    }
+}
+
+/// A list serialized as its iterator yields it, never collected.
+struct Streamed<I>(std::cell::RefCell<Option<I>>);
+
+impl<I: Iterator<Item = T>, T: Serialize> Serialize for Streamed<I> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let items = self.0.borrow_mut().take().into_iter().flatten();
+        s.collect_seq(items)
+    }
+}
+
+fn streamed<I>(items: I) -> Streamed<I> {
+    Streamed(std::cell::RefCell::new(Some(items)))
+}
+
+impl Serialize for GraphSection<'_> {
+    /// The section, its lists streamed item by item (keys in sorted order).
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(4))?;
+        m.serialize_entry("edges", &streamed(self.edges()))?;
+        m.serialize_entry("f_circuits", &streamed(self.circuits()))?;
+        m.serialize_entry("paper_F", &self.paper_f())?;
+        m.serialize_entry("vertices", &streamed(self.vertices()))?;
+        m.end()
+    }
+}

@@ -1,0 +1,144 @@
+//! The analysis of a robot with tendons as a typed document (what
+//! `schema/analysis.schema.json` describes), built from the
+//! [`crate::analysis::Analysed`] stage: every writer of the analysis — JSON,
+//! YAML, text, HTML, SVG, DOT — reads this document's fields, so all say the
+//! same thing with the same numbers.
+//!
+//! The document serializes to the version-1 JSON with its keys in sorted
+//! order. Its graph section ([`GraphSection`]) is not held: every writer
+//! streams it one vertex, edge and f-circuit at a time, so a mechanism with
+//! 500,000 pulley pairs never sits in memory as values.
+
+mod chain;
+mod coupling;
+mod graph;
+mod values;
+mod wire;
+
+pub use chain::{ChainDoc, DhRowDoc, DhTable};
+pub use coupling::{
+    Certificate, ControllabilityDoc, CouplingDoc, DofCount, FactorDoc, InputDoc, InverseDoc,
+    InverseKind, Kind, OpenRuleDoc, TensionRequest, TensionSolution,
+};
+pub use graph::{
+    CircuitItem, EdgeItem, Entry, GraphSection, PairItem, PairKind, ThinItem, ThinKind, VertexItem,
+    VertexKind,
+};
+pub use values::{Matrix, Num};
+
+use crate::analysis::Analysed;
+use crate::diag::Diagnostic;
+use crate::model::Robot;
+use crate::source::SourceMap;
+use serde::Serialize;
+use serde_json::Value;
+
+/// Version of the JSON document.
+pub const ANALYSIS_VERSION: u32 = 1;
+
+/// Everything `capstan analyze` prints.
+pub struct Input<'a> {
+    pub file: &'a str,
+    pub robot: &'a Robot,
+    pub analysis: &'a Analysed,
+    pub diags: &'a [Diagnostic],
+    pub sources: &'a SourceMap,
+    pub request: Option<&'a TensionRequest>,
+}
+
+/// One diagnostic of the file, positioned.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DiagnosticDoc {
+    pub code: crate::diag::Code,
+    pub column: Option<usize>,
+    pub line: Option<usize>,
+    pub message: String,
+    pub severity: &'static str,
+}
+
+/// The analysis document.
+pub struct Document<'a> {
+    pub version: u32,
+    /// The input file, as named on the command line.
+    pub file: String,
+    pub robot: Option<String>,
+    /// Whether the analysis is complete ([`Analysed::complete`]).
+    pub complete: bool,
+    /// Every finding of the file: lint rules and the analysis.
+    pub diagnostics: Vec<DiagnosticDoc>,
+    /// The graph section; `None` when the analysis stopped before the graph.
+    pub graph: Option<GraphSection<'a>>,
+    pub equivalent_chain: ChainDoc,
+    /// The coupling; `None` when the analysis could not run (the document
+    /// then lists no joints or tendons and has null verdicts).
+    pub coupling: Option<CouplingDoc>,
+}
+
+impl<'a> Document<'a> {
+    /// The document of `inp`.
+    pub fn of(inp: &Input<'a>) -> Self {
+        let an = inp.analysis;
+        let names = an.names(inp.robot);
+        Document {
+            version: ANALYSIS_VERSION,
+            file: inp.file.to_string(),
+            robot: inp.robot.name.as_ref().map(|n| n.value.clone()),
+            complete: an.is_complete(),
+            diagnostics: inp
+                .diags
+                .iter()
+                .map(|d| diagnostic(d, inp.sources))
+                .collect(),
+            graph: GraphSection::of(inp.robot, an),
+            equivalent_chain: ChainDoc::of(inp.robot, an),
+            coupling: an
+                .coupling()
+                .map(|c| CouplingDoc::of(&names, c, inp.request)),
+        }
+    }
+
+    /// Writes the document, compact, the graph section streamed.
+    pub fn write_json<W: std::io::Write>(&self, w: W) -> serde_json::Result<()> {
+        serde_json::to_writer(w, self)
+    }
+
+    /// The document pretty-printed (two-space indent) with a final newline.
+    pub fn to_pretty_string(&self) -> String {
+        let mut out = serde_json::to_string_pretty(self).unwrap_or_default();
+        out.push('\n');
+        out
+    }
+
+    /// The document as one value, the graph section collected.
+    pub fn to_value(&self) -> Value {
+        serde_json::to_value(self).unwrap_or(Value::Null)
+    }
+
+    /// The document as one value with `graph` null, for a writer that
+    /// streams the section itself.
+    pub fn value_without_graph(&self) -> Value {
+        serde_json::to_value(wire::Wire::of(self, None)).unwrap_or(Value::Null)
+    }
+}
+
+impl Serialize for Document<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        wire::Wire::of(self, self.graph).serialize(s)
+    }
+}
+
+/// The JSON document as one value, the graph section collected.
+pub fn to_json(inp: &Input<'_>) -> Value {
+    Document::of(inp).to_value()
+}
+
+fn diagnostic(d: &Diagnostic, sources: &SourceMap) -> DiagnosticDoc {
+    let loc = d.span.and_then(|s| sources.location(s));
+    DiagnosticDoc {
+        code: d.code,
+        column: loc.as_ref().map(|(_, lc)| lc.col),
+        line: loc.as_ref().map(|(_, lc)| lc.line),
+        message: d.message.clone(),
+        severity: d.severity.as_str(),
+    }
+}

@@ -1,0 +1,103 @@
+//! The order the version-1 JSON document writes its keys in: sorted, as the
+//! `serde_json::Map` it used to be built as held them, with the coupling's
+//! keys left out (or `[]`/`null`) when the analysis could not run.
+
+use super::coupling::{
+    Certificate, ControllabilityDoc, DofCount, FactorDoc, InputDoc, InverseDoc, OpenRuleDoc,
+    TensionSolution,
+};
+use super::{ChainDoc, DiagnosticDoc, Document, GraphSection, Matrix, Num};
+use serde::Serialize;
+
+static EMPTY: Matrix = Matrix(Vec::new());
+
+/// The document's entries by reference, in key order.
+#[derive(Serialize)]
+pub(super) struct Wire<'d, 'a> {
+    #[serde(rename = "A")]
+    a: &'d Matrix,
+    #[serde(rename = "A_rot")]
+    a_rot: &'d Matrix,
+    #[serde(rename = "A_rows", skip_serializing_if = "Option::is_none")]
+    a_rows: Option<&'d [String]>,
+    #[serde(rename = "M", skip_serializing_if = "Option::is_none")]
+    m: Option<&'d Matrix>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    allowed_motions: Option<Option<&'d Matrix>>,
+    complete: bool,
+    constraints: &'d Matrix,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    controllability: Option<&'d ControllabilityDoc>,
+    controllable: Option<bool>,
+    diagnostics: &'d [DiagnosticDoc],
+    dof: Option<i64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dof_count: Option<&'d DofCount>,
+    equivalent_chain: &'d ChainDoc,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    factorization: Option<&'d FactorDoc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    factorization_rot: Option<&'d FactorDoc>,
+    file: &'d str,
+    graph: Option<GraphSection<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    inverse: Option<Option<&'d InverseDoc>>,
+    joints: &'d [String],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    open_tendon_rule: Option<Option<&'d OpenRuleDoc>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rank: Option<usize>,
+    robot: Option<&'d str>,
+    tendons: &'d [InputDoc],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tension_null_space: Option<&'d Matrix>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tension_solution: Option<&'d TensionSolution>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tensions: Option<&'d [Num]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    uncontrollable_direction: Option<&'d [Num]>,
+    version: u32,
+}
+
+impl<'d, 'a> Wire<'d, 'a> {
+    /// `doc`'s entries, with `graph` as its section (null when `None`).
+    pub(super) fn of(doc: &'d Document<'a>, graph: Option<GraphSection<'a>>) -> Self {
+        let c = doc.coupling.as_ref();
+        let (tensions, direction) = match c.map(|c| &c.certificate) {
+            Some(Certificate::Tensions(t)) => (Some(t.as_slice()), None),
+            Some(Certificate::Direction(x)) => (None, Some(x.as_slice())),
+            _ => (None, None),
+        };
+        Wire {
+            a: c.map_or(&EMPTY, |c| &c.a),
+            a_rot: c.map_or(&EMPTY, |c| &c.a_rot),
+            a_rows: c.map(|c| c.a_rows.as_slice()),
+            m: c.map(|c| &c.m),
+            allowed_motions: c.map(|c| c.allowed_motions.as_ref()),
+            complete: doc.complete,
+            constraints: c.map_or(&EMPTY, |c| &c.constraints),
+            controllability: c.map(|c| &c.controllability),
+            controllable: c.map(|c| c.controllable),
+            diagnostics: &doc.diagnostics,
+            dof: c.map(|c| c.dof),
+            dof_count: c.map(|c| &c.dof_count),
+            equivalent_chain: &doc.equivalent_chain,
+            factorization: c.map(|c| &c.factorization),
+            factorization_rot: c.map(|c| &c.factorization_rot),
+            file: &doc.file,
+            graph,
+            inverse: c.map(|c| c.inverse.as_ref()),
+            joints: c.map_or(&[], |c| c.joints.as_slice()),
+            open_tendon_rule: c.map(|c| c.open_tendon_rule.as_ref()),
+            rank: c.map(|c| c.rank),
+            robot: doc.robot.as_deref(),
+            tendons: c.map_or(&[], |c| c.tendons.as_slice()),
+            tension_null_space: c.map(|c| &c.tension_null_space),
+            tension_solution: c.and_then(|c| c.tension_solution.as_ref()),
+            tensions,
+            uncontrollable_direction: direction,
+            version: doc.version,
+        }
+    }
+}
