@@ -101,7 +101,8 @@ mod tests {
     fn numbers_as_the_document_writes_them() {
         let v = serde_json::to_string(&nums(&[-0.0, 1.0, 2.5e-7, f64::NAN])).unwrap();
         assert_eq!(v, "[0.0,1.0,2.5e-7,null]");
-        assert_eq!(Num(1e20).json().as_deref(), Some("1e20"));
+        // As serde_json::Number displays it (the text and HTML reports always did).
+        assert_eq!(Num(1e20).json().as_deref(), Some("1e+20"));
         assert_eq!(Num(f64::INFINITY).json(), None);
         let m = DMatrix::from_row_slice(2, 3, &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
         assert_eq!(
