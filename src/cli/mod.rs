@@ -97,6 +97,9 @@ pub struct InputArgs {
     /// Longest tendon analysis of one robot, in seconds (0 for no limit).
     #[arg(long, value_name = "SECONDS", default_value_t = TendonLimits::default().max_analysis_secs())]
     pub max_analysis_time: f64,
+    /// Most bytes of dense matrices in one robot's tendon analysis (0 for no limit).
+    #[arg(long, value_name = "BYTES", default_value_t = TendonLimits::default().max_analysis_memory)]
+    pub max_analysis_memory: u64,
 }
 
 /// `NAME:=VALUE` → (NAME, VALUE).
@@ -172,6 +175,7 @@ impl InputArgs {
                         )
                     },
                 )?,
+                max_analysis_memory: self.max_analysis_memory,
             },
         })
     }

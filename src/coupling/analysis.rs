@@ -1,9 +1,12 @@
 //! The whole analysis of a mechanism: validation, graph, elimination, matrices, verdicts.
 
+use std::collections::HashMap;
+
 use nalgebra::{DMatrix, DVector};
 
-use super::control::{Controllability, controllability};
-use super::eliminate::{InputKind, eliminate};
+use super::budget::{self, Guard};
+use super::control::{Controllability, controllability, decide};
+use super::eliminate::{InputKind, InputRow, eliminate};
 use super::factor::{Factorization, NotFactorable, factor_displacement, factor_rotation};
 use super::linalg::{Inverse, inverse, rref};
 use super::tension::{TensionFailure, solve_tensions};
@@ -80,11 +83,33 @@ pub struct Analysis {
 /// [`analyze`] under a wall-clock limit: past `limit`, the analysis stops
 /// early and reports [`Problem::OutOfTime`] with neither graph nor coupling.
 pub fn analyze_within(m: &Mechanism, limit: Option<std::time::Duration>) -> Analysis {
-    let (mut an, hit) = super::budget::run(limit, || analyze(m));
-    if hit {
+    analyze_guarded(
+        m,
+        Guard {
+            time: limit,
+            memory: None,
+        },
+    )
+}
+
+/// [`analyze`] under a wall-clock limit and a bound on the bytes of its
+/// dense matrices: past either, the analysis stops early and reports
+/// [`Problem::OutOfTime`] or [`Problem::OutOfMemory`] with neither graph nor
+/// coupling. An analysis that finishes after its deadline is out of time too.
+pub fn analyze_guarded(m: &Mechanism, guard: Guard) -> Analysis {
+    let (mut an, stop) = budget::run_guarded(guard, || analyze(m));
+    if stop.stopped() {
         an.problems.retain(|p| !p.needs_complete_analysis());
-        an.problems.push(Problem::OutOfTime {
-            limit_ms: limit.map_or(0, |l| u64::try_from(l.as_millis()).unwrap_or(u64::MAX)),
+        an.problems.push(match stop.memory {
+            Some(needed) => Problem::OutOfMemory {
+                limit_bytes: guard.memory.unwrap_or(0),
+                needed_bytes: needed,
+            },
+            None => Problem::OutOfTime {
+                limit_ms: guard
+                    .time
+                    .map_or(0, |l| u64::try_from(l.as_millis()).unwrap_or(u64::MAX)),
+            },
         });
         an.graph = None;
         an.coupling = None;
@@ -116,18 +141,15 @@ pub fn analyze(m: &Mechanism) -> Analysis {
             };
         }
     };
-    if super::budget::expired() {
-        return Analysis {
-            problems,
-            graph: Some(graph),
-            coupling: None,
-        };
-    }
-    let coupling = couple(m, &graph, &mut problems);
+    let coupling = if budget::expired() {
+        None
+    } else {
+        couple(m, &graph, &mut problems)
+    };
     Analysis {
         problems,
         graph: Some(graph),
-        coupling: Some(coupling),
+        coupling,
     }
 }
 
@@ -148,8 +170,51 @@ pub fn tidy(x: f64) -> f64 {
     }
 }
 
-fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Coupling {
+/// [`tidy`] with a memo: the entries of A repeat (a chain of n joints has
+/// n²/2 entries and a few dozen distinct values), and formatting each one
+/// was a tenth of the analysis.
+#[derive(Default)]
+struct Tidy(HashMap<u64, f64>);
+
+impl Tidy {
+    fn get(&mut self, x: f64) -> f64 {
+        *self.0.entry(x.to_bits()).or_insert_with(|| tidy(x))
+    }
+}
+
+/// The rows of `inputs` as a dense matrix over `nt` θ columns, each row
+/// divided by `scale(row)` and tidied: the same values, bit for bit, as
+/// dividing the dense row (zeros included, so 0/−k stays −0) and tidying it.
+fn dense(
+    inputs: &[&InputRow],
+    nt: usize,
+    scale: impl Fn(&InputRow) -> f64,
+    memo: &mut Tidy,
+) -> DMatrix<f64> {
+    let mut out = DMatrix::zeros(inputs.len(), nt);
+    for (i, input) in inputs.iter().enumerate() {
+        if budget::tick() {
+            break;
+        }
+        let k = scale(input);
+        let zero = memo.get(0.0 / k);
+        if zero.to_bits() != 0 {
+            out.row_mut(i).fill(zero);
+        }
+        for &(c, v) in &input.row {
+            if c < nt {
+                out[(i, c)] = memo.get((0.0 + v) / k);
+            }
+        }
+    }
+    out
+}
+
+fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Option<Coupling> {
     let el = eliminate(m, g);
+    if budget::expired() {
+        return None;
+    }
     let flagged = |t: usize| {
         problems
             .iter()
@@ -170,40 +235,53 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Cou
         });
     }
     let nt = el.theta.len();
-    let dense = |row: &[(usize, f64)], k: f64| {
-        (DVector::from_vec(super::sparse::to_dense(row, nt)).transpose() / k).map(tidy)
-    };
-    let rows_m: Vec<_> = el.inputs.iter().map(|i| dense(&i.row, 1.0)).collect();
-    let rows_rot: Vec<_> = el.inputs.iter().map(|i| dense(&i.row, i.scale)).collect();
-    let tendon_idx: Vec<usize> = (0..el.inputs.len())
+    let ni = el.inputs.len();
+    // M, A_rot, A and the two structure matrices B, B_rot: sized before any
+    // is allocated (the kernels below size their own copies).
+    if !budget::reserve(5 * ni, nt) {
+        return None;
+    }
+    let mut memo = Tidy::default();
+    let all: Vec<&InputRow> = el.inputs.iter().collect();
+    let tendon_idx: Vec<usize> = (0..ni)
         .filter(|&i| el.inputs[i].kind != InputKind::Drive)
         .collect();
-    let mm = stack(&rows_m, nt);
-    let a_rot = stack(&rows_rot, nt);
-    let a = stack(
-        &tendon_idx
-            .iter()
-            .map(|&i| rows_m[i].clone())
-            .collect::<Vec<_>>(),
-        nt,
-    );
+    let tendons: Vec<&InputRow> = tendon_idx.iter().map(|&i| &el.inputs[i]).collect();
+    let mm = dense(&all, nt, |_| 1.0, &mut memo);
+    let a_rot = dense(&all, nt, |i| i.scale, &mut memo);
+    let a = dense(&tendons, nt, |_| 1.0, &mut memo);
     let tendon_rows: Vec<usize> = tendon_idx.iter().map(|&i| el.inputs[i].element).collect();
     let mut col = vec![None; m.joints.len()];
     for (c, &j) in el.theta.iter().enumerate() {
         col[j] = Some(c);
     }
+    if !budget::reserve(nt, ni) {
+        return None;
+    }
     let mt = rref(&mm.transpose());
     let rank_a_rot = mt.rank();
+    let tension_null_space = mt.null_space();
     let motions = (el.constraints.nrows() > 0).then(|| rref(&el.constraints).null_space());
+    if budget::expired() {
+        return None;
+    }
     let open: Vec<bool> = el
         .inputs
         .iter()
         .map(|i| i.kind == InputKind::Open)
         .collect();
     let control = match &motions {
-        None => controllability(&mm, &DMatrix::identity(nt, nt), &open),
-        Some(n) => controllability(&(&mm * n), n, &open),
+        None => decide(&mm, &mt, Some(&tension_null_space), None, &open),
+        Some(n) => {
+            if !budget::reserve(ni, n.ncols()) {
+                return None;
+            }
+            controllability(&(&mm * n), n, &open)
+        }
     };
+    if budget::expired() {
+        return None;
+    }
     if !control.controllable {
         problems.push(Problem::NotControllable {
             direction: control.direction.clone().unwrap_or_default(),
@@ -215,7 +293,13 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Cou
         tendons: open.len(),
         satisfied: open.len() > n_motions,
     });
-    Coupling {
+    let factor = factor_displacement(m, &col, &tendon_rows, &a);
+    let factor_rot = factor_rotation(&a_rot);
+    let inverse = inverse(&a_rot, rank_a_rot);
+    if budget::expired() {
+        return None;
+    }
+    Some(Coupling {
         joints: el.theta.clone(),
         inputs: el
             .inputs
@@ -225,15 +309,10 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Cou
                 kind: i.kind,
             })
             .collect(),
-        factor: factor_displacement(m, &col, &tendon_rows, &a),
-        factor_rot: factor_rotation(&a_rot),
-        // An SVD cannot be stopped half-way: skip it once out of time.
-        inverse: if super::budget::expired() {
-            None
-        } else {
-            inverse(&a_rot, rank_a_rot)
-        },
-        tension_null_space: mt.null_space(),
+        factor,
+        factor_rot,
+        inverse,
+        tension_null_space,
         tendon_rows,
         a,
         a_rot,
@@ -244,11 +323,7 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Cou
         controllability: control,
         open_rule,
         dof,
-    }
-}
-
-fn stack(rows: &[nalgebra::RowDVector<f64>], ncols: usize) -> DMatrix<f64> {
-    DMatrix::from_fn(rows.len(), ncols, |i, j| rows[i][j])
+    })
 }
 
 impl Coupling {

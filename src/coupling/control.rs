@@ -3,8 +3,10 @@
 
 use nalgebra::DMatrix;
 
-use super::linalg::{REL_TOL, clean, rref};
-use super::tension::{alternative, solve_tensions};
+use super::linalg::{REL_TOL, Rref, clean, rref};
+use super::tension::{
+    Reduced, alternative, null_space_tensions, range_certificate, solve_tensions,
+};
 
 /// The controllability verdict.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,8 +26,20 @@ pub struct Controllability {
 
 /// `p = M N` (rows: inputs, columns: allowed motions), `basis = N` (θ × n).
 pub fn controllability(p: &DMatrix<f64>, basis: &DMatrix<f64>, open: &[bool]) -> Controllability {
+    decide(p, &rref(&p.transpose()), None, Some(basis), open)
+}
+
+/// [`controllability`] given the row echelon form `pt` of pᵀ, the null space
+/// `z` of pᵀ when already computed, and `basis` N (`None`: the identity, so
+/// no n × n matrix is built for a mechanism without constraints).
+pub(crate) fn decide(
+    p: &DMatrix<f64>,
+    pt: &Rref,
+    z: Option<&DMatrix<f64>>,
+    basis: Option<&DMatrix<f64>>,
+    open: &[bool],
+) -> Controllability {
     let n = p.ncols();
-    let pt = rref(&p.transpose());
     let rank = pt.rank();
     let mut out = Controllability {
         controllable: false,
@@ -34,20 +48,36 @@ pub fn controllability(p: &DMatrix<f64>, basis: &DMatrix<f64>, open: &[bool]) ->
         tensions: None,
         direction: None,
     };
+    let lift = |y: Vec<f64>| {
+        normalise(&match basis {
+            Some(b) => (b * nalgebra::DVector::from_vec(y)).as_slice().to_vec(),
+            None => y,
+        })
+    };
     if rank < n {
-        let y = rref(p).null_space();
-        let y: Vec<f64> = y.column(0).iter().copied().collect();
-        out.direction = Some(normalise(
-            (basis * nalgebra::DVector::from_vec(y)).as_slice(),
-        ));
+        // Only the first null vector is shown: never build the whole null
+        // space of a wide M (20,000 joints, one tendon: 20,000 × 19,999).
+        let y = rref(p).null_vector(0).unwrap_or_else(|| vec![0.0; n]);
+        out.direction = Some(lift(y));
         return out;
     }
-    let z = pt.null_space();
+    let own;
+    let z = match z {
+        Some(z) => z,
+        None => {
+            own = pt.null_space();
+            &own
+        }
+    };
     let f = match z.ncols() {
         _ if !open.iter().any(|&o| o) => Some(vec![0.0; p.nrows()]),
         0 => None,
         1 => one_dimensional(z.column(0).as_slice(), open),
-        _ => solve_tensions(p, &vec![0.0; n], open, 1.0).ok(),
+        _ => match null_space_tensions(z, open) {
+            Reduced::Found(f) => Some(f),
+            Reduced::Infeasible => None,
+            Reduced::Undecided => solve_tensions(p, &vec![0.0; n], open, 1.0).ok(),
+        },
     };
     match f.and_then(|f| positive(f, open)) {
         Some(f) => {
@@ -55,10 +85,10 @@ pub fn controllability(p: &DMatrix<f64>, basis: &DMatrix<f64>, open: &[bool]) ->
             out.tensions = Some(f);
         }
         None => {
-            let y = alternative(p, None, open).unwrap_or_else(|| vec![0.0; n]);
-            out.direction = Some(normalise(
-                (basis * nalgebra::DVector::from_vec(y)).as_slice(),
-            ));
+            let y = range_certificate(p, pt, z, open)
+                .or_else(|| alternative(p, None, open))
+                .unwrap_or_else(|| vec![0.0; n]);
+            out.direction = Some(lift(y));
         }
     }
     out

@@ -80,6 +80,7 @@ pub fn eliminate(m: &Mechanism, g: &MechanismGraph) -> Elimination {
     let eqs: Vec<PairEquation> = g
         .pair_edges
         .iter()
+        .take_while(|_| !super::budget::tick())
         .filter_map(|e| pair_equation(m, e, &col))
         .collect();
     let sol = solve(&eqs, m.pulleys.len(), theta.len());
@@ -88,7 +89,7 @@ pub fn eliminate(m: &Mechanism, g: &MechanismGraph) -> Elimination {
     let mut problems = Vec::new();
     let mut inputs = Vec::new();
     for (e, element) in m.elements.iter().enumerate() {
-        if super::budget::expired() {
+        if super::budget::tick() {
             break;
         }
         let input = match element {
@@ -160,6 +161,13 @@ fn reduce(sol: &IdlerSolution, n_theta: usize) -> Rref {
             v - n_theta
         }
     };
+    if !super::budget::reserve(sol.residuals.len(), width) {
+        return Rref {
+            ncols: width,
+            rows: Vec::new(),
+            pivots: Vec::new(),
+        };
+    }
     let mut dense = DMatrix::zeros(sol.residuals.len(), width);
     for (r, row) in sol.residuals.iter().enumerate() {
         for &(v, x) in row {
@@ -178,6 +186,9 @@ fn constraint_matrix(reduced: &Rref, free: usize, n_theta: usize) -> DMatrix<f64
         .filter(|&(_, &p)| p >= free)
         .map(|(r, _)| r)
         .collect();
+    if !super::budget::reserve(rows.len(), n_theta) {
+        return DMatrix::zeros(0, n_theta);
+    }
     DMatrix::from_fn(rows.len(), n_theta, |i, j| rows[i][free + j])
 }
 

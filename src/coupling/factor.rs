@@ -76,6 +76,9 @@ pub fn factor_rotation(a: &DMatrix<f64>) -> Result<Factorization, NotFactorable>
     let tol = REL_TOL * max_abs(a);
     let mut r = vec![0.0; a.ncols()];
     for c in 0..a.ncols() {
+        if super::budget::tick() {
+            break;
+        }
         let mut first: Option<(usize, f64)> = None;
         for i in 0..a.nrows() {
             let v = a[(i, c)].abs();
@@ -104,6 +107,9 @@ fn unit_structure(a: &DMatrix<f64>, r: &[f64]) -> Result<Factorization, NotFacto
     let tol = 1e3 * REL_TOL * max_abs(a).max(f64::MIN_POSITIVE);
     let mut b = DMatrix::zeros(a.nrows(), a.ncols());
     for i in 0..a.nrows() {
+        if super::budget::tick() {
+            break;
+        }
         for (c, &rc) in r.iter().enumerate() {
             let v = a[(i, c)];
             let s = if v.abs() <= tol {

@@ -124,6 +124,10 @@ impl Walker<'_> {
 
     fn walk(&mut self) {
         while let Some(p) = self.queue.pop() {
+            if super::budget::tick() {
+                self.queue.clear();
+                return;
+            }
             let incident = std::mem::take(&mut self.adj[p]);
             for &e in &incident {
                 if !self.done[e] {

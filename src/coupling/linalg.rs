@@ -6,8 +6,19 @@
 //! [`REL_TOL`] × the largest entry of the original matrix. It is O(r·c·min(r,c))
 //! and skips zero multipliers, so the triangular matrices of serial chains cost
 //! far less than an SVD (which takes seconds at 1000 × 1000).
+//!
+//! Every kernel here sizes its dense copies with [`budget::reserve`] and polls
+//! the deadline ([`budget::expired`], [`budget::tick`]) at least once per
+//! column or row, so `--max-analysis-time` stops it within a few milliseconds
+//! even at thousands of columns. The inverse and the QR pseudo-inverse run
+//! nalgebra's own steps (LU Gauss steps, Householder reflections, triangular
+//! solves one right-hand side at a time) in nalgebra's order, only with the
+//! deadline polled between steps, so their results are bit for bit those of
+//! `try_inverse` and `QR` + `solve_upper_triangular`.
 
-use nalgebra::DMatrix;
+use nalgebra::{ComplexField, DMatrix, DVector, Reflection, Unit};
+
+use super::budget;
 
 /// Relative tolerance for rank and zero tests: an entry is zero when it is
 /// below `REL_TOL` × the scale (largest magnitude) of the matrix it belongs to.
@@ -40,21 +51,46 @@ impl Rref {
         self.pivots.len()
     }
 
-    /// Null-space basis as columns: one per free column, with 1 in that column.
-    pub fn null_space(&self) -> DMatrix<f64> {
+    /// The free (non-pivot) columns, increasing.
+    pub fn free_columns(&self) -> Vec<usize> {
         let mut is_pivot = vec![false; self.ncols];
         for &p in &self.pivots {
-            is_pivot[p] = true;
+            if let Some(x) = is_pivot.get_mut(p) {
+                *x = true;
+            }
         }
-        let free: Vec<usize> = (0..self.ncols).filter(|&c| !is_pivot[c]).collect();
+        (0..self.ncols).filter(|&c| !is_pivot[c]).collect()
+    }
+
+    /// Null-space basis as columns: one per free column, with 1 in that column.
+    /// Empty (ncols × 0) if the memory limit refuses it.
+    pub fn null_space(&self) -> DMatrix<f64> {
+        let free = self.free_columns();
+        if !budget::reserve(self.ncols, free.len()) {
+            return DMatrix::zeros(self.ncols, 0);
+        }
         let mut n = DMatrix::zeros(self.ncols, free.len());
         for (k, &f) in free.iter().enumerate() {
+            if budget::tick() {
+                break;
+            }
             n[(f, k)] = 1.0;
             for (row, &p) in self.rows.iter().zip(&self.pivots) {
                 n[(p, k)] = -row[f];
             }
         }
         n
+    }
+
+    /// Column `k` of [`Rref::null_space`] alone, without the others.
+    pub fn null_vector(&self, k: usize) -> Option<Vec<f64>> {
+        let f = *self.free_columns().get(k)?;
+        let mut v = vec![0.0; self.ncols];
+        v[f] = 1.0;
+        for (row, &p) in self.rows.iter().zip(&self.pivots) {
+            v[p] = -row[f];
+        }
+        Some(v)
     }
 
     /// The rows as a matrix (rank × ncols).
@@ -71,6 +107,13 @@ pub fn rref(m: &DMatrix<f64>) -> Rref {
 /// Reduced row echelon form of `m` with absolute pivot tolerance `tol`.
 pub fn rref_with(m: &DMatrix<f64>, tol: f64) -> Rref {
     let (nr, nc) = m.shape();
+    if !budget::reserve(nr, nc) {
+        return Rref {
+            ncols: nc,
+            rows: Vec::new(),
+            pivots: Vec::new(),
+        };
+    }
     let mut a: Vec<Vec<f64>> = (0..nr)
         .map(|i| m.row(i).iter().copied().collect())
         .collect();
@@ -122,6 +165,9 @@ fn eliminate_column(a: &mut [Vec<f64>], r: usize, c: usize) {
     };
     let pivot = pivot_row[c];
     for row in before.iter_mut().chain(after.iter_mut()) {
+        if budget::tick() {
+            return;
+        }
         let f = row[c] / pivot;
         if f != 0.0 {
             for (x, &p) in row[c..].iter_mut().zip(&pivot_row[c..]) {
@@ -155,16 +201,33 @@ impl Inverse {
     }
 }
 
+/// Largest `rows × cols × min(rows, cols)` for which a rank-deficient
+/// pseudo-inverse is taken by SVD (nalgebra's, which cannot be stopped
+/// half-way); larger ones go through a rank factorisation whose QRs poll the
+/// deadline.
+pub const SVD_WORK: usize = 1 << 18;
+
 /// Inverse (square, full rank) or pseudo-inverse of `a`, whose rank is `rank`.
-/// Full column or row rank uses a Householder QR (A⁺ = R⁻¹Qᵀ); only
-/// rank-deficient matrices pay for an SVD. `None` only if a solver fails.
+/// Full column or row rank uses a Householder QR (A⁺ = R⁻¹Qᵀ); rank-deficient
+/// matrices pay for an SVD when small ([`SVD_WORK`]) and otherwise go through
+/// A = C F (pivot columns times the row echelon form), A⁺ = F⁺ C⁺. `None` if a
+/// solver fails, the deadline passes or the memory limit refuses the copies.
 pub fn inverse(a: &DMatrix<f64>, rank: usize) -> Option<Inverse> {
     let (nr, nc) = a.shape();
     if nr == 0 || nc == 0 {
         return Some(Inverse::Pseudo(DMatrix::zeros(nc, nr)));
     }
+    // The copy being factored, Q (or the LU's identity), R and the result.
+    if !budget::reserve(4 * nr, nc) {
+        return None;
+    }
     if nr == nc && rank == nr {
-        return a.clone().try_inverse().map(Inverse::Exact);
+        return if nr < 5 {
+            a.clone().try_inverse()
+        } else {
+            lu_inverse(a)
+        }
+        .map(Inverse::Exact);
     }
     if rank == nc {
         return qr_pinv(a).map(Inverse::Pseudo);
@@ -172,15 +235,144 @@ pub fn inverse(a: &DMatrix<f64>, rank: usize) -> Option<Inverse> {
     if rank == nr {
         return qr_pinv(&a.transpose()).map(|p| Inverse::Pseudo(p.transpose()));
     }
-    let eps = tolerance(a).max(f64::MIN_POSITIVE);
-    a.clone().pseudo_inverse(eps).ok().map(Inverse::Pseudo)
+    if nr.saturating_mul(nc).saturating_mul(nr.min(nc)) <= SVD_WORK {
+        let eps = tolerance(a).max(f64::MIN_POSITIVE);
+        return a.clone().pseudo_inverse(eps).ok().map(Inverse::Pseudo);
+    }
+    rank_factor_pinv(a).map(Inverse::Pseudo)
 }
 
-/// Pseudo-inverse of a tall matrix of full column rank.
+/// nalgebra's `try_inverse` for n ≥ 5 (LU with partial pivoting applied to
+/// the identity), step by step with the deadline polled between steps.
+fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let dim = a.nrows();
+    let mut m = a.clone();
+    let mut out = DMatrix::<f64>::identity(dim, dim);
+    for i in 0..dim {
+        if budget::expired() {
+            return None;
+        }
+        let piv = m.view_range(i.., i).icamax() + i;
+        let diag = m[(piv, i)];
+        if diag == 0.0 {
+            return None;
+        }
+        if piv != i {
+            out.swap_rows(i, piv);
+            m.columns_range_mut(..i).swap_rows(i, piv);
+            nalgebra::linalg::gauss_step_swap(&mut m, diag, i, piv);
+        } else {
+            nalgebra::linalg::gauss_step(&mut m, diag, i);
+        }
+    }
+    for k in 0..dim {
+        if budget::expired() {
+            return None;
+        }
+        let mut col = out.column_mut(k);
+        let _ = m.solve_lower_triangular_with_diag_mut(&mut col, 1.0);
+        if !m.solve_upper_triangular_mut(&mut col) {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+/// Pseudo-inverse of a tall matrix of full column rank: nalgebra's
+/// `QR::new`, `q()`, `r()` and `solve_upper_triangular`, step by step.
 fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-    let qr = a.clone().qr();
-    let (q, r) = (qr.q(), qr.r());
-    r.solve_upper_triangular(&q.transpose())
+    let (nr, nc) = a.shape();
+    let min = nr.min(nc);
+    let mut m = a.clone();
+    let mut diag = Vec::with_capacity(min);
+    for i in 0..min {
+        if budget::expired() {
+            return None;
+        }
+        diag.push(nalgebra::linalg::householder::clear_column_unchecked(
+            &mut m,
+            i,
+            0,
+            None::<&mut DVector<f64>>,
+        ));
+    }
+    let mut q = DMatrix::<f64>::identity(nr, min);
+    for i in (0..min).rev() {
+        if budget::expired() {
+            return None;
+        }
+        let axis = m.view_range(i.., i);
+        let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
+        let mut rows = q.view_range_mut(i.., i..);
+        refl.reflect_with_sign(&mut rows, ComplexField::signum(diag[i]));
+    }
+    let mut r = m.rows(0, min).upper_triangle();
+    r.set_partial_diagonal(diag.iter().map(|e| ComplexField::modulus(*e)));
+    let mut x = q.transpose();
+    for k in 0..x.ncols() {
+        if budget::expired() || !r.solve_upper_triangular_mut(&mut x.column_mut(k)) {
+            return None;
+        }
+    }
+    Some(x)
+}
+
+/// A⁺ = F⁺ C⁺ for A = C F: F the rows of A's reduced row echelon form (full
+/// row rank), C the pivot columns of A (full column rank).
+fn rank_factor_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let e = rref(a);
+    if e.rank() == 0 {
+        return Some(DMatrix::zeros(a.ncols(), a.nrows()));
+    }
+    let f = e.matrix();
+    let c = DMatrix::from_fn(a.nrows(), e.rank(), |i, k| a[(i, e.pivots[k])]);
+    let c_pinv = qr_pinv(&c)?;
+    let f_pinv = qr_pinv(&f.transpose())?.transpose();
+    let mut out = DMatrix::zeros(a.ncols(), a.nrows());
+    for j in 0..a.nrows() {
+        if budget::expired() {
+            return None;
+        }
+        out.set_column(j, &(&f_pinv * c_pinv.column(j)));
+    }
+    Some(out)
+}
+
+/// Solves the square system `a x = b` by Gaussian elimination with partial
+/// pivoting; `None` if `a` is singular (pivot ≤ [`tolerance`]), the deadline
+/// passes or the memory limit refuses the copy.
+pub fn solve_square(a: &DMatrix<f64>, b: &[f64]) -> Option<Vec<f64>> {
+    let n = a.nrows();
+    if a.ncols() != n || b.len() != n || !budget::reserve(n, n) {
+        return None;
+    }
+    let tol = tolerance(a);
+    let mut m: Vec<Vec<f64>> = (0..n).map(|i| a.row(i).iter().copied().collect()).collect();
+    let mut x = b.to_vec();
+    for c in 0..n {
+        if budget::expired() {
+            return None;
+        }
+        let p = pivot_row(&m, c, c, tol)?;
+        m.swap(c, p);
+        x.swap(c, p);
+        let (top, rest) = m.split_at_mut(c + 1);
+        let pr = &top[c];
+        for (k, row) in rest.iter_mut().enumerate() {
+            let f = row[c] / pr[c];
+            if f != 0.0 {
+                for (v, &q) in row[c..].iter_mut().zip(&pr[c..]) {
+                    *v -= f * q;
+                }
+                x[c + 1 + k] -= f * x[c];
+            }
+        }
+    }
+    for c in (0..n).rev() {
+        let s: f64 = ((c + 1)..n).map(|j| m[c][j] * x[j]).sum();
+        x[c] = (x[c] - s) / m[c][c];
+    }
+    Some(x)
 }
 
 /// Sets entries below `tol` in magnitude to exactly zero (and −0 to 0).

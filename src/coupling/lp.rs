@@ -43,6 +43,9 @@ impl Tableau {
             return;
         };
         for row in before.iter_mut().chain(after.iter_mut()) {
+            if super::budget::tick() {
+                break;
+            }
             let f = row[c];
             if f != 0.0 {
                 row.iter_mut()
@@ -94,9 +97,27 @@ impl Tableau {
 /// Minimises `cᵀx` subject to `a x = b`, `x ≥ 0`. Never panics; mismatched
 /// dimensions are reported as infeasible.
 pub fn minimize(c: &[f64], a: &DMatrix<f64>, b: &[f64]) -> LpResult {
+    match minimize_basis(c, a, b) {
+        Ok((x, _)) => LpResult::Optimal(x),
+        Err(e) => e,
+    }
+}
+
+/// [`minimize`] that also returns the optimal basis: for each row, the
+/// basic variable (`≥ a.ncols()` for an artificial left in a redundant row).
+/// The tableau is sized with the analysis memory guard first; a refusal
+/// (like the deadline) is [`LpResult::IterationLimit`].
+pub fn minimize_basis(
+    c: &[f64],
+    a: &DMatrix<f64>,
+    b: &[f64],
+) -> Result<(Vec<f64>, Vec<usize>), LpResult> {
     let (m, n) = a.shape();
     if c.len() != n || b.len() != m || c.iter().chain(b).chain(a.iter()).any(|v| !v.is_finite()) {
-        return LpResult::Infeasible;
+        return Err(LpResult::Infeasible);
+    }
+    if !super::budget::reserve(m + 1, n + m + 1) {
+        return Err(LpResult::IterationLimit);
     }
     let width = n + m;
     let mut t = Vec::with_capacity(m + 1);
@@ -123,17 +144,16 @@ pub fn minimize(c: &[f64], a: &DMatrix<f64>, b: &[f64]) -> LpResult {
         width,
     };
     let cap = 50 * (m + n) + 1000;
-    if let Err(e) = tab.run(n, COST_TOL, cap) {
-        return e;
-    }
+    tab.run(n, COST_TOL, cap)?;
     let bmax = tab.t[..m]
         .iter()
         .fold(0.0_f64, |s, r| s.max(r[width].abs()));
     if -tab.t[m][width] > FEAS_TOL * (1.0 + bmax) {
-        return LpResult::Infeasible;
+        return Err(LpResult::Infeasible);
     }
     drive_out_artificials(&mut tab, n);
-    phase_two(&mut tab, c, n, cap)
+    let x = phase_two(&mut tab, c, n, cap)?;
+    Ok((x, tab.basis))
 }
 
 fn drive_out_artificials(tab: &mut Tableau, n: usize) {
@@ -146,7 +166,7 @@ fn drive_out_artificials(tab: &mut Tableau, n: usize) {
     }
 }
 
-fn phase_two(tab: &mut Tableau, c: &[f64], n: usize, cap: usize) -> LpResult {
+fn phase_two(tab: &mut Tableau, c: &[f64], n: usize, cap: usize) -> Result<Vec<f64>, LpResult> {
     let m = tab.basis.len();
     let mut cost = vec![0.0; tab.width + 1];
     cost[..n].copy_from_slice(c);
@@ -161,14 +181,12 @@ fn phase_two(tab: &mut Tableau, c: &[f64], n: usize, cap: usize) -> LpResult {
     }
     tab.t[m] = cost;
     let cmax = c.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
-    if let Err(e) = tab.run(n, COST_TOL * cmax.max(1e-300), cap) {
-        return e;
-    }
+    tab.run(n, COST_TOL * cmax.max(1e-300), cap)?;
     let mut x = vec![0.0; n];
     for r in 0..m {
         if tab.basis[r] < n {
             x[tab.basis[r]] = tab.t[r][tab.width].max(0.0);
         }
     }
-    LpResult::Optimal(x)
+    Ok(x)
 }

@@ -8,8 +8,8 @@
 )]
 
 mod analysis;
+pub use crate::graph::budget;
 pub mod bench;
-pub mod budget;
 mod control;
 mod eliminate;
 mod equations;
@@ -20,7 +20,9 @@ pub mod lp;
 mod sparse;
 mod tension;
 
-pub use analysis::{Analysis, Coupling, InputInfo, OpenTendonRule, analyze, analyze_within};
+pub use analysis::{
+    Analysis, Coupling, InputInfo, OpenTendonRule, analyze, analyze_guarded, analyze_within,
+};
 pub use control::{Controllability, controllability};
 pub use eliminate::{Elimination, InputKind, InputRow, eliminate, theta_joints};
 pub use factor::{Factorization, NotFactorable, factor_rotation};

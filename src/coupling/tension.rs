@@ -1,9 +1,10 @@
 //! Tension distribution: f with Pᵀ f = b, f ≥ f_min on open rows, minimum total
 //! open tension, or a Farkas certificate that none exists.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
-use super::lp::{LpResult, minimize};
+use super::linalg::{REL_TOL, Rref, max_abs, solve_square};
+use super::lp::{LpResult, minimize, minimize_basis};
 
 /// Why no tensions were found.
 #[derive(Debug, Clone, PartialEq)]
@@ -111,4 +112,93 @@ pub(crate) fn alternative(
 
 fn certificate(p: &DMatrix<f64>, rhs: &[f64], open: &[bool]) -> Option<Vec<f64>> {
     alternative(p, Some(rhs), open)
+}
+
+/// What the LP over the null-space coordinates found.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Reduced {
+    /// f = Z y with f ≥ 1 on open rows and minimum Σ open f.
+    Found(Vec<f64>),
+    /// No such f exists.
+    Infeasible,
+    /// The reduced LP could not decide (degenerate basis, numerical
+    /// trouble); the caller falls back to the LP over all tendons.
+    Undecided,
+}
+
+/// Tensions that load no joint, over the null-space coordinates: with `z`
+/// (rows: inputs, d columns) a basis of null(Pᵀ), f = Z y, and the LP
+/// `min Σ_open (Z y)` subject to `(Z y)_open ≥ 1` has d unknowns. It is
+/// solved as its dual, `max Σ λ` subject to `Z_openᵀ λ = Z_openᵀ 1`, λ ≥ 0,
+/// which has d rows whatever the number of tendons (λ = 1 is feasible, so an
+/// unbounded dual means no tensions exist); y is then read off the optimal
+/// basis B as the solution of `Z_B y = 1`. Same feasible set and objective as
+/// [`solve_tensions`] with b = 0 and f_min = 1.
+pub(crate) fn null_space_tensions(z: &DMatrix<f64>, open: &[bool]) -> Reduced {
+    let opens: Vec<usize> = (0..z.nrows()).filter(|&i| open[i]).collect();
+    let d = z.ncols();
+    let a = DMatrix::from_fn(d, opens.len(), |k, j| z[(opens[j], k)]);
+    let rhs: Vec<f64> = (0..d)
+        .map(|k| opens.iter().map(|&i| z[(i, k)]).sum())
+        .collect();
+    let basis = match minimize_basis(&vec![-1.0; opens.len()], &a, &rhs) {
+        Ok((_, basis)) => basis,
+        Err(LpResult::Unbounded) => return Reduced::Infeasible,
+        Err(_) => return Reduced::Undecided,
+    };
+    let tight: Vec<usize> = basis.into_iter().filter(|&j| j < opens.len()).collect();
+    if tight.len() != d {
+        return Reduced::Undecided;
+    }
+    let zb = DMatrix::from_fn(d, d, |r, k| z[(opens[tight[r]], k)]);
+    let Some(y) = solve_square(&zb, &vec![1.0; d]) else {
+        return Reduced::Undecided;
+    };
+    let f: Vec<f64> = (z * DVector::from_vec(y)).as_slice().to_vec();
+    let scale = f.iter().fold(1.0_f64, |s, v| s.max(v.abs()));
+    if opens.iter().any(|&i| f[i] < 1.0 - 1e3 * REL_TOL * scale) {
+        return Reduced::Undecided;
+    }
+    Reduced::Found(f)
+}
+
+/// The certificate of [`alternative`] with no target, found in the range of
+/// P: u = P y with u ≥ 0 on open rows, 0 on the others and Σ u = 1 exists iff
+/// Zᵀ u = 0 for `z` a basis of null(Pᵀ), an LP of d + 1 rows whatever the
+/// number of tendons; y then solves the square system of the independent
+/// rows of P (the pivots of `pt`, the row echelon form of Pᵀ). P has full
+/// column rank. `None` when the LP or the check of P y = u fails (the caller
+/// falls back to [`alternative`]).
+pub(crate) fn range_certificate(
+    p: &DMatrix<f64>,
+    pt: &Rref,
+    z: &DMatrix<f64>,
+    open: &[bool],
+) -> Option<Vec<f64>> {
+    let (m, n) = p.shape();
+    let opens: Vec<usize> = (0..m).filter(|&i| open[i]).collect();
+    let d = z.ncols();
+    if pt.pivots.len() != n || z.nrows() != m {
+        return None;
+    }
+    let a = DMatrix::from_fn(d + 1, opens.len(), |k, j| {
+        if k < d { z[(opens[j], k)] } else { 1.0 }
+    });
+    let mut b = vec![0.0; d + 1];
+    b[d] = 1.0;
+    let LpResult::Optimal(uo) = minimize(&vec![0.0; opens.len()], &a, &b) else {
+        return None;
+    };
+    let mut u = vec![0.0; m];
+    for (j, &i) in opens.iter().enumerate() {
+        u[i] = uo[j];
+    }
+    let pb = DMatrix::from_fn(n, n, |r, c| p[(pt.pivots[r], c)]);
+    let ub: Vec<f64> = pt.pivots.iter().map(|&i| u[i]).collect();
+    let y = solve_square(&pb, &ub)?;
+    let py = p * DVector::from_column_slice(&y);
+    let tol =
+        1e-7 * max_abs(p).max(f64::MIN_POSITIVE) * y.iter().fold(0.0_f64, |s, v| s.max(v.abs()));
+    let ok = (0..m).all(|i| (py[i] - u[i]).abs() <= tol.max(1e-7 * u[i].abs()));
+    ok.then_some(y)
 }

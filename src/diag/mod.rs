@@ -143,6 +143,7 @@ const LIMIT_FLAGS: &[&str] = &[
     "max-pulleys",
     "max-wraps",
     "max-analysis-time",
+    "max-analysis-memory",
 ];
 
 /// The help line for a resource-limit message `limit `NAME` exceeded: …`:

@@ -4,7 +4,7 @@
     reason = "the graph's own vectors are sized from the mechanism, whose indices graph::validate checked before MechanismGraph::build runs (analyze calls them in that order)"
 )]
 
-use std::collections::BTreeMap;
+use std::collections::HashMap;
 
 use super::circuit::{FCircuit, circuits};
 use super::mechanism::{Element, Mechanism};
@@ -33,7 +33,7 @@ pub struct ThinEdge {
 }
 
 /// Routing of a pulley pair.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Routing {
     /// Same senses: the double-line edge.
     Parallel,
@@ -152,12 +152,16 @@ fn routing(s0: i8, s1: i8) -> Routing {
 
 fn pair_edges(m: &Mechanism, pv: &[usize], problems: &mut Vec<Problem>) -> Vec<PairEdge> {
     let mut edges: Vec<PairEdge> = Vec::new();
-    let mut index: BTreeMap<(usize, usize, Routing), usize> = BTreeMap::new();
+    // Only looked up, never iterated: the edges keep their order of first use.
+    let mut index: HashMap<(usize, usize, Routing), usize> = HashMap::new();
     for (e, element) in m.elements.iter().enumerate() {
         let Element::Tendon(t) = element else {
             continue;
         };
         for w in t.wraps.windows(2) {
+            if super::budget::tick() {
+                return edges;
+            }
             let (i, k) = (w[0].pulley, w[1].pulley);
             if carrier_fault(m, i, k).is_some() {
                 continue;

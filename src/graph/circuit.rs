@@ -78,6 +78,9 @@ pub(crate) fn circuits(g: &MechanismGraph, problems: &mut Vec<Problem>) -> Vec<F
     let vt = vertex_tree(g);
     let mut out = Vec::with_capacity(g.pair_edges.len());
     for (k, pair) in g.pair_edges.iter().enumerate() {
+        if super::budget::tick() {
+            break;
+        }
         let [u, v] = pair.vertices;
         let Some((path, edges)) = vt.path(g, u, v) else {
             problems.push(Problem::MissingCircuit {
@@ -113,27 +116,35 @@ pub(crate) fn circuits(g: &MechanismGraph, problems: &mut Vec<Problem>) -> Vec<F
 
 /// A vertex of `path` with all edges on one side at one level and all on the
 /// other side at another level; the carrier when it qualifies.
+///
+/// Linear in the path: a split point s qualifies when `levels[..s]` and
+/// `levels[s..]` are each of one level and differ at the split, so only the
+/// ends of the first and last runs of equal levels can qualify.
 pub fn transfer_vertex(path: &[usize], levels: &[usize], carrier: usize) -> Option<usize> {
     if levels.is_empty() {
         return path.first().copied();
     }
-    let uniform = |s: &[usize]| s.windows(2).all(|w| w[0] == w[1]);
-    let candidates: Vec<usize> = (0..=levels.len())
-        .filter(|&s| {
-            let (left, right) = levels.split_at(s);
-            let split = match (left.last(), right.first()) {
-                (Some(l), Some(r)) => l != r,
-                _ => true,
-            };
-            split && uniform(left) && uniform(right)
-        })
-        .filter_map(|s| path.get(s).copied())
-        .collect();
-    candidates
+    // Length of the leading run of equal levels and start of the trailing one.
+    let lead = levels.iter().take_while(|&&l| l == levels[0]).count();
+    let last = levels[levels.len() - 1];
+    let trail = levels.len() - levels.iter().rev().take_while(|&&l| l == last).count();
+    let mut candidates: [Option<usize>; 3] = [None; 3];
+    if lead == levels.len() {
+        // One level throughout: both ends qualify (s = 0 and s = len).
+        candidates[0] = Some(0);
+        candidates[2] = Some(levels.len());
+    } else if trail == lead {
+        // Exactly two runs: the split between them.
+        candidates[1] = Some(lead);
+    }
+    let vertices = candidates
         .iter()
-        .copied()
+        .flatten()
+        .filter_map(|&s| path.get(s).copied());
+    vertices
+        .clone()
         .find(|&v| v == carrier)
-        .or(candidates.first().copied())
+        .or_else(|| vertices.clone().next())
 }
 
 /// True when vertex `v` of `g` is the link `link`.

@@ -3,6 +3,7 @@
 //! double-line (parallel) or heavy (cross) edges, fundamental circuits and the
 //! structural characteristics of §4. Pure data; no file format.
 
+pub mod budget;
 mod build;
 mod circuit;
 mod mechanism;

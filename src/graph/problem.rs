@@ -145,6 +145,10 @@ pub enum Problem {
     /// The analysis ran past its wall-clock limit (`--max-analysis-time`)
     /// and was stopped; nothing else it found is reported.
     OutOfTime { limit_ms: u64 },
+    /// The dense matrices of the analysis would take `needed_bytes`, over
+    /// its memory limit (`--max-analysis-memory`); it was stopped before
+    /// allocating them and nothing else it found is reported.
+    OutOfMemory { limit_bytes: u64, needed_bytes: u64 },
 }
 
 impl Problem {
@@ -178,6 +182,7 @@ impl Problem {
             NotControllable { .. } => "not-controllable",
             Numerical { .. } => "numerical",
             OutOfTime { .. } => "out-of-time",
+            OutOfMemory { .. } => "out-of-memory",
         }
     }
 
@@ -350,6 +355,13 @@ impl fmt::Display for Problem {
                     "the analysis ran longer than {limit_ms} ms and was stopped"
                 )
             }
+            OutOfMemory {
+                limit_bytes,
+                needed_bytes,
+            } => write!(
+                f,
+                "the analysis needs at least {needed_bytes} bytes of dense matrices, over its limit of {limit_bytes}, and was stopped"
+            ),
         }
     }
 }

@@ -21,7 +21,7 @@ pub use build::Built;
 pub use extract::extension_document;
 pub use read::{is_ext, present};
 
-use crate::coupling::{Analysis, analyze_within};
+use crate::coupling::{Analysis, analyze_guarded};
 use crate::diag::Diagnostic;
 use crate::graph::Problem;
 use crate::model::{Extension, Robot};
@@ -56,7 +56,8 @@ impl Report {
 
 /// The resource limits of the extension reader and the analysis
 /// (`docs/limits.md`): past `max_pulleys` pulleys or `max_wraps` wraps the
-/// reader stops and nothing is analysed; past `max_analysis_time` the
+/// reader stops and nothing is analysed; past `max_analysis_time`, or when
+/// its dense matrices would take more than `max_analysis_memory` bytes, the
 /// analysis is stopped. Each is reported as X003 with the limit's name.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TendonLimits {
@@ -66,6 +67,9 @@ pub struct TendonLimits {
     pub max_wraps: usize,
     /// Longest analysis (`--max-analysis-time`); `None`: no limit.
     pub max_analysis_time: Option<std::time::Duration>,
+    /// Most bytes of dense matrices in one analysis
+    /// (`--max-analysis-memory`); 0: no limit.
+    pub max_analysis_memory: u64,
 }
 
 impl Default for TendonLimits {
@@ -74,6 +78,7 @@ impl Default for TendonLimits {
             max_pulleys: 1_000_000,
             max_wraps: 2_000_000,
             max_analysis_time: Some(std::time::Duration::from_secs(60)),
+            max_analysis_memory: 1 << 30,
         }
     }
 }
@@ -123,7 +128,11 @@ pub fn check(doc: &Document, robot: &Robot, limits: &TendonLimits) -> Option<Rep
     if sink.diags.iter().any(Diagnostic::is_error) {
         built.incomplete = true;
     }
-    let mut analysis = analyze_within(&built.mech, limits.max_analysis_time);
+    let guard = crate::coupling::budget::Guard {
+        time: limits.max_analysis_time,
+        memory: (limits.max_analysis_memory > 0).then_some(limits.max_analysis_memory),
+    };
+    let mut analysis = analyze_guarded(&built.mech, guard);
     if built.incomplete {
         analysis.problems.retain(|p| {
             !matches!(

@@ -245,18 +245,32 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             None,
             n,
         ),
-        OutOfTime { limit_ms } => {
-            let msg = format!(
+        OutOfTime { limit_ms } => limit(
+            n,
+            format!(
                 "limit `max-analysis-time` exceeded: the tendon analysis ran longer than {} s and was stopped",
                 *limit_ms as f64 / 1000.0
-            );
-            let help = crate::diag::limit_help(&msg);
-            let d = err(codes::RESOURCE_LIMIT, msg, None, n);
-            match help {
-                Some(h) => d.help(h),
-                None => d,
-            }
-        }
+            ),
+        ),
+        OutOfMemory {
+            limit_bytes,
+            needed_bytes,
+        } => limit(
+            n,
+            format!(
+                "limit `max-analysis-memory` exceeded: the tendon analysis needs at least {needed_bytes} bytes of dense matrices, over the limit of {limit_bytes}, and was stopped before allocating them"
+            ),
+        ),
+    }
+}
+
+/// X003 for a resource limit of the analysis, with the flag that raises it.
+fn limit(n: &Names<'_>, msg: String) -> Diagnostic {
+    let help = crate::diag::limit_help(&msg);
+    let d = err(codes::RESOURCE_LIMIT, msg, None, n);
+    match help {
+        Some(h) => d.help(h),
+        None => d,
     }
 }
 

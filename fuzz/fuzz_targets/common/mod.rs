@@ -50,6 +50,7 @@ pub fn session() -> Session {
             max_pulleys: 10_000,
             max_wraps: 100_000,
             max_analysis_time: Some(Duration::from_secs(2)),
+            max_analysis_memory: 1 << 28,
         },
     };
     let mut s = Session::new(PackageResolver::new(), limits);
