@@ -242,12 +242,17 @@ pub fn inverse(a: &DMatrix<f64>, rank: usize) -> Option<Inverse> {
     rank_factor_pinv(a).map(Inverse::Pseudo)
 }
 
-/// nalgebra's `try_inverse` for n ≥ 5 (LU with partial pivoting applied to
-/// the identity), step by step with the deadline polled between steps.
+/// nalgebra's `try_inverse` for n ≥ 5 (LU with partial pivoting, then the
+/// unit-lower and upper triangular solves of the permuted identity), with
+/// the deadline polled at every column. Each update is nalgebra's
+/// `y = a·x·1 + 1·y`; the ones with a zero factor (which leave `y` as it was,
+/// up to the sign of a zero) are skipped, so a sparse matrix costs its
+/// nonzeros (the identity of 2,000 drives: O(n²), not n³) and the values are
+/// nalgebra's bit for bit.
 fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let dim = a.nrows();
     let mut m = a.clone();
-    let mut out = DMatrix::<f64>::identity(dim, dim);
+    let mut perm: Vec<usize> = (0..dim).collect();
     for i in 0..dim {
         if budget::expired() {
             return None;
@@ -258,22 +263,59 @@ fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
             return None;
         }
         if piv != i {
-            out.swap_rows(i, piv);
-            m.columns_range_mut(..i).swap_rows(i, piv);
-            nalgebra::linalg::gauss_step_swap(&mut m, diag, i, piv);
-        } else {
-            nalgebra::linalg::gauss_step(&mut m, diag, i);
+            m.swap_rows(i, piv);
+            perm.swap(i, piv);
+        }
+        let inv_diag = 1.0 / diag;
+        let rows: Vec<usize> = ((i + 1)..dim).filter(|&r| m[(r, i)] != 0.0).collect();
+        for &r in &rows {
+            m[(r, i)] *= inv_diag;
+        }
+        for k in (i + 1)..dim {
+            let f = -m[(i, k)];
+            if f != 0.0 {
+                for &r in &rows {
+                    m[(r, k)] = f * m[(r, i)] + m[(r, k)];
+                }
+            }
         }
     }
-    for k in 0..dim {
+    if (0..dim).any(|i| m[(i, i)] == 0.0) {
+        return None;
+    }
+    let below: Vec<Vec<usize>> = (0..dim)
+        .map(|i| ((i + 1)..dim).filter(|&r| m[(r, i)] != 0.0).collect())
+        .collect();
+    let above: Vec<Vec<usize>> = (0..dim)
+        .map(|i| (0..i).filter(|&r| m[(r, i)] != 0.0).collect())
+        .collect();
+    let mut out = DMatrix::zeros(dim, dim);
+    let mut b = vec![0.0; dim];
+    for (row, &k) in perm.iter().enumerate() {
         if budget::expired() {
             return None;
         }
-        let mut col = out.column_mut(k);
-        let _ = m.solve_lower_triangular_with_diag_mut(&mut col, 1.0);
-        if !m.solve_upper_triangular_mut(&mut col) {
-            return None;
+        // Column k of the permuted identity has its one at `row`.
+        b.fill(0.0);
+        b[row] = 1.0;
+        for i in 0..dim {
+            let coeff = b[i];
+            if coeff != 0.0 {
+                for &r in &below[i] {
+                    b[r] = -coeff * m[(r, i)] + b[r];
+                }
+            }
         }
+        for i in (0..dim).rev() {
+            let coeff = b[i] / m[(i, i)];
+            b[i] = coeff;
+            if coeff != 0.0 {
+                for &r in &above[i] {
+                    b[r] = -coeff * m[(r, i)] + b[r];
+                }
+            }
+        }
+        out.set_column(k, &DVector::from_column_slice(&b));
     }
     Some(out)
 }
@@ -381,5 +423,89 @@ pub fn clean(v: &mut [f64], tol: f64) {
         if x.abs() <= tol {
             *x = 0.0;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn random(seed: u64, r: usize, c: usize, density: u64) -> DMatrix<f64> {
+        let mut s = seed | 1;
+        DMatrix::from_fn(r, c, |_, _| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            if s % 100 < density {
+                (s % 2001) as f64 / 1000.0 - 1.0
+            } else {
+                0.0
+            }
+        })
+    }
+
+    /// Equal values (a zero's sign may differ: every writer prints −0 as 0).
+    fn same(a: &DMatrix<f64>, b: &DMatrix<f64>) -> bool {
+        a.shape() == b.shape() && a.iter().zip(b.iter()).all(|(x, y)| x == y)
+    }
+
+    #[test]
+    fn stoppable_lu_inverse_is_nalgebras_bit_for_bit() {
+        for (k, n) in (5..40).enumerate() {
+            for density in [100, 30, 5] {
+                let mut a = random(k as u64 * 31 + density, n, n, density);
+                for i in 0..n {
+                    a[(i, (i * 7) % n)] += 2.0;
+                }
+                let ours = lu_inverse(&a);
+                let theirs = a.clone().try_inverse();
+                match (ours, theirs) {
+                    (Some(x), Some(y)) => assert!(same(&x, &y), "n {n} density {density}"),
+                    (None, None) => {}
+                    (x, y) => panic!("n {n}: {} vs {}", x.is_some(), y.is_some()),
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn stoppable_qr_pinv_is_nalgebras_bit_for_bit() {
+        for (k, (r, c)) in [(6, 5), (12, 3), (30, 29), (41, 40), (9, 9)]
+            .into_iter()
+            .enumerate()
+        {
+            let a = random(k as u64 + 7, r, c, 60) + DMatrix::identity(r, c);
+            let qr = a.clone().qr();
+            let theirs = qr.r().solve_upper_triangular(&qr.q().transpose());
+            let ours = qr_pinv(&a);
+            assert!(same(&ours.unwrap(), &theirs.unwrap()), "{r} x {c}");
+        }
+    }
+
+    #[test]
+    fn large_rank_deficient_pseudo_inverse_by_rank_factorisation() {
+        // Rank 20 in 90 × 70: past SVD_WORK, so A = C F.
+        let a = random(3, 90, 20, 100) * random(5, 20, 70, 100);
+        let rank = rref(&a).rank();
+        assert_eq!(rank, 20);
+        let Some(Inverse::Pseudo(p)) = inverse(&a, rank) else {
+            panic!("no pseudo-inverse");
+        };
+        let svd = a.clone().pseudo_inverse(1e-9).unwrap();
+        assert!(
+            (&p - &svd).amax() < 1e-8 * svd.amax(),
+            "{}",
+            (&p - &svd).amax()
+        );
+    }
+
+    #[test]
+    fn solve_square_solves() {
+        let a = random(11, 30, 30, 100) + DMatrix::identity(30, 30) * 3.0;
+        let x: Vec<f64> = (0..30).map(|i| i as f64 - 7.5).collect();
+        let b = &a * DVector::from_column_slice(&x);
+        let y = solve_square(&a, b.as_slice()).unwrap();
+        assert!(x.iter().zip(&y).all(|(p, q)| (p - q).abs() < 1e-9));
+        assert!(solve_square(&DMatrix::zeros(3, 3), &[1.0, 2.0, 3.0]).is_none());
     }
 }

@@ -202,3 +202,96 @@ pub(crate) fn range_certificate(
     let ok = (0..m).all(|i| (py[i] - u[i]).abs() <= tol.max(1e-7 * u[i].abs()));
     ok.then_some(y)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::coupling::linalg::rref;
+
+    /// A deterministic xorshift, so every run checks the same matrices.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 % 20_001) as f64 / 10_000.0 - 1.0
+        }
+    }
+
+    /// A random m × n matrix P, with Pᵀ f0 = 0 for a positive f0 when `balanced`.
+    fn random_p(r: &mut Rng, m: usize, n: usize, balanced: bool) -> DMatrix<f64> {
+        let mut p = DMatrix::from_fn(m, n, |_, _| r.next());
+        if balanced {
+            let f0 = DVector::from_fn(m, |_, _| 1.5 + r.next());
+            let proj = p.transpose() * &f0 / f0.norm_squared();
+            p -= &f0 * proj.transpose();
+        }
+        p
+    }
+
+    fn open_sum(f: &[f64], open: &[bool]) -> f64 {
+        f.iter()
+            .zip(open)
+            .filter(|&(_, &o)| o)
+            .map(|(v, _)| v)
+            .sum()
+    }
+
+    /// The LP over the null-space coordinates against the LP over all
+    /// tendons (the one it replaced) on 400 random problems with d = m − n
+    /// from 2 to 6: the same verdict, and where tensions exist the same
+    /// optimum Σ open f, both feasible; the certificates found in the range
+    /// of P are certificates.
+    #[test]
+    fn null_space_lp_agrees_with_the_full_lp() {
+        let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+        let (mut found, mut same_vertex, mut infeasible) = (0, 0, 0);
+        for case in 0..400 {
+            let n = 1 + case % 7;
+            let m = n + 2 + case % 5;
+            let p = random_p(&mut r, m, n, case % 3 != 0);
+            let open: Vec<bool> = (0..m).map(|i| i % 5 != 4 || case % 2 == 0).collect();
+            let pt = rref(&p.transpose());
+            if pt.rank() < n {
+                continue;
+            }
+            let z = pt.null_space();
+            let old = solve_tensions(&p, &vec![0.0; n], &open, 1.0);
+            match (null_space_tensions(&z, &open), old) {
+                (Reduced::Found(f), Ok(g)) => {
+                    found += 1;
+                    let residual = (p.transpose() * DVector::from_column_slice(&f)).amax();
+                    assert!(residual < 1e-9, "case {case}: Pᵀf = {residual}");
+                    assert!(f.iter().zip(&open).all(|(v, &o)| !o || *v >= 1.0 - 1e-9));
+                    let (a, b) = (open_sum(&f, &open), open_sum(&g, &open));
+                    assert!(
+                        (a - b).abs() <= 1e-7 * a.abs().max(1.0),
+                        "case {case}: {a} vs {b}"
+                    );
+                    same_vertex += usize::from(f.iter().zip(&g).all(|(x, y)| (x - y).abs() < 1e-9));
+                }
+                (Reduced::Infeasible, Err(_)) => {
+                    infeasible += 1;
+                    let y = range_certificate(&p, &pt, &z, &open).expect("a certificate");
+                    let py = &p * DVector::from_column_slice(&y);
+                    let scale = py.amax();
+                    assert!(scale > 1e-9, "case {case}: P y = 0");
+                    for i in 0..m {
+                        let ok = if open[i] {
+                            py[i] >= -1e-9 * scale
+                        } else {
+                            py[i].abs() <= 1e-9 * scale
+                        };
+                        assert!(ok, "case {case}: (P y)_{i} = {}", py[i]);
+                    }
+                }
+                (Reduced::Undecided, _) => {}
+                (new, old) => panic!("case {case}: reduced {new:?}, full {old:?}"),
+            }
+        }
+        // Both kinds were exercised; most optima are unique vertices.
+        assert!(found > 100 && infeasible > 50, "{found} {infeasible}");
+        assert!(same_vertex * 10 >= found * 9, "{same_vertex} of {found}");
+    }
+}
