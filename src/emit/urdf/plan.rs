@@ -74,16 +74,20 @@ pub fn plan(robot: &Robot, report: &Report) -> Option<Plan> {
     let (pivots, rows) = pivots(&c.constraints);
     mimics(robot, report, c, &pivots, &rows, &mut p);
     let free: Vec<usize> = (0..n).filter(|k| !pivots.contains(k)).collect();
-    let nmat = free_map(&c.constraints, &pivots, &free, n);
     p.actuators = actuators(report, c);
-    let d = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
-        p.actuators.len(),
-        p.actuators.iter().map(|a| a.reduction),
-    ));
-    if d.ncols() != c.a_rot.nrows() {
+    if p.actuators.len() != c.a_rot.nrows() {
         return Some(p);
     }
-    let eff = d * &c.a_rot * nmat;
+    // D A_rot N with D = diag(reductions) and N the free map: D scales rows
+    // (the same values as the product with the diagonal matrix), and without
+    // constraints N is the identity, never built (n × n for a long chain).
+    let mut eff = c.a_rot.clone();
+    for (i, a) in p.actuators.iter().enumerate() {
+        eff.row_mut(i).scale_mut(a.reduction);
+    }
+    if !pivots.is_empty() {
+        eff = &eff * free_map(&c.constraints, &pivots, &free, n);
+    }
     p.blocks = blocks(report, c, &free, &eff);
     Some(p)
 }
