@@ -108,24 +108,25 @@ fn names_limit(out: &Output, limit: &str) -> bool {
     codes(out).iter().any(|c| c.starts_with(&needle))
 }
 
-/// `--max-analysis-time` stops the dense QR of a 2,000-joint mechanism
-/// (tens of seconds unlimited) within 10% of the limit: the time a 1 s limit
-/// adds over a 1 ms one (reading, start-up) is at most 1.1 s + 0.5 s of
-/// slack for a loaded machine. Before, the QR could not be stopped and ran
-/// to its end. Both runs exit 1 with the X003 that names the limit.
+/// `--max-analysis-time` stops the dense QR of a 3,000-joint mechanism
+/// (about a minute unlimited) within 10% of the limit: the time a 3 s limit
+/// adds over a 1 ms one (reading, start-up, the lint rules) is at most
+/// 3.3 s + 0.5 s of slack for a loaded machine. Before, the QR could not be
+/// stopped: once it had started before the deadline it ran to its end.
+/// Both runs exit 1 with the X003 that names the limit.
 #[test]
 fn the_deadline_stops_every_phase_with_a_small_overrun() {
     let dir = scratch_dir("analysis_deadline");
-    let file = write(&dir, "drives_2000.urdf", &drives_and_a_tendon(2000));
+    let file = write(&dir, "drives_3000.urdf", &drives_and_a_tendon(3000));
     let (quick, t0) = lint(&file, &["--max-analysis-time", "0.001"]);
-    let (limited, t1) = lint(&file, &["--max-analysis-time", "1"]);
+    let (limited, t1) = lint(&file, &["--max-analysis-time", "3"]);
     for out in [&quick, &limited] {
         assert_eq!(out.status.code(), Some(1), "{}", describe(out));
         assert!(names_limit(out, "max-analysis-time"), "{:?}", codes(out));
     }
     let overrun = t1.saturating_sub(t0);
-    println!("1 ms limit: {t0:?}; 1 s limit: {t1:?}; the limit added {overrun:?}");
-    assert!(overrun <= Duration::from_millis(1600), "{overrun:?}");
+    println!("1 ms limit: {t0:?}; 3 s limit: {t1:?}; the limit added {overrun:?}");
+    assert!(overrun <= Duration::from_millis(3800), "{overrun:?}");
 }
 
 /// A 20,000-joint chain with one tendon is analysed without any n × n
