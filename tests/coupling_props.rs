@@ -296,6 +296,148 @@ proptest! {
     }
 }
 
+/// The LP over all tendons that controllability used before it moved to the
+/// null-space coordinates: min Σ open f subject to Pᵀ f = 0, f_open ≥ 1,
+/// other rows free (split f = e⁺ − e⁻), as a standard-form LP for
+/// `capstan::coupling::lp::minimize`. `Some(f)` when feasible.
+fn tensions_by_the_full_lp(p: &DMatrix<f64>, open: &[bool]) -> Option<Vec<f64>> {
+    use capstan::coupling::lp::{LpResult, minimize};
+    let (m, n) = p.shape();
+    let free: Vec<usize> = (0..m).filter(|&i| !open[i]).collect();
+    let nv = m + free.len();
+    let mut a = DMatrix::zeros(n, nv);
+    let mut c = vec![0.0; nv];
+    let mut rhs = vec![0.0; n];
+    for i in 0..m {
+        for j in 0..n {
+            a[(j, i)] = p[(i, j)];
+            if open[i] {
+                rhs[j] -= p[(i, j)];
+            }
+        }
+        c[i] = if open[i] { 1.0 } else { 0.0 };
+    }
+    for (k, &i) in free.iter().enumerate() {
+        for j in 0..n {
+            a[(j, m + k)] = -p[(i, j)];
+        }
+    }
+    match minimize(&c, &a, &rhs) {
+        LpResult::Optimal(x) => {
+            let mut f: Vec<f64> = (0..m)
+                .map(|i| if open[i] { x[i] + 1.0 } else { x[i] })
+                .collect();
+            for (k, &i) in free.iter().enumerate() {
+                f[i] -= x[m + k];
+            }
+            Some(f)
+        }
+        _ => None,
+    }
+}
+
+/// Controllability from the analysis (the LP over the null-space
+/// coordinates, the certificate in the range of P) against the full LP on
+/// random mechanisms with extra tendons (so null(Pᵀ) often has dimension
+/// 2 or more): the same verdict; tensions that load no joint, ≥ 1 on open
+/// rows, with the full LP's optimum Σ open f; certificates that are
+/// certificates. Mechanisms whose analysis is skipped by `skip` are left out.
+#[test]
+fn controllability_agrees_with_the_lp_over_all_tendons() {
+    let (mut checked, mut wide, mut controllable) = (0, 0, 0);
+    for seed in 0..400u64 {
+        let seed = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) + 3;
+        let mut m = random_mechanism(seed, false);
+        // Extra open tendons, each a single wrap fixed to a joint's child.
+        let mut r = Rng(seed ^ 0x5555);
+        for k in 0..1 + r.below(4) {
+            let j = r.below(m.joints.len());
+            let child = m.joints[j].child;
+            let p = m.add_pulley("extra", j, r.radius(), Some(child));
+            m.add_tendon(&format!("x{k}"), TendonKind::Open, &[(p, r.sense())]);
+        }
+        let an = analyze(&m);
+        let Some(c) = an.coupling else { continue };
+        if skip(&an.problems) {
+            continue;
+        }
+        let nt = c.joints.len();
+        let basis = c
+            .motions
+            .clone()
+            .unwrap_or_else(|| DMatrix::identity(nt, nt));
+        let p = &c.m * &basis;
+        let open: Vec<bool> = c
+            .inputs
+            .iter()
+            .map(|i| i.kind == capstan::coupling::InputKind::Open)
+            .collect();
+        let ctl = &c.controllability;
+        checked += 1;
+        wide += usize::from(c.m.nrows() >= ctl.rank + 2);
+        if ctl.rank < p.ncols() {
+            assert!(!ctl.controllable, "seed {seed}");
+            continue;
+        }
+        let full = tensions_by_the_full_lp(&p, &open);
+        let expect = !open.iter().any(|&o| o) || full.is_some();
+        assert_eq!(
+            ctl.controllable, expect,
+            "seed {seed}: {:?} vs {full:?}",
+            ctl.tensions
+        );
+        if let Some(f) = &ctl.tensions {
+            controllable += 1;
+            let load = p.transpose() * DVector::from_column_slice(f);
+            assert!(
+                load.amax() < 1e-9 * (1.0 + f.iter().fold(0.0_f64, |s, v| s.max(v.abs()))),
+                "seed {seed}: {load}"
+            );
+            assert!(
+                f.iter().zip(&open).all(|(v, &o)| !o || *v >= 1.0 - 1e-9),
+                "seed {seed}: {f:?}"
+            );
+            if let Some(g) = full {
+                // The analysis scales f so min over open rows is 1: so is the full LP's optimum.
+                let (a, b): (f64, f64) = (
+                    f.iter()
+                        .zip(&open)
+                        .filter(|&(_, &o)| o)
+                        .map(|(v, _)| v)
+                        .sum(),
+                    g.iter()
+                        .zip(&open)
+                        .filter(|&(_, &o)| o)
+                        .map(|(v, _)| v)
+                        .sum(),
+                );
+                assert!(
+                    (a - b).abs() <= 1e-6 * b.abs().max(1.0),
+                    "seed {seed}: Σ {a} vs {b}"
+                );
+            }
+        } else {
+            let x = ctl.direction.clone().unwrap();
+            let px = &c.m * DVector::from_column_slice(&x);
+            let scale = px.amax();
+            assert!(scale > 1e-9, "seed {seed}: M x = 0");
+            for i in 0..px.len() {
+                let ok = if open[i] {
+                    px[i] >= -1e-7 * scale
+                } else {
+                    px[i].abs() <= 1e-7 * scale.max(1e-12)
+                };
+                assert!(ok, "seed {seed}: (M x)_{i} = {} of {scale}", px[i]);
+            }
+        }
+    }
+    println!("checked {checked}, null(Pᵀ) of dimension ≥ 2: {wide}, controllable {controllable}");
+    assert!(
+        checked > 300 && wide > 100 && controllable > 30,
+        "{checked} {wide} {controllable}"
+    );
+}
+
 /// The generator really exercises what the dense check is meant to cover.
 #[test]
 fn generator_covers_shared_idlers_fixed_mid_route_constraints_branching() {
