@@ -275,7 +275,7 @@ fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
             let f = -m[(i, k)];
             if f != 0.0 {
                 for &r in &rows {
-                    m[(r, k)] = f * m[(r, i)] + m[(r, k)];
+                    m[(r, k)] += f * m[(r, i)];
                 }
             }
         }
@@ -302,7 +302,7 @@ fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
             let coeff = b[i];
             if coeff != 0.0 {
                 for &r in &below[i] {
-                    b[r] = -coeff * m[(r, i)] + b[r];
+                    b[r] += -coeff * m[(r, i)];
                 }
             }
         }
@@ -311,7 +311,7 @@ fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
             b[i] = coeff;
             if coeff != 0.0 {
                 for &r in &above[i] {
-                    b[r] = -coeff * m[(r, i)] + b[r];
+                    b[r] += -coeff * m[(r, i)];
                 }
             }
         }
