@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes examples/tsai-lee-*.urdf: the mechanisms of Tsai & Lee (1988) as URDF
 with the capstan tendon extension. Re-run after changing the tables below;
-tests/examples_paper.rs checks the files against the paper's equations."""
+tests/it/examples_paper.rs checks the files against the paper's equations."""
 import os
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Facts about a PNG screenshot, as one JSON line, for tests/html_browser.rs.
+"""Facts about a PNG screenshot, as one JSON line, for tests/it/html_browser.rs.
 
     png_check.py SHOT.png [--colour NAME=#rrggbb@x0,y0,x1,y1]...
 

@@ -2,7 +2,7 @@
 //! tendons, transmissions that reproduce the coupling, recognition of the
 //! standard forms, and a model round trip.
 
-mod common;
+use crate::common;
 
 use capstan::model::Robot;
 use capstan::session::{Loaded, Session};

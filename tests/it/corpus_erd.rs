@@ -2,7 +2,7 @@
 //! link/joint tree as urdfdom for every file check_urdf accepts, and every
 //! error it reports is a real defect listed below with its reason.
 
-mod common;
+use crate::common;
 
 use capstan::session::Session;
 use capstan::source::PackageResolver;

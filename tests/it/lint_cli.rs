@@ -3,7 +3,7 @@
 //! snapshot per output format with the exit code. `CAPSTAN_UPDATE_SNAPSHOTS=1`
 //! rewrites the snapshots; CI fails on a difference.
 
-mod common;
+use crate::common;
 
 use common::peers::{python, require_peer};
 use std::path::{Path, PathBuf};

@@ -3,7 +3,7 @@
 //! the example-robot-data URDFs with their package:// mappings. These pin
 //! the facts recorded in tools/peers/README.md.
 
-mod common;
+use crate::common;
 
 use common::peers::*;
 use std::collections::BTreeMap;

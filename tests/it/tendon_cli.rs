@@ -2,7 +2,7 @@
 //! YAML equal to JSON, exit statuses, and malformed extensions that must be
 //! reported, never panic.
 
-mod common;
+use crate::common;
 
 use common::{capstan, example};
 

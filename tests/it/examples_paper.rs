@@ -3,7 +3,7 @@
 //! entry and the f-circuits of Fig. 4(b) and 5(b). Variants with distinct radii
 //! are made by rewriting `radius` attributes in the file text.
 
-mod common;
+use crate::common;
 
 use common::paper::{EQ32_B, assert_matrix, close};
 

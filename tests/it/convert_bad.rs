@@ -2,7 +2,7 @@
 //! MJCF gives a diagnostic, and never an MJCF that MuJoCo rejects: either
 //! convert refuses (exit 1/2) or what it wrote compiles.
 
-mod common;
+use crate::common;
 
 use common::peers::{python, require_peer, scratch_dir};
 use std::path::{Path, PathBuf};

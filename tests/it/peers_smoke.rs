@@ -3,7 +3,7 @@
 //! confusing failure in a product test. Peers that are missing skip the test
 //! (or fail it under CAPSTAN_REQUIRE_PEERS=1).
 
-mod common;
+use crate::common;
 
 use common::peers::*;
 use std::fs;

@@ -1,7 +1,8 @@
 //! Finding the peer tools (check_urdf, xmllint, the Python venv with MuJoCo
 //! and the reference xacro, ../shared) from integration tests.
 //!
-//! Use from a test crate with `mod common;` and `use common::peers::*;`.
+//! Use from a module of the test binary with `use crate::common;` and
+//! `use common::peers::*;`.
 //! A test that needs a peer does
 //!
 //! ```ignore

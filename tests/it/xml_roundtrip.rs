@@ -1,6 +1,6 @@
 //! The XML tree writes every corpus file back byte for byte.
 
-mod common;
+use crate::common;
 
 use capstan::source::SourceMap;
 use capstan::xml::{ParseOptions, parse, write};

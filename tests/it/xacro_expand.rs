@@ -10,7 +10,7 @@
 //!   expanded by both tools and compared (needs the peer venv).
 //! * With the peer venv, the goldens are re-checked against the live oracle.
 
-mod common;
+use crate::common;
 
 use common::peers::*;
 use std::collections::BTreeMap;

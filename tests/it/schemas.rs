@@ -4,7 +4,7 @@
 //! --format json` output validates against `schema/analysis.schema.json`
 //! (Python `jsonschema`, draft 2020-12).
 
-mod common;
+use crate::common;
 
 use capstan::session::Session;
 use common::peers::{describe, python, repo_dir, require_peer, run, scratch_dir, tool};

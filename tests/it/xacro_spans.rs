@@ -1,7 +1,7 @@
 //! Spans, call chains, warnings and limits of the xacro expander, and the
 //! CLI around it (`capstan expand`, xacro input to `capstan lint`).
 
-mod common;
+use crate::common;
 
 use common::capstan;
 

@@ -4,7 +4,7 @@
 //! mimic equalities hold under load. The MuJoCo side is
 //! tools/peers/mjcf_check.py (one process for all files).
 
-mod common;
+use crate::common;
 
 use capstan::kinematics::{self, JointKind as K, KinJoint, KinTree};
 use capstan::model::{JointKind, Robot};

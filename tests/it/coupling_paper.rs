@@ -1,6 +1,6 @@
 //! The paper's examples (Tsai & Lee 1988) as Mechanism values, entry by entry.
 
-mod common;
+use crate::common;
 
 use common::paper::{EQ32_B, assert_matrix, close};
 

@@ -1,7 +1,7 @@
 //! Every rule's doc example triggers the rule, and urdfdom's check_urdf
 //! does with it what the doc says (the check_urdf part needs the peer).
 
-mod common;
+use crate::common;
 
 use capstan::lint::{CheckUrdf, all_rules};
 use capstan::session::Session;

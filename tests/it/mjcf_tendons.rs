@@ -6,7 +6,7 @@
 //! and FourBar actuators' moment rows are ∂x_a/∂x_j of the ros2_control
 //! maps. The finger's MJCF text is checked without peers.
 
-mod common;
+use crate::common;
 
 use capstan::coupling::InputKind;
 use capstan::graph::Element;

@@ -5,7 +5,7 @@
 //! the HTML page is self-contained; `-o` writes atomically and never over
 //! the input.
 
-mod common;
+use crate::common;
 
 use common::{capstan, example};
 

@@ -1,5 +1,5 @@
 //! docs/rules.md is generated from the rules' doc comments; this fails when
-//! it is stale. `CAPSTAN_UPDATE_DOCS=1 cargo test --test rules_doc` rewrites it.
+//! it is stale. `CAPSTAN_UPDATE_DOCS=1 cargo test --test it rules_doc` rewrites it.
 
 use std::path::Path;
 
@@ -14,7 +14,7 @@ fn docs_rules_md_is_current() {
     let have = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         have == want,
-        "docs/rules.md is stale: run `CAPSTAN_UPDATE_DOCS=1 cargo test --test rules_doc` (or `capstan rule --format markdown > docs/rules.md`)"
+        "docs/rules.md is stale: run `CAPSTAN_UPDATE_DOCS=1 cargo test --test it rules_doc` (or `capstan rule --format markdown > docs/rules.md`)"
     );
 }
 

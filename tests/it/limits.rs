@@ -6,7 +6,7 @@
 //! are printed and kept in BENCHMARKS.md (`bash bench/limits.sh`), not
 //! asserted.
 
-mod common;
+use crate::common;
 
 use common::peers::{require_peer, tool};
 use std::path::{Path, PathBuf};

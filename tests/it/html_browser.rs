@@ -11,7 +11,7 @@
 //! - `capstan graph --format svg` loads as an image of its own, with the
 //!   mechanism graph left of the kinematic tree.
 
-mod common;
+use crate::common;
 
 use common::{capstan, example};
 

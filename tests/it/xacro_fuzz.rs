@@ -5,7 +5,7 @@
 //! reference xacro must give the same bytes, or both fail. Seeded, so a
 //! failure names a reproducible case; the files are kept under target/.
 
-mod common;
+use crate::common;
 
 use common::peers::{peer_script, python, require_peer, scratch_dir};
 use std::fmt::Write;

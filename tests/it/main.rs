@@ -1,0 +1,40 @@
+//! capstan's integration tests, one binary: each former `tests/NAME.rs` is a
+//! module here, so the crate is linked once instead of thirty times. A test
+//! keeps its path `NAME::test`: `cargo test --release --test it NAME::` runs
+//! one former file (`scripts/test.sh` runs everything). The data the tests
+//! read stays beside this folder (`tests/bad`, `tests/fixtures`,
+//! `tests/xacro`, `tests/data`, `tests/snapshots`), found
+//! from `CARGO_MANIFEST_DIR`.
+
+mod common;
+
+mod bad_inputs;
+mod bad_rules;
+mod convert_bad;
+mod convert_mjcf;
+mod convert_urdf;
+mod corpus_erd;
+mod coupling_control;
+mod coupling_paper;
+mod coupling_props;
+mod determinism;
+mod examples_paper;
+mod html_browser;
+mod limits;
+mod lint_cli;
+mod mjcf_peers;
+mod mjcf_tendons;
+mod peers_corpus;
+mod peers_smoke;
+mod pictures;
+mod rules;
+mod rules_doc;
+mod safe_output;
+mod schemas;
+mod tendon_cli;
+mod xacro_eval;
+mod xacro_eval_golden;
+mod xacro_expand;
+mod xacro_fuzz;
+mod xacro_spans;
+mod xml_roundtrip;
