@@ -3,7 +3,7 @@
 //! keeps its path `NAME::test`: `cargo test --release --test it NAME::` runs
 //! one former file (`scripts/test.sh` runs everything). The data the tests
 //! read stays beside this folder (`tests/bad`, `tests/fixtures`,
-//! `tests/xacro`, `tests/data`, `tests/snapshots`), found
+//! `tests/xacro`, `tests/data`, `tests/snapshots`, `tests/golden`), found
 //! from `CARGO_MANIFEST_DIR`.
 
 mod common;
@@ -19,6 +19,7 @@ mod coupling_paper;
 mod coupling_props;
 mod determinism;
 mod examples_paper;
+mod goldens;
 mod html_browser;
 mod limits;
 mod lint_cli;

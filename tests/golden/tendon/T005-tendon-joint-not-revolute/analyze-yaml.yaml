@@ -1,0 +1,35 @@
+A: []
+A_rot: []
+complete: false
+constraints: []
+controllable: null
+diagnostics:
+  - code: "T005"
+    column: 3
+    line: 15
+    message: "pulley `p2` is on joint `j2`, which is not revolute or continuous"
+    severity: "error"
+dof: null
+equivalent_chain:
+  chains:
+    - convention: "modified DH (Craig): a_{i-1}, alpha_{i-1}, d_i, theta_i at q = 0"
+      rows:
+        - a: 0.0
+          alpha: 0.0
+          d: 0.0
+          joint: "j1"
+          theta: 0.0
+          type: "revolute"
+        - a: 0.1
+          alpha: 0.0
+          d: 0.0
+          joint: "j2"
+          theta: 0.0
+          type: "prismatic"
+      tip: "l2"
+file: "tests/bad/tendon/T005-tendon-joint-not-revolute.urdf"
+graph: null
+joints: []
+robot: "r"
+tendons: []
+version: 1

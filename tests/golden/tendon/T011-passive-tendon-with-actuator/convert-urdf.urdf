@@ -1,0 +1,21 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:capstan="urn:capstan:tendon:1">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <link name="l2"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <joint name="j1" type="continuous">
+    <parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <mimic joint="j2" multiplier="-1" offset="0"/>
+  </joint>
+  <joint name="j2" type="continuous">
+    <parent link="l1"/><child link="l2"/>
+    <origin xyz="0.1 0 0"/><axis xyz="0 0 1"/>
+  </joint>
+  <capstan:pulley name="p1" joint="j1" radius="0.01" fixed_to="base"/>
+  <capstan:pulley name="p2" joint="j2" radius="0.01" fixed_to="l2"/>
+  <capstan:tendon name="t" type="endless">
+    <capstan:wrap pulley="p1" sense="+"/>
+    <capstan:wrap pulley="p2" sense="+"/>
+    <capstan:actuator name="m"/>
+  </capstan:tendon>
+</robot>

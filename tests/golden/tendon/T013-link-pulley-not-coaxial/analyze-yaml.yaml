@@ -1,0 +1,100 @@
+A: []
+A_rot: []
+A_rows: []
+M: []
+allowed_motions: null
+complete: false
+constraints: []
+controllability:
+  motions: 0
+  rank: 0
+controllable: true
+diagnostics:
+  - code: "T013"
+    column: 3
+    line: 18
+    message: "pulley `p1`: the axis of joint `wheel_joint` (link `wheel`) is coaxial with no arm joint"
+    severity: "error"
+dof: 3
+dof_count:
+  pair_rank: 0
+  paper_F: 3
+  turning_pairs: 3
+equivalent_chain:
+  chains:
+    - convention: "modified DH (Craig): a_{i-1}, alpha_{i-1}, d_i, theta_i at q = 0"
+      rows:
+        - a: 0.0
+          alpha: 0.0
+          d: 0.0
+          joint: "j1"
+          theta: 0.0
+          type: "revolute"
+        - a: 0.1
+          alpha: 0.0
+          d: 0.0
+          joint: "j2"
+          theta: 0.0
+          type: "revolute"
+      tip: "l2"
+    - convention: "modified DH (Craig): a_{i-1}, alpha_{i-1}, d_i, theta_i at q = 0"
+      rows:
+        - a: 0.0
+          alpha: 0.0
+          d: 0.0
+          joint: "j1"
+          theta: 0.0
+          type: "revolute"
+        - a: 0.05385164807134502
+          alpha: 0.0
+          d: 0.0
+          joint: "wheel_joint"
+          theta: 0.0
+          type: "revolute"
+      tip: "wheel"
+factorization:
+  B: []
+  R: []
+factorization_rot:
+  B: []
+  R: []
+file: "tests/bad/tendon/T013-link-pulley-not-coaxial.urdf"
+graph:
+  edges:
+    - axis: "j1"
+      from: "base"
+      kind: "thin"
+      to: "l1"
+    - axis: "j2"
+      from: "l1"
+      kind: "thin"
+      to: "l2"
+    - axis: "wheel_joint"
+      from: "l1"
+      kind: "thin"
+      to: "wheel"
+  f_circuits: []
+  paper_F: 3
+  vertices:
+    - kind: "link"
+      name: "base"
+    - kind: "link"
+      name: "l1"
+    - kind: "link"
+      name: "l2"
+    - kind: "link"
+      name: "wheel"
+inverse:
+  kind: "pseudo_inverse"
+  matrix: []
+joints: []
+open_tendon_rule:
+  joints: 0
+  open_tendons: 0
+  satisfied: false
+rank: 0
+robot: "r"
+tendons: []
+tension_null_space: []
+tensions: []
+version: 1
