@@ -8,6 +8,7 @@
 
 mod common;
 
+mod analysis_limits;
 mod bad_inputs;
 mod bad_rules;
 mod convert_bad;

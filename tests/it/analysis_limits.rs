@@ -5,7 +5,7 @@
 //! (a long chain with one tendon needs none of n × n) and refused past
 //! `--max-analysis-memory`, and checks on wraps and pulley pairs are linear.
 
-mod common;
+use crate::common;
 
 use capstan::coupling::analyze;
 use capstan::graph::{Mechanism, Problem, TendonKind};
