@@ -153,6 +153,12 @@ fn cases(dir: &Path) -> Vec<Case> {
             &["--max-analysis-time", "0.001"],
             true,
         ),
+        case(
+            "max-analysis-memory",
+            dir.join("tendon_chain.urdf"),
+            &["--max-analysis-memory", "100000"],
+            true,
+        ),
     ]
 }
 
