@@ -28,7 +28,7 @@ pub use plan::Plan;
 pub use problems::Names;
 pub use recognize::{Form, GENERAL_PLUGIN};
 
-use crate::coupling::{Analysis, Coupling, analyze_within};
+use crate::coupling::{Analysis, Coupling, analyze_guarded};
 use crate::diag::Diagnostic;
 use crate::extension::{Read, TendonLimits};
 use crate::graph::{Mechanism, MechanismGraph, Problem};
@@ -57,7 +57,8 @@ pub struct Complete<'a> {
     coupling: &'a Coupling,
 }
 
-/// Analyses `read`, the extension of `robot`, under `limits`' wall clock.
+/// Analyses `read`, the extension of `robot`, under `limits`' wall clock and
+/// memory bound.
 pub fn analyze(robot: &Robot, read: Read, limits: &TendonLimits) -> Analysed {
     let Read {
         ext,
@@ -81,7 +82,11 @@ pub fn analyze(robot: &Robot, read: Read, limits: &TendonLimits) -> Analysed {
     if diags.iter().any(Diagnostic::is_error) {
         built.incomplete = true;
     }
-    let mut analysis = analyze_within(&built.mech, limits.max_analysis_time);
+    let guard = crate::coupling::budget::Guard {
+        time: limits.max_analysis_time,
+        memory: (limits.max_analysis_memory > 0).then_some(limits.max_analysis_memory),
+    };
+    let mut analysis = analyze_guarded(&built.mech, guard);
     if built.incomplete {
         analysis.problems.retain(|p| {
             !matches!(

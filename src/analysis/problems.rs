@@ -239,14 +239,30 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             None,
             n,
         ),
-        OutOfTime { limit_ms } => {
-            let msg = Limit::MaxAnalysisTime.message(format!(
+        OutOfTime { limit_ms } => limit(
+            n,
+            Limit::MaxAnalysisTime,
+            format!(
                 "the tendon analysis ran longer than {} s and was stopped",
                 *limit_ms as f64 / 1000.0
-            ));
-            err(codes::RESOURCE_LIMIT, msg, None, n).help(Limit::MaxAnalysisTime.help())
-        }
+            ),
+        ),
+        OutOfMemory {
+            limit_bytes,
+            needed_bytes,
+        } => limit(
+            n,
+            Limit::MaxAnalysisMemory,
+            format!(
+                "the tendon analysis needs at least {needed_bytes} bytes of dense matrices, over the limit of {limit_bytes}, and was stopped before allocating them"
+            ),
+        ),
     }
+}
+
+/// X003 for a resource limit of the analysis, with the flag that raises it.
+fn limit(n: &Names<'_>, limit: Limit, what: String) -> Diagnostic {
+    err(codes::RESOURCE_LIMIT, limit.message(what), None, n).help(limit.help())
 }
 
 fn tree(n: &Names<'_>, msg: String, span: Option<Span>) -> Diagnostic {

@@ -8,7 +8,7 @@
 )]
 
 mod analysis;
-pub mod budget;
+pub use crate::graph::budget;
 mod control;
 mod eliminate;
 mod equations;
@@ -19,7 +19,9 @@ pub mod lp;
 mod sparse;
 mod tension;
 
-pub use analysis::{Analysis, Coupling, InputInfo, OpenTendonRule, analyze, analyze_within};
+pub use analysis::{
+    Analysis, Coupling, InputInfo, OpenTendonRule, analyze, analyze_guarded, analyze_within,
+};
 pub use control::{Controllability, controllability};
 pub use eliminate::{Elimination, InputKind, InputRow, eliminate, theta_joints};
 pub use factor::{Factorization, NotFactorable, factor_rotation};

@@ -20,6 +20,7 @@ pub enum Limit {
     MaxPulleys,
     MaxWraps,
     MaxAnalysisTime,
+    MaxAnalysisMemory,
     /// Fixed: nesting of the xacro expansion itself.
     ExpandDepth,
     /// Fixed: nesting of one expression's evaluation.
@@ -45,6 +46,7 @@ impl Limit {
             Limit::MaxPulleys => "max-pulleys",
             Limit::MaxWraps => "max-wraps",
             Limit::MaxAnalysisTime => "max-analysis-time",
+            Limit::MaxAnalysisMemory => "max-analysis-memory",
             Limit::ExpandDepth => "expand-depth",
             Limit::ExprEvalDepth => "expr-eval-depth",
             Limit::ExprCallDepth => "expr-call-depth",

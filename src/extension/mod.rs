@@ -20,8 +20,9 @@ use crate::xml::Document;
 
 /// The resource limits of the extension (`docs/limits.md`): past
 /// `max_pulleys` pulleys or `max_wraps` wraps the reader stops and nothing
-/// is analysed; past `max_analysis_time` the analysis is stopped. Each is
-/// reported as X003 with the limit's name.
+/// is analysed; past `max_analysis_time`, or when its dense matrices would
+/// take more than `max_analysis_memory` bytes, the analysis is stopped. Each
+/// is reported as X003 with the limit's name.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TendonLimits {
     /// Most `<capstan:pulley>` elements (`--max-pulleys`).
@@ -30,6 +31,9 @@ pub struct TendonLimits {
     pub max_wraps: usize,
     /// Longest analysis (`--max-analysis-time`); `None`: no limit.
     pub max_analysis_time: Option<std::time::Duration>,
+    /// Most bytes of dense matrices in one analysis
+    /// (`--max-analysis-memory`); 0: no limit.
+    pub max_analysis_memory: u64,
 }
 
 impl Default for TendonLimits {
@@ -38,6 +42,7 @@ impl Default for TendonLimits {
             max_pulleys: 1_000_000,
             max_wraps: 2_000_000,
             max_analysis_time: Some(std::time::Duration::from_secs(60)),
+            max_analysis_memory: 1 << 30,
         }
     }
 }

@@ -25,7 +25,7 @@ pub struct ThinEdge {
 }
 
 /// Routing of a pulley pair.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Routing {
     /// Same senses: the double-line edge.
     Parallel,
