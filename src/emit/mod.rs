@@ -11,4 +11,5 @@ pub mod mjcf;
 pub mod svg;
 pub mod text;
 pub mod urdf;
+pub mod xml;
 pub mod yaml;

@@ -5,12 +5,13 @@ use super::assets::Meshes;
 use super::names::NameSet;
 use super::parts::Parts;
 use super::physics::BodyInertial;
-use super::xml::{El, num, nums};
 use super::{Inputs, Options, Validated, actuator, pulleys, tendons};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::emit::xml::El;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::model::{Geometry, Handle, Joint, JointKind, Link, Pose, Robot, Shape, Visual};
+use crate::xml::num::{num, nums};
 
 /// The whole document.
 pub fn document(

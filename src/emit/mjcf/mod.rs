@@ -19,7 +19,6 @@ mod tendons;
 mod tree;
 pub mod trimesh;
 mod validate;
-pub mod xml;
 
 pub use assets::GeneratedFile;
 pub use tree::{BodyTree, WORLD};

@@ -2,7 +2,8 @@
 //! add to the document, and the two name spaces they share.
 
 use super::names::NameSet;
-use super::xml::{El, num};
+use crate::emit::xml::El;
+use crate::xml::num::num;
 
 /// Elements for `<tendon>`, `<equality>` and `<actuator>`.
 #[derive(Debug, Default)]

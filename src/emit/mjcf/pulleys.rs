@@ -10,10 +10,11 @@
 //! none; pulleys fixed to a `world` link are skipped.
 
 use super::names::NameSet;
-use super::xml::{El, nums};
 use crate::analysis::Analysed;
+use crate::emit::xml::El;
 use crate::kinematics::math::{UnitQuat, Vec3, rpy_to_quat, z_to};
 use crate::model::{Handle, Link, Mount, Pulley, Robot};
+use crate::xml::num::nums;
 
 /// Geoms per robot link index.
 pub fn geoms(

@@ -15,13 +15,14 @@
 //! equality with `polycoef="0 0 0 0 0"`.
 
 use super::parts::Parts;
-use super::xml::{El, nums};
 use crate::analysis::{Analysed, Complete};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::emit::xml::El;
 use crate::graph::{Element, Mechanism, TendonKind, TendonSpec};
 use crate::model::Robot;
+use crate::xml::num::nums;
 
 /// Adds the extension's tendons, actuators and constraints to `parts`.
 pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {

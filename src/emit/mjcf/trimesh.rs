@@ -1,7 +1,7 @@
 //! Triangle meshes in memory: what the COLLADA and ASCII STL readers
 //! produce and the OBJ text MuJoCo is given instead.
 
-use super::xml::num;
+use crate::xml::num::num;
 
 /// Vertices and triangles (indices into `vertices`).
 #[derive(Debug, Clone, Default, PartialEq)]

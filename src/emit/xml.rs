@@ -1,0 +1,285 @@
+//! The element builder every writer of new XML shares (MJCF, SVG): elements
+//! with attributes in insertion order, children, text and verbatim
+//! fragments, written iteratively (any nesting depth) in one of two layouts.
+//!
+//! - [`El::render`], MJCF's: two spaces of indentation per level, one
+//!   element per line, attribute values escaped as [`crate::xml::escape_attr`].
+//! - [`El::render_flat`], SVG's: no indentation, a tooltip (`<title>`) on the
+//!   start tag's line, every other child on its own line; text and attribute
+//!   values escaped as [`crate::xml::escape::escape_markup`] (no control
+//!   characters, which XML 1.0 forbids).
+//!
+//! Numbers are the writers' own: MJCF and URDF use [`crate::xml::num`], SVG
+//! its coordinate format.
+
+use crate::xml::escape::{escape_attr, escape_markup};
+
+/// One element being built.
+#[derive(Debug, Clone, Default)]
+pub struct El {
+    name: &'static str,
+    attrs: Vec<(&'static str, String)>,
+    /// A `<title>` written inline after the start tag (an SVG tooltip).
+    tooltip: Option<String>,
+    /// Written with an end tag even when empty (an SVG group).
+    group: bool,
+    children: Vec<Node>,
+}
+
+/// A child of an element.
+#[derive(Debug, Clone)]
+enum Node {
+    El(El),
+    /// Character data, escaped when written.
+    Text(String),
+    /// Markup written as is (a fragment another builder made).
+    Raw(String),
+}
+
+impl El {
+    /// An element with no attributes or children.
+    pub fn new(name: &'static str) -> El {
+        El {
+            name,
+            ..El::default()
+        }
+    }
+
+    /// Adds an attribute (builder style).
+    pub fn attr(mut self, key: &'static str, value: impl Into<String>) -> El {
+        self.attrs.push((key, value.into()));
+        self
+    }
+
+    /// Adds an attribute in place.
+    pub fn set(&mut self, key: &'static str, value: impl Into<String>) {
+        self.attrs.push((key, value.into()));
+    }
+
+    /// Adds a child in place.
+    pub fn push(&mut self, child: El) {
+        self.children.push(Node::El(child));
+    }
+
+    /// Adds a child (builder style).
+    pub fn child(mut self, child: El) -> El {
+        self.children.push(Node::El(child));
+        self
+    }
+
+    /// Adds children (builder style).
+    pub fn children(mut self, children: impl IntoIterator<Item = El>) -> El {
+        self.children.extend(children.into_iter().map(Node::El));
+        self
+    }
+
+    /// Adds character data (builder style).
+    pub fn text(mut self, text: impl Into<String>) -> El {
+        self.children.push(Node::Text(text.into()));
+        self
+    }
+
+    /// Adds markup written as is (builder style).
+    pub fn raw(mut self, markup: impl Into<String>) -> El {
+        self.children.push(Node::Raw(markup.into()));
+        self
+    }
+
+    /// An element always written with its end tag, even without children
+    /// (`<g class="labels">` of a graph with no labels).
+    pub fn group(name: &'static str) -> El {
+        El {
+            group: true,
+            ..El::new(name)
+        }
+    }
+
+    /// Sets the inline `<title>` tooltip (builder style).
+    pub fn tooltip(mut self, title: impl Into<String>) -> El {
+        self.tooltip = Some(title.into());
+        self
+    }
+
+    /// Whether the element has children.
+    pub fn has_children(&self) -> bool {
+        !self.children.is_empty()
+    }
+
+    /// The element as indented text (two spaces per level), no
+    /// declaration: MJCF's layout, one element per line.
+    pub fn render(&self) -> String {
+        let mut out = String::new();
+        let mut stack = vec![Frame::Open(Item::El(self), 0)];
+        while let Some(frame) = stack.pop() {
+            match frame {
+                Frame::Close(el, depth) => {
+                    indent(&mut out, depth);
+                    close_tag(&mut out, el);
+                }
+                Frame::Open(Item::El(el), depth) => {
+                    indent(&mut out, depth);
+                    el.open_tag(&mut out, escape_attr);
+                    if el.tooltip.is_none() && el.children.is_empty() {
+                        out.push_str("/>\n");
+                        continue;
+                    }
+                    out.push_str(">\n");
+                    if let Some(t) = &el.tooltip {
+                        indent(&mut out, depth + 1);
+                        tooltip(&mut out, t);
+                        out.push('\n');
+                    }
+                    stack.push(Frame::Close(el, depth));
+                    stack.extend(
+                        el.children
+                            .iter()
+                            .rev()
+                            .map(|c| Frame::Open(c.item(), depth + 1)),
+                    );
+                }
+                Frame::Open(Item::Text(t), depth) => {
+                    indent(&mut out, depth);
+                    out.push_str(&escape_markup(t));
+                    out.push('\n');
+                }
+                Frame::Open(Item::Raw(r), _) => out.push_str(r),
+            }
+        }
+        out
+    }
+
+    /// The element in SVG's layout (see the module doc).
+    pub fn render_flat(&self) -> String {
+        let mut out = String::new();
+        let mut stack = vec![Frame::Open(Item::El(self), 0)];
+        while let Some(frame) = stack.pop() {
+            match frame {
+                Frame::Close(el, _) => close_tag(&mut out, el),
+                Frame::Open(Item::El(el), _) => {
+                    el.open_tag(&mut out, escape_markup);
+                    if el.tooltip.is_none() && el.children.is_empty() && !el.group {
+                        out.push_str("/>\n");
+                        continue;
+                    }
+                    out.push('>');
+                    if let Some(t) = &el.tooltip {
+                        tooltip(&mut out, t);
+                    }
+                    if let [Node::Text(t)] = el.children.as_slice() {
+                        out.push_str(&escape_markup(t));
+                        close_tag(&mut out, el);
+                        continue;
+                    }
+                    out.push('\n');
+                    stack.push(Frame::Close(el, 0));
+                    stack.extend(el.children.iter().rev().map(|c| Frame::Open(c.item(), 0)));
+                }
+                Frame::Open(Item::Text(t), _) => {
+                    out.push_str(&escape_markup(t));
+                    out.push('\n');
+                }
+                Frame::Open(Item::Raw(r), _) => out.push_str(r),
+            }
+        }
+        out
+    }
+
+    fn open_tag(&self, out: &mut String, escape: fn(&str) -> String) {
+        out.push('<');
+        out.push_str(self.name);
+        for (k, v) in &self.attrs {
+            out.push(' ');
+            out.push_str(k);
+            out.push_str("=\"");
+            out.push_str(&escape(v));
+            out.push('"');
+        }
+    }
+}
+
+/// What is left to write: a node to open (at a depth), or an element to close.
+enum Frame<'a> {
+    Open(Item<'a>, usize),
+    Close(&'a El, usize),
+}
+
+#[derive(Clone, Copy)]
+enum Item<'a> {
+    El(&'a El),
+    Text(&'a str),
+    Raw(&'a str),
+}
+
+impl Node {
+    fn item(&self) -> Item<'_> {
+        match self {
+            Node::El(e) => Item::El(e),
+            Node::Text(t) => Item::Text(t),
+            Node::Raw(r) => Item::Raw(r),
+        }
+    }
+}
+
+fn close_tag(out: &mut String, el: &El) {
+    out.push_str("</");
+    out.push_str(el.name);
+    out.push_str(">\n");
+}
+
+fn tooltip(out: &mut String, t: &str) {
+    out.push_str("<title>");
+    out.push_str(&escape_markup(t));
+    out.push_str("</title>");
+}
+
+/// Deepest level that gets its own indentation. MJCF nests each body in
+/// its parent, so indenting every level makes the text quadratic in the
+/// depth of the tree (a 20,000-link chain was 2.4 GB); past this level
+/// lines keep the same indentation.
+const MAX_INDENT_LEVELS: usize = 40;
+
+fn indent(out: &mut String, depth: usize) {
+    for _ in 0..depth.min(MAX_INDENT_LEVELS) {
+        out.push_str("  ");
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renders_and_escapes() {
+        let e = El::new("a").attr("x", "1 < 2 & \"q\"").child(El::new("b"));
+        assert_eq!(
+            e.render(),
+            "<a x=\"1 &lt; 2 &amp; &quot;q&quot;\">\n  <b/>\n</a>\n"
+        );
+    }
+
+    #[test]
+    fn the_flat_layout_puts_tooltips_and_text_inline() {
+        let e = El::new("g")
+            .attr("class", "edge")
+            .tooltip("a → b's")
+            .child(El::new("path").attr("d", "M0 0"))
+            .child(El::new("text").attr("x", "1").text("t<1>\u{1}"))
+            .raw("<x/>\n");
+        assert_eq!(
+            e.render_flat(),
+            "<g class=\"edge\"><title>a → b&#39;s</title>\n<path d=\"M0 0\"/>\n<text x=\"1\">t&lt;1&gt;\u{FFFD}</text>\n<x/>\n</g>\n"
+        );
+        assert_eq!(El::new("g").render_flat(), "<g/>\n");
+        assert_eq!(El::group("g").render_flat(), "<g>\n</g>\n");
+    }
+
+    #[test]
+    fn deep_nesting_is_iterative() {
+        let mut e = El::new("b");
+        for _ in 0..20_000 {
+            e = El::new("b").child(e);
+        }
+        assert_eq!(e.render().matches("<b>").count(), 20_000);
+        assert_eq!(e.render_flat().matches("</b>").count(), 20_000);
+    }
+}
