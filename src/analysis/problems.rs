@@ -123,30 +123,110 @@ pub fn direction_text(n: &Names<'_>, theta: &[usize], x: &[f64]) -> String {
 fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
     use Problem::*;
     match p {
-        BadIndex { site, target, index } => err(
+        BadIndex { .. }
+        | JointSelfLoop { .. }
+        | LinkHasTwoParents { .. }
+        | NoRoot
+        | SeveralRoots { .. }
+        | Unreachable { .. } => structure(n, p),
+        BadRadius { .. }
+        | PulleyOnNonRevolute { .. }
+        | FixedToNotOnJoint { .. }
+        | DriveOnNonRevolute { .. } => mounts(n, p),
+        EmptyRoute { .. }
+        | BadSense { .. }
+        | SingleWrapNotFixedToChild { .. }
+        | NoCarrier { .. }
+        | EndsOnIdler { .. }
+        | PassiveWithActuator { .. }
+        | BadActuator { .. }
+        | OppositeRouting { .. } => routes(n, p),
+        DegeneratePair { .. }
+        | NoTransferVertex { .. }
+        | MissingCircuit { .. }
+        | DependentPairs { .. }
+        | Unanchored { .. }
+        | NotControllable { .. }
+        | Numerical { .. }
+        | OutOfTime { .. }
+        | OutOfMemory { .. } => graph(n, p, theta),
+    }
+}
+
+/// A problem of a group below with no message of its own (none: each group
+/// matches all of its variants).
+fn generic(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    err(codes::TENDON_CHAIN_NOT_TREE, p.to_string(), None, n)
+}
+
+/// The chain is not one tree, or a reference does not resolve.
+fn structure(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    use Problem::*;
+    match p {
+        BadIndex {
+            site,
+            target,
+            index,
+        } => err(
             codes::TENDON_UNKNOWN_NAME,
             format!("a reference to {target:?} #{index} does not resolve"),
             n.site_span(*site),
             n,
         ),
-        JointSelfLoop { joint } => tree(n, format!("joint `{}` connects a body to itself", n.joint(*joint)), n.joint_span(*joint)),
-        LinkHasTwoParents { link, first, second } => tree(
+        JointSelfLoop { joint } => tree(
             n,
-            format!("link `{}` is the child of joints `{}` and `{}`", n.link(*link), n.joint(*first), n.joint(*second)),
+            format!("joint `{}` connects a body to itself", n.joint(*joint)),
+            n.joint_span(*joint),
+        ),
+        LinkHasTwoParents {
+            link,
+            first,
+            second,
+        } => tree(
+            n,
+            format!(
+                "link `{}` is the child of joints `{}` and `{}`",
+                n.link(*link),
+                n.joint(*first),
+                n.joint(*second)
+            ),
             n.joint_span(*second),
         ),
         NoRoot => tree(n, "every link of the chain has a parent joint".into(), None),
-        SeveralRoots { roots } => tree(n, format!("links {} have no parent joint", n.links(roots)), None),
-        Unreachable { links } => tree(n, format!("links {} lie on a cycle of joints", n.links(links)), None),
+        SeveralRoots { roots } => tree(
+            n,
+            format!("links {} have no parent joint", n.links(roots)),
+            None,
+        ),
+        Unreachable { links } => tree(
+            n,
+            format!("links {} lie on a cycle of joints", n.links(links)),
+            None,
+        ),
+        _ => generic(n, p),
+    }
+}
+
+/// Pulleys and drives on joints that cannot carry them.
+fn mounts(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    use Problem::*;
+    match p {
         BadRadius { pulley, radius } => err(
             codes::PULLEY_BAD_RADIUS,
-            format!("pulley `{}` has radius {radius}; it must be finite and > 0", n.pulley(*pulley)),
+            format!(
+                "pulley `{}` has radius {radius}; it must be finite and > 0",
+                n.pulley(*pulley)
+            ),
             n.pulley_span(*pulley),
             n,
         ),
         PulleyOnNonRevolute { pulley, joint } => err(
             codes::TENDON_JOINT_NOT_REVOLUTE,
-            format!("pulley `{}` is on joint `{}`, which is not revolute or continuous", n.pulley(*pulley), n.joint(*joint)),
+            format!(
+                "pulley `{}` is on joint `{}`, which is not revolute or continuous",
+                n.pulley(*pulley),
+                n.joint(*joint)
+            ),
             n.pulley_span(*pulley),
             n,
         )
@@ -154,10 +234,22 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
         FixedToNotOnJoint { pulley, link } => fixed_to(n, *pulley, *link),
         DriveOnNonRevolute { drive, joint } => err(
             codes::TENDON_JOINT_NOT_REVOLUTE,
-            format!("drive `{}` is on joint `{}`, which is not revolute or continuous", n.element(*drive), n.joint(*joint)),
+            format!(
+                "drive `{}` is on joint `{}`, which is not revolute or continuous",
+                n.element(*drive),
+                n.joint(*joint)
+            ),
             n.element_span(*drive),
             n,
         ),
+        _ => generic(n, p),
+    }
+}
+
+/// Tendons whose route cannot work.
+fn routes(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    use Problem::*;
+    match p {
         EmptyRoute { tendon } => err(
             codes::TENDON_EMPTY_ROUTE,
             format!("tendon `{}` has no <capstan:wrap>", n.element(*tendon)),
@@ -198,6 +290,14 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             n,
         )
         .help("route both the same way (same pair of senses), or use different pulleys"),
+        _ => generic(n, p),
+    }
+}
+
+/// Findings of the mechanism graph, the verdicts and the limits.
+fn graph(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
+    use Problem::*;
+    match p {
         DegeneratePair { pulleys, .. } => err(
             codes::DEGENERATE_PULLEY_PAIR,
             format!("pulleys {} are both rigid with the same body: the pair does nothing", pair(n, pulleys)),
@@ -257,6 +357,8 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
                 "the tendon analysis needs at least {needed_bytes} bytes of dense matrices, over the limit of {limit_bytes}, and was stopped before allocating them"
             ),
         ),
+
+        _ => generic(n, p),
     }
 }
 

@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::budget::{self, Guard};
 use super::control::{Controllability, controllability, decide};
-use super::eliminate::{InputKind, InputRow, eliminate};
+use super::eliminate::{Elimination, InputKind, InputRow, eliminate};
 use super::factor::{Factorization, NotFactorable, factor_displacement, factor_rotation};
 use super::linalg::{Inverse, inverse, rref};
 use super::tension::{TensionFailure, solve_tensions};
@@ -215,6 +215,89 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Opt
     if budget::expired() {
         return None;
     }
+    let dof = pair_problems(m, g, &el, problems);
+    let mats = Matrices::of(m, &el)?;
+    let nt = el.theta.len();
+    let ni = el.inputs.len();
+    if !budget::reserve(nt, ni) {
+        return None;
+    }
+    let mt = rref(&mats.m.transpose());
+    let rank_a_rot = mt.rank();
+    let tension_null_space = mt.null_space();
+    let motions = (el.constraints.nrows() > 0).then(|| rref(&el.constraints).null_space());
+    if budget::expired() {
+        return None;
+    }
+    let open: Vec<bool> = el
+        .inputs
+        .iter()
+        .map(|i| i.kind == InputKind::Open)
+        .collect();
+    let control = match &motions {
+        None => decide(&mats.m, &mt, Some(&tension_null_space), None, &open),
+        Some(n) => {
+            if !budget::reserve(ni, n.ncols()) {
+                return None;
+            }
+            controllability(&(&mats.m * n), n, &open)
+        }
+    };
+    if budget::expired() {
+        return None;
+    }
+    if !control.controllable {
+        problems.push(Problem::NotControllable {
+            direction: control.direction.clone().unwrap_or_default(),
+        });
+    }
+    let n_motions = control.motions;
+    let open_rule = open.iter().all(|&o| o).then_some(OpenTendonRule {
+        joints: n_motions,
+        tendons: open.len(),
+        satisfied: open.len() > n_motions,
+    });
+    let factor = factor_displacement(m, &mats.col, &mats.tendon_rows, &mats.a);
+    let factor_rot = factor_rotation(&mats.a_rot);
+    let inverse = inverse(&mats.a_rot, rank_a_rot);
+    if budget::expired() {
+        return None;
+    }
+    Some(Coupling {
+        joints: el.theta.clone(),
+        inputs: el
+            .inputs
+            .iter()
+            .map(|i| InputInfo {
+                element: i.element,
+                kind: i.kind,
+            })
+            .collect(),
+        factor,
+        factor_rot,
+        inverse,
+        tension_null_space,
+        tendon_rows: mats.tendon_rows,
+        a: mats.a,
+        a_rot: mats.a_rot,
+        m: mats.m,
+        constraints: el.constraints,
+        motions,
+        rank_a_rot,
+        controllability: control,
+        open_rule,
+        dof,
+    })
+}
+
+/// The eliminated inputs whose ends nothing anchors (unless already reported
+/// as ending on an idler) and dependent pulley pairs; the degrees of freedom.
+fn pair_problems(
+    m: &Mechanism,
+    g: &MechanismGraph,
+    el: &Elimination,
+    problems: &mut Vec<Problem>,
+) -> Dof {
     let flagged = |t: usize| {
         problems
             .iter()
@@ -234,96 +317,51 @@ fn couple(m: &Mechanism, g: &MechanismGraph, problems: &mut Vec<Problem>) -> Opt
             paper_dof: dof.paper_dof,
         });
     }
-    let nt = el.theta.len();
-    let ni = el.inputs.len();
-    // M, A_rot, A and the two structure matrices B, B_rot: sized before any
-    // is allocated (the kernels below size their own copies).
-    if !budget::reserve(5 * ni, nt) {
-        return None;
-    }
-    let mut memo = Tidy::default();
-    let all: Vec<&InputRow> = el.inputs.iter().collect();
-    let tendon_idx: Vec<usize> = (0..ni)
-        .filter(|&i| el.inputs[i].kind != InputKind::Drive)
-        .collect();
-    let tendons: Vec<&InputRow> = tendon_idx.iter().map(|&i| &el.inputs[i]).collect();
-    let mm = dense(&all, nt, |_| 1.0, &mut memo);
-    let a_rot = dense(&all, nt, |i| i.scale, &mut memo);
-    let a = dense(&tendons, nt, |_| 1.0, &mut memo);
-    let tendon_rows: Vec<usize> = tendon_idx.iter().map(|&i| el.inputs[i].element).collect();
-    let mut col = vec![None; m.joints.len()];
-    for (c, &j) in el.theta.iter().enumerate() {
-        col[j] = Some(c);
-    }
-    if !budget::reserve(nt, ni) {
-        return None;
-    }
-    let mt = rref(&mm.transpose());
-    let rank_a_rot = mt.rank();
-    let tension_null_space = mt.null_space();
-    let motions = (el.constraints.nrows() > 0).then(|| rref(&el.constraints).null_space());
-    if budget::expired() {
-        return None;
-    }
-    let open: Vec<bool> = el
-        .inputs
-        .iter()
-        .map(|i| i.kind == InputKind::Open)
-        .collect();
-    let control = match &motions {
-        None => decide(&mm, &mt, Some(&tension_null_space), None, &open),
-        Some(n) => {
-            if !budget::reserve(ni, n.ncols()) {
-                return None;
-            }
-            controllability(&(&mm * n), n, &open)
+    dof
+}
+
+/// M, A_rot and A of the eliminated inputs, the element of each row of A
+/// and the θ column of each joint.
+struct Matrices {
+    m: DMatrix<f64>,
+    a_rot: DMatrix<f64>,
+    a: DMatrix<f64>,
+    tendon_rows: Vec<usize>,
+    col: Vec<Option<usize>>,
+}
+
+impl Matrices {
+    /// `None` when the memory guard refuses them.
+    fn of(m: &Mechanism, el: &Elimination) -> Option<Matrices> {
+        let nt = el.theta.len();
+        let ni = el.inputs.len();
+        // M, A_rot, A and the two structure matrices B, B_rot: sized before any
+        // is allocated (the kernels below size their own copies).
+        if !budget::reserve(5 * ni, nt) {
+            return None;
         }
-    };
-    if budget::expired() {
-        return None;
+        let mut memo = Tidy::default();
+        let all: Vec<&InputRow> = el.inputs.iter().collect();
+        let tendon_idx: Vec<usize> = (0..ni)
+            .filter(|&i| el.inputs[i].kind != InputKind::Drive)
+            .collect();
+        let tendons: Vec<&InputRow> = tendon_idx.iter().map(|&i| &el.inputs[i]).collect();
+        let mm = dense(&all, nt, |_| 1.0, &mut memo);
+        let a_rot = dense(&all, nt, |i| i.scale, &mut memo);
+        let a = dense(&tendons, nt, |_| 1.0, &mut memo);
+        let tendon_rows: Vec<usize> = tendon_idx.iter().map(|&i| el.inputs[i].element).collect();
+        let mut col = vec![None; m.joints.len()];
+        for (c, &j) in el.theta.iter().enumerate() {
+            col[j] = Some(c);
+        }
+        Some(Matrices {
+            m: mm,
+            a_rot,
+            a,
+            tendon_rows,
+            col,
+        })
     }
-    if !control.controllable {
-        problems.push(Problem::NotControllable {
-            direction: control.direction.clone().unwrap_or_default(),
-        });
-    }
-    let n_motions = control.motions;
-    let open_rule = open.iter().all(|&o| o).then_some(OpenTendonRule {
-        joints: n_motions,
-        tendons: open.len(),
-        satisfied: open.len() > n_motions,
-    });
-    let factor = factor_displacement(m, &col, &tendon_rows, &a);
-    let factor_rot = factor_rotation(&a_rot);
-    let inverse = inverse(&a_rot, rank_a_rot);
-    if budget::expired() {
-        return None;
-    }
-    Some(Coupling {
-        joints: el.theta.clone(),
-        inputs: el
-            .inputs
-            .iter()
-            .map(|i| InputInfo {
-                element: i.element,
-                kind: i.kind,
-            })
-            .collect(),
-        factor,
-        factor_rot,
-        inverse,
-        tension_null_space,
-        tendon_rows,
-        a,
-        a_rot,
-        m: mm,
-        constraints: el.constraints,
-        motions,
-        rank_a_rot,
-        controllability: control,
-        open_rule,
-        dof,
-    })
 }
 
 impl Coupling {

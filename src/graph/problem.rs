@@ -226,6 +226,42 @@ impl fmt::Display for Problem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use Problem::*;
         match self {
+            BadIndex { .. }
+            | JointSelfLoop { .. }
+            | LinkHasTwoParents { .. }
+            | NoRoot
+            | SeveralRoots { .. }
+            | Unreachable { .. } => self.fmt_structure(f),
+            BadRadius { .. }
+            | PulleyOnNonRevolute { .. }
+            | FixedToNotOnJoint { .. }
+            | DriveOnNonRevolute { .. } => self.fmt_mounts(f),
+            EmptyRoute { .. }
+            | BadSense { .. }
+            | SingleWrapNotFixedToChild { .. }
+            | NoCarrier { .. }
+            | EndsOnIdler { .. }
+            | PassiveWithActuator { .. }
+            | BadActuator { .. }
+            | OppositeRouting { .. } => self.fmt_routes(f),
+            DegeneratePair { .. }
+            | NoTransferVertex { .. }
+            | MissingCircuit { .. }
+            | DependentPairs { .. }
+            | Unanchored { .. }
+            | NotControllable { .. }
+            | Numerical { .. }
+            | OutOfTime { .. }
+            | OutOfMemory { .. } => self.fmt_graph(f),
+        }
+    }
+}
+
+impl Problem {
+    /// The chain is not one tree, or an index is bad.
+    fn fmt_structure(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use Problem::*;
+        match self {
             BadIndex {
                 site,
                 target,
@@ -254,6 +290,14 @@ impl fmt::Display for Problem {
                 f,
                 "links {links:?} lie on a cycle of joints, not reachable from the root"
             ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Pulleys and drives.
+    fn fmt_mounts(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use Problem::*;
+        match self {
             BadRadius { pulley, radius } => write!(
                 f,
                 "pulley #{pulley} has radius {radius}; give a finite radius > 0"
@@ -274,6 +318,14 @@ impl fmt::Display for Problem {
                 f,
                 "drive #{drive} is on joint #{joint}, which is not revolute"
             ),
+            _ => Ok(()),
+        }
+    }
+
+    /// Tendon routes.
+    fn fmt_routes(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use Problem::*;
+        match self {
             EmptyRoute { tendon } => write!(f, "tendon #{tendon} has no wrap"),
             BadSense {
                 tendon,
@@ -323,6 +375,14 @@ impl fmt::Display for Problem {
                 "tendons #{} and #{} wrap pulleys {pulleys:?} with opposite routing, which locks the joint",
                 tendons[0], tendons[1]
             ),
+            _ => Ok(()),
+        }
+    }
+
+    /// The graph, the verdicts and the limits.
+    fn fmt_graph(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use Problem::*;
+        match self {
             DegeneratePair { pulleys, vertex } => {
                 write!(
                     f,
@@ -362,6 +422,8 @@ impl fmt::Display for Problem {
                 f,
                 "the analysis needs at least {needed_bytes} bytes of dense matrices, over its limit of {limit_bytes}, and was stopped"
             ),
+
+            _ => Ok(()),
         }
     }
 }

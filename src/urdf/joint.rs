@@ -11,34 +11,9 @@ use crate::xml::{Element, NodeId};
 pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
     let name = cx.req_str(el, "name", "a <joint>")?;
     let what = format!("joint `{}`", name.value);
-    let (kind, kind_span) = match el.attr("type") {
-        None => {
-            cx.missing(el, "attribute `type`", &what);
-            (None, None)
-        }
-        Some(a) => {
-            let k = JointKind::parse(&a.value);
-            if k.is_none() {
-                cx.push(
-                    Diagnostic::new(
-                        codes::UNKNOWN_JOINT_TYPE,
-                        format!("{what} has unknown type `{}`", a.value),
-                    )
-                    .at(a.value_span)
-                    .help("use revolute, continuous, prismatic, fixed, floating or planar"),
-                );
-            }
-            (k, Some(a.value_span))
-        }
-    };
+    let (kind, kind_span) = joint_kind(cx, el, &what);
     let origin = cx.origin(id);
-    let (axis, axis_span) = match cx.child(id, "axis") {
-        Some((_, ael)) => match cx.vec::<3>(ael, "xyz") {
-            Some((v, s)) => (v, Some(s)),
-            None => ([1.0, 0.0, 0.0], Some(ael.start_tag)),
-        },
-        None => ([1.0, 0.0, 0.0], None),
-    };
+    let (axis, axis_span) = axis(cx, id);
     let parent_name = link_ref(cx, id, "parent", &what);
     let child_name = link_ref(cx, id, "child", &what);
     let limit = cx.child(id, "limit").map(|(_, l)| Limit {
@@ -60,15 +35,7 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
         multiplier: cx.num(m, "multiplier"),
         offset: cx.num(m, "offset"),
     });
-    let safety = cx
-        .child(id, "safety_controller")
-        .map(|(_, s)| SafetyController {
-            span: s.start_tag,
-            soft_lower_limit: cx.num(s, "soft_lower_limit"),
-            soft_upper_limit: cx.num(s, "soft_upper_limit"),
-            k_position: cx.num(s, "k_position"),
-            k_velocity: cx.req_num(s, "k_velocity", "a <safety_controller>"),
-        });
+    let safety = safety_controller(cx, id);
     let calibration = cx.child(id, "calibration").map(|(_, c)| Calibration {
         span: c.start_tag,
         rising: cx.num(c, "rising"),
@@ -94,6 +61,52 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
         safety,
         calibration,
     })
+}
+
+/// The `type` attribute and its span (U007 when missing, U008 when unknown).
+fn joint_kind(
+    cx: &mut Ctx<'_>,
+    el: &Element,
+    what: &str,
+) -> (Option<JointKind>, Option<crate::source::Span>) {
+    let Some(a) = el.attr("type") else {
+        cx.missing(el, "attribute `type`", what);
+        return (None, None);
+    };
+    let k = JointKind::parse(&a.value);
+    if k.is_none() {
+        cx.push(
+            Diagnostic::new(
+                codes::UNKNOWN_JOINT_TYPE,
+                format!("{what} has unknown type `{}`", a.value),
+            )
+            .at(a.value_span)
+            .help("use revolute, continuous, prismatic, fixed, floating or planar"),
+        );
+    }
+    (k, Some(a.value_span))
+}
+
+/// `<axis xyz>` (x when absent or malformed) and the span it came from.
+fn axis(cx: &mut Ctx<'_>, id: NodeId) -> ([f64; 3], Option<crate::source::Span>) {
+    match cx.child(id, "axis") {
+        Some((_, ael)) => match cx.vec::<3>(ael, "xyz") {
+            Some((v, s)) => (v, Some(s)),
+            None => ([1.0, 0.0, 0.0], Some(ael.start_tag)),
+        },
+        None => ([1.0, 0.0, 0.0], None),
+    }
+}
+
+fn safety_controller(cx: &mut Ctx<'_>, id: NodeId) -> Option<SafetyController> {
+    cx.child(id, "safety_controller")
+        .map(|(_, s)| SafetyController {
+            span: s.start_tag,
+            soft_lower_limit: cx.num(s, "soft_lower_limit"),
+            soft_upper_limit: cx.num(s, "soft_upper_limit"),
+            k_position: cx.num(s, "k_position"),
+            k_velocity: cx.req_num(s, "k_velocity", "a <safety_controller>"),
+        })
 }
 
 fn link_ref(

@@ -42,14 +42,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         report(&session, &lint);
         return Ok(EXIT_FINDINGS);
     };
-    let opts = Options {
-        floating_base: a.floating_base,
-        no_visual: a.no_visual,
-        fix_inertia: a.fix_inertia,
-        skip_bad_meshes: a.skip_bad_meshes,
-        mesh_dir: mesh_dir(a.mesh_dir.as_deref(), out),
-        pulley_geoms: a.pulley_geoms,
-    };
+    let opts = options(a, out);
     let v = match mjcf::validate(robot, &lint, &opts) {
         Ok(v) => v,
         Err(ds) => {
@@ -81,15 +74,39 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_FINDINGS);
         }
     };
-    // Findings the writer tolerated (a missing robot name, duplicate
-    // materials, …) are still problems of the file: show them, as warnings,
-    // unless --fix-inertia repaired them (its own warnings say so).
+    report(&session, &tolerated(&lint, &opts));
+    report(&session, &m.diags);
+    if let Err(e) = write_all(&m.generated, out, &m.text) {
+        eprintln!("capstan: error: {e}");
+        return Ok(EXIT_ERROR);
+    }
+    if out.is_none() {
+        print(&m.text)?;
+    }
+    Ok(EXIT_CLEAN)
+}
+
+/// The writer's options from the command line; meshes go beside `out`.
+fn options(a: &ConvertArgs, out: Option<&Path>) -> Options {
+    Options {
+        floating_base: a.floating_base,
+        no_visual: a.no_visual,
+        fix_inertia: a.fix_inertia,
+        skip_bad_meshes: a.skip_bad_meshes,
+        mesh_dir: mesh_dir(a.mesh_dir.as_deref(), out),
+        pulley_geoms: a.pulley_geoms,
+    }
+}
+
+/// Findings the writer tolerated (a missing robot name, duplicate
+/// materials, …) are still problems of the file: shown as warnings, unless a
+/// flag repaired them (its own warnings say so).
+fn tolerated(lint: &[Diagnostic], opts: &Options) -> Vec<Diagnostic> {
     let repaired = |d: &&Diagnostic| match d.code.effect(Output::Mjcf) {
         Effect::Repairable(f) => opts.repairs(f),
         _ => false,
     };
-    let tolerated: Vec<Diagnostic> = lint
-        .iter()
+    lint.iter()
         .filter(|d| !repaired(d))
         .cloned()
         .map(|mut d| {
@@ -100,17 +117,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             }
             d
         })
-        .collect();
-    report(&session, &tolerated);
-    report(&session, &m.diags);
-    if let Err(e) = write_all(&m.generated, out, &m.text) {
-        eprintln!("capstan: error: {e}");
-        return Ok(EXIT_ERROR);
-    }
-    if out.is_none() {
-        print(&m.text)?;
-    }
-    Ok(EXIT_CLEAN)
+        .collect()
 }
 
 /// The absolute folder for converted meshes.
