@@ -394,3 +394,86 @@ fn ros2_control_demos_match_the_reference() {
     eprintln!("{exact} of {} corpus files byte-identical", files.len());
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// `tests/xacro/shadow/cases.txt`: (name, file under `share/`, args).
+fn shadow_cases() -> Vec<(String, String, Vec<String>)> {
+    let text = fs::read_to_string(repo_dir().join("tests/xacro/shadow/cases.txt"))
+        .expect("tests/xacro/shadow/cases.txt");
+    text.lines()
+        .map(|l| l.split_whitespace().map(String::from).collect::<Vec<_>>())
+        .filter(|w| w.first().is_some_and(|n| !n.starts_with('#')))
+        .map(|w| (w[0].clone(), w[1].clone(), w[2..].to_vec()))
+        .collect()
+}
+
+fn shadow_golden(name: &str) -> String {
+    let p = repo_dir().join(format!("tests/xacro/shadow/expected/{name}.urdf"));
+    fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The Shadow Hand (Shadow Robot's sr_description, which builds
+/// `python.set`s of finger and version names and subtracts them): every
+/// case of `cases.txt` expands byte-identically to the reference's output.
+/// `$(find sr_description)` is resolved by capstan's own upward
+/// `package.xml` search: no `--package`, no ROS environment.
+#[test]
+fn shadow_hand_matches_the_reference_goldens() {
+    let share = repo_dir().join("tests/xacro/shadow/share");
+    let cases = shadow_cases();
+    assert!(cases.len() >= 10, "only {} Shadow cases", cases.len());
+    let mut failures = Vec::new();
+    for (name, file, args) in &cases {
+        let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
+            .current_dir(&share)
+            .arg("expand")
+            .arg(file)
+            .args(args)
+            .arg("--color=never")
+            .env_remove("ROS_PACKAGE_PATH")
+            .env_remove("AMENT_PREFIX_PATH")
+            .stdin(Stdio::null())
+            .output()
+            .expect("run capstan");
+        let ours = String::from_utf8_lossy(&out.stdout);
+        let golden = shadow_golden(name);
+        if !out.status.success() {
+            failures.push(format!("{name}: {}", describe(&out)));
+        } else if ours != golden {
+            failures.push(format!(
+                "{name}:\n  {}",
+                canon_diff(&ours, &golden).join("\n  ")
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The Shadow goldens are what the live reference prints (with
+/// `PYTHONHASHSEED=0`, the seed capstan's set order matches).
+#[test]
+fn shadow_goldens_are_current_with_the_live_oracle() {
+    let Some(py) = require_peer("python with the reference xacro", peer_python()) else {
+        return;
+    };
+    let share = repo_dir().join("tests/xacro/shadow/share");
+    let mut stale = Vec::new();
+    for (name, file, args) in shadow_cases() {
+        let out = Command::new(&py)
+            .current_dir(&share)
+            .arg(peer_script("xacro.py"))
+            .arg(&file)
+            .args(&args)
+            .env("CAPSTAN_PACKAGE_PATH", ".")
+            .env("PYTHONHASHSEED", "0")
+            .stdin(Stdio::null())
+            .output()
+            .expect("run the reference xacro");
+        if !out.status.success() || String::from_utf8_lossy(&out.stdout) != shadow_golden(&name) {
+            stale.push(name);
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "stale Shadow goldens (run tools/peers/xacro_goldens.py): {stale:?}"
+    );
+}

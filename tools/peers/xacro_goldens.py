@@ -41,3 +41,23 @@ for name in sorted(os.listdir(tests)):
         open(base + ".urdf", "w").write(p.stdout.replace(REPO_ABS, "<REPO>"))
     else:
         open(base + ".err", "w").write(f"{p.returncode}\n{p.stderr}".replace(REPO_ABS, "<REPO>"))
+
+# The Shadow Hand (tests/xacro/shadow): one golden per line of cases.txt,
+# expanded from share/ (where $(find sr_description) resolves), with
+# PYTHONHASHSEED=0 because the files build sets of strings.
+shadow = os.path.join(tests, "shadow")
+share = os.path.join(shadow, "share")
+expected = os.path.join(shadow, "expected")
+os.makedirs(expected, exist_ok=True)
+shadow_env = dict(env, CAPSTAN_PACKAGE_PATH=".", PYTHONHASHSEED="0")
+for line in open(os.path.join(shadow, "cases.txt")):
+    words = line.split()
+    if not words or words[0].startswith("#"):
+        continue
+    name, file, args = words[0], words[1], words[2:]
+    p = subprocess.run([sys.executable, os.path.abspath(xacro), file] + args,
+                       capture_output=True, text=True, env=shadow_env, cwd=share)
+    if p.returncode != 0:
+        sys.exit(f"reference xacro failed on shadow case {name}:\n{p.stderr}")
+    open(os.path.join(expected, name + ".urdf"), "w").write(p.stdout)
+

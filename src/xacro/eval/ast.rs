@@ -46,7 +46,7 @@ impl ExprKind {
     fn max_child_height(&self) -> usize {
         match self {
             ExprKind::Const(_) | ExprKind::Name(_) => 0,
-            ExprKind::List(v) | ExprKind::Tuple(v) => h_all(v),
+            ExprKind::List(v) | ExprKind::Tuple(v) | ExprKind::Set(v) => h_all(v),
             ExprKind::Dict(kv) => kv.iter().map(|(k, v)| h(k).max(h(v))).max().unwrap_or(0),
             ExprKind::Unary(_, a) | ExprKind::Not(a) | ExprKind::Attr(a, _) => h(a),
             ExprKind::Binary(_, a, b) | ExprKind::And(a, b) | ExprKind::Or(a, b) => h(a).max(h(b)),
@@ -64,7 +64,9 @@ impl ExprKind {
                     .max()
                     .unwrap_or(0),
             ),
-            ExprKind::ListComp(e, cs) | ExprKind::GenExp(e, cs) => h(e).max(h_comps(cs)),
+            ExprKind::ListComp(e, cs) | ExprKind::GenExp(e, cs) | ExprKind::SetComp(e, cs) => {
+                h(e).max(h_comps(cs))
+            }
             ExprKind::Lambda(l) => h(&l.body).max(h_all(&l.defaults)),
         }
     }
@@ -239,6 +241,10 @@ pub enum ExprKind {
     Tuple(Vec<Expr>),
     /// `{k: v}`
     Dict(Vec<(Expr, Expr)>),
+    /// `{a, b}`
+    Set(Vec<Expr>),
+    /// `{elt for …}`
+    SetComp(Box<Expr>, Vec<Comprehension>),
     /// Unary operator.
     Unary(UnOp, Box<Expr>),
     /// Binary operator.

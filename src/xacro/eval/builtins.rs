@@ -20,6 +20,7 @@ use super::interp::{CallArgs, Ctx};
 use super::literal::{int_literal_error, parse_py_float, parse_py_int};
 use super::mathmod;
 use super::ops::{self, float_to_int, py_cmp};
+use super::pyset::{Other, PySet};
 use super::value::{BuiltinRef, Dict, IterKind, Module, Value};
 
 /// A builtin's implementation.
@@ -59,23 +60,23 @@ pub static PYTHON: [BuiltinDef; 33] = [
     def("abs", false, b_abs),
     def("all", false, b_all),
     def("any", false, b_any),
-    def("complex", true, b_unsupported),
+    def("complex", true, b_complex),
     def("divmod", false, b_divmod),
     def("enumerate", true, b_enumerate),
     def("filter", true, b_filter),
-    def("frozenset", true, b_unsupported),
-    def("hash", false, b_unsupported),
+    def("frozenset", true, b_frozenset),
+    def("hash", false, b_hash),
     def("isinstance", false, b_isinstance),
     def("issubclass", false, b_issubclass),
     def("ord", false, b_ord),
     def("repr", false, b_repr),
     def("reversed", true, b_reversed),
-    def("slice", true, b_unsupported),
-    def("set", true, b_unsupported),
+    def("slice", true, b_slice),
+    def("set", true, b_set),
     def("sum", false, b_sum),
     def("tuple", true, b_tuple),
     def("type", true, b_type),
-    def("vars", false, b_unsupported),
+    def("vars", false, b_vars),
     def("zip", true, b_zip),
     def("sorted", false, b_sorted),
 ];
@@ -213,12 +214,6 @@ fn iter_of(kind: IterKind, items: Vec<Value>) -> Value {
     Value::Iter(kind, Rc::new(items))
 }
 
-fn b_unsupported(_: &mut Ctx<'_>, _: CallArgs) -> EvalResult<Value> {
-    Err(EvalError::unsupported(
-        "this builtin (complex, set, frozenset, slice, hash, vars) is not supported by capstan",
-    ))
-}
-
 // ---------------------------------------------------------------------------
 // Constructors and conversions.
 
@@ -276,6 +271,141 @@ pub fn dict_update(ctx: &mut Ctx<'_>, d: &mut Dict, src: &Value) -> EvalResult<(
         }
     }
     Ok(())
+}
+
+/// The operand of a set operation: a set, an exact dict, or the items of
+/// any other iterable.
+pub fn set_operand<'v>(ctx: &mut Ctx<'_>, v: &'v Value) -> EvalResult<Other<'v>> {
+    Ok(match v {
+        Value::Set(s) => Other::Set(s),
+        Value::Dict(d) => Other::Dict(d),
+        other => Other::Items(ctx.iterate(other)?),
+    })
+}
+
+fn make_set(ctx: &mut Ctx<'_>, a: &CallArgs, frozen: bool) -> EvalResult<Value> {
+    let name = if frozen { "frozenset" } else { "set" };
+    a.arity(name, 0, 1)?;
+    let Some(v) = a.pos.first() else {
+        return Ok(Value::Set(Rc::new(PySet::new(frozen))));
+    };
+    if frozen && matches!(v, Value::Set(s) if s.is_frozen()) {
+        return Ok(v.clone());
+    }
+    let other = set_operand(ctx, v)?;
+    let s = PySet::from_other(&other, frozen)?;
+    ctx.check_size(s.len())?;
+    Ok(Value::Set(Rc::new(s)))
+}
+
+fn b_set(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
+    make_set(ctx, &a, false)
+}
+
+fn b_frozenset(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
+    make_set(ctx, &a, true)
+}
+
+fn b_hash(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
+    a.arity("hash", 1, 1)?;
+    super::hash::py_hash(a.arg(0)).map(Value::Int)
+}
+
+fn b_slice(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
+    a.arity("slice", 1, 3)?;
+    let p = |i: usize| a.pos.get(i).cloned().unwrap_or(Value::None);
+    let parts = if a.pos.len() == 1 {
+        [Value::None, p(0), Value::None]
+    } else {
+        [p(0), p(1), p(2)]
+    };
+    Ok(Value::Slice(Rc::new(parts)))
+}
+
+fn b_complex(_: &mut Ctx<'_>, mut a: CallArgs) -> EvalResult<Value> {
+    let real_kw = a.take_kw("real");
+    let imag_kw = a.take_kw("imag");
+    a.arity("complex", 0, 2)?;
+    let r = a.pos.first().cloned().or(real_kw).unwrap_or(Value::Int(0));
+    let i = a.pos.get(1).cloned().or(imag_kw);
+    if let Value::Str(text) = &r {
+        if i.is_some() {
+            return Err(EvalError::type_err(
+                "complex() can't take second arg if first is a string",
+            ));
+        }
+        let (re, im) = super::complex::parse(text)?;
+        return Ok(Value::Complex(re, im));
+    }
+    if matches!(i, Some(Value::Str(_))) {
+        return Err(EvalError::type_err(
+            "complex() second arg can't be a string",
+        ));
+    }
+    let (mut cr, cr_is_complex) = complex_part(&r, "first")?;
+    let (mut ci, ci_is_complex) = match &i {
+        None => ((cr.1, 0.0), false),
+        Some(v) => complex_part(v, "second")?,
+    };
+    if ci_is_complex {
+        cr.0 -= ci.1;
+    }
+    if cr_is_complex && i.is_some() {
+        ci.0 += cr.1;
+    }
+    Ok(Value::Complex(cr.0, ci.0))
+}
+
+/// A `complex()` argument as a complex number, and whether it was one.
+fn complex_part(v: &Value, which: &str) -> EvalResult<((f64, f64), bool)> {
+    match v {
+        Value::Complex(re, im) => Ok(((*re, *im), true)),
+        other => other.as_f64().map(|f| ((f, 0.0), false)).ok_or_else(|| {
+            let what = if which == "first" {
+                "first argument must be a string or a number"
+            } else {
+                "second argument must be a number"
+            };
+            EvalError::type_err(format!("complex() {what}, not '{}'", other.type_name()))
+        }),
+    }
+}
+
+/// `vars(obj)`: xacro's namespaces are `Table` objects whose `__dict__` is
+/// the same empty-table state; YAML wrappers and lambdas have an empty
+/// `__dict__`; the builtin values have none.
+fn b_vars(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
+    a.arity("vars", 0, 1)?;
+    let Some(v) = a.pos.first() else {
+        return Err(EvalError::unsupported(
+            "vars() without an argument (xacro's internal symbol table) is not supported by capstan",
+        ));
+    };
+    match v {
+        Value::Module(_) => {
+            let mut d = Dict::new();
+            d.insert(Value::str("parent"), Value::dict(Dict::new()))?;
+            d.insert(Value::str("root"), Value::dict(Dict::new()))?;
+            d.insert(Value::str("depth"), Value::Int(0))?;
+            d.insert(
+                Value::str("unevaluated"),
+                Value::Set(Rc::new(PySet::new(false))),
+            )?;
+            d.insert(Value::str("recursive"), Value::list(Vec::new()))?;
+            Ok(Value::dict(d))
+        }
+        Value::YamlDict(_) | Value::YamlList(_) | Value::Lambda(_) => Ok(Value::dict(Dict::new())),
+        Value::Builtin(b) if b.def.is_type => Err(EvalError::unsupported(
+            "vars() of a class (its mappingproxy) is not supported by capstan",
+        )),
+        Value::Object(o) => Err(EvalError::unsupported(format!(
+            "vars() of a '{}' object is not supported by capstan",
+            o.type_name()
+        ))),
+        _ => Err(EvalError::type_err(
+            "vars() argument must have __dict__ attribute",
+        )),
+    }
 }
 
 fn b_str(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
@@ -383,6 +513,7 @@ fn b_abs(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.arity("abs", 1, 1)?;
     match a.arg(0) {
         Value::Float(f) => Ok(Value::Float(f.abs())),
+        Value::Complex(re, im) => super::complex::abs((*re, *im)).map(Value::Float),
         v => match v.as_int() {
             Some(i) => i
                 .checked_abs()
@@ -672,6 +803,10 @@ fn type_def_of(v: &Value) -> Option<&'static BuiltinDef> {
         Value::List(_) => "list",
         Value::Tuple(_) => "tuple",
         Value::Dict(_) => "dict",
+        Value::Complex(..) => "complex",
+        Value::Set(s) if s.is_frozen() => "frozenset",
+        Value::Set(_) => "set",
+        Value::Slice(_) => "slice",
         Value::Range(..) => return Some(&RANGE),
         Value::Iter(IterKind::Map, _) => "map",
         Value::Iter(IterKind::Filter, _) => "filter",

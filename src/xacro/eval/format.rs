@@ -54,6 +54,9 @@ fn write_repr(v: &Value, out: &mut String) {
             }
             out.push('}');
         }
+        Value::Complex(re, im) => out.push_str(&super::complex::repr(*re, *im)),
+        Value::Set(set) => write_set(set, out),
+        Value::Slice(parts) => write_seq(&parts[..], "slice(", ")", out),
         Value::Range(a, b, 1) => out.push_str(&format!("range({a}, {b})")),
         Value::Range(a, b, s) => out.push_str(&format!("range({a}, {b}, {s})")),
         Value::Iter(kind, items) => write_iter(*kind, items, out),
@@ -70,6 +73,22 @@ fn write_repr(v: &Value, out: &mut String) {
     }
 }
 
+fn write_set(set: &super::pyset::PySet, out: &mut String) {
+    let frozen = set.is_frozen();
+    if set.is_empty() {
+        out.push_str(if frozen { "frozenset()" } else { "set()" });
+        return;
+    }
+    out.push_str(if frozen { "frozenset({" } else { "{" });
+    for (i, item) in set.iter().enumerate() {
+        if i > 0 {
+            out.push_str(", ");
+        }
+        write_repr(item, out);
+    }
+    out.push_str(if frozen { "})" } else { "}" });
+}
+
 fn write_iter(kind: IterKind, items: &[Value], out: &mut String) {
     match kind {
         IterKind::DictKeys | IterKind::DictValues | IterKind::DictItems => {
@@ -84,17 +103,28 @@ fn write_iter(kind: IterKind, items: &[Value], out: &mut String) {
 /// Python's `repr(float)`: shortest round-trip digits, exponent form when
 /// the decimal point position is `<= -4` or `> 16`.
 pub fn float_repr(f: f64) -> String {
+    float_repr_flags(f, true, false)
+}
+
+/// `PyOS_double_to_string(f, 'r', 0, flags)`: `add_dot_zero` is
+/// `Py_DTSF_ADD_DOT_0` (`1.0`, not `1`), `sign` is `Py_DTSF_SIGN` (`+1`).
+pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
+    let plus = if sign { "+" } else { "" };
     if f.is_nan() {
-        return "nan".into();
+        return format!("{plus}nan");
     }
     if f.is_infinite() {
-        return if f > 0.0 { "inf".into() } else { "-inf".into() };
+        return if f > 0.0 {
+            format!("{plus}inf")
+        } else {
+            "-inf".into()
+        };
     }
     let (neg, digits, exp) = shortest_digits(f);
-    let sign = if neg { "-" } else { "" };
+    let sign = if neg { "-" } else { plus };
     let decpt = exp + 1;
     if decpt > -4 && decpt <= 16 {
-        format!("{sign}{}", place_point(&digits, decpt, true))
+        format!("{sign}{}", place_point(&digits, decpt, add_dot_zero))
     } else {
         format!("{sign}{}", sci(&digits, exp))
     }
@@ -458,6 +488,7 @@ pub fn format_value(v: &Value, spec_str: &str, max_size: usize) -> EvalResult<St
         Value::Str(s) => format_str(s, &spec),
         Value::Int(_) | Value::Bool(_) => format_int(v.as_int().unwrap_or(0), &spec),
         Value::Float(f) => format_float(*f, &spec),
+        Value::Complex(re, im) => format_complex(*re, *im, &spec),
         other => Err(EvalError::type_err(format!(
             "unsupported format string passed to {}.__format__",
             other.type_name()
@@ -529,6 +560,63 @@ fn format_float(f: f64, spec: &Spec) -> EvalResult<String> {
     let body = apply_grouping(&float_body(f, spec.ty, spec.prec, spec.alt), spec.grouping);
     let neg = f.is_sign_negative() && !f.is_nan();
     Ok(pad(sign_str(neg, spec), &body, spec, '>'))
+}
+
+/// `format_complex_internal`: both parts formatted like floats, the
+/// imaginary one always signed; with no presentation type, `str()`-like
+/// (parentheses unless the real part is +0).
+fn format_complex(re: f64, im: f64, spec: &Spec) -> EvalResult<String> {
+    if spec.zero {
+        return Err(EvalError::value_err(
+            "Zero padding is not allowed in complex format specifier",
+        ));
+    }
+    if spec.align == Some('=') {
+        return Err(EvalError::value_err(
+            "Alignment '=' is not allowed in complex format specifier",
+        ));
+    }
+    if let Some(c) = spec.ty
+        && !matches!(c, 'e' | 'E' | 'f' | 'F' | 'g' | 'G' | 'n')
+    {
+        return Err(EvalError::value_err(format!(
+            "Unknown format code '{c}' for object of type 'complex'"
+        )));
+    }
+    let omitted = spec.ty.is_none();
+    let skip_re = omitted && re == 0.0 && re.is_sign_positive();
+    let part = |x: f64| match (spec.ty, spec.prec) {
+        (None, None) => float_repr_flags(x.abs(), false, false),
+        (None, Some(p)) => general(x.abs(), p, false, spec.alt),
+        (ty, prec) => float_body(
+            x.abs(),
+            ty.map(|t| if t == 'n' { 'g' } else { t }),
+            prec,
+            spec.alt,
+        ),
+    };
+    let neg = |x: f64| x.is_sign_negative() && !x.is_nan();
+    let mut body = String::new();
+    if omitted && !skip_re {
+        body.push('(');
+    }
+    if !skip_re {
+        body.push_str(sign_str(neg(re), spec));
+        body.push_str(&part(re));
+    }
+    body.push_str(if skip_re {
+        sign_str(neg(im), spec)
+    } else if neg(im) {
+        "-"
+    } else {
+        "+"
+    });
+    body.push_str(&part(im));
+    body.push('j');
+    if omitted && !skip_re {
+        body.push(')');
+    }
+    Ok(pad("", &body, spec, '>'))
 }
 
 // ---------------------------------------------------------------------------

@@ -201,6 +201,14 @@ impl<'a> Ctx<'a> {
             ExprKind::Subscript(obj, sub) => self.eval_sub(obj, sub, env),
             ExprKind::Call(f, args) => self.eval_call(f, args, env),
             ExprKind::ListComp(elt, comps) => self.eval_comp(elt, comps, env).map(Value::list),
+            ExprKind::Set(items) => {
+                let items = self.eval_all(items, env)?;
+                self.set_of(items)
+            }
+            ExprKind::SetComp(elt, comps) => {
+                let items = self.eval_comp(elt, comps, env)?;
+                self.set_of(items)
+            }
             ExprKind::GenExp(elt, comps) => self
                 .eval_comp(elt, comps, env)
                 .map(|v| Value::Iter(IterKind::Generator, Rc::new(v))),
@@ -282,6 +290,11 @@ impl<'a> Ctx<'a> {
 
     fn eval_all(&mut self, items: &[Expr], env: &Env) -> EvalResult<Vec<Value>> {
         items.iter().map(|e| self.eval(e, env)).collect()
+    }
+
+    fn set_of(&mut self, items: Vec<Value>) -> EvalResult<Value> {
+        let s = super::pyset::PySet::from_other(&super::pyset::Other::Items(items), false)?;
+        Ok(Value::Set(Rc::new(s)))
     }
 
     fn eval_dict(&mut self, items: &[(Expr, Expr)], env: &Env) -> EvalResult<Value> {
@@ -464,6 +477,12 @@ impl<'a> Ctx<'a> {
                 .map(Value::yaml_wrap)
                 .ok_or_else(|| yaml_missing(name)),
             Value::Object(o) => o.getattr(name)?.ok_or_else(no_attr),
+            Value::Complex(re, _) if name == "real" => Ok(Value::Float(*re)),
+            Value::Complex(_, im) if name == "imag" => Ok(Value::Float(*im)),
+            Value::Slice(p) if matches!(name, "start" | "stop" | "step") => {
+                let i = usize::from(name != "start") + usize::from(name == "step");
+                Ok(p.get(i).cloned().unwrap_or(Value::None))
+            }
             Value::Float(f) if name == "real" => Ok(Value::Float(*f)),
             Value::Float(_) if name == "imag" => Ok(Value::Float(0.0)),
             Value::Int(_) | Value::Bool(_) if name == "real" || name == "numerator" => {
@@ -489,16 +508,7 @@ impl<'a> Ctx<'a> {
                 let mut bound = |e: &Option<Expr>| -> EvalResult<Option<i64>> {
                     match e {
                         None => Ok(None),
-                        Some(e) => match self.eval(e, env)? {
-                            Value::None => Ok(None),
-                            x => x.as_int().map(Some).ok_or_else(|| {
-                                EvalError::at(
-                                    ErrorKind::Type,
-                                    "slice indices must be integers or None or have an __index__ method",
-                                    e.pos,
-                                )
-                            }),
-                        },
+                        Some(e) => slice_bound(&self.eval(e, env)?).map_err(|err| err.or_at(e.pos)),
                     }
                 };
                 let (lo, hi, step) = (bound(lo)?, bound(hi)?, bound(step)?);
@@ -509,6 +519,12 @@ impl<'a> Ctx<'a> {
 
     /// `v[key]`.
     pub fn getitem(&mut self, v: &Value, key: &Value) -> EvalResult<Value> {
+        if let Value::Slice(p) = key {
+            if v.as_seq().is_some() || matches!(v, Value::Str(_) | Value::Range(..)) {
+                let [lo, hi, step] = &**p;
+                return slice(v, slice_bound(lo)?, slice_bound(hi)?, slice_bound(step)?);
+            }
+        }
         match v {
             Value::List(items) | Value::Tuple(items) | Value::YamlList(items) => {
                 let i = seq_index(v, key, items.len())?;
@@ -558,6 +574,7 @@ impl<'a> Ctx<'a> {
             Value::YamlList(x) => x.iter().cloned().map(Value::yaml_wrap).collect(),
             Value::Str(s) => s.chars().map(|c| Value::str(c.to_string())).collect(),
             Value::Dict(d) | Value::YamlDict(d) => d.keys().cloned().collect(),
+            Value::Set(set) => set.iter().cloned().collect(),
             Value::Range(a, b, s) => {
                 let n = range_len(*a, *b, *s);
                 self.check_size(usize::try_from(n).unwrap_or(usize::MAX))?;
@@ -716,8 +733,20 @@ fn seq_index(v: &Value, key: &Value, len: usize) -> EvalResult<usize> {
     Ok(j as usize)
 }
 
+/// A slice bound: an int or `None`.
+fn slice_bound(v: &Value) -> EvalResult<Option<i64>> {
+    match v {
+        Value::None => Ok(None),
+        x => x.as_int().map(Some).ok_or_else(|| {
+            EvalError::type_err(
+                "slice indices must be integers or None or have an __index__ method",
+            )
+        }),
+    }
+}
+
 /// Python's `slice.indices(len)`.
-fn slice_indices(
+pub fn slice_indices(
     lo: Option<i64>,
     hi: Option<i64>,
     step: Option<i64>,

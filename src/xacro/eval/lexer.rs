@@ -15,6 +15,8 @@ pub enum Tok {
     Int(i64),
     /// A float literal.
     Float(f64),
+    /// An imaginary literal (`2j`).
+    Imag(f64),
     /// A (non-bytes) string literal, escapes already processed.
     Str(String),
     /// An identifier or keyword.
@@ -267,11 +269,11 @@ impl Lexer<'_> {
             }
         }
         if matches!(self.peek(), Some('j' | 'J')) {
-            return Err(EvalError::at(
-                ErrorKind::Unsupported,
-                "complex literals are not supported",
-                start,
-            ));
+            self.bump();
+            return text
+                .parse::<f64>()
+                .map(Tok::Imag)
+                .map_err(|_| syntax("invalid imaginary literal", start));
         }
         if is_float {
             return text

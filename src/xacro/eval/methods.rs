@@ -6,9 +6,11 @@
 
 use std::rc::Rc;
 
+use super::builtins::set_operand;
 use super::error::{ErrorKind, EvalError, EvalResult};
 use super::format::{format_value, py_repr, py_str};
 use super::interp::{CallArgs, Ctx};
+use super::pyset::PySet;
 use super::value::{Dict, IterKind, Value};
 
 const STR_METHODS: [&str; 38] = [
@@ -55,6 +57,27 @@ const SEQ_METHODS: [&str; 2] = ["index", "count"];
 const LIST_MUTATORS: [&str; 9] = [
     "append", "extend", "insert", "pop", "remove", "sort", "reverse", "clear", "copy",
 ];
+const FROZENSET_METHODS: [&str; 8] = [
+    "copy",
+    "difference",
+    "intersection",
+    "isdisjoint",
+    "issubset",
+    "issuperset",
+    "symmetric_difference",
+    "union",
+];
+const SET_MUTATORS: [&str; 9] = [
+    "add",
+    "clear",
+    "discard",
+    "pop",
+    "remove",
+    "update",
+    "difference_update",
+    "intersection_update",
+    "symmetric_difference_update",
+];
 const DICT_METHODS: [&str; 10] = [
     "get",
     "keys",
@@ -79,6 +102,11 @@ pub fn has_method(v: &Value, name: &str) -> bool {
         Value::Dict(_) | Value::YamlDict(_) => DICT_METHODS.contains(&name),
         Value::Int(_) | Value::Bool(_) => matches!(name, "bit_length" | "conjugate"),
         Value::Float(_) => matches!(name, "is_integer" | "conjugate"),
+        Value::Complex(..) => name == "conjugate",
+        Value::Slice(_) => name == "indices",
+        Value::Set(s) => {
+            FROZENSET_METHODS.contains(&name) || (!s.is_frozen() && SET_MUTATORS.contains(&name))
+        }
         _ => false,
     }
 }
@@ -104,6 +132,31 @@ pub fn call_method(
                 _ => Value::Int(i),
             })
         }
+        Value::Set(set) => set_method(ctx, set, name, args),
+        Value::Complex(re, im) => {
+            args.arity(name, 0, 0)?;
+            Ok(Value::Complex(*re, -im))
+        }
+        Value::Slice(p) => {
+            args.arity(name, 1, 1)?;
+            let len = args.arg(0).as_int().ok_or_else(|| {
+                EvalError::type_err(format!(
+                    "'{}' object cannot be interpreted as an integer",
+                    args.arg(0).type_name()
+                ))
+            })?;
+            if len < 0 {
+                return Err(EvalError::value_err("length should not be negative"));
+            }
+            let [lo, hi, step] = &**p;
+            let b = |v: &Value| v.as_int();
+            let (start, stop, step) = super::interp::slice_indices(b(lo), b(hi), b(step), len)?;
+            Ok(Value::tuple(vec![
+                Value::Int(start),
+                Value::Int(stop),
+                Value::Int(step),
+            ]))
+        }
         Value::Float(f) => {
             args.arity(name, 0, 0)?;
             Ok(match name {
@@ -115,6 +168,58 @@ pub fn call_method(
             ErrorKind::Attribute,
             format!("'{}' object has no attribute '{name}'", other.type_name()),
         )),
+    }
+}
+
+/// The methods of `set` and `frozenset` that return a value.
+fn set_method(ctx: &mut Ctx<'_>, set: &Rc<PySet>, name: &str, args: CallArgs) -> EvalResult<Value> {
+    let wrap = |s: PySet| Value::Set(Rc::new(s));
+    let single = |args: &CallArgs| args.arity(name, 1, 1);
+    match name {
+        "copy" => {
+            args.arity(name, 0, 0)?;
+            Ok(if set.is_frozen() {
+                Value::Set(set.clone())
+            } else {
+                wrap(set.copy())
+            })
+        }
+        "union" | "intersection" | "difference" => {
+            args.no_kw(name)?;
+            let mut others = Vec::with_capacity(args.pos.len());
+            for v in &args.pos {
+                let same = matches!(v, Value::Set(o) if Rc::ptr_eq(o, set));
+                others.push((set_operand(ctx, v)?, same));
+            }
+            let r = match name {
+                "union" => set.union(&others)?,
+                "intersection" => set.intersection_multi(&others)?,
+                _ => set.difference_multi(&others)?,
+            };
+            ctx.check_size(r.len())?;
+            Ok(wrap(r))
+        }
+        "symmetric_difference" => {
+            single(&args)?;
+            let other = set_operand(ctx, args.arg(0))?;
+            Ok(wrap(set.symmetric_difference(&other)?))
+        }
+        "issubset" | "issuperset" | "isdisjoint" => {
+            single(&args)?;
+            let other = match args.arg(0) {
+                Value::Set(o) => o.clone(),
+                v => {
+                    let items = set_operand(ctx, v)?;
+                    Rc::new(PySet::from_other(&items, false)?)
+                }
+            };
+            Ok(Value::Bool(match name {
+                "issubset" => set.is_subset(&other),
+                "issuperset" => other.is_subset(set),
+                _ => set.is_disjoint(&other),
+            }))
+        }
+        other => Err(immutable("set", other)),
     }
 }
 

@@ -16,8 +16,10 @@
 
 pub mod ast;
 pub mod builtins;
+pub mod complex;
 pub mod error;
 pub mod format;
+pub mod hash;
 pub mod host;
 pub mod interp;
 pub mod lexer;
@@ -27,6 +29,7 @@ pub mod mathmod;
 pub mod methods;
 pub mod ops;
 pub mod parser;
+pub mod pyset;
 pub mod text;
 pub mod value;
 pub mod yaml;

@@ -5,6 +5,10 @@ use std::cmp::Ordering;
 use super::ast::{BinOp, CmpOp, UnOp};
 use super::error::{ErrorKind, EvalError, EvalResult};
 use super::format::percent_format;
+use std::rc::Rc;
+
+use super::complex;
+use super::pyset::{Other, PySet};
 use super::value::{Value, cmp_int_float, range_len};
 
 /// 2^63 as a float: the first value past the `i64` range.
@@ -48,9 +52,40 @@ pub fn binary(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<Va
     }
     if a.is_number() && b.is_number() {
         let (x, y) = (a.as_f64().unwrap_or(0.0), b.as_f64().unwrap_or(0.0));
+        if op == BinOp::Pow && x < 0.0 && x.is_finite() && y.is_finite() && y.fract() != 0.0 {
+            // float_pow: a negative number to a fractional power is complex.
+            return complex::pow((x, 0.0), (y, 0.0)).map(|(re, im)| Value::Complex(re, im));
+        }
         return float_op(op, x, y).map(Value::Float);
     }
+    if matches!(a, Value::Complex(..)) || matches!(b, Value::Complex(..)) {
+        if let (Some(x), Some(y)) = (complex::as_complex(a), complex::as_complex(b)) {
+            if let Some(r) = complex::binary(op, x, y) {
+                return r;
+            }
+        }
+    }
+    if let (Value::Set(x), Value::Set(y)) = (a, b) {
+        if let Some(r) = set_op(op, x, y) {
+            let r = r?;
+            check_size(r.len(), max_size)?;
+            return Ok(Value::Set(Rc::new(r)));
+        }
+    }
     sequence_op(op, a, b, max_size)
+}
+
+/// `|`, `&`, `-`, `^` between two sets (the result has the left operand's type).
+fn set_op(op: BinOp, x: &Rc<PySet>, y: &Rc<PySet>) -> Option<EvalResult<PySet>> {
+    let same = Rc::ptr_eq(x, y);
+    let other = Other::Set(y);
+    Some(match op {
+        BinOp::BitOr => x.union(&[(other, same)]),
+        BinOp::BitAnd => x.intersection(&other, same),
+        BinOp::Sub => x.difference(&other, same),
+        BinOp::BitXor => x.symmetric_difference(&other),
+        _ => return None,
+    })
 }
 
 fn sequence_op(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<Value> {
@@ -294,11 +329,6 @@ pub fn float_pow(a: f64, b: f64) -> EvalResult<f64> {
     if a == 0.0 && b < 0.0 && b.is_finite() {
         return Err(zero_div("0.0 cannot be raised to a negative power"));
     }
-    if a < 0.0 && a.is_finite() && b.is_finite() && b.fract() != 0.0 {
-        return Err(EvalError::unsupported(
-            "complex numbers are not supported (negative number raised to a fractional power)",
-        ));
-    }
     let r = a.powf(b);
     if r.is_infinite() && a.is_finite() && b.is_finite() {
         return Err(EvalError::new(
@@ -323,6 +353,8 @@ pub fn unary(op: UnOp, v: &Value) -> EvalResult<Value> {
         ))
     };
     match (op, v) {
+        (UnOp::Neg, Value::Complex(re, im)) => Ok(Value::Complex(-re, -im)),
+        (UnOp::Pos, Value::Complex(re, im)) => Ok(Value::Complex(*re, *im)),
         (UnOp::Neg, Value::Float(f)) => Ok(Value::Float(-f)),
         (UnOp::Pos, Value::Float(f)) => Ok(Value::Float(*f)),
         (_, Value::Int(_) | Value::Bool(_)) => {
@@ -346,6 +378,9 @@ pub fn compare(op: CmpOp, a: &Value, b: &Value) -> EvalResult<bool> {
         CmpOp::IsNot => Ok(!a.py_is(b)),
         CmpOp::In => contains(b, a),
         CmpOp::NotIn => contains(b, a).map(|r| !r),
+        CmpOp::Lt | CmpOp::Le | CmpOp::Gt | CmpOp::Ge if is_set_pair(a, b) => {
+            Ok(set_compare(op, a, b))
+        }
         CmpOp::Lt | CmpOp::Le | CmpOp::Gt | CmpOp::Ge => {
             let ord = py_cmp(a, b).map_err(|()| {
                 EvalError::type_err(format!(
@@ -368,6 +403,23 @@ pub fn compare(op: CmpOp, a: &Value, b: &Value) -> EvalResult<bool> {
     }
 }
 
+fn is_set_pair(a: &Value, b: &Value) -> bool {
+    matches!((a, b), (Value::Set(_), Value::Set(_)))
+}
+
+/// `set_richcompare`: subset and superset tests.
+fn set_compare(op: CmpOp, a: &Value, b: &Value) -> bool {
+    let (Value::Set(x), Value::Set(y)) = (a, b) else {
+        return false;
+    };
+    match op {
+        CmpOp::Lt => x.len() < y.len() && x.is_subset(y),
+        CmpOp::Le => x.is_subset(y),
+        CmpOp::Gt => x.len() > y.len() && y.is_subset(x),
+        _ => y.is_subset(x),
+    }
+}
+
 /// Ordering for `<` and friends: `Err` if the types are not orderable,
 /// `Ok(None)` if unordered (NaN).
 #[allow(clippy::result_unit_err)]
@@ -383,6 +435,16 @@ pub fn py_cmp(a: &Value, b: &Value) -> Result<Option<Ordering>, ()> {
             Ok(x.as_int().partial_cmp(&y.as_int()))
         }
         (V::Str(x), V::Str(y)) => Ok(Some(x.cmp(y))),
+        (V::Set(x), V::Set(y)) => Ok(if x.set_eq(y) {
+            Some(Ordering::Equal)
+        } else if x.len() < y.len() && x.is_subset(y) {
+            Some(Ordering::Less)
+        } else if y.len() < x.len() && y.is_subset(x) {
+            Some(Ordering::Greater)
+        } else {
+            None
+        }),
+        (V::Slice(x), V::Slice(y)) => seq_cmp(&x[..], &y[..]),
         (V::List(x) | V::YamlList(x), V::List(y) | V::YamlList(y)) | (V::Tuple(x), V::Tuple(y)) => {
             seq_cmp(x, y)
         }
@@ -423,6 +485,7 @@ pub fn contains(container: &Value, item: &Value) -> EvalResult<bool> {
             }),
         }),
         Value::Object(o) => o.contains(item),
+        Value::Set(set) => set.contains(item),
         other => Err(EvalError::type_err(format!(
             "argument of type '{}' is not iterable",
             other.type_name()
@@ -451,6 +514,7 @@ pub fn length(v: &Value) -> EvalResult<i64> {
             x,
         ) => x.len(),
         Value::Dict(d) | Value::YamlDict(d) => d.len(),
+        Value::Set(set) => set.len(),
         Value::Range(a, b, s) => {
             return i64::try_from(range_len(*a, *b, *s)).map_err(|_| EvalError::int_overflow());
         }

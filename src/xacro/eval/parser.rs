@@ -552,6 +552,10 @@ impl Parser {
                 self.i += 1;
                 ExprKind::Const(Value::Float(f))
             }
+            Tok::Imag(f) => {
+                self.i += 1;
+                ExprKind::Const(Value::Complex(0.0, f))
+            }
             Tok::Str(_) => ExprKind::Const(Value::str(self.strings())),
             Tok::Name(n) => return self.name_atom(n, pos),
             Tok::Op("(") => {
@@ -654,12 +658,11 @@ impl Parser {
         let mut items = Vec::new();
         while !self.is_op("}") {
             let k = self.test()?;
+            if items.is_empty() && !self.is_op(":") {
+                return self.set_display(k, pos);
+            }
             if !self.eat_op(":") {
-                return Err(EvalError::at(
-                    ErrorKind::Unsupported,
-                    "set literals are not supported",
-                    pos,
-                ));
+                return self.syntax_here();
             }
             let v = self.test()?;
             if self.is_kw("for") {
@@ -676,6 +679,24 @@ impl Parser {
         }
         self.expect_op("}")?;
         self.mk(ExprKind::Dict(items), pos)
+    }
+
+    /// `{a, b}` or `{elt for …}` after its first item.
+    fn set_display(&mut self, first: Expr, pos: usize) -> EvalResult<Expr> {
+        if self.is_kw("for") {
+            let comps = self.comprehensions()?;
+            self.expect_op("}")?;
+            return self.mk(ExprKind::SetComp(Box::new(first), comps), pos);
+        }
+        let mut items = vec![first];
+        while self.eat_op(",") {
+            if self.is_op("}") {
+                break;
+            }
+            items.push(self.test()?);
+        }
+        self.expect_op("}")?;
+        self.mk(ExprKind::Set(items), pos)
     }
 
     fn comprehensions(&mut self) -> EvalResult<Vec<Comprehension>> {

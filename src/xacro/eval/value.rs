@@ -198,6 +198,8 @@ pub enum Value {
     Int(i64),
     /// `float`
     Float(f64),
+    /// `complex` (real, imaginary).
+    Complex(f64, f64),
     /// `str`
     Str(Rc<str>),
     /// `list`
@@ -206,6 +208,10 @@ pub enum Value {
     Tuple(Rc<Vec<Value>>),
     /// `dict`
     Dict(Rc<Dict>),
+    /// `set` or `frozenset`.
+    Set(Rc<super::pyset::PySet>),
+    /// `slice(start, stop, step)`.
+    Slice(Rc<[Value; 3]>),
     /// xacro's `YamlListWrapper`: items are wrapped on access.
     YamlList(Rc<Vec<Value>>),
     /// xacro's `YamlDictWrapper`: `d.key` access, missing keys raise `AttributeError`.
@@ -275,6 +281,9 @@ impl Value {
             Value::Bool(_) => "bool",
             Value::Int(_) => "int",
             Value::Float(_) => "float",
+            Value::Complex(..) => "complex",
+            Value::Set(s) => s.type_name(),
+            Value::Slice(_) => "slice",
             Value::Str(_) => "str",
             Value::List(_) => "list",
             Value::Tuple(_) => "tuple",
@@ -299,6 +308,8 @@ impl Value {
             Value::Bool(b) => *b,
             Value::Int(i) => *i != 0,
             Value::Float(f) => *f != 0.0,
+            Value::Complex(re, im) => *re != 0.0 || *im != 0.0,
+            Value::Set(s) => !s.is_empty(),
             Value::Str(s) => !s.is_empty(),
             Value::List(v) | Value::Tuple(v) | Value::YamlList(v) => !v.is_empty(),
             Value::Dict(d) | Value::YamlDict(d) => !d.is_empty(),
@@ -352,11 +363,13 @@ impl Value {
             | Value::Dict(_)
             | Value::YamlList(_)
             | Value::YamlDict(_)
+            | Value::Slice(_)
             | Value::Iter(..) => Err(EvalError::type_err(format!(
                 "unhashable type: '{}'",
                 self.type_name()
             ))),
             Value::Tuple(items) => items.iter().try_for_each(Value::check_hashable),
+            Value::Set(s) if !s.is_frozen() => Err(EvalError::type_err("unhashable type: 'set'")),
             _ => Ok(()),
         }
     }
@@ -368,11 +381,17 @@ impl Value {
             (V::None, V::None) => true,
             (V::Str(a), V::Str(b)) => a == b,
             (V::Float(a), V::Float(b)) => a == b,
+            (V::Complex(ar, ai), V::Complex(br, bi)) => ar == br && ai == bi,
+            (V::Complex(re, im), o) | (o, V::Complex(re, im)) => {
+                *im == 0.0 && o.is_number() && V::Float(*re).py_eq(o)
+            }
             (V::Float(f), o) | (o, V::Float(f)) => o.as_int().is_some_and(|i| int_eq_float(i, *f)),
             (a, b) if a.as_int().is_some() && b.as_int().is_some() => a.as_int() == b.as_int(),
             (V::Tuple(a), V::Tuple(b)) => seq_eq(a, b),
             (V::List(a) | V::YamlList(a), V::List(b) | V::YamlList(b)) => seq_eq(a, b),
             (V::Dict(a) | V::YamlDict(a), V::Dict(b) | V::YamlDict(b)) => dict_eq(a, b),
+            (V::Set(a), V::Set(b)) => a.set_eq(b),
+            (V::Slice(a), V::Slice(b)) => seq_eq(&a[..], &b[..]),
             (V::Range(a1, b1, s1), V::Range(a2, b2, s2)) => {
                 range_eq((*a1, *b1, *s1), (*a2, *b2, *s2))
             }
@@ -398,6 +417,8 @@ impl Value {
             (V::List(a) | V::YamlList(a), V::List(b) | V::YamlList(b)) => Rc::ptr_eq(a, b),
             (V::Tuple(a), V::Tuple(b)) => Rc::ptr_eq(a, b) || (a.is_empty() && b.is_empty()),
             (V::Dict(a) | V::YamlDict(a), V::Dict(b) | V::YamlDict(b)) => Rc::ptr_eq(a, b),
+            (V::Set(a), V::Set(b)) => Rc::ptr_eq(a, b),
+            (V::Slice(a), V::Slice(b)) => Rc::ptr_eq(a, b),
             (V::Builtin(_) | V::Module(_) | V::Lambda(_) | V::Method(_) | V::Object(_), _) => {
                 self.py_eq(other)
             }
