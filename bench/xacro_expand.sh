@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `capstan expand` against the reference xacro 2.1.1 (tools/peers/xacro.py):
-# the corpus file with the largest output (ros2_control_demos example_13)
-# and a generated file with N macro calls (default 5000). Checks that the
+# PR2 (bench/pr2: pr2.urdf.xacro, 50 includes), the corpus file with the
+# largest output (ros2_control_demos example_13) and a generated file with N
+# macro calls (default 5000). Checks that the
 # outputs are byte-identical and prints mean wall times (process start
 # included) and the ratio. Needs CAPSTAN_PYTHON (the peer venv) and ../shared.
 set -euo pipefail
@@ -44,6 +45,7 @@ row() { # name dir file runs_capstan runs_ref
 }
 echo "| input | capstan s | reference s | ratio | identical |"
 echo "|---|---|---|---|---|"
+row "PR2 (pr2.urdf.xacro, 50 includes)" "$repo/bench/pr2/share" pr2_description/robots/pr2.urdf.xacro 100 10
 row "ros2_control_demos example_13 (three_robots)" "$corpus" example_13/urdf/three_robots.urdf.xacro 50 5
 row "generated, $n macro calls" "$tmp" gen.urdf.xacro 5 2
 rm -rf "$tmp"

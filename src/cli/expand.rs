@@ -32,6 +32,7 @@ pub struct ExpandArgs {
 pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     let resolver = a.input.resolver().map_err(Failure::Usage)?;
     let mut opts: ExpandOptions = a.input.expand_options().map_err(Failure::Usage)?;
+    opts.document = false; // only the text is written
     for m in &a.mappings {
         opts.args.push(parse_mapping(m).map_err(Failure::Usage)?);
     }

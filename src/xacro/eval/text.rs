@@ -11,6 +11,11 @@
 //! `invalid expression` error. A text made of a single token returns that
 //! token's typed value; otherwise the parts are joined with `str()`.
 
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+use super::ast::Expr;
 use super::error::{ErrorKind, EvalError, EvalResult};
 use super::format::py_str;
 use super::host::{Scope, SubstArgs};
@@ -99,7 +104,7 @@ fn eval_in_mode(
 ) -> EvalResult<Value> {
     let trimmed = expr.trim_start();
     let lead = expr.len() - trimmed.len();
-    let ast = parse_expr(trimmed.trim_end(), limits).map_err(|e| shift(e, lead))?;
+    let ast = parse_cached(trimmed.trim_end(), limits).map_err(|e| shift(e, lead))?;
     let mut ctx = Ctx::new(scope, subst, mode, *limits);
     ctx.eval(&ast, &None).map_err(|e| shift(e, lead))
 }
@@ -107,6 +112,55 @@ fn eval_in_mode(
 fn shift(mut e: EvalError, by: usize) -> EvalError {
     e.offset = e.offset.map(|o| o + by);
     e
+}
+
+/// Parsed expressions of this thread, by source: a xacro file evaluates
+/// the same `${…}` in every macro call, so each is parsed once. The limits
+/// that bound parsing are part of the key (a change empties the cache),
+/// and the cache is emptied when its sources exceed [`PARSE_CACHE_BYTES`].
+struct ParseCache {
+    limits: (usize, usize),
+    map: HashMap<Box<str>, Rc<Expr>>,
+    bytes: usize,
+}
+
+/// Total source bytes the parse cache may hold before it is emptied.
+const PARSE_CACHE_BYTES: usize = 8 << 20;
+
+thread_local! {
+    static PARSED: RefCell<ParseCache> = RefCell::new(ParseCache {
+        limits: (0, 0),
+        map: HashMap::new(),
+        bytes: 0,
+    });
+}
+
+/// [`parse_expr`] through the thread's cache (errors are not cached).
+fn parse_cached(src: &str, limits: &Limits) -> EvalResult<Rc<Expr>> {
+    let lim = (limits.max_expr_len, limits.max_depth);
+    let hit = PARSED.with(|c| {
+        let c = c.borrow();
+        if c.limits == lim {
+            c.map.get(src).cloned()
+        } else {
+            None
+        }
+    });
+    if let Some(ast) = hit {
+        return Ok(ast);
+    }
+    let ast = Rc::new(parse_expr(src, limits)?);
+    PARSED.with(|c| {
+        let mut c = c.borrow_mut();
+        if c.limits != lim || c.bytes + src.len() > PARSE_CACHE_BYTES {
+            c.map.clear();
+            c.bytes = 0;
+            c.limits = lim;
+        }
+        c.bytes += src.len();
+        c.map.insert(Box::from(src), ast.clone());
+    });
+    Ok(ast)
 }
 
 /// xacro's `eval_text`: substitute `${…}` and `$(…)` in `text`.
@@ -121,6 +175,10 @@ pub fn eval_text_with(
     subst: &dyn SubstArgs,
     limits: &Limits,
 ) -> EvalResult<Value> {
+    if !text.contains('$') {
+        // One plain-text piece: the text itself.
+        return Ok(Value::str(text));
+    }
     let pieces = lex_text(text)?;
     let mut results = Vec::with_capacity(pieces.len());
     for p in pieces {
@@ -156,11 +214,15 @@ fn handle_expr(
     subst: &dyn SubstArgs,
     limits: &Limits,
 ) -> EvalResult<Value> {
-    let ctx_line = format!("when evaluating expression '{body}'");
+    let ctx_line = || format!("when evaluating expression '{body}'");
+    if !body.contains('$') {
+        // `eval_text(body)` is the body itself.
+        return eval_expr_with(body, scope, subst, limits).map_err(|e| e.with_context(ctx_line()));
+    }
     let inner =
-        eval_text_with(body, scope, subst, limits).map_err(|e| e.with_context(&ctx_line))?;
+        eval_text_with(body, scope, subst, limits).map_err(|e| e.with_context(ctx_line()))?;
     let src = py_str(&inner);
-    eval_expr_with(&src, scope, subst, limits).map_err(|e| e.with_context(ctx_line))
+    eval_expr_with(&src, scope, subst, limits).map_err(|e| e.with_context(ctx_line()))
 }
 
 fn handle_extension(

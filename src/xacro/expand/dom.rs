@@ -7,6 +7,12 @@
 
 use crate::source::Span;
 use crate::xml::{Document, NodeId, NodeKind};
+use std::collections::HashSet;
+use std::rc::Rc;
+
+/// Shared, immutable text: cloning a node (every macro call copies the
+/// macro's body) copies pointers, not strings.
+pub type Str = Rc<str>;
 
 /// Index of a node in a [`Dom`].
 pub type Id = usize;
@@ -17,8 +23,8 @@ pub type ChainId = u32;
 /// One attribute, in document order.
 #[derive(Debug, Clone)]
 pub struct DAttr {
-    pub name: String,
-    pub value: String,
+    pub name: Str,
+    pub value: Str,
     pub span: Span,
 }
 
@@ -26,13 +32,13 @@ pub struct DAttr {
 #[derive(Debug, Clone)]
 pub enum DKind {
     Element {
-        name: String,
+        name: Str,
         attrs: Vec<DAttr>,
     },
-    Text(String),
+    Text(Str),
     /// A CDATA section: minidom keeps it apart and never evaluates it.
-    CData(String),
-    Comment(String),
+    CData(Str),
+    Comment(Str),
     Pi(String),
     /// `<!DOCTYPE …>` (content as written); only at the top level.
     DocType(String),
@@ -55,6 +61,8 @@ pub struct DNode {
 #[derive(Debug, Default)]
 pub struct Dom {
     nodes: Vec<DNode>,
+    /// Element and attribute names, shared by every node that uses them.
+    names: HashSet<Str>,
 }
 
 impl Dom {
@@ -121,15 +129,15 @@ impl Dom {
     pub fn attr(&self, id: Id, name: &str) -> Option<&str> {
         self.attrs(id)
             .iter()
-            .find(|a| a.name == name)
-            .map(|a| a.value.as_str())
+            .find(|a| &*a.name == name)
+            .map(|a| &*a.value)
     }
 
     /// Attribute span by name (falls back to the node span).
     pub fn attr_span(&self, id: Id, name: &str) -> Span {
         self.attrs(id)
             .iter()
-            .find(|a| a.name == name)
+            .find(|a| &*a.name == name)
             .map_or_else(|| self.span(id), |a| a.span)
     }
 
@@ -153,17 +161,43 @@ impl Dom {
         self.nodes.get(id).map(|n| &n.kind)
     }
 
+    /// The shared copy of a name.
+    pub fn intern(&mut self, name: &str) -> Str {
+        if let Some(n) = self.names.get(name) {
+            return n.clone();
+        }
+        let n: Str = Rc::from(name);
+        self.names.insert(n.clone());
+        n
+    }
+
     /// Set (or add at the end) an attribute, like `setAttribute`.
-    pub fn set_attr(&mut self, id: Id, name: &str, value: String, span: Span) {
+    pub fn set_attr(&mut self, id: Id, name: &str, value: impl Into<Str>, span: Span) {
+        let value = value.into();
+        let name = self.intern(name);
         if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
             if let Some(a) = attrs.iter_mut().find(|a| a.name == name) {
                 a.value = value;
             } else {
-                attrs.push(DAttr {
-                    name: name.to_string(),
-                    value,
-                    span,
-                });
+                attrs.push(DAttr { name, value, span });
+            }
+        }
+    }
+
+    /// Set the value of the attribute at position `i`.
+    pub fn set_attr_at(&mut self, id: Id, i: usize, value: String) {
+        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
+            if let Some(a) = attrs.get_mut(i) {
+                a.value = value.into();
+            }
+        }
+    }
+
+    /// Remove the attribute at position `i`.
+    pub fn remove_attr_at(&mut self, id: Id, i: usize) {
+        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
+            if i < attrs.len() {
+                attrs.remove(i);
             }
         }
     }
@@ -171,12 +205,13 @@ impl Dom {
     /// Remove an attribute, like `removeAttribute`.
     pub fn remove_attr(&mut self, id: Id, name: &str) {
         if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            attrs.retain(|a| a.name != name);
+            attrs.retain(|a| &*a.name != name);
         }
     }
 
     /// Rename an element.
-    pub fn rename(&mut self, id: Id, new: String) {
+    pub fn rename(&mut self, id: Id, new: &str) {
+        let new = self.intern(new);
         if let Some(DKind::Element { name, .. }) = self.kind_mut(id) {
             *name = new;
         }
@@ -256,9 +291,10 @@ impl Dom {
     /// and CDATA sections into one text node).
     fn append_merging_text(&mut self, parent: Id, child: Id) {
         let last = self.children(parent).last().copied();
-        if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child).cloned()) {
+        if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child)) {
+            let t = t.clone();
             if let Some(DKind::Text(prev)) = self.kind_mut(l) {
-                prev.push_str(&t);
+                *prev = format!("{prev}{t}").into();
                 return;
             }
         }
@@ -334,11 +370,22 @@ impl Dom {
         let kind = src.kind.clone();
         let span = src.span;
         let ch = chain.unwrap_or(src.chain);
-        let kids = src.children.clone();
+        let n = src.children.len();
         let new = self.alloc(kind, span, ch);
-        for k in kids {
+        let mut kids = Vec::with_capacity(n);
+        for i in 0..n {
+            let Some(&k) = self.nodes.get(id).and_then(|s| s.children.get(i)) else {
+                break;
+            };
             let c = self.clone_deep(k, chain);
-            self.append(new, c);
+            if let Some(cn) = self.nodes.get_mut(c) {
+                cn.parent = Some(new);
+                cn.hint.set(kids.len());
+            }
+            kids.push(c);
+        }
+        if let Some(nn) = self.nodes.get_mut(new) {
+            nn.children = kids;
         }
         new
     }
@@ -387,28 +434,32 @@ impl Dom {
     ) -> Option<Id> {
         let n = doc.node(nid)?;
         let kind = match &n.kind {
-            NodeKind::Element(e) => DKind::Element {
-                name: e.name.clone(),
-                attrs: e
+            NodeKind::Element(e) => {
+                let name = self.intern(&e.name);
+                let attrs = e
                     .attrs
                     .iter()
                     .map(|a| DAttr {
-                        name: a.name.clone(),
-                        value: a.value.clone(),
+                        name: self.intern(&a.name),
+                        value: Rc::from(a.value.as_str()),
                         span: a.span,
                     })
-                    .collect(),
-            },
+                    .collect();
+                DKind::Element { name, attrs }
+            }
             NodeKind::Text { value, .. } if top && value.trim().is_empty() => return None,
-            NodeKind::Text { value, cdata: true } => DKind::CData(value.clone()),
-            NodeKind::Text { value, .. } => DKind::Text(value.clone()),
-            NodeKind::Comment(c) => DKind::Comment(c.clone()),
+            NodeKind::Text { value, cdata: true } => DKind::CData(Rc::from(value.as_str())),
+            NodeKind::Text { value, .. } => DKind::Text(Rc::from(value.as_str())),
+            NodeKind::Comment(c) => DKind::Comment(Rc::from(c.as_str())),
             NodeKind::Pi(p) => DKind::Pi(p.clone()),
             NodeKind::DocType(d) => DKind::DocType(d.clone()),
             NodeKind::Decl(_) => return None,
         };
         let id = self.alloc(kind, n.span, chain);
         if let NodeKind::Element(e) = &n.kind {
+            if let Some(node) = self.nodes.get_mut(id) {
+                node.children.reserve_exact(e.children.len());
+            }
             for &c in &e.children {
                 if let Some(cid) = self.import_node(doc, c, chain, false) {
                     self.append_merging_text(id, cid);

@@ -130,7 +130,7 @@ impl Expander<'_> {
                 continue;
             }
             match self.dom.attr(parent, &a.name) {
-                Some(old) if old != a.value => {
+                Some(old) if old != &*a.value => {
                     let msg = format!(
                         "inconsistent namespace redefinitions for {}:\n old: {old}\n new: {}",
                         a.name, a.value

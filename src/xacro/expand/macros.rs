@@ -107,7 +107,7 @@ impl Expander<'_> {
             let name = py_str(&self.eval_attr(node, "macro", &name, symbols)?);
             self.dom.remove_attr(node, "macro");
             tag = format!("xacro:{name}");
-            self.dom.rename(node, tag.clone());
+            self.dom.rename(node, &tag);
         }
         let name = tag.get(6..).unwrap_or("");
         let Some((scoped_macros, scoped_symbols, m)) = self.resolve_macro(name, macros, symbols)
@@ -157,7 +157,7 @@ impl Expander<'_> {
         let local_macros = new_mtable(Some(scoped_macros.clone()));
         let mut params = m.params.clone();
         for a in self.dom.attrs(node).to_vec() {
-            let Some(pos) = params.iter().position(|p| *p == a.name) else {
+            let Some(pos) = params.iter().position(|p| **p == *a.name) else {
                 return Err(self.err(node, format!("Invalid parameter \"{}\"", a.name)));
             };
             params.remove(pos);

@@ -60,6 +60,9 @@ pub struct ExpandOptions {
     /// Where included files, `load_yaml` files and `$(find)` packages come
     /// from ([`DiskFiles`] by default; [`MemoryFiles`] for no disk access).
     pub files: Arc<dyn Files>,
+    /// Build [`Expansion::doc`] (the span-carrying document that lint and
+    /// convert read); `false` when only the output text is needed.
+    pub document: bool,
 }
 
 impl Default for ExpandOptions {
@@ -75,6 +78,7 @@ impl Default for ExpandOptions {
             root_dir: PathBuf::from("."),
             banner_name: None,
             files: Arc::new(DiskFiles),
+            document: true,
         }
     }
 }
@@ -94,7 +98,8 @@ pub struct Chain {
 /// The result of [`expand_file`].
 #[derive(Debug)]
 pub struct Expansion {
-    /// The expanded document (spans point into the xacro sources).
+    /// The expanded document (spans point into the xacro sources); `None`
+    /// after an error or without [`ExpandOptions::document`].
     pub doc: Option<Document>,
     /// The output text as the reference writes it (banner + pretty XML).
     pub text: Option<String>,
@@ -190,6 +195,16 @@ pub(crate) struct Expander<'a> {
     /// The symbol tables of `<xacro:include ns=…>`: each points at its
     /// parent, which holds it, so they are emptied when the run ends.
     ns_symbol_tables: Vec<TableRef>,
+    /// Files parsed so far, by path (a file included twice is parsed once).
+    parsed: HashMap<PathBuf, Parsed>,
+}
+
+/// One parsed file.
+struct Parsed {
+    text: Arc<str>,
+    file: crate::source::FileId,
+    doc: Rc<Document>,
+    warnings: Vec<Diagnostic>,
 }
 
 impl Drop for Expander<'_> {
@@ -327,6 +342,7 @@ fn expand_here(
         declared_args: Vec::new(),
         ns_macro_tables: Vec::new(),
         ns_symbol_tables: Vec::new(),
+        parsed: HashMap::new(),
     };
     let result = x.run(path, text);
     x.flush_messages(None);
@@ -339,9 +355,14 @@ fn expand_here(
                 .clone()
                 .unwrap_or_else(|| path.display().to_string());
             let text = write::to_pretty(&x.dom, &top, &banner);
-            let (doc, node_chain) = output::to_document(&x.dom, &top, x.sources, path);
+            let (doc, node_chain) = if opts.document {
+                let (d, c) = output::to_document(&x.dom, &top, x.sources, path);
+                (Some(d), c)
+            } else {
+                (None, Vec::new())
+            };
             Expansion {
-                doc: Some(doc),
+                doc,
                 text: Some(text),
                 diags: std::mem::take(&mut x.diags),
                 chains: std::mem::take(&mut x.chains),
@@ -417,7 +438,16 @@ impl Expander<'_> {
         &mut self,
         path: &Path,
         text: String,
-    ) -> XResult<(Document, crate::source::FileId)> {
+    ) -> XResult<(Rc<Document>, crate::source::FileId)> {
+        // A file included again with the same text is parsed once; its
+        // warnings are reported again, as a new parse would.
+        if let Some(p) = self.parsed.get(path) {
+            if *p.text == *text {
+                let (doc, id, warnings) = (p.doc.clone(), p.file, p.warnings.clone());
+                self.diags.extend(warnings);
+                return Ok((doc, id));
+            }
+        }
         let text: std::sync::Arc<str> = std::sync::Arc::from(text);
         let id = self.sources.add(
             path.display().to_string(),
@@ -425,6 +455,7 @@ impl Expander<'_> {
             text.clone(),
         );
         let (doc, diags) = crate::xml::parse(&text, id, &self.opts.parse);
+        let mut warnings = Vec::new();
         for d in diags {
             if d.is_error() || d.code == codes::UNBOUND_PREFIX {
                 let mut e = XError::new(
@@ -445,9 +476,20 @@ impl Expander<'_> {
                 });
                 return Err(e);
             }
-            self.diags.push(d);
+            warnings.push(d);
         }
         let doc = doc.ok_or_else(|| XError::new(codes::XML_SYNTAX, "XML parsing error", None))?;
+        let doc = Rc::new(doc);
+        self.diags.extend(warnings.iter().cloned());
+        self.parsed.insert(
+            path.to_path_buf(),
+            Parsed {
+                text,
+                file: id,
+                doc: doc.clone(),
+                warnings,
+            },
+        );
         Ok((doc, id))
     }
 

@@ -55,25 +55,25 @@ fn convert(
     let kind = match dom.kind(id)? {
         DKind::Element { name, attrs } => {
             for a in attrs {
-                if a.name == "xmlns" {
-                    ns.push((String::new(), Arc::from(a.value.as_str())));
+                if &*a.name == "xmlns" {
+                    ns.push((String::new(), Arc::from(&*a.value)));
                 } else if let Some(p) = a.name.strip_prefix("xmlns:") {
-                    ns.push((p.to_string(), Arc::from(a.value.as_str())));
+                    ns.push((p.to_string(), Arc::from(&*a.value)));
                 }
             }
             let prefix = name.split_once(':').map_or("", |(p, _)| p);
             NodeKind::Element(Element {
-                name: name.clone(),
+                name: name.to_string(),
                 ns: resolve(ns, prefix),
                 attrs: attrs
                     .iter()
                     .map(|a| Attr {
-                        name: a.name.clone(),
+                        name: a.name.to_string(),
                         ns: a
                             .name
                             .split_once(':')
                             .and_then(|(p, _)| (p != "xmlns").then(|| resolve(ns, p)).flatten()),
-                        value: a.value.clone(),
+                        value: a.value.to_string(),
                         span: a.span,
                         name_span: a.span,
                         value_span: a.span,
@@ -86,14 +86,14 @@ fn convert(
             })
         }
         DKind::Text(t) => NodeKind::Text {
-            value: t.clone(),
+            value: t.to_string(),
             cdata: false,
         },
         DKind::CData(t) => NodeKind::Text {
-            value: t.clone(),
+            value: t.to_string(),
             cdata: true,
         },
-        DKind::Comment(c) => NodeKind::Comment(c.clone()),
+        DKind::Comment(c) => NodeKind::Comment(c.to_string()),
         DKind::Pi(p) => NodeKind::Pi(p.clone()),
         DKind::DocType(d) => NodeKind::DocType(d.clone()),
     };

@@ -40,8 +40,9 @@ impl Expander<'_> {
             let next = self.dom.next_sibling(n);
             let before = self.dom.index_in_parent(n).map(|(_, i)| i);
             let len0 = self.dom.children(node).len();
-            match self.dom.kind(n).cloned() {
+            match self.dom.kind(n) {
                 Some(DKind::Element { name, .. }) => {
+                    let name = name.clone();
                     eval_comments = false;
                     let again = self.element(n, &name, macros, symbols)?;
                     self.flush_messages(Some(n));
@@ -49,23 +50,28 @@ impl Expander<'_> {
                         continue; // xacro:element: re-process the renamed node
                     }
                 }
-                Some(DKind::Text(t)) => {
+                Some(DKind::Text(t)) if t.contains('$') => {
+                    let t = t.clone();
                     let v = self.eval_str(&t, symbols, n)?;
                     if !v.trim().is_empty() {
                         eval_comments = false;
                     }
                     if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
-                        *d = v;
+                        *d = v.into();
                     }
                 }
+                // No `$`: evaluating gives the text back.
+                Some(DKind::Text(t)) if !t.trim().is_empty() => eval_comments = false,
+                Some(DKind::Text(_)) => {}
                 Some(DKind::Comment(c)) => {
                     if c.contains("xacro:eval-comments") {
                         eval_comments = !c.contains("xacro:eval-comments:off");
                         self.dom.detach(n);
                     } else if eval_comments {
+                        let c = c.clone();
                         let v = self.eval_str(&c, symbols, n)?;
                         if let Some(DKind::Comment(d)) = self.dom.kind_mut(n) {
-                            *d = v;
+                            *d = v.into();
                         }
                     }
                 }
@@ -81,15 +87,19 @@ impl Expander<'_> {
     }
 
     fn eval_attrs(&mut self, node: Id, symbols: &TableRef) -> XResult<()> {
-        let attrs = self.dom.attrs(node).to_vec();
-        for a in attrs {
+        let mut i = 0;
+        while let Some(a) = self.dom.attrs(node).get(i) {
             if a.name.starts_with("xacro:") {
-                self.dom.remove_attr(node, &a.name);
-            } else {
-                let v =
-                    eval_in(&a.value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;
-                self.dom.set_attr(node, &a.name, py_str(&v), a.span);
+                self.dom.remove_attr_at(node, i);
+                continue;
             }
+            if a.value.contains('$') {
+                let (text, span) = (a.value.clone(), a.span);
+                let v = eval_in(&text, symbols, &self.sh).map_err(|e| self.eval_error(e, span))?;
+                self.dom.set_attr_at(node, i, py_str(&v));
+            }
+            // Without `$` the value evaluates to itself.
+            i += 1;
         }
         Ok(())
     }
@@ -134,7 +144,7 @@ impl Expander<'_> {
                     return Err(self.err(n, "xacro:element: empty name"));
                 }
                 self.dom.remove_attr(n, "xacro:name");
-                self.dom.rename(n, py_str(&v));
+                self.dom.rename(n, &py_str(&v));
                 return Ok(true);
             }
             "xacro:attribute" => {
@@ -280,7 +290,7 @@ impl Expander<'_> {
             .dom
             .attrs(n)
             .iter()
-            .map(|a| a.name.clone())
+            .map(|a| a.name.to_string())
             .filter(|a| {
                 !required.contains(&a.as_str())
                     && !optional.contains(&a.as_str())

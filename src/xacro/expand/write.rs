@@ -40,15 +40,23 @@ pub fn to_pretty(dom: &Dom, top: &[Id], file: &str) -> String {
 }
 
 fn escape(s: &str, out: &mut String) {
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '"' => out.push_str("&quot;"),
-            '>' => out.push_str("&gt;"),
-            _ => out.push(c),
-        }
+    let mut rest = s;
+    while let Some(i) = rest
+        .bytes()
+        .position(|b| matches!(b, b'&' | b'<' | b'"' | b'>'))
+    {
+        let (plain, tail) = rest.split_at(i);
+        out.push_str(plain);
+        let mut chars = tail.chars();
+        out.push_str(match chars.next() {
+            Some('&') => "&amp;",
+            Some('<') => "&lt;",
+            Some('"') => "&quot;",
+            _ => "&gt;",
+        });
+        rest = chars.as_str();
     }
+    out.push_str(rest);
 }
 
 fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
@@ -57,14 +65,19 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
             out.push_str(indent);
             out.push('<');
             out.push_str(name);
-            let mut sorted: Vec<_> = attrs.iter().collect();
-            sorted.sort_by(|a, b| a.name.cmp(&b.name));
-            for a in sorted {
+            let write_attr = |a: &super::dom::DAttr, out: &mut String| {
                 out.push(' ');
                 out.push_str(&a.name);
                 out.push_str("=\"");
                 escape(&a.value, out);
                 out.push('"');
+            };
+            if attrs.is_sorted_by(|a, b| a.name <= b.name) {
+                attrs.iter().for_each(|a| write_attr(a, out));
+            } else {
+                let mut sorted: Vec<_> = attrs.iter().collect();
+                sorted.sort_by(|a, b| a.name.cmp(&b.name));
+                sorted.into_iter().for_each(|a| write_attr(a, out));
             }
             let kids = dom.children(id);
             if kids.is_empty() {
@@ -97,11 +110,9 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
             out.push_str(">\n");
         }
         Some(DKind::Text(t)) => {
-            let mut s = String::with_capacity(t.len() + indent.len() + 1);
-            s.push_str(indent);
-            s.push_str(t);
-            s.push('\n');
-            escape(&s, out);
+            out.push_str(indent);
+            escape(t, out);
+            out.push('\n');
         }
         Some(DKind::CData(c)) => {
             out.push_str("<![CDATA[");
