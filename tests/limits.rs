@@ -145,6 +145,24 @@ fn cases(dir: &Path) -> Vec<Case> {
             &[],
             true,
         ),
+        case(
+            "max-expr-size",
+            write(
+                dir,
+                "nested_lists.urdf.xacro",
+                // 23 bytes of expression, 10^9 items in str().
+                &xacro_doc("  <link name=\"l${[[[0]*1000]*1000]*1000}\"/>"),
+            ),
+            &[],
+            true,
+        ),
+        case("max-expr-size", yaml_bomb(dir), &[], true),
+        case(
+            "max-glob-entries",
+            glob_tree(dir),
+            &["--max-glob-entries", "500"],
+            true,
+        ),
         case("max-pulleys", finger.clone(), &["--max-pulleys", "3"], true),
         case("max-wraps", finger, &["--max-wraps", "4"], true),
         case(
@@ -154,6 +172,46 @@ fn cases(dir: &Path) -> Vec<Case> {
             true,
         ),
     ]
+}
+
+/// A billion laughs: nine aliases of nine aliases … of a 9-item list (a
+/// 400-byte file whose `str()` has 9^10 items), loaded and written into a
+/// link name.
+fn yaml_bomb(dir: &Path) -> PathBuf {
+    let mut y = String::from("a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n");
+    let mut prev = 'a';
+    for n in 'b'..='j' {
+        let refs = vec![format!("*{prev}"); 9].join(", ");
+        y.push_str(&format!("{n}: &{n} [{refs}]\n"));
+        prev = n;
+    }
+    write(dir, "lol.yaml", &y);
+    write(
+        dir,
+        "yaml_bomb.urdf.xacro",
+        &xacro_doc("  <link name=\"l${xacro.load_yaml('lol.yaml')}\"/>"),
+    )
+}
+
+/// 30 folders of 30 folders with a file each, and an include of
+/// `tree/*/*/*.xacro` (about 1000 entries to visit).
+fn glob_tree(dir: &Path) -> PathBuf {
+    for i in 0..30 {
+        for j in 0..30 {
+            let d = dir.join(format!("tree/d{i}/e{j}"));
+            std::fs::create_dir_all(&d).unwrap();
+            std::fs::write(
+                d.join("m.xacro"),
+                "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\"/>",
+            )
+            .unwrap();
+        }
+    }
+    write(
+        dir,
+        "glob.urdf.xacro",
+        &xacro_doc("  <xacro:include filename=\"tree/*/*/*.xacro\"/>"),
+    )
 }
 
 /// Peak RSS in kB from `/usr/bin/time -v`'s report.
@@ -256,4 +314,82 @@ fn default_limits_leave_the_examples_alone() {
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(!text.contains("X003"), "{text}");
+}
+
+/// `capstan expand` reports the xacro limits like lint does: X003 on
+/// stderr, exit 1 (a finding), nothing on stdout.
+#[test]
+fn expand_exits_1_on_a_limit() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("limits_expand");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let bin = env!("CARGO_BIN_EXE_capstan");
+    for c in cases(&dir) {
+        if !c.file.to_string_lossy().ends_with(".xacro") {
+            continue;
+        }
+        let out = Command::new(bin)
+            .arg("expand")
+            .args(&c.flags)
+            .arg(&c.file)
+            .arg("--color=never")
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{}: {err}", c.limit);
+        assert!(
+            err.contains("error[X003]") && err.contains(&format!("limit `{}` exceeded", c.limit)),
+            "{}: {err}",
+            c.limit
+        );
+        assert!(out.stdout.is_empty(), "{}", c.limit);
+    }
+}
+
+/// A chain of 100,000 lazy properties (`p1 = ${p0+1}` …) stops at the
+/// evaluation-depth guard at once, in a few MB, where it took minutes and
+/// hundreds of MB (the reference stops at about 150 with a RecursionError);
+/// 100,000 independent lazy properties expand in time linear in their
+/// number (the expander used to shift the parent's child list at every
+/// removed property).
+#[test]
+fn lazy_property_chains_stop_at_the_depth_guard() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("limits_lazy");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut chain = String::from("  <xacro:property name=\"p0\" value=\"0\"/>\n");
+    let mut flat = String::new();
+    for i in 1..100_000 {
+        chain.push_str(&format!(
+            "  <xacro:property name=\"p{i}\" value=\"${{p{}+1}}\"/>\n",
+            i - 1
+        ));
+        flat.push_str(&format!(
+            "  <xacro:property name=\"p{i}\" value=\"${{{i}*2}}\"/>\n"
+        ));
+    }
+    chain.push_str("  <link name=\"l${p99999}\"/>");
+    flat.push_str("  <link name=\"l${p99999}\"/>");
+    let bin = env!("CARGO_BIN_EXE_capstan");
+    let run = |name: &str, body: &str| {
+        let f = write(&dir, name, &xacro_doc(body));
+        Command::new(bin)
+            .args(["expand", "--color=never"])
+            .arg(f)
+            .output()
+            .unwrap()
+    };
+    let out = run("chain.urdf.xacro", &chain);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("limit `expr-eval-depth` exceeded: lazy properties nested"),
+        "{err}"
+    );
+    let out = run("flat.urdf.xacro", &flat);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("<link name=\"l199998\"/>"));
 }

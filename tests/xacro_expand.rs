@@ -477,3 +477,95 @@ fn shadow_goldens_are_current_with_the_live_oracle() {
         "stale Shadow goldens (run tools/peers/xacro_goldens.py): {stale:?}"
     );
 }
+
+/// Whatever the expander writes is well-formed XML: every feature case the
+/// reference accepts, the Shadow Hand and PR2 are re-parsed with capstan's
+/// XML reader; names built by `xacro:element` / `xacro:attribute` that are
+/// not XML Names, and comments that would end up holding `--`, are XA001
+/// errors instead of output that no XML reader accepts (the reference
+/// writes them as they are: `<x><script/>`).
+#[test]
+fn expander_output_always_parses() {
+    let mut outputs: Vec<(String, String)> = Vec::new();
+    for case in cases() {
+        let out = capstan(&case, &args_of(&case));
+        if out.status.success() {
+            outputs.push((rel(&case), String::from_utf8_lossy(&out.stdout).into()));
+        }
+    }
+    for (dir, file) in [
+        (
+            "tests/xacro/shadow/share",
+            "sr_description/robots/sr_hand_bimanual.urdf.xacro",
+        ),
+        ("bench/pr2/share", "pr2_description/robots/pr2.urdf.xacro"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
+            .current_dir(repo_dir().join(dir))
+            .args(["expand", file])
+            .output()
+            .expect("run capstan");
+        assert!(out.status.success(), "{file}: {}", describe(&out));
+        outputs.push((file.into(), String::from_utf8_lossy(&out.stdout).into()));
+    }
+    assert!(outputs.len() > 100, "only {} outputs", outputs.len());
+    for (name, text) in &outputs {
+        let text: std::sync::Arc<str> = std::sync::Arc::from(text.as_str());
+        let (doc, diags) = xml::parse(&text, Default::default(), &ParseOptions::default());
+        let errors: Vec<_> = diags.iter().filter(|d| d.is_error()).collect();
+        assert!(doc.is_some() && errors.is_empty(), "{name}: {errors:?}");
+    }
+
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("xacro_names");
+    fs::create_dir_all(&dir).expect("tmp dir");
+    for (name, body, want) in [
+        (
+            "element",
+            "<xacro:element xacro:name=\"${'x><script'}\"/>",
+            "not a valid XML element name",
+        ),
+        (
+            "element_space",
+            "<xacro:element xacro:name=\"a b\"/>",
+            "not a valid XML element name",
+        ),
+        (
+            "attribute",
+            "<link name=\"a\"><xacro:attribute name=\"x y\" value=\"1\"/></link>",
+            "not a valid XML attribute name",
+        ),
+        (
+            "attribute_gt",
+            "<link name=\"a\"><xacro:attribute name=\"${'x>'}\" value=\"1\"/></link>",
+            "not a valid XML attribute name",
+        ),
+        (
+            "comment",
+            "<!-- xacro:eval-comments -->\n<!-- a ${'-'+'-'} b -->",
+            "'--' is not allowed in a comment",
+        ),
+        (
+            "comment_end",
+            "<!-- xacro:eval-comments -->\n<!-- a ${'-'}-->",
+            "'--' is not allowed in a comment",
+        ),
+    ] {
+        let f = dir.join(format!("{name}.xacro"));
+        let text = format!(
+            "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n{body}\n<link name=\"b\"/>\n</robot>\n"
+        );
+        fs::write(&f, text).expect("write case");
+        let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
+            .args(["expand", "--color=never"])
+            .arg(&f)
+            .output()
+            .expect("run capstan");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{name}: {err}");
+        assert!(
+            err.contains("error[XA001]") && err.contains(want),
+            "{name}: {err}"
+        );
+        assert!(out.stdout.is_empty(), "{name}");
+    }
+}

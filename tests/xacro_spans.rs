@@ -245,7 +245,9 @@ fn cli_expand_writes_atomically_and_refuses_to_overwrite_the_input() {
     let bad = dir.join("bad.xacro");
     fs::write(&bad, robot("<link name=\"${nope}\"/>\n")).unwrap();
     let out = capstan(&["expand", bad.to_str().unwrap(), "--color=never"]);
-    assert_eq!(out.status.code(), Some(2));
+    // An error in the xacro is a finding (exit 1, as in lint); 2 is for
+    // usage and I/O errors.
+    assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("bad.xacro:3:7"), "{err}");
     let out = capstan(&["lint", bad.to_str().unwrap(), "--color=never"]);

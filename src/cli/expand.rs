@@ -2,7 +2,7 @@
 //! the reference `xacro` command and write the URDF.
 
 use super::output::{Failure, atomic_write, print, same_file};
-use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, InputArgs, parse_mapping};
+use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs, parse_mapping};
 use crate::diag::render::{HumanStyle, human};
 use crate::source::SourceMap;
 use crate::xacro::expand::{ExpandOptions, expand_file};
@@ -56,7 +56,13 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     }
     let _ = std::io::stderr().write_all(err.as_bytes());
     let Some(text) = x.text else {
-        return Ok(EXIT_ERROR);
+        // A file that cannot be read is an I/O error; anything wrong in
+        // the xacro (X003 limits included) is a finding, as in lint.
+        let io = x
+            .diags
+            .iter()
+            .any(|d| d.code == crate::lint::codes::IO_ERROR);
+        return Ok(if io { EXIT_ERROR } else { EXIT_FINDINGS });
     };
     if a.deps {
         let deps: Vec<String> = x.deps.iter().map(|p| p.display().to_string()).collect();

@@ -76,6 +76,9 @@ pub struct InputArgs {
     /// Most nodes a xacro expansion may create.
     #[arg(long, value_name = "N", default_value_t = crate::xacro::expand::ExpandOptions::default().max_nodes)]
     pub max_expand_nodes: usize,
+    /// Most directory entries one xacro include glob may visit.
+    #[arg(long, value_name = "N", default_value_t = crate::xacro::expand::ExpandOptions::default().max_glob_entries)]
+    pub max_glob_entries: usize,
     /// Longest xacro expression in bytes.
     #[arg(long, value_name = "BYTES", default_value_t = EvalLimits::default().max_expr_len)]
     pub max_expr_len: usize,
@@ -133,6 +136,7 @@ impl InputArgs {
             max_macro_depth: self.max_macro_depth,
             max_include_depth: self.max_include_depth,
             max_nodes: self.max_expand_nodes,
+            max_glob_entries: self.max_glob_entries,
             parse: self.parse_options(),
             eval: EvalLimits {
                 max_expr_len: self.max_expr_len,

@@ -136,6 +136,7 @@ const LIMIT_FLAGS: &[&str] = &[
     "max-macro-depth",
     "max-include-depth",
     "max-expand-nodes",
+    "max-glob-entries",
     "max-expr-len",
     "max-expr-depth",
     "max-expr-steps",

@@ -11,7 +11,7 @@ mod parse;
 pub mod write;
 
 pub use escape::{escape_attr, escape_text};
-pub use parse::{ParseOptions, parse};
+pub use parse::{ParseOptions, is_name, parse};
 
 use crate::source::{FileId, Span};
 use std::sync::Arc;

@@ -492,7 +492,7 @@ fn attr_error_pos(e: &quick_xml::events::attributes::AttrError) -> Option<usize>
 /// accepted without checking the Unicode classes). quick-xml takes `< />`
 /// or `<1/>` as elements; they are not well-formed, and the canonical
 /// writer could not write them back.
-fn is_name(s: &str) -> bool {
+pub fn is_name(s: &str) -> bool {
     let mut chars = s.chars();
     let Some(first) = chars.next() else {
         return false;

@@ -408,16 +408,20 @@ fn b_vars(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     }
 }
 
-fn b_str(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
+fn b_str(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.arity("str", 0, 1)?;
     Ok(match a.pos.first() {
         None => Value::str(""),
-        Some(v) => Value::str(py_str(v)),
+        Some(v) => {
+            super::value::check_expanded_size(v, ctx.limits.max_size)?;
+            Value::str(py_str(v))
+        }
     })
 }
 
-fn b_repr(_: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
+fn b_repr(ctx: &mut Ctx<'_>, a: CallArgs) -> EvalResult<Value> {
     a.arity("repr", 1, 1)?;
+    super::value::check_expanded_size(a.arg(0), ctx.limits.max_size)?;
     Ok(Value::str(py_repr(a.arg(0))))
 }
 

@@ -10,7 +10,7 @@ use super::host::{MessageLevel, Scope, SubstArgs};
 use super::limits::Limits;
 use super::methods;
 use super::ops;
-use super::value::{BoundMethod, Closure, Dict, IterKind, Value, range_len};
+use super::value::{BoundMethod, Closure, Dict, IterKind, SizeCounter, Value, range_len};
 
 /// A chain of local variable frames (lambda parameters, comprehension variables).
 pub type Env = Option<Rc<Frame>>;
@@ -601,6 +601,7 @@ impl<'a> Ctx<'a> {
         let frame = Frame::new(env);
         let inner: Env = Some(frame.clone());
         let mut out = Vec::new();
+        let mut size = (SizeCounter::new(), 0usize);
         let first_iter = match comps.first() {
             Some(c) => {
                 let it = self.eval(&c.iter, env)?;
@@ -608,10 +609,20 @@ impl<'a> Ctx<'a> {
             }
             None => return Ok(out),
         };
-        self.comp_level(elt, comps, 0, first_iter, &frame, &inner, &mut out)?;
+        self.comp_level(
+            elt,
+            comps,
+            0,
+            first_iter,
+            (&frame, &inner),
+            &mut out,
+            &mut size,
+        )?;
         Ok(out)
     }
 
+    /// One `for` level of a comprehension; `size` counts the nested size
+    /// of what `out` holds so far.
     #[allow(clippy::too_many_arguments)]
     fn comp_level(
         &mut self,
@@ -619,9 +630,9 @@ impl<'a> Ctx<'a> {
         comps: &[Comprehension],
         level: usize,
         items: Vec<Value>,
-        frame: &Rc<Frame>,
-        inner: &Env,
+        (frame, inner): (&Rc<Frame>, &Env),
         out: &mut Vec<Value>,
+        size: &mut (SizeCounter, usize),
     ) -> EvalResult<()> {
         let Some(c) = comps.get(level) else {
             return Ok(());
@@ -635,12 +646,17 @@ impl<'a> Ctx<'a> {
                 }
             }
             if level + 1 == comps.len() {
-                out.push(self.eval(elt, inner)?);
+                let v = self.eval(elt, inner)?;
+                size.1 = size
+                    .1
+                    .saturating_add(1 + size.0.size(&v, self.limits.max_size));
+                out.push(v);
                 self.check_size(out.len())?;
+                self.check_size(size.1)?;
             } else if let Some(next) = comps.get(level + 1) {
                 let it = self.eval(&next.iter, inner)?;
                 let sub = self.iterate(&it).map_err(|e| e.or_at(next.iter.pos))?;
-                self.comp_level(elt, comps, level + 1, sub, frame, inner, out)?;
+                self.comp_level(elt, comps, level + 1, sub, (frame, inner), out, size)?;
             }
         }
         Ok(())

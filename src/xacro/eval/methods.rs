@@ -699,6 +699,9 @@ fn justify(ctx: &mut Ctx<'_>, s: &str, name: &str, args: &CallArgs) -> EvalResul
 // str.format
 
 fn str_format(ctx: &mut Ctx<'_>, fmt: &str, args: CallArgs) -> EvalResult<Value> {
+    for v in args.pos.iter().chain(args.kw.iter().map(|(_, v)| v)) {
+        super::value::check_expanded_size(v, ctx.limits.max_size)?;
+    }
     let mut out = String::new();
     let mut auto = 0usize;
     let mut rest = fmt;

@@ -9,7 +9,7 @@ use std::rc::Rc;
 
 use super::complex;
 use super::pyset::{Other, PySet};
-use super::value::{Value, cmp_int_float, range_len};
+use super::value::{SizeCounter, Value, cmp_int_float, range_len};
 
 /// 2^63 as a float: the first value past the `i64` range.
 const TWO_POW_63: f64 = 9_223_372_036_854_775_808.0;
@@ -100,6 +100,7 @@ fn sequence_op(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<V
         ))),
         (BinOp::Add, Value::List(x) | Value::YamlList(x), Value::List(y) | Value::YamlList(y)) => {
             check_size(x.len() + y.len(), max_size)?;
+            check_sum(a, b, max_size)?;
             Ok(Value::list(x.iter().chain(y.iter()).cloned().collect()))
         }
         (BinOp::Add, Value::List(_) | Value::YamlList(_), other) => {
@@ -110,6 +111,7 @@ fn sequence_op(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<V
         }
         (BinOp::Add, Value::Tuple(x), Value::Tuple(y)) => {
             check_size(x.len() + y.len(), max_size)?;
+            check_sum(a, b, max_size)?;
             Ok(Value::tuple(x.iter().chain(y.iter()).cloned().collect()))
         }
         (BinOp::Add, Value::Tuple(_), other) => Err(EvalError::type_err(format!(
@@ -125,9 +127,21 @@ fn sequence_op(op: BinOp, a: &Value, b: &Value, max_size: usize) -> EvalResult<V
                 ))),
             }
         }
-        (BinOp::Mod, Value::Str(fmt), args) => percent_format(fmt, args, max_size).map(Value::str),
+        (BinOp::Mod, Value::Str(fmt), args) => {
+            super::value::check_expanded_size(args, max_size)?;
+            percent_format(fmt, args, max_size).map(Value::str)
+        }
         _ => Err(unsupported(op, a, b)),
     }
+}
+
+/// The size limit on the nested contents of `a + b`.
+fn check_sum(a: &Value, b: &Value, max_size: usize) -> EvalResult<()> {
+    let mut counter = SizeCounter::new();
+    let n = counter
+        .size(a, max_size)
+        .saturating_add(counter.size(b, max_size));
+    check_size(n, max_size)
 }
 
 fn is_repeatable(v: &Value) -> bool {
@@ -156,6 +170,10 @@ fn repeat(seq: &Value, count: i64, max_size: usize) -> EvalResult<Value> {
         }
         Value::List(v) | Value::YamlList(v) | Value::Tuple(v) => {
             check_size(v.len().saturating_mul(n), max_size)?;
+            // The items count with everything nested in them: `[[0] * 1000]
+            // * 1000` is small in memory but a million items in `str()`.
+            let nested = SizeCounter::new().size(seq, max_size);
+            check_size(nested.saturating_mul(n), max_size)?;
             let items: Vec<Value> = v.iter().cloned().cycle().take(v.len() * n).collect();
             Ok(if matches!(seq, Value::Tuple(_)) {
                 Value::tuple(items)

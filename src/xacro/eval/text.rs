@@ -188,6 +188,10 @@ pub fn eval_text_with(
             Piece::Extension(x) => handle_extension(x, scope, subst, limits)?,
         });
     }
+    for r in &results {
+        // `str()` of the result is what xacro writes.
+        super::value::check_expanded_size(r, limits.max_size)?;
+    }
     if results.len() == 1 {
         return Ok(results.pop().unwrap_or(Value::None));
     }

@@ -496,6 +496,92 @@ pub fn range_len(start: i64, stop: i64, step: i64) -> u64 {
     u64::try_from(n).unwrap_or(0)
 }
 
+/// How big `str()` of a value is, counted the way the size limit counts:
+/// one per item of every container, however deep, plus the bytes of every
+/// string; a container shared by several others (`[[0] * 1000] * 1000` is
+/// one inner list, 1000 times) counts every time it is reached. Each
+/// distinct container is walked once; the count stops past `cap`.
+#[derive(Default)]
+pub struct SizeCounter {
+    seen: std::collections::HashMap<*const (), usize>,
+}
+
+impl SizeCounter {
+    /// A counter with no containers seen.
+    pub fn new() -> Self {
+        SizeCounter::default()
+    }
+
+    /// The expanded size of `v` (saturating just past `cap`). The values
+    /// measured must stay alive while the counter is used (it remembers
+    /// containers by address).
+    pub fn size(&mut self, v: &Value, cap: usize) -> usize {
+        self.measure(v, cap, 0)
+    }
+
+    fn measure(&mut self, v: &Value, cap: usize, depth: usize) -> usize {
+        let over = cap.saturating_add(1);
+        let (ptr, len): (*const (), usize) = match v {
+            Value::Str(s) => return s.len(),
+            Value::List(x) | Value::Tuple(x) | Value::YamlList(x) | Value::Iter(_, x) => {
+                (Rc::as_ptr(x).cast(), x.len())
+            }
+            Value::Dict(d) | Value::YamlDict(d) => (Rc::as_ptr(d).cast(), d.len()),
+            Value::Set(s) => (Rc::as_ptr(s).cast(), s.len()),
+            Value::Slice(p) => (Rc::as_ptr(p).cast(), 3),
+            _ => return 1,
+        };
+        if let Some(&n) = self.seen.get(&ptr) {
+            return n;
+        }
+        if depth > 10_000 {
+            return over;
+        }
+        let mut total = len;
+        let mut add = |me: &mut Self, item: &Value| {
+            if total <= cap {
+                total = total.saturating_add(me.measure(item, cap, depth + 1));
+            }
+        };
+        match v {
+            Value::List(x) | Value::Tuple(x) | Value::YamlList(x) | Value::Iter(_, x) => {
+                x.iter().for_each(|i| add(self, i));
+            }
+            Value::Dict(d) | Value::YamlDict(d) => {
+                for (k, val) in d.entries() {
+                    add(self, k);
+                    add(self, val);
+                }
+            }
+            Value::Set(s) => s.iter().for_each(|i| add(self, i)),
+            Value::Slice(p) => p.iter().for_each(|i| add(self, i)),
+            _ => {}
+        }
+        let total = total.min(over);
+        self.seen.insert(ptr, total);
+        total
+    }
+}
+
+/// `LimitError` unless `str()` of `v` stays within `max_size`.
+pub fn check_expanded_size(v: &Value, max_size: usize) -> EvalResult<()> {
+    if !matches!(
+        v,
+        Value::List(_)
+            | Value::Tuple(_)
+            | Value::YamlList(_)
+            | Value::Iter(..)
+            | Value::Dict(_)
+            | Value::YamlDict(_)
+            | Value::Set(_)
+            | Value::Slice(_)
+    ) {
+        return Ok(());
+    }
+    let n = SizeCounter::new().size(v, max_size);
+    super::ops::check_size(n, max_size)
+}
+
 /// `KeyError` with Python's `repr(key)` message.
 pub fn key_error(key: &Value) -> EvalError {
     EvalError::new(ErrorKind::Key, super::format::py_repr(key))

@@ -44,17 +44,34 @@ pub enum DKind {
     DocType(String),
 }
 
-/// One node.
+/// One node. Siblings are linked both ways (as in minidom), so removing,
+/// inserting and stepping to a sibling take constant time however many
+/// children the parent has.
 #[derive(Debug, Clone)]
 pub struct DNode {
     pub kind: DKind,
     pub parent: Option<Id>,
-    pub children: Vec<Id>,
+    first: Option<Id>,
+    last: Option<Id>,
+    prev: Option<Id>,
+    next: Option<Id>,
     pub span: Span,
     pub chain: ChainId,
-    /// Where the node was last seen among its parent's children (a search
-    /// start: insertions and removals only shift positions a little).
-    hint: std::cell::Cell<usize>,
+}
+
+/// The children of a node, in order.
+pub struct Children<'d> {
+    dom: &'d Dom,
+    cur: Option<Id>,
+}
+
+impl Iterator for Children<'_> {
+    type Item = Id;
+    fn next(&mut self) -> Option<Id> {
+        let c = self.cur?;
+        self.cur = self.dom.nodes.get(c).and_then(|n| n.next);
+        Some(c)
+    }
 }
 
 /// The arena.
@@ -86,10 +103,12 @@ impl Dom {
         self.nodes.push(DNode {
             kind,
             parent: None,
-            children: Vec::new(),
+            first: None,
+            last: None,
+            prev: None,
+            next: None,
             span,
             chain,
-            hint: std::cell::Cell::new(0),
         });
         self.nodes.len() - 1
     }
@@ -107,9 +126,17 @@ impl Dom {
         self.tag(id).is_some()
     }
 
-    /// The children of `id` (empty for unknown ids).
-    pub fn children(&self, id: Id) -> &[Id] {
-        self.nodes.get(id).map_or(&[], |n| n.children.as_slice())
+    /// The children of `id` (none for unknown ids).
+    pub fn children(&self, id: Id) -> Children<'_> {
+        Children {
+            dom: self,
+            cur: self.first_child(id),
+        }
+    }
+
+    /// The first child of `id`.
+    pub fn first_child(&self, id: Id) -> Option<Id> {
+        self.nodes.get(id)?.first
     }
 
     /// The parent of `id`.
@@ -217,80 +244,70 @@ impl Dom {
         }
     }
 
-    /// Tell the node where it probably is among its siblings.
-    pub fn set_hint(&self, id: Id, i: usize) {
-        if let Some(n) = self.nodes.get(id) {
-            n.hint.set(i);
-        }
-    }
-
-    /// Position of `child` among its parent's children.
-    pub fn index_in_parent(&self, child: Id) -> Option<(Id, usize)> {
-        let node = self.nodes.get(child)?;
-        let p = node.parent?;
-        let kids = self.children(p);
-        let h = node.hint.get().min(kids.len());
-        // Search outwards from the hint.
-        let mut d = 0;
-        while d <= kids.len() {
-            for i in [h.checked_add(d), h.checked_sub(d)].into_iter().flatten() {
-                if kids.get(i) == Some(&child) {
-                    node.hint.set(i);
-                    return Some((p, i));
-                }
-            }
-            d += 1;
-        }
-        None
-    }
-
     /// The sibling before `id`.
     pub fn prev_sibling(&self, id: Id) -> Option<Id> {
-        let (p, i) = self.index_in_parent(id)?;
-        let j = i.checked_sub(1)?;
-        let sib = self.children(p).get(j).copied()?;
-        self.set_hint(sib, j);
-        Some(sib)
+        self.nodes.get(id)?.prev
     }
 
     /// The sibling after `id`.
     pub fn next_sibling(&self, id: Id) -> Option<Id> {
-        let (p, i) = self.index_in_parent(id)?;
-        let sib = self.children(p).get(i + 1).copied()?;
-        self.set_hint(sib, i + 1);
-        Some(sib)
+        self.nodes.get(id)?.next
+    }
+
+    fn set_next(&mut self, id: Option<Id>, next: Option<Id>) {
+        if let Some(n) = id.and_then(|i| self.nodes.get_mut(i)) {
+            n.next = next;
+        }
+    }
+
+    fn set_prev(&mut self, id: Option<Id>, prev: Option<Id>) {
+        if let Some(n) = id.and_then(|i| self.nodes.get_mut(i)) {
+            n.prev = prev;
+        }
     }
 
     /// Detach `id` from its parent (`removeChild`).
     pub fn detach(&mut self, id: Id) {
-        if let Some((p, i)) = self.index_in_parent(id) {
-            if let Some(n) = self.nodes.get_mut(p) {
-                n.children.remove(i);
+        let Some(n) = self.nodes.get_mut(id) else {
+            return;
+        };
+        let (parent, prev, next) = (n.parent.take(), n.prev.take(), n.next.take());
+        let Some(p) = parent else {
+            return;
+        };
+        self.set_next(prev, next);
+        self.set_prev(next, prev);
+        if let Some(pn) = self.nodes.get_mut(p) {
+            if pn.first == Some(id) {
+                pn.first = next;
             }
-        }
-        if let Some(n) = self.nodes.get_mut(id) {
-            n.parent = None;
+            if pn.last == Some(id) {
+                pn.last = prev;
+            }
         }
     }
 
-    /// Append a detached node as the last child.
+    /// Append a node as the last child (moving it from where it was).
     pub fn append(&mut self, parent: Id, child: Id) {
         self.detach(child);
-        let mut at = 0;
-        if let Some(n) = self.nodes.get_mut(parent) {
-            at = n.children.len();
-            n.children.push(child);
+        let Some(pn) = self.nodes.get_mut(parent) else {
+            return;
+        };
+        let last = pn.last.replace(child);
+        if last.is_none() {
+            pn.first = Some(child);
         }
-        if let Some(n) = self.nodes.get_mut(child) {
-            n.parent = Some(parent);
-            n.hint.set(at);
+        self.set_next(last, Some(child));
+        if let Some(c) = self.nodes.get_mut(child) {
+            c.parent = Some(parent);
+            c.prev = last;
         }
     }
 
     /// Append, merging adjacent text (minidom coalesces character data
     /// and CDATA sections into one text node).
     fn append_merging_text(&mut self, parent: Id, child: Id) {
-        let last = self.children(parent).last().copied();
+        let last = self.nodes.get(parent).and_then(|n| n.last);
         if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child)) {
             let t = t.clone();
             if let Some(DKind::Text(prev)) = self.kind_mut(l) {
@@ -304,40 +321,35 @@ impl Dom {
     /// Insert `new` before `reference` (`insertBefore`); `new` is moved.
     pub fn insert_before(&mut self, new: Id, reference: Id) {
         self.detach(new);
-        let Some((p, i)) = self.index_in_parent(reference) else {
+        let Some(r) = self.nodes.get(reference) else {
             return;
         };
-        if let Some(n) = self.nodes.get_mut(p) {
-            n.children.insert(i, new);
+        let (Some(p), prev) = (r.parent, r.prev) else {
+            return;
+        };
+        self.set_prev(Some(reference), Some(new));
+        self.set_next(prev, Some(new));
+        if prev.is_none() {
+            if let Some(pn) = self.nodes.get_mut(p) {
+                pn.first = Some(new);
+            }
         }
         if let Some(n) = self.nodes.get_mut(new) {
             n.parent = Some(p);
-            n.hint.set(i);
+            n.prev = prev;
+            n.next = Some(reference);
         }
-        self.set_hint(reference, i + 1);
     }
 
     /// xacro's `replace_node(node, by, content_only)`: `node` is replaced
     /// by the nodes `by` (or, with `content_only`, by their children).
-    ///
-    /// The new nodes go in with one splice. Moving them one at a time
-    /// (`insert_before` each) searched for every child's place in its old
-    /// parent from a stale position hint, which made a macro or `xacro:if`
-    /// whose body had k nodes cost O(k²); recursive macros with large
-    /// bodies took minutes (found by the urdf_read fuzz target).
     pub fn replace_node(&mut self, node: Id, by: &[Id], content_only: bool) {
         let mut new: Vec<Id> = Vec::new();
         for &b in by {
             if content_only {
-                let kids = self
-                    .nodes
-                    .get_mut(b)
-                    .map(|n| std::mem::take(&mut n.children))
-                    .unwrap_or_default();
+                let kids: Vec<Id> = self.children(b).collect();
                 for &c in &kids {
-                    if let Some(n) = self.nodes.get_mut(c) {
-                        n.parent = None;
-                    }
+                    self.detach(c);
                 }
                 new.extend(kids);
             } else {
@@ -345,21 +357,13 @@ impl Dom {
                 new.push(b);
             }
         }
-        let Some((p, i)) = self.index_in_parent(node) else {
+        if self.parent(node).is_none() {
             return; // no parent: the nodes stay detached, as in minidom
-        };
-        for (k, &c) in new.iter().enumerate() {
-            if let Some(n) = self.nodes.get_mut(c) {
-                n.parent = Some(p);
-                n.hint.set(i + k);
-            }
         }
-        if let Some(n) = self.nodes.get_mut(p) {
-            n.children.splice(i..=i, new);
+        for c in new {
+            self.insert_before(c, node);
         }
-        if let Some(n) = self.nodes.get_mut(node) {
-            n.parent = None;
-        }
+        self.detach(node);
     }
 
     /// Deep clone of a subtree; clones get `chain` when it is `Some`.
@@ -370,42 +374,31 @@ impl Dom {
         let kind = src.kind.clone();
         let span = src.span;
         let ch = chain.unwrap_or(src.chain);
-        let n = src.children.len();
+        let mut cur = src.first;
         let new = self.alloc(kind, span, ch);
-        let mut kids = Vec::with_capacity(n);
-        for i in 0..n {
-            let Some(&k) = self.nodes.get(id).and_then(|s| s.children.get(i)) else {
-                break;
-            };
+        while let Some(k) = cur {
+            cur = self.next_sibling(k);
             let c = self.clone_deep(k, chain);
-            if let Some(cn) = self.nodes.get_mut(c) {
-                cn.parent = Some(new);
-                cn.hint.set(kids.len());
-            }
-            kids.push(c);
-        }
-        if let Some(nn) = self.nodes.get_mut(new) {
-            nn.children = kids;
+            self.append(new, c);
         }
         new
     }
 
     /// First element child.
     pub fn first_child_element(&self, id: Id) -> Option<Id> {
-        self.children(id)
-            .iter()
-            .copied()
-            .find(|&c| self.is_element(c))
+        self.children(id).find(|&c| self.is_element(c))
     }
 
     /// Next element sibling.
     pub fn next_sibling_element(&self, id: Id) -> Option<Id> {
-        let (p, i) = self.index_in_parent(id)?;
-        self.children(p)
-            .get(i + 1..)?
-            .iter()
-            .copied()
-            .find(|&c| self.is_element(c))
+        let mut cur = self.next_sibling(id);
+        while let Some(c) = cur {
+            if self.is_element(c) {
+                return Some(c);
+            }
+            cur = self.next_sibling(c);
+        }
+        None
     }
 
     /// Import a parsed [`Document`]: returns the ids of the top-level nodes
@@ -457,9 +450,6 @@ impl Dom {
         };
         let id = self.alloc(kind, n.span, chain);
         if let NodeKind::Element(e) = &n.kind {
-            if let Some(node) = self.nodes.get_mut(id) {
-                node.children.reserve_exact(e.children.len());
-            }
             for &c in &e.children {
                 if let Some(cid) = self.import_node(doc, c, chain, false) {
                     self.append_merging_text(id, cid);

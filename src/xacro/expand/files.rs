@@ -22,6 +22,16 @@ pub trait Files: Send + Sync + fmt::Debug {
     /// hidden files only for a pattern starting with a dot), in any order.
     fn glob(&self, pattern: &Path) -> Vec<PathBuf>;
 
+    /// [`Files::glob`], or `Err(max_entries)` when matching would visit
+    /// more than `max_entries` directory entries (or match more files).
+    fn glob_bounded(&self, pattern: &Path, max_entries: usize) -> Result<Vec<PathBuf>, usize> {
+        let found = self.glob(pattern);
+        if found.len() > max_entries {
+            return Err(max_entries);
+        }
+        Ok(found)
+    }
+
     /// The folder of package `name` for `$(find name)`; `from` is the folder
     /// of the file being expanded.
     fn find_package(
@@ -42,7 +52,11 @@ impl Files for DiskFiles {
     }
 
     fn glob(&self, pattern: &Path) -> Vec<PathBuf> {
-        super::include::glob(pattern)
+        super::include::glob(pattern, usize::MAX).unwrap_or_default()
+    }
+
+    fn glob_bounded(&self, pattern: &Path, max_entries: usize) -> Result<Vec<PathBuf>, usize> {
+        super::include::glob(pattern, max_entries)
     }
 
     fn find_package(

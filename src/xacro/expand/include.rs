@@ -88,7 +88,15 @@ impl Expander<'_> {
         let path = self.sh.abs_filename_spec(&py_str(&v));
         let s = path.to_string_lossy();
         if s.contains(['*', '[', '?']) {
-            let mut found = self.sh.files.glob(&path);
+            let max = self.opts.max_glob_entries;
+            let mut found = self.sh.files.glob_bounded(&path, max).map_err(|n| {
+                self.limit(
+                    elt,
+                    format!(
+                        "limit `max-glob-entries` exceeded: the include pattern \"{s}\" visits more than {n} directory entries"
+                    ),
+                )
+            })?;
             found.sort();
             if found.is_empty() {
                 self.sh.warn(format!(
@@ -143,12 +151,16 @@ impl Expander<'_> {
     }
 }
 
-/// Python `glob.glob` for `*`, `?` and `[…]` (hidden files need an explicit dot).
-pub fn glob(pattern: &Path) -> Vec<PathBuf> {
+/// Python `glob.glob` for `*`, `?` and `[…]` (hidden files need an explicit
+/// dot). `Err(n)` when it would visit more than `max_entries` directory
+/// entries or candidate paths (`/*/*/*/*/*/*/*/*` walks the whole disk).
+pub fn glob(pattern: &Path, max_entries: usize) -> Result<Vec<PathBuf>, usize> {
+    let mut visited = 0usize;
     let mut bases = vec![PathBuf::new()];
     for comp in pattern.components() {
         let c = comp.as_os_str().to_string_lossy().into_owned();
         let magic = c.contains(['*', '?', '[']);
+        let pat: Vec<char> = c.chars().collect();
         let mut next = Vec::new();
         for b in &bases {
             if !magic {
@@ -164,67 +176,85 @@ pub fn glob(pattern: &Path) -> Vec<PathBuf> {
                 continue;
             };
             for e in rd.flatten() {
+                visited += 1;
+                if visited > max_entries {
+                    return Err(max_entries);
+                }
                 let n = e.file_name().to_string_lossy().into_owned();
                 if n.starts_with('.') && !c.starts_with('.') {
                     continue;
                 }
-                if fnmatch(
-                    &n.chars().collect::<Vec<_>>(),
-                    &c.chars().collect::<Vec<_>>(),
-                ) {
+                if fnmatch(&n.chars().collect::<Vec<_>>(), &pat) {
                     next.push(b.join(&n));
                 }
             }
         }
         bases = next;
     }
-    bases.into_iter().filter(|p| p.exists()).collect()
+    Ok(bases.into_iter().filter(|p| p.exists()).collect())
 }
 
-/// Shell-style matching of one path component.
+/// Shell-style matching of one path component, in time proportional to
+/// the product of the lengths (a pattern like `*a*a*a*a*b` would otherwise
+/// backtrack exponentially).
 pub(super) fn fnmatch(name: &[char], pat: &[char]) -> bool {
-    match pat.first() {
-        None => name.is_empty(),
-        Some('*') => (0..=name.len())
-            .any(|i| fnmatch(name.get(i..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]))),
-        Some('?') => {
-            !name.is_empty() && fnmatch(name.get(1..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]))
-        }
+    let mut memo = vec![None; (name.len() + 1) * (pat.len() + 1)];
+    fnmatch_at(name, pat, 0, 0, &mut memo)
+}
+
+fn fnmatch_at(name: &[char], pat: &[char], i: usize, j: usize, memo: &mut [Option<bool>]) -> bool {
+    let slot = i * (pat.len() + 1) + j;
+    if let Some(Some(r)) = memo.get(slot) {
+        return *r;
+    }
+    let r = fnmatch_step(name, pat, i, j, memo);
+    if let Some(m) = memo.get_mut(slot) {
+        *m = Some(r);
+    }
+    r
+}
+
+/// One step of [`fnmatch`] at `name[i..]`, `pat[j..]`.
+fn fnmatch_step(
+    name: &[char],
+    pat: &[char],
+    i: usize,
+    j: usize,
+    memo: &mut [Option<bool>],
+) -> bool {
+    let rest = name.get(i..).unwrap_or(&[]);
+    match pat.get(j) {
+        None => rest.is_empty(),
+        Some('*') => (i..=name.len()).any(|k| fnmatch_at(name, pat, k, j + 1, memo)),
+        Some('?') => !rest.is_empty() && fnmatch_at(name, pat, i + 1, j + 1, memo),
         Some('[') => {
-            let Some(close) = pat.iter().skip(2).position(|&c| c == ']').map(|p| p + 2) else {
-                return name.first() == Some(&'[')
-                    && fnmatch(name.get(1..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]));
+            let p = pat.get(j..).unwrap_or(&[]);
+            let Some(close) = p.iter().skip(2).position(|&c| c == ']').map(|q| q + 2) else {
+                return rest.first() == Some(&'[') && fnmatch_at(name, pat, i + 1, j + 1, memo);
             };
-            let Some(&ch) = name.first() else {
+            let Some(&ch) = rest.first() else {
                 return false;
             };
-            let set = pat.get(1..close).unwrap_or(&[]);
+            let set = p.get(1..close).unwrap_or(&[]);
             let (neg, set) = match set.first() {
                 Some('!') => (true, set.get(1..).unwrap_or(&[])),
                 _ => (false, set),
             };
             let mut hit = false;
-            let mut i = 0;
-            while let Some(&a) = set.get(i) {
-                if set.get(i + 1) == Some(&'-') && set.get(i + 2).is_some() {
-                    let b = set.get(i + 2).copied().unwrap_or(a);
+            let mut k = 0;
+            while let Some(&a) = set.get(k) {
+                if set.get(k + 1) == Some(&'-') && set.get(k + 2).is_some() {
+                    let b = set.get(k + 2).copied().unwrap_or(a);
                     hit |= a <= ch && ch <= b;
-                    i += 3;
+                    k += 3;
                 } else {
                     hit |= a == ch;
-                    i += 1;
+                    k += 1;
                 }
             }
-            hit != neg
-                && fnmatch(
-                    name.get(1..).unwrap_or(&[]),
-                    pat.get(close + 1..).unwrap_or(&[]),
-                )
+            hit != neg && fnmatch_at(name, pat, i + 1, j + close + 1, memo)
         }
-        Some(&c) => {
-            name.first() == Some(&c)
-                && fnmatch(name.get(1..).unwrap_or(&[]), pat.get(1..).unwrap_or(&[]))
-        }
+        Some(&c) => rest.first() == Some(&c) && fnmatch_at(name, pat, i + 1, j + 1, memo),
     }
 }
 

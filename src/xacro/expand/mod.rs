@@ -49,6 +49,8 @@ pub struct ExpandOptions {
     pub max_include_depth: usize,
     /// Most DOM nodes created (output size).
     pub max_nodes: usize,
+    /// Most directory entries one include glob may visit.
+    pub max_glob_entries: usize,
     /// Expression limits.
     pub eval: EvalLimits,
     /// XML parse limits for every file read.
@@ -73,6 +75,7 @@ impl Default for ExpandOptions {
             max_macro_depth: 500,
             max_include_depth: 100,
             max_nodes: 1_000_000,
+            max_glob_entries: 100_000,
             eval: EvalLimits::default(),
             parse: ParseOptions::default(),
             root_dir: PathBuf::from("."),
@@ -323,6 +326,7 @@ fn expand_here(
         limits: opts.eval,
         root_dir: opts.root_dir.clone(),
         files: opts.files.clone(),
+        lazy_depth: std::cell::Cell::new(0),
     });
     let mut x = Expander {
         dom: Dom::default(),
@@ -616,8 +620,7 @@ impl Expander<'_> {
         let has_content = self
             .dom
             .children(root)
-            .iter()
-            .any(|&c| matches!(self.dom.tag(c), Some("link" | "joint")));
+            .any(|c| matches!(self.dom.tag(c), Some("link" | "joint")));
         if self.dom.tag(root) == Some("robot") && !has_content {
             self.diags.push(
                 Diagnostic::warning(

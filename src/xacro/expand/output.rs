@@ -99,7 +99,7 @@ fn convert(
     };
     let nid = doc.push(kind, span);
     chains.push(dom.chain(id));
-    for &c in dom.children(id) {
+    for c in dom.children(id) {
         if let Some(cid) = convert(dom, c, doc, chains, ns) {
             doc.append(nid, cid);
         }

@@ -33,13 +33,11 @@ impl Expander<'_> {
     fn eval_all_inner(&mut self, node: Id, macros: &MTableRef, symbols: &TableRef) -> XResult<()> {
         self.eval_attrs(node, symbols)?;
         self.dom.remove_attr(node, "xmlns:xacro");
-        let mut cur = self.dom.children(node).first().copied();
+        let mut cur = self.dom.first_child(node);
         let mut eval_comments = false;
         while let Some(n) = cur {
             self.check_size(n)?;
             let next = self.dom.next_sibling(n);
-            let before = self.dom.index_in_parent(n).map(|(_, i)| i);
-            let len0 = self.dom.children(node).len();
             match self.dom.kind(n) {
                 Some(DKind::Element { name, .. }) => {
                     let name = name.clone();
@@ -70,16 +68,21 @@ impl Expander<'_> {
                     } else if eval_comments {
                         let c = c.clone();
                         let v = self.eval_str(&c, symbols, n)?;
+                        if v.contains("--") || v.ends_with('-') {
+                            return Err(self.err(
+                                n,
+                                format!(
+                                    "'--' is not allowed in a comment node, nor a '-' at its end: {}",
+                                    crate::xacro::eval::py_repr(&Value::str(&v))
+                                ),
+                            ));
+                        }
                         if let Some(DKind::Comment(d)) = self.dom.kind_mut(n) {
                             *d = v.into();
                         }
                     }
                 }
                 _ => {}
-            }
-            if let (Some(nx), Some(i)) = (next, before) {
-                let len1 = self.dom.children(node).len();
-                self.dom.set_hint(nx, (i + 1 + len1).saturating_sub(len0));
             }
             cur = next;
         }
@@ -143,8 +146,10 @@ impl Expander<'_> {
                 if !v.truthy() {
                     return Err(self.err(n, "xacro:element: empty name"));
                 }
+                let name = py_str(&v);
+                self.check_name(n, "xacro:element", "element", &name)?;
                 self.dom.remove_attr(n, "xacro:name");
-                self.dom.rename(n, &py_str(&v));
+                self.dom.rename(n, &name);
                 return Ok(true);
             }
             "xacro:attribute" => {
@@ -170,9 +175,11 @@ impl Expander<'_> {
                         ));
                     }
                 };
+                let name = py_str(&name);
+                self.check_name(n, "xacro:attribute", "attribute", &name)?;
                 if let Some(p) = self.dom.parent(n) {
                     let span = self.dom.span(n);
-                    self.dom.set_attr(p, &py_str(&name), value, span);
+                    self.dom.set_attr(p, &name, value, span);
                 }
                 self.dom.detach(n);
             }
@@ -257,6 +264,21 @@ impl Expander<'_> {
                 }
             }
         }
+    }
+
+    /// A generated element or attribute name must be an XML Name, or the
+    /// output would not parse (the reference writes it as it is).
+    fn check_name(&self, n: Id, tag: &str, what: &str, name: &str) -> XResult<()> {
+        if crate::xml::is_name(name) {
+            return Ok(());
+        }
+        Err(self.err(
+            n,
+            format!(
+                "{tag}: {} is not a valid XML {what} name",
+                crate::xacro::eval::py_repr(&Value::str(name))
+            ),
+        ))
     }
 
     /// Required attributes (`reqd_attrs`): missing ones are errors.

@@ -34,7 +34,10 @@ pub struct Table {
     pub parent: Option<TableRef>,
     /// A `NameSpace` created by `<xacro:include ns=…>`.
     pub is_ns: bool,
+    /// Names being resolved in this table, innermost last (for the error
+    /// message), and the same as a set (for the check on every lookup).
     recursive: Vec<String>,
+    resolving: HashSet<String>,
 }
 
 impl Table {
@@ -43,6 +46,7 @@ impl Table {
         self.vars.clear();
         self.parent = None;
         self.recursive.clear();
+        self.resolving.clear();
     }
 }
 
@@ -83,6 +87,8 @@ pub struct Shared {
     pub root_dir: PathBuf,
     /// Where files and packages come from.
     pub files: std::sync::Arc<dyn super::Files>,
+    /// Lazy properties being resolved, one inside the other.
+    pub lazy_depth: std::cell::Cell<usize>,
 }
 
 impl Shared {
@@ -247,7 +253,7 @@ pub fn get(table: &TableRef, name: &str, sh: &Rc<Shared>) -> EvalResult<Option<V
 fn resolve_lazy(table: &TableRef, name: &str, raw: &str, sh: &Rc<Shared>) -> EvalResult<Value> {
     {
         let mut t = table.borrow_mut();
-        if t.recursive.iter().any(|r| r == name) {
+        if t.resolving.contains(name) {
             let mut chain = t.recursive.clone();
             chain.push(name.to_string());
             return Err(EvalError::new(
@@ -258,11 +264,26 @@ fn resolve_lazy(table: &TableRef, name: &str, raw: &str, sh: &Rc<Shared>) -> Eva
                 ),
             ));
         }
+        let depth = sh.lazy_depth.get();
+        if depth >= sh.limits.max_eval_depth {
+            return Err(EvalError::limit(format!(
+                "limit `expr-eval-depth` exceeded: lazy properties nested deeper than {} (`{name}` needs a property that needs another …; the reference xacro stops at about 150 with `maximum recursion depth exceeded`)",
+                sh.limits.max_eval_depth
+            )));
+        }
+        sh.lazy_depth.set(depth + 1);
         t.recursive.push(name.to_string());
+        t.resolving.insert(name.to_string());
     }
     let result = eval_in(raw, table, sh).map(literal_typed);
+    sh.lazy_depth.set(sh.lazy_depth.get().saturating_sub(1));
     let mut t = table.borrow_mut();
-    t.recursive.retain(|r| r != name);
+    t.resolving.remove(name);
+    if t.recursive.last().is_some_and(|r| r == name) {
+        t.recursive.pop();
+    } else {
+        t.recursive.retain(|r| r != name);
+    }
     let v = result?;
     t.vars.insert(name.to_string(), Entry::Val(v.clone()));
     Ok(v)

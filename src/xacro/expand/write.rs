@@ -79,13 +79,12 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
                 sorted.sort_by(|a, b| a.name.cmp(&b.name));
                 sorted.into_iter().for_each(|a| write_attr(a, out));
             }
-            let kids = dom.children(id);
-            if kids.is_empty() {
+            let Some(first) = dom.first_child(id) else {
                 out.push_str("/>\n");
                 return;
-            }
-            if let [only] = kids {
-                if let Some(DKind::Text(t)) = dom.kind(*only) {
+            };
+            if dom.next_sibling(first).is_none() {
+                if let Some(DKind::Text(t)) = dom.kind(first) {
                     out.push('>');
                     escape(t, out);
                     out.push_str("</");
@@ -96,7 +95,7 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
             }
             out.push_str(">\n");
             let inner = format!("{indent}  ");
-            for &k in kids {
+            for k in dom.children(id) {
                 if let Some(DKind::Text(t)) = dom.kind(k) {
                     if t.is_empty() || t.chars().all(char::is_whitespace) {
                         continue;
