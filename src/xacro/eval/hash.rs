@@ -58,7 +58,7 @@ pub fn float_hash(v: f64) -> i64 {
     if v.is_nan() {
         return 0;
     }
-    let (mut m, mut e) = frexp(v);
+    let (mut m, mut e) = super::mathmod::frexp(v);
     let sign: u64 = if m < 0.0 {
         m = -m;
         u64::MAX
@@ -85,22 +85,6 @@ pub fn float_hash(v: f64) -> i64 {
     } as u32;
     x = ((x << e) & MODULUS) | x >> (BITS - e);
     fix_minus_one(x.wrapping_mul(sign) as i64)
-}
-
-/// `frexp`: `v = m * 2^e` with `0.5 <= |m| < 1` (v finite and non-zero, else `(v, 0)`).
-fn frexp(v: f64) -> (f64, i32) {
-    if v == 0.0 || !v.is_finite() {
-        return (v, 0);
-    }
-    let bits = v.to_bits();
-    let exp = ((bits >> 52) & 0x7ff) as i32;
-    if exp == 0 {
-        // Subnormal: scale into the normal range first.
-        let (m, e) = frexp(v * 2f64.powi(64));
-        return (m, e - 64);
-    }
-    let m = f64::from_bits((bits & !(0x7ff << 52)) | (1022 << 52));
-    (m, exp - 1022)
 }
 
 /// `complex_hash`.

@@ -327,7 +327,8 @@ fn ulp(x: f64) -> f64 {
     next - x
 }
 
-fn frexp(x: f64) -> (f64, i32) {
+/// `frexp`: `x = m * 2^e` with `0.5 <= |m| < 1` (`(x, 0)` for 0, inf, NaN).
+pub(super) fn frexp(x: f64) -> (f64, i32) {
     if x == 0.0 || !x.is_finite() {
         return (x, 0);
     }
