@@ -66,8 +66,7 @@ pub(super) fn load(
     file: &std::path::Path,
     input: &InputArgs,
 ) -> Result<Result<Analysed, i32>, Failure> {
-    let resolver = input.resolver().map_err(Failure::Usage)?;
-    let mut session = Session::new(resolver, input.limits().map_err(Failure::Usage)?);
+    let mut session = input.session_for(file).map_err(Failure::Usage)?;
     let loaded = session.load_file(file);
     if loaded.io_error || loaded.robot.is_none() {
         let diags = session.lint(&loaded);

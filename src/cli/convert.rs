@@ -95,8 +95,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     if a.to != Target::Mjcf {
         return super::convert_urdf::run(a);
     }
-    let resolver = a.input.resolver().map_err(Failure::Usage)?;
-    let mut session = Session::new(resolver, a.input.limits().map_err(Failure::Usage)?);
+    let mut session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
     let loaded = session.load_file(&a.file);
     let style = HumanStyle {
         color: a.color.enabled_stderr(),

@@ -14,8 +14,7 @@ use crate::session::{Loaded, Session};
 
 /// Runs the conversion; `a.to` is not `Mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
-    let resolver = a.input.resolver().map_err(Failure::Usage)?;
-    let mut session = Session::new(resolver, a.input.limits().map_err(Failure::Usage)?);
+    let mut session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
     let loaded = session.load_file(&a.file);
     let style = HumanStyle {
         color: a.color.enabled_stderr(),

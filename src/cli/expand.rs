@@ -30,8 +30,8 @@ pub struct ExpandArgs {
 }
 
 pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
-    let resolver = a.input.resolver().map_err(Failure::Usage)?;
-    let mut opts: ExpandOptions = a.input.expand_options().map_err(Failure::Usage)?;
+    let session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
+    let mut opts: ExpandOptions = session.expand;
     for m in &a.mappings {
         opts.args.push(parse_mapping(m).map_err(Failure::Usage)?);
     }
@@ -44,7 +44,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
         }
     }
     let mut sources = SourceMap::new();
-    let x = expand_file(&a.file, &mut sources, &resolver, &opts);
+    let x = expand_file(&a.file, &mut sources, &session.resolver, &opts);
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
     };

@@ -47,12 +47,6 @@ pub struct LintArgs {
     /// Exit 0 even when errors are found (I/O and usage errors still exit 2).
     #[arg(long)]
     pub exit_zero: bool,
-    /// Use this configuration file instead of searching for capstan.toml.
-    #[arg(long, value_name = "FILE")]
-    pub config: Option<PathBuf>,
-    /// Ignore every capstan.toml.
-    #[arg(long, conflicts_with = "config")]
-    pub no_config: bool,
     /// Worker threads (default: the number of cores). Output does not depend on it.
     #[arg(long, short = 'j', value_name = "N")]
     pub threads: Option<usize>,
@@ -104,8 +98,9 @@ fn cli_filter(a: &LintArgs) -> Result<RuleFilter, Failure> {
     })
 }
 
-/// A loaded configuration and the resolver built from it.
-type Loaded = Arc<(Config, Arc<PackageResolver>)>;
+/// A loaded configuration, and the resolver and xacro options of the
+/// command line merged with it ([`InputArgs::with_config`]).
+type Loaded = Arc<(Config, Arc<PackageResolver>, ExpandOptions)>;
 
 /// Configuration files and the resolvers built from them, loaded once.
 struct Configs<'a> {
@@ -126,7 +121,7 @@ impl<'a> Configs<'a> {
             loaded: BTreeMap::new(),
             plain,
         };
-        if let Some(p) = &args.config {
+        if let Some(p) = &args.input.config {
             c.load(p)?;
         }
         Ok(c)
@@ -138,22 +133,20 @@ impl<'a> Configs<'a> {
             return Ok(c.clone());
         }
         let cfg = Config::load(path).map_err(Failure::Usage)?;
-        let mut input = self.args.input.clone();
-        for (name, dir) in &cfg.packages {
-            input.packages.push(format!("{name}={}", dir.display()));
-        }
+        let input = self.args.input.with_config(&cfg);
         let resolver = Arc::new(input.resolver().map_err(Failure::Usage)?);
-        let entry = Arc::new((cfg, resolver));
+        let expand = input.expand_options().map_err(Failure::Usage)?;
+        let entry = Arc::new((cfg, resolver, expand));
         self.loaded.insert(key, entry.clone());
         Ok(entry)
     }
 
     /// The config that applies to a file.
     fn for_file(&mut self, file: &Path) -> Result<Option<Loaded>, Failure> {
-        if self.args.no_config {
+        if self.args.input.no_config {
             return Ok(None);
         }
-        if let Some(p) = self.args.config.clone() {
+        if let Some(p) = self.args.input.config.clone() {
             return self.load(&p).map(Some);
         }
         let abs = std::path::absolute(file).unwrap_or_else(|_| file.to_path_buf());
@@ -209,15 +202,13 @@ fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec
             continue;
         }
         let cfg = configs.for_file(&p)?;
-        let mut expand = base.clone();
-        let (filter, resolver) = match &cfg {
-            Some(c) => {
-                let mut args = c.0.xacro_args.clone();
-                args.append(&mut expand.args);
-                expand.args = args;
-                (c.0.filter_for(&abs(&p)).then(cli), c.1.clone())
-            }
-            None => (RuleFilter::default().then(cli), configs.plain.clone()),
+        let (filter, resolver, expand) = match &cfg {
+            Some(c) => (c.0.filter_for(&abs(&p)).then(cli), c.1.clone(), c.2.clone()),
+            None => (
+                RuleFilter::default().then(cli),
+                configs.plain.clone(),
+                base.clone(),
+            ),
         };
         jobs.push(Job {
             path: p,

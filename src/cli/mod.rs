@@ -10,12 +10,13 @@ mod lint;
 mod output;
 mod rule;
 
-use crate::session::Limits;
+use crate::config::{Config, find_config};
+use crate::session::{Limits, Session};
 use crate::source::PackageResolver;
 use crate::tendon::TendonLimits;
 use crate::xacro::eval::Limits as EvalLimits;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Exit statuses (ripgrep and ruff conventions).
 pub const EXIT_CLEAN: i32 = 0;
@@ -52,6 +53,13 @@ pub enum Command {
 /// Options every command that reads robots takes.
 #[derive(Args, Debug, Clone, Default)]
 pub struct InputArgs {
+    /// Use this configuration file instead of searching for capstan.toml
+    /// (its `[packages]` and `[xacro] args`; lint also its rules).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Ignore every capstan.toml.
+    #[arg(long, conflicts_with = "config")]
+    pub no_config: bool,
     /// Map a ROS package name to a folder (repeatable): --package NAME=DIR.
     #[arg(long = "package", value_name = "NAME=DIR")]
     pub packages: Vec<String>,
@@ -108,6 +116,54 @@ pub fn parse_mapping(m: &str) -> Result<(String, String), String> {
 }
 
 impl InputArgs {
+    /// The session every command reads `file` with: the configuration that
+    /// applies to it ([`InputArgs::config_for`]) merged into these options
+    /// ([`InputArgs::with_config`]), then the resolver, limits and xacro
+    /// options (`--arg`) of the result. `lint` merges per file the same way.
+    pub fn session_for(&self, file: &Path) -> Result<Session, String> {
+        let input = match self.config_for(file)? {
+            Some(cfg) => self.with_config(&cfg),
+            None => self.clone(),
+        };
+        let mut session = Session::new(input.resolver()?, input.limits()?);
+        session.expand = input.expand_options()?;
+        Ok(session)
+    }
+
+    /// The configuration for `file`: `--config`, else the nearest
+    /// capstan.toml above it; none with `--no-config`.
+    pub fn config_for(&self, file: &Path) -> Result<Option<Config>, String> {
+        if self.no_config {
+            return Ok(None);
+        }
+        let path = match &self.config {
+            Some(p) => Some(p.clone()),
+            None => {
+                let abs = std::path::absolute(file).unwrap_or_else(|_| file.to_path_buf());
+                abs.parent().and_then(find_config)
+            }
+        };
+        path.map(|p| Config::load(&p)).transpose()
+    }
+
+    /// These options with a configuration's `[packages]` (after the
+    /// `--package` mappings, which win) and `[xacro] args` (before `--arg`,
+    /// so the command line wins).
+    pub fn with_config(&self, cfg: &Config) -> InputArgs {
+        let mut input = self.clone();
+        for (name, dir) in &cfg.packages {
+            input.packages.push(format!("{name}={}", dir.display()));
+        }
+        let mut args: Vec<String> = cfg
+            .xacro_args
+            .iter()
+            .map(|(n, v)| format!("{n}:={v}"))
+            .collect();
+        args.append(&mut input.xacro_args);
+        input.xacro_args = args;
+        input
+    }
+
     /// The resolver for these options and the process environment.
     pub fn resolver(&self) -> Result<PackageResolver, String> {
         let mut r = PackageResolver::new();
