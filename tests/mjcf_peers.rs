@@ -6,9 +6,8 @@
 
 mod common;
 
-use capstan::kinematics::{self, JointKind as K, KinJoint, KinTree};
-use capstan::model::{JointKind, Robot};
 use capstan::session::Session;
+use common::mjcf::{Judge, Rng, TOL, check_with_mujoco, configs, judge_file, num};
 use common::peers::*;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
@@ -24,10 +23,6 @@ const EXCEPTIONS: &[(&str, &str)] = &[(
 /// romeo_laas_small.urdf names 20 .mesh files that do not exist.
 const FLAGS: &[&str] = &["--fix-inertia", "--skip-bad-meshes"];
 
-/// Configurations per file.
-const CONFIGS: usize = 4;
-/// Pose agreement (metres, rotation-matrix entries).
-const TOL: f64 = 1e-9;
 /// Largest mimic residual in the example-robot-data grippers (rad or m),
 /// measured while no limit is active: MuJoCo's equality constraints are
 /// soft (solref 0.02 s, solimp 0.9..0.95), and these fingers carry the
@@ -44,82 +39,6 @@ const MIMIC_TOL_SMALL: f64 = 1e-2;
 /// How many files MuJoCo 4.0.1's own importer loads, without ur3.urdf
 /// (tools/peers/README.md: 11 of 69, one of them the empty ur3).
 const IMPORTER_LOADS: usize = 10;
-
-struct Rng(u64);
-
-impl Rng {
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
-
-fn kin_kind(k: JointKind) -> K {
-    match k {
-        JointKind::Revolute => K::Revolute,
-        JointKind::Continuous => K::Continuous,
-        JointKind::Prismatic => K::Prismatic,
-        JointKind::Fixed => K::Fixed,
-        JointKind::Floating => K::Floating,
-        JointKind::Planar => K::Planar,
-    }
-}
-
-/// capstan's FK at random configurations, as mjcf_check.py wants them.
-fn configs(robot: &Robot, rng: &mut Rng) -> Vec<Value> {
-    let mut tree = KinTree {
-        links: robot.links.len(),
-        joints: Vec::new(),
-    };
-    let mut scalars = Vec::new();
-    for j in robot.joints.values() {
-        let (Some(p), Some(c), Some(k)) = (j.parent, j.child, j.kind) else {
-            panic!("joint {} incomplete", j.name.value)
-        };
-        tree.joints.push(
-            KinJoint::new(j.name.value.clone(), p.index(), c.index(), kin_kind(k))
-                .with_origin(j.origin.xyz, j.origin.rpy)
-                .with_axis(j.axis),
-        );
-        scalars.push(k.is_scalar().then(|| {
-            let lim = j.limit.as_ref().filter(|_| k != JointKind::Continuous);
-            let lo = lim.and_then(|l| l.lower.as_ref()).map_or(-1.5, |n| n.value);
-            let hi = lim.and_then(|l| l.upper.as_ref()).map_or(1.5, |n| n.value);
-            if lo < hi { (lo, hi) } else { (-1.5, 1.5) }
-        }));
-    }
-    let model = kinematics::KinModel::new(tree).expect("kinematic tree");
-    (0..CONFIGS)
-        .map(|_| {
-            let mut q = model.layout().neutral();
-            let mut named = serde_json::Map::new();
-            for (i, range) in scalars.iter().enumerate() {
-                let Some((lo, hi)) = range else { continue };
-                let v = rng.uniform(*lo, *hi);
-                let at = model.layout().q_index(i).expect("q index");
-                q[at] = v;
-                named.insert(model.tree().joints[i].name.clone(), json!(v));
-            }
-            let poses = model.forward(&q).expect("fk");
-            let mut links = serde_json::Map::new();
-            for (h, l) in robot.links.iter() {
-                let x = &poses[h.index()];
-                let r = x.rotation.to_rotation_matrix();
-                let mut v = vec![x.translation.x, x.translation.y, x.translation.z];
-                for a in 0..3 {
-                    for b in 0..3 {
-                        v.push(r[(a, b)]);
-                    }
-                }
-                links.insert(l.name.value.clone(), json!(v));
-            }
-            json!({"q": named, "links": links})
-        })
-        .collect()
-}
 
 fn erd(py: &Path) -> (Vec<PathBuf>, String) {
     let out = run(py, [peer_script("erd_urdfs.py")]);
@@ -158,24 +77,6 @@ fn convert(urdf: &Path, out: &Path, prefix: &str) -> std::process::Output {
         .env("AMENT_PREFIX_PATH", prefix)
         .output()
         .expect("run capstan")
-}
-
-/// Runs mjcf_check.py on converted files.
-fn check_with_mujoco(py: &Path, dir: &Path, jobs: Vec<Value>) -> Value {
-    let job_path = dir.join("job.json");
-    std::fs::write(
-        &job_path,
-        serde_json::to_vec(&json!({"files": jobs})).expect("json"),
-    )
-    .expect("write job");
-    let out = Command::new(py)
-        .arg(peer_script("mjcf_check.py"))
-        .arg(&job_path)
-        .current_dir(dir)
-        .output()
-        .expect("run mjcf_check.py");
-    assert!(out.status.success(), "{}", describe(&out));
-    serde_json::from_slice(&out.stdout).expect("result json")
 }
 
 const MIMIC_URDF: &str = r#"<robot name="mimic2">
@@ -266,56 +167,20 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     judge(&res);
 }
 
-/// `x <= tol`, false for NaN (a missing number).
-fn within(x: f64, tol: f64) -> bool {
-    x <= tol
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or(f64::NAN)
-}
-
 fn judge(res: &Value) {
     let files = res["files"].as_array().expect("files");
     let mut bad = Vec::new();
     let mut importer_loaded = 0;
     let mut mimic_models = 0;
+    let j = Judge {
+        mimic_tol: Some(MIMIC_TOL),
+        compare_mass: true,
+    };
     for f in files {
-        let name = f["name"].as_str().unwrap_or("?");
-        if f["ok"] != json!(true) {
-            bad.push(format!("{name}: MuJoCo refuses it: {}", f["error"]));
-            continue;
-        }
-        let fk = &f["fk"];
-        if !(num(&fk["pos"]) <= TOL && num(&fk["rot"]) <= TOL) {
-            bad.push(format!("{name}: FK differs from capstan's: {fk}"));
-        }
-        if fk["bodies_without_link"]
-            .as_array()
-            .is_none_or(|a| !a.is_empty())
-        {
-            bad.push(format!("{name}: bodies that are not links: {fk}"));
-        }
-        let imp = &f["importer"];
-        if imp["loaded"] == json!(true) {
-            importer_loaded += 1;
-            let agree = imp["joints_equal"] == json!(true)
-                && imp["bodies_missing"].as_array().is_some_and(Vec::is_empty)
-                && num(&imp["pos"]) <= TOL
-                && num(&imp["rot"]) <= TOL
-                && (num(&imp["moving_mass"]) - num(&imp["our_moving_mass"])).abs()
-                    <= 1e-9 * num(&imp["moving_mass"]).max(1.0);
-            if !agree {
-                bad.push(format!("{name}: differs from MuJoCo's importer: {imp}"));
-            }
-        }
-        if f["mimic"].is_object() {
-            mimic_models += 1;
-            let r = num(&f["mimic"]["residual"]);
-            if !within(r, MIMIC_TOL) || f["mimic"]["unstable"] != json!(false) {
-                bad.push(format!("{name}: mimic constraint violated: {}", f["mimic"]));
-            }
-        }
+        let (b, loaded) = judge_file(f, &j);
+        bad.extend(b);
+        importer_loaded += usize::from(loaded);
+        mimic_models += usize::from(f["mimic"].is_object() && f["ok"] == json!(true));
     }
     assert!(
         bad.is_empty(),

@@ -1,0 +1,31 @@
+<?xml version="1.0"?>
+
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+
+
+  <xacro:macro name="pr2_head_pan_transmission_v0" params="name">
+
+    <transmission type="pr2_mechanism_model/SimpleTransmission" name="${name}_trans">
+      <actuator name="${name}_motor" />
+      <joint name="${name}_joint" />
+      <mechanicalReduction>6.0</mechanicalReduction>
+    </transmission>
+
+  </xacro:macro>
+
+
+
+  <xacro:macro name="pr2_head_tilt_transmission_v0" params="name">
+
+    <transmission type="pr2_mechanism_model/SimpleTransmission" name="${name}_trans">
+      <actuator name="${name}_motor" />
+      <joint name="${name}_joint" />
+      <mechanicalReduction>6.0</mechanicalReduction>
+    </transmission>
+
+  </xacro:macro>
+
+
+
+
+</robot>

@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+
+  <!-- this macro is used for creating wide and narrow double stereo camera in simulation -->
+  <xacro:macro name="stereo_camera_gazebo_v0" params="name focal_length hfov image_width image_height">
+    
+    <gazebo reference="${name}_link">
+      <material value="PR2/Blue" />
+      <turnGravityOff value="true" />
+    </gazebo>
+
+    <gazebo reference="${name}_optical_frame">
+      <material value="Gazebo/White" />
+      <turnGravityOff value="true" />
+    </gazebo>
+
+  </xacro:macro>
+
+</robot>
