@@ -78,9 +78,18 @@ fn every_command_and_format_honours_arg_and_config() {
         let arg_wins = output(run, &configured, &["--arg", "prefix:=p_"]);
         let no_config = output(run, &configured, &["--no-config"]);
         let checks = [
-            ("names j3 without an arg", names(&default, "") && !names(&default, "p_")),
-            ("--arg prefix:=p_ names p_j3", names(&with_arg, "p_") && with_arg != default),
-            ("capstan.toml's prefix names cfg_j3", names(&from_config, "cfg_")),
+            (
+                "names j3 without an arg",
+                names(&default, "") && !names(&default, "p_"),
+            ),
+            (
+                "--arg prefix:=p_ names p_j3",
+                names(&with_arg, "p_") && with_arg != default,
+            ),
+            (
+                "capstan.toml's prefix names cfg_j3",
+                names(&from_config, "cfg_"),
+            ),
             (
                 "--arg wins over capstan.toml",
                 names(&arg_wins, "p_") && !names(&arg_wins, "cfg_"),
