@@ -1,6 +1,7 @@
-//! The 69 URDFs of the `example-robot-data` package: capstan sees the same
-//! link/joint tree as urdfdom for every file check_urdf accepts, and every
-//! error it reports is a real defect listed below with its reason.
+//! The 69 URDFs of the `example-robot-data` package, read with no ROS
+//! environment: capstan sees the same link/joint tree as urdfdom for every
+//! file check_urdf accepts, and every error it reports is a real defect
+//! listed below with its reason.
 
 mod common;
 
@@ -102,16 +103,6 @@ const EXPECTED: &[(&str, &[&str], &str)] = &[
         "romeo_small.urdf",
         &["U024"],
         "shoulder inertias fail A+B>=C",
-    ),
-    (
-        "talos_full_v2.urdf",
-        &["U028"],
-        "mesh URIs `package:///…` with an empty package name (MuJoCo: 'Error opening file')",
-    ),
-    (
-        "talos_full_v2_box.urdf",
-        &["U028"],
-        "mesh URIs `package:///…` with an empty package name",
     ),
     (
         "talos_left_arm.urdf",
@@ -228,15 +219,21 @@ fn example_robot_data_matches_urdfdom_and_errors_are_real() {
     };
     let files: Vec<String> = erd(&py, None).lines().map(String::from).collect();
     assert_eq!(files.len(), 69, "example-robot-data ships 69 URDFs");
-    let prefix = erd(&py, Some("--prefix")).trim().to_string();
-    let mut resolver = PackageResolver::new();
-    resolver.set_ament_prefix_path(&prefix);
-    let mut session = Session::new(resolver, Default::default());
+    // No ROS environment: `package://example-robot-data/…` is found by the
+    // upward search, by folder name (its package.xml names
+    // `example_robot_descriptions`), as on a machine without ROS (item 6).
+    let mut session = Session::new(PackageResolver::new(), Default::default());
     let mut problems = Vec::new();
     let mut compared = 0;
+    let mut empty_authority = 0;
     for f in &files {
         let loaded = session.load_file(std::path::Path::new(f));
         let diags = session.lint(&loaded);
+        empty_authority += diags
+            .iter()
+            .filter(|d| d.code == "U028" && !d.is_error())
+            .filter(|d| d.notes.iter().any(|n| n.contains("resource_retriever")))
+            .count();
         let got: BTreeSet<&str> = diags
             .iter()
             .filter(|d| d.is_error())
@@ -261,4 +258,7 @@ fn example_robot_data_matches_urdfdom_and_errors_are_real() {
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
     assert_eq!(compared, 68, "check_urdf accepts 68 of 69 (not ur3.urdf)");
+    // talos_full_v2 and talos_full_v2_box: 186 `package:///example-robot-data/…`
+    // URIs (tools/peers/README.md), read with a warning each.
+    assert_eq!(empty_authority, 186, "package:/// URIs read with a warning");
 }

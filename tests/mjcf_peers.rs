@@ -40,23 +40,14 @@ const MIMIC_TOL_SMALL: f64 = 1e-2;
 /// (tools/peers/README.md: 11 of 69, one of them the empty ur3).
 const IMPORTER_LOADS: usize = 10;
 
-fn erd(py: &Path) -> (Vec<PathBuf>, String) {
+/// The 69 URDFs of the installed example-robot-data.
+fn erd(py: &Path) -> Vec<PathBuf> {
     let out = run(py, [peer_script("erd_urdfs.py")]);
     assert!(out.status.success(), "{}", describe(&out));
-    let files: Vec<PathBuf> = String::from_utf8_lossy(&out.stdout)
+    String::from_utf8_lossy(&out.stdout)
         .lines()
         .map(PathBuf::from)
-        .collect();
-    let out = run(
-        py,
-        [
-            peer_script("erd_urdfs.py").into_os_string(),
-            "--prefix".into(),
-        ],
-    );
-    assert!(out.status.success(), "{}", describe(&out));
-    let prefix = String::from_utf8_lossy(&out.stdout).trim().to_string();
-    (files, prefix)
+        .collect()
 }
 
 /// `robots/<rest>` of an example-robot-data path, e.g. `ur_description/urdf/ur3.urdf`.
@@ -66,15 +57,19 @@ fn short(p: &Path) -> String {
         .map_or(s.to_string(), |(_, r)| r.to_string())
 }
 
-fn convert(urdf: &Path, out: &Path, prefix: &str) -> std::process::Output {
+/// `capstan convert --to mjcf` with no ROS environment: the pip install's
+/// `package://example-robot-data/…` is found by the upward search (by folder
+/// name: its package.xml names `example_robot_descriptions`, issue 12 item 6).
+fn convert(urdf: &Path, out: &Path, flags: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_capstan"))
         .arg("convert")
         .arg(urdf)
         .args(["--to", "mjcf", "--color", "never"])
-        .args(FLAGS)
+        .args(flags)
         .arg("-o")
         .arg(out)
-        .env("AMENT_PREFIX_PATH", prefix)
+        .env_remove("AMENT_PREFIX_PATH")
+        .env_remove("ROS_PACKAGE_PATH")
         .output()
         .expect("run capstan")
 }
@@ -101,7 +96,7 @@ fn mimic_equality_holds_under_gravity() {
     let urdf = dir.join("mimic2.urdf");
     std::fs::write(&urdf, MIMIC_URDF).expect("write urdf");
     let out_path = dir.join("mimic2.xml");
-    let out = convert(&urdf, &out_path, "");
+    let out = convert(&urdf, &out_path, FLAGS);
     assert!(out.status.success(), "{}", describe(&out));
     let text = std::fs::read_to_string(&out_path).expect("read mjcf");
     assert!(
@@ -131,7 +126,7 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     let Some(py) = require_peer("python with mujoco", python()) else {
         return;
     };
-    let (files, prefix) = erd(&py);
+    let files = erd(&py);
     assert_eq!(files.len(), 69);
     let dir = scratch_dir("mjcf_erd");
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
@@ -140,7 +135,7 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     for f in &files {
         let name = short(f);
         let out_path = dir.join(format!("{}.xml", name.replace('/', "__")));
-        let out = convert(f, &out_path, &prefix);
+        let out = convert(f, &out_path, FLAGS);
         if let Some((_, why)) = EXCEPTIONS.iter().find(|(n, _)| *n == name) {
             assert!(!out.status.success(), "{name} ({why}) now converts");
             continue;
@@ -165,6 +160,73 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     assert_eq!(jobs.len(), 69 - EXCEPTIONS.len());
     let res = check_with_mujoco(&py, &dir, jobs);
     judge(&res);
+}
+
+/// How many files MuJoCo 4.0.1's importer loads once their `package://`
+/// URIs are resolved for it (tools/peers/README.md: 40 of 69).
+const IMPORTER_LOADS_RESOLVED: usize = 40;
+
+/// Issue 12's line for example-robot-data: with no flags and no ROS
+/// environment, `capstan convert` succeeds wherever MuJoCo's own importer
+/// loads the file — given its `package://` URIs resolved (mujoco_load.py
+/// `--package`), the stronger reading: as the files are, it loads 11 — except
+/// ur3.urdf, an empty `<robot>` the importer turns into an empty world and
+/// capstan refuses (U014; check_urdf refuses it too).
+#[test]
+fn erd_converts_without_flags_or_environment_wherever_mujocos_importer_loads() {
+    let Some(py) = require_peer("python with mujoco", python()) else {
+        return;
+    };
+    let files = erd(&py);
+    let dir = scratch_dir("mjcf_erd_no_flags");
+    let out = run(
+        &py,
+        [
+            peer_script("erd_urdfs.py").into_os_string(),
+            "--packages".into(),
+        ],
+    );
+    assert!(out.status.success(), "{}", describe(&out));
+    let mut args: Vec<std::ffi::OsString> = vec![peer_script("mujoco_load.py").into()];
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        args.push("--package".into());
+        args.push(line.into());
+    }
+    args.extend(files.iter().map(|f| f.clone().into_os_string()));
+    let loads = run(&py, args);
+    let mut imported = std::collections::BTreeMap::new();
+    for line in String::from_utf8_lossy(&loads.stdout).lines() {
+        let v: Value = serde_json::from_str(line).expect("mujoco_load line");
+        let file = v["file"].as_str().unwrap_or_default().to_string();
+        imported.insert(file, v["ok"] == json!(true));
+    }
+    assert_eq!(imported.len(), files.len(), "{}", describe(&loads));
+    let (mut converted, mut loaded, mut bad) = (0, 0, Vec::new());
+    for f in &files {
+        let name = short(f);
+        let out_path = dir.join(format!("{}.xml", name.replace('/', "__")));
+        let ok = convert(f, &out_path, &[]).status.success();
+        let by_importer = imported[&*f.to_string_lossy()];
+        converted += usize::from(ok);
+        loaded += usize::from(by_importer);
+        let excepted = EXCEPTIONS.iter().any(|(n, _)| *n == name);
+        if by_importer && !ok && !excepted {
+            bad.push(name);
+        }
+    }
+    eprintln!(
+        "example-robot-data, no flags, no environment: capstan converts {converted} of {}; \
+         MuJoCo's importer loads {loaded} (URIs resolved)",
+        files.len()
+    );
+    assert!(
+        bad.is_empty(),
+        "MuJoCo's importer loads, capstan refuses: {bad:?}"
+    );
+    assert_eq!(
+        loaded, IMPORTER_LOADS_RESOLVED,
+        "files MuJoCo's importer loads"
+    );
 }
 
 fn judge(res: &Value) {

@@ -6,7 +6,7 @@ mod decode;
 mod resolve;
 
 pub use decode::{DecodeError, decode};
-pub use resolve::{PackageResolver, ResolveError};
+pub use resolve::{PackageResolver, ResolveError, Resolved};
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

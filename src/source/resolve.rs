@@ -7,7 +7,17 @@
 //!    files whose `<name>` matches, as rospack does),
 //! 3. `AMENT_PREFIX_PATH` prefixes (`PREFIX/share/NAME`, as ament does),
 //! 4. the folders above the file being read: each ancestor and its
-//!    children, two levels deep, for a `package.xml` naming the package.
+//!    children, two levels deep, for a `package.xml` naming the package;
+//!    when none names it, for a package folder (one holding a
+//!    `package.xml`) whose folder name is the package's, as ament's install
+//!    layout has it (`share/NAME/package.xml`). The pip install of
+//!    example-robot-data is such a folder: `share/example-robot-data/`,
+//!    whose package.xml says `example_robot_descriptions`.
+//!
+//! `package:///NAME/…` (an empty authority, in example-robot-data's TALOS
+//! files) is read as `package://NAME/…`, as Pinocchio reads it;
+//! [`Resolved::empty_authority`] tells the caller to warn, since ROS's
+//! resource_retriever refuses it ("Package [] does not exist").
 //!
 //! The resolver never reads the environment itself: the CLI passes the
 //! variables in (the library does no I/O policy).
@@ -26,6 +36,15 @@ const MAX_ANCESTORS: usize = 8;
 
 /// (name, folder) pairs found by one scan.
 type Packages = Vec<(String, PathBuf)>;
+
+/// A file reference resolved by [`PackageResolver::resolve`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Resolved {
+    pub path: PathBuf,
+    /// The URI was `package:///NAME/…` and was read as `package://NAME/…`
+    /// (Pinocchio reads it so; ROS's resource_retriever refuses it).
+    pub empty_authority: bool,
+}
 
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum ResolveError {
@@ -102,7 +121,7 @@ impl PackageResolver {
             return Ok(dir.clone());
         }
         for root in &self.ros_package_path {
-            if let Some(dir) = self.scan_for(root, SCAN_DEPTH_ROOT, name) {
+            if let Some(dir) = self.scan_for(root, SCAN_DEPTH_ROOT, |n, _| n == name) {
                 return Ok(dir);
             }
         }
@@ -114,15 +133,42 @@ impl PackageResolver {
         }
         if let Some(start) = from_dir {
             let start = std::fs::canonicalize(start).unwrap_or_else(|_| start.to_path_buf());
-            for dir in start.ancestors().take(MAX_ANCESTORS) {
-                if let Some(found) = self.scan_for(dir, SCAN_DEPTH_ANCESTOR, name) {
-                    return Ok(found);
-                }
+            let ancestors = || start.ancestors().take(MAX_ANCESTORS);
+            let by_name = |d: &Path| self.scan_for(d, SCAN_DEPTH_ANCESTOR, |n, _| n == name);
+            let by_folder = |d: &Path| {
+                self.scan_for(d, SCAN_DEPTH_ANCESTOR, |_, dir| {
+                    dir.file_name().is_some_and(|f| f == name)
+                })
+            };
+            if let Some(found) = ancestors().find_map(by_name) {
+                return Ok(found);
+            }
+            if let Some(found) = ancestors().find_map(by_folder) {
+                return Ok(found);
             }
         }
         Err(ResolveError::UnknownPackage {
             name: name.to_string(),
         })
+    }
+
+    /// [`PackageResolver::resolve_uri`], also reading `package:///NAME/…` (an
+    /// empty authority) as `package://NAME/…`; the result says so, for the
+    /// caller's warning.
+    pub fn resolve(&self, uri: &str, base_dir: Option<&Path>) -> Result<Resolved, ResolveError> {
+        match uri.strip_prefix("package:///") {
+            Some(rest) if !rest.is_empty() && !rest.starts_with('/') => {
+                let path = self.resolve_uri(&format!("package://{rest}"), base_dir)?;
+                Ok(Resolved {
+                    path,
+                    empty_authority: true,
+                })
+            }
+            _ => Ok(Resolved {
+                path: self.resolve_uri(uri, base_dir)?,
+                empty_authority: false,
+            }),
+        }
     }
 
     /// Resolves a URDF file reference: `package://NAME/rest`, `file://PATH`,
@@ -155,7 +201,14 @@ impl PackageResolver {
         Ok(base_dir.map_or_else(|| p.to_path_buf(), |b| b.join(p)))
     }
 
-    fn scan_for(&self, root: &Path, depth: usize, name: &str) -> Option<PathBuf> {
+    /// The first package at or below `root` (`depth` levels) that `wanted`
+    /// accepts (by package.xml name and folder); scans are cached.
+    fn scan_for(
+        &self,
+        root: &Path,
+        depth: usize,
+        wanted: impl Fn(&str, &Path) -> bool,
+    ) -> Option<PathBuf> {
         let key = (root.to_path_buf(), depth);
         let mut scans = self.scans.lock().unwrap_or_else(|e| e.into_inner());
         let found = scans
@@ -163,7 +216,7 @@ impl PackageResolver {
             .or_insert_with(|| scan_packages(root, depth));
         found
             .iter()
-            .find(|(n, _)| n == name)
+            .find(|(n, d)| wanted(n, d))
             .map(|(_, d)| d.clone())
     }
 }
@@ -288,6 +341,61 @@ mod tests {
             r.find_package("ament_pkg", None).unwrap(),
             root.join("install/share/ament_pkg")
         );
+    }
+
+    #[test]
+    fn folder_name_when_no_package_xml_names_it() {
+        // the pip install of example-robot-data: share/example-robot-data/
+        // holds a package.xml naming example_robot_descriptions
+        let root = tmp("folder");
+        let share = root.join("share/example-robot-data");
+        make_pkg(&share, "example_robot_descriptions");
+        let urdf_dir = share.join("robots/ur_description/urdf");
+        std::fs::create_dir_all(&urdf_dir).unwrap();
+        let r = PackageResolver::new();
+        let canon = std::fs::canonicalize(&share).unwrap();
+        assert_eq!(
+            r.find_package("example-robot-data", Some(&urdf_dir))
+                .unwrap(),
+            canon
+        );
+        assert_eq!(
+            r.find_package("example_robot_descriptions", Some(&urdf_dir))
+                .unwrap(),
+            canon
+        );
+        // a package.xml that names the package wins over a folder so named,
+        // even one nearer to the file (a fresh resolver: scans are cached)
+        make_pkg(&urdf_dir.join("pkg_a"), "other");
+        make_pkg(&root.join("elsewhere"), "pkg_a");
+        let r = PackageResolver::new();
+        assert_eq!(
+            r.find_package("pkg_a", Some(&urdf_dir)).unwrap(),
+            std::fs::canonicalize(root.join("elsewhere")).unwrap()
+        );
+        // a folder without package.xml is not a package
+        std::fs::create_dir_all(root.join("share/bare")).unwrap();
+        assert!(r.find_package("bare", Some(&urdf_dir)).is_err());
+    }
+
+    #[test]
+    fn empty_authority_is_read_and_flagged() {
+        let mut r = PackageResolver::new();
+        r.add_package("talos_data", "/opt/talos");
+        let got = r
+            .resolve("package:///talos_data/meshes/a.stl", None)
+            .unwrap();
+        assert_eq!(got.path, PathBuf::from("/opt/talos/meshes/a.stl"));
+        assert!(got.empty_authority);
+        let plain = r
+            .resolve("package://talos_data/meshes/a.stl", None)
+            .unwrap();
+        assert_eq!(plain.path, got.path);
+        assert!(!plain.empty_authority);
+        assert!(r.resolve("package:///", None).is_err());
+        assert!(r.resolve("package:////a.stl", None).is_err());
+        // the strict form still refuses it
+        assert!(r.resolve_uri("package:///talos_data/a.stl", None).is_err());
     }
 
     #[test]

@@ -7,7 +7,6 @@ use super::{Inputs, Options, collada};
 use crate::diag::Diagnostic;
 use crate::lint::codes;
 use crate::model::{Robot, Shape, Spanned};
-use crate::source::ResolveError;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -129,27 +128,22 @@ impl Planner<'_, '_> {
     fn resolve(&self, uri: &Spanned<String>, diags: &mut Vec<Diagnostic>) -> Option<PathBuf> {
         let r = self.inputs.resolver;
         let base = self.inputs.base_dir;
-        let path = match r.resolve_uri(&uri.value, base) {
-            Ok(p) => Ok(p),
-            Err(ResolveError::BadUri { .. }) if uri.value.starts_with("package:///") => {
+        let path = r.resolve(&uri.value, base).map(|res| {
+            if res.empty_authority {
                 let fixed = format!("package://{}", uri.value.trim_start_matches("package:///"));
-                let p = r.resolve_uri(&fixed, base);
-                if p.is_ok() {
-                    diags.push(
-                        Diagnostic::warning(
-                            codes::MJCF_EMPTY_PACKAGE,
-                            format!(
-                                "`{}` has an empty package name; read as `{fixed}`",
-                                uri.value
-                            ),
-                        )
-                        .at(uri.span),
-                    );
-                }
-                p
+                diags.push(
+                    Diagnostic::warning(
+                        codes::MJCF_EMPTY_PACKAGE,
+                        format!(
+                            "`{}` has an empty package name; read as `{fixed}`",
+                            uri.value
+                        ),
+                    )
+                    .at(uri.span),
+                );
             }
-            Err(e) => Err(e),
-        };
+            res.path
+        });
         match path {
             Ok(p) if p.is_file() => Some(std::fs::canonicalize(&p).unwrap_or(p)),
             Ok(p) => {

@@ -8,8 +8,12 @@ declare_rule! {
     /// ## What it checks
     /// Every `<mesh filename>` (and `<texture filename>`) must resolve —
     /// `package://NAME/…` through `--package`, `ROS_PACKAGE_PATH`,
-    /// `AMENT_PREFIX_PATH` and the `package.xml` files above the URDF;
+    /// `AMENT_PREFIX_PATH` and the `package.xml` files above the URDF (by
+    /// `<name>`, else by folder name, as ament installs packages);
     /// relative paths against the URDF's folder — to a file that exists.
+    /// `package:///NAME/…` (no package name) is read as `package://NAME/…`
+    /// with a warning: Pinocchio reads it, ROS's resource_retriever refuses
+    /// it ("Package [] does not exist").
     ///
     /// ## Why
     /// A missing mesh shows as nothing in RViz and makes MuJoCo refuse the
@@ -62,7 +66,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
 }
 
 fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut Vec<Diagnostic>) {
-    match cx.resolver.resolve_uri(&f.value, cx.base_dir) {
+    match cx.resolver.resolve(&f.value, cx.base_dir) {
         Err(e) => out.push(
             Diagnostic::error(
                 codes::MESH_NOT_FOUND,
@@ -71,14 +75,27 @@ fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut V
             .at(f.span)
             .help("point capstan at the package with --package NAME=DIR"),
         ),
-        Ok(path) if !path.is_file() => out.push(
+        Ok(r) if !r.path.is_file() => out.push(
             Diagnostic::error(
                 codes::MESH_NOT_FOUND,
-                format!("{what} file `{}` does not exist", path.display()),
+                format!("{what} file `{}` does not exist", r.path.display()),
             )
             .at(f.span)
             .with_label(format!("resolved from `{}`", f.value)),
         ),
+        Ok(r) if r.empty_authority => out.push(empty_authority(f, what)),
         Ok(_) => {}
     }
+}
+
+/// `package:///NAME/…`: read (as Pinocchio does), but ROS cannot.
+fn empty_authority(f: &Spanned<String>, what: &str) -> Diagnostic {
+    let fixed = format!("package://{}", f.value.trim_start_matches("package:///"));
+    Diagnostic::warning(
+        codes::MESH_NOT_FOUND,
+        format!("{what} `{}` has an empty package name; read as `{fixed}`", f.value),
+    )
+    .at(f.span)
+    .help(format!("write `{fixed}`"))
+    .note("ROS's resource_retriever (RViz, Gazebo) refuses it: \"Package [] does not exist\"; Pinocchio reads it")
 }
