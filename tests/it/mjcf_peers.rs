@@ -162,16 +162,17 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     judge(&res);
 }
 
-/// How many files MuJoCo 4.0.1's importer loads once their `package://`
-/// URIs are resolved for it (tools/peers/README.md: 40 of 69).
-const IMPORTER_LOADS_RESOLVED: usize = 40;
+/// How many example-robot-data files convert with no flags and no ROS
+/// environment (measured; every file MuJoCo's importer loads but ur3.urdf).
+const CONVERT_NO_FLAGS: usize = 47;
 
 /// Issue 12's line for example-robot-data: with no flags and no ROS
 /// environment, `capstan convert` succeeds wherever MuJoCo's own importer
 /// loads the file — given its `package://` URIs resolved (mujoco_load.py
-/// `--package`), the stronger reading: as the files are, it loads 11 — except
-/// ur3.urdf, an empty `<robot>` the importer turns into an empty world and
-/// capstan refuses (U014; check_urdf refuses it too).
+/// `--package`), the stronger reading: as the files are, it loads 11 of 69,
+/// resolved 40 — except ur3.urdf, an empty `<robot>` the importer turns into
+/// an empty world and capstan refuses (U014; check_urdf refuses it too).
+/// Only the files capstan refuses go to MuJoCo (one child process each).
 #[test]
 fn erd_converts_without_flags_or_environment_wherever_mujocos_importer_loads() {
     let Some(py) = require_peer("python with mujoco", python()) else {
@@ -179,6 +180,15 @@ fn erd_converts_without_flags_or_environment_wherever_mujocos_importer_loads() {
     };
     let files = erd(&py);
     let dir = scratch_dir("mjcf_erd_no_flags");
+    let refused: Vec<&PathBuf> = files
+        .iter()
+        .filter(|f| {
+            let name = short(f).replace('/', "__");
+            !convert(f, &dir.join(format!("{name}.xml")), &[])
+                .status
+                .success()
+        })
+        .collect();
     let out = run(
         &py,
         [
@@ -192,41 +202,30 @@ fn erd_converts_without_flags_or_environment_wherever_mujocos_importer_loads() {
         args.push("--package".into());
         args.push(line.into());
     }
-    args.extend(files.iter().map(|f| f.clone().into_os_string()));
+    args.extend(refused.iter().map(|f| f.as_os_str().to_owned()));
     let loads = run(&py, args);
-    let mut imported = std::collections::BTreeMap::new();
+    let mut bad = Vec::new();
+    let mut answered = 0;
     for line in String::from_utf8_lossy(&loads.stdout).lines() {
         let v: Value = serde_json::from_str(line).expect("mujoco_load line");
-        let file = v["file"].as_str().unwrap_or_default().to_string();
-        imported.insert(file, v["ok"] == json!(true));
-    }
-    assert_eq!(imported.len(), files.len(), "{}", describe(&loads));
-    let (mut converted, mut loaded, mut bad) = (0, 0, Vec::new());
-    for f in &files {
-        let name = short(f);
-        let out_path = dir.join(format!("{}.xml", name.replace('/', "__")));
-        let ok = convert(f, &out_path, &[]).status.success();
-        let by_importer = imported[&*f.to_string_lossy()];
-        converted += usize::from(ok);
-        loaded += usize::from(by_importer);
+        answered += 1;
+        let name = short(Path::new(v["file"].as_str().unwrap_or_default()));
         let excepted = EXCEPTIONS.iter().any(|(n, _)| *n == name);
-        if by_importer && !ok && !excepted {
+        if v["ok"] == json!(true) && !excepted {
             bad.push(name);
         }
     }
+    assert_eq!(answered, refused.len(), "{}", describe(&loads));
+    let converted = files.len() - refused.len();
     eprintln!(
-        "example-robot-data, no flags, no environment: capstan converts {converted} of {}; \
-         MuJoCo's importer loads {loaded} (URIs resolved)",
+        "example-robot-data, no flags, no environment: capstan converts {converted} of {}",
         files.len()
     );
     assert!(
         bad.is_empty(),
         "MuJoCo's importer loads, capstan refuses: {bad:?}"
     );
-    assert_eq!(
-        loaded, IMPORTER_LOADS_RESOLVED,
-        "files MuJoCo's importer loads"
-    );
+    assert!(converted >= CONVERT_NO_FLAGS, "{converted} convert");
 }
 
 fn judge(res: &Value) {
