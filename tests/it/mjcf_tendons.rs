@@ -11,6 +11,7 @@ use crate::common;
 use capstan::coupling::InputKind;
 use capstan::graph::Element;
 use capstan::session::Session;
+use common::mjcf::run_job;
 use common::peers::*;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
@@ -231,21 +232,7 @@ fn tendons_and_transmissions_agree_with_mujoco() {
         };
         jobs.push(json!({"name": name, "mjcf": out, "q": q, "pulleys": pulleys}));
     }
-    let job = dir.join("job.json");
-    std::fs::write(
-        &job,
-        serde_json::to_vec(&json!({"files": jobs})).expect("json"),
-    )
-    .expect("write");
-    let out = Command::new(py)
-        .arg(peer_script("mjcf_tendon_check.py"))
-        .arg(&job)
-        // MuJoCo appends warnings to MUJOCO_LOG.TXT in its cwd.
-        .current_dir(&dir)
-        .output()
-        .expect("run mjcf_tendon_check.py");
-    assert!(out.status.success(), "{}", describe(&out));
-    let res: Value = serde_json::from_slice(&out.stdout).expect("result json");
+    let res = run_job(&py, "mjcf_tendon_check.py", &dir, jobs);
     let files = res["files"].as_array().expect("files");
     for ((name, _, e), r) in cases.iter().zip(files) {
         judge(name, r, e);

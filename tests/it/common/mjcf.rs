@@ -96,6 +96,13 @@ pub fn configs(robot: &Robot, rng: &mut Rng) -> Vec<Value> {
 
 /// Runs mjcf_check.py on converted files.
 pub fn check_with_mujoco(py: &Path, dir: &Path, jobs: Vec<Value>) -> Value {
+    run_job(py, "mjcf_check.py", dir, jobs)
+}
+
+/// Runs a MuJoCo peer script of tools/peers (mjcf_check.py,
+/// mjcf_tendon_check.py) on `{"files": jobs}` in `dir` (MuJoCo appends
+/// warnings to MUJOCO_LOG.TXT in its cwd) and returns its JSON result.
+pub fn run_job(py: &Path, script: &str, dir: &Path, jobs: Vec<Value>) -> Value {
     let job_path = dir.join("job.json");
     std::fs::write(
         &job_path,
@@ -103,11 +110,11 @@ pub fn check_with_mujoco(py: &Path, dir: &Path, jobs: Vec<Value>) -> Value {
     )
     .expect("write job");
     let out = Command::new(py)
-        .arg(peer_script("mjcf_check.py"))
+        .arg(peer_script(script))
         .arg(&job_path)
         .current_dir(dir)
         .output()
-        .expect("run mjcf_check.py");
+        .unwrap_or_else(|e| panic!("run {script}: {e}"));
     assert!(out.status.success(), "{}", describe(&out));
     serde_json::from_slice(&out.stdout).expect("result json")
 }
