@@ -40,15 +40,20 @@ def hold(m):
     return mujoco.MjData(m), int(round(1.0 / m.opt.timestep))
 
 
-def main(doc, check):
+def main(doc, check, settings=False):
     """Read the job file named on the command line, run check on each of
-    its files, print {"mujoco": version, "files": [...]} as JSON."""
+    its files (with settings=True: check(file, job["settings"]), the job's
+    settings or {}), print {"mujoco": version, "files": [...]} as JSON."""
     if len(sys.argv) != 2:
         print(doc, file=sys.stderr)
         return 2
     with open(sys.argv[1], encoding="utf-8") as fh:
         job = json.load(fh)
-    res = {"mujoco": mujoco.__version__, "files": [check(f) for f in job["files"]]}
+    if settings:
+        files = [check(f, job.get("settings", {})) for f in job["files"]]
+    else:
+        files = [check(f) for f in job["files"]]
+    res = {"mujoco": mujoco.__version__, "files": files}
     json.dump(res, sys.stdout, sort_keys=True)
     sys.stdout.write("\n")
     return 0
