@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod equilibrium;
+pub mod mech11;
 pub mod paper;
 pub mod peers;
 
