@@ -1,0 +1,379 @@
+//! MuJoCo as the judge of spec §6's equilibria (docs/mjcf-equilibrium.md):
+//! MJCF written in the prescribed form — hand-written files in
+//! tests/data/mjcf/equilibrium/ and generated mechanisms
+//! (tests/it/common/mech11.rs) — is stepped to rest by
+//! tools/peers/mjcf_equilibrium.py with the commands held, and the posture,
+//! tendon lengths and actuator forces must equal the test-only reference
+//! (tests/it/common/equilibrium.rs): joint angles within 1e-6 rad. This
+//! pins the MuJoCo semantics capstan's writer relies on (springs as
+//! stiffness/springref, force actuators as tendon motors, position
+//! actuators with kp = tendon stiffness, open tendons that never push,
+//! slack through forcerange, stiffened passive equalities).
+
+use crate::common;
+
+use common::equilibrium::{Command, Equilibrium, Problem, solve};
+use common::mech11::Mech;
+use common::peers::*;
+use serde_json::{Value, json};
+use std::path::PathBuf;
+use std::process::Command as Process;
+
+/// The tolerance on joint angles (rad).
+const TOL_THETA: f64 = 1e-6;
+/// Generated mechanisms sent to MuJoCo (those with a unique equilibrium
+/// under their commands; about two thirds of the seeds).
+const GENERATED: u64 = 60;
+/// Timestep for models with equality constraints: MuJoCo's equalities are
+/// soft, their rest residual grows with timestep² (docs/mjcf-equilibrium.md).
+const EQ_TIMESTEP: f64 = 2e-4;
+
+/// How an input's actuator reports its force: a tendon motor's force times
+/// its gear is the tension; a position actuator's force is the tension; a
+/// drive's force is its torque.
+struct Actuator {
+    name: String,
+    tendon: Option<String>,
+    gear: f64,
+}
+
+/// One MuJoCo run and what it must give.
+struct Case {
+    name: String,
+    mjcf: PathBuf,
+    /// θ joint names, in the problem's column order.
+    joints: Vec<String>,
+    actuators: Vec<Actuator>,
+    problem: Problem,
+    settings: Value,
+}
+
+impl Case {
+    fn controls(&self) -> Value {
+        let mut ctrl = serde_json::Map::new();
+        for (a, inp) in self.actuators.iter().zip(&self.problem.inputs) {
+            let v = match inp.command {
+                Command::Force(f) => f / a.gear,
+                Command::Elastic { s, .. } | Command::Length(s) => s,
+            };
+            ctrl.insert(a.name.clone(), json!(v));
+        }
+        Value::Object(ctrl)
+    }
+}
+
+fn data(name: &str) -> PathBuf {
+    repo_dir().join("tests/data/mjcf/equilibrium").join(name)
+}
+
+fn act(name: &str, tendon: Option<&str>, gear: f64) -> Actuator {
+    Actuator {
+        name: name.into(),
+        tendon: tendon.map(Into::into),
+        gear,
+    }
+}
+
+fn names(v: &[&str]) -> Vec<String> {
+    v.iter().map(|s| s.to_string()).collect()
+}
+
+/// finger2.xml: flexor (force, gear 100) and an elastic extensor (500 N/m).
+fn finger2(tag: &str, f: f64, s: f64) -> Case {
+    Case {
+        name: format!("finger2 {tag}"),
+        mjcf: data("finger2.xml"),
+        joints: names(&["j1", "j2"]),
+        actuators: vec![
+            act("flex", Some("flexor"), 100.0),
+            act("ext", Some("extensor"), 1.0),
+        ],
+        problem: Problem::new(&[0.05, 0.02], &[0.0, 0.1])
+            .input(&[0.01, 0.008], true, Command::Force(f))
+            .input(
+                &[-0.01, -0.008],
+                true,
+                Command::Elastic {
+                    s,
+                    stiffness: 500.0,
+                },
+            ),
+        settings: json!({}),
+    }
+}
+
+/// pulley1.xml: one continuous joint, a force tendon and an endless
+/// elastic one under a position actuator.
+fn pulley1(tag: &str, f: f64, s: f64) -> Case {
+    Case {
+        name: format!("pulley1 {tag}"),
+        mjcf: data("pulley1.xml"),
+        joints: names(&["j1"]),
+        actuators: vec![
+            act("pull", Some("pull"), 100.0),
+            act("loop", Some("loop"), 1.0),
+        ],
+        problem: Problem::new(&[0.5], &[0.2])
+            .input(&[0.01], true, Command::Force(f))
+            .input(
+                &[-0.01],
+                false,
+                Command::Elastic {
+                    s,
+                    stiffness: 1000.0,
+                },
+            ),
+        settings: json!({}),
+    }
+}
+
+/// jpl_elastic.xml: the Stanford/JPL finger, four elastic tendons on
+/// position actuators, no springs.
+fn jpl(tag: &str, s: [f64; 4]) -> Case {
+    let rows = [
+        [0.01, 0.008, 0.0],
+        [0.01, -0.008, 0.0],
+        [-0.01, 0.008, 0.006],
+        [-0.01, -0.008, -0.006],
+    ];
+    let k = [2000.0, 2000.0, 1000.0, 1000.0];
+    let mut problem = Problem::new(&[0.0; 3], &[0.0; 3]);
+    for i in 0..4 {
+        problem = problem.input(
+            &rows[i],
+            true,
+            Command::Elastic {
+                s: s[i],
+                stiffness: k[i],
+            },
+        );
+    }
+    Case {
+        name: format!("jpl {tag}"),
+        mjcf: data("jpl_elastic.xml"),
+        joints: names(&["j1", "j2", "j3"]),
+        actuators: (1..=4)
+            .map(|i| act(&format!("m{i}"), Some(&format!("t{i}")), 1.0))
+            .collect(),
+        problem,
+        settings: json!({}),
+    }
+}
+
+/// hand_branch.xml: a drive, an open and an endless force tendon, a
+/// passive constraint, a joint with no spring.
+fn hand(tag: &str, torque: f64, flex: f64, thumb: f64) -> Case {
+    Case {
+        name: format!("hand_branch {tag}"),
+        mjcf: data("hand_branch.xml"),
+        joints: names(&["j0", "j1", "j2", "j3"]),
+        actuators: vec![
+            act("m0", None, 1.0),
+            act("flex", Some("flexor"), 100.0),
+            act("thumb", Some("thumb"), 1.0 / 0.012),
+        ],
+        problem: Problem::new(&[0.2, 0.03, 0.0, 0.05], &[0.0, -0.1, 0.0, 0.2])
+            .constraint(&[0.0, 0.009, -0.006, 0.0])
+            .input(&[1.0, 0.0, 0.0, 0.0], false, Command::Force(torque))
+            .input(&[0.0, 0.01, 0.007, 0.0], true, Command::Force(flex))
+            .input(&[0.012, 0.0, 0.0, -0.01], false, Command::Force(thumb)),
+        settings: json!({"timestep": EQ_TIMESTEP}),
+    }
+}
+
+fn hand_cases() -> Vec<Case> {
+    vec![
+        finger2("flexor only, extensor slack", 2.0, -0.02),
+        finger2("both taut", 2.0, 0.0),
+        finger2("extensor pulls", 0.0, 0.002),
+        pulley1("pull and loop", 10.0, 0.001),
+        pulley1("loop pushes", 0.0, -0.002),
+        jpl("all taut", [0.001, 0.002, 0.001, 0.003]),
+        jpl("uneven", [0.003, 0.0, 0.002, -0.001]),
+        hand("drive, flexor, thumb", 0.02, 1.0, -1.5),
+        hand("reversed", -0.03, 0.5, 2.0),
+    ]
+}
+
+/// The generated mechanisms with a unique equilibrium under their
+/// commands, written as MJCF into `dir`.
+fn generated_cases(dir: &std::path::Path) -> Vec<Case> {
+    let mut out = Vec::new();
+    for seed in 0..GENERATED {
+        let m = Mech::generate(seed);
+        let Some(cmds) = m.commands(seed) else {
+            continue;
+        };
+        let path = dir.join(format!("{}.xml", m.name));
+        std::fs::write(&path, m.mjcf()).expect("write mjcf");
+        let settings = if m.c().nrows() > 0 {
+            json!({"timestep": EQ_TIMESTEP})
+        } else {
+            json!({})
+        };
+        out.push(Case {
+            name: m.name.clone(),
+            mjcf: path,
+            joints: m.column_names(),
+            actuators: m
+                .inputs()
+                .iter()
+                .map(|i| act(&i.actuator, i.tendon.as_deref(), i.gear))
+                .collect(),
+            problem: m.problem(&cmds),
+            settings,
+        });
+    }
+    out
+}
+
+/// Runs the peer script on every case (one process) and returns its
+/// per-file results.
+fn run(py: &std::path::Path, dir: &std::path::Path, cases: &[Case]) -> Vec<Value> {
+    let files: Vec<Value> = cases
+        .iter()
+        .map(|c| json!({"name": c.name, "mjcf": c.mjcf, "ctrl": c.controls(), "settings": c.settings}))
+        .collect();
+    let job = dir.join("job.json");
+    std::fs::write(
+        &job,
+        serde_json::to_string(&json!({"settings": {"damping": "auto"}, "files": files})).unwrap(),
+    )
+    .unwrap();
+    let out = Process::new(py)
+        .arg(peer_script("mjcf_equilibrium.py"))
+        .arg(&job)
+        .current_dir(dir)
+        .output()
+        .expect("run mjcf_equilibrium.py");
+    assert!(out.status.success(), "{}", describe(&out));
+    let res: Value = serde_json::from_slice(&out.stdout).expect("result json");
+    res["files"].as_array().expect("files").clone()
+}
+
+/// Largest errors over all cases: (θ rad, tendon length m, force N).
+#[derive(Default, Debug)]
+struct Worst {
+    theta: f64,
+    length: f64,
+    force: f64,
+}
+
+fn num(v: &Value, what: &str) -> f64 {
+    v.as_f64()
+        .unwrap_or_else(|| panic!("{what}: not a number: {v}"))
+}
+
+/// MuJoCo's rest against the reference for one case.
+fn judge(c: &Case, eq: &Equilibrium, r: &Value, worst: &mut Worst) {
+    let n = &c.name;
+    assert!(
+        r["ok"].as_bool() == Some(true),
+        "{n}: MuJoCo refused the file: {}",
+        r["error"]
+    );
+    assert_eq!(r["unknown_actuators"], json!([]), "{n}");
+    assert!(
+        r["converged"].as_bool() == Some(true),
+        "{n}: not at rest after {} steps: {r}",
+        r["steps"]
+    );
+    assert_eq!(r["limited"], json!([]), "{n}: a joint limit is active");
+    for (j, want) in c.joints.iter().zip(eq.theta.iter()) {
+        let got = num(&r["qpos"][j], &format!("{n} qpos {j}"));
+        worst.theta = worst.theta.max((got - want).abs());
+        assert!(
+            (got - want).abs() <= TOL_THETA,
+            "{n}: {j} = {got}, reference {want}"
+        );
+    }
+    // A joint in no tendon and no drive is not in θ: nothing holds it (it
+    // drifts with the others' reactions) and nothing in θ depends on it.
+    for (i, a) in c.actuators.iter().enumerate() {
+        let ar = &r["actuators"][&a.name];
+        let (tension, length, taut) = (eq.tension[i], eq.length[i], eq.taut[i]);
+        let got = num(&ar["force"], &format!("{n} force {}", a.name)) * a.gear;
+        let row = c.problem.inputs[i].row.amax();
+        // A force error of the position actuators is k·|a|·Δθ.
+        let tol = match c.problem.inputs[i].command {
+            Command::Elastic { stiffness, .. } => {
+                stiffness * row * TOL_THETA * c.joints.len() as f64
+            }
+            _ => 1e-12 * (1.0 + tension.abs()),
+        };
+        worst.force = worst.force.max((got - tension).abs());
+        assert!(
+            (got - tension).abs() <= tol,
+            "{n}: {} tension {got}, reference {tension}",
+            a.name
+        );
+        if !taut && eq.consistent_splits == 1 {
+            assert_eq!(
+                got, 0.0,
+                "{n}: {} is slack: MuJoCo's force must be exactly 0",
+                a.name
+            );
+        }
+        if let Some(t) = &a.tendon {
+            let l = num(&r["tendons"][t], &format!("{n} tendon {t}"));
+            worst.length = worst.length.max((l - length).abs());
+            assert!(
+                (l - length).abs() <= row * TOL_THETA * c.joints.len() as f64,
+                "{n}: {t} length {l}, s = {length}"
+            );
+        }
+    }
+}
+
+#[test]
+fn mujoco_rests_where_the_reference_equilibrium_is() {
+    let Some(py) = require_peer("python with mujoco", python()) else {
+        return;
+    };
+    let dir = scratch_dir("mjcf_equilibrium");
+    let mut cases = hand_cases();
+    let hand = cases.len();
+    cases.extend(generated_cases(&dir));
+    let eqs: Vec<Equilibrium> = cases
+        .iter()
+        .map(|c| solve(&c.problem).unwrap_or_else(|e| panic!("{}: {e}", c.name)))
+        .collect();
+    // The hand cases cover what they claim.
+    let slack = |i: usize| eqs[i].taut.iter().filter(|t| !**t).count();
+    // (The JPL finger's tendons all carry one pretension, Aᵀ(1,1,1,1) = 0:
+    // without springs one slack tendon leaves the others unloaded.)
+    assert_eq!(
+        (slack(0), slack(1), slack(5), slack(6)),
+        (1, 0, 0, 0),
+        "slack tendons of finger2 and jpl"
+    );
+    let results = run(&py, &dir, &cases);
+    assert_eq!(results.len(), cases.len());
+    let mut worst = Worst::default();
+    for ((c, eq), r) in cases.iter().zip(&eqs).zip(&results) {
+        judge(c, eq, r, &mut worst);
+    }
+    let gen_slack = (hand..cases.len()).filter(|&i| slack(i) > 0).count();
+    let gen_eq = cases[hand..]
+        .iter()
+        .filter(|c| c.problem.constraints.nrows() > 0)
+        .count();
+    let gen_pos = cases[hand..]
+        .iter()
+        .filter(|c| {
+            c.problem
+                .inputs
+                .iter()
+                .any(|i| matches!(i.command, Command::Elastic { .. }))
+        })
+        .count();
+    eprintln!(
+        "{} hand + {} generated cases ({gen_slack} with a slack tendon, {gen_pos} position-controlled, {gen_eq} with constraints); worst {worst:?}",
+        hand,
+        cases.len() - hand
+    );
+    assert!(
+        cases.len() - hand >= 30 && gen_slack >= 3 && gen_pos >= 10 && gen_eq >= 5,
+        "coverage"
+    );
+}
