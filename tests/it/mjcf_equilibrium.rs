@@ -22,8 +22,8 @@ use std::process::Command as Process;
 /// The tolerance on joint angles (rad).
 const TOL_THETA: f64 = 1e-6;
 /// Generated mechanisms sent to MuJoCo (those with a unique equilibrium
-/// under their commands; about two thirds of the seeds).
-const GENERATED: u64 = 60;
+/// under their commands: 100 of the first 180 seeds).
+const GENERATED: u64 = 180;
 /// Timestep for models with equality constraints: MuJoCo's equalities are
 /// soft, their rest residual grows with timestep² (docs/mjcf-equilibrium.md).
 const EQ_TIMESTEP: f64 = 2e-4;
@@ -251,10 +251,12 @@ fn run(py: &std::path::Path, dir: &std::path::Path, cases: &[Case]) -> Vec<Value
     res["files"].as_array().expect("files").clone()
 }
 
-/// Largest errors over all cases: (θ rad, tendon length m, force N).
+/// Largest errors over all cases: θ (rad) with and without passive
+/// constraints (MuJoCo's soft equalities), tendon length (m), force (N).
 #[derive(Default, Debug)]
 struct Worst {
     theta: f64,
+    theta_constrained: f64,
     length: f64,
     force: f64,
 }
@@ -281,7 +283,12 @@ fn judge(c: &Case, eq: &Equilibrium, r: &Value, worst: &mut Worst) {
     assert_eq!(r["limited"], json!([]), "{n}: a joint limit is active");
     for (j, want) in c.joints.iter().zip(eq.theta.iter()) {
         let got = num(&r["qpos"][j], &format!("{n} qpos {j}"));
-        worst.theta = worst.theta.max((got - want).abs());
+        let slot = if c.problem.constraints.nrows() > 0 {
+            &mut worst.theta_constrained
+        } else {
+            &mut worst.theta
+        };
+        *slot = slot.max((got - want).abs());
         assert!(
             (got - want).abs() <= TOL_THETA,
             "{n}: {j} = {got}, reference {want}"
@@ -373,7 +380,7 @@ fn mujoco_rests_where_the_reference_equilibrium_is() {
         cases.len() - hand
     );
     assert!(
-        cases.len() - hand >= 30 && gen_slack >= 3 && gen_pos >= 10 && gen_eq >= 5,
+        cases.len() - hand >= 100 && gen_slack >= 10 && gen_pos >= 40 && gen_eq >= 10,
         "coverage"
     );
 }

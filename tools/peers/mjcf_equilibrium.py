@@ -90,36 +90,81 @@ def configure(m, s):
         m.eq_solimp[:] = s["eq_solimp"]
 
 
-def stiffness_diag(m, d):
-    """-d(qfrc_spring + qfrc_actuator)/dq at the current posture, per dof
-    (central differences of 1e-6; hinges and slides only)."""
-    out = np.zeros(m.nv)
+def stiffness_matrix(m, d):
+    """K = -d(qfrc_spring + qfrc_actuator)/dq at the current posture (nv x
+    nv, central differences of 1e-6 over hinges and slides, symmetrized),
+    with the actuators' force limits lifted: a position actuator slack at
+    the start still counts, for the posture it will pull into."""
+    k = np.zeros((m.nv, m.nv))
     q = d.qpos.copy()
+    limited = m.actuator_forcelimited.copy()
+    m.actuator_forcelimited[:] = 0
     for _, qa, va in one_dof_joints(m):
         frc = []
         for step in (1e-6, -1e-6):
             d.qpos[:] = q
             d.qpos[qa] += step
             mujoco.mj_forward(m, d)
-            frc.append(float(d.qfrc_spring[va] + d.qfrc_actuator[va]))
-        out[va] = -(frc[0] - frc[1]) / 2e-6
+            frc.append(d.qfrc_spring + d.qfrc_actuator)
+        k[:, va] = -(frc[0] - frc[1]) / 2e-6
+    m.actuator_forcelimited[:] = limited
     d.qpos[:] = q
     mujoco.mj_forward(m, d)
-    return out
+    return (k + k.T) / 2
+
+
+def equality_rows(m, d):
+    """The Jacobian rows of the tendon equalities (mj_fwdPosition's ten_J;
+    a second tendon enters with -polycoef[1])."""
+    rows = []
+    dense = np.zeros((m.ntendon, m.nv))
+    for t in range(m.ntendon):
+        for i in range(int(m.ten_J_rownnz[t])):
+            at = int(m.ten_J_rowadr[t]) + i
+            dense[t, int(m.ten_J_colind[at])] = d.ten_J[at]
+    for e in range(m.neq):
+        if int(m.eq_type[e]) != int(mujoco.mjtEq.mjEQ_TENDON):
+            continue
+        row = dense[int(m.eq_obj1id[e])].copy()
+        if int(m.eq_obj2id[e]) >= 0:
+            row -= m.eq_data[e][1] * dense[int(m.eq_obj2id[e])]
+        rows.append(row)
+    return np.array(rows).reshape(len(rows), m.nv)
+
+
+def slowest_mode(k, mass, rows):
+    """The lowest natural frequency (rad/s) of K x = w^2 M x over the
+    motions the equalities allow (0 when nothing is stiff)."""
+    basis = np.eye(k.shape[0])
+    if rows.shape[0]:
+        _, sv, vt = np.linalg.svd(rows)
+        rank = int(np.sum(sv > 1e-10 * sv[0])) if sv.size else 0
+        basis = vt[rank:].T
+    if basis.shape[1] == 0:
+        return 0.0
+    kr, mr = basis.T @ k @ basis, basis.T @ mass @ basis
+    low = np.linalg.cholesky(mr)
+    inv = np.linalg.inv(low)
+    lam = np.linalg.eigvalsh(inv @ kr @ inv.T)
+    top = float(np.max(np.abs(lam)))
+    positive = lam[lam > 1e-9 * top] if top > 0 else lam[:0]
+    return float(np.sqrt(np.min(positive))) if positive.size else 0.0
 
 
 def add_damping(m, d, want):
     """Raise every dof's damping to at least want: a number, or "auto":
-    2·sqrt(M_ii·K_ii), the critical damping of the dof alone, with K_ii
-    from stiffness_diag (floored at 1e-3 of the largest)."""
+    2·w·M_ii, w the slowest mode's natural frequency (slowest_mode): mass-
+    proportional damping that brings the softest mode to rest as fast as
+    critical damping would, and lets the stiffer ones ring down at the
+    same rate (per-dof critical damping, 2·sqrt(M_ii K_ii), overdamps the
+    soft modes of stiff tendons: measured up to 8e4 s of simulation)."""
     if want != "auto":
         m.dof_damping[:] = np.maximum(m.dof_damping, want)
         return
-    full = np.zeros((m.nv, m.nv))
-    mujoco.mj_fullM(m, d, full)
-    k = np.abs(stiffness_diag(m, d))
-    k = np.maximum(k, 1e-3 * (float(np.max(k)) if m.nv else 0.0))
-    m.dof_damping[:] = np.maximum(m.dof_damping, 2 * np.sqrt(np.diag(full) * k))
+    mass = np.zeros((m.nv, m.nv))
+    mujoco.mj_fullM(m, d, mass)
+    w = slowest_mode(stiffness_matrix(m, d), mass, equality_rows(m, d))
+    m.dof_damping[:] = np.maximum(m.dof_damping, 2 * w * np.diag(mass))
 
 
 def set_ctrl(m, d, ctrl):
