@@ -243,7 +243,7 @@ fn solve_dense(m: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let (lo, hi) = sv.iter().fold((f64::INFINITY, 0.0_f64), |(lo, hi), v| {
         (lo.min(*v), hi.max(*v))
     });
-    if m.nrows() > 0 && !(lo > TOL_RANK * hi) {
+    if m.nrows() > 0 && (lo.is_nan() || lo <= TOL_RANK * hi) {
         return None;
     }
     m.clone().lu().solve(b)
