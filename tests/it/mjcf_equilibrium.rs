@@ -17,7 +17,6 @@ use common::mech11::Mech;
 use common::peers::*;
 use serde_json::{Value, json};
 use std::path::PathBuf;
-use std::process::Command as Process;
 
 /// The tolerance on joint angles (rad).
 const TOL_THETA: f64 = 1e-6;
@@ -227,27 +226,20 @@ fn generated_cases(dir: &std::path::Path) -> Vec<Case> {
     out
 }
 
-/// Runs the peer script on every case (one process) and returns its
-/// per-file results.
+/// Runs the peer script on every case (one process, damping "auto" unless
+/// a case's settings say otherwise) and returns its per-file results.
 fn run(py: &std::path::Path, dir: &std::path::Path, cases: &[Case]) -> Vec<Value> {
     let files: Vec<Value> = cases
         .iter()
-        .map(|c| json!({"name": c.name, "mjcf": c.mjcf, "ctrl": c.controls(), "settings": c.settings}))
+        .map(|c| {
+            let mut settings = json!({"damping": "auto"});
+            for (k, v) in c.settings.as_object().into_iter().flatten() {
+                settings[k] = v.clone();
+            }
+            json!({"name": c.name, "mjcf": c.mjcf, "ctrl": c.controls(), "settings": settings})
+        })
         .collect();
-    let job = dir.join("job.json");
-    std::fs::write(
-        &job,
-        serde_json::to_string(&json!({"settings": {"damping": "auto"}, "files": files})).unwrap(),
-    )
-    .unwrap();
-    let out = Process::new(py)
-        .arg(peer_script("mjcf_equilibrium.py"))
-        .arg(&job)
-        .current_dir(dir)
-        .output()
-        .expect("run mjcf_equilibrium.py");
-    assert!(out.status.success(), "{}", describe(&out));
-    let res: Value = serde_json::from_slice(&out.stdout).expect("result json");
+    let res = common::mjcf::run_job(py, "mjcf_equilibrium.py", dir, files);
     res["files"].as_array().expect("files").clone()
 }
 

@@ -4,13 +4,13 @@ the judge of capstan's equilibrium (docs/mjcf-equilibrium.md).
 
 Usage: python tools/peers/mjcf_equilibrium.py JOB.json > RESULT.json
 
-JOB: {"settings": {...}, "files": [{"name", "mjcf", "ctrl": {actuator: value},
+JOB: {"files": [{"name", "mjcf", "ctrl": {actuator: value},
       "q0": {joint: value}, "settings": {...}}]}
 ``ctrl`` holds each named actuator's control for the whole run, in MuJoCo's
 units (a tendon <motor>: the motor torque F = tension / gear; a tendon
 <position>: the commanded actuator length, gear·s). Actuators not named get
 0. ``q0`` is the starting posture (named hinges/slides; default qpos0).
-A file's ``settings`` override the job's, which override DEFAULTS below.
+A file's ``settings`` override DEFAULTS below.
 
 For each file, compiled with ``MjModel.from_xml_path`` ("error" when it
 fails): gravity off, contacts and frictionloss disabled, every dof's damping
@@ -223,12 +223,11 @@ def report(m, d, out):
     out["limited"] = limited(m, d)
 
 
-def check(f, job_settings):
+def check(f):
     m, out = compile_model(f)
     if m is None:
         return out
     s = dict(DEFAULTS)
-    s.update(job_settings)
     s.update(f.get("settings", {}))
     out["settings"] = s
     configure(m, s)
@@ -246,4 +245,4 @@ def check(f, job_settings):
 
 
 if __name__ == "__main__":
-    sys.exit(main(__doc__, check, settings=True))
+    sys.exit(main(__doc__, check))

@@ -40,20 +40,15 @@ def hold(m):
     return mujoco.MjData(m), int(round(1.0 / m.opt.timestep))
 
 
-def main(doc, check, settings=False):
+def main(doc, check):
     """Read the job file named on the command line, run check on each of
-    its files (with settings=True: check(file, job["settings"]), the job's
-    settings or {}), print {"mujoco": version, "files": [...]} as JSON."""
+    its files, print {"mujoco": version, "files": [...]} as JSON."""
     if len(sys.argv) != 2:
         print(doc, file=sys.stderr)
         return 2
     with open(sys.argv[1], encoding="utf-8") as fh:
         job = json.load(fh)
-    if settings:
-        files = [check(f, job.get("settings", {})) for f in job["files"]]
-    else:
-        files = [check(f) for f in job["files"]]
-    res = {"mujoco": mujoco.__version__, "files": files}
+    res = {"mujoco": mujoco.__version__, "files": [check(f) for f in job["files"]]}
     json.dump(res, sys.stdout, sort_keys=True)
     sys.stdout.write("\n")
     return 0

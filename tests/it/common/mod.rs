@@ -3,6 +3,7 @@
 
 pub mod equilibrium;
 pub mod mech11;
+pub mod mjcf;
 pub mod paper;
 pub mod peers;
 
