@@ -8,6 +8,7 @@ use crate::common;
 use common::equilibrium::{
     Command, Input, Problem, command_jacobian, compliance, null_basis, posture_map, solve,
 };
+use common::mech11::Rng;
 use nalgebra::{DMatrix, DVector};
 
 /// Hand-solved values are exact decimals: the solve differs by rounding.
@@ -237,20 +238,6 @@ fn a_tie_gives_one_posture() {
     close(eq.theta[0], 0.2, "θ");
 }
 
-/// xorshift, for the random problems below.
-struct Rng(u64);
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-}
-
 /// A random restrained problem: n joints, all sprung, `m` inputs built by
 /// `command`, `p` random constraints.
 fn random(
@@ -277,7 +264,7 @@ fn random(
 
 #[test]
 fn kkt_solve_gives_the_formula_g() {
-    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut r = Rng::new(1);
     for case in 0..200 {
         let n = 1 + case % 6;
         let p = case % n.min(3);
@@ -325,7 +312,7 @@ fn held_length(i: &Input) -> f64 {
 
 #[test]
 fn kkt_solve_gives_h_and_its_closed_form() {
-    let mut r = Rng(0x2545_f491_4f6c_dd1d);
+    let mut r = Rng::new(2);
     for case in 0..200 {
         let n = 2 + case % 5;
         let p = case % 2;
@@ -396,7 +383,7 @@ fn slack_equilibria_are_energy_minima() {
     // With elastic open tendons the energy is ½(θ−θ₀)ᵀK(θ−θ₀) plus
     // ½ k max(0, s − a·θ)² (endless: without the max), convex: the
     // equilibrium must be its minimum, so no nearby θ is lower.
-    let mut r = Rng(0x1234_5678_9abc_def1);
+    let mut r = Rng::new(3);
     let mut slack = 0;
     for case in 0..300 {
         let n = 1 + case % 5;
