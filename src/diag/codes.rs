@@ -296,7 +296,9 @@ codes! {
     /// Also a warning: a `<geometry>` with a second shape (it is ignored).
     INVALID_GEOMETRY = "U027", Error, also: Warning;
     /// The MJCF writer resolves meshes itself (M005, M006).
-    MESH_NOT_FOUND = "U028", Error, mjcf: Effect::None;
+    /// Also a warning: `package:///NAME/…` (empty authority), read as
+    /// `package://NAME/…` as Pinocchio does.
+    MESH_NOT_FOUND = "U028", Error, also: Warning, mjcf: Effect::None;
     UNDEFINED_MATERIAL = "U029", Error, mjcf: Degrades("the geom's colour");
     TRANSMISSION_UNKNOWN_JOINT = "U030", Error, mjcf: Degrades("the transmission's actuator");
     // R: transmissions (ROS 1 `<transmission>`, ros2_control).

@@ -7,8 +7,7 @@
 use crate::common;
 
 use capstan::driver::session::Session;
-use capstan::kinematics::{self, JointKind as K, KinJoint, KinTree};
-use capstan::model::{JointKind, Robot};
+use common::mjcf::{Judge, Rng, TOL, check_with_mujoco, configs, judge_file, num};
 use common::peers::*;
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
@@ -24,10 +23,6 @@ const EXCEPTIONS: &[(&str, &str)] = &[(
 /// romeo_laas_small.urdf names 20 .mesh files that do not exist.
 const FLAGS: &[&str] = &["--fix-inertia", "--skip-bad-meshes"];
 
-/// Configurations per file.
-const CONFIGS: usize = 4;
-/// Pose agreement (metres, rotation-matrix entries).
-const TOL: f64 = 1e-9;
 /// Largest mimic residual in the example-robot-data grippers (rad or m),
 /// measured while no limit is active: MuJoCo's equality constraints are
 /// soft (solref 0.02 s, solimp 0.9..0.95), and these fingers carry the
@@ -45,99 +40,14 @@ const MIMIC_TOL_SMALL: f64 = 1e-2;
 /// (tools/peers/README.md: 11 of 69, one of them the empty ur3).
 const IMPORTER_LOADS: usize = 10;
 
-struct Rng(u64);
-
-impl Rng {
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
-
-fn kin_kind(k: JointKind) -> K {
-    match k {
-        JointKind::Revolute => K::Revolute,
-        JointKind::Continuous => K::Continuous,
-        JointKind::Prismatic => K::Prismatic,
-        JointKind::Fixed => K::Fixed,
-        JointKind::Floating => K::Floating,
-        JointKind::Planar => K::Planar,
-    }
-}
-
-/// capstan's FK at random configurations, as mjcf_check.py wants them.
-fn configs(robot: &Robot, rng: &mut Rng) -> Vec<Value> {
-    let mut tree = KinTree {
-        links: robot.links.len(),
-        joints: Vec::new(),
-    };
-    let mut scalars = Vec::new();
-    for j in robot.joints.values() {
-        let (Some(p), Some(c), Some(k)) = (j.parent, j.child, j.kind) else {
-            panic!("joint {} incomplete", j.name.value)
-        };
-        tree.joints.push(
-            KinJoint::new(j.name.value.clone(), p.index(), c.index(), kin_kind(k))
-                .with_origin(j.origin.xyz, j.origin.rpy)
-                .with_axis(j.axis),
-        );
-        scalars.push(k.is_scalar().then(|| {
-            let lim = j.limit.as_ref().filter(|_| k != JointKind::Continuous);
-            let lo = lim.and_then(|l| l.lower.as_ref()).map_or(-1.5, |n| n.value);
-            let hi = lim.and_then(|l| l.upper.as_ref()).map_or(1.5, |n| n.value);
-            if lo < hi { (lo, hi) } else { (-1.5, 1.5) }
-        }));
-    }
-    let model = kinematics::KinModel::new(tree).expect("kinematic tree");
-    (0..CONFIGS)
-        .map(|_| {
-            let mut q = model.layout().neutral();
-            let mut named = serde_json::Map::new();
-            for (i, range) in scalars.iter().enumerate() {
-                let Some((lo, hi)) = range else { continue };
-                let v = rng.uniform(*lo, *hi);
-                let at = model.layout().q_index(i).expect("q index");
-                q[at] = v;
-                named.insert(model.tree().joints[i].name.clone(), json!(v));
-            }
-            let poses = model.forward(&q).expect("fk");
-            let mut links = serde_json::Map::new();
-            for (h, l) in robot.links.iter() {
-                let x = &poses[h.index()];
-                let r = x.rotation.to_rotation_matrix();
-                let mut v = vec![x.translation.x, x.translation.y, x.translation.z];
-                for a in 0..3 {
-                    for b in 0..3 {
-                        v.push(r[(a, b)]);
-                    }
-                }
-                links.insert(l.name.value.clone(), json!(v));
-            }
-            json!({"q": named, "links": links})
-        })
-        .collect()
-}
-
-fn erd(py: &Path) -> (Vec<PathBuf>, String) {
+/// The 69 URDFs of the installed example-robot-data.
+fn erd(py: &Path) -> Vec<PathBuf> {
     let out = run(py, [peer_script("erd_urdfs.py")]);
     assert!(out.status.success(), "{}", describe(&out));
-    let files: Vec<PathBuf> = String::from_utf8_lossy(&out.stdout)
+    String::from_utf8_lossy(&out.stdout)
         .lines()
         .map(PathBuf::from)
-        .collect();
-    let out = run(
-        py,
-        [
-            peer_script("erd_urdfs.py").into_os_string(),
-            "--prefix".into(),
-        ],
-    );
-    assert!(out.status.success(), "{}", describe(&out));
-    let prefix = String::from_utf8_lossy(&out.stdout).trim().to_string();
-    (files, prefix)
+        .collect()
 }
 
 /// `robots/<rest>` of an example-robot-data path, e.g. `ur_description/urdf/ur3.urdf`.
@@ -147,35 +57,21 @@ fn short(p: &Path) -> String {
         .map_or(s.to_string(), |(_, r)| r.to_string())
 }
 
-fn convert(urdf: &Path, out: &Path, prefix: &str) -> std::process::Output {
+/// `capstan convert --to mjcf` with no ROS environment: the pip install's
+/// `package://example-robot-data/…` is found by the upward search (by folder
+/// name: its package.xml names `example_robot_descriptions`, issue 12 item 6).
+fn convert(urdf: &Path, out: &Path, flags: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_capstan"))
         .arg("convert")
         .arg(urdf)
         .args(["--to", "mjcf", "--color", "never"])
-        .args(FLAGS)
+        .args(flags)
         .arg("-o")
         .arg(out)
-        .env("AMENT_PREFIX_PATH", prefix)
+        .env_remove("AMENT_PREFIX_PATH")
+        .env_remove("ROS_PACKAGE_PATH")
         .output()
         .expect("run capstan")
-}
-
-/// Runs mjcf_check.py on converted files.
-fn check_with_mujoco(py: &Path, dir: &Path, jobs: Vec<Value>) -> Value {
-    let job_path = dir.join("job.json");
-    std::fs::write(
-        &job_path,
-        serde_json::to_vec(&json!({"files": jobs})).expect("json"),
-    )
-    .expect("write job");
-    let out = Command::new(py)
-        .arg(peer_script("mjcf_check.py"))
-        .arg(&job_path)
-        .current_dir(dir)
-        .output()
-        .expect("run mjcf_check.py");
-    assert!(out.status.success(), "{}", describe(&out));
-    serde_json::from_slice(&out.stdout).expect("result json")
 }
 
 const MIMIC_URDF: &str = r#"<robot name="mimic2">
@@ -200,7 +96,7 @@ fn mimic_equality_holds_under_gravity() {
     let urdf = dir.join("mimic2.urdf");
     std::fs::write(&urdf, MIMIC_URDF).expect("write urdf");
     let out_path = dir.join("mimic2.xml");
-    let out = convert(&urdf, &out_path, "");
+    let out = convert(&urdf, &out_path, FLAGS);
     assert!(out.status.success(), "{}", describe(&out));
     let text = std::fs::read_to_string(&out_path).expect("read mjcf");
     assert!(
@@ -230,7 +126,7 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     let Some(py) = require_peer("python with mujoco", python()) else {
         return;
     };
-    let (files, prefix) = erd(&py);
+    let files = erd(&py);
     assert_eq!(files.len(), 69);
     let dir = scratch_dir("mjcf_erd");
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
@@ -239,7 +135,7 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     for f in &files {
         let name = short(f);
         let out_path = dir.join(format!("{}.xml", name.replace('/', "__")));
-        let out = convert(f, &out_path, &prefix);
+        let out = convert(f, &out_path, FLAGS);
         if let Some((_, why)) = EXCEPTIONS.iter().find(|(n, _)| *n == name) {
             assert!(!out.status.success(), "{name} ({why}) now converts");
             continue;
@@ -266,13 +162,70 @@ fn erd_urdfs_convert_and_compile_and_agree_with_mujoco() {
     judge(&res);
 }
 
-/// `x <= tol`, false for NaN (a missing number).
-fn within(x: f64, tol: f64) -> bool {
-    x <= tol
-}
+/// How many example-robot-data files convert with no flags and no ROS
+/// environment (measured; every file MuJoCo's importer loads but ur3.urdf).
+const CONVERT_NO_FLAGS: usize = 47;
 
-fn num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or(f64::NAN)
+/// Issue 12's line for example-robot-data: with no flags and no ROS
+/// environment, `capstan convert` succeeds wherever MuJoCo's own importer
+/// loads the file — given its `package://` URIs resolved (mujoco_load.py
+/// `--package`), the stronger reading: as the files are, it loads 11 of 69,
+/// resolved 40 — except ur3.urdf, an empty `<robot>` the importer turns into
+/// an empty world and capstan refuses (U014; check_urdf refuses it too).
+/// Only the files capstan refuses go to MuJoCo (one child process each).
+#[test]
+fn erd_converts_without_flags_or_environment_wherever_mujocos_importer_loads() {
+    let Some(py) = require_peer("python with mujoco", python()) else {
+        return;
+    };
+    let files = erd(&py);
+    let dir = scratch_dir("mjcf_erd_no_flags");
+    let refused: Vec<&PathBuf> = files
+        .iter()
+        .filter(|f| {
+            let name = short(f).replace('/', "__");
+            !convert(f, &dir.join(format!("{name}.xml")), &[])
+                .status
+                .success()
+        })
+        .collect();
+    let out = run(
+        &py,
+        [
+            peer_script("erd_urdfs.py").into_os_string(),
+            "--packages".into(),
+        ],
+    );
+    assert!(out.status.success(), "{}", describe(&out));
+    let mut args: Vec<std::ffi::OsString> = vec![peer_script("mujoco_load.py").into()];
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        args.push("--package".into());
+        args.push(line.into());
+    }
+    args.extend(refused.iter().map(|f| f.as_os_str().to_owned()));
+    let loads = run(&py, args);
+    let mut bad = Vec::new();
+    let mut answered = 0;
+    for line in String::from_utf8_lossy(&loads.stdout).lines() {
+        let v: Value = serde_json::from_str(line).expect("mujoco_load line");
+        answered += 1;
+        let name = short(Path::new(v["file"].as_str().unwrap_or_default()));
+        let excepted = EXCEPTIONS.iter().any(|(n, _)| *n == name);
+        if v["ok"] == json!(true) && !excepted {
+            bad.push(name);
+        }
+    }
+    assert_eq!(answered, refused.len(), "{}", describe(&loads));
+    let converted = files.len() - refused.len();
+    eprintln!(
+        "example-robot-data, no flags, no environment: capstan converts {converted} of {}",
+        files.len()
+    );
+    assert!(
+        bad.is_empty(),
+        "MuJoCo's importer loads, capstan refuses: {bad:?}"
+    );
+    assert!(converted >= CONVERT_NO_FLAGS, "{converted} convert");
 }
 
 fn judge(res: &Value) {
@@ -280,42 +233,15 @@ fn judge(res: &Value) {
     let mut bad = Vec::new();
     let mut importer_loaded = 0;
     let mut mimic_models = 0;
+    let j = Judge {
+        mimic_tol: Some(MIMIC_TOL),
+        compare_mass: true,
+    };
     for f in files {
-        let name = f["name"].as_str().unwrap_or("?");
-        if f["ok"] != json!(true) {
-            bad.push(format!("{name}: MuJoCo refuses it: {}", f["error"]));
-            continue;
-        }
-        let fk = &f["fk"];
-        if !(num(&fk["pos"]) <= TOL && num(&fk["rot"]) <= TOL) {
-            bad.push(format!("{name}: FK differs from capstan's: {fk}"));
-        }
-        if fk["bodies_without_link"]
-            .as_array()
-            .is_none_or(|a| !a.is_empty())
-        {
-            bad.push(format!("{name}: bodies that are not links: {fk}"));
-        }
-        let imp = &f["importer"];
-        if imp["loaded"] == json!(true) {
-            importer_loaded += 1;
-            let agree = imp["joints_equal"] == json!(true)
-                && imp["bodies_missing"].as_array().is_some_and(Vec::is_empty)
-                && num(&imp["pos"]) <= TOL
-                && num(&imp["rot"]) <= TOL
-                && (num(&imp["moving_mass"]) - num(&imp["our_moving_mass"])).abs()
-                    <= 1e-9 * num(&imp["moving_mass"]).max(1.0);
-            if !agree {
-                bad.push(format!("{name}: differs from MuJoCo's importer: {imp}"));
-            }
-        }
-        if f["mimic"].is_object() {
-            mimic_models += 1;
-            let r = num(&f["mimic"]["residual"]);
-            if !within(r, MIMIC_TOL) || f["mimic"]["unstable"] != json!(false) {
-                bad.push(format!("{name}: mimic constraint violated: {}", f["mimic"]));
-            }
-        }
+        let (b, loaded) = judge_file(f, &j);
+        bad.extend(b);
+        importer_loaded += usize::from(loaded);
+        mimic_models += usize::from(f["mimic"].is_object() && f["ok"] == json!(true));
     }
     assert!(
         bad.is_empty(),

@@ -394,3 +394,178 @@ fn ros2_control_demos_match_the_reference() {
     eprintln!("{exact} of {} corpus files byte-identical", files.len());
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// `tests/xacro/shadow/cases.txt`: (name, file under `share/`, args).
+fn shadow_cases() -> Vec<(String, String, Vec<String>)> {
+    let text = fs::read_to_string(repo_dir().join("tests/xacro/shadow/cases.txt"))
+        .expect("tests/xacro/shadow/cases.txt");
+    text.lines()
+        .map(|l| l.split_whitespace().map(String::from).collect::<Vec<_>>())
+        .filter(|w| w.first().is_some_and(|n| !n.starts_with('#')))
+        .map(|w| (w[0].clone(), w[1].clone(), w[2..].to_vec()))
+        .collect()
+}
+
+fn shadow_golden(name: &str) -> String {
+    let p = repo_dir().join(format!("tests/xacro/shadow/expected/{name}.urdf"));
+    fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The Shadow Hand (Shadow Robot's sr_description, which builds
+/// `python.set`s of finger and version names and subtracts them): every
+/// case of `cases.txt` expands byte-identically to the reference's output.
+/// `$(find sr_description)` is resolved by capstan's own upward
+/// `package.xml` search: no `--package`, no ROS environment.
+#[test]
+fn shadow_hand_matches_the_reference_goldens() {
+    let share = repo_dir().join("tests/xacro/shadow/share");
+    let cases = shadow_cases();
+    assert!(cases.len() >= 10, "only {} Shadow cases", cases.len());
+    let mut failures = Vec::new();
+    for (name, file, args) in &cases {
+        let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
+            .current_dir(&share)
+            .arg("expand")
+            .arg(file)
+            .args(args)
+            .arg("--color=never")
+            .env_remove("ROS_PACKAGE_PATH")
+            .env_remove("AMENT_PREFIX_PATH")
+            .stdin(Stdio::null())
+            .output()
+            .expect("run capstan");
+        let ours = String::from_utf8_lossy(&out.stdout);
+        let golden = shadow_golden(name);
+        if !out.status.success() {
+            failures.push(format!("{name}: {}", describe(&out)));
+        } else if ours != golden {
+            failures.push(format!(
+                "{name}:\n  {}",
+                canon_diff(&ours, &golden).join("\n  ")
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The Shadow goldens are what the live reference prints (with
+/// `PYTHONHASHSEED=0`, the seed capstan's set order matches).
+#[test]
+fn shadow_goldens_are_current_with_the_live_oracle() {
+    let Some(py) = require_peer("python with the reference xacro", peer_python()) else {
+        return;
+    };
+    let share = repo_dir().join("tests/xacro/shadow/share");
+    let mut stale = Vec::new();
+    for (name, file, args) in shadow_cases() {
+        let out = Command::new(&py)
+            .current_dir(&share)
+            .arg(peer_script("xacro.py"))
+            .arg(&file)
+            .args(&args)
+            .env("CAPSTAN_PACKAGE_PATH", ".")
+            .env("PYTHONHASHSEED", "0")
+            .stdin(Stdio::null())
+            .output()
+            .expect("run the reference xacro");
+        if !out.status.success() || String::from_utf8_lossy(&out.stdout) != shadow_golden(&name) {
+            stale.push(name);
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "stale Shadow goldens (run tools/peers/xacro_goldens.py): {stale:?}"
+    );
+}
+
+/// Whatever the expander writes is well-formed XML: every feature case the
+/// reference accepts, the Shadow Hand and PR2 are re-parsed with capstan's
+/// XML reader; names built by `xacro:element` / `xacro:attribute` that are
+/// not XML Names, and comments that would end up holding `--`, are XA001
+/// errors instead of output that no XML reader accepts (the reference
+/// writes them as they are: `<x><script/>`).
+#[test]
+fn expander_output_always_parses() {
+    let mut outputs: Vec<(String, String)> = Vec::new();
+    for case in cases() {
+        let out = capstan(&case, &args_of(&case));
+        if out.status.success() {
+            outputs.push((rel(&case), String::from_utf8_lossy(&out.stdout).into()));
+        }
+    }
+    for (dir, file) in [
+        (
+            "tests/xacro/shadow/share",
+            "sr_description/robots/sr_hand_bimanual.urdf.xacro",
+        ),
+        ("bench/pr2/share", "pr2_description/robots/pr2.urdf.xacro"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
+            .current_dir(repo_dir().join(dir))
+            .args(["expand", file])
+            .output()
+            .expect("run capstan");
+        assert!(out.status.success(), "{file}: {}", describe(&out));
+        outputs.push((file.into(), String::from_utf8_lossy(&out.stdout).into()));
+    }
+    assert!(outputs.len() > 100, "only {} outputs", outputs.len());
+    for (name, text) in &outputs {
+        let text: std::sync::Arc<str> = std::sync::Arc::from(text.as_str());
+        let (doc, diags) = xml::parse(&text, Default::default(), &ParseOptions::default());
+        let errors: Vec<_> = diags.iter().filter(|d| d.is_error()).collect();
+        assert!(doc.is_some() && errors.is_empty(), "{name}: {errors:?}");
+    }
+
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("xacro_names");
+    fs::create_dir_all(&dir).expect("tmp dir");
+    for (name, body, want) in [
+        (
+            "element",
+            "<xacro:element xacro:name=\"${'x><script'}\"/>",
+            "not a valid XML element name",
+        ),
+        (
+            "element_space",
+            "<xacro:element xacro:name=\"a b\"/>",
+            "not a valid XML element name",
+        ),
+        (
+            "attribute",
+            "<link name=\"a\"><xacro:attribute name=\"x y\" value=\"1\"/></link>",
+            "not a valid XML attribute name",
+        ),
+        (
+            "attribute_gt",
+            "<link name=\"a\"><xacro:attribute name=\"${'x>'}\" value=\"1\"/></link>",
+            "not a valid XML attribute name",
+        ),
+        (
+            "comment",
+            "<!-- xacro:eval-comments -->\n<!-- a ${'-'+'-'} b -->",
+            "'--' is not allowed in a comment",
+        ),
+        (
+            "comment_end",
+            "<!-- xacro:eval-comments -->\n<!-- a ${'-'}-->",
+            "'--' is not allowed in a comment",
+        ),
+    ] {
+        let f = dir.join(format!("{name}.xacro"));
+        let text = format!(
+            "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n{body}\n<link name=\"b\"/>\n</robot>\n"
+        );
+        fs::write(&f, text).expect("write case");
+        let out = Command::new(env!("CARGO_BIN_EXE_capstan"))
+            .args(["expand", "--color=never"])
+            .arg(&f)
+            .output()
+            .expect("run capstan");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{name}: {err}");
+        assert!(
+            err.contains("error[XA001]") && err.contains(want),
+            "{name}: {err}"
+        );
+        assert!(out.stdout.is_empty(), "{name}");
+    }
+}

@@ -198,6 +198,8 @@ pub enum Value {
     Int(i64),
     /// `float`
     Float(f64),
+    /// `complex` (real, imaginary).
+    Complex(f64, f64),
     /// `str`
     Str(Rc<str>),
     /// `list`
@@ -206,6 +208,10 @@ pub enum Value {
     Tuple(Rc<Vec<Value>>),
     /// `dict`
     Dict(Rc<Dict>),
+    /// `set` or `frozenset`.
+    Set(Rc<super::pyset::PySet>),
+    /// `slice(start, stop, step)`.
+    Slice(Rc<[Value; 3]>),
     /// xacro's `YamlListWrapper`: items are wrapped on access.
     YamlList(Rc<Vec<Value>>),
     /// xacro's `YamlDictWrapper`: `d.key` access, missing keys raise `AttributeError`.
@@ -275,6 +281,9 @@ impl Value {
             Value::Bool(_) => "bool",
             Value::Int(_) => "int",
             Value::Float(_) => "float",
+            Value::Complex(..) => "complex",
+            Value::Set(s) => s.type_name(),
+            Value::Slice(_) => "slice",
             Value::Str(_) => "str",
             Value::List(_) => "list",
             Value::Tuple(_) => "tuple",
@@ -299,6 +308,8 @@ impl Value {
             Value::Bool(b) => *b,
             Value::Int(i) => *i != 0,
             Value::Float(f) => *f != 0.0,
+            Value::Complex(re, im) => *re != 0.0 || *im != 0.0,
+            Value::Set(s) => !s.is_empty(),
             Value::Str(s) => !s.is_empty(),
             Value::List(v) | Value::Tuple(v) | Value::YamlList(v) => !v.is_empty(),
             Value::Dict(d) | Value::YamlDict(d) => !d.is_empty(),
@@ -352,11 +363,13 @@ impl Value {
             | Value::Dict(_)
             | Value::YamlList(_)
             | Value::YamlDict(_)
+            | Value::Slice(_)
             | Value::Iter(..) => Err(EvalError::type_err(format!(
                 "unhashable type: '{}'",
                 self.type_name()
             ))),
             Value::Tuple(items) => items.iter().try_for_each(Value::check_hashable),
+            Value::Set(s) if !s.is_frozen() => Err(EvalError::type_err("unhashable type: 'set'")),
             _ => Ok(()),
         }
     }
@@ -368,11 +381,17 @@ impl Value {
             (V::None, V::None) => true,
             (V::Str(a), V::Str(b)) => a == b,
             (V::Float(a), V::Float(b)) => a == b,
+            (V::Complex(ar, ai), V::Complex(br, bi)) => ar == br && ai == bi,
+            (V::Complex(re, im), o) | (o, V::Complex(re, im)) => {
+                *im == 0.0 && o.is_number() && V::Float(*re).py_eq(o)
+            }
             (V::Float(f), o) | (o, V::Float(f)) => o.as_int().is_some_and(|i| int_eq_float(i, *f)),
             (a, b) if a.as_int().is_some() && b.as_int().is_some() => a.as_int() == b.as_int(),
             (V::Tuple(a), V::Tuple(b)) => seq_eq(a, b),
             (V::List(a) | V::YamlList(a), V::List(b) | V::YamlList(b)) => seq_eq(a, b),
             (V::Dict(a) | V::YamlDict(a), V::Dict(b) | V::YamlDict(b)) => dict_eq(a, b),
+            (V::Set(a), V::Set(b)) => a.set_eq(b),
+            (V::Slice(a), V::Slice(b)) => seq_eq(&a[..], &b[..]),
             (V::Range(a1, b1, s1), V::Range(a2, b2, s2)) => {
                 range_eq((*a1, *b1, *s1), (*a2, *b2, *s2))
             }
@@ -398,6 +417,8 @@ impl Value {
             (V::List(a) | V::YamlList(a), V::List(b) | V::YamlList(b)) => Rc::ptr_eq(a, b),
             (V::Tuple(a), V::Tuple(b)) => Rc::ptr_eq(a, b) || (a.is_empty() && b.is_empty()),
             (V::Dict(a) | V::YamlDict(a), V::Dict(b) | V::YamlDict(b)) => Rc::ptr_eq(a, b),
+            (V::Set(a), V::Set(b)) => Rc::ptr_eq(a, b),
+            (V::Slice(a), V::Slice(b)) => Rc::ptr_eq(a, b),
             (V::Builtin(_) | V::Module(_) | V::Lambda(_) | V::Method(_) | V::Object(_), _) => {
                 self.py_eq(other)
             }
@@ -473,6 +494,92 @@ pub fn range_len(start: i64, stop: i64, step: i64) -> u64 {
         0
     };
     u64::try_from(n).unwrap_or(0)
+}
+
+/// How big `str()` of a value is, counted the way the size limit counts:
+/// one per item of every container, however deep, plus the bytes of every
+/// string; a container shared by several others (`[[0] * 1000] * 1000` is
+/// one inner list, 1000 times) counts every time it is reached. Each
+/// distinct container is walked once; the count stops past `cap`.
+#[derive(Default)]
+pub struct SizeCounter {
+    seen: std::collections::HashMap<*const (), usize>,
+}
+
+impl SizeCounter {
+    /// A counter with no containers seen.
+    pub fn new() -> Self {
+        SizeCounter::default()
+    }
+
+    /// The expanded size of `v` (saturating just past `cap`). The values
+    /// measured must stay alive while the counter is used (it remembers
+    /// containers by address).
+    pub fn size(&mut self, v: &Value, cap: usize) -> usize {
+        self.measure(v, cap, 0)
+    }
+
+    fn measure(&mut self, v: &Value, cap: usize, depth: usize) -> usize {
+        let over = cap.saturating_add(1);
+        let (ptr, len): (*const (), usize) = match v {
+            Value::Str(s) => return s.len(),
+            Value::List(x) | Value::Tuple(x) | Value::YamlList(x) | Value::Iter(_, x) => {
+                (Rc::as_ptr(x).cast(), x.len())
+            }
+            Value::Dict(d) | Value::YamlDict(d) => (Rc::as_ptr(d).cast(), d.len()),
+            Value::Set(s) => (Rc::as_ptr(s).cast(), s.len()),
+            Value::Slice(p) => (Rc::as_ptr(p).cast(), 3),
+            _ => return 1,
+        };
+        if let Some(&n) = self.seen.get(&ptr) {
+            return n;
+        }
+        if depth > 10_000 {
+            return over;
+        }
+        let mut total = len;
+        let mut add = |me: &mut Self, item: &Value| {
+            if total <= cap {
+                total = total.saturating_add(me.measure(item, cap, depth + 1));
+            }
+        };
+        match v {
+            Value::List(x) | Value::Tuple(x) | Value::YamlList(x) | Value::Iter(_, x) => {
+                x.iter().for_each(|i| add(self, i));
+            }
+            Value::Dict(d) | Value::YamlDict(d) => {
+                for (k, val) in d.entries() {
+                    add(self, k);
+                    add(self, val);
+                }
+            }
+            Value::Set(s) => s.iter().for_each(|i| add(self, i)),
+            Value::Slice(p) => p.iter().for_each(|i| add(self, i)),
+            _ => {}
+        }
+        let total = total.min(over);
+        self.seen.insert(ptr, total);
+        total
+    }
+}
+
+/// `LimitError` unless `str()` of `v` stays within `max_size`.
+pub fn check_expanded_size(v: &Value, max_size: usize) -> EvalResult<()> {
+    if !matches!(
+        v,
+        Value::List(_)
+            | Value::Tuple(_)
+            | Value::YamlList(_)
+            | Value::Iter(..)
+            | Value::Dict(_)
+            | Value::YamlDict(_)
+            | Value::Set(_)
+            | Value::Slice(_)
+    ) {
+        return Ok(());
+    }
+    let n = SizeCounter::new().size(v, max_size);
+    super::ops::check_size(n, max_size)
 }
 
 /// `KeyError` with Python's `repr(key)` message.

@@ -49,6 +49,8 @@ pub struct ExpandOptions {
     pub max_include_depth: usize,
     /// Most DOM nodes created (output size).
     pub max_nodes: usize,
+    /// Most directory entries one include glob may visit.
+    pub max_glob_entries: usize,
     /// Expression limits.
     pub eval: EvalLimits,
     /// XML parse limits for every file read.
@@ -60,6 +62,9 @@ pub struct ExpandOptions {
     /// Where included files, `load_yaml` files and `$(find)` packages come
     /// from ([`DiskFiles`] by default; [`MemoryFiles`] for no disk access).
     pub files: Arc<dyn Files>,
+    /// Build [`Expansion::doc`] (the span-carrying document that lint and
+    /// convert read); `false` when only the output text is needed.
+    pub document: bool,
 }
 
 impl Default for ExpandOptions {
@@ -70,11 +75,13 @@ impl Default for ExpandOptions {
             max_macro_depth: 500,
             max_include_depth: 100,
             max_nodes: 1_000_000,
+            max_glob_entries: 100_000,
             eval: EvalLimits::default(),
             parse: ParseOptions::default(),
             root_dir: PathBuf::from("."),
             banner_name: None,
             files: Arc::new(DiskFiles),
+            document: true,
         }
     }
 }
@@ -94,7 +101,8 @@ pub struct Chain {
 /// The result of [`expand_file`].
 #[derive(Debug)]
 pub struct Expansion {
-    /// The expanded document (spans point into the xacro sources).
+    /// The expanded document (spans point into the xacro sources); `None`
+    /// after an error or without [`ExpandOptions::document`].
     pub doc: Option<Document>,
     /// The output text as the reference writes it (banner + pretty XML).
     pub text: Option<String>,
@@ -190,6 +198,16 @@ pub(crate) struct Expander<'a> {
     /// The symbol tables of `<xacro:include ns=…>`: each points at its
     /// parent, which holds it, so they are emptied when the run ends.
     ns_symbol_tables: Vec<TableRef>,
+    /// Files parsed so far, by path (a file included twice is parsed once).
+    parsed: HashMap<PathBuf, Parsed>,
+}
+
+/// One parsed file.
+struct Parsed {
+    text: Arc<str>,
+    file: crate::source::FileId,
+    doc: Rc<Document>,
+    warnings: Vec<Diagnostic>,
 }
 
 impl Drop for Expander<'_> {
@@ -308,6 +326,7 @@ fn expand_here(
         limits: opts.eval,
         root_dir: opts.root_dir.clone(),
         files: opts.files.clone(),
+        lazy_depth: std::cell::Cell::new(0),
     });
     let mut x = Expander {
         dom: Dom::default(),
@@ -327,6 +346,7 @@ fn expand_here(
         declared_args: Vec::new(),
         ns_macro_tables: Vec::new(),
         ns_symbol_tables: Vec::new(),
+        parsed: HashMap::new(),
     };
     let result = x.run(path, text);
     x.flush_messages(None);
@@ -339,9 +359,14 @@ fn expand_here(
                 .clone()
                 .unwrap_or_else(|| path.display().to_string());
             let text = write::to_pretty(&x.dom, &top, &banner);
-            let (doc, node_chain) = output::to_document(&x.dom, &top, x.sources, path);
+            let (doc, node_chain) = if opts.document {
+                let (d, c) = output::to_document(&x.dom, &top, x.sources, path);
+                (Some(d), c)
+            } else {
+                (None, Vec::new())
+            };
             Expansion {
-                doc: Some(doc),
+                doc,
                 text: Some(text),
                 diags: std::mem::take(&mut x.diags),
                 chains: std::mem::take(&mut x.chains),
@@ -413,7 +438,16 @@ impl Expander<'_> {
         &mut self,
         path: &Path,
         text: String,
-    ) -> XResult<(Document, crate::source::FileId)> {
+    ) -> XResult<(Rc<Document>, crate::source::FileId)> {
+        // A file included again with the same text is parsed once; its
+        // warnings are reported again, as a new parse would.
+        if let Some(p) = self.parsed.get(path) {
+            if *p.text == *text {
+                let (doc, id, warnings) = (p.doc.clone(), p.file, p.warnings.clone());
+                self.diags.extend(warnings);
+                return Ok((doc, id));
+            }
+        }
         let text: std::sync::Arc<str> = std::sync::Arc::from(text);
         let id = self.sources.add(
             path.display().to_string(),
@@ -421,6 +455,7 @@ impl Expander<'_> {
             text.clone(),
         );
         let (doc, diags) = crate::xml::parse(&text, id, &self.opts.parse);
+        let mut warnings = Vec::new();
         for d in diags {
             if d.is_error() || d.code == codes::UNBOUND_PREFIX {
                 let mut e = XError::new(
@@ -441,9 +476,20 @@ impl Expander<'_> {
                 });
                 return Err(e);
             }
-            self.diags.push(d);
+            warnings.push(d);
         }
         let doc = doc.ok_or_else(|| XError::new(codes::XML_SYNTAX, "XML parsing error", None))?;
+        let doc = Rc::new(doc);
+        self.diags.extend(warnings.iter().cloned());
+        self.parsed.insert(
+            path.to_path_buf(),
+            Parsed {
+                text,
+                file: id,
+                doc: doc.clone(),
+                warnings,
+            },
+        );
         Ok((doc, id))
     }
 
@@ -565,8 +611,7 @@ impl Expander<'_> {
         let has_content = self
             .dom
             .children(root)
-            .iter()
-            .any(|&c| matches!(self.dom.tag(c), Some("link" | "joint")));
+            .any(|c| matches!(self.dom.tag(c), Some("link" | "joint")));
         if self.dom.tag(root) == Some("robot") && !has_content {
             self.diags.push(
                 Diagnostic::new(
