@@ -44,11 +44,12 @@ pub fn run(a: &RuleArgs) -> Result<i32, Failure> {
         Some(c) => match find_rule(c) {
             Some(r) => {
                 print(&format!(
-                    "# {} {}\n\nSeverity: {} · status: {}\n\n{}",
+                    "# {} {}\n\nSeverity: {} · status: {}\n\n{}\n\n{}",
                     r.code,
                     r.name,
                     r.severity().as_str(),
                     r.status().as_str(),
+                    r.effects(),
                     r.doc
                 ))?;
                 Ok(0)

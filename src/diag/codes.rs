@@ -62,6 +62,58 @@ impl Flag {
     }
 }
 
+/// A part of an output that a writer can leave out for a finding.
+///
+/// Parts other than [`Part::RobotName`] and [`Part::LaterMaterials`] are
+/// found through the finding's [`Anchor`](super::Anchor): the element it is
+/// about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Part {
+    /// The actuator of the transmission the finding is about, or of every
+    /// transmission on the joint it is about.
+    Actuator,
+    /// The `<visual>` the finding is in.
+    Visual,
+    /// The colour of the visual the finding is about.
+    Colour,
+    /// The `<limit>` of the joint the finding is about: no `range`, no
+    /// `actuatorfrcrange` (the joint is written unlimited).
+    Limit,
+    /// The equality constraint of the mimic joint the finding is about.
+    Equality,
+    /// The robot's name (the model is named after the file).
+    RobotName,
+    /// The later definitions of a material defined twice (the first is used).
+    LaterMaterials,
+    /// A passive constraint no `<mimic>` can say (URDF).
+    Constraint,
+}
+
+impl Part {
+    /// What is left out, as the docs and warnings say it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Part::Actuator => "the actuator of that transmission (or of that joint)",
+            Part::Visual => "that visual",
+            Part::Colour => "that visual's colour",
+            Part::Limit => "that joint's limit (written unlimited)",
+            Part::Equality => "that mimic's equality constraint",
+            Part::RobotName => "the robot's name (the model is named after the file)",
+            Part::LaterMaterials => "the later definitions of the material",
+            Part::Constraint => "that passive constraint",
+        }
+    }
+
+    /// Whether the part is found through the finding's anchor (else it is
+    /// one of the whole document).
+    pub fn anchored(self) -> bool {
+        !matches!(
+            self,
+            Part::RobotName | Part::LaterMaterials | Part::Constraint
+        )
+    }
+}
+
 /// What an error with a code does to one output.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Effect {
@@ -69,21 +121,41 @@ pub enum Effect {
     Blocks,
     /// Blocks unless the flag is given, which repairs it (with a warning).
     Repairable(Flag),
-    /// Written, leaving out what is named here (the finding is shown as a
-    /// warning).
-    Degrades(&'static str),
+    /// Written, leaving out the part (of one of these kinds) that the
+    /// finding is about; the finding is shown as a warning naming it. A
+    /// finding about no such part (a bad number in a joint's origin rather
+    /// than in a transmission) blocks.
+    Degrades(&'static [Part]),
     /// No effect on the output.
     None,
 }
 
 impl Effect {
-    /// Whether an error with this effect stops the output, given whether
-    /// each repair flag is on.
+    /// Whether an error with this effect stops the output whatever it is
+    /// about, given whether each repair flag is on (a [`Effect::Degrades`]
+    /// finding stops it only when the writer finds no part to leave out).
     pub fn blocks(self, flag_on: impl Fn(Flag) -> bool) -> bool {
         match self {
             Effect::Blocks => true,
             Effect::Repairable(f) => !flag_on(f),
             Effect::Degrades(_) | Effect::None => false,
+        }
+    }
+
+    /// The effect as docs/rules.md states it.
+    pub fn describe(self) -> String {
+        match self {
+            Effect::Blocks => "blocks (not written)".into(),
+            Effect::Repairable(f) => format!("blocks unless `{}` repairs it", f.as_str()),
+            Effect::Degrades(parts) => {
+                let what: Vec<&str> = parts.iter().map(|p| p.describe()).collect();
+                let mut s = format!("degrades: leaves out {}", what.join(", or "));
+                if parts.iter().any(|p| p.anchored()) {
+                    s.push_str("; a finding elsewhere blocks");
+                }
+                s
+            }
+            Effect::None => "none".into(),
         }
     }
 }
@@ -246,10 +318,16 @@ macro_rules! codes {
 use Effect::{Blocks, Degrades, Repairable};
 use Flag::{FixInertia, SkipBadMeshes};
 
-/// What the MJCF writer leaves out for a joint limit it cannot use.
-const NO_RANGE: Effect = Degrades("the joint's range (the joint is written unlimited)");
-/// What the MJCF writer leaves out for a mimic it cannot write.
-const NO_EQUALITY: Effect = Degrades("the mimic's equality constraint");
+/// A joint limit MJCF cannot use: the joint is written without it.
+const NO_RANGE: Effect = Degrades(&[Part::Limit]);
+/// A mimic MJCF cannot write: no equality for it.
+const NO_EQUALITY: Effect = Degrades(&[Part::Equality]);
+/// A transmission or ros2_control finding: MJCF has no ros2_control, so at
+/// most that actuator is left out.
+const NO_ACTUATOR: Effect = Degrades(&[Part::Actuator]);
+/// A defect inside a transmission or a visual leaves that out; elsewhere it
+/// blocks.
+const IN_PART: Effect = Degrades(&[Part::Actuator, Part::Visual]);
 /// An error that stops the tendon analysis stops every output built on it.
 const NO_ANALYSIS: Effect = Blocks;
 
@@ -265,13 +343,13 @@ codes! {
     /// The root is not `<robot>`.
     NOT_A_ROBOT = "U001", Error, urdf: Blocks, yaml: Blocks;
     /// The model is named after the file.
-    MISSING_ROBOT_NAME = "U002", Error, mjcf: Degrades("the robot's name (the model is named after the file)");
+    MISSING_ROBOT_NAME = "U002", Error, mjcf: Degrades(&[Part::RobotName]);
     INVALID_VERSION = "U003", Error;
     DUPLICATE_LINK = "U004", Error;
     DUPLICATE_JOINT = "U005", Error;
     /// The first definition is used.
-    DUPLICATE_MATERIAL = "U006", Error, mjcf: Degrades("the later definitions of the material");
-    MISSING_ATTRIBUTE = "U007", Error;
+    DUPLICATE_MATERIAL = "U006", Error, mjcf: Degrades(&[Part::LaterMaterials]);
+    MISSING_ATTRIBUTE = "U007", Error, mjcf: IN_PART;
     UNKNOWN_JOINT_TYPE = "U008", Error;
     JOINT_MISSING_LINK = "U009", Error;
     MULTIPLE_PARENTS = "U010", Error;
@@ -292,25 +370,25 @@ codes! {
     MIMIC_TYPE_MISMATCH = "U023", Warning, mjcf: NO_EQUALITY;
     INVALID_INERTIA = "U024", Error, mjcf: Repairable(FixInertia);
     NONPOSITIVE_MASS = "U025", Error, mjcf: Repairable(FixInertia);
-    INVALID_NUMBER = "U026", Error;
+    INVALID_NUMBER = "U026", Error, mjcf: IN_PART;
     /// Also a warning: a `<geometry>` with a second shape (it is ignored).
-    INVALID_GEOMETRY = "U027", Error, also: Warning;
+    INVALID_GEOMETRY = "U027", Error, also: Warning, mjcf: Degrades(&[Part::Visual]);
     /// The MJCF writer resolves meshes itself (M005, M006).
     /// Also a warning: `package:///NAME/…` (empty authority), read as
     /// `package://NAME/…` as Pinocchio does.
     MESH_NOT_FOUND = "U028", Error, also: Warning, mjcf: Effect::None;
-    UNDEFINED_MATERIAL = "U029", Error, mjcf: Degrades("the geom's colour");
-    TRANSMISSION_UNKNOWN_JOINT = "U030", Error, mjcf: Degrades("the transmission's actuator");
+    UNDEFINED_MATERIAL = "U029", Error, mjcf: Degrades(&[Part::Colour]);
+    TRANSMISSION_UNKNOWN_JOINT = "U030", Error, mjcf: NO_ACTUATOR;
     // R: transmissions (ROS 1 `<transmission>`, ros2_control).
-    TRANSMISSION_NO_HARDWARE_INTERFACE = "R001", Error;
-    TRANSMISSION_ZERO_REDUCTION = "R002", Error;
-    TRANSMISSION_DUPLICATE_ACTUATOR = "R003", Error;
-    TRANSMISSION_UNKNOWN_ACTUATOR = "R004", Error;
-    TRANSMISSION_UNKNOWN_PLUGIN = "R005", Error;
-    TRANSMISSION_BAD_ROLES = "R006", Error;
-    TRANSMISSION_JOINT_NOT_DECLARED = "R007", Error;
-    MIMIC_JOINT_COMMANDED = "R008", Error;
-    TRANSMISSION_DISAGREES = "R009", Error;
+    TRANSMISSION_NO_HARDWARE_INTERFACE = "R001", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_ZERO_REDUCTION = "R002", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_DUPLICATE_ACTUATOR = "R003", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_UNKNOWN_ACTUATOR = "R004", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_UNKNOWN_PLUGIN = "R005", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_BAD_ROLES = "R006", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_JOINT_NOT_DECLARED = "R007", Error, mjcf: NO_ACTUATOR;
+    MIMIC_JOINT_COMMANDED = "R008", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_DISAGREES = "R009", Error, mjcf: NO_ACTUATOR;
     INVALID_SUPPRESSION = "S001", Error;
     // T: the tendon extension. Reader errors leave the analysis incomplete,
     // so nothing built on it (URDF, parameters) is written.
@@ -327,9 +405,9 @@ codes! {
     PASSIVE_TENDON_WITH_ACTUATOR = "T011", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     TENDON_OPPOSITE_ROUTING = "T012", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     LINK_PULLEY_NOT_COAXIAL = "T013", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
-    /// A verdict, not a defect of the description: URDF and parameters are
-    /// written.
-    NOT_CONTROLLABLE = "T014", Error;
+    /// A verdict, not a defect of the description: every output is written
+    /// (the warning names the unresisted direction).
+    NOT_CONTROLLABLE = "T014", Error, mjcf: Effect::None;
     TENDON_CHAIN_NOT_TREE = "T015", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     DEGENERATE_PULLEY_PAIR = "T016", Warning;
     DEPENDENT_PULLEY_PAIRS = "T017", Warning;
@@ -383,9 +461,9 @@ codes! {
     URDF_REFUSED = "C001", Error, urdf: Blocks, yaml: Blocks;
     /// A passive constraint ties a joint to several joints (or locks it):
     /// `<mimic>` cannot say it.
-    URDF_CONSTRAINT_NOT_MIMIC = "C002", Warning, urdf: Degrades("the passive constraint (no `<mimic>` can say it)");
+    URDF_CONSTRAINT_NOT_MIMIC = "C002", Warning, urdf: Degrades(&[Part::Constraint]);
     /// A joint already has a `<mimic>` that the passive tendons contradict.
-    URDF_MIMIC_KEPT = "C003", Warning, urdf: Degrades("the passive constraint (the joint's own `<mimic>` is kept)");
+    URDF_MIMIC_KEPT = "C003", Warning, urdf: Degrades(&[Part::Constraint]);
     /// The output path is the input file.
     URDF_OUTPUT_IS_INPUT = "C004", Error;
 

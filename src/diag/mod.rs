@@ -57,7 +57,17 @@ pub struct Diagnostic {
     pub notes: Vec<String>,
     /// The file a span-less diagnostic is about, as shown to the user.
     pub file_name: Option<String>,
+    /// The element the finding is about, where a writer could leave it out
+    /// (a transmission, a visual, a joint): see [`codes::Part`].
+    pub anchor: Option<Anchor>,
 }
+
+/// The XML element a finding is about: a node of the document it was read
+/// from (`xml::NodeId` converts into it). Writers use it to leave out
+/// exactly that element when the finding's code says it only degrades them
+/// ([`codes::Effect::Degrades`]); it is not shown to users.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Anchor(pub u32);
 
 impl Diagnostic {
     /// A finding with `code`, at the severity the code declares.
@@ -82,7 +92,14 @@ impl Diagnostic {
             help: None,
             notes: Vec::new(),
             file_name: None,
+            anchor: None,
         }
+    }
+
+    /// Says which element the finding is about (see [`Anchor`]).
+    pub fn about(mut self, anchor: impl Into<Anchor>) -> Diagnostic {
+        self.anchor = Some(anchor.into());
+        self
     }
 
     pub fn at(mut self, span: Span) -> Diagnostic {
@@ -125,6 +142,14 @@ impl Diagnostic {
 
     pub fn is_error(&self) -> bool {
         self.severity == Severity::Error
+    }
+}
+
+/// Anchors the findings of `diags` from index `from` on that have no anchor
+/// yet at `anchor` (the element a reader or rule was looking at).
+pub fn anchor_since(diags: &mut [Diagnostic], from: usize, anchor: Anchor) {
+    for d in diags.iter_mut().skip(from) {
+        d.anchor.get_or_insert(anchor);
     }
 }
 

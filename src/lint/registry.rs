@@ -39,6 +39,18 @@ impl Rule {
         self.code.status()
     }
 
+    /// What a finding does to each `convert` output, as the code declares
+    /// it (`diag::codes`): one markdown paragraph.
+    pub fn effects(&self) -> String {
+        use crate::diag::codes::Output;
+        format!(
+            "Effect on `convert` (declared by the code; `tests/it/convert_effects.rs` converts the example and checks it): MJCF: {} · URDF: {} · parameters (YAML): {}.",
+            self.code.effect(Output::Mjcf).describe(),
+            self.code.effect(Output::Urdf).describe(),
+            self.code.effect(Output::Yaml).describe()
+        )
+    }
+
     /// The first line of the doc.
     pub fn summary(&self) -> &'static str {
         self.doc
@@ -117,6 +129,7 @@ pub fn rules_markdown() -> String {
             r.severity().as_str(),
             r.status().as_str()
         ));
+        out.push_str(&format!("{}\n\n", r.effects()));
         out.push_str(&r.doc.replace("\n## ", "\n### "));
     }
     out

@@ -49,6 +49,8 @@ impl Inertia {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Visual {
     pub span: Span,
+    /// The `<visual>` element (findings inside it are anchored here).
+    pub node: NodeId,
     pub name: Option<String>,
     pub origin: Pose,
     pub geometry: Option<Geometry>,

@@ -17,14 +17,20 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
         .children(id, "visual")
         .collect::<Vec<_>>()
         .into_iter()
-        .map(|(vid, vel)| Visual {
-            span: vel.start_tag,
-            name: vel.attr_value("name").map(str::to_string),
-            origin: cx.origin(vid),
-            geometry: read_geometry(cx, vid, vel),
-            material: cx
-                .child(vid, "material")
-                .map(|(mid, mel)| read_material_ref(cx, mid, mel)),
+        .map(|(vid, vel)| {
+            let from = cx.diags.len();
+            let v = Visual {
+                span: vel.start_tag,
+                node: vid,
+                name: vel.attr_value("name").map(str::to_string),
+                origin: cx.origin(vid),
+                geometry: read_geometry(cx, vid, vel),
+                material: cx
+                    .child(vid, "material")
+                    .map(|(mid, mel)| read_material_ref(cx, mid, mel)),
+            };
+            cx.anchor_since(from, vid);
+            v
         })
         .collect();
     let collisions = cx

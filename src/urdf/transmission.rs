@@ -8,6 +8,13 @@ use crate::model::{
 use crate::xml::{Element, NodeId};
 
 pub fn read_ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
+    let from = cx.diags.len();
+    let t = ros1(cx, id, el);
+    cx.anchor_since(from, id);
+    t
+}
+
+fn ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
     // The old format put the type in an attribute.
     let kind = cx.child_text(id, "type").or_else(|| cx.str(el, "type"));
     let joints = cx
@@ -78,13 +85,18 @@ pub fn read_ros2(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Ros2Control {
         .children(id, "transmission")
         .collect::<Vec<_>>()
         .into_iter()
-        .map(|(tid, tel)| Ros2Transmission {
-            span: tel.start_tag,
-            node: tid,
-            name: cx.str(tel, "name"),
-            plugin: cx.child_text(tid, "plugin"),
-            joints: items(cx, tid, "joint"),
-            actuators: items(cx, tid, "actuator"),
+        .map(|(tid, tel)| {
+            let from = cx.diags.len();
+            let t = Ros2Transmission {
+                span: tel.start_tag,
+                node: tid,
+                name: cx.str(tel, "name"),
+                plugin: cx.child_text(tid, "plugin"),
+                joints: items(cx, tid, "joint"),
+                actuators: items(cx, tid, "actuator"),
+            };
+            cx.anchor_since(from, tid);
+            t
         })
         .collect();
     Ros2Control {

@@ -25,6 +25,12 @@ impl<'d> Ctx<'d> {
         self.diags.push(d);
     }
 
+    /// Anchors the findings pushed since `from` that have no anchor yet at
+    /// `node` (the element they were found in: a visual, a transmission).
+    pub fn anchor_since(&mut self, from: usize, node: NodeId) {
+        crate::diag::anchor_since(&mut self.diags, from, node.into());
+    }
+
     /// A string attribute.
     pub fn str(&self, el: &Element, name: &str) -> Option<Spanned<String>> {
         el.attr(name)

@@ -21,6 +21,12 @@ use std::sync::Arc;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct NodeId(pub u32);
 
+impl From<NodeId> for crate::diag::Anchor {
+    fn from(n: NodeId) -> crate::diag::Anchor {
+        crate::diag::Anchor(n.0)
+    }
+}
+
 /// A parsed (or built) XML document.
 #[derive(Debug, Clone)]
 pub struct Document {

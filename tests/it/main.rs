@@ -16,6 +16,7 @@ mod bad_inputs;
 mod bad_rules;
 mod cli_args;
 mod convert_bad;
+mod convert_effects;
 mod convert_mjcf;
 mod convert_urdf;
 mod corpus_erd;

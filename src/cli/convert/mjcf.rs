@@ -6,7 +6,6 @@ use crate::cli::output::{Failure, atomic_write, output_target, print};
 use crate::cli::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::diag::codes::{Effect, Output};
 use crate::diag::render::{HumanStyle, human};
 use crate::driver::session::Session;
 use crate::emit::mjcf::{self, GeneratedFile, Inputs, Options};
@@ -73,7 +72,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_FINDINGS);
         }
     };
-    report(&session, &tolerated(&lint, &opts));
+    report(&session, &v.tolerated);
     report(&session, &m.diags);
     if let Err(e) = write_all(&m.generated, out, &m.text) {
         eprintln!("capstan: error: {e}");
@@ -95,28 +94,6 @@ fn options(a: &ConvertArgs, out: Option<&Path>) -> Options {
         mesh_dir: mesh_dir(a.mesh_dir.as_deref(), out),
         pulley_geoms: a.pulley_geoms,
     }
-}
-
-/// Findings the writer tolerated (a missing robot name, duplicate
-/// materials, …) are still problems of the file: shown as warnings, unless a
-/// flag repaired them (its own warnings say so).
-fn tolerated(lint: &[Diagnostic], opts: &Options) -> Vec<Diagnostic> {
-    let repaired = |d: &&Diagnostic| match d.code.effect(Output::Mjcf) {
-        Effect::Repairable(f) => opts.repairs(f),
-        _ => false,
-    };
-    lint.iter()
-        .filter(|d| !repaired(d))
-        .cloned()
-        .map(|mut d| {
-            if d.is_error() {
-                d.severity = crate::diag::Severity::Warning;
-                d.notes
-                    .push("convert wrote the model anyway (see docs/mjcf.md)".into());
-            }
-            d
-        })
-        .collect()
 }
 
 /// The absolute folder for converted meshes.

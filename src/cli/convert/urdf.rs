@@ -2,10 +2,12 @@
 //! extension compiled (docs/urdf-output.md). Diagnostics go to stderr.
 
 use super::{ConvertArgs, RosVersion, Target};
+use crate::analysis::Analysed;
 use crate::cli::output::{Failure, atomic_write, output_target, print};
 use crate::cli::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::diag::codes::Output;
 use crate::diag::render::{HumanStyle, human};
 use crate::driver::session::{Loaded, Session};
 use crate::emit::analysis::{Document, Input};
@@ -23,12 +25,8 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             eprintln!("{}", human(d, &s.sources, style));
         }
     };
-    let errors: Vec<Diagnostic> = loaded
-        .diags
-        .iter()
-        .filter(|d| d.is_error())
-        .cloned()
-        .collect();
+    let analysis = session.analysis(&loaded);
+    let errors = blocking(a.to, &session, &loaded, analysis.as_ref());
     if loaded.io_error {
         report(&session, &errors);
         return Ok(EXIT_ERROR);
@@ -50,14 +48,27 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_ERROR);
         }
     };
+    if !errors.is_empty() {
+        report(&session, &errors);
+        report(&session, &[refusal(a.to, errors.len())]);
+        return Ok(EXIT_FINDINGS);
+    }
     let result = match a.to {
-        Target::Urdf => to_urdf(a, &session, &loaded),
-        _ => to_values(a, &session, &loaded),
+        Target::Urdf => to_urdf(a, &loaded, analysis.as_ref()),
+        _ => to_values(a, &session, &loaded, analysis),
     };
     let (text, diags) = match result {
         Ok(t) => t,
         Err(ds) => {
-            report(&session, &errors);
+            // The file's own errors first: they may be why it cannot be
+            // converted (no robot, no extension).
+            let own: Vec<Diagnostic> = loaded
+                .diags
+                .iter()
+                .filter(|d| d.is_error())
+                .cloned()
+                .collect();
+            report(&session, &own);
             report(&session, &ds);
             return Ok(EXIT_FINDINGS);
         }
@@ -74,6 +85,46 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     Ok(EXIT_CLEAN)
 }
 
+/// The findings that stop `a.to`: errors whose code declares that they
+/// block it ([`Code::effect`](crate::diag::Code::effect)). The analysis
+/// (`--to json`) is written whatever the file holds: its diagnostics are
+/// part of it.
+fn blocking(
+    to: Target,
+    session: &Session,
+    loaded: &Loaded,
+    analysis: Option<&Analysed>,
+) -> Vec<Diagnostic> {
+    let mut found = session.lint_with(loaded, analysis);
+    // An unreadable file is an I/O error whatever the format.
+    if loaded.io_error {
+        found.retain(Diagnostic::is_error);
+        return found;
+    }
+    let out = match to {
+        Target::Urdf => Output::Urdf,
+        Target::Yaml => Output::Yaml,
+        Target::Json | Target::Mjcf => return Vec::new(),
+    };
+    found.retain(|d| d.is_error() && d.code.effect(out).blocks(|_| false));
+    found
+}
+
+fn refusal(to: Target, n: usize) -> Diagnostic {
+    let what = if to == Target::Urdf {
+        "URDF"
+    } else {
+        "parameters"
+    };
+    Diagnostic::new(
+        codes::URDF_REFUSED,
+        format!(
+            "not writing {what}: {n} error{} above would make it wrong",
+            if n == 1 { "" } else { "s" }
+        ),
+    )
+}
+
 type Written = Result<(String, Vec<Diagnostic>), Vec<Diagnostic>>;
 
 fn not_a_robot() -> Vec<Diagnostic> {
@@ -83,7 +134,7 @@ fn not_a_robot() -> Vec<Diagnostic> {
     )]
 }
 
-fn to_urdf(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
+fn to_urdf(a: &ConvertArgs, loaded: &Loaded, analysis: Option<&Analysed>) -> Written {
     let (Some(doc), Some(robot)) = (&loaded.doc, &loaded.robot) else {
         return Err(not_a_robot());
     };
@@ -94,17 +145,21 @@ fn to_urdf(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
         },
         strip_extension: a.strip_extension,
     };
-    let analysis = session.analysis(loaded);
-    let w = urdf::emit(doc, robot, analysis.as_ref(), &opts)?;
+    let w = urdf::emit(doc, robot, analysis, &opts)?;
     Ok((w.text, w.diags))
 }
 
 /// `--to yaml` (controller parameters) and `--to json` (the analysis).
-fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
+fn to_values(
+    a: &ConvertArgs,
+    session: &Session,
+    loaded: &Loaded,
+    analysis: Option<Analysed>,
+) -> Written {
     let Some(robot) = &loaded.robot else {
         return Err(not_a_robot());
     };
-    let Some(rep) = session.analysis(loaded) else {
+    let Some(rep) = analysis else {
         return Err(vec![Diagnostic::new(
             codes::URDF_REFUSED,
             "cannot convert: the file has no elements of the tendon extension (urn:capstan:tendon:1)",

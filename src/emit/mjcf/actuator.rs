@@ -18,11 +18,13 @@
 //! The moment rows are then ∂xa/∂xj of the ros2_control maps. Offsets have
 //! no gear equivalent and are dropped.
 
+use super::omit::Omitted;
 use super::parts::Parts;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Num, Robot, Ros2TransmissionItem, Spanned};
 use crate::source::Span;
+use crate::xml::NodeId;
 
 /// A transmission joint or actuator.
 #[derive(Clone, Copy)]
@@ -35,6 +37,7 @@ struct Item<'a> {
 /// One transmission, ROS 1 or ros2_control.
 struct Trans<'a> {
     span: Span,
+    node: NodeId,
     label: &'a str,
     plugin: &'a str,
     ros1: bool,
@@ -83,6 +86,7 @@ fn transmissions(robot: &Robot) -> Vec<Trans<'_>> {
             .collect();
         out.push(Trans {
             span: t.span,
+            node: t.node,
             label: label(&actuators, &t.name),
             plugin: t.kind.as_ref().map_or("", |k| k.value.as_str()),
             ros1: true,
@@ -94,6 +98,7 @@ fn transmissions(robot: &Robot) -> Vec<Trans<'_>> {
         let actuators = ros2_items(&t.actuators);
         out.push(Trans {
             span: t.span,
+            node: t.node,
             label: label(&actuators, &t.name),
             plugin: t.plugin.as_ref().map_or("", |k| k.value.as_str()),
             ros1: false,
@@ -104,9 +109,17 @@ fn transmissions(robot: &Robot) -> Vec<Trans<'_>> {
     out
 }
 
-/// Actuators (and their fixed tendons) for the robot's transmissions.
-pub fn actuators(robot: &Robot, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {
+/// Actuators (and their fixed tendons) for the robot's transmissions, but
+/// those `omitted` leaves out (their findings say so).
+pub fn actuators(robot: &Robot, omitted: &Omitted, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {
     for t in transmissions(robot) {
+        let on_omitted_joint = t
+            .joints
+            .iter()
+            .any(|j| j.name.is_some_and(|n| omitted.joint_actuators.contains(n)));
+        if omitted.transmissions.contains(&t.node) || on_omitted_joint {
+            continue;
+        }
         let done = if t.plugin.ends_with("SimpleTransmission") {
             simple(robot, &t, parts)
         } else if t.plugin.ends_with("DifferentialTransmission") {

@@ -10,7 +10,7 @@ use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::emit::xml::El;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
-use crate::model::{Geometry, Handle, Joint, JointKind, Link, Pose, Robot, Shape, Visual};
+use crate::model::{Geometry, Handle, Joint, JointKind, Limit, Link, Pose, Robot, Shape, Visual};
 use crate::xml::num::{num, nums};
 
 /// The whole document.
@@ -57,12 +57,12 @@ pub fn document(
     };
     root.push(b.worldbody());
     let mut parts = Parts::default();
-    actuator::actuators(robot, &mut parts, b.diags);
+    actuator::actuators(robot, &v.omitted, &mut parts, b.diags);
     if let Some(r) = inputs.analysis {
         tendons::add(robot, r, &mut parts, b.diags);
     }
     push_section(&mut root, "tendon", parts.tendons);
-    let mut eq = mimic_equalities(robot, b.diags);
+    let mut eq = mimic_equalities(robot, &v.omitted.equalities, b.diags);
     for e in parts.equalities {
         eq.push(e);
     }
@@ -218,10 +218,15 @@ impl Bodies<'_, '_> {
     /// The MJCF joints for a URDF joint (none for fixed).
     fn joints_of(&mut self, el: &mut El, j: &Joint, top: bool) {
         let name = j.name.value.as_str();
+        // A joint whose <limit> a finding left out is written unlimited.
+        let limit = j
+            .limit
+            .as_ref()
+            .filter(|_| !self.v.omitted.limits.contains(&j.node));
         match j.kind {
-            Some(JointKind::Revolute) => el.push(scalar(j, "hinge", name, j.axis, true)),
-            Some(JointKind::Continuous) => el.push(scalar(j, "hinge", name, j.axis, false)),
-            Some(JointKind::Prismatic) => el.push(scalar(j, "slide", name, j.axis, true)),
+            Some(JointKind::Revolute) => el.push(scalar(j, "hinge", name, j.axis, [limit; 2])),
+            Some(JointKind::Continuous) => el.push(scalar(j, "hinge", name, j.axis, [None, limit])),
+            Some(JointKind::Prismatic) => el.push(scalar(j, "slide", name, j.axis, [limit; 2])),
             Some(JointKind::Fixed) if top && self.opts.floating_base => {
                 let n = self.joints.claim(&format!("{name}_free_joint"));
                 el.push(El::new("freejoint").attr("name", n));
@@ -244,7 +249,7 @@ impl Bodies<'_, '_> {
                     ("_TZ", [0.0, 0.0, 1.0]),
                 ] {
                     let n = self.joints.claim(&format!("{name}{suffix}"));
-                    el.push(scalar(j, "slide", &n, axis, false));
+                    el.push(scalar(j, "slide", &n, axis, [None, j.limit.as_ref()]));
                 }
                 let n = self.joints.claim(&format!("{name}_ball"));
                 el.push(with_dynamics(
@@ -263,7 +268,13 @@ impl Bodies<'_, '_> {
                     ("_RZ", "hinge", n),
                 ] {
                     let nm = self.joints.claim(&format!("{name}{suffix}"));
-                    el.push(scalar(j, kind, &nm, [axis.x, axis.y, axis.z], false));
+                    el.push(scalar(
+                        j,
+                        kind,
+                        &nm,
+                        [axis.x, axis.y, axis.z],
+                        [None, j.limit.as_ref()],
+                    ));
                 }
             }
         }
@@ -278,7 +289,12 @@ impl Bodies<'_, '_> {
         if self.opts.no_visual {
             return;
         }
-        for vis in &link.visuals {
+        let omitted = &self.v.omitted;
+        for vis in link
+            .visuals
+            .iter()
+            .filter(|v| !omitted.visuals.contains(&v.node))
+        {
             let Some(g) = vis
                 .geometry
                 .as_ref()
@@ -291,7 +307,11 @@ impl Bodies<'_, '_> {
                 .attr("conaffinity", "0")
                 .attr("group", "1")
                 .attr("density", "0");
-            el.push(colour(g, self.v.robot, vis));
+            if omitted.colours.contains(&vis.node) {
+                el.push(g);
+            } else {
+                el.push(colour(g, self.v.robot, vis));
+            }
         }
     }
 
@@ -361,22 +381,22 @@ fn inertial_el(i: &BodyInertial) -> Option<El> {
     Some(el)
 }
 
-/// A hinge or slide with the URDF joint's limits and dynamics.
-fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limited: bool) -> El {
+/// A hinge or slide with the URDF joint's dynamics, its range from
+/// `[range, forces][0]` and its actuator force range from `[1]`.
+fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limits: [Option<&Limit>; 2]) -> El {
+    let [range, forces] = limits;
     let mut el = El::new("joint")
         .attr("name", name)
         .attr("type", kind.to_string())
         .attr("axis", nums(&axis));
-    if let (true, Some(l)) = (limited, &j.limit) {
+    if let Some(l) = range {
         let lo = l.lower.as_ref().map_or(0.0, |n| n.value);
         let hi = l.upper.as_ref().map_or(0.0, |n| n.value);
         if lo < hi {
             el.set("range", nums(&[lo, hi]));
         }
     }
-    if let Some(e) = j
-        .limit
-        .as_ref()
+    if let Some(e) = forces
         .and_then(|l| l.effort.as_ref())
         .map(|e| e.value.abs())
     {
@@ -417,11 +437,19 @@ fn colour(mut el: El, robot: &Robot, vis: &Visual) -> El {
     el
 }
 
-/// `<equality>`: one `<joint>` per usable URDF mimic.
-fn mimic_equalities(robot: &Robot, diags: &mut Vec<Diagnostic>) -> El {
+/// `<equality>`: one `<joint>` per usable URDF mimic, but those `omitted`
+/// (their findings say so).
+fn mimic_equalities(
+    robot: &Robot,
+    omitted: &std::collections::BTreeSet<crate::xml::NodeId>,
+    diags: &mut Vec<Diagnostic>,
+) -> El {
     let mut eq = El::new("equality");
     for j in robot.joints.values() {
         let Some(m) = &j.mimic else { continue };
+        if omitted.contains(&j.node) {
+            continue;
+        }
         let leader = m.joint.and_then(|h| robot.joints.get(h));
         let scalar_kind = |k: Option<JointKind>| k.is_some_and(JointKind::is_scalar);
         let usable = leader

@@ -12,6 +12,7 @@ mod assets;
 mod body;
 pub mod collada;
 mod names;
+mod omit;
 mod parts;
 pub mod physics;
 mod pulleys;

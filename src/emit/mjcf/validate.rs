@@ -1,8 +1,10 @@
 //! Whether a robot can be written as MJCF: the lint errors whose code
-//! declares that they block MJCF ([`Code::effect`]), plus the writer's own
-//! physics checks.
+//! declares that they block MJCF ([`Code::effect`]), those that degrade it
+//! but are about nothing it can leave out, plus the writer's own physics
+//! checks; and what it leaves out for the others ([`Omitted`]).
 
 use super::Options;
+use super::omit::{Omitted, degrades};
 use super::physics::{BodyInertial, physics};
 use super::tree::BodyTree;
 use crate::diag::codes::{self, Effect, Flag, Output};
@@ -20,6 +22,11 @@ pub struct Validated<'r> {
     pub(super) inertials: Vec<Option<BodyInertial>>,
     /// Warnings: what was repaired.
     pub(super) diags: Vec<Diagnostic>,
+    /// What degrading findings leave out.
+    pub(super) omitted: Omitted,
+    /// The lint findings the writer wrote the model despite, as warnings
+    /// (those that left something out say what).
+    pub tolerated: Vec<Diagnostic>,
 }
 
 /// Accepts `robot` for MJCF, or returns the errors that block it (the
@@ -30,11 +37,16 @@ pub fn validate<'r>(
     lint: &[Diagnostic],
     opts: &Options,
 ) -> Result<Validated<'r>, Vec<Diagnostic>> {
-    let mut blocking: Vec<Diagnostic> = lint
-        .iter()
-        .filter(|d| d.is_error() && blocks(d.code, opts))
-        .cloned()
-        .collect();
+    let mut omitted = Omitted::default();
+    let mut blocking = Vec::new();
+    let mut tolerated = Vec::new();
+    for d in lint {
+        match tolerate(robot, d, opts, &mut omitted) {
+            Ok(Some(w)) => tolerated.push(w),
+            Ok(None) => {}
+            Err(()) => blocking.push(d.clone()),
+        }
+    }
     if robot.links.is_empty() && blocking.is_empty() {
         blocking.push(Diagnostic::new(
             codes::MJCF_REFUSED,
@@ -55,7 +67,42 @@ pub fn validate<'r>(
         tree,
         inertials: phys.bodies,
         diags: phys.diags,
+        omitted,
+        tolerated,
     })
+}
+
+/// What becomes of one lint finding: `Err` when it blocks, else the warning
+/// to show (`None` when a flag repaired it: the repair's own warning says
+/// so). An error is shown as a warning with a note saying the model was
+/// written anyway, and what was left out.
+fn tolerate(
+    robot: &Robot,
+    d: &Diagnostic,
+    opts: &Options,
+    omitted: &mut Omitted,
+) -> Result<Option<Diagnostic>, ()> {
+    if d.is_error() && blocks(d.code, opts) {
+        return Err(());
+    }
+    if let Effect::Repairable(f) = d.code.effect(Output::Mjcf) {
+        if opts.repairs(f) {
+            return Ok(None);
+        }
+    }
+    let left_out = degrades(d).map(|parts| omitted.place(robot, d, parts));
+    let mut w = d.clone();
+    match left_out {
+        Some(None) if d.is_error() => return Err(()),
+        Some(Some(what)) => w.notes.push(format!("left out of the MJCF: {what}")),
+        Some(None) | None => {}
+    }
+    if w.is_error() {
+        w.severity = crate::diag::Severity::Warning;
+        w.notes
+            .push("convert wrote the model anyway (see docs/mjcf.md)".into());
+    }
+    Ok(Some(w))
 }
 
 /// Whether an error with `code` stops the writer under `opts`' repair flags.

@@ -58,6 +58,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     ),
                 )
                 .at(lo.span)
+                .about(j.node)
                 .also(hi.span, "upper limit")
                 .help("swap lower and upper"),
             );

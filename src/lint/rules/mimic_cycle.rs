@@ -94,17 +94,16 @@ fn report(cx: &LintContext<'_>, cycle: &[Handle<Joint>], out: &mut Vec<Diagnosti
     if let Some(first) = names.first().copied() {
         names.push(first);
     }
-    let span = cycle
-        .first()
-        .and_then(|&h| cx.robot.joints.get(h))
-        .and_then(|j| j.mimic.as_ref())
-        .map(|m| m.span);
-    out.push(
-        Diagnostic::new(
-            codes::MIMIC_CYCLE,
-            format!("mimic joints form a cycle: {}", names.join(" → ")),
-        )
-        .at_opt(span)
-        .help("one joint of the group must lead: remove its <mimic>"),
-    );
+    let first = cycle.first().and_then(|&h| cx.robot.joints.get(h));
+    let span = first.and_then(|j| j.mimic.as_ref()).map(|m| m.span);
+    let mut d = Diagnostic::new(
+        codes::MIMIC_CYCLE,
+        format!("mimic joints form a cycle: {}", names.join(" → ")),
+    )
+    .at_opt(span)
+    .help("one joint of the group must lead: remove its <mimic>");
+    if let Some(j) = first {
+        d = d.about(j.node);
+    }
+    out.push(d);
 }

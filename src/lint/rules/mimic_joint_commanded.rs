@@ -51,16 +51,16 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for rc in &cx.robot.ros2_control {
         for j in &rc.joints {
             let Some(n) = j.name.as_ref() else { continue };
-            let is_mimic = cx
+            let mimic = cx
                 .robot
                 .joint(&n.value)
                 .and_then(|h| cx.robot.joints.get(h))
-                .is_some_and(|rj| rj.mimic.is_some());
+                .filter(|rj| rj.mimic.is_some());
             let opted_out = j.mimic.as_ref().is_some_and(|m| m.value == "false");
             let Some(ci) = j.command_interfaces.first() else {
                 continue;
             };
-            if is_mimic && !opted_out {
+            if let (Some(rj), false) = (mimic, opted_out) {
                 out.push(
                     Diagnostic::new(
                         codes::MIMIC_JOINT_COMMANDED,
@@ -72,6 +72,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         ),
                     )
                     .at(ci.span)
+                    .about(rj.node)
                     .help("remove its <command_interface>s (or set mimic=\"false\" on the joint)"),
                 );
             }

@@ -48,7 +48,8 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     format!("joint `{}` mimics itself", j.name.value),
                 )
                 .at_opt(m.joint_name.as_ref().map(|n| n.span))
-                .help("name the joint this one follows"),
+                .help("name the joint this one follows")
+                .about(j.node),
             );
         }
     }

@@ -72,7 +72,8 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     format!("joint `{}` is fixed; its <mimic> is ignored", j.name.value),
                 )
                 .at(m.span)
-                .help("remove the <mimic>, or make the joint move"),
+                .help("remove the <mimic>, or make the joint move")
+                .about(j.node),
             );
             continue;
         }
@@ -98,7 +99,8 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         out.push(
             Diagnostic::new(codes::MIMIC_TYPE_MISMATCH, format!("joint `{}`: {why}", j.name.value))
                 .at_opt(m.joint_name.as_ref().map(|n| n.span).or(Some(m.span)))
-                .help("mimic joints couple revolute/continuous to revolute/continuous, prismatic to prismatic"),
+                .help("mimic joints couple revolute/continuous to revolute/continuous, prismatic to prismatic")
+                .about(j.node),
         );
     }
 }

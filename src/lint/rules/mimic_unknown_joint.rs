@@ -52,6 +52,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     ),
                 )
                 .at(name.span)
+                .about(j.node)
                 .with_label("no such joint"),
             );
         }

@@ -56,6 +56,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     ),
                 )
                 .at(j.span)
+                .about(j.node)
                 .help("add <limit lower=\"…\" upper=\"…\" effort=\"…\" velocity=\"…\"/>"),
             ),
             Some(l) => {
@@ -73,6 +74,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                                 format!("the <limit> of joint `{}` has no `{what}`", j.name.value),
                             )
                             .at(l.span)
+                            .about(j.node)
                             .help(format!("add {what}=\"…\" (urdfdom requires it)")),
                         );
                     }

@@ -52,6 +52,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         ),
                     )
                     .at(v.span)
+                    .about(j.node)
                     .help(format!("{what} is a magnitude; write {}", -v.value)),
                 );
             }

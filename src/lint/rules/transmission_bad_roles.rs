@@ -1,6 +1,6 @@
 use super::transmission_support::{arity, tname};
-use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::diag::{Diagnostic, anchor_since};
 use crate::lint::{LintContext, declare_rule};
 use crate::model::Ros2TransmissionItem;
 
@@ -102,6 +102,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let Some(Some(want)) = t.plugin.as_ref().and_then(|p| arity(&p.value)).map(Some) else {
             continue;
         };
+        let from = out.len();
         let owner = tname(&t.name);
         let got = (t.actuators.len(), t.joints.len());
         if let Some((a, j)) = want.filter(|&w| w != got) {
@@ -110,12 +111,14 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     "transmission `{owner}` has {} actuator(s) and {} joint(s); its plugin takes {a} and {j}",
                     got.0, got.1
                 ))
-                .at(t.span),
+                .at(t.span)
+                .about(t.node),
             );
             continue;
         }
         let ordered = want == Some((2, 2));
         roles(&t.actuators, "actuator", owner, ordered, out);
         roles(&t.joints, "joint", owner, ordered, out);
+        anchor_since(out, from, t.node.into());
     }
 }

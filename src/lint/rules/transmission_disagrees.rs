@@ -3,8 +3,8 @@
     reason = "the comparison matrix is indexed inside loops over its own shape"
 )]
 use super::transmission_support::{Derived, derived, ros1_matrix, ros2_matrix, show};
-use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::diag::{Diagnostic, anchor_since};
 use crate::lint::{LintContext, declare_rule};
 use crate::source::Span;
 use nalgebra::DMatrix;
@@ -169,7 +169,9 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if let Some((m, acts, joints)) = ros1_matrix(cx.doc, t) {
             let owner = (name(&t.name), t.span);
             let off = t.joints.iter().any(|j| nonzero(&j.offset));
+            let from = out.len();
             compare(cx, &d, (&owner.0, owner.1), &m, &acts, &joints, off, out);
+            anchor_since(out, from, t.node.into());
         }
     }
     for t in cx
@@ -184,6 +186,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let acts: Vec<String> = t.actuators.iter().map(|a| name(&a.name)).collect();
         let joints: Vec<String> = t.joints.iter().map(|j| name(&j.name)).collect();
         let off = t.joints.iter().any(|j| nonzero(&j.offset));
+        let from = out.len();
         compare(
             cx,
             &d,
@@ -194,5 +197,6 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             off,
             out,
         );
+        anchor_since(out, from, t.node.into());
     }
 }

@@ -3,6 +3,7 @@ use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
 use crate::model::Spanned;
+use crate::xml::NodeId;
 use std::collections::BTreeMap;
 
 declare_rule! {
@@ -57,11 +58,11 @@ declare_rule! {
 
 /// Reports every name after its first use.
 fn dups<'a>(
-    items: impl Iterator<Item = (&'a Spanned<String>, &'a str)>,
+    items: impl Iterator<Item = (&'a Spanned<String>, &'a str, NodeId)>,
     out: &mut Vec<Diagnostic>,
 ) {
     let mut seen: BTreeMap<&str, (&Spanned<String>, &str)> = BTreeMap::new();
-    for (n, owner) in items {
+    for (n, owner, node) in items {
         if let Some((first, first_owner)) = seen.get(n.value.as_str()) {
             out.push(
                 Diagnostic::new(
@@ -72,7 +73,8 @@ fn dups<'a>(
                     ),
                 )
                 .at(n.span)
-                .also(first.span, "first used here"),
+                .also(first.span, "first used here")
+                .about(node),
             );
         } else {
             seen.insert(&n.value, (n, owner));
@@ -89,14 +91,14 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         .flat_map(|t| {
             t.actuators
                 .iter()
-                .filter_map(move |a| a.name.as_ref().map(|n| (n, tname(&t.name))))
+                .filter_map(move |a| a.name.as_ref().map(|n| (n, tname(&t.name), t.node)))
         });
     dups(ros1, out);
     for rc in &cx.robot.ros2_control {
         let items = rc.transmissions.iter().flat_map(|t| {
             t.actuators
                 .iter()
-                .filter_map(move |a| a.name.as_ref().map(|n| (n, tname(&t.name))))
+                .filter_map(move |a| a.name.as_ref().map(|n| (n, tname(&t.name), t.node)))
         });
         dups(items, out);
     }

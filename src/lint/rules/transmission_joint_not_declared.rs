@@ -70,6 +70,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         ),
                     )
                     .at(n.span)
+                    .about(t.node)
                     .help(format!("add <joint name=\"{}\"> with its interfaces to the block", n.value)),
                 );
             }

@@ -64,6 +64,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     ),
                 )
                 .at(j.span)
+                .about(t.node)
                 .help("add <hardwareInterface>hardware_interface/EffortJointInterface</hardwareInterface>"),
             );
         }

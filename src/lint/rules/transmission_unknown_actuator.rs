@@ -3,6 +3,7 @@ use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
 use crate::model::Spanned;
+use crate::xml::NodeId;
 
 declare_rule! {
     /// A transmission names an actuator the tendon extension does not declare.
@@ -48,7 +49,7 @@ declare_rule! {
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(d) = derived(cx) else { return };
     let known: Vec<&str> = d.plan.actuators.iter().map(|a| a.name.as_str()).collect();
-    let mut report = |n: &Option<Spanned<String>>, owner: &str| {
+    let mut report = |n: &Option<Spanned<String>>, owner: &str, node: NodeId| {
         if let Some(n) = n.as_ref().filter(|n| !known.contains(&n.value.as_str())) {
             out.push(
                 Diagnostic::new(
@@ -60,19 +61,20 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 )
                 .at(n.span)
                 .with_label("no such actuator")
-                .note(format!("actuators: {}", known.join(", "))),
+                .note(format!("actuators: {}", known.join(", ")))
+                .about(node),
             );
         }
     };
     for t in &cx.robot.transmissions {
         for a in &t.actuators {
-            report(&a.name, tname(&t.name));
+            report(&a.name, tname(&t.name), t.node);
         }
     }
     for rc in &cx.robot.ros2_control {
         for t in &rc.transmissions {
             for a in &t.actuators {
-                report(&a.name, tname(&t.name));
+                report(&a.name, tname(&t.name), t.node);
             }
         }
     }

@@ -2,6 +2,7 @@ use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
 use crate::model::Spanned;
+use crate::xml::NodeId;
 
 declare_rule! {
     /// A transmission or ros2_control block names a joint that does not exist.
@@ -45,7 +46,7 @@ declare_rule! {
 }
 
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    let mut report = |name: &Option<Spanned<String>>, owner: &str| {
+    let mut report = |name: &Option<Spanned<String>>, owner: &str, node: NodeId| {
         if let Some(n) = name {
             if cx.robot.joint(&n.value).is_none() {
                 out.push(
@@ -57,7 +58,8 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         ),
                     )
                     .at(n.span)
-                    .with_label("no such joint"),
+                    .with_label("no such joint")
+                    .about(node),
                 );
             }
         }
@@ -68,7 +70,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             t.name.as_ref().map_or("?", |n| n.value.as_str())
         );
         for j in &t.joints {
-            report(&j.name, &owner);
+            report(&j.name, &owner, t.node);
         }
     }
     for rc in &cx.robot.ros2_control {
@@ -77,7 +79,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             rc.name.as_ref().map_or("?", |n| n.value.as_str())
         );
         for j in &rc.joints {
-            report(&j.name, &owner);
+            report(&j.name, &owner, rc.node);
         }
         for t in &rc.transmissions {
             let owner = format!(
@@ -85,7 +87,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 t.name.as_ref().map_or("?", |n| n.value.as_str())
             );
             for j in &t.joints {
-                report(&j.name, &owner);
+                report(&j.name, &owner, t.node);
             }
         }
     }

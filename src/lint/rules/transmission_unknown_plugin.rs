@@ -76,6 +76,6 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .note("known: transmission_interface/SimpleTransmission, transmission_interface/DifferentialTransmission, transmission_interface/FourBarLinkageTransmission, capstan/CoupledTransmission"),
             Some(_) => continue,
         };
-        out.push(d);
+        out.push(d.about(t.node));
     }
 }

@@ -1,12 +1,13 @@
 use super::transmission_support::{SIMPLE, tname};
-use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::diag::{Diagnostic, anchor_since};
 use crate::lint::{LintContext, declare_rule};
 use crate::model::Num;
+use crate::xml::NodeId;
 
 declare_rule! {
     /// A transmission's mechanical reduction is zero (or a ROS 1 simple
-    /// transmission's actuator has none).
+    /// transmission's actuator has none, or one that is not a number).
     ///
     /// ## What it checks
     /// `<mechanicalReduction>` (ROS 1) and `<mechanical_reduction>`
@@ -64,8 +65,24 @@ fn zero(n: &Num, what: &str, owner: &str, out: &mut Vec<Diagnostic>) {
     }
 }
 
+/// Whether the `k`-th `<actuator>` of the ROS 1 transmission `node` has a
+/// `<mechanicalReduction>` element (the reader keeps only its number).
+fn has_reduction_element(cx: &LintContext<'_>, node: NodeId, k: usize) -> bool {
+    let plain = |e: &crate::xml::Element, name: &str| e.ns.is_none() && e.name == name;
+    cx.doc
+        .child_elements(node)
+        .filter(|(_, e)| plain(e, "actuator"))
+        .nth(k)
+        .is_some_and(|(aid, _)| {
+            cx.doc
+                .child_elements(aid)
+                .any(|(_, e)| plain(e, "mechanicalReduction"))
+        })
+}
+
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for t in &cx.robot.transmissions {
+        let from = out.len();
         let owner = tname(&t.name);
         for j in &t.joints {
             zero(
@@ -76,23 +93,30 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             );
         }
         let simple = t.kind.as_ref().is_some_and(|k| k.value == SIMPLE);
-        for a in &t.actuators {
+        for (k, a) in t.actuators.iter().enumerate() {
             let what = format!("actuator `{}`", tname(&a.name));
             zero(&a.mechanical_reduction, &what, owner, out);
             if simple && a.mechanical_reduction.is_none() {
+                let why = if has_reduction_element(cx, t.node, k) {
+                    "a <mechanicalReduction> that is not a number"
+                } else {
+                    "no <mechanicalReduction>"
+                };
                 out.push(
                     Diagnostic::new(
                         codes::TRANSMISSION_ZERO_REDUCTION,
-                        format!("{what} of simple transmission `{owner}` has no <mechanicalReduction>"),
+                        format!("{what} of simple transmission `{owner}` has {why}"),
                     )
                     .at(a.span)
-                    .help("the ROS 1 SimpleTransmission loader requires it: add <mechanicalReduction>1</mechanicalReduction>"),
+                    .help("the ROS 1 SimpleTransmission loader requires a number: e.g. <mechanicalReduction>1</mechanicalReduction>"),
                 );
             }
         }
+        anchor_since(out, from, t.node.into());
     }
     for rc in &cx.robot.ros2_control {
         for t in &rc.transmissions {
+            let from = out.len();
             let owner = tname(&t.name);
             for j in &t.joints {
                 zero(
@@ -110,6 +134,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     out,
                 );
             }
+            anchor_since(out, from, t.node.into());
         }
     }
 }

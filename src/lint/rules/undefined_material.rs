@@ -55,6 +55,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         ),
                     )
                     .at(name.span)
+                    .about(v.node)
                     .help(format!(
                         "define <material name=\"{}\"><color rgba=\"…\"/></material> under <robot>",
                         name.value
