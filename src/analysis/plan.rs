@@ -71,8 +71,19 @@ pub(super) fn plan(robot: &Robot, complete: Complete<'_>) -> Plan {
     let (report, c) = (complete.analysed(), complete.coupling());
     let mut p = Plan::default();
     let n = c.joints.len();
-    let (pivots, rows) = pivots(&c.constraints);
-    mimics(robot, report, c, &pivots, &rows, &mut p);
+    let led = driven_lead(robot, report, c);
+    let (cm, (pivots, rows)) = match led {
+        Some((m, piv)) => {
+            let rows = (0..piv.len()).collect();
+            (std::borrow::Cow::Owned(m), (piv, rows))
+        }
+        None => (
+            std::borrow::Cow::Borrowed(&c.constraints),
+            pivots(&c.constraints),
+        ),
+    };
+    let cm = cm.as_ref();
+    mimics(robot, report, c, cm, (&pivots, &rows), &mut p);
     let free: Vec<usize> = (0..n).filter(|k| !pivots.contains(k)).collect();
     p.actuators = actuators(report, c);
     if p.actuators.len() != c.a_rot.nrows() {
@@ -86,10 +97,67 @@ pub(super) fn plan(robot: &Robot, complete: Complete<'_>) -> Plan {
         eff.row_mut(i).scale_mut(a.reduction);
     }
     if !pivots.is_empty() {
-        eff = &eff * free_map(&c.constraints, &pivots, &free, n);
+        eff = &eff * free_map(cm, &pivots, &free, n);
     }
     p.blocks = blocks(report, c, &free, &eff);
     p
+}
+
+/// Whether θ column `k`'s joint is driven: a `capstan:drive` acts on it
+/// alone, or a transmission of the file names it.
+fn driven(robot: &Robot, report: &Report, c: &Coupling, k: usize) -> bool {
+    let by_drive =
+        c.inputs.iter().enumerate().any(|(r, i)| {
+            i.kind == InputKind::Drive && c.a_rot.get((r, k)).is_some_and(|&v| v != 0.0)
+        });
+    let Some(h) = column_joint(report, c, k) else {
+        return by_drive;
+    };
+    let name = robot.joint_name(h);
+    let named =
+        |n: &Option<crate::model::Spanned<String>>| n.as_ref().is_some_and(|n| n.value == name);
+    let ros1 = robot
+        .transmissions
+        .iter()
+        .any(|t| t.joints.iter().any(|j| named(&j.name)));
+    let ros2 = robot
+        .ros2_control
+        .iter()
+        .flat_map(|rc| &rc.transmissions)
+        .any(|t| t.joints.iter().any(|j| named(&j.name)));
+    by_drive || ros1 || ros2
+}
+
+/// The constraints with driven joints as leaders: C's reduced row echelon
+/// form taken with the driven columns last, so a passive coupling between
+/// a driven joint and another makes the other the `<mimic>` follower and
+/// the driven joint keeps its actuator; with the pivot (follower) column of
+/// each row. `None` when no driven joint is a pivot of C (C is used as it
+/// is).
+fn driven_lead(robot: &Robot, report: &Report, c: &Coupling) -> Option<(DMatrix<f64>, Vec<usize>)> {
+    let cm = &c.constraints;
+    let is_driven: Vec<bool> = (0..cm.ncols())
+        .map(|k| driven(robot, report, c, k))
+        .collect();
+    let (pivots, _) = pivots(cm);
+    if !pivots
+        .iter()
+        .any(|&k| is_driven.get(k).copied().unwrap_or(false))
+    {
+        return None;
+    }
+    let mut order: Vec<usize> = (0..cm.ncols()).filter(|&k| !is_driven[k]).collect();
+    order.extend((0..cm.ncols()).filter(|&k| is_driven[k]));
+    let permuted = DMatrix::from_fn(cm.nrows(), cm.ncols(), |r, k| cm[(r, order[k])]);
+    let r = crate::coupling::linalg::rref(&permuted);
+    let mut out = DMatrix::zeros(r.rows.len(), cm.ncols());
+    for (i, row) in r.rows.iter().enumerate() {
+        for (k, &v) in row.iter().enumerate() {
+            out[(i, order[k])] = v;
+        }
+    }
+    let pivots = r.pivots.iter().map(|&k| order[k]).collect();
+    Some((out, pivots))
 }
 
 /// Pivot column of each constraint row (its first nonzero entry).
@@ -130,11 +198,10 @@ fn mimics(
     robot: &Robot,
     report: &Report,
     c: &Coupling,
-    pivots: &[usize],
-    rows: &[usize],
+    cm: &DMatrix<f64>,
+    (pivots, rows): (&[usize], &[usize]),
     p: &mut Plan,
 ) {
-    let cm = &c.constraints;
     for (&pv, &r) in pivots.iter().zip(rows) {
         let row = cm.row(r);
         let scale = row.iter().fold(0.0f64, |s, x| s.max(x.abs()));

@@ -467,18 +467,62 @@ fn simple_differential_and_fourbar_are_recognised() {
     }
 }
 
+/// A passive tendon between the driven joint j2 (`capstan:drive d2`) and
+/// j3 makes j3 the `<mimic>` follower: the driven joint stays the leader
+/// and keeps its actuator, unreduced (issue 12 item 7; before, j2 became
+/// the mimic of j3 and d2 moved onto j3 with a reduction of −0.5).
 #[test]
-fn passive_tendon_becomes_a_mimic() {
+fn passive_tendon_becomes_a_mimic_of_the_driven_joint() {
     let f = robot_file("passive", PASSIVE);
     let (code, out, err) = convert(&f, &[]);
     assert_eq!(code, 0, "{err}");
-    // R_f θ2 + R_g θ3 = 0 → θ2 = −2 θ3 (the pivot joint follows).
+    // R_f θ2 + R_g θ3 = 0 → θ3 = −0.5 θ2.
     assert!(
-        out.contains(r#"<mimic joint="j3" multiplier="-2" offset="0"/>"#),
+        out.contains(r#"<mimic joint="j2" multiplier="-0.5" offset="0"/>"#),
         "{out}"
     );
-    check_output(&f, &out, &["j2"], &[]);
+    assert_eq!(out.matches("<mimic").count(), 1, "{out}");
+    let (_, l) = load_text(&out);
+    let robot = l.robot.as_ref().unwrap();
+    let joint = |n: &str| robot.joints.get(robot.joint(n).unwrap()).unwrap();
+    assert!(joint("j2").mimic.is_none(), "the driven joint leads:\n{out}");
+    let ts = transmissions(robot, l.doc.as_ref().unwrap());
+    let on = |j: &str| -> Vec<&Trans> {
+        ts.iter()
+            .filter(|t| t.joints.iter().any(|x| x.0 == j))
+            .collect()
+    };
+    assert!(on("j3").is_empty(), "the follower has no actuator: {ts:?}");
+    let t2 = on("j2");
+    assert_eq!(t2.len(), 1, "{ts:?}");
+    assert_eq!(t2[0].plugin, "transmission_interface/SimpleTransmission");
+    assert_eq!(t2[0].joints, vec![("j2".to_string(), 1.0, 0.0)], "{ts:?}");
+    check_output(&f, &out, &["j3"], &[]);
     transmissions_reproduce_coupling(&f, &out);
+}
+
+/// The same with the drive given as a ROS 1 transmission of the input
+/// (a transmission actuator makes a joint driven too).
+#[test]
+fn a_transmission_actuator_makes_its_joint_the_leader() {
+    let ext = PASSIVE.replace(
+        r#"  <capstan:drive joint="j2" name="d2"/>
+"#,
+        "",
+    ) + r#"
+  <transmission name="t2">
+    <type>transmission_interface/SimpleTransmission</type>
+    <joint name="j2"><hardwareInterface>hardware_interface/EffortJointInterface</hardwareInterface></joint>
+    <actuator name="m2"><mechanicalReduction>1</mechanicalReduction></actuator>
+  </transmission>"#;
+    let f = robot_file("passive_trans", &ext);
+    let (code, out, err) = convert(&f, &[]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains(r#"<mimic joint="j2" multiplier="-0.5" offset="0"/>"#),
+        "{err}\n{out}"
+    );
+    assert_eq!(out.matches("<mimic").count(), 1, "{out}");
 }
 
 #[test]
