@@ -44,12 +44,13 @@ pub fn run(a: &RuleArgs) -> Result<i32, Failure> {
         Some(c) => match find_rule(c) {
             Some(r) => {
                 print(&format!(
-                    "# {} {}\n\nSeverity: {} · status: {}\n\n{}\n\n{}",
+                    "# {} {}\n\nSeverity: {} · status: {}\n\n{}\n\n{}\n\n{}",
                     r.code,
                     r.name,
                     r.severity().as_str(),
                     r.status().as_str(),
                     r.effects(),
+                    r.consumers(),
                     r.doc
                 ))?;
                 Ok(0)

@@ -3,9 +3,12 @@
 //! Every rule has a stable code (see [`crate::diag::codes`], which declares
 //! its severity, status and effect on each output) and a doc with fixed sections (what it checks, why, an example that
 //! triggers it, the fix, and what urdfdom's `check_urdf` does with the
-//! same input). `capstan rule CODE` prints the doc; `docs/rules.md` is
-//! generated from the same text.
+//! same input). `capstan rule CODE` prints the doc with what a finding
+//! does to each `convert` output (from its code) and what each consumer
+//! (urdfdom, ros2_control, MuJoCo, Gazebo) does with the same input
+//! ([`consumers`]); `docs/rules.md` is generated from the same text.
 
+pub mod consumers;
 mod context;
 mod registry;
 pub mod rules;

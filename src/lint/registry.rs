@@ -51,6 +51,19 @@ impl Rule {
         )
     }
 
+    /// What the consumers do with input that triggers the rule
+    /// ([`super::consumers`]): one markdown list, empty when the table has
+    /// no entry for the code (`tests/it/rules_doc.rs` fails then).
+    pub fn consumers(&self) -> String {
+        let Some(c) = super::consumers::of(self.code) else {
+            return String::new();
+        };
+        format!(
+            "What the consumers do with the same input:\n\n- urdfdom (check_urdf, robot_state_publisher, RViz): {}\n- ros2_control: {}\n- MuJoCo (its own URDF importer): {}\n- Gazebo (sdformat's URDF parser, gz_ros2_control): {}",
+            c.urdfdom, c.ros2_control, c.mujoco, c.gazebo
+        )
+    }
+
     /// The first line of the doc.
     pub fn summary(&self) -> &'static str {
         self.doc
@@ -130,6 +143,10 @@ pub fn rules_markdown() -> String {
             r.status().as_str()
         ));
         out.push_str(&format!("{}\n\n", r.effects()));
+        let consumers = r.consumers();
+        if !consumers.is_empty() {
+            out.push_str(&format!("{consumers}\n\n"));
+        }
         out.push_str(&r.doc.replace("\n## ", "\n### "));
     }
     out

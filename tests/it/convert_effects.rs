@@ -385,6 +385,52 @@ fn every_rule_example_converts_to_urdf_and_parameters_as_its_code_declares() {
     assert!(parsed >= 30, "only {parsed} URDF outputs");
 }
 
+/// What docs/rules.md says MuJoCo's own URDF importer does with each rule's
+/// example (`src/lint/consumers.rs`: "refuses …" or not) is what it does.
+#[test]
+fn mujoco_own_import_of_every_example_is_as_documented() {
+    let Some(py) = require_peer("python with mujoco", python()) else {
+        return;
+    };
+    let mut files = Vec::new();
+    let mut said = Vec::new();
+    for c in cases() {
+        let Some(k) = capstan::lint::consumers::of(c.rule.code) else {
+            continue;
+        };
+        if k.mujoco.starts_with("never sees it") {
+            continue;
+        }
+        files.push((c.rule.code.as_str().to_string(), c.file()));
+        said.push((c.file(), k.mujoco.starts_with("refuses"), k.mujoco));
+    }
+    let script = common::peers::repo_dir().join("tools/peers/mujoco_load.py");
+    let out = Command::new(&py)
+        .arg(script)
+        .args(files.iter().map(|(_, p)| p))
+        .output()
+        .unwrap();
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        let v: Value = serde_json::from_str(line).unwrap();
+        let file = PathBuf::from(v["file"].as_str().unwrap_or("?"));
+        let Some((_, refuses, text)) = said.iter().find(|(p, _, _)| *p == file) else {
+            continue;
+        };
+        seen += 1;
+        let name = &files.iter().find(|(_, p)| *p == file).unwrap().0;
+        if (v["ok"] != true) != *refuses {
+            bad.push(format!(
+                "{name}: docs say MuJoCo {text:?}; its import gave ok={} ({})",
+                v["ok"], v["error"]
+            ));
+        }
+    }
+    assert_eq!(seen, files.len(), "every example was loaded");
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
 /// The four models of issue 12 item 2 that `convert --to mjcf` refused
 /// although MuJoCo loads them: a mimic joint with a command interface
 /// (R008, MoveIt's panda), a non-numeric `<mechanicalReduction>` (R002 +
