@@ -367,7 +367,9 @@ codes! {
     MIMIC_UNKNOWN_JOINT = "U020", Error, mjcf: NO_EQUALITY;
     MIMIC_SELF = "U021", Error, mjcf: NO_EQUALITY;
     MIMIC_CYCLE = "U022", Error, mjcf: NO_EQUALITY;
-    MIMIC_TYPE_MISMATCH = "U023", Warning, mjcf: NO_EQUALITY;
+    /// A warning: the equality is written as the mimic says (the writer's
+    /// own M007 skips one on a fixed, planar or floating joint).
+    MIMIC_TYPE_MISMATCH = "U023", Warning, mjcf: Effect::None;
     INVALID_INERTIA = "U024", Error, mjcf: Repairable(FixInertia);
     NONPOSITIVE_MASS = "U025", Error, mjcf: Repairable(FixInertia);
     INVALID_NUMBER = "U026", Error, mjcf: IN_PART;

@@ -102,11 +102,13 @@ fn within(text: &str, at: usize, open: &str, close: &str) -> bool {
     false
 }
 
-fn cases() -> Vec<Case> {
+/// Every rule's example, in a folder of `test`'s own (the tests run in
+/// parallel processes).
+fn cases(test: &str) -> Vec<Case> {
     let mut out = Vec::new();
     for r in all_rules() {
         let Some(text) = r.example() else { continue };
-        let dir = scratch(r.code.as_str());
+        let dir = scratch(&format!("{test}/{}", r.code.as_str()));
         std::fs::write(dir.join("example.urdf"), &text).unwrap();
         let mut s = Session::default();
         let loaded = s.load_file(&dir.join("example.urdf"));
@@ -127,18 +129,32 @@ fn cases() -> Vec<Case> {
     out
 }
 
+/// A finding's effect on `out`: its code's, except that a mesh lint cannot
+/// find (U028, no effect itself: the MJCF writer resolves meshes on its
+/// own) is one the writer cannot find either, which it reports as M005,
+/// repairable by `--skip-bad-meshes`.
+fn effect(d: &Diagnostic, out: Output) -> Effect {
+    if out == Output::Mjcf && d.code == capstan::diag::codes::MESH_NOT_FOUND {
+        return capstan::diag::codes::MJCF_MESH.effect(out);
+    }
+    d.code.effect(out)
+}
+
 /// What the registry says converting `c` must do to `out` with the repair
 /// flags `on`: `Err(codes)` = blocked by those codes.
 fn expected(c: &Case, out: Output, on: &[Flag]) -> Result<(), Vec<String>> {
     let blockers: Vec<String> = c
         .errors()
-        .filter(|d| match d.code.effect(out) {
+        .filter(|d| match effect(d, out) {
             Effect::Blocks => true,
             Effect::Repairable(f) => !on.contains(&f),
             Effect::Degrades(parts) => out == Output::Mjcf && !c.inside(d, parts),
             Effect::None => false,
         })
-        .map(|d| d.code.as_str().to_string())
+        .map(|d| match effect(d, out) == d.code.effect(out) {
+            true => d.code.as_str().to_string(),
+            false => "M005".to_string(),
+        })
         .collect();
     if blockers.is_empty() {
         Ok(())
@@ -151,7 +167,7 @@ fn flags_of(c: &Case) -> Vec<Flag> {
     let mut v: Vec<Flag> = c
         .findings
         .iter()
-        .filter_map(|d| match d.code.effect(Output::Mjcf) {
+        .filter_map(|d| match effect(d, Output::Mjcf) {
             Effect::Repairable(f) => Some(f),
             _ => None,
         })
@@ -197,6 +213,10 @@ fn check_degraded(c: &Case, mjcf: &str, err: &str, bad: &mut Vec<String>) {
         let Effect::Degrades(parts) = d.code.effect(Output::Mjcf) else {
             continue;
         };
+        // A code's effect is what its errors do.
+        if d.severity != Severity::Error {
+            continue;
+        }
         if d.severity == Severity::Error && !err.contains(&format!("warning[{}]", d.code)) {
             bad.push(format!(
                 "{}: no warning[{}] for a degrading finding:\n{err}",
@@ -214,7 +234,14 @@ fn check_degraded(c: &Case, mjcf: &str, err: &str, bad: &mut Vec<String>) {
         }
         let x = &c.text;
         let absent = match part {
-            Part::Actuator => count(mjcf, "<motor") < count(x, "<transmission"),
+            // Fewer actuators than the input's sources of them (its
+            // transmissions, drives and tendon actuators), or none to leave.
+            Part::Actuator => {
+                let sources = count(x, "<transmission")
+                    + count(x, "<capstan:drive")
+                    + count(x, "<capstan:actuator");
+                sources == 0 || count(mjcf, "<motor") < sources
+            }
             Part::Visual => count(mjcf, "group=\"1\"") < count(x, "<visual"),
             Part::Colour => {
                 count(mjcf, " rgba=") + count(mjcf, " material=") < count(x, "<material")
@@ -301,7 +328,7 @@ fn every_rule_example_converts_to_mjcf_as_its_code_declares() {
     let Some(py) = require_peer("python with mujoco", python()) else {
         return;
     };
-    let cases = cases();
+    let cases = cases("mjcf");
     let mut bad = Vec::new();
     let files = mjcf_outcomes(&cases, &mut bad);
     let loaded = mujoco_loads(&py, &files, &mut bad);
@@ -316,6 +343,30 @@ fn every_rule_example_converts_to_mjcf_as_its_code_declares() {
     assert!(loaded >= 30, "only {loaded} MJCF files loaded");
 }
 
+/// check_urdf's exit status on `file`, its output discarded; `None` when
+/// it has not finished in 20 s.
+fn judge(check_urdf: &Path, file: &Path) -> Option<std::process::ExitStatus> {
+    use std::process::Stdio;
+    let mut child = Command::new(check_urdf)
+        .arg(file)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    loop {
+        if let Some(st) = child.try_wait().unwrap() {
+            return Some(st);
+        }
+        if start.elapsed() > std::time::Duration::from_secs(20) {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
 #[test]
 fn every_rule_example_converts_to_urdf_and_parameters_as_its_code_declares() {
     let Some(check_urdf) = require_peer("check_urdf", tool("check_urdf")) else {
@@ -323,7 +374,7 @@ fn every_rule_example_converts_to_urdf_and_parameters_as_its_code_declares() {
     };
     let mut bad = Vec::new();
     let mut parsed = 0;
-    for c in cases() {
+    for c in cases("urdf") {
         let out = c.dir.join("out.urdf");
         let o = c.convert("urdf", &out, &[]);
         match expected(&c, Output::Urdf, &[]) {
@@ -337,20 +388,24 @@ fn every_rule_example_converts_to_urdf_and_parameters_as_its_code_declares() {
             Ok(()) => {
                 // The writer copies the input's own defects: check_urdf
                 // judges the output as it judges the input.
-                let run = Command::new(&check_urdf).arg(&out).output().unwrap();
-                let input = Command::new(&check_urdf).arg(c.file()).output().unwrap();
-                if run.status.success() != input.status.success() {
+                let (Some(run), Some(input)) = (judge(&check_urdf, &out), judge(&check_urdf, &c.file()))
+                else {
+                    // check_urdf prints a cyclic tree forever (U011's
+                    // doc): nothing to compare.
+                    continue;
+                };
+                if run.success() != input.success() {
                     bad.push(format!(
                         "{}: check_urdf accepts the input: {}, the output: {}",
                         c.rule.code,
-                        input.status.success(),
-                        run.status.success()
+                        input.success(),
+                        run.success()
                     ));
                 }
                 let doc = c.rule.check_urdf;
                 if doc != CheckUrdf::NotApplicable
                     && c.errors().all(|d| d.code == c.rule.code)
-                    && run.status.success() != (doc == CheckUrdf::Accepts)
+                    && run.success() != (doc == CheckUrdf::Accepts)
                 {
                     bad.push(format!(
                         "{}: check_urdf on the output: {doc:?} expected",
@@ -394,11 +449,20 @@ fn mujoco_own_import_of_every_example_is_as_documented() {
     };
     let mut files = Vec::new();
     let mut said = Vec::new();
-    for c in cases() {
+    for c in cases("import") {
         let Some(k) = capstan::lint::consumers::of(c.rule.code) else {
             continue;
         };
-        if k.mujoco.starts_with("never sees it") {
+        // Judged where the example has no finding of another rule that
+        // MuJoCo refuses (many minimal examples also have a massless link).
+        let refused = |d: &Diagnostic| {
+            capstan::lint::consumers::of(d.code).is_some_and(|o| o.mujoco.starts_with("refuses"))
+        };
+        let other = c
+            .findings
+            .iter()
+            .any(|d| d.code != c.rule.code && refused(d));
+        if k.mujoco.starts_with("never sees it") || other {
             continue;
         }
         files.push((c.rule.code.as_str().to_string(), c.file()));
@@ -428,6 +492,7 @@ fn mujoco_own_import_of_every_example_is_as_documented() {
         }
     }
     assert_eq!(seen, files.len(), "every example was loaded");
+    assert!(seen >= 20, "only {seen} examples judged");
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
 

@@ -90,7 +90,11 @@ fn tolerate(
             return Ok(None);
         }
     }
-    let left_out = degrades(d).map(|parts| omitted.place(robot, d, parts));
+    // An effect is what an *error* does: a warning of a degrading code
+    // (U023's unit mix) leaves nothing out.
+    let left_out = degrades(d)
+        .filter(|_| d.is_error())
+        .map(|parts| omitted.place(robot, d, parts));
     let mut w = d.clone();
     match left_out {
         Some(None) if d.is_error() => return Err(()),
