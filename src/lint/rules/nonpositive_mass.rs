@@ -1,7 +1,7 @@
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
-use crate::model::{Handle, JointKind, Link};
+use crate::model::{Handle, Joint, JointKind, Link};
 
 declare_rule! {
     /// A link has negative mass, or a moving rigid body has no mass at all.
@@ -108,29 +108,13 @@ fn massless(cx: &LintContext<'_>, h: Handle<Link>, l: &Link) -> Diagnostic {
 /// A virtual link: neither it nor any link below it (through any joint)
 /// has mass or collision geometry.
 fn is_virtual(cx: &LintContext<'_>, start: Handle<Link>) -> bool {
-    let mut stack = vec![start];
-    let mut seen = vec![false; cx.robot.links.len()];
-    while let Some(h) = stack.pop() {
-        match seen.get_mut(h.index()) {
-            Some(s) if !*s => *s = true,
-            _ => continue,
-        }
-        let Some(l) = cx.robot.links.get(h) else {
-            continue;
-        };
-        let mass = l
-            .inertial
-            .as_ref()
-            .and_then(|i| i.mass.as_ref())
-            .is_some_and(|m| m.value > 0.0);
-        if mass || !l.collisions.is_empty() {
-            return false;
-        }
-        for &j in cx.children.get(h.index()).map_or(&[][..], Vec::as_slice) {
-            stack.extend(cx.robot.joints.get(j).and_then(|j| j.child));
-        }
-    }
-    true
+    below(cx, start, |_| true)
+        .into_iter()
+        .filter_map(|h| cx.robot.links.get(h))
+        .all(|l| {
+            let mass = l.inertial.as_ref().and_then(|i| i.mass.as_ref());
+            mass.is_none_or(|m| m.value <= 0.0) && l.collisions.is_empty()
+        })
 }
 
 /// Whether the link's own parent joint moves (the start of a rigid body).
@@ -155,7 +139,17 @@ pub(super) fn rigid_mass(cx: &LintContext<'_>, start: Handle<Link>) -> f64 {
 /// The link and every link welded below it by fixed joints (one MuJoCo
 /// body once fixed joints are merged).
 pub(super) fn rigid_group(cx: &LintContext<'_>, start: Handle<Link>) -> Vec<Handle<Link>> {
-    let mut group = Vec::new();
+    below(cx, start, |j| j.kind == Some(JointKind::Fixed))
+}
+
+/// The link and every link reached from it down the joints `follow`
+/// accepts (iterative, each link once).
+fn below(
+    cx: &LintContext<'_>,
+    start: Handle<Link>,
+    follow: impl Fn(&Joint) -> bool,
+) -> Vec<Handle<Link>> {
+    let mut out = Vec::new();
     let mut stack = vec![start];
     let mut seen = vec![false; cx.robot.links.len()];
     while let Some(h) = stack.pop() {
@@ -163,14 +157,12 @@ pub(super) fn rigid_group(cx: &LintContext<'_>, start: Handle<Link>) -> Vec<Hand
             Some(s) if !*s => *s = true,
             _ => continue,
         }
-        group.push(h);
+        out.push(h);
         for &j in cx.children.get(h.index()).map_or(&[][..], Vec::as_slice) {
-            if let Some(joint) = cx.robot.joints.get(j) {
-                if joint.kind == Some(JointKind::Fixed) {
-                    stack.extend(joint.child);
-                }
+            if let Some(joint) = cx.robot.joints.get(j).filter(|j| follow(j)) {
+                stack.extend(joint.child);
             }
         }
     }
-    group
+    out
 }
