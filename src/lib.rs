@@ -1,10 +1,14 @@
 //! capstan: robot descriptions with tendon-driven and coupled mechanisms.
 //!
 //! The crate is a compiler: files go through the [`source`] map into the
-//! lossless [`xml`] tree, readers ([`urdf`]) build the [`model`] IR, the
-//! [`lint`] rules and the analysis ([`kinematics`], [`graph`],
-//! [`coupling`]) check it, and writers emit other formats. Every stage
-//! reports [`diag::Diagnostic`]s and keeps going. See ARCHITECTURE.md.
+//! lossless [`xml`] tree ([`xacro`] expanded first), readers ([`urdf`],
+//! [`extension`]) build the [`model`] IR, the [`analysis`] stage (on
+//! [`graph`], [`coupling`] and [`kinematics`]) makes it an
+//! [`analysis::Analysed`], the [`lint`] rules check both, and the writers
+//! ([`emit`], [`report`]) emit other formats; [`driver`] and [`cli`] run
+//! the stages. Every stage reports [`diag::Diagnostic`]s and keeps going.
+//! Modules import only the layers below them (`src/layers.rs`). See
+//! ARCHITECTURE.md.
 //!
 //! No input may make the library panic: outside tests, `unwrap`, `expect`,
 //! `panic!`, `unreachable!` and unchecked indexing are denied. The numeric

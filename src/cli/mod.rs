@@ -46,7 +46,7 @@ pub enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Write the mechanism graph and kinematic tree of a robot with tendons (DOT or SVG).
     Graph(graph::GraphArgs),
-    /// Convert a robot to another format (MJCF).
+    /// Convert a robot to another format: MJCF, URDF with the tendons compiled, controller YAML, the analysis JSON.
     Convert(convert::ConvertArgs),
 }
 

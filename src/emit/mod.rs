@@ -1,7 +1,11 @@
-//! Writers: the IR and the analysis out to other formats. Each writer takes
-//! a robot the lint stage has checked, refuses (with diagnostics) what it
-//! cannot write faithfully, and returns text plus any files it generated;
-//! the CLI decides where they go.
+//! Writers: the IR and the analysis out to other formats. Each takes what it
+//! writes in typed form — the robot, the [`crate::analysis::Analysed`] stage
+//! (the MJCF and URDF writers; the URDF and controller-parameter writers
+//! only a complete one), or the analysis document built from it
+//! ([`analysis::Document`]: JSON, YAML, text, HTML, SVG, DOT) — refuses
+//! with diagnostics what it cannot write faithfully (the MJCF writer only a
+//! robot its [`mjcf::validate`] step accepted from the lint findings), and
+//! returns text plus any files it generated; the CLI decides where they go.
 
 pub mod analysis;
 pub mod dot;

@@ -7,7 +7,7 @@
 //! `θ_i = theta + q` for revolute rows and `d_i = d + q` for prismatic rows.
 //! See `docs/kinematics.md` for the choices made in degenerate cases.
 
-use super::math::{Iso3, Line, Point3, UnitQuat, Vec3, any_perpendicular, normalize};
+use super::math::{Iso3, Line, Mat3, Point3, UnitQuat, Vec3, any_perpendicular, normalize};
 use super::{CoaxialTol, KinError, KinModel, Sense, coaxial};
 
 /// `|z_i × z_{i+1}|` below this: the axes are treated as parallel.
@@ -128,7 +128,7 @@ impl Frame {
         let x =
             orthogonal_part(Some(self.x), &self.z).unwrap_or_else(|| any_perpendicular(&self.z));
         let y = self.z.cross(&x);
-        let m = nalgebra::Matrix3::from_columns(&[x, y, self.z]);
+        let m = Mat3::from_columns(&[x, y, self.z]);
         let rot = UnitQuat::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(m));
         Iso3::from_parts(self.origin.coords.into(), rot)
     }

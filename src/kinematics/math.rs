@@ -1,7 +1,10 @@
-//! Geometry aliases and small helpers used by the whole kinematics module.
+//! Geometry aliases and small helpers of the kinematics module.
 //!
-//! The rest of the code names these aliases rather than `nalgebra` types, so
-//! the backing library can change in one place.
+//! The fixed-size 3-D types of `kinematics/` (and of the MJCF writer's body
+//! placement) are named by these aliases. nalgebra is not hidden behind
+//! them: its other types (`Rotation3`, `Unit`, `Quaternion`) are named
+//! directly where they are needed, and the matrices of the coupling
+//! analysis, the transmissions and the writers are nalgebra's `DMatrix`.
 
 use nalgebra as na;
 

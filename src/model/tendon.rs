@@ -2,7 +2,7 @@
 //! tendons with their wraps and actuators, and direct joint drives.
 //!
 //! Every item keeps its spans; names are resolved once by
-//! [`crate::tendon::read`] into handles of the robot's arenas.
+//! [`crate::extension::read`] into handles of the robot's arenas.
 
 use super::{Arena, Handle, Joint, Link, Num, Spanned};
 use crate::source::Span;

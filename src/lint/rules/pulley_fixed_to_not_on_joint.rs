@@ -1,5 +1,5 @@
 //! T006: reported by the tendon extension reader and analysis
-//! (`crate::tendon`), not by a pass over the URDF IR.
+//! (`crate::extension`, `crate::analysis`), not by a pass over the URDF IR.
 
 use crate::diag::codes;
 use crate::lint::declare_rule;
