@@ -42,6 +42,7 @@ mod rules;
 mod rules_doc;
 mod safe_output;
 mod schemas;
+mod structure;
 mod tendon_cli;
 mod testgen_robots;
 mod xacro_eval;
