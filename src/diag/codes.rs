@@ -87,6 +87,8 @@ pub enum Part {
     LaterMaterials,
     /// A passive constraint no `<mimic>` can say (URDF).
     Constraint,
+    /// A visual's `<material>` elements after its first (the first is used).
+    ExtraMaterials,
 }
 
 impl Part {
@@ -101,6 +103,7 @@ impl Part {
             Part::RobotName => "the robot's name (the model is named after the file)",
             Part::LaterMaterials => "the later definitions of the material",
             Part::Constraint => "that passive constraint",
+            Part::ExtraMaterials => "the visual's later `<material>` elements (the first is used)",
         }
     }
 
@@ -109,7 +112,7 @@ impl Part {
     pub fn anchored(self) -> bool {
         !matches!(
             self,
-            Part::RobotName | Part::LaterMaterials | Part::Constraint
+            Part::RobotName | Part::LaterMaterials | Part::Constraint | Part::ExtraMaterials
         )
     }
 }
@@ -347,8 +350,10 @@ codes! {
     INVALID_VERSION = "U003", Error;
     DUPLICATE_LINK = "U004", Error;
     DUPLICATE_JOINT = "U005", Error;
-    /// The first definition is used.
-    DUPLICATE_MATERIAL = "U006", Error, mjcf: Degrades(&[Part::LaterMaterials]);
+    /// The first definition is used. Also a warning: a `<visual>`'s
+    /// material that redefines a registered name with another colour
+    /// (urdfdom draws the first, MuJoCo the visual's own).
+    DUPLICATE_MATERIAL = "U006", Error, also: Warning, mjcf: Degrades(&[Part::LaterMaterials]);
     MISSING_ATTRIBUTE = "U007", Error, mjcf: IN_PART;
     UNKNOWN_JOINT_TYPE = "U008", Error;
     JOINT_MISSING_LINK = "U009", Error;
@@ -371,7 +376,10 @@ codes! {
     /// own M007 skips one on a fixed, planar or floating joint).
     MIMIC_TYPE_MISMATCH = "U023", Warning, mjcf: Effect::None;
     INVALID_INERTIA = "U024", Error, mjcf: Repairable(FixInertia);
-    NONPOSITIVE_MASS = "U025", Error, mjcf: Repairable(FixInertia);
+    /// Also a warning: a virtual link (no mass and no collision geometry at
+    /// or below it). Its warnings still need `--fix-inertia` for MJCF:
+    /// MuJoCo refuses a massless moving body.
+    NONPOSITIVE_MASS = "U025", Error, also: Warning, mjcf: Repairable(FixInertia);
     INVALID_NUMBER = "U026", Error, mjcf: IN_PART;
     /// Also a warning: a `<geometry>` with a second shape (it is ignored).
     INVALID_GEOMETRY = "U027", Error, also: Warning, mjcf: Degrades(&[Part::Visual]);
@@ -381,6 +389,16 @@ codes! {
     MESH_NOT_FOUND = "U028", Error, also: Warning, mjcf: Effect::None;
     UNDEFINED_MATERIAL = "U029", Error, mjcf: Degrades(&[Part::Colour]);
     TRANSMISSION_UNKNOWN_JOINT = "U030", Error, mjcf: NO_ACTUATOR;
+    /// The MJCF writer uses the visual's inline colour (MuJoCo needs no name
+    /// when there is one).
+    MATERIAL_WITHOUT_NAME = "U031", Error, mjcf: Effect::None;
+    /// The MJCF writer uses the first, as urdfdom does.
+    REPEATED_MATERIAL = "U032", Error, mjcf: Degrades(&[Part::ExtraMaterials]);
+    MASS_WITHOUT_INERTIA = "U033", Error, mjcf: Repairable(FixInertia);
+    /// The MJCF (and URDF) output is written from the expansion.
+    UNEXPANDED_XACRO = "U034", Error, mjcf: Effect::None;
+    /// MJCF has capsules.
+    CAPSULE_GEOMETRY = "U035", Warning;
     // R: transmissions (ROS 1 `<transmission>`, ros2_control).
     TRANSMISSION_NO_HARDWARE_INTERFACE = "R001", Error, mjcf: NO_ACTUATOR;
     TRANSMISSION_ZERO_REDUCTION = "R002", Error, mjcf: NO_ACTUATOR;

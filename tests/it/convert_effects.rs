@@ -83,7 +83,9 @@ impl Case {
             }
             Part::Visual | Part::Colour => within(&self.text, at, "<visual", "</visual>"),
             Part::Limit | Part::Equality => within(&self.text, at, "<joint", "</joint>"),
-            Part::RobotName | Part::LaterMaterials | Part::Constraint => true,
+            Part::RobotName | Part::LaterMaterials | Part::Constraint | Part::ExtraMaterials => {
+                true
+            }
         })
     }
 }
@@ -256,6 +258,9 @@ fn check_degraded(c: &Case, mjcf: &str, err: &str, bad: &mut Vec<String>) {
             Part::RobotName => mjcf.contains("model=\"example\""),
             Part::LaterMaterials => count(mjcf, "<material") < count(x, "<material name"),
             Part::Constraint => true,
+            Part::ExtraMaterials => {
+                count(mjcf, " rgba=") + count(mjcf, " material=") < count(x, "<material")
+            }
         };
         if !absent {
             bad.push(format!(
@@ -388,7 +393,8 @@ fn every_rule_example_converts_to_urdf_and_parameters_as_its_code_declares() {
             Ok(()) => {
                 // The writer copies the input's own defects: check_urdf
                 // judges the output as it judges the input.
-                let (Some(run), Some(input)) = (judge(&check_urdf, &out), judge(&check_urdf, &c.file()))
+                let (Some(run), Some(input)) =
+                    (judge(&check_urdf, &out), judge(&check_urdf, &c.file()))
                 else {
                     // check_urdf prints a cyclic tree forever (U011's
                     // doc): nothing to compare.
@@ -541,14 +547,21 @@ fn the_issue_models_convert_and_load() {
     let lint = common::capstan(&["lint", "--color", "never", file.to_str().unwrap()]);
     let lint_out = String::from_utf8_lossy(&lint.stdout).into_owned() + &stderr(&lint);
     for want in ["R002", "U026", "U027", "R008"] {
-        assert!(lint_out.contains(&format!("[{want}]")), "{want}:\n{lint_out}");
+        assert!(
+            lint_out.contains(&format!("[{want}]")),
+            "{want}:\n{lint_out}"
+        );
     }
     assert!(
         lint_out.contains("has a <mechanicalReduction> that is not a number"),
         "{lint_out}"
     );
-    assert!(!lint_out.contains("has no <mechanicalReduction>"), "{lint_out}");
-    let t014 = common::peers::repo_dir().join("tests/bad/tendon/T014-mechanism-not-controllable.urdf");
+    assert!(
+        !lint_out.contains("has no <mechanicalReduction>"),
+        "{lint_out}"
+    );
+    let t014 =
+        common::peers::repo_dir().join("tests/bad/tendon/T014-mechanism-not-controllable.urdf");
     let mut files = Vec::new();
     for (name, input, flags) in [
         ("plain", file.clone(), vec![]),

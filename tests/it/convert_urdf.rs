@@ -485,7 +485,10 @@ fn passive_tendon_becomes_a_mimic_of_the_driven_joint() {
     let (_, l) = load_text(&out);
     let robot = l.robot.as_ref().unwrap();
     let joint = |n: &str| robot.joints.get(robot.joint(n).unwrap()).unwrap();
-    assert!(joint("j2").mimic.is_none(), "the driven joint leads:\n{out}");
+    assert!(
+        joint("j2").mimic.is_none(),
+        "the driven joint leads:\n{out}"
+    );
     let ts = transmissions(robot, l.doc.as_ref().unwrap());
     let on = |j: &str| -> Vec<&Trans> {
         ts.iter()

@@ -95,7 +95,10 @@ fn every_rule_documents_its_effects_and_the_consumers() {
             c.gazebo,
         ] {
             if !section.contains(want) {
-                bad.push(format!("{}: docs/rules.md's section lacks {want:?}", r.code));
+                bad.push(format!(
+                    "{}: docs/rules.md's section lacks {want:?}",
+                    r.code
+                ));
             }
         }
     }

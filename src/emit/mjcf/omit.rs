@@ -75,7 +75,9 @@ impl Omitted {
                     Some(format!("the equality of mimic joint `{}`", j.name.value))
                 }
             }
-            Part::RobotName | Part::LaterMaterials | Part::Constraint => None,
+            Part::RobotName | Part::LaterMaterials | Part::Constraint | Part::ExtraMaterials => {
+                None
+            }
         }
     }
 
