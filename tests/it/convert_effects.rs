@@ -145,8 +145,14 @@ fn effect(d: &Diagnostic, out: Output) -> Effect {
 /// What the registry says converting `c` must do to `out` with the repair
 /// flags `on`: `Err(codes)` = blocked by those codes.
 fn expected(c: &Case, out: Output, on: &[Flag]) -> Result<(), Vec<String>> {
+    // Errors, and findings of any severity of a code that needs a repair
+    // flag (U025's virtual links are warnings that still block MJCF).
     let blockers: Vec<String> = c
-        .errors()
+        .findings
+        .iter()
+        .filter(|d| {
+            d.severity == Severity::Error || matches!(effect(d, out), Effect::Repairable(_))
+        })
         .filter(|d| match effect(d, out) {
             Effect::Blocks => true,
             Effect::Repairable(f) => !on.contains(&f),
@@ -195,8 +201,11 @@ fn check_blocked(c: &Case, o: &Run, out: &Path, codes: &[String], bad: &mut Vec<
         ));
         return;
     }
+    // A blocking warning (a repairable code's, U025's virtual links) is
+    // shown as a warning; the refusal itself is the error.
     for code in codes {
-        if !err.contains(&format!("error[{code}]")) {
+        let shown = |sev: &str| err.contains(&format!("{sev}[{code}]"));
+        if !shown("error") && !shown("warning") {
             bad.push(format!(
                 "{}: refused without error[{code}]:\n{err}",
                 c.rule.code
@@ -400,6 +409,22 @@ fn every_rule_example_converts_to_urdf_and_parameters_as_its_code_declares() {
                     // doc): nothing to compare.
                     continue;
                 };
+                // A `.urdf` that uses xacro (U034) is written from its
+                // expansion: the output is the repaired file, which
+                // check_urdf must accept.
+                if c.findings
+                    .iter()
+                    .any(|d| d.code == capstan::diag::codes::UNEXPANDED_XACRO)
+                {
+                    if !run.success() {
+                        bad.push(format!(
+                            "{}: check_urdf refuses the expanded output",
+                            c.rule.code
+                        ));
+                    }
+                    parsed += 1;
+                    continue;
+                }
                 if run.success() != input.success() {
                     bad.push(format!(
                         "{}: check_urdf accepts the input: {}, the output: {}",
