@@ -229,10 +229,12 @@ fn best(f: impl Fn()) -> Duration {
         .unwrap()
 }
 
-/// Checks on wraps and pulley pairs are linear: ten times the wraps take at
-/// most 30 times as long (quadratic would be 100 times), for a tendon of
-/// 100,000 wraps that T009 rejects pair by pair and for one of 100,000 valid
-/// wraps that is analysed to the end.
+/// Checks on wraps and pulley pairs are linear: a hundred times the wraps
+/// (2,000 to 200,000) take at most 1,000 times as long (linear is 100 times,
+/// a few hundred with the cache effects of a loaded machine; quadratic would
+/// be 10,000 times), for a tendon that T009 rejects pair by pair and for one
+/// of valid wraps that is analysed to the end. The small case is timed over
+/// ten runs so that the clock's resolution does not decide the ratio.
 #[test]
 fn wraps_and_pairs_are_checked_in_linear_time() {
     let invalid = |w: usize| {
@@ -251,11 +253,11 @@ fn wraps_and_pairs_are_checked_in_linear_time() {
         assert!(!c.controllability.controllable);
     };
     for (what, run) in [("invalid", &invalid as &dyn Fn(usize)), ("valid", &valid)] {
-        let small = best(|| run(10_000));
-        let large = best(|| run(100_000));
-        let ratio = large.as_secs_f64() / small.as_secs_f64().max(1e-6);
-        println!("{what}: 10,000 wraps {small:?}, 100,000 wraps {large:?}, ratio {ratio:.1}");
-        assert!(ratio < 30.0, "{what}: {ratio}");
+        let small = best(|| (0..10).for_each(|_| run(2_000))) / 10;
+        let large = best(|| run(200_000));
+        let ratio = large.as_secs_f64() / small.as_secs_f64().max(1e-7);
+        println!("{what}: 2,000 wraps {small:?}, 200,000 wraps {large:?}, ratio {ratio:.1}");
+        assert!(ratio < 1_000.0, "{what}: {ratio}");
     }
 }
 
