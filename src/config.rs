@@ -122,9 +122,13 @@ pub struct Config {
 }
 
 impl Config {
-    /// Reads and checks a capstan.toml.
-    pub fn load(path: &Path) -> Result<Config, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    /// Reads (through the run's `reader`: its size limit, regular files
+    /// only) and checks a capstan.toml.
+    pub fn load(path: &Path, reader: &crate::source::Reader) -> Result<Config, String> {
+        let text = reader.read_to_string(path).map_err(|e| {
+            e.limit_message(path)
+                .unwrap_or_else(|| format!("{}: {e}", path.display()))
+        })?;
         Config::parse(&text, path)
     }
 
@@ -222,7 +226,9 @@ fn globs(patterns: &[String]) -> Result<GlobSet, String> {
 pub fn find_config(dir: &Path) -> Option<PathBuf> {
     dir.ancestors()
         .map(|d| d.join(FILE_NAME))
-        .find(|p| p.is_file())
+        // Anything by that name is the configuration: one that is not a
+        // regular file is refused when it is read, not silently passed over.
+        .find(|p| p.symlink_metadata().is_ok())
 }
 
 #[cfg(test)]

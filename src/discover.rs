@@ -2,7 +2,7 @@
 //! `.gitignore` (and `.ignore`, hidden files skipped), and the split of
 //! xacro files into top-level robots and the files they include.
 
-use crate::source::{PackageResolver, SourceMap};
+use crate::source::{PackageResolver, Reader, SourceMap};
 use crate::xml::{self, ParseOptions};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -65,11 +65,11 @@ pub struct XacroSplit {
 /// included by another file of the set and instantiates something: has a
 /// child that is not a macro, property, arg or include definition), the
 /// files they include, and unused macro libraries.
-pub fn split_xacro(files: &[PathBuf], resolver: &PackageResolver) -> XacroSplit {
+pub fn split_xacro(files: &[PathBuf], resolver: &PackageResolver, reader: &Reader) -> XacroSplit {
     let mut includes: BTreeSet<PathBuf> = BTreeSet::new();
     let mut instantiates = Vec::new();
     for f in files {
-        let (inc, inst) = scan(f, resolver);
+        let (inc, inst) = scan(f, resolver, reader);
         includes.extend(inc);
         instantiates.push(inst);
     }
@@ -93,8 +93,9 @@ fn canonical(p: &Path) -> PathBuf {
 
 /// The files `f` includes (resolved where possible) and whether its root
 /// is a `<robot>` that instantiates something.
-fn scan(f: &Path, resolver: &PackageResolver) -> (Vec<PathBuf>, bool) {
-    let Ok(text) = std::fs::read_to_string(f) else {
+fn scan(f: &Path, resolver: &PackageResolver, reader: &Reader) -> (Vec<PathBuf>, bool) {
+    // A file that cannot be read here is reported when it is linted.
+    let Ok(text) = reader.read_to_string(f) else {
         return (Vec::new(), false);
     };
     let text: Arc<str> = Arc::from(text);

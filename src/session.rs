@@ -5,7 +5,8 @@
 use crate::diag::Diagnostic;
 use crate::lint::{self, LintContext, codes};
 use crate::model::Robot;
-use crate::source::{FileId, PackageResolver, SourceMap, Span, decode};
+use crate::source::{FileId, PackageResolver, Reader, SourceMap, Span, decode};
+use crate::xacro::expand::DiskFiles;
 use crate::xml::{self, Document, ParseOptions};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -110,8 +111,12 @@ pub struct Session {
     pub sources: SourceMap,
     pub resolver: Arc<PackageResolver>,
     pub limits: Limits,
-    /// Options (`--arg NAME:=VALUE`, limits) for xacro input.
+    /// Options (`--arg NAME:=VALUE`, limits) for xacro input; its files
+    /// are read through [`Session::reader`] ([`Session::set_expand`]).
     pub expand: crate::xacro::expand::ExpandOptions,
+    /// Reads every file of the session (the size limit, regular files
+    /// only) and records them, so a writer can refuse to overwrite one.
+    pub reader: Reader,
 }
 
 impl Session {
@@ -122,12 +127,30 @@ impl Session {
     /// A session sharing a resolver (and its package scan cache) with others,
     /// e.g. one session per file on worker threads.
     pub fn with_shared(resolver: Arc<PackageResolver>, limits: Limits) -> Session {
+        Session::with_reader(resolver, limits, Reader::new(limits.max_file_size))
+    }
+
+    /// A session reading through `reader` (shared with the rest of a run,
+    /// e.g. the configuration files).
+    pub fn with_reader(resolver: Arc<PackageResolver>, limits: Limits, reader: Reader) -> Session {
+        let expand = crate::xacro::expand::ExpandOptions {
+            files: Arc::new(DiskFiles::new(reader.clone())),
+            ..Default::default()
+        };
         Session {
             sources: SourceMap::new(),
             resolver,
             limits,
-            expand: crate::xacro::expand::ExpandOptions::default(),
+            expand,
+            reader,
         }
+    }
+
+    /// Sets the xacro options (`--arg`, limits); included and `load_yaml`
+    /// files are still read from disk through the session's reader.
+    pub fn set_expand(&mut self, opts: crate::xacro::expand::ExpandOptions) {
+        let files = self.expand.files.clone();
+        self.expand = crate::xacro::expand::ExpandOptions { files, ..opts };
     }
 
     /// Reads, decodes, parses and reads the robot of a file on disk.
@@ -150,24 +173,12 @@ impl Session {
                 xacro: None,
             }
         };
-        match std::fs::metadata(path) {
-            Ok(m) if m.is_dir() => return fail(format!("{name}: is a directory"), codes::IO_ERROR),
-            Ok(m) if m.len() > self.limits.max_file_size => {
-                return fail(
-                    format!(
-                        "limit `max-file-size` exceeded: {name} is {} bytes (limit {})",
-                        m.len(),
-                        self.limits.max_file_size
-                    ),
-                    codes::RESOURCE_LIMIT,
-                );
-            }
-            Ok(_) => {}
-            Err(e) => return fail(format!("{name}: {e}"), codes::IO_ERROR),
-        }
-        match std::fs::read(path) {
+        match self.reader.read(path) {
             Ok(bytes) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
-            Err(e) => fail(format!("{name}: {e}"), codes::IO_ERROR),
+            Err(e) => match e.limit_message(path) {
+                Some(msg) => fail(msg, codes::RESOURCE_LIMIT),
+                None => fail(format!("{name}: {e}"), codes::IO_ERROR),
+            },
         }
     }
 

@@ -3,12 +3,15 @@
 //! writing leaves the old file whole; the input is refused as output unless
 //! `--in-place`, and `--in-place` twice changes nothing.
 
+use std::os::unix::fs::FileTypeExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_capstan")
+/// The binary under test; `CAPSTAN_TEST_BIN` points these tests at another
+/// build (the baseline, to see them fail before a fix).
+fn bin() -> String {
+    std::env::var("CAPSTAN_TEST_BIN").unwrap_or_else(|_| env!("CARGO_BIN_EXE_capstan").into())
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -24,6 +27,7 @@ fn capstan(args: &[&str]) -> std::process::Output {
     Command::new(bin())
         .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(Stdio::null())
         .output()
         .unwrap()
 }
@@ -39,7 +43,7 @@ fn kill_while_writing(args: &[String], dir: &Path) -> bool {
         .spawn()
         .unwrap();
     let tmp_prefix = ".";
-    let tmp_suffix = format!(".{}.tmp", child.id());
+    let tmp_suffix = ".tmp";
     let start = Instant::now();
     loop {
         if let Ok(Some(_)) = child.try_wait() {
@@ -47,7 +51,7 @@ fn kill_while_writing(args: &[String], dir: &Path) -> bool {
         }
         let writing = std::fs::read_dir(dir).unwrap().any(|e| {
             let n = e.unwrap().file_name().to_string_lossy().into_owned();
-            n.starts_with(tmp_prefix) && n.ends_with(&tmp_suffix)
+            n.starts_with(tmp_prefix) && n.ends_with(tmp_suffix)
         });
         if writing {
             child.kill().unwrap();
@@ -263,3 +267,147 @@ fn dash_writes_to_stdout() {
     assert_eq!(a.stdout, b.stdout);
     assert!(!Path::new(env!("CARGO_MANIFEST_DIR")).join("-").exists());
 }
+
+// ---- hostile targets (issue 17, items 1–4) --------------------------------
+
+/// Every command that writes with `-o`, reading `input` and writing `out`.
+fn writers(input: &str, out: &str) -> Vec<Vec<String>> {
+    let mut all: Vec<Vec<&str>> = Vec::new();
+    for to in ["mjcf", "urdf", "yaml", "json"] {
+        all.push(vec!["convert", input, "--to", to, "-o", out]);
+    }
+    for f in ["text", "json", "yaml", "html"] {
+        all.push(vec!["analyze", input, "--format", f, "-o", out]);
+    }
+    for f in ["dot", "svg"] {
+        all.push(vec!["graph", input, "--format", f, "-o", out]);
+    }
+    all.push(vec!["expand", input, "-o", out]);
+    all.into_iter()
+        .map(|a| a.into_iter().map(String::from).collect())
+        .collect()
+}
+
+fn finger(dir: &Path) -> PathBuf {
+    let input = dir.join("finger.urdf");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/tsai-lee-finger.urdf"),
+        &input,
+    )
+    .unwrap();
+    input
+}
+
+fn run(args: &[String]) -> std::process::Output {
+    Command::new(bin())
+        .args(args)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap()
+}
+
+fn tmp_files(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect()
+}
+
+fn is_link(p: &Path) -> bool {
+    std::fs::symlink_metadata(p).is_ok_and(|m| m.file_type().is_symlink())
+}
+
+fn mknod_char(path: &Path, major: u32, minor: u32) -> bool {
+    Command::new("mknod")
+        .arg(path)
+        .args(["c", &major.to_string(), &minor.to_string()])
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+fn is_char_device(p: &Path) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    std::fs::symlink_metadata(p).is_ok_and(|m| m.file_type().is_char_device())
+}
+
+/// A file the run read — an include, a `load_yaml` file, a mesh, another
+/// name (hard or symbolic link) of the input — is never an output.
+#[test]
+fn files_the_run_read_are_refused_as_output() {
+    let dir = scratch("read_files");
+    let input = finger(&dir);
+    let body = std::fs::read_to_string(&input).unwrap();
+    let start = body.find("<robot").unwrap();
+    let inner_start = start + body[start..].find('>').unwrap() + 1;
+    let inner_end = body.rfind("</robot>").unwrap();
+    let root_tag = &body[start..inner_start];
+    let with_ns = root_tag.replacen(
+        "<robot",
+        "<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\"",
+        1,
+    );
+    std::fs::write(
+        dir.join("inc.xacro"),
+        format!("{with_ns}{}</robot>", &body[inner_start..inner_end]),
+    )
+    .unwrap();
+    std::fs::write(dir.join("p.yaml"), "k: 1\n").unwrap();
+    let main = dir.join("main.xacro");
+    std::fs::write(
+        &main,
+        format!(
+            "{with_ns}<xacro:include filename=\"inc.xacro\"/><material name=\"m${{xacro.load_yaml('p.yaml')['k']}}\"><color rgba=\"1 1 1 1\"/></material></robot>"
+        ),
+    )
+    .unwrap();
+    let m = main.to_str().unwrap();
+    for read in ["inc.xacro", "p.yaml"] {
+        let target = dir.join(read);
+        let before = std::fs::read(&target).unwrap();
+        for args in writers(m, target.to_str().unwrap()) {
+            let o = run(&args);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {o:?}");
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert!(err.contains("refusing to overwrite"), "{args:?}: {err}");
+            assert_eq!(std::fs::read(&target).unwrap(), before, "{args:?}");
+        }
+    }
+    // another name of the input
+    let hard = dir.join("hard.urdf");
+    std::fs::hard_link(&input, &hard).unwrap();
+    let before = std::fs::read(&input).unwrap();
+    for args in writers(input.to_str().unwrap(), hard.to_str().unwrap()) {
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {o:?}");
+        assert_eq!(std::fs::read(&input).unwrap(), before, "{args:?}");
+    }
+    // a mesh the MJCF refers to
+    let mesh_robot = dir.join("mesh.urdf");
+    std::fs::write(
+        &mesh_robot,
+        "<robot name=\"m\"><link name=\"a\"><visual><geometry><mesh filename=\"part.obj\"/></geometry></visual></link></robot>",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("part.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n",
+    )
+    .unwrap();
+    let obj = dir.join("part.obj");
+    let o = capstan(&[
+        "convert",
+        mesh_robot.to_str().unwrap(),
+        "--to",
+        "mjcf",
+        "-o",
+        obj.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+    assert!(
+        std::fs::read_to_string(&obj)
+            .unwrap()
+            .starts_with("v 0 0 0")
+    );
+}
+

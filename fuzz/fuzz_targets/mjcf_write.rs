@@ -409,6 +409,7 @@ fuzz_target!(|m: Model| {
         base_dir: None,
         fallback_name: "gen",
         tendon: tendon.as_ref(),
+        reader: &s.reader,
     };
     let Ok(out) = emit(&v, &inputs, &opts) else {
         return;

@@ -66,8 +66,7 @@ pub(super) fn load(
     file: &std::path::Path,
     input: &InputArgs,
 ) -> Result<Result<Analysed, i32>, Failure> {
-    let resolver = input.resolver().map_err(Failure::Usage)?;
-    let mut session = Session::new(resolver, input.limits().map_err(Failure::Usage)?);
+    let mut session = input.session().map_err(Failure::Usage)?;
     let loaded = session.load_file(file);
     if loaded.io_error || loaded.robot.is_none() {
         let diags = session.lint(&loaded);
@@ -174,6 +173,14 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         }
         AnalyzeFormat::Json => {
             let path = out.unwrap_or(std::path::Path::new("-"));
+            if let Err(d) = super::output::refuse_inputs(
+                path,
+                &an.session.reader,
+                None,
+                crate::lint::codes::REPORT_OUTPUT_IS_INPUT,
+            ) {
+                return Ok(super::output::print_refusal(&d));
+            }
             let streamed = super::output::atomic_write_with(path, |w| {
                 doc.write_json(&mut *w).map_err(std::io::Error::other)?;
                 w.write_all(b"\n")
@@ -192,7 +199,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         )),
     };
     if let Some(text) = text
-        && let Err(code) = write_report(out, &text)?
+        && let Err(code) = write_report(out, &an.session.reader, &text)?
     {
         return Ok(code);
     }

@@ -1,7 +1,7 @@
 //! `capstan convert FILE --to mjcf [-o OUT]`: write a robot in another
 //! format. Diagnostics go to stderr (stdout may carry the output).
 
-use super::output::{Failure, atomic_write, output_target, print};
+use super::output::{Failure, atomic_write, output_target, print, refuse_inputs};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::diag::Diagnostic;
 use crate::diag::render::{HumanStyle, human};
@@ -95,8 +95,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     if a.to != Target::Mjcf {
         return super::convert_urdf::run(a);
     }
-    let resolver = a.input.resolver().map_err(Failure::Usage)?;
-    let mut session = Session::new(resolver, a.input.limits().map_err(Failure::Usage)?);
+    let mut session = a.input.session().map_err(Failure::Usage)?;
     let loaded = session.load_file(&a.file);
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
@@ -153,6 +152,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         base_dir: base,
         fallback_name: &stem,
         tendon: tendon.as_ref(),
+        reader: &session.reader,
     };
     let result = mjcf::emit(&v, &inputs, &opts);
     let m = match result {
@@ -180,6 +180,15 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         .collect();
     report(&session, &tolerated);
     report(&session, &m.diags);
+    // Every file the run read (the robot, includes, meshes) is refused as
+    // an output, the converted meshes' paths included.
+    let written = m.generated.iter().map(|f| f.path.as_path()).chain(out);
+    for path in written {
+        if let Err(d) = refuse_inputs(path, &session.reader, None, codes::MJCF_OUTPUT_IS_INPUT) {
+            report(&session, &[*d]);
+            return Ok(EXIT_ERROR);
+        }
+    }
     if let Err(e) = write_all(&m.generated, out, &m.text) {
         eprintln!("capstan: error: {e}");
         return Ok(EXIT_ERROR);

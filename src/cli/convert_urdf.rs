@@ -3,7 +3,7 @@
 
 use super::convert::{ConvertArgs, RosVersion, Target};
 use super::output::{Failure, print};
-use super::output::{atomic_write, output_target};
+use super::output::{atomic_write, output_target, refuse_inputs};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::render::{HumanStyle, human};
@@ -14,8 +14,7 @@ use crate::session::{Loaded, Session};
 
 /// Runs the conversion; `a.to` is not `Mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
-    let resolver = a.input.resolver().map_err(Failure::Usage)?;
-    let mut session = Session::new(resolver, a.input.limits().map_err(Failure::Usage)?);
+    let mut session = a.input.session().map_err(Failure::Usage)?;
     let loaded = session.load_file(&a.file);
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
@@ -66,6 +65,12 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     };
     report(&session, &diags);
     if let Some(o) = out {
+        let code = codes::URDF_OUTPUT_IS_INPUT;
+        let allowed = a.in_place.then_some(a.file.as_path());
+        if let Err(d) = refuse_inputs(o, &session.reader, allowed, code) {
+            report(&session, &[*d]);
+            return Ok(EXIT_ERROR);
+        }
         if let Err(e) = atomic_write(o, text.as_bytes()) {
             eprintln!("capstan: error: {e}");
             return Ok(EXIT_ERROR);

@@ -1,14 +1,15 @@
 //! `capstan expand FILE.xacro [-o OUT] [NAME:=VALUE …]`: expand xacro like
 //! the reference `xacro` command and write the URDF.
 
-use super::output::{Failure, atomic_write, print, same_file};
+use super::output::{Failure, atomic_write, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, InputArgs, parse_mapping};
 use crate::diag::render::{HumanStyle, human};
-use crate::source::SourceMap;
-use crate::xacro::expand::{ExpandOptions, expand_file};
+use crate::source::{FileKey, SourceMap};
+use crate::xacro::expand::{DiskFiles, ExpandOptions, expand_file};
 use clap::Args;
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 #[derive(Args, Debug)]
 pub struct ExpandArgs {
@@ -31,12 +32,15 @@ pub struct ExpandArgs {
 
 pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     let resolver = a.input.resolver().map_err(Failure::Usage)?;
+    let reader = a.input.reader();
     let mut opts: ExpandOptions = a.input.expand_options().map_err(Failure::Usage)?;
+    opts.files = Arc::new(DiskFiles::new(reader.clone()));
     for m in &a.mappings {
         opts.args.push(parse_mapping(m).map_err(Failure::Usage)?);
     }
-    if let Some(out) = &a.output {
-        if same_file(out, &a.file) {
+    let out = a.output.as_deref().filter(|o| *o != Path::new("-"));
+    if let Some(out) = out {
+        if FileKey::of(out).is_some() && FileKey::of(out) == FileKey::of(&a.file) {
             return Err(Failure::Usage(format!(
                 "refusing to overwrite the input file {}",
                 a.file.display()
@@ -62,9 +66,18 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
         print(&format!("{}\n", deps.join(" ")))?;
         return Ok(EXIT_CLEAN);
     }
-    match &a.output {
+    match out {
         None => print(&text)?,
-        Some(out) => atomic_write(out, text.as_bytes()).map_err(Failure::Usage)?,
+        Some(out) => {
+            if let Some(read) = reader.was_read(out) {
+                return Err(Failure::Usage(format!(
+                    "refusing to overwrite `{}`: it is `{}`, which the expansion read",
+                    out.display(),
+                    read.display()
+                )));
+            }
+            atomic_write(out, text.as_bytes()).map_err(Failure::Usage)?
+        }
     }
     Ok(EXIT_CLEAN)
 }

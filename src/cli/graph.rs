@@ -74,7 +74,7 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
             ],
         ),
     };
-    if let Err(code) = write_report(out, &text)? {
+    if let Err(code) = write_report(out, &an.session.reader, &text)? {
         return Ok(code);
     }
     Ok(if diags.iter().any(|d| d.is_error()) {

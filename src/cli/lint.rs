@@ -11,7 +11,7 @@ use crate::diag::render::{HumanStyle, human, json_value};
 use crate::discover::{self, Kind};
 use crate::report::{self, FileReport};
 use crate::session::{Limits, Session};
-use crate::source::PackageResolver;
+use crate::source::{PackageResolver, Reader};
 use crate::xacro::expand::ExpandOptions;
 use clap::{Args, ValueEnum};
 use std::collections::BTreeMap;
@@ -75,7 +75,7 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let jobs = plan(a, &mut configs, &cli_filter)?;
     let color = a.color.enabled();
     let limits = a.input.limits().map_err(Failure::Usage)?;
-    let reports = lint_all(jobs, limits, color, a.threads);
+    let reports = lint_all(jobs, limits, &configs.reader, color, a.threads);
     let summary = report::summarize(&reports);
     let text = match a.format {
         LintFormat::Human => human_report(&reports, summary),
@@ -115,6 +115,8 @@ struct Configs<'a> {
     /// Config path → loaded config and its resolver.
     loaded: BTreeMap<PathBuf, Loaded>,
     plain: Arc<PackageResolver>,
+    /// Reads every file of the run: configurations, robots, includes.
+    reader: Reader,
 }
 
 impl<'a> Configs<'a> {
@@ -125,6 +127,7 @@ impl<'a> Configs<'a> {
             by_dir: BTreeMap::new(),
             loaded: BTreeMap::new(),
             plain,
+            reader: args.input.reader(),
         };
         if let Some(p) = &args.config {
             c.load(p)?;
@@ -137,7 +140,7 @@ impl<'a> Configs<'a> {
         if let Some(c) = self.loaded.get(&key) {
             return Ok(c.clone());
         }
-        let cfg = Config::load(path).map_err(Failure::Usage)?;
+        let cfg = Config::load(path, &self.reader).map_err(Failure::Usage)?;
         let mut input = self.args.input.clone();
         for (name, dir) in &cfg.packages {
             input.packages.push(format!("{name}={}", dir.display()));
@@ -201,7 +204,7 @@ fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec
         .filter(|(_, k, explicit)| *k == Kind::Xacro && !explicit)
         .map(|(p, _, _)| p.clone())
         .collect();
-    let split = discover::split_xacro(&walked_xacro, &configs.plain);
+    let split = discover::split_xacro(&walked_xacro, &configs.plain, &configs.reader);
     let base = a.input.expand_options().map_err(Failure::Usage)?;
     let mut jobs = Vec::new();
     for (p, k, explicit) in files {
@@ -239,6 +242,7 @@ fn abs(p: &Path) -> PathBuf {
 fn lint_all(
     jobs: Vec<Job>,
     limits: Limits,
+    reader: &Reader,
     color: bool,
     threads: Option<usize>,
 ) -> Vec<FileReport> {
@@ -255,7 +259,7 @@ fn lint_all(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(job) = jobs.get(i) else { break };
-                    let r = lint_one(job, limits, color, n == 1);
+                    let r = lint_one(job, limits, reader, color, n == 1);
                     if let Ok(mut res) = results.lock() {
                         if let Some(slot) = res.get_mut(i) {
                             *slot = Some(r);
@@ -280,9 +284,9 @@ fn lint_all(
         .collect()
 }
 
-fn lint_one(job: &Job, limits: Limits, color: bool, last: bool) -> FileReport {
-    let mut s = Session::with_shared(job.resolver.clone(), limits);
-    s.expand = job.expand.clone();
+fn lint_one(job: &Job, limits: Limits, reader: &Reader, color: bool, last: bool) -> FileReport {
+    let mut s = Session::with_reader(job.resolver.clone(), limits, reader.clone());
+    s.set_expand(job.expand.clone());
     let loaded = s.load_file(&job.path);
     let shown = job.path.display().to_string();
     let diags: Vec<_> = s

@@ -127,9 +127,29 @@ impl InputArgs {
         Ok(r)
     }
 
-    /// Expansion options for xacro input (`--arg` and the limits).
+    /// The reader of a run: `--max-file-size` for every file read.
+    pub fn reader(&self) -> crate::source::Reader {
+        crate::source::Reader::new(self.max_file_size)
+    }
+
+    /// A session for one robot file: the resolver, the limits, the xacro
+    /// options, and a reader of its own.
+    pub fn session(&self) -> Result<crate::session::Session, String> {
+        let mut s = crate::session::Session::with_reader(
+            std::sync::Arc::new(self.resolver()?),
+            self.limits()?,
+            self.reader(),
+        );
+        s.set_expand(self.expand_options()?);
+        Ok(s)
+    }
+
+    /// Expansion options for xacro input (`--arg` and the limits); files
+    /// are read from disk through a reader of `--max-file-size` (see
+    /// [`crate::session::Session::set_expand`] to share one).
     pub fn expand_options(&self) -> Result<crate::xacro::expand::ExpandOptions, String> {
         let mut o = crate::xacro::expand::ExpandOptions {
+            files: std::sync::Arc::new(crate::xacro::expand::DiskFiles::new(self.reader())),
             max_macro_depth: self.max_macro_depth,
             max_include_depth: self.max_include_depth,
             max_nodes: self.max_expand_nodes,

@@ -1,6 +1,7 @@
 //! Writing to stdout: a closed pipe (`capstan lint | head`) ends the run
 //! quietly instead of panicking.
 
+use crate::source::{FileKey, Reader};
 use std::io::Write;
 use std::path::Path;
 
@@ -48,14 +49,6 @@ pub fn print_json(
     Ok(())
 }
 
-/// Whether `a` and `b` name the same existing file.
-pub fn same_file(a: &Path, b: &Path) -> bool {
-    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
-        (Ok(x), Ok(y)) => x == y,
-        _ => false,
-    }
-}
-
 /// Writes `bytes` to a temporary file in `path`'s folder, then renames it.
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), String> {
     atomic_write_with(path, |w| w.write_all(bytes))
@@ -100,8 +93,36 @@ pub fn atomic_write_with(
     })
 }
 
+/// Refuses to write `out` when the run read that file (an input, an
+/// include, a YAML file, a mesh, a configuration: any name or link of the
+/// same file), except `allowed` (the input of `--in-place`).
+pub fn refuse_inputs(
+    out: &Path,
+    reader: &Reader,
+    allowed: Option<&Path>,
+    code: &'static str,
+) -> Result<(), Box<crate::diag::Diagnostic>> {
+    let Some(read_as) = reader.was_read(out) else {
+        return Ok(());
+    };
+    if allowed.is_some_and(|a| FileKey::of(a).is_some() && FileKey::of(a) == FileKey::of(out)) {
+        return Ok(());
+    }
+    let msg = if read_as == out {
+        format!("refusing to overwrite the input `{}`", out.display())
+    } else {
+        format!(
+            "refusing to overwrite `{}`: it is `{}`, which this run read",
+            out.display(),
+            read_as.display()
+        )
+    };
+    Err(Box::new(crate::diag::Diagnostic::error(code, msg)))
+}
+
 /// Where a command writes: `None` for stdout (`-o -` or no `-o`), or an
-/// error diagnostic with `code` when the output path is the input file.
+/// error diagnostic with `code` when the output path is the input file
+/// (checked before reading; [`refuse_inputs`] checks every file read).
 pub fn output_target<'a>(
     output: Option<&'a Path>,
     input: &Path,
@@ -109,37 +130,55 @@ pub fn output_target<'a>(
 ) -> Result<Option<&'a Path>, Box<crate::diag::Diagnostic>> {
     let out = output.filter(|p| *p != Path::new("-"));
     match out {
-        Some(o) if same_file(o, input) => Err(Box::new(crate::diag::Diagnostic::error(
-            code,
-            format!("refusing to overwrite the input `{}`", o.display()),
-        ))),
+        Some(o) if FileKey::of(o).is_some() && FileKey::of(o) == FileKey::of(input) => {
+            Err(Box::new(crate::diag::Diagnostic::error(
+                code,
+                format!("refusing to overwrite the input `{}`", o.display()),
+            )))
+        }
         _ => Ok(out),
     }
 }
 
+/// Prints a refusal to write (a diagnostic without a position) and gives
+/// the exit status 2.
+pub fn print_refusal(d: &crate::diag::Diagnostic) -> i32 {
+    let style = crate::diag::render::HumanStyle { color: false };
+    let sources = crate::source::SourceMap::default();
+    eprintln!("{}", crate::diag::render::human(d, &sources, style));
+    super::EXIT_ERROR
+}
+
 /// Writes a report's text to `out` (atomically) or to stdout; `Err(status)`
-/// after printing why not.
-pub fn write_report(out: Option<&Path>, text: &str) -> Result<Result<(), i32>, Failure> {
+/// after printing why not (`out` is a file the run read, or the write failed).
+pub fn write_report(
+    out: Option<&Path>,
+    reader: &Reader,
+    text: &str,
+) -> Result<Result<(), i32>, Failure> {
     match out {
-        Some(o) => match atomic_write(o, text.as_bytes()) {
-            Ok(()) => Ok(Ok(())),
-            Err(e) => {
-                eprintln!("capstan: error: {e}");
-                Ok(Err(super::EXIT_ERROR))
+        Some(o) => {
+            if let Err(d) =
+                refuse_inputs(o, reader, None, crate::lint::codes::REPORT_OUTPUT_IS_INPUT)
+            {
+                return Ok(Err(print_refusal(&d)));
             }
-        },
+            match atomic_write(o, text.as_bytes()) {
+                Ok(()) => Ok(Ok(())),
+                Err(e) => {
+                    eprintln!("capstan: error: {e}");
+                    Ok(Err(super::EXIT_ERROR))
+                }
+            }
+        }
         None => print(text).map(Ok),
     }
 }
 
 /// [`output_target`] for the report commands: the refusal printed, exit 2.
 pub fn report_target<'a>(output: Option<&'a Path>, input: &Path) -> Result<Option<&'a Path>, i32> {
-    output_target(output, input, crate::lint::codes::REPORT_OUTPUT_IS_INPUT).map_err(|d| {
-        let style = crate::diag::render::HumanStyle { color: false };
-        let sources = crate::source::SourceMap::default();
-        eprintln!("{}", crate::diag::render::human(&d, &sources, style));
-        super::EXIT_ERROR
-    })
+    output_target(output, input, crate::lint::codes::REPORT_OUTPUT_IS_INPUT)
+        .map_err(|d| print_refusal(&d))
 }
 
 #[cfg(test)]

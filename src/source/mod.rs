@@ -3,9 +3,11 @@
 //! diagnostic can show `file:line:col` and a snippet.
 
 mod decode;
+mod read;
 mod resolve;
 
 pub use decode::{DecodeError, decode};
+pub use read::{FileKey, FileKind, ReadError, Reader, kind_of};
 pub use resolve::{PackageResolver, ResolveError};
 
 use std::path::{Path, PathBuf};

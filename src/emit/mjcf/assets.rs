@@ -7,7 +7,7 @@ use super::{Inputs, Options, collada};
 use crate::diag::Diagnostic;
 use crate::lint::codes;
 use crate::model::{Robot, Shape, Spanned};
-use crate::source::ResolveError;
+use crate::source::{FileKind, ReadError, ResolveError, kind_of};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
@@ -151,15 +151,25 @@ impl Planner<'_, '_> {
             Err(e) => Err(e),
         };
         match path {
-            Ok(p) if p.is_file() => Some(std::fs::canonicalize(&p).unwrap_or(p)),
-            Ok(p) => {
-                self.bad(
-                    uri,
-                    format!("mesh file `{}` does not exist", p.display()),
-                    diags,
-                );
-                None
-            }
+            Ok(p) => match kind_of(&p) {
+                Some(FileKind::File) => Some(std::fs::canonicalize(&p).unwrap_or(p)),
+                Some(k) => {
+                    self.bad(
+                        uri,
+                        format!("mesh `{}` is {}, not a file", p.display(), k.describe()),
+                        diags,
+                    );
+                    None
+                }
+                None => {
+                    self.bad(
+                        uri,
+                        format!("mesh file `{}` does not exist", p.display()),
+                        diags,
+                    );
+                    None
+                }
+            },
             Err(e) => {
                 self.bad(
                     uri,
@@ -199,18 +209,28 @@ impl Planner<'_, '_> {
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase)
             .unwrap_or_default();
+        let reader = self.inputs.reader;
+        let cannot_read = |e: ReadError| {
+            e.limit_message(source)
+                .unwrap_or_else(|| format!("cannot read `{}`: {e}", source.display()))
+        };
         let converted = match ext.as_str() {
-            "obj" | "msh" => return Some(source.to_path_buf()),
-            "stl" => match std::fs::read(source) {
+            "obj" | "msh" => {
+                reader.note(source);
+                return Some(source.to_path_buf());
+            }
+            "stl" => match reader.read(source) {
                 Ok(b) if is_binary_stl(&b) => return Some(source.to_path_buf()),
                 Ok(b) => read_ascii_stl(&String::from_utf8_lossy(&b))
                     .map_err(|e| format!("ASCII STL `{}`: {e}", source.display())),
-                Err(e) => Err(format!("cannot read `{}`: {e}", source.display())),
+                Err(e) => Err(cannot_read(e)),
             },
-            "dae" => std::fs::read_to_string(source)
-                .map_err(|e| e.to_string())
-                .and_then(|t| collada::read(&t))
-                .map_err(|e| format!("COLLADA `{}`: {e}", source.display())),
+            "dae" => match reader.read_to_string(source) {
+                Ok(t) => {
+                    collada::read(&t).map_err(|e| format!("COLLADA `{}`: {e}", source.display()))
+                }
+                Err(e) => Err(cannot_read(e)),
+            },
             _ => Err(format!(
                 "`{}`: MuJoCo reads STL, OBJ and MSH meshes; capstan converts COLLADA (.dae) and ASCII STL, not .{ext}",
                 source.display()

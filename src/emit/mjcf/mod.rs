@@ -68,6 +68,10 @@ pub struct Inputs<'a> {
     pub fallback_name: &'a str,
     /// The tendon extension's analysis, when the robot has the extension.
     pub tendon: Option<&'a crate::tendon::Report>,
+    /// Reads the meshes that are converted (the size limit, regular files
+    /// only) and records those the output refers to, so that none of them
+    /// is overwritten by an output.
+    pub reader: &'a crate::source::Reader,
 }
 
 /// Builds the MJCF text of a validated robot. Mesh problems that cannot be

@@ -3,13 +3,14 @@ use crate::lint::{LintContext, codes, declare_rule};
 use crate::model::{Shape, Spanned};
 
 declare_rule! {
-    /// A mesh file does not resolve, or does not exist.
+    /// A mesh file does not resolve, does not exist, or is not a file.
     ///
     /// ## What it checks
     /// Every `<mesh filename>` (and `<texture filename>`) must resolve —
     /// `package://NAME/…` through `--package`, `ROS_PACKAGE_PATH`,
     /// `AMENT_PREFIX_PATH` and the `package.xml` files above the URDF;
-    /// relative paths against the URDF's folder — to a file that exists.
+    /// relative paths against the URDF's folder — to a file that exists
+    /// (a folder, FIFO or device by that name is reported as what it is).
     ///
     /// ## Why
     /// A missing mesh shows as nothing in RViz and makes MuJoCo refuse the
@@ -71,14 +72,21 @@ fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut V
             .at(f.span)
             .help("point capstan at the package with --package NAME=DIR"),
         ),
-        Ok(path) if !path.is_file() => out.push(
-            Diagnostic::error(
-                codes::MESH_NOT_FOUND,
-                format!("{what} file `{}` does not exist", path.display()),
-            )
-            .at(f.span)
-            .with_label(format!("resolved from `{}`", f.value)),
-        ),
-        Ok(_) => {}
+        Ok(path) => {
+            let msg = match crate::source::kind_of(&path) {
+                Some(crate::source::FileKind::File) => return,
+                Some(k) => format!(
+                    "{what} `{}` is {}, not a file",
+                    path.display(),
+                    k.describe()
+                ),
+                None => format!("{what} file `{}` does not exist", path.display()),
+            };
+            out.push(
+                Diagnostic::error(codes::MESH_NOT_FOUND, msg)
+                    .at(f.span)
+                    .with_label(format!("resolved from `{}`", f.value)),
+            );
+        }
     }
 }

@@ -1,11 +1,13 @@
 //! Where the expander gets files from: the text of `<xacro:include>`d
 //! files (and the files a glob pattern names), `xacro.load_yaml()` and
-//! `$(find pkg)`. [`DiskFiles`], the default, reads the file system;
+//! `$(find pkg)`. [`DiskFiles`], the default, reads the file system
+//! through a [`Reader`] (the size limit, regular files only, the record of
+//! what was read);
 //! [`MemoryFiles`] serves a fixed set of texts, so tests and fuzzers expand
 //! documents with includes without touching the disk.
 
 use super::include::fnmatch;
-use crate::source::PackageResolver;
+use crate::source::{PackageResolver, ReadError, Reader};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::io;
@@ -32,13 +34,25 @@ pub trait Files: Send + Sync + fmt::Debug {
     ) -> Option<PathBuf>;
 }
 
-/// The file system, and the resolver for packages.
-#[derive(Debug, Default, Clone, Copy)]
-pub struct DiskFiles;
+/// The file system, read through a [`Reader`], and the resolver for
+/// packages. A file over the reader's size limit, or one that is not a
+/// regular file, is an error carrying the [`ReadError`]
+/// ([`ReadError::from_io`]).
+#[derive(Debug, Default, Clone)]
+pub struct DiskFiles {
+    reader: Reader,
+}
+
+impl DiskFiles {
+    /// Files read through `reader` (shared with the rest of the run).
+    pub fn new(reader: Reader) -> DiskFiles {
+        DiskFiles { reader }
+    }
+}
 
 impl Files for DiskFiles {
     fn read_to_string(&self, path: &Path) -> io::Result<String> {
-        std::fs::read_to_string(path)
+        self.reader.read_to_string(path).map_err(ReadError::into_io)
     }
 
     fn glob(&self, pattern: &Path) -> Vec<PathBuf> {

@@ -106,7 +106,13 @@ impl Expander<'_> {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => {
-                return Err(self.err(elt, format!("{}: {e}", file.display())));
+                return Err(
+                    match crate::source::ReadError::from_io(&e).and_then(|r| r.limit_message(file))
+                    {
+                        Some(limit) => self.limit(elt, limit),
+                        None => self.err(elt, format!("{}: {e}", file.display())),
+                    },
+                );
             }
         };
         self.sh.deps.borrow_mut().push(file.to_path_buf());

@@ -74,7 +74,7 @@ impl Default for ExpandOptions {
             parse: ParseOptions::default(),
             root_dir: PathBuf::from("."),
             banner_name: None,
-            files: Arc::new(DiskFiles),
+            files: Arc::new(DiskFiles::default()),
         }
     }
 }
@@ -215,13 +215,22 @@ pub fn expand_file(
     let text = match opts.files.read_to_string(path) {
         Ok(t) => t,
         Err(e) => {
+            let d = match crate::source::ReadError::from_io(&e).and_then(|r| r.limit_message(path))
+            {
+                Some(limit) => {
+                    let help = crate::diag::limit_help(&limit);
+                    let d = Diagnostic::error(codes::RESOURCE_LIMIT, limit);
+                    match help {
+                        Some(h) => d.help(h),
+                        None => d,
+                    }
+                }
+                None => Diagnostic::error(codes::IO_ERROR, format!("{}: {e}", path.display())),
+            };
             return Expansion {
                 doc: None,
                 text: None,
-                diags: vec![
-                    Diagnostic::error(codes::IO_ERROR, format!("{}: {e}", path.display()))
-                        .in_file(path.display().to_string()),
-                ],
+                diags: vec![d.in_file(path.display().to_string())],
                 chains: Vec::new(),
                 node_chain: Vec::new(),
                 deps: Vec::new(),

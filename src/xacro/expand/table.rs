@@ -162,10 +162,12 @@ impl Scope for Env<'_> {
     fn load_file(&self, path: &str) -> EvalResult<String> {
         let p = self.sh.abs_filename_spec(path);
         self.sh.deps.borrow_mut().push(p.clone());
-        self.sh
-            .files
-            .read_to_string(&p)
-            .map_err(|e| EvalError::new(ErrorKind::Io, format!("[Errno 2] {e}: '{}'", p.display())))
+        self.sh.files.read_to_string(&p).map_err(|e| {
+            match crate::source::ReadError::from_io(&e).and_then(|r| r.limit_message(&p)) {
+                Some(limit) => EvalError::limit(limit),
+                None => EvalError::new(ErrorKind::Io, format!("[Errno 2] {e}: '{}'", p.display())),
+            }
+        })
     }
 
     fn abs_filename(&self, path: &str) -> EvalResult<String> {

@@ -1,0 +1,242 @@
+//! Hostile input (issue 17): limits that hold for every file read, inputs
+//! that are not files, output that cannot inject into a terminal or a CI
+//! log, and MJCF that MuJoCo accepts. Large inputs are generated here,
+//! never committed.
+
+mod common;
+
+use std::os::unix::fs::FileTypeExt;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// The binary under test; `CAPSTAN_TEST_BIN` points these tests at another
+/// build (the baseline, to see them fail before a fix).
+fn bin() -> String {
+    std::env::var("CAPSTAN_TEST_BIN").unwrap_or_else(|_| env!("CARGO_BIN_EXE_capstan").into())
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("hostile")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs capstan in `dir`; fails the test if it takes more than 30 s (a
+/// read blocked on a FIFO, a device read until memory runs out).
+fn capstan_in(dir: &Path, args: &[&str]) -> Output {
+    let mut child = Command::new(bin())
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > Duration::from_secs(30) {
+            let _ = child.kill();
+            panic!("capstan {args:?} did not finish in 30 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+const XACRO_NS: &str = "xmlns:xacro=\"http://www.ros.org/wiki/xacro\"";
+
+fn one_link(extra: &str) -> String {
+    format!("<robot name=\"r\" {XACRO_NS}>{extra}<link name=\"a\"/></robot>\n")
+}
+
+fn mkfifo(p: &Path) {
+    assert!(Command::new("mkfifo").arg(p).status().unwrap().success());
+}
+
+// ---- 17.6: --max-file-size holds for every file; only files are read ------
+
+#[test]
+fn max_file_size_holds_for_includes_yaml_meshes_and_configs() {
+    let dir = scratch("max_file_size");
+    let big = format!("<robot {XACRO_NS}>{}</robot>\n", "<!-- pad -->".repeat(400));
+    std::fs::write(dir.join("big.xacro"), &big).unwrap();
+    std::fs::write(
+        dir.join("big.yaml"),
+        format!("k: 1\n{}", "# pad\n".repeat(1000)),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("inc.urdf.xacro"),
+        one_link("<xacro:include filename=\"big.xacro\"/>"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("yaml.urdf.xacro"),
+        one_link("<material name=\"m${xacro.load_yaml('big.yaml')['k']}\"/>"),
+    )
+    .unwrap();
+    let limit = "--max-file-size=2000";
+    for (file, named) in [
+        ("inc.urdf.xacro", "big.xacro"),
+        ("yaml.urdf.xacro", "big.yaml"),
+    ] {
+        for cmd in [vec!["lint", file, limit], vec!["expand", file, limit]] {
+            let o = capstan_in(&dir, &cmd);
+            let err = format!("{}{}", stdout(&o), stderr(&o));
+            assert!(
+                err.contains("X003") && err.contains("max-file-size") && err.contains(named),
+                "{cmd:?}: {err}"
+            );
+            assert_ne!(o.status.code(), Some(0), "{cmd:?}");
+        }
+    }
+    // a mesh the MJCF writer converts
+    let stl = format!(
+        "solid x\n{}endsolid\n",
+        "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+            .repeat(40)
+    );
+    std::fs::write(dir.join("part.stl"), stl).unwrap();
+    std::fs::write(
+        dir.join("mesh.urdf"),
+        "<robot name=\"m\"><link name=\"a\"><visual><geometry><mesh filename=\"part.stl\"/></geometry></visual></link></robot>",
+    )
+    .unwrap();
+    let o = capstan_in(
+        &dir,
+        &[
+            "convert",
+            "mesh.urdf",
+            "--to",
+            "mjcf",
+            "-o",
+            "out.xml",
+            limit,
+        ],
+    );
+    assert_eq!(o.status.code(), Some(1), "{o:?}");
+    assert!(
+        stderr(&o).contains("max-file-size") && stderr(&o).contains("part.stl"),
+        "{o:?}"
+    );
+    // the configuration
+    let cfg = dir.join("cfg");
+    std::fs::create_dir(&cfg).unwrap();
+    std::fs::write(
+        cfg.join("capstan.toml"),
+        format!("ignore = [\"U016\"]\n{}", "# pad\n".repeat(500)),
+    )
+    .unwrap();
+    std::fs::write(
+        cfg.join("r.urdf"),
+        "<robot name=\"r\"><link name=\"a\"/></robot>",
+    )
+    .unwrap();
+    let o = capstan_in(&cfg, &["lint", "r.urdf", limit]);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+    assert!(
+        stderr(&o).contains("max-file-size") && stderr(&o).contains("capstan.toml"),
+        "{o:?}"
+    );
+}
+
+#[test]
+fn fifos_devices_and_folders_are_refused_as_inputs_without_blocking() {
+    let dir = scratch("not_files");
+    mkfifo(&dir.join("pipe.xacro"));
+    mkfifo(&dir.join("pipe.yaml"));
+    mkfifo(&dir.join("pipe.urdf"));
+    std::fs::create_dir(&dir.join("folder.xacro")).unwrap();
+    let cases = [
+        ("pipe.xacro", "a FIFO"),
+        ("/dev/zero", "a character device"),
+        ("folder.xacro", "a folder"),
+    ];
+    for (target, what) in cases {
+        std::fs::write(
+            dir.join("inc.urdf.xacro"),
+            one_link(&format!("<xacro:include filename=\"{target}\"/>")),
+        )
+        .unwrap();
+        for cmd in [["lint", "inc.urdf.xacro"], ["expand", "inc.urdf.xacro"]] {
+            let o = capstan_in(&dir, &cmd);
+            let all = format!("{}{}", stdout(&o), stderr(&o));
+            assert!(all.contains(what), "{cmd:?} {target}: {all}");
+            assert_ne!(o.status.code(), Some(0));
+        }
+    }
+    std::fs::write(
+        dir.join("yaml.urdf.xacro"),
+        one_link("<material name=\"m${xacro.load_yaml('pipe.yaml')['k']}\"/>"),
+    )
+    .unwrap();
+    let o = capstan_in(&dir, &["lint", "yaml.urdf.xacro"]);
+    assert!(stdout(&o).contains("a FIFO"), "{o:?}");
+    let o = capstan_in(&dir, &["lint", "pipe.urdf", "/dev/zero"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stdout(&o).contains("pipe.urdf: it is a FIFO (named pipe), not a file"),
+        "{o:?}"
+    );
+    assert!(
+        stdout(&o).contains("/dev/zero: it is a character device, not a file"),
+        "{o:?}"
+    );
+    for cmd in ["analyze", "graph"] {
+        let o = capstan_in(&dir, &[cmd, "pipe.urdf"]);
+        assert_eq!(o.status.code(), Some(2), "{o:?}");
+    }
+    let o = capstan_in(&dir, &["convert", "pipe.urdf", "--to", "mjcf"]);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+}
+
+#[test]
+fn meshes_that_are_not_files_are_reported_as_what_they_are() {
+    let dir = scratch("mesh_kinds");
+    mkfifo(&dir.join("pipe.stl"));
+    std::fs::create_dir(dir.join("folder.stl")).unwrap();
+    for (mesh, what) in [
+        ("pipe.stl", "a FIFO"),
+        ("/dev/zero", "a character device"),
+        ("folder.stl", "a folder"),
+    ] {
+        std::fs::write(
+            dir.join("r.urdf"),
+            format!("<robot name=\"m\"><link name=\"a\"><visual><geometry><mesh filename=\"{mesh}\"/></geometry></visual></link></robot>"),
+        )
+        .unwrap();
+        let o = capstan_in(&dir, &["lint", "r.urdf"]);
+        assert!(
+            stdout(&o).contains(&format!("is {what}")),
+            "lint {mesh}: {o:?}"
+        );
+        assert!(!stdout(&o).contains("does not exist"), "lint {mesh}: {o:?}");
+        let o = capstan_in(
+            &dir,
+            &["convert", "r.urdf", "--to", "mjcf", "-o", "out.xml"],
+        );
+        assert_eq!(o.status.code(), Some(1), "{o:?}");
+        assert!(
+            stderr(&o).contains(&format!("is {what}")),
+            "convert {mesh}: {o:?}"
+        );
+    }
+    assert!(
+        std::fs::symlink_metadata(dir.join("pipe.stl"))
+            .unwrap()
+            .file_type()
+            .is_fifo()
+    );
+}
