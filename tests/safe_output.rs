@@ -331,6 +331,173 @@ fn is_char_device(p: &Path) -> bool {
     std::fs::symlink_metadata(p).is_ok_and(|m| m.file_type().is_char_device())
 }
 
+/// A symbolic link planted at the temporary file's name is never written
+/// through. The old name was `.NAME.PID.tmp`: the shell plants the link
+/// for its own PID, then `exec`s capstan, which keeps that PID.
+#[test]
+fn a_link_planted_at_the_temporary_name_is_not_followed() {
+    let dir = scratch("planted_tmp");
+    let input = finger(&dir);
+    let victim = dir.join("victim.txt");
+    let out = dir.join("out.xml");
+    for args in writers(input.to_str().unwrap(), out.to_str().unwrap()) {
+        std::fs::write(&victim, "VICTIM").unwrap();
+        let _ = std::fs::remove_file(&out);
+        let script = "ln -s \"$1\" \"$2/.out.xml.$$.tmp\" && shift 2 && exec \"$0\" \"$@\"";
+        let o = Command::new("sh")
+            .arg("-c")
+            .arg(script)
+            .arg(bin())
+            .arg(&victim)
+            .arg(&dir)
+            .args(&args)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{args:?}: {o:?}");
+        assert_eq!(
+            std::fs::read_to_string(&victim).unwrap(),
+            "VICTIM",
+            "{args:?}"
+        );
+        assert!(
+            !is_link(&out),
+            "{args:?}: the output is a file, not the planted link"
+        );
+        assert!(std::fs::metadata(&out).unwrap().len() > 0, "{args:?}");
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let p = e.unwrap().path();
+            if is_link(&p) {
+                std::fs::remove_file(p).unwrap();
+            }
+        }
+        assert_eq!(tmp_files(&dir), Vec::<String>::new(), "{args:?}");
+    }
+}
+
+/// `-o` naming a symbolic link writes the file it points at; the link stays.
+#[test]
+fn output_through_a_link_replaces_the_file_it_names() {
+    let dir = scratch("link_out");
+    let input = finger(&dir);
+    let real = dir.join("real.out");
+    let link = dir.join("link.out");
+    std::os::unix::fs::symlink("real.out", &link).unwrap();
+    for args in writers(input.to_str().unwrap(), link.to_str().unwrap()) {
+        std::fs::write(&real, "OLD").unwrap();
+        let o = run(&args);
+        assert!(o.status.success(), "{args:?}: {o:?}");
+        assert!(is_link(&link), "{args:?}: the link must stay a link");
+        assert_ne!(std::fs::read(&real).unwrap(), b"OLD", "{args:?}");
+    }
+    // a link to nothing is refused, and nothing is created
+    let dangling = dir.join("dangling.out");
+    std::os::unix::fs::symlink("nowhere/x.out", &dangling).unwrap();
+    let o = run(&writers(input.to_str().unwrap(), dangling.to_str().unwrap())[0]);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("does not exist"));
+    assert!(!dir.join("nowhere").exists());
+}
+
+/// Devices, FIFOs and `/dev/stdout`-style links are written directly and
+/// stay what they are; a device that fails the write fails the run.
+#[test]
+fn every_writer_writes_devices_and_fifos_directly() {
+    let dir = scratch("devices");
+    let input = finger(&dir);
+    let i = input.to_str().unwrap();
+    let null = dir.join("null");
+    let full = dir.join("full");
+    assert!(
+        mknod_char(&null, 1, 3) && mknod_char(&full, 1, 7),
+        "mknod (run as root)"
+    );
+    let stdout = dir.join("stdout");
+    std::os::unix::fs::symlink("/proc/self/fd/1", &stdout).unwrap();
+    let fifo = dir.join("fifo");
+    assert!(
+        Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    for (k, args) in writers(i, null.to_str().unwrap()).into_iter().enumerate() {
+        let o = run(&args);
+        assert!(o.status.success(), "{args:?}: {o:?}");
+        assert!(is_char_device(&null), "{args:?}: the device was replaced");
+
+        let full_args = writers(i, full.to_str().unwrap()).swap_remove(k);
+        let o = run(&full_args);
+        assert_eq!(o.status.code(), Some(2), "{full_args:?}: {o:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains("No space left on device"),
+            "{full_args:?}: {err}"
+        );
+        assert!(is_char_device(&full));
+
+        let out_args = writers(i, stdout.to_str().unwrap()).swap_remove(k);
+        let o = run(&out_args);
+        assert!(o.status.success(), "{out_args:?}: {o:?}");
+        assert!(!o.stdout.is_empty(), "{out_args:?}: written to stdout");
+        assert!(is_link(&stdout));
+
+        let fifo_args = writers(i, fifo.to_str().unwrap()).swap_remove(k);
+        let path = fifo.clone();
+        let reader = std::thread::spawn(move || std::fs::read(path).unwrap());
+        let o = run(&fifo_args);
+        let got = reader.join().unwrap();
+        assert!(o.status.success(), "{fifo_args:?}: {o:?}");
+        assert!(!got.is_empty(), "{fifo_args:?}: read from the FIFO");
+        assert!(
+            std::fs::symlink_metadata(&fifo)
+                .unwrap()
+                .file_type()
+                .is_fifo()
+        );
+        assert_eq!(tmp_files(&dir), Vec::<String>::new(), "{args:?}");
+    }
+}
+
+/// A folder the writer may not write into fails the run (exit 2), keeps the
+/// old file and leaves no temporary file. As root the run is made as
+/// `nobody`, for whom the folder's mode holds.
+#[test]
+fn every_writer_fails_cleanly_in_a_read_only_folder() {
+    use std::os::unix::fs::PermissionsExt;
+    use std::os::unix::process::CommandExt;
+    let dir = scratch("read_only");
+    std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let input = finger(&dir);
+    std::fs::set_permissions(&input, std::fs::Permissions::from_mode(0o644)).unwrap();
+    let ro = dir.join("ro");
+    std::fs::create_dir(&ro).unwrap();
+    let out = ro.join("out.xml");
+    std::fs::write(&out, "OLD").unwrap();
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o555)).unwrap();
+    // SAFETY: geteuid has no preconditions.
+    let root = unsafe { libc::geteuid() } == 0;
+    let i = input.to_str().unwrap();
+    for args in writers(i, out.to_str().unwrap())
+        .into_iter()
+        .chain(writers(i, "/proc/capstan-out.xml"))
+    {
+        let mut c = Command::new(bin());
+        c.args(&args).stdin(Stdio::null());
+        if root {
+            c.uid(65534).gid(65534);
+        }
+        let o = c.output().unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {o:?}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("cannot write"),
+            "{o:?}"
+        );
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), "OLD");
+        assert_eq!(tmp_files(&ro), Vec::<String>::new());
+    }
+}
+
 /// A file the run read — an include, a `load_yaml` file, a mesh, another
 /// name (hard or symbolic link) of the input — is never an output.
 #[test]
@@ -410,4 +577,3 @@ fn files_the_run_read_are_refused_as_output() {
             .starts_with("v 0 0 0")
     );
 }
-

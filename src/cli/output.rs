@@ -1,9 +1,9 @@
 //! Writing to stdout: a closed pipe (`capstan lint | head`) ends the run
 //! quietly instead of panicking.
 
-use crate::source::{FileKey, Reader};
+use crate::source::{FileKey, FileKind, Reader};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 pub enum Failure {
     BrokenPipe,
@@ -49,48 +49,193 @@ pub fn print_json(
     Ok(())
 }
 
-/// Writes `bytes` to a temporary file in `path`'s folder, then renames it.
+/// Writes `bytes` to `path` (see [`atomic_write_with`]).
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), String> {
     atomic_write_with(path, |w| w.write_all(bytes))
 }
 
-/// Streams `write` into a temporary file in `path`'s folder (same file
-/// system, so the rename is atomic), syncs it and renames it over `path`.
-/// Any failure — in `write`, the sync or the rename — removes the
-/// temporary file and leaves `path` as it was; a process killed half-way
-/// leaves `path` as it was too (and at worst a `.NAME.PID.tmp` beside it).
+/// Streams `write` into `path`:
+/// - a regular file (or none yet) gets a temporary file beside it, created
+///   exclusively under a random name (never through a link planted at
+///   that name), synced and renamed over it, with the mode and owner of
+///   the file it replaces; any failure — in `write`, the sync or the
+///   rename — removes the temporary file and leaves `path` as it was, and
+///   a process killed half-way leaves `path` whole too (and at worst a
+///   `.NAME.RANDOM.tmp` beside it);
+/// - a symbolic link is followed: the file it names is replaced, the link
+///   stays (a link to nothing is refused);
+/// - a device, FIFO or other non-regular file (`/dev/null`, `/dev/stdout`)
+///   is written directly, never replaced, and its write errors are
+///   reported (`/dev/full`: no space left on device);
+/// - a folder is refused.
 pub fn atomic_write_with(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), String> {
-    let dir = path
+    let shown = path.display();
+    let fail = |e: std::io::Error| format!("cannot write `{shown}`: {e}");
+    match target(path)? {
+        Target::Direct => {
+            let f = open_direct(path).map_err(fail)?;
+            let mut w = std::io::BufWriter::with_capacity(1 << 16, f);
+            write(&mut w).and_then(|()| w.flush()).map_err(fail)
+        }
+        Target::Replace { file, like } => replace(&file, like.as_ref(), write).map_err(fail),
+    }
+}
+
+/// How an output path is written.
+enum Target {
+    /// Opened and written as it is (a device, FIFO, …).
+    Direct,
+    /// A temporary file renamed over `file` (which may not exist yet);
+    /// `like`: the metadata of the file replaced.
+    Replace {
+        file: PathBuf,
+        like: Option<std::fs::Metadata>,
+    },
+}
+
+fn target(path: &Path) -> Result<Target, String> {
+    let shown = path.display();
+    if path.file_name().is_none() {
+        return Err(format!("`{shown}` is not a file path"));
+    }
+    let link = match std::fs::symlink_metadata(path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Ok(Target::Replace {
+                file: path.to_path_buf(),
+                like: None,
+            });
+        }
+        Err(e) => return Err(format!("cannot write `{shown}`: {e}")),
+    };
+    let meta = if link.file_type().is_symlink() {
+        match std::fs::metadata(path) {
+            Ok(m) => m,
+            Err(_) => {
+                let to = std::fs::read_link(path).unwrap_or_default();
+                return Err(format!(
+                    "cannot write `{shown}`: it is a symbolic link to `{}`, which does not exist",
+                    to.display()
+                ));
+            }
+        }
+    } else {
+        link
+    };
+    match FileKind::of(meta.file_type()) {
+        FileKind::Folder => Err(format!("cannot write `{shown}`: it is a folder")),
+        FileKind::File => {
+            let file =
+                std::fs::canonicalize(path).map_err(|e| format!("cannot write `{shown}`: {e}"))?;
+            Ok(Target::Replace {
+                file,
+                like: Some(meta),
+            })
+        }
+        _ => Ok(Target::Direct),
+    }
+}
+
+/// Opens an existing non-regular file for writing (no create, no rename).
+fn open_direct(path: &Path) -> std::io::Result<std::fs::File> {
+    let mut o = std::fs::OpenOptions::new();
+    o.write(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        o.custom_flags(libc::O_NOCTTY);
+    }
+    o.open(path)
+}
+
+fn replace(
+    file: &Path,
+    like: Option<&std::fs::Metadata>,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let dir = file
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| format!("`{}` is not a file path", path.display()))?;
-    if path.is_dir() {
-        return Err(format!("cannot write `{}`: it is a folder", path.display()));
-    }
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
+    std::fs::create_dir_all(dir)?;
+    let (tmp, f) = create_temporary(dir, file)?;
     let run = || -> std::io::Result<()> {
-        let f = std::fs::File::create(&tmp)?;
         let mut w = std::io::BufWriter::with_capacity(1 << 16, f);
         write(&mut w)?;
         let f = w.into_inner().map_err(|e| e.into_error())?;
+        if let Some(m) = like {
+            keep_mode_and_owner(&f, m)?;
+        }
         f.sync_all()?;
-        std::fs::rename(&tmp, path)
+        std::fs::rename(&tmp, file)
     };
-    run().map_err(|e| {
+    run().inspect_err(|_| {
         let _ = std::fs::remove_file(&tmp);
-        format!("cannot write `{}`: {e}", path.display())
     })
+}
+
+/// Creates `.NAME.RANDOM.tmp` in `dir` exclusively (`O_CREAT|O_EXCL`,
+/// and `O_NOFOLLOW`): a file or link already at that name is never opened,
+/// another name is tried.
+fn create_temporary(dir: &Path, file: &Path) -> std::io::Result<(PathBuf, std::fs::File)> {
+    let name = file
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let mut last = None;
+    for _ in 0..64 {
+        let tmp = dir.join(format!(".{name}.{:016x}.tmp", random()));
+        match open_exclusive(&tmp) {
+            Ok(f) => return Ok((tmp, f)),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => last = Some(e),
+            Err(e) => return Err(e),
+        }
+    }
+    Err(last.unwrap_or_else(|| std::io::Error::other("no temporary file name is free")))
+}
+
+/// Creates `path`, failing if anything (a file, a link) is already there.
+fn open_exclusive(path: &Path) -> std::io::Result<std::fs::File> {
+    let mut o = std::fs::OpenOptions::new();
+    o.write(true).create_new(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        o.custom_flags(libc::O_NOFOLLOW | libc::O_CLOEXEC)
+            .mode(0o666);
+    }
+    o.open(path)
+}
+
+/// A number no one can guess in advance: the standard library's per-process
+/// random hash keys, mixed with a counter and the clock.
+fn random() -> u64 {
+    use std::hash::{BuildHasher, Hasher};
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static COUNT: AtomicU64 = AtomicU64::new(0);
+    let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+    h.write_u64(COUNT.fetch_add(1, Ordering::Relaxed));
+    h.write_u32(std::process::id());
+    if let Ok(t) = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH) {
+        h.write_u128(t.as_nanos());
+    }
+    h.finish()
+}
+
+/// Gives the new file the permissions (and, where allowed, the owner and
+/// group) of the file it replaces.
+fn keep_mode_and_owner(f: &std::fs::File, like: &std::fs::Metadata) -> std::io::Result<()> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        // Only root may give a file away; for anyone else the new file is
+        // theirs, as with any editor that saves by renaming.
+        let _ = std::os::unix::fs::fchown(f, Some(like.uid()), Some(like.gid()));
+    }
+    f.set_permissions(like.permissions())
 }
 
 /// Refuses to write `out` when the run read that file (an input, an
@@ -227,6 +372,22 @@ mod tests {
         assert_eq!(atomic_write_with(&out, |w| w.write_all(b"NEW")), Ok(()));
         assert_eq!(std::fs::read_to_string(&out)?, "NEW");
         assert_eq!(leftovers(&dir)?, Vec::<String>::new());
+        Ok(())
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_planted_link_is_never_opened() -> Result<()> {
+        let dir = scratch("planted")?;
+        let victim = dir.join("victim");
+        std::fs::write(&victim, "V")?;
+        let tmp = dir.join(".out.tmp");
+        std::os::unix::fs::symlink(&victim, &tmp)?;
+        let e = open_exclusive(&tmp).err().map(|e| e.kind());
+        assert_eq!(e, Some(std::io::ErrorKind::AlreadyExists));
+        assert_eq!(std::fs::read_to_string(&victim)?, "V");
+        // temporary names differ from run to run and call to call
+        assert_ne!(random(), random());
         Ok(())
     }
 
