@@ -577,3 +577,47 @@ fn files_the_run_read_are_refused_as_output() {
             .starts_with("v 0 0 0")
     );
 }
+
+/// `--in-place` refuses xacro, writes through a link to its target, and
+/// keeps the file's mode and owner.
+#[test]
+fn in_place_refuses_xacro_follows_links_and_keeps_mode_and_owner() {
+    use std::os::unix::fs::{MetadataExt, PermissionsExt};
+    let dir = scratch("in_place_safe");
+    let xacro = dir.join("r.urdf.xacro");
+    let text = "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"><xacro:macro name=\"l\" params=\"n\"><link name=\"${n}\"/></xacro:macro><xacro:l n=\"a\"/></robot>\n";
+    std::fs::write(&xacro, text).unwrap();
+    let o = capstan(&[
+        "convert",
+        xacro.to_str().unwrap(),
+        "--to",
+        "urdf",
+        "--in-place",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{o:?}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("C005"), "{o:?}");
+    assert_eq!(std::fs::read_to_string(&xacro).unwrap(), text);
+
+    let input = finger(&dir);
+    std::fs::set_permissions(&input, std::fs::Permissions::from_mode(0o600)).unwrap();
+    std::os::unix::fs::chown(&input, Some(1234), Some(2345)).unwrap();
+    let link = dir.join("link.urdf");
+    std::os::unix::fs::symlink("finger.urdf", &link).unwrap();
+    let o = capstan(&[
+        "convert",
+        link.to_str().unwrap(),
+        "--to",
+        "urdf",
+        "--in-place",
+    ]);
+    assert!(o.status.success(), "{o:?}");
+    assert!(is_link(&link), "the link stays a link");
+    assert!(
+        std::fs::read_to_string(&input)
+            .unwrap()
+            .contains("<ros2_control")
+    );
+    let m = std::fs::metadata(&input).unwrap();
+    assert_eq!(m.mode() & 0o7777, 0o600);
+    assert_eq!((m.uid(), m.gid()), (1234, 2345));
+}

@@ -34,6 +34,18 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         report(&session, &errors);
         return Ok(EXIT_ERROR);
     }
+    if a.in_place && loaded.xacro.is_some() {
+        let d = Diagnostic::error(
+            codes::URDF_IN_PLACE_NOT_URDF,
+            format!(
+                "refusing --in-place on `{}`: it is xacro, and its macros would be replaced by their expansion",
+                a.file.display()
+            ),
+        )
+        .help("write the converted URDF elsewhere with -o");
+        report(&session, &[d]);
+        return Ok(EXIT_ERROR);
+    }
     let target = if a.in_place {
         Ok(Some(a.file.as_path()))
     } else {

@@ -119,6 +119,8 @@ pub const URDF_CONSTRAINT_NOT_MIMIC: &str = "C002";
 pub const URDF_MIMIC_KEPT: &str = "C003";
 /// The output path is the input file.
 pub const URDF_OUTPUT_IS_INPUT: &str = "C004";
+/// `--in-place` on a file that is not plain URDF (xacro).
+pub const URDF_IN_PLACE_NOT_URDF: &str = "C005";
 
 // P: the report writers (`capstan analyze -o`, `capstan graph -o`). Not lint rules.
 /// The output path is the input file.
