@@ -34,7 +34,6 @@ pub mod graph;
 pub mod kinematics;
 pub mod lint;
 pub mod model;
-pub mod report;
 pub mod session;
 pub mod source;
 pub mod tendon;

@@ -6,10 +6,8 @@
 use super::output::{Failure, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::config::{Config, RuleFilter, check_selector, find_config};
-use crate::diag::located::locate;
-use crate::diag::render::{HumanStyle, human, json_value};
+use crate::diag::render::{self, FileReport, Format};
 use crate::discover::{self, Kind};
-use crate::report::{self, FileReport};
 use crate::session::{Limits, Session};
 use crate::source::{PackageResolver, Reader};
 use crate::xacro::expand::ExpandOptions;
@@ -73,18 +71,27 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let cli_filter = cli_filter(a)?;
     let mut configs = Configs::new(a)?;
     let jobs = plan(a, &mut configs, &cli_filter)?;
-    let color = a.color.enabled();
-    let limits = a.input.limits().map_err(Failure::Usage)?;
-    let reports = lint_all(jobs, limits, &configs.reader, color, a.threads);
-    let summary = report::summarize(&reports);
-    let text = match a.format {
-        LintFormat::Human => human_report(&reports, summary),
-        LintFormat::Json => report::json(&reports),
-        LintFormat::Sarif => report::sarif(&reports),
-        LintFormat::Github => report::github(&reports),
-        LintFormat::Junit => report::junit(&reports),
+    let format = match a.format {
+        LintFormat::Human => Format::Human {
+            color: a.color.enabled(),
+        },
+        LintFormat::Json => Format::Json,
+        LintFormat::Sarif => Format::Sarif,
+        LintFormat::Github => Format::Github,
+        LintFormat::Junit => Format::Junit,
     };
-    print(&text)?;
+    let limits = a.input.limits().map_err(Failure::Usage)?;
+    let reports = lint_all(jobs, limits, &configs.reader, format, a.threads);
+    let summary = render::summarize(&reports);
+    let rules = |code: &str| {
+        crate::lint::find_rule(code).map(|r| render::RuleDoc {
+            name: r.name,
+            summary: r.summary(),
+            doc: r.doc,
+            severity: r.severity,
+        })
+    };
+    print(&render::report(format, &reports, &rules))?;
     Ok(if reports.iter().any(|r| r.io_error) {
         EXIT_ERROR
     } else if summary.errors > 0 && !a.exit_zero {
@@ -243,7 +250,7 @@ fn lint_all(
     jobs: Vec<Job>,
     limits: Limits,
     reader: &Reader,
-    color: bool,
+    format: Format,
     threads: Option<usize>,
 ) -> Vec<FileReport> {
     let n = jobs.len();
@@ -259,7 +266,7 @@ fn lint_all(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(job) = jobs.get(i) else { break };
-                    let r = lint_one(job, limits, reader, color, n == 1);
+                    let r = lint_one(job, limits, reader, format, n == 1);
                     if let Ok(mut res) = results.lock() {
                         if let Some(slot) = res.get_mut(i) {
                             *slot = Some(r);
@@ -284,7 +291,7 @@ fn lint_all(
         .collect()
 }
 
-fn lint_one(job: &Job, limits: Limits, reader: &Reader, color: bool, last: bool) -> FileReport {
+fn lint_one(job: &Job, limits: Limits, reader: &Reader, format: Format, last: bool) -> FileReport {
     let mut s = Session::with_reader(job.resolver.clone(), limits, reader.clone());
     s.set_expand(job.expand.clone());
     let loaded = s.load_file(&job.path);
@@ -294,22 +301,7 @@ fn lint_one(job: &Job, limits: Limits, reader: &Reader, color: bool, last: bool)
         .into_iter()
         .filter(|d| job.filter.enabled(d.code))
         .collect();
-    let style = HumanStyle { color };
-    let mut human_text = String::new();
-    for d in &diags {
-        human_text.push_str(&human(d, &s.sources, style));
-        human_text.push('\n');
-    }
-    let report = FileReport {
-        path: shown.clone(),
-        diagnostics: diags
-            .iter()
-            .map(|d| locate(d, &s.sources, &shown))
-            .collect(),
-        human: human_text,
-        json: diags.iter().map(|d| json_value(d, &s.sources)).collect(),
-        io_error: loaded.io_error,
-    };
+    let report = render::file(format, &shown, &diags, &s.sources, loaded.io_error);
     if last {
         // A one-file run exits once the report is printed: freeing a large
         // file's tree and model is millions of small frees (a quarter of
@@ -319,31 +311,4 @@ fn lint_one(job: &Job, limits: Limits, reader: &Reader, color: bool, last: bool)
         std::mem::forget(s);
     }
     report
-}
-
-fn human_report(reports: &[FileReport], s: report::Summary) -> String {
-    let mut out: String = reports.iter().map(|r| r.human.as_str()).collect();
-    let files = s.files;
-    if files == 0 {
-        out.push_str("No URDF or xacro files found.\n");
-    } else if s.errors + s.warnings == 0 {
-        out.push_str(&format!(
-            "All checks passed ({files} file{}).\n",
-            plural(files)
-        ));
-    } else {
-        out.push_str(&format!(
-            "Found {} error{} and {} warning{} in {files} file{}.\n",
-            s.errors,
-            plural(s.errors),
-            s.warnings,
-            plural(s.warnings),
-            plural(files)
-        ));
-    }
-    out
-}
-
-fn plural(n: usize) -> &'static str {
-    if n == 1 { "" } else { "s" }
 }

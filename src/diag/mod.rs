@@ -1,4 +1,5 @@
-//! Diagnostics: capstan's own data model, rendered by [`render`].
+//! Diagnostics: capstan's own data model, rendered by [`render`] (human,
+//! JSON, SARIF, GitHub, JUnit).
 //!
 //! Every stage (XML, URDF reader, extension reader, analysis, writers)
 //! reports problems as [`Diagnostic`] values and keeps going; only the CLI

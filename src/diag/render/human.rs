@@ -1,12 +1,7 @@
-//! Renderers: human (rustc-style snippets, optional colour) and JSON.
-//!
-//! The JSON message format is documented in `docs/json-format.md`.
-#![allow(
-    clippy::indexing_slicing,
-    reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
-)]
+//! The human form: rustc-style snippets, optional colour, and the summary
+//! line of a lint run.
 
-use super::{Diagnostic, Severity};
+use crate::diag::{Diagnostic, Severity};
 use crate::source::{SourceMap, Span};
 use std::fmt::Write;
 
@@ -211,35 +206,29 @@ fn clip_line(text: &str, col: usize, width: usize) -> (String, usize, usize) {
     )
 }
 
-/// One diagnostic as a JSON object (see docs/json-format.md).
-pub fn json_value(d: &Diagnostic, sources: &SourceMap) -> serde_json::Value {
-    use serde_json::json;
-    let loc = |s: Span| {
-        let f = sources.get(s.file);
-        let a = f.map(|f| f.line_col(s.start as usize));
-        let b = f.map(|f| f.line_col(s.end as usize));
-        json!({
-            "file": f.map(|f| f.name.clone()),
-            "line": a.map(|l| l.line),
-            "column": a.map(|l| l.col),
-            "end_line": b.map(|l| l.line),
-            "end_column": b.map(|l| l.col),
-            "byte_start": s.start,
-            "byte_end": s.end,
-        })
-    };
-    let mut v = json!({
-        "code": d.code,
-        "severity": d.severity.as_str(),
-        "message": d.message,
-        "location": d.span.map(loc),
-        "label": d.label,
-        "labels": d.labels.iter().map(|l| json!({"message": l.message, "location": loc(l.span)})).collect::<Vec<_>>(),
-        "help": d.help,
-        "notes": d.notes,
-    });
-    if d.span.is_none() {
-        v["location"] = json!({ "file": d.file_name });
+/// The whole human report of a lint run: each file's findings, then the
+/// summary line.
+pub fn report(files: &[super::FileReport]) -> String {
+    let s = super::summarize(files);
+    let mut out: String = files.iter().map(|f| f.text.as_str()).collect();
+    let n = s.files;
+    if n == 0 {
+        out.push_str("No URDF or xacro files found.\n");
+    } else if s.errors + s.warnings == 0 {
+        out.push_str(&format!("All checks passed ({n} file{}).\n", plural(n)));
+    } else {
+        out.push_str(&format!(
+            "Found {} error{} and {} warning{} in {n} file{}.\n",
+            s.errors,
+            plural(s.errors),
+            s.warnings,
+            plural(s.warnings),
+            plural(n)
+        ));
     }
-    v
+    out
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
 }

@@ -18,7 +18,7 @@ fn prop(s: &str) -> String {
 
 pub fn github(files: &[FileReport]) -> String {
     let mut out = String::new();
-    for d in files.iter().flat_map(|f| &f.diagnostics) {
+    for d in files.iter().flat_map(|f| &f.located) {
         let level = match d.severity {
             Severity::Error => "error",
             Severity::Warning => "warning",

@@ -7,7 +7,6 @@
 
 use super::FileReport;
 use crate::diag::Severity;
-use crate::lint::find_rule;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
 
@@ -29,20 +28,20 @@ fn uri(path: &str) -> String {
         .join("/")
 }
 
-pub fn sarif(files: &[FileReport]) -> String {
+pub fn sarif(files: &[FileReport], rules: &super::Rules<'_>) -> String {
     let mut rule_index: BTreeMap<&str, usize> = BTreeMap::new();
-    for d in files.iter().flat_map(|f| &f.diagnostics) {
+    for d in files.iter().flat_map(|f| &f.located) {
         let n = rule_index.len();
         rule_index.entry(d.code).or_insert(n);
     }
     let mut rules: Vec<(usize, Value)> = rule_index
         .iter()
-        .map(|(&code, &i)| (i, rule_json(code)))
+        .map(|(&code, &i)| (i, rule_json(code, rules)))
         .collect();
     rules.sort_by_key(|(i, _)| *i);
     let results: Vec<Value> = files
         .iter()
-        .flat_map(|f| &f.diagnostics)
+        .flat_map(|f| &f.located)
         .map(|d| {
             let mut region = json!({});
             if let (Some(l), Some(c)) = (d.line, d.column) {
@@ -83,13 +82,13 @@ pub fn sarif(files: &[FileReport]) -> String {
     text
 }
 
-fn rule_json(code: &str) -> Value {
-    match find_rule(code) {
+fn rule_json(code: &str, rules: &super::Rules<'_>) -> Value {
+    match rules(code) {
         Some(r) => json!({
-            "id": r.code,
+            "id": code,
             "name": r.name,
-            "shortDescription": { "text": r.summary() },
-            "fullDescription": { "text": r.summary() },
+            "shortDescription": { "text": r.summary },
+            "fullDescription": { "text": r.summary },
             "help": { "text": r.doc, "markdown": r.doc },
             "defaultConfiguration": { "level": level(r.severity) },
         }),

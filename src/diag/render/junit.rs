@@ -8,16 +8,16 @@ pub fn junit(files: &[FileReport]) -> String {
     let s = super::summarize(files);
     let failures: usize = files
         .iter()
-        .map(|f| f.diagnostics.len().max(usize::from(f.io_error)))
+        .map(|f| f.count.max(usize::from(f.io_error)))
         .sum();
-    let tests: usize = files.iter().map(|f| f.diagnostics.len().max(1)).sum();
+    let tests: usize = files.iter().map(|f| f.count.max(1)).sum();
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     out.push_str(&format!(
         "<testsuites name=\"capstan\" tests=\"{tests}\" failures=\"{failures}\" errors=\"{}\">\n",
         s.errors
     ));
     for f in files {
-        let n = f.diagnostics.len();
+        let n = f.count;
         out.push_str(&format!(
             "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{n}\">\n",
             escape_attr(&f.path),
@@ -29,7 +29,7 @@ pub fn junit(files: &[FileReport]) -> String {
                 escape_attr(&f.path)
             ));
         }
-        for d in &f.diagnostics {
+        for d in &f.located {
             let at = match (d.line, d.column) {
                 (Some(l), Some(c)) => format!("{l}:{c}"),
                 _ => "file".to_string(),
