@@ -187,6 +187,7 @@ impl Session {
         let shown = path.clone().unwrap_or_else(|| PathBuf::from(&name));
         match decode(bytes) {
             Ok((text, bom)) => self.load_text(name, path, text, bom),
+            Err(e) if e.binary => self.not_xml(name, shown, codes::NOT_UTF8, e.message),
             Err(e) => {
                 // Keep the valid prefix so the diagnostic can show a position.
                 let prefix =
@@ -219,6 +220,14 @@ impl Session {
         bom: bool,
     ) -> Loaded {
         let shown = path.clone().unwrap_or_else(|| PathBuf::from(&name));
+        if let Some(n) = crate::source::not_xml(&text) {
+            let code = if n.binary {
+                codes::NOT_UTF8
+            } else {
+                codes::XML_SYNTAX
+            };
+            return self.not_xml(name, shown, code, n.message);
+        }
         if is_xacro(path.as_deref(), &text) {
             return self.load_xacro(shown, text);
         }
@@ -240,6 +249,21 @@ impl Session {
             doc,
             robot,
             diags,
+            io_error: false,
+            xacro: None,
+        }
+    }
+
+    /// A file that is not XML (binary, or text not starting with `<`): one
+    /// diagnostic about the whole file, and none of its content kept, so
+    /// no snippet can quote it.
+    fn not_xml(&mut self, name: String, path: PathBuf, code: &'static str, why: String) -> Loaded {
+        Loaded {
+            file: None,
+            path,
+            doc: None,
+            robot: None,
+            diags: vec![Diagnostic::error(code, why).in_file(name)],
             io_error: false,
             xacro: None,
         }

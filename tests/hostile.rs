@@ -240,3 +240,53 @@ fn meshes_that_are_not_files_are_reported_as_what_they_are() {
             .is_fifo()
     );
 }
+
+// ---- 17.11: a file that is not XML is named, not quoted -------------------
+
+#[test]
+fn a_non_xml_include_is_described_not_quoted() {
+    let dir = scratch("environ");
+    std::fs::write(
+        dir.join("env.urdf.xacro"),
+        one_link("<xacro:include filename=\"/proc/self/environ\"/>"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("secrets.txt"),
+        "CAPSTAN_SECRET=hunter2-the-password and more\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("text.urdf.xacro"),
+        one_link("<xacro:include filename=\"secrets.txt\"/>"),
+    )
+    .unwrap();
+    let run = |args: &[&str]| {
+        let o = Command::new(bin())
+            .args(args)
+            .current_dir(&dir)
+            .env("CAPSTAN_SECRET", "hunter2-the-password")
+            .output()
+            .unwrap();
+        let all = format!("{}{}", stdout(&o), stderr(&o));
+        assert!(
+            !all.contains("hunter2"),
+            "{args:?} quotes the secret: {all}"
+        );
+        assert_ne!(o.status.code(), Some(0), "{args:?}");
+        all
+    };
+    for cmd in ["lint", "expand"] {
+        let all = run(&[cmd, "env.urdf.xacro"]);
+        assert!(all.contains("binary, not XML"), "{all}");
+        let all = run(&[cmd, "text.urdf.xacro"]);
+        assert!(
+            all.contains("not XML") && all.contains("`CAPSTAN_SECRET=h…`"),
+            "{all}"
+        );
+    }
+    let all = run(&["lint", "/proc/self/environ"]);
+    assert!(all.contains("binary, not XML"), "{all}");
+    let all = run(&["lint", "secrets.txt"]);
+    assert!(all.contains("not XML"), "{all}");
+}

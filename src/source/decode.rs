@@ -8,6 +8,8 @@ pub struct DecodeError {
     /// 1-based line of the problem (counting `\n` before it).
     pub line: usize,
     pub message: String,
+    /// The bytes look binary (a NUL byte): nothing of them should be shown.
+    pub binary: bool,
 }
 
 /// Decodes UTF-8 (with or without a byte order mark). Returns the text and
@@ -18,6 +20,7 @@ pub fn decode(bytes: &[u8]) -> Result<(String, bool), DecodeError> {
             offset: 0,
             line: 1,
             message: "the file is UTF-16; URDF tools read UTF-8 only".into(),
+            binary: false,
         });
     }
     let (body, bom) = match bytes.strip_prefix(&[0xEF, 0xBB, 0xBF]) {
@@ -44,9 +47,53 @@ pub fn decode(bytes: &[u8]) -> Result<(String, bool), DecodeError> {
                 offset: at,
                 line,
                 message,
+                binary: looks_binary,
             })
         }
     }
+}
+
+/// Why decoded text is not XML at a glance, or `None`: binary (a NUL
+/// byte, which XML forbids), or text that does not start with `<`. The
+/// reason says what the file is and quotes at most its first
+/// [`QUOTED`] characters, escaped, never its content (a file such as
+/// `/proc/self/environ` holds secrets).
+pub fn not_xml(text: &str) -> Option<NotXml> {
+    if let Some(i) = text.find('\0') {
+        return Some(NotXml {
+            binary: true,
+            message: format!("the file is binary, not XML (a NUL byte at offset {i})"),
+        });
+    }
+    let body = text.trim_start_matches('\u{feff}').trim_start();
+    let first = body.chars().next()?;
+    if first == '<' {
+        return None;
+    }
+    let head: String = body
+        .chars()
+        .take(QUOTED)
+        .flat_map(char::escape_debug)
+        .collect();
+    let more = if body.chars().nth(QUOTED).is_some() {
+        "…"
+    } else {
+        ""
+    };
+    Some(NotXml {
+        binary: false,
+        message: format!("the file is not XML: it starts with `{head}{more}`, not `<`"),
+    })
+}
+
+/// How many characters of a file that is not XML a message quotes.
+pub const QUOTED: usize = 16;
+
+/// What [`not_xml`] found.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct NotXml {
+    pub binary: bool,
+    pub message: String,
 }
 
 #[cfg(test)]
@@ -63,6 +110,14 @@ mod tests {
                 .message
                 .contains("UTF-16")
         );
+        assert!(not_xml("<robot/>").is_none() && not_xml("  \n<a/>").is_none());
+        assert!(not_xml("").is_none());
+        let env = "PATH=/usr/bin\0SECRET_TOKEN=hunter2\0";
+        let n = not_xml(env).unwrap();
+        assert!(n.binary && !n.message.contains("PATH"), "{n:?}");
+        let n = not_xml("SECRET_TOKEN=hunter2 and more text\n").unwrap();
+        assert!(!n.binary && !n.message.contains("hunter2"), "{n:?}");
+        assert!(n.message.contains("`SECRET_TOKEN=hun…`"), "{n:?}");
         let e = decode(b"<a>\n\xC3\x28</a>").unwrap_err();
         assert_eq!((e.offset, e.line), (4, 2));
         assert!(

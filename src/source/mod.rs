@@ -6,7 +6,7 @@ mod decode;
 mod read;
 mod resolve;
 
-pub use decode::{DecodeError, decode};
+pub use decode::{DecodeError, NotXml, decode, not_xml};
 pub use read::{FileKey, FileKind, ReadError, Reader, kind_of};
 pub use resolve::{PackageResolver, ResolveError};
 

@@ -124,6 +124,9 @@ impl Expander<'_> {
                     "included from {}",
                     self.describe_span(self.dom.span(elt))
                 ));
+                // An error with no place of its own (the file is not XML)
+                // points at the include.
+                e.span = e.span.or(Some(self.dom.span(elt)));
                 Err(e)
             }
         }

@@ -427,6 +427,19 @@ impl Expander<'_> {
         path: &Path,
         text: String,
     ) -> XResult<(Document, crate::source::FileId)> {
+        if let Some(n) = crate::source::not_xml(&text) {
+            // Say what the file is; keep none of it (no snippet quotes it).
+            let code = if n.binary {
+                codes::NOT_UTF8
+            } else {
+                codes::XML_SYNTAX
+            };
+            return Err(XError::new(
+                code,
+                format!("{}: {}", path.display(), n.message),
+                None,
+            ));
+        }
         let text: std::sync::Arc<str> = std::sync::Arc::from(text);
         let id = self.sources.add(
             path.display().to_string(),
