@@ -241,6 +241,94 @@ fn meshes_that_are_not_files_are_reported_as_what_they_are() {
     );
 }
 
+// ---- 17.9: nothing from the input reaches a terminal or a CI log raw ------
+
+/// A file whose name and link names carry newlines (a `::error` workflow
+/// command), ESC sequences, BEL and bidirectional overrides.
+fn injection_repo(dir: &Path) -> PathBuf {
+    let repo = dir.join("repo");
+    std::fs::create_dir_all(&repo).unwrap();
+    let name = "evil\n::error file=x::owned\u{1b}[2J\u{7}.urdf";
+    std::fs::write(
+        repo.join(name),
+        "<robot name=\"r\">\n  <link name=\"a&#10;::stop-commands::tok\"/>\n  <link name=\"a&#10;::stop-commands::tok\"/>\n  <link name=\"b\u{1b}]0;title\u{7}\u{202e}x\"/>\n  <link name=\"b\u{1b}]0;title\u{7}\u{202e}x\"/>\n</robot>\n",
+    )
+    .unwrap();
+    repo
+}
+
+fn assert_no_raw_controls(what: &str, bytes: &[u8]) {
+    let text = String::from_utf8_lossy(bytes);
+    for c in text.chars() {
+        let bad = (c.is_control() && c != '\n') || ('\u{202a}'..='\u{202e}').contains(&c);
+        assert!(!bad, "{what}: raw {c:?} in {text}");
+    }
+}
+
+#[test]
+fn control_characters_never_reach_the_terminal_or_the_log() {
+    let dir = scratch("injection");
+    let repo = injection_repo(&dir);
+    for format in ["human", "json", "sarif", "github", "junit"] {
+        let o = capstan_in(&repo, &["lint", "--format", format, "."]);
+        assert_eq!(o.status.code(), Some(1), "{format}: {o:?}");
+        assert_no_raw_controls(format, &o.stdout);
+        assert_no_raw_controls(format, &o.stderr);
+        let out = stdout(&o);
+        // no line of ours can be read as a workflow command but ours
+        for line in out.lines() {
+            let ours = format == "github"
+                && (line.starts_with("::error file=") || line.starts_with("::warning file="));
+            assert!(
+                ours || !line.starts_with("::"),
+                "{format}: injected line {line:?}"
+            );
+        }
+        if format == "github" {
+            assert!(out.lines().count() >= 2, "{out}");
+            assert!(out.contains("%0A::stop-commands::tok"), "{out}");
+        }
+    }
+    // stderr of the other commands too
+    let o = capstan_in(
+        &repo,
+        &[
+            "convert",
+            "evil\n::error file=x::owned\u{1b}[2J\u{7}.urdf",
+            "--to",
+            "mjcf",
+        ],
+    );
+    assert_no_raw_controls("convert stderr", &o.stderr);
+    let o = capstan_in(&repo, &["analyze", "missing\u{1b}[31m.urdf"]);
+    assert_no_raw_controls("analyze stderr", &o.stderr);
+    assert!(stdout(&o).is_empty());
+}
+
+#[test]
+fn junit_stays_well_formed_xml_for_any_input() {
+    let Some(xmllint) = common::peers::require_peer("xmllint", common::peers::tool("xmllint"))
+    else {
+        return;
+    };
+    let dir = scratch("junit");
+    let repo = injection_repo(&dir);
+    std::fs::write(
+        repo.join("nonchar.urdf"),
+        "<robot name=\"\u{fffe}\u{ffff}\"><link/></robot>",
+    )
+    .unwrap();
+    let o = capstan_in(&repo, &["lint", "--format", "junit", "."]);
+    let file = dir.join("report.xml");
+    std::fs::write(&file, &o.stdout).unwrap();
+    let check = Command::new(xmllint)
+        .arg("--noout")
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(check.status.success(), "{}\n{}", stderr(&check), stdout(&o));
+}
+
 // ---- 17.11: a file that is not XML is named, not quoted -------------------
 
 #[test]

@@ -93,6 +93,18 @@ fn repository_run_in_every_format() {
     }
 }
 
+/// The human renderer on what it must draw right (tests/fixtures/render/):
+/// carets under wide characters by display width (a CJK character is two
+/// columns), a span over two lines drawn with `/`, `|` and `|_^`, a tab in
+/// a name escaped as `\t`.
+#[test]
+fn human_snippets_of_wide_characters_and_multi_line_spans() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/render");
+    let out = capstan(&dir, &["--color", "never", "wide_multiline.urdf"]);
+    assert_eq!(out.status.code(), Some(1));
+    snapshot("lint_render_human.txt", &out);
+}
+
 #[test]
 fn gitignore_config_exclude_nested_config_and_suppressions() {
     let dir = fixture("gitignore_config_exclude_nested_config_and_suppressions");

@@ -87,9 +87,10 @@ pub(super) fn load(
             report,
         })),
         None => {
+            let shown = file.display().to_string();
             eprintln!(
                 "capstan: {} has no elements of the tendon extension (urn:capstan:tendon:1)",
-                file.display()
+                crate::diag::text::escape(&shown)
             );
             Ok(Err(EXIT_FINDINGS))
         }
@@ -186,7 +187,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
                 w.write_all(b"\n")
             });
             if let Err(e) = streamed {
-                eprintln!("capstan: error: {e}");
+                super::output::error_line(&e);
                 return Ok(EXIT_ERROR);
             }
             None

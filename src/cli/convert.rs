@@ -190,7 +190,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         }
     }
     if let Err(e) = write_all(&m.generated, out, &m.text) {
-        eprintln!("capstan: error: {e}");
+        super::output::error_line(&e);
         return Ok(EXIT_ERROR);
     }
     if out.is_none() {

@@ -84,7 +84,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_ERROR);
         }
         if let Err(e) = atomic_write(o, text.as_bytes()) {
-            eprintln!("capstan: error: {e}");
+            super::output::error_line(&e);
             return Ok(EXIT_ERROR);
         }
     } else {

@@ -274,7 +274,8 @@ fn lint_all(
                     }
                     let d = done.fetch_add(1, Ordering::Relaxed) + 1;
                     if progress {
-                        eprint!("\r\x1b[2K[{d}/{n}] {}", job.path.display());
+                        let shown = job.path.display().to_string();
+                        eprint!("\r\x1b[2K[{d}/{n}] {}", crate::diag::text::escape(&shown));
                     }
                 }
             });

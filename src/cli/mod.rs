@@ -263,7 +263,7 @@ where
         Ok(code) => code,
         Err(output::Failure::BrokenPipe) => EXIT_CLEAN,
         Err(output::Failure::Usage(msg)) => {
-            eprintln!("capstan: error: {msg}");
+            output::error_line(&msg);
             EXIT_ERROR
         }
     }

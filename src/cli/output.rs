@@ -20,6 +20,12 @@ impl From<std::io::Error> for Failure {
     }
 }
 
+/// Prints `capstan: error: MSG` on stderr, the message's control
+/// characters escaped (it may name files, or quote the input).
+pub fn error_line(msg: &str) {
+    eprintln!("capstan: error: {}", crate::diag::text::message(msg));
+}
+
 /// Writes all of `text` to stdout.
 pub fn print(text: &str) -> Result<(), Failure> {
     let mut out = std::io::stdout().lock();
@@ -311,7 +317,7 @@ pub fn write_report(
             match atomic_write(o, text.as_bytes()) {
                 Ok(()) => Ok(Ok(())),
                 Err(e) => {
-                    eprintln!("capstan: error: {e}");
+                    error_line(&e);
                     Ok(Err(super::EXIT_ERROR))
                 }
             }

@@ -7,6 +7,7 @@
 
 pub mod located;
 pub mod render;
+pub mod text;
 
 use crate::source::Span;
 

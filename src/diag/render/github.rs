@@ -4,9 +4,14 @@
 use super::FileReport;
 use crate::diag::Severity;
 
-/// Escapes data (the message) as the runner expects.
+/// Escapes data (the message) as the runner expects: `%`, CR and LF
+/// encoded (a message may span lines, but never starts a new command), and
+/// every other control character escaped as `\u{1b}` (the log viewer
+/// would interpret ANSI sequences). Long messages are cut.
 fn data(s: &str) -> String {
-    s.replace('%', "%25")
+    let cut = crate::diag::text::truncate(s, crate::diag::text::MAX_MESSAGE);
+    crate::diag::text::escape_keeping_lines(&cut)
+        .replace('%', "%25")
         .replace('\r', "%0D")
         .replace('\n', "%0A")
 }

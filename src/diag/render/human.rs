@@ -1,7 +1,7 @@
 //! The human form: rustc-style snippets, optional colour, and the summary
 //! line of a lint run.
 
-use crate::diag::{Diagnostic, Severity};
+use crate::diag::{Diagnostic, Severity, text};
 use crate::source::{SourceMap, Span};
 use std::fmt::Write;
 
@@ -11,8 +11,8 @@ pub struct HumanStyle {
     pub color: bool,
 }
 
-struct Paint {
-    on: bool,
+pub(super) struct Paint {
+    pub(super) on: bool,
 }
 
 impl Paint {
@@ -23,7 +23,7 @@ impl Paint {
             text.to_string()
         }
     }
-    fn sev(&self, s: Severity, text: &str) -> String {
+    pub(super) fn sev(&self, s: Severity, text: &str) -> String {
         let code = match s {
             Severity::Error => "1;31",
             Severity::Warning => "1;33",
@@ -31,7 +31,7 @@ impl Paint {
         };
         self.wrap(code, text)
     }
-    fn blue(&self, text: &str) -> String {
+    pub(super) fn blue(&self, text: &str) -> String {
         self.wrap("1;34", text)
     }
     fn bold(&self, text: &str) -> String {
@@ -39,7 +39,10 @@ impl Paint {
     }
 }
 
-/// Renders one diagnostic the way rustc and ruff do.
+/// Renders one diagnostic the way rustc and ruff do. Every text from the
+/// input (message, labels, help, notes, file names, source lines) has its
+/// control characters escaped, and the message is cut at
+/// [`text::MAX_MESSAGE`] characters.
 pub fn human(d: &Diagnostic, sources: &SourceMap, style: HumanStyle) -> String {
     let p = Paint { on: style.color };
     let mut out = String::new();
@@ -49,81 +52,61 @@ pub fn human(d: &Diagnostic, sources: &SourceMap, style: HumanStyle) -> String {
         "{}{} {}",
         p.sev(d.severity, &head),
         p.bold(":"),
-        p.bold(&d.message)
+        p.bold(&text::message(&d.message))
     );
     let gutter = gutter_width(d, sources);
-    match d.span.and_then(|s| sources.location(s).map(|l| (s, l))) {
-        Some((span, (name, lc))) => {
-            let _ = writeln!(
-                out,
-                "{:w$}{} {}:{}:{}",
-                "",
-                p.blue("-->"),
-                name,
-                lc.line,
-                lc.col,
-                w = gutter
-            );
-            snippet(
+    let label = d.label.as_deref().map(text::message);
+    match d.span {
+        Some(span) if sources.get(span.file).is_some() => {
+            located(
                 &mut out,
                 sources,
                 span,
-                d.label.as_deref(),
+                "-->",
+                label.as_deref(),
                 d.severity,
                 gutter,
                 &p,
             );
         }
-        None => {
+        _ => {
             if let Some(name) = &d.file_name {
-                let _ = writeln!(out, "{:w$}{} {}", "", p.blue("-->"), name, w = gutter);
+                let name = text::escape(name);
+                let _ = writeln!(out, "{:w$}{} {name}", "", p.blue("-->"), w = gutter);
             }
         }
     }
     for l in &d.labels {
-        if let Some((name, lc)) = sources.location(l.span) {
-            let _ = writeln!(
-                out,
-                "{:w$}{} {}:{}:{}",
-                "",
-                p.blue(":::"),
-                name,
-                lc.line,
-                lc.col,
-                w = gutter
-            );
-            snippet(
-                &mut out,
-                sources,
-                l.span,
-                Some(&l.message),
-                Severity::Info,
-                gutter,
-                &p,
-            );
-        }
+        let msg = text::message(&l.message);
+        located(
+            &mut out,
+            sources,
+            l.span,
+            ":::",
+            Some(&msg),
+            Severity::Info,
+            gutter,
+            &p,
+        );
     }
     if let Some(h) = &d.help {
-        let _ = writeln!(out, "{:w$} {} {}", "", p.blue("= help:"), h, w = gutter);
+        let h = text::message(h);
+        let _ = writeln!(out, "{:w$} {} {h}", "", p.blue("= help:"), w = gutter);
     }
     for n in &d.notes {
-        let _ = writeln!(out, "{:w$} {} {}", "", p.blue("= note:"), n, w = gutter);
+        let n = text::message(n);
+        let _ = writeln!(out, "{:w$} {} {n}", "", p.blue("= note:"), w = gutter);
     }
     out
 }
 
-fn gutter_width(d: &Diagnostic, sources: &SourceMap) -> usize {
-    let spans = d.span.into_iter().chain(d.labels.iter().map(|l| l.span));
-    spans
-        .filter_map(|s| sources.location(s).map(|(_, lc)| lc.line))
-        .max()
-        .map_or(1, |l| l.to_string().len())
-}
-
-fn snippet(
+/// `--> file:line:col` (or `:::`) and the snippet under it.
+#[allow(clippy::too_many_arguments)]
+fn located(
     out: &mut String,
     sources: &SourceMap,
     span: Span,
+    arrow: &str,
     label: Option<&str>,
     sev: Severity,
     gutter: usize,
@@ -133,77 +116,30 @@ fn snippet(
         return;
     };
     let lc = file.line_col(span.start as usize);
-    let line_idx = lc.line - 1;
-    let text = file.line_text(line_idx);
-    let (shown, col, width) =
-        clip_line(text, lc.col - 1, caret_width(file, span, text, lc.col - 1));
-    let _ = writeln!(out, "{:w$} {}", "", p.blue("|"), w = gutter);
+    let name = text::escape(&file.name);
     let _ = writeln!(
         out,
-        "{} {} {}",
-        p.blue(&format!("{:>w$}", lc.line, w = gutter)),
-        p.blue("|"),
-        shown
-    );
-    let carets = "^".repeat(width.max(1));
-    let tail = label.map(|l| format!(" {l}")).unwrap_or_default();
-    let _ = writeln!(
-        out,
-        "{:w$} {} {}{}",
+        "{:w$}{} {name}:{}:{}",
         "",
-        p.blue("|"),
-        " ".repeat(col),
-        p.sev(sev, &format!("{carets}{tail}")),
+        p.blue(arrow),
+        lc.line,
+        lc.col,
         w = gutter
     );
+    super::snippet::write(out, file, span, label, sev, gutter, p);
 }
 
-/// Width in characters of the part of `span` on its first line.
-fn caret_width(file: &crate::source::SourceFile, span: Span, line: &str, col0: usize) -> usize {
-    let end_lc = file.line_col(span.end as usize);
-    let start_lc = file.line_col(span.start as usize);
-    let line_chars = line.chars().count();
-    if end_lc.line == start_lc.line {
-        end_lc.col.saturating_sub(start_lc.col)
-    } else {
-        line_chars.saturating_sub(col0)
-    }
-}
-
-/// Keeps very long lines (minified files) readable: at most 120 chars
-/// around the caret. Returns the text shown, the caret column and width.
-fn clip_line(text: &str, col: usize, width: usize) -> (String, usize, usize) {
-    const MAX: usize = 120;
-    let chars: Vec<char> = text
-        .chars()
-        .map(|c| if c == '\t' { ' ' } else { c })
-        .collect();
-    if chars.len() <= MAX {
-        return (
-            chars.iter().collect(),
-            col,
-            width.min(chars.len().saturating_sub(col).max(1)),
-        );
-    }
-    let start = col.saturating_sub(40);
-    let end = (start + MAX).min(chars.len());
-    let mut s: String = chars
-        .get(start..end)
-        .map(|c| c.iter().collect())
-        .unwrap_or_default();
-    let mut shift = 0;
-    if start > 0 {
-        s.insert_str(0, "...");
-        shift = 3;
-    }
-    if end < chars.len() {
-        s.push_str("...");
-    }
-    (
-        s,
-        col - start + shift,
-        width.min(end.saturating_sub(col)).max(1),
-    )
+/// Width of the largest line number any snippet shows.
+fn gutter_width(d: &Diagnostic, sources: &SourceMap) -> usize {
+    let spans = d.span.into_iter().chain(d.labels.iter().map(|l| l.span));
+    spans
+        .filter_map(|s| {
+            let f = sources.get(s.file)?;
+            let last = (s.end as usize).saturating_sub(1).max(s.start as usize);
+            Some(f.line_index(last) + 1)
+        })
+        .max()
+        .map_or(1, |l| l.to_string().len())
 }
 
 /// The whole human report of a lint run: each file's findings, then the

@@ -5,7 +5,7 @@
     reason = "serde_json::Value indexing: reading a missing key or index gives Null, and writes go to objects built in this module"
 )]
 
-use crate::diag::Diagnostic;
+use crate::diag::{Diagnostic, text};
 use crate::source::{SourceMap, Span};
 
 /// One diagnostic as a JSON object (see docs/json-format.md).
@@ -16,7 +16,7 @@ pub fn json_value(d: &Diagnostic, sources: &SourceMap) -> serde_json::Value {
         let a = f.map(|f| f.line_col(s.start as usize));
         let b = f.map(|f| f.line_col(s.end as usize));
         json!({
-            "file": f.map(|f| f.name.clone()),
+            "file": f.map(|f| text::escape(&f.name).into_owned()),
             "line": a.map(|l| l.line),
             "column": a.map(|l| l.col),
             "end_line": b.map(|l| l.line),
@@ -28,15 +28,15 @@ pub fn json_value(d: &Diagnostic, sources: &SourceMap) -> serde_json::Value {
     let mut v = json!({
         "code": d.code,
         "severity": d.severity.as_str(),
-        "message": d.message,
+        "message": text::message(&d.message),
         "location": d.span.map(loc),
-        "label": d.label,
-        "labels": d.labels.iter().map(|l| json!({"message": l.message, "location": loc(l.span)})).collect::<Vec<_>>(),
-        "help": d.help,
-        "notes": d.notes,
+        "label": d.label.as_deref().map(text::message),
+        "labels": d.labels.iter().map(|l| json!({"message": text::message(&l.message), "location": loc(l.span)})).collect::<Vec<_>>(),
+        "help": d.help.as_deref().map(text::message),
+        "notes": d.notes.iter().map(|n| text::message(n)).collect::<Vec<_>>(),
     });
     if d.span.is_none() {
-        v["location"] = json!({ "file": d.file_name });
+        v["location"] = json!({ "file": d.file_name.as_deref().map(text::escape) });
     }
     v
 }

@@ -20,16 +20,18 @@ pub fn junit(files: &[FileReport]) -> String {
         let n = f.count;
         out.push_str(&format!(
             "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{n}\">\n",
-            escape_attr(&f.path),
+            escape_attr(&xml_safe(&f.path)),
             n.max(1)
         ));
         if n == 0 {
             out.push_str(&format!(
                 "    <testcase name=\"lint\" classname=\"{}\"/>\n",
-                escape_attr(&f.path)
+                escape_attr(&xml_safe(&f.path))
             ));
         }
         for d in &f.located {
+            let message = xml_safe(&d.message);
+            let file = xml_safe(&d.file);
             let at = match (d.line, d.column) {
                 (Some(l), Some(c)) => format!("{l}:{c}"),
                 _ => "file".to_string(),
@@ -37,16 +39,28 @@ pub fn junit(files: &[FileReport]) -> String {
             out.push_str(&format!(
                 "    <testcase name=\"{} at {at}\" classname=\"{}\">\n      <failure message=\"{}\" type=\"{}\">{}:{at}: {} {}</failure>\n    </testcase>\n",
                 escape_attr(d.code),
-                escape_attr(&f.path),
-                escape_attr(&d.message),
+                escape_attr(&xml_safe(&f.path)),
+                escape_attr(&message),
                 escape_attr(d.severity.as_str()),
-                escape_text(&d.file),
+                escape_text(&file),
                 escape_text(d.code),
-                escape_text(&d.message),
+                escape_text(&message),
             ));
         }
         out.push_str("  </testsuite>\n");
     }
     out.push_str("</testsuites>\n");
     out
+}
+
+/// Text every XML 1.0 reader accepts: control characters (which XML 1.0
+/// forbids even as character references) and the non-characters U+FFFE and
+/// U+FFFF escaped as `\u{…}`, long messages cut.
+fn xml_safe(s: &str) -> String {
+    let m = crate::diag::text::message(s);
+    if !m.contains(['\u{fffe}', '\u{ffff}']) {
+        return m.into_owned();
+    }
+    m.replace('\u{fffe}', "\\u{fffe}")
+        .replace('\u{ffff}', "\\u{ffff}")
 }

@@ -12,6 +12,7 @@ pub mod json;
 mod github;
 mod junit;
 mod sarif;
+mod snippet;
 
 pub use human::{HumanStyle, human};
 pub use json::json_value;

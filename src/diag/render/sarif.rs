@@ -51,7 +51,8 @@ pub fn sarif(files: &[FileReport], rules: &super::Rules<'_>) -> String {
                     region["endColumn"] = json!(ec.max(if el == l { c } else { 1 }));
                 }
             }
-            let mut phys = json!({ "artifactLocation": { "uri": uri(&d.file) } });
+            let file = crate::diag::text::escape(&d.file);
+            let mut phys = json!({ "artifactLocation": { "uri": uri(&file) } });
             if d.line.is_some() {
                 phys["region"] = region;
             }
@@ -59,7 +60,7 @@ pub fn sarif(files: &[FileReport], rules: &super::Rules<'_>) -> String {
                 "ruleId": d.code,
                 "ruleIndex": rule_index.get(d.code).copied().unwrap_or(0),
                 "level": level(d.severity),
-                "message": { "text": d.message },
+                "message": { "text": crate::diag::text::message(&d.message) },
                 "locations": [ { "physicalLocation": phys } ],
             })
         })

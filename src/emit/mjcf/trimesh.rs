@@ -49,7 +49,12 @@ pub fn read_ascii_stl(text: &str) -> Result<TriMesh, String> {
                 .next()
                 .and_then(|w| w.parse::<f64>().ok())
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| format!("bad vertex line `{}`", line.trim()))?;
+                .ok_or_else(|| {
+                    format!(
+                        "bad vertex line `{}`",
+                        crate::diag::text::quote(line.trim())
+                    )
+                })?;
         }
         mesh.vertices.push(p);
     }
