@@ -378,3 +378,117 @@ fn a_non_xml_include_is_described_not_quoted() {
     let all = run(&["lint", "secrets.txt"]);
     assert!(all.contains("not XML"), "{all}");
 }
+
+// ---- 17.12: every output is capped; quoted input is cut --------------------
+
+#[test]
+fn every_output_format_is_capped() {
+    let dir = scratch("caps");
+    let input = dir.join("finger.urdf");
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/tsai-lee-finger.urdf"),
+        &input,
+    )
+    .unwrap();
+    let mut runs: Vec<Vec<&str>> = Vec::new();
+    for to in ["mjcf", "urdf", "yaml", "json"] {
+        runs.push(vec!["convert", "finger.urdf", "--to", to, "-o", "out"]);
+        runs.push(vec!["convert", "finger.urdf", "--to", to]);
+    }
+    for f in ["text", "json", "yaml", "html"] {
+        runs.push(vec!["analyze", "finger.urdf", "--format", f, "-o", "out"]);
+        runs.push(vec!["analyze", "finger.urdf", "--format", f]);
+    }
+    for f in ["dot", "svg"] {
+        runs.push(vec!["graph", "finger.urdf", "--format", f, "-o", "out"]);
+    }
+    runs.push(vec!["expand", "finger.urdf", "-o", "out"]);
+    std::fs::write(
+        dir.join("bad.urdf"),
+        "<robot name=\"r\"><link name=\"a\"/><link name=\"a\"/><link name=\"b\"/></robot>",
+    )
+    .unwrap();
+    for f in ["human", "json", "sarif", "github", "junit"] {
+        runs.push(vec!["lint", "--format", f, "bad.urdf", "--exit-zero"]);
+    }
+    for mut args in runs {
+        args.push("--max-output-size=150");
+        std::fs::write(dir.join("out"), "OLD").unwrap();
+        let o = capstan_in(&dir, &args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {o:?}");
+        let err = stderr(&o);
+        assert!(
+            err.contains("X003") && err.contains("max-output-size"),
+            "{args:?}: {err}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.join("out")).unwrap(),
+            "OLD",
+            "{args:?}"
+        );
+        assert!(o.stdout.len() <= 150 + 65536, "{args:?}");
+    }
+}
+
+#[test]
+fn the_default_cap_stops_a_tiny_input_making_a_huge_output() {
+    let dir = scratch("amplify");
+    // 8 calls of a macro writing a 16 MB name: 128 MB from 300 bytes
+    std::fs::write(
+        dir.join("amp.urdf.xacro"),
+        format!(
+            "<robot name=\"r\" {XACRO_NS}><xacro:macro name=\"m\" params=\"i\"><link name=\"${{'x' * 16000000}}${{i}}\"/></xacro:macro>{}</robot>\n",
+            (0..8).map(|i| format!("<xacro:m i=\"{i}\"/>")).collect::<String>()
+        ),
+    )
+    .unwrap();
+    for out in [None, Some("out.urdf")] {
+        let mut args = vec!["expand", "amp.urdf.xacro"];
+        if let Some(o) = out {
+            args.extend(["-o", o]);
+        }
+        let o = capstan_in(&dir, &args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("limit `max-output-size` exceeded"),
+            "{}",
+            stderr(&o)
+        );
+        assert!(o.stdout.is_empty(), "nothing is printed past the limit");
+    }
+    assert!(!dir.join("out.urdf").exists());
+}
+
+#[test]
+fn quoted_input_is_cut_in_messages() {
+    let dir = scratch("long_line");
+    // one 20 MB ASCII STL line
+    let mut stl = String::from("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 ");
+    stl.push_str(&"9".repeat(20_000_000));
+    stl.push_str("x\nendloop\nendfacet\nendsolid\n");
+    std::fs::write(dir.join("part.stl"), stl).unwrap();
+    std::fs::write(
+        dir.join("r.urdf"),
+        "<robot name=\"m\"><link name=\"a\"><visual><geometry><mesh filename=\"part.stl\"/></geometry></visual></link></robot>",
+    )
+    .unwrap();
+    let o = capstan_in(
+        &dir,
+        &["convert", "r.urdf", "--to", "mjcf", "-o", "out.xml"],
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("ASCII STL"), "{}", stderr(&o));
+    assert!(o.stderr.len() < 5000, "{} bytes of stderr", o.stderr.len());
+    // a 1 MB attribute value quoted by a lint message and its snippet
+    let name = "n".repeat(1_000_000);
+    std::fs::write(
+        dir.join("dup.urdf"),
+        format!("<robot name=\"r\"><link name=\"{name}\"/><link name=\"{name}\"/></robot>"),
+    )
+    .unwrap();
+    for f in ["human", "json", "sarif", "github", "junit"] {
+        let o = capstan_in(&dir, &["lint", "--format", f, "dup.urdf"]);
+        assert_eq!(o.status.code(), Some(1));
+        assert!(o.stdout.len() < 40_000, "{f}: {} bytes", o.stdout.len());
+    }
+}

@@ -152,6 +152,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         Err(code) => return Ok(code),
     };
     let req = request(a, &an)?;
+    super::output::limit_output(a.input.max_output_size, &an.session.reader);
     let Some((robot, diags)) = an.findings() else {
         return Ok(EXIT_ERROR);
     };
@@ -183,12 +184,11 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
                 return Ok(super::output::print_refusal(&d));
             }
             let streamed = super::output::atomic_write_with(path, |w| {
-                doc.write_json(&mut *w).map_err(std::io::Error::other)?;
+                doc.write_json(&mut *w).map_err(std::io::Error::from)?;
                 w.write_all(b"\n")
             });
             if let Err(e) = streamed {
-                super::output::error_line(&e);
-                return Ok(EXIT_ERROR);
+                return Ok(super::output::write_failed(&e));
             }
             None
         }

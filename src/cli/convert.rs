@@ -180,6 +180,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         .collect();
     report(&session, &tolerated);
     report(&session, &m.diags);
+    super::output::limit_output(a.input.max_output_size, &session.reader);
     // Every file the run read (the robot, includes, meshes) is refused as
     // an output, the converted meshes' paths included.
     let written = m.generated.iter().map(|f| f.path.as_path()).chain(out);
@@ -190,8 +191,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         }
     }
     if let Err(e) = write_all(&m.generated, out, &m.text) {
-        super::output::error_line(&e);
-        return Ok(EXIT_ERROR);
+        return Ok(super::output::write_failed(&e));
     }
     if out.is_none() {
         print(&m.text)?;

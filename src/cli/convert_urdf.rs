@@ -76,6 +76,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         }
     };
     report(&session, &diags);
+    super::output::limit_output(a.input.max_output_size, &session.reader);
     if let Some(o) = out {
         let code = codes::URDF_OUTPUT_IS_INPUT;
         let allowed = a.in_place.then_some(a.file.as_path());
@@ -84,8 +85,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_ERROR);
         }
         if let Err(e) = atomic_write(o, text.as_bytes()) {
-            super::output::error_line(&e);
-            return Ok(EXIT_ERROR);
+            return Ok(super::output::write_failed(&e));
         }
     } else {
         print(&text)?;

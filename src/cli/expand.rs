@@ -61,6 +61,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     let Some(text) = x.text else {
         return Ok(EXIT_ERROR);
     };
+    super::output::limit_output(a.input.max_output_size, &reader);
     if a.deps {
         let deps: Vec<String> = x.deps.iter().map(|p| p.display().to_string()).collect();
         print(&format!("{}\n", deps.join(" ")))?;
@@ -76,7 +77,9 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
                     read.display()
                 )));
             }
-            atomic_write(out, text.as_bytes()).map_err(Failure::Usage)?
+            if let Err(e) = atomic_write(out, text.as_bytes()) {
+                return Ok(super::output::write_failed(&e));
+            }
         }
     }
     Ok(EXIT_CLEAN)

@@ -41,6 +41,7 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
         Ok(an) => an,
         Err(code) => return Ok(code),
     };
+    super::output::limit_output(a.input.max_output_size, &an.session.reader);
     let Some((robot, diags)) = an.findings() else {
         return Ok(EXIT_FINDINGS);
     };

@@ -83,6 +83,7 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let limits = a.input.limits().map_err(Failure::Usage)?;
     let reports = lint_all(jobs, limits, &configs.reader, format, a.threads);
     let summary = render::summarize(&reports);
+    super::output::limit_output(a.input.max_output_size, &configs.reader);
     let rules = |code: &str| {
         crate::lint::find_rule(code).map(|r| render::RuleDoc {
             name: r.name,

@@ -97,6 +97,9 @@ pub struct InputArgs {
     /// Longest tendon analysis of one robot, in seconds (0 for no limit).
     #[arg(long, value_name = "SECONDS", default_value_t = TendonLimits::default().max_analysis_secs())]
     pub max_analysis_time: f64,
+    /// Largest output (each file written, or stdout) in bytes [default: 16 × the bytes read, at least 64 MiB].
+    #[arg(long, value_name = "BYTES")]
+    pub max_output_size: Option<u64>,
 }
 
 /// `NAME:=VALUE` → (NAME, VALUE).
@@ -262,6 +265,7 @@ where
     match result {
         Ok(code) => code,
         Err(output::Failure::BrokenPipe) => EXIT_CLEAN,
+        Err(output::Failure::Limit(msg)) => output::print_limit(&msg),
         Err(output::Failure::Usage(msg)) => {
             output::error_line(&msg);
             EXIT_ERROR

@@ -4,20 +4,118 @@
 use crate::source::{FileKey, FileKind, Reader};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 pub enum Failure {
     BrokenPipe,
     Usage(String),
+    /// The output would pass `--max-output-size` (the limit's message).
+    Limit(String),
 }
 
 impl From<std::io::Error> for Failure {
     fn from(e: std::io::Error) -> Failure {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
             Failure::BrokenPipe
+        } else if let Some(m) = limit_message(&e, "the output") {
+            Failure::Limit(m)
         } else {
             Failure::Usage(format!("cannot write output: {e}"))
         }
     }
+}
+
+/// The most bytes one output may have (`--max-output-size`), for this run.
+static MAX_OUTPUT: AtomicU64 = AtomicU64::new(u64::MAX);
+
+/// The default output limit when `--max-output-size` is not given: 16 times
+/// the bytes the run read, and at least this (64 MiB).
+pub const MIN_AUTO_OUTPUT: u64 = 64 << 20;
+
+/// Sets the output limit: `explicit`, or [`MIN_AUTO_OUTPUT`] and 16 times
+/// what `reader` read, whichever is larger (a 1 MB input cannot make a
+/// 500 MB report; a 54 MB mechanism's 440 MB analysis still fits).
+pub fn limit_output(explicit: Option<u64>, reader: &Reader) {
+    let auto = reader.bytes_read().saturating_mul(16).max(MIN_AUTO_OUTPUT);
+    MAX_OUTPUT.store(explicit.unwrap_or(auto), Ordering::Relaxed);
+}
+
+fn max_output() -> u64 {
+    MAX_OUTPUT.load(Ordering::Relaxed)
+}
+
+/// The error a [`Capped`] writer gives past the limit.
+#[derive(Debug)]
+struct OutputLimit(u64);
+
+impl std::fmt::Display for OutputLimit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "larger than {} bytes", self.0)
+    }
+}
+
+impl std::error::Error for OutputLimit {}
+
+/// `limit `max-output-size` exceeded: WHAT is larger than N bytes`, when
+/// `e` is the output limit's error.
+fn limit_message(e: &std::io::Error, what: &str) -> Option<String> {
+    let l = e.get_ref()?.downcast_ref::<OutputLimit>()?;
+    Some(format!("limit `max-output-size` exceeded: {what} is {l}"))
+}
+
+/// A writer that refuses to pass the output limit.
+struct Capped<W> {
+    inner: W,
+    left: u64,
+    limit: u64,
+}
+
+impl<W: Write> Capped<W> {
+    fn new(inner: W) -> Capped<W> {
+        let limit = max_output();
+        Capped {
+            inner,
+            left: limit,
+            limit,
+        }
+    }
+}
+
+impl<W: Write> Write for Capped<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if buf.len() as u64 > self.left {
+            return Err(std::io::Error::other(OutputLimit(self.limit)));
+        }
+        let n = self.inner.write(buf)?;
+        self.left -= n as u64;
+        Ok(n)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+/// Reports a failed write (`atomic_write`'s message) and gives the exit
+/// status: 1 with X003 for the output limit (a finding, like every limit),
+/// else 2.
+pub fn write_failed(msg: &str) -> i32 {
+    if msg.starts_with("limit `") {
+        print_limit(msg)
+    } else {
+        error_line(msg);
+        super::EXIT_ERROR
+    }
+}
+
+/// Prints the output limit's X003 (with the flag in its help); exit 1.
+pub fn print_limit(msg: &str) -> i32 {
+    let mut d = crate::diag::Diagnostic::error(crate::lint::codes::RESOURCE_LIMIT, msg);
+    if let Some(h) = crate::diag::limit_help(msg) {
+        d = d.help(h);
+    }
+    let _ = print_refusal(&d);
+    super::EXIT_FINDINGS
 }
 
 /// Prints `capstan: error: MSG` on stderr, the message's control
@@ -26,8 +124,12 @@ pub fn error_line(msg: &str) {
     eprintln!("capstan: error: {}", crate::diag::text::message(msg));
 }
 
-/// Writes all of `text` to stdout.
+/// Writes all of `text` to stdout (nothing when it is over the output limit).
 pub fn print(text: &str) -> Result<(), Failure> {
+    if text.len() as u64 > max_output() {
+        let e = std::io::Error::other(OutputLimit(max_output()));
+        return Err(Failure::from(e));
+    }
     let mut out = std::io::stdout().lock();
     out.write_all(text.as_bytes())?;
     out.flush()?;
@@ -42,13 +144,10 @@ pub fn print_json(
     write: impl FnOnce(&mut dyn Write) -> serde_json::Result<()>,
 ) -> Result<(), Failure> {
     let out = std::io::stdout().lock();
-    let mut w = std::io::BufWriter::with_capacity(1 << 16, out);
-    write(&mut w).map_err(|e| {
-        if e.io_error_kind() == Some(std::io::ErrorKind::BrokenPipe) {
-            Failure::BrokenPipe
-        } else {
-            Failure::Usage(format!("cannot write output: {e}"))
-        }
+    let mut w = Capped::new(std::io::BufWriter::with_capacity(1 << 16, out));
+    write(&mut w).map_err(|e| match std::io::Error::from(e) {
+        io if io.kind() == std::io::ErrorKind::BrokenPipe => Failure::BrokenPipe,
+        io => Failure::from(io),
     })?;
     w.write_all(b"\n")?;
     w.flush()?;
@@ -79,11 +178,14 @@ pub fn atomic_write_with(
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<(), String> {
     let shown = path.display();
-    let fail = |e: std::io::Error| format!("cannot write `{shown}`: {e}");
+    let fail = |e: std::io::Error| {
+        limit_message(&e, &format!("`{shown}`"))
+            .unwrap_or_else(|| format!("cannot write `{shown}`: {e}"))
+    };
     match target(path)? {
         Target::Direct => {
             let f = open_direct(path).map_err(fail)?;
-            let mut w = std::io::BufWriter::with_capacity(1 << 16, f);
+            let mut w = Capped::new(std::io::BufWriter::with_capacity(1 << 16, f));
             write(&mut w).and_then(|()| w.flush()).map_err(fail)
         }
         Target::Replace { file, like } => replace(&file, like.as_ref(), write).map_err(fail),
@@ -169,9 +271,9 @@ fn replace(
     std::fs::create_dir_all(dir)?;
     let (tmp, f) = create_temporary(dir, file)?;
     let run = || -> std::io::Result<()> {
-        let mut w = std::io::BufWriter::with_capacity(1 << 16, f);
+        let mut w = Capped::new(std::io::BufWriter::with_capacity(1 << 16, f));
         write(&mut w)?;
-        let f = w.into_inner().map_err(|e| e.into_error())?;
+        let f = w.inner.into_inner().map_err(|e| e.into_error())?;
         if let Some(m) = like {
             keep_mode_and_owner(&f, m)?;
         }
@@ -316,10 +418,7 @@ pub fn write_report(
             }
             match atomic_write(o, text.as_bytes()) {
                 Ok(()) => Ok(Ok(())),
-                Err(e) => {
-                    error_line(&e);
-                    Ok(Err(super::EXIT_ERROR))
-                }
+                Err(e) => Ok(Err(write_failed(&e))),
             }
         }
         None => print(text).map(Ok),

@@ -145,6 +145,7 @@ const LIMIT_FLAGS: &[&str] = &[
     "max-pulleys",
     "max-wraps",
     "max-analysis-time",
+    "max-output-size",
 ];
 
 /// The help line for a resource-limit message `limit `NAME` exceeded: …`:

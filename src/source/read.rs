@@ -16,6 +16,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::io::{self, Read};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// What a path that is not a regular file is.
@@ -188,6 +189,8 @@ impl FileKey {
 pub struct Reader {
     max_size: u64,
     read: Arc<Mutex<BTreeMap<FileKey, PathBuf>>>,
+    /// Bytes read over all files (what an output may be measured against).
+    bytes: Arc<AtomicU64>,
 }
 
 impl Default for Reader {
@@ -201,12 +204,18 @@ impl Reader {
         Reader {
             max_size,
             read: Arc::default(),
+            bytes: Arc::default(),
         }
     }
 
     /// The size limit in bytes.
     pub fn max_size(&self) -> u64 {
         self.max_size
+    }
+
+    /// How many bytes were read so far, over all files.
+    pub fn bytes_read(&self) -> u64 {
+        self.bytes.load(Ordering::Relaxed)
     }
 
     /// The bytes of the regular file at `path`, at most the size limit.
@@ -242,6 +251,7 @@ impl Reader {
         if let Some(key) = FileKey::from_metadata(&meta, path) {
             self.record(key, path);
         }
+        self.bytes.fetch_add(bytes.len() as u64, Ordering::Relaxed);
         Ok(bytes)
     }
 
