@@ -492,3 +492,34 @@ fn quoted_input_is_cut_in_messages() {
         assert!(o.stdout.len() < 40_000, "{f}: {} bytes", o.stdout.len());
     }
 }
+
+// ---- 17.15: a closed pipe keeps the verdict --------------------------------
+
+#[test]
+fn a_closed_pipe_keeps_the_verdict() {
+    let dir = scratch("pipe_verdict");
+    for i in 0..400 {
+        std::fs::write(
+            dir.join(format!("bad{i:03}.urdf")),
+            "<robot name=\"r\"><link name=\"a\"/><link name=\"a\"/></robot>",
+        )
+        .unwrap();
+    }
+    for format in ["sarif", "human", "json"] {
+        let o = Command::new("bash")
+            .arg("-c")
+            .arg(
+                "\"$0\" lint --format \"$1\" . | head -c 10 > /dev/null; echo \"${PIPESTATUS[0]}\"",
+            )
+            .arg(bin())
+            .arg(format)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert_eq!(stdout(&o).trim(), "1", "{format}: {o:?}");
+        assert!(
+            !stderr(&o).contains("Broken pipe") && !stderr(&o).contains("panicked"),
+            "{o:?}"
+        );
+    }
+}

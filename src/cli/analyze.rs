@@ -168,9 +168,18 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
     // The graph section of a large mechanism (hundreds of thousands of
     // pulley pairs) is written one edge at a time, never held as one value.
     let doc = Document::of(&input);
+    let status = if diags.iter().any(|d| d.is_error()) {
+        EXIT_FINDINGS
+    } else {
+        EXIT_CLEAN
+    };
     let text = match a.format {
         AnalyzeFormat::Json if out.is_none() => {
-            print_json(|w| doc.write_json(w))?;
+            // A reader that stops early does not change the verdict.
+            match print_json(|w| doc.write_json(w)) {
+                Ok(()) | Err(Failure::BrokenPipe) => {}
+                Err(e) => return Err(e),
+            }
             None
         }
         AnalyzeFormat::Json => {
@@ -199,16 +208,13 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
             &crate::emit::svg::Tree::of(robot),
         )),
     };
-    if let Some(text) = text
-        && let Err(code) = write_report(out, &an.session.reader, &text)?
-    {
-        return Ok(code);
+    if let Some(text) = text {
+        match write_report(out, &an.session.reader, &text) {
+            Ok(Err(code)) => return Ok(code),
+            Ok(Ok(())) | Err(Failure::BrokenPipe) => {}
+            Err(e) => return Err(e),
+        }
     }
-    let status = if diags.iter().any(|d| d.is_error()) {
-        EXIT_FINDINGS
-    } else {
-        EXIT_CLEAN
-    };
     // The process ends here: freeing a large report (millions of small
     // allocations) costs more than building it; leave it to the OS.
     std::mem::forget(diags);

@@ -75,12 +75,15 @@ pub fn run(a: &GraphArgs) -> Result<i32, Failure> {
             ],
         ),
     };
-    if let Err(code) = write_report(out, &an.session.reader, &text)? {
-        return Ok(code);
-    }
-    Ok(if diags.iter().any(|d| d.is_error()) {
+    let status = if diags.iter().any(|d| d.is_error()) {
         EXIT_FINDINGS
     } else {
         EXIT_CLEAN
-    })
+    };
+    // A reader that stops early (`| head`) does not change the verdict.
+    match write_report(out, &an.session.reader, &text) {
+        Ok(Err(code)) => Ok(code),
+        Ok(Ok(())) | Err(Failure::BrokenPipe) => Ok(status),
+        Err(e) => Err(e),
+    }
 }

@@ -92,14 +92,18 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
             severity: r.severity,
         })
     };
-    print(&render::report(format, &reports, &rules))?;
-    Ok(if reports.iter().any(|r| r.io_error) {
+    let status = if reports.iter().any(|r| r.io_error) {
         EXIT_ERROR
     } else if summary.errors > 0 && !a.exit_zero {
         EXIT_FINDINGS
     } else {
         EXIT_CLEAN
-    })
+    };
+    // A reader that stops early (`| head`) does not change the verdict.
+    match print(&render::report(format, &reports, &rules)) {
+        Ok(()) | Err(Failure::BrokenPipe) => Ok(status),
+        Err(e) => Err(e),
+    }
 }
 
 fn cli_filter(a: &LintArgs) -> Result<RuleFilter, Failure> {
