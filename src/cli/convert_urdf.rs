@@ -14,7 +14,7 @@ use crate::session::{Loaded, Session};
 
 /// Runs the conversion; `a.to` is not `Mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
-    let mut session = a.input.session().map_err(Failure::Usage)?;
+    let mut session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
     let loaded = session.load_file(&a.file);
     let style = HumanStyle {
         color: a.color.enabled_stderr(),

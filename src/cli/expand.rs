@@ -5,11 +5,10 @@ use super::output::{Failure, atomic_write, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, InputArgs, parse_mapping};
 use crate::diag::render::{HumanStyle, human};
 use crate::source::{FileKey, SourceMap};
-use crate::xacro::expand::{DiskFiles, ExpandOptions, expand_file};
+use crate::xacro::expand::{ExpandOptions, expand_file};
 use clap::Args;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 #[derive(Args, Debug)]
 pub struct ExpandArgs {
@@ -31,10 +30,9 @@ pub struct ExpandArgs {
 }
 
 pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
-    let resolver = a.input.resolver().map_err(Failure::Usage)?;
-    let reader = a.input.reader();
-    let mut opts: ExpandOptions = a.input.expand_options().map_err(Failure::Usage)?;
-    opts.files = Arc::new(DiskFiles::new(reader.clone()));
+    let session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
+    let reader = session.reader.clone();
+    let mut opts: ExpandOptions = session.expand;
     for m in &a.mappings {
         opts.args.push(parse_mapping(m).map_err(Failure::Usage)?);
     }
@@ -48,7 +46,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
         }
     }
     let mut sources = SourceMap::new();
-    let x = expand_file(&a.file, &mut sources, &resolver, &opts);
+    let x = expand_file(&a.file, &mut sources, &session.resolver, &opts);
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
     };

@@ -10,12 +10,13 @@ mod lint;
 mod output;
 mod rule;
 
-use crate::session::Limits;
+use crate::config::{Config, find_config};
+use crate::session::{Limits, Session};
 use crate::source::PackageResolver;
 use crate::tendon::TendonLimits;
 use crate::xacro::eval::Limits as EvalLimits;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Exit statuses (ripgrep and ruff conventions).
 pub const EXIT_CLEAN: i32 = 0;
@@ -52,6 +53,13 @@ pub enum Command {
 /// Options every command that reads robots takes.
 #[derive(Args, Debug, Clone, Default)]
 pub struct InputArgs {
+    /// Use this configuration file instead of searching for capstan.toml
+    /// (its `[packages]` and `[xacro] args`; lint also its rules).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Ignore every capstan.toml.
+    #[arg(long, conflicts_with = "config")]
+    pub no_config: bool,
     /// Map a ROS package name to a folder (repeatable): --package NAME=DIR.
     #[arg(long = "package", value_name = "NAME=DIR")]
     pub packages: Vec<String>,
@@ -100,6 +108,9 @@ pub struct InputArgs {
     /// Largest output (each file written, or stdout) in bytes [default: 16 × the bytes read, at least 64 MiB].
     #[arg(long, value_name = "BYTES")]
     pub max_output_size: Option<u64>,
+    /// Most bytes of dense matrices in one robot's tendon analysis (0 for no limit).
+    #[arg(long, value_name = "BYTES", default_value_t = TendonLimits::default().max_analysis_memory)]
+    pub max_analysis_memory: u64,
 }
 
 /// `NAME:=VALUE` → (NAME, VALUE).
@@ -111,6 +122,66 @@ pub fn parse_mapping(m: &str) -> Result<(String, String), String> {
 }
 
 impl InputArgs {
+    /// The session every command reads `file` with: the configuration that
+    /// applies to it ([`InputArgs::config_for`]) merged into these options
+    /// ([`InputArgs::with_config`]), then the resolver, limits and xacro
+    /// options (`--arg`) of the result. `lint` merges per file the same way.
+    /// Every file is read through one [`crate::source::Reader`] (the
+    /// configuration too): `--max-file-size` for each, and the record of
+    /// what was read that the writers check outputs against.
+    pub fn session_for(&self, file: &Path) -> Result<Session, String> {
+        let reader = self.reader();
+        let input = match self.config_for(file, &reader)? {
+            Some(cfg) => self.with_config(&cfg),
+            None => self.clone(),
+        };
+        let mut session = Session::with_reader(
+            std::sync::Arc::new(input.resolver()?),
+            input.limits()?,
+            reader,
+        );
+        session.set_expand(input.expand_options()?);
+        Ok(session)
+    }
+
+    /// The configuration for `file`: `--config`, else the nearest
+    /// capstan.toml above it; none with `--no-config`.
+    pub fn config_for(
+        &self,
+        file: &Path,
+        reader: &crate::source::Reader,
+    ) -> Result<Option<Config>, String> {
+        if self.no_config {
+            return Ok(None);
+        }
+        let path = match &self.config {
+            Some(p) => Some(p.clone()),
+            None => {
+                let abs = std::path::absolute(file).unwrap_or_else(|_| file.to_path_buf());
+                abs.parent().and_then(find_config)
+            }
+        };
+        path.map(|p| Config::load(&p, reader)).transpose()
+    }
+
+    /// These options with a configuration's `[packages]` (after the
+    /// `--package` mappings, which win) and `[xacro] args` (before `--arg`,
+    /// so the command line wins).
+    pub fn with_config(&self, cfg: &Config) -> InputArgs {
+        let mut input = self.clone();
+        for (name, dir) in &cfg.packages {
+            input.packages.push(format!("{name}={}", dir.display()));
+        }
+        let mut args: Vec<String> = cfg
+            .xacro_args
+            .iter()
+            .map(|(n, v)| format!("{n}:={v}"))
+            .collect();
+        args.append(&mut input.xacro_args);
+        input.xacro_args = args;
+        input
+    }
+
     /// The resolver for these options and the process environment.
     pub fn resolver(&self) -> Result<PackageResolver, String> {
         let mut r = PackageResolver::new();
@@ -133,18 +204,6 @@ impl InputArgs {
     /// The reader of a run: `--max-file-size` for every file read.
     pub fn reader(&self) -> crate::source::Reader {
         crate::source::Reader::new(self.max_file_size)
-    }
-
-    /// A session for one robot file: the resolver, the limits, the xacro
-    /// options, and a reader of its own.
-    pub fn session(&self) -> Result<crate::session::Session, String> {
-        let mut s = crate::session::Session::with_reader(
-            std::sync::Arc::new(self.resolver()?),
-            self.limits()?,
-            self.reader(),
-        );
-        s.set_expand(self.expand_options()?);
-        Ok(s)
     }
 
     /// Expansion options for xacro input (`--arg` and the limits); files
@@ -195,6 +254,7 @@ impl InputArgs {
                         )
                     },
                 )?,
+                max_analysis_memory: self.max_analysis_memory,
             },
         })
     }

@@ -145,6 +145,7 @@ const LIMIT_FLAGS: &[&str] = &[
     "max-pulleys",
     "max-wraps",
     "max-analysis-time",
+    "max-analysis-memory",
     "max-output-size",
 ];
 

@@ -8,7 +8,7 @@ mod resolve;
 
 pub use decode::{DecodeError, NotXml, decode, not_xml};
 pub use read::{FileKey, FileKind, ReadError, Reader, kind_of};
-pub use resolve::{PackageResolver, ResolveError};
+pub use resolve::{PackageResolver, ResolveError, Resolved};
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
