@@ -255,15 +255,16 @@ impl Session {
     }
 
     /// A file that is not XML (binary, or text not starting with `<`): one
-    /// diagnostic about the whole file, and none of its content kept, so
-    /// no snippet can quote it.
+    /// diagnostic at its start, and none of its content kept (the source
+    /// map holds it empty), so no snippet can quote it.
     fn not_xml(&mut self, name: String, path: PathBuf, code: &'static str, why: String) -> Loaded {
+        let id = self.sources.add(name, Some(path.clone()), "");
         Loaded {
-            file: None,
+            file: Some(id),
             path,
             doc: None,
             robot: None,
-            diags: vec![Diagnostic::error(code, why).in_file(name)],
+            diags: vec![Diagnostic::error(code, why).at(Span::point(id, 0))],
             io_error: false,
             xacro: None,
         }

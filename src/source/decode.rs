@@ -34,14 +34,19 @@ pub fn decode(bytes: &[u8]) -> Result<(String, bool), DecodeError> {
             let line = 1 + body
                 .get(..at)
                 .map_or(0, |p| p.iter().filter(|&&b| b == b'\n').count());
-            let looks_binary = body.iter().take(512).any(|&b| b == 0);
+            let byte = body.get(at).copied().unwrap_or(0);
+            // Markup starts with `<`: a file whose valid prefix does not
+            // (an invalid byte first, or text first) is binary, and none
+            // of it is shown.
+            let markup = std::str::from_utf8(body.get(..at).unwrap_or(&[]))
+                .is_ok_and(|p| p.trim_start().starts_with('<'));
+            let looks_binary = !markup || body.iter().take(512).any(|&b| b == 0);
             let message = if looks_binary {
-                "the file is binary, not XML text".to_string()
-            } else {
                 format!(
-                    "invalid UTF-8 byte 0x{:02X}",
-                    body.get(at).copied().unwrap_or(0)
+                    "the file is binary, not XML text (byte 0x{byte:02X} at offset {at} is not UTF-8)"
                 )
+            } else {
+                format!("invalid UTF-8 byte 0x{byte:02X}")
             };
             Err(DecodeError {
                 offset: at,
@@ -120,6 +125,13 @@ mod tests {
         assert!(n.message.contains("`SECRET_TOKEN=hun…`"), "{n:?}");
         let e = decode(b"<a>\n\xC3\x28</a>").unwrap_err();
         assert_eq!((e.offset, e.line), (4, 2));
+        assert!(!e.binary);
+        // text that is not markup, then a byte that is not UTF-8: binary,
+        // and the text before the byte is not shown
+        for bytes in [&b"SECRET=hunter2\n\xB5"[..], b"\xFF<a/>", b"  x\xC3\x28"] {
+            let e = decode(bytes).unwrap_err();
+            assert!(e.binary && !e.message.contains("hunter2"), "{e:?}");
+        }
         assert!(
             decode(b"\x7fELF\x00\x00\xff")
                 .unwrap_err()

@@ -377,6 +377,26 @@ fn a_non_xml_include_is_described_not_quoted() {
     assert!(all.contains("binary, not XML"), "{all}");
     let all = run(&["lint", "secrets.txt"]);
     assert!(all.contains("not XML"), "{all}");
+    // text, then a byte that is not UTF-8: binary, its text not shown
+    let mut bytes = b"CAPSTAN_SECRET=hunter2-the-password\n".to_vec();
+    bytes.push(0xB5);
+    std::fs::write(dir.join("latin1.urdf"), &bytes).unwrap();
+    let all = run(&["lint", "latin1.urdf"]);
+    assert!(all.contains("binary, not XML"), "{all}");
+    // the one diagnostic points at the file's start (file, line, column),
+    // the top-level file of `expand` too
+    std::fs::write(dir.join("top.urdf.xacro"), &bytes[..20]).unwrap();
+    for file in ["secrets.txt", "latin1.urdf", "top.urdf.xacro"] {
+        let all = run(&["lint", file, "--format", "json"]);
+        let v: serde_json::Value =
+            serde_json::from_str(&all).unwrap_or_else(|e| panic!("{e}: {all}"));
+        let loc = &v["diagnostics"][0]["location"];
+        assert_eq!(loc["file"], file, "{file}: {all}");
+        let at = (loc["line"].as_u64(), loc["column"].as_u64());
+        assert_eq!(at, (Some(1), Some(1)), "{all}");
+    }
+    let all = run(&["expand", "top.urdf.xacro"]);
+    assert!(all.contains("--> top.urdf.xacro:1:1"), "{all}");
 }
 
 // ---- 17.12: every output is capped; quoted input is cut --------------------

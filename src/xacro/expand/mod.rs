@@ -386,6 +386,15 @@ fn expand_here(
     }
 }
 
+/// The code of a file that is not XML: binary, or text that is not markup.
+fn not_xml_code(n: &crate::source::NotXml) -> &'static str {
+    if n.binary {
+        codes::NOT_UTF8
+    } else {
+        codes::XML_SYNTAX
+    }
+}
+
 impl Expander<'_> {
     fn run(&mut self, path: &Path, text: String) -> XResult<Vec<Id>> {
         let (top, root) = self.parse_top(path, text)?;
@@ -408,15 +417,28 @@ impl Expander<'_> {
 
     /// Parse the top-level file: all top-level nodes and the root.
     fn parse_top(&mut self, path: &Path, text: String) -> XResult<(Vec<Id>, Id)> {
-        let (doc, id) = self.parse_doc(path, text)?;
+        if let Some(n) = crate::source::not_xml(&text) {
+            // About the whole file: at its start, in an empty source, so
+            // nothing of it is quoted.
+            let id = self
+                .sources
+                .add(path.display().to_string(), Some(path.to_path_buf()), "");
+            let span = Some(crate::source::Span::point(id, 0));
+            return Err(XError::new(not_xml_code(&n), n.message, span));
+        }
+        let (doc, _) = self.parse_doc(path, text)?;
         let (top, root) = self.dom.import(&doc, 0);
         let root = root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))?;
-        let _ = id;
         Ok((top, root))
     }
 
     /// Parse an included file and return its root element.
     fn parse_file(&mut self, path: &Path, text: String, chain: ChainId) -> XResult<Id> {
+        if let Some(n) = crate::source::not_xml(&text) {
+            // Named, not quoted; the error points at the include.
+            let msg = format!("{}: {}", path.display(), n.message);
+            return Err(XError::new(not_xml_code(&n), msg, None));
+        }
         let (doc, _) = self.parse_doc(path, text)?;
         let (_, root) = self.dom.import(&doc, chain);
         root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))
@@ -427,19 +449,6 @@ impl Expander<'_> {
         path: &Path,
         text: String,
     ) -> XResult<(Document, crate::source::FileId)> {
-        if let Some(n) = crate::source::not_xml(&text) {
-            // Say what the file is; keep none of it (no snippet quotes it).
-            let code = if n.binary {
-                codes::NOT_UTF8
-            } else {
-                codes::XML_SYNTAX
-            };
-            return Err(XError::new(
-                code,
-                format!("{}: {}", path.display(), n.message),
-                None,
-            ));
-        }
         let text: std::sync::Arc<str> = std::sync::Arc::from(text);
         let id = self.sources.add(
             path.display().to_string(),
