@@ -33,15 +33,14 @@ impl Expander<'_> {
     fn eval_all_inner(&mut self, node: Id, macros: &MTableRef, symbols: &TableRef) -> XResult<()> {
         self.eval_attrs(node, symbols)?;
         self.dom.remove_attr(node, "xmlns:xacro");
-        let mut cur = self.dom.children(node).first().copied();
+        let mut cur = self.dom.first_child(node);
         let mut eval_comments = false;
         while let Some(n) = cur {
             self.check_size(n)?;
             let next = self.dom.next_sibling(n);
-            let before = self.dom.index_in_parent(n).map(|(_, i)| i);
-            let len0 = self.dom.children(node).len();
-            match self.dom.kind(n).cloned() {
+            match self.dom.kind(n) {
                 Some(DKind::Element { name, .. }) => {
+                    let name = name.clone();
                     eval_comments = false;
                     let again = self.element(n, &name, macros, symbols)?;
                     self.flush_messages(Some(n));
@@ -49,31 +48,41 @@ impl Expander<'_> {
                         continue; // xacro:element: re-process the renamed node
                     }
                 }
-                Some(DKind::Text(t)) => {
+                Some(DKind::Text(t)) if t.contains('$') => {
+                    let t = t.clone();
                     let v = self.eval_str(&t, symbols, n)?;
                     if !v.trim().is_empty() {
                         eval_comments = false;
                     }
                     if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
-                        *d = v;
+                        *d = v.into();
                     }
                 }
+                // No `$`: evaluating gives the text back.
+                Some(DKind::Text(t)) if !t.trim().is_empty() => eval_comments = false,
+                Some(DKind::Text(_)) => {}
                 Some(DKind::Comment(c)) => {
                     if c.contains("xacro:eval-comments") {
                         eval_comments = !c.contains("xacro:eval-comments:off");
                         self.dom.detach(n);
                     } else if eval_comments {
+                        let c = c.clone();
                         let v = self.eval_str(&c, symbols, n)?;
+                        if v.contains("--") || v.ends_with('-') {
+                            return Err(self.err(
+                                n,
+                                format!(
+                                    "'--' is not allowed in a comment node, nor a '-' at its end: {}",
+                                    crate::xacro::eval::py_repr(&Value::str(&v))
+                                ),
+                            ));
+                        }
                         if let Some(DKind::Comment(d)) = self.dom.kind_mut(n) {
-                            *d = v;
+                            *d = v.into();
                         }
                     }
                 }
                 _ => {}
-            }
-            if let (Some(nx), Some(i)) = (next, before) {
-                let len1 = self.dom.children(node).len();
-                self.dom.set_hint(nx, (i + 1 + len1).saturating_sub(len0));
             }
             cur = next;
         }
@@ -81,15 +90,19 @@ impl Expander<'_> {
     }
 
     fn eval_attrs(&mut self, node: Id, symbols: &TableRef) -> XResult<()> {
-        let attrs = self.dom.attrs(node).to_vec();
-        for a in attrs {
+        let mut i = 0;
+        while let Some(a) = self.dom.attrs(node).get(i) {
             if a.name.starts_with("xacro:") {
-                self.dom.remove_attr(node, &a.name);
-            } else {
-                let v =
-                    eval_in(&a.value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;
-                self.dom.set_attr(node, &a.name, py_str(&v), a.span);
+                self.dom.remove_attr_at(node, i);
+                continue;
             }
+            if a.value.contains('$') {
+                let (text, span) = (a.value.clone(), a.span);
+                let v = eval_in(&text, symbols, &self.sh).map_err(|e| self.eval_error(e, span))?;
+                self.dom.set_attr_at(node, i, py_str(&v));
+            }
+            // Without `$` the value evaluates to itself.
+            i += 1;
         }
         Ok(())
     }
@@ -133,8 +146,10 @@ impl Expander<'_> {
                 if !v.truthy() {
                     return Err(self.err(n, "xacro:element: empty name"));
                 }
+                let name = py_str(&v);
+                self.check_name(n, "xacro:element", "element", &name)?;
                 self.dom.remove_attr(n, "xacro:name");
-                self.dom.rename(n, py_str(&v));
+                self.dom.rename(n, &name);
                 return Ok(true);
             }
             "xacro:attribute" => {
@@ -160,9 +175,11 @@ impl Expander<'_> {
                         ));
                     }
                 };
+                let name = py_str(&name);
+                self.check_name(n, "xacro:attribute", "attribute", &name)?;
                 if let Some(p) = self.dom.parent(n) {
                     let span = self.dom.span(n);
-                    self.dom.set_attr(p, &py_str(&name), value, span);
+                    self.dom.set_attr(p, &name, value, span);
                 }
                 self.dom.detach(n);
             }
@@ -249,6 +266,21 @@ impl Expander<'_> {
         }
     }
 
+    /// A generated element or attribute name must be an XML Name, or the
+    /// output would not parse (the reference writes it as it is).
+    fn check_name(&self, n: Id, tag: &str, what: &str, name: &str) -> XResult<()> {
+        if crate::xml::is_name(name) {
+            return Ok(());
+        }
+        Err(self.err(
+            n,
+            format!(
+                "{tag}: {} is not a valid XML {what} name",
+                crate::xacro::eval::py_repr(&Value::str(name))
+            ),
+        ))
+    }
+
     /// Required attributes (`reqd_attrs`): missing ones are errors.
     pub(super) fn reqd_attrs<const N: usize>(
         &self,
@@ -280,7 +312,7 @@ impl Expander<'_> {
             .dom
             .attrs(n)
             .iter()
-            .map(|a| a.name.clone())
+            .map(|a| a.name.to_string())
             .filter(|a| {
                 !required.contains(&a.as_str())
                     && !optional.contains(&a.as_str())
