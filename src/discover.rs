@@ -26,28 +26,126 @@ pub fn kind_of(path: &Path) -> Option<Kind> {
     }
 }
 
+/// A path the walk could not use: reported (a warning), never dropped
+/// silently.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Skipped {
+    pub path: PathBuf,
+    /// Why, e.g. "its name is not UTF-8", "cannot read the folder: …".
+    pub why: String,
+}
+
+/// What [`walk`] found.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Walk {
+    /// URDF and xacro files, sorted.
+    pub files: Vec<(PathBuf, Kind)>,
+    /// Folders it could not read, paths too long to open, robot files
+    /// whose names are not UTF-8 (so they cannot be shown or configured).
+    pub skipped: Vec<Skipped>,
+}
+
 /// Every URDF and xacro file under `root` (a file is returned as is),
-/// sorted, skipping what `.gitignore` and `excluded` leave out.
-pub fn walk(root: &Path, excluded: &dyn Fn(&Path) -> bool) -> Vec<(PathBuf, Kind)> {
-    let mut out = Vec::new();
+/// sorted, skipping what `.gitignore` and `excluded` leave out, and the
+/// paths it had to skip.
+pub fn walk(root: &Path, excluded: &dyn Fn(&Path) -> bool) -> Walk {
+    let mut out = Walk::default();
     let walker = ignore::WalkBuilder::new(root)
         .require_git(false)
         .hidden(true)
         .sort_by_file_name(|a, b| a.cmp(b))
         .build();
-    for entry in walker.filter_map(Result::ok) {
+    for entry in walker {
+        let entry = match entry {
+            Ok(e) => e,
+            Err(e) => {
+                out.skipped.extend(skipped_by(&e, root));
+                continue;
+            }
+        };
         let p = entry.path();
         if !entry.file_type().is_some_and(|t| t.is_file()) {
             continue;
         }
-        let Some(kind) = kind_of(p) else { continue };
         let clean = p.strip_prefix("./").unwrap_or(p).to_path_buf();
+        let Some(kind) = kind_of(p) else {
+            let lossy = p.file_name().map(|n| n.to_string_lossy());
+            if lossy.is_some_and(|n| kind_of(Path::new(n.as_ref())).is_some()) {
+                out.skipped.push(Skipped {
+                    path: clean,
+                    why: "its name is not UTF-8".into(),
+                });
+            }
+            continue;
+        };
         if !excluded(&clean) {
-            out.push((clean, kind));
+            out.files.push((clean, kind));
         }
     }
-    out.sort();
+    out.files.sort();
     out
+}
+
+/// The skipped path of a walk error that has one and an I/O cause (a
+/// folder that cannot be read, a path too long); other errors (an ignore
+/// file's bad glob) are not about a path the walk would lint.
+fn skipped_by(e: &ignore::Error, root: &Path) -> Option<Skipped> {
+    let mut path = None;
+    let mut cur = e;
+    loop {
+        match cur {
+            ignore::Error::WithPath { path: p, err } => {
+                path = path.or(Some(p.clone()));
+                cur = err;
+            }
+            ignore::Error::WithDepth { err, .. } | ignore::Error::WithLineNumber { err, .. } => {
+                cur = err;
+            }
+            _ => break,
+        }
+    }
+    let io = e.io_error()?;
+    // The OS's error number, which the walker may keep inside its own error
+    // (with the path repeated in its words).
+    let raw = os_error(io);
+    let words = raw.map_or_else(
+        || io.to_string(),
+        |c| std::io::Error::from_raw_os_error(c).to_string(),
+    );
+    let path = path.unwrap_or_else(|| root.to_path_buf());
+    let long = raw == Some(libc::ENAMETOOLONG)
+        || io.kind() == std::io::ErrorKind::InvalidFilename
+        || path.as_os_str().len() >= libc::PATH_MAX as usize;
+    let io = words;
+    let what = if long {
+        "the path is too long to open".to_string()
+    } else if path.is_dir() {
+        format!("cannot read the folder: {io}")
+    } else {
+        format!("cannot read it: {io}")
+    };
+    let path = path
+        .strip_prefix("./")
+        .map_or(path.clone(), Path::to_path_buf);
+    Some(Skipped { path, why: what })
+}
+
+/// The OS error number of `io` or of an I/O error among its causes.
+fn os_error(io: &std::io::Error) -> Option<i32> {
+    if let Some(c) = io.raw_os_error() {
+        return Some(c);
+    }
+    let mut cause: Option<&(dyn std::error::Error + 'static)> = io.get_ref().map(|e| e as _);
+    while let Some(c) = cause {
+        if let Some(c) = c
+            .downcast_ref::<std::io::Error>()
+            .and_then(std::io::Error::raw_os_error)
+        {
+            return Some(c);
+        }
+        cause = c.source();
+    }
+    None
 }
 
 /// What the include scan found about a set of xacro files.

@@ -64,7 +64,7 @@ struct Job {
 pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let cli_filter = cli_filter(a)?;
     let mut configs = Configs::new(a)?;
-    let jobs = plan(a, &mut configs, &cli_filter)?;
+    let (jobs, skipped) = plan(a, &mut configs, &cli_filter)?;
     let format = match a.format {
         LintFormat::Human => Format::Human {
             color: a.color.enabled(),
@@ -75,7 +75,8 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
         LintFormat::Junit => Format::Junit,
     };
     let limits = a.input.limits().map_err(Failure::Usage)?;
-    let reports = lint_all(jobs, limits, &configs.reader, format, a.threads);
+    let mut reports = lint_all(jobs, limits, &configs.reader, format, a.threads);
+    reports.extend(skipped.iter().map(|sk| skipped_report(format, sk)));
     let summary = render::summarize(&reports);
     super::output::limit_output(a.input.max_output_size, &configs.reader);
     let rules = |code: &str| {
@@ -180,17 +181,24 @@ impl<'a> Configs<'a> {
 
 /// The files to lint: explicit files as given, folders walked; xacro
 /// files reduced to the top-level robots (the rest is linted through them).
-fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec<Job>, Failure> {
+fn plan(
+    a: &LintArgs,
+    configs: &mut Configs<'_>,
+    cli: &RuleFilter,
+) -> Result<(Vec<Job>, Vec<discover::Skipped>), Failure> {
     let roots = if a.paths.is_empty() {
         vec![PathBuf::from(".")]
     } else {
         a.paths.clone()
     };
     let mut files: Vec<(PathBuf, Kind, bool)> = Vec::new();
+    let mut skipped = Vec::new();
     for root in &roots {
         if root.is_dir() {
             let mut found = Vec::new();
-            for (p, k) in discover::walk(root, &|_| false) {
+            let walk = discover::walk(root, &|_| false);
+            skipped.extend(walk.skipped);
+            for (p, k) in walk.files {
                 let excluded = configs
                     .for_file(&p)?
                     .is_some_and(|c| c.0.excludes(&abs(&p)));
@@ -234,7 +242,26 @@ fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec
     }
     jobs.sort_by(|x, y| x.path.cmp(&y.path));
     jobs.dedup_by(|x, y| x.path == y.path);
-    Ok(jobs)
+    Ok((jobs, skipped))
+}
+
+/// A path the folder walk skipped, as a file report with one warning.
+fn skipped_report(format: Format, sk: &discover::Skipped) -> FileReport {
+    let shown = sk.path.display().to_string();
+    let d = crate::diag::Diagnostic::warning(
+        crate::lint::codes::PATH_SKIPPED,
+        format!("not linted: {}", sk.why),
+    )
+    .in_file(shown.clone());
+    let mut r = render::file(
+        format,
+        &shown,
+        &[d],
+        &crate::source::SourceMap::new(),
+        false,
+    );
+    r.skipped = true;
+    r
 }
 
 fn abs(p: &Path) -> PathBuf {

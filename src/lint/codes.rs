@@ -68,6 +68,10 @@ pub const DEPENDENT_PULLEY_PAIRS: &str = "T017";
 
 /// A file could not be read (not a rule: I/O errors exit with status 2).
 pub const IO_ERROR: &str = "E001";
+/// A path the folder walk had to skip (a folder it cannot read, a path too
+/// long to open, a robot file whose name is not UTF-8): a warning, counted
+/// in the summary, never a silent omission.
+pub const PATH_SKIPPED: &str = "E002";
 
 // M: the MJCF writer (`capstan convert --to mjcf`). Not lint rules: they
 // come from the writer's own checks and repairs.

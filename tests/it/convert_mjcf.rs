@@ -175,12 +175,25 @@ fn converts_collada_and_ascii_stl_meshes_and_names_assets_uniquely() {
     let d = scratch("meshes");
     std::fs::create_dir_all(d.join("a")).expect("dir");
     std::fs::create_dir_all(d.join("b")).expect("dir");
-    let stl = "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n";
+    // tetrahedra: MuJoCo refuses a mesh of fewer than 4 vertices
+    let facet = |a: &str, b: &str, c: &str| {
+        format!(
+            "facet normal 0 0 1\nouter loop\nvertex {a}\nvertex {b}\nvertex {c}\nendloop\nendfacet\n"
+        )
+    };
+    let (o, x, y, z) = ("0 0 0", "1 0 0", "0 1 0", "0 0 1");
+    let stl = format!(
+        "solid s\n{}{}{}{}endsolid s\n",
+        facet(o, x, y),
+        facet(o, y, z),
+        facet(o, z, x),
+        facet(x, z, y)
+    );
     std::fs::write(d.join("a/part.stl"), stl).expect("write");
     let dae = r##"<COLLADA><library_geometries><geometry id="g"><mesh>
-      <source id="p"><float_array count="9">0 0 0 1 0 0 0 1 0</float_array></source>
+      <source id="p"><float_array count="12">0 0 0 1 0 0 0 1 0 0 0 1</float_array></source>
       <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
-      <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+      <triangles count="4"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2 0 2 3 0 3 1 1 3 2</p></triangles>
       </mesh></geometry></library_geometries></COLLADA>"##;
     std::fs::write(d.join("b/part.dae"), dae).expect("write");
     let urdf = r#"<robot name="m"><link name="a">

@@ -158,7 +158,7 @@ fn fifos_devices_and_folders_are_refused_as_inputs_without_blocking() {
     mkfifo(&dir.join("pipe.xacro"));
     mkfifo(&dir.join("pipe.yaml"));
     mkfifo(&dir.join("pipe.urdf"));
-    std::fs::create_dir(&dir.join("folder.xacro")).unwrap();
+    std::fs::create_dir(dir.join("folder.xacro")).unwrap();
     let cases = [
         ("pipe.xacro", "a FIFO"),
         ("/dev/zero", "a character device"),
@@ -239,6 +239,89 @@ fn meshes_that_are_not_files_are_reported_as_what_they_are() {
             .file_type()
             .is_fifo()
     );
+}
+
+// ---- 17.13: the folder walk reports what it skips --------------------------
+
+#[test]
+fn the_folder_walk_reports_what_it_cannot_lint() {
+    use std::os::unix::ffi::OsStrExt;
+    use std::os::unix::fs::PermissionsExt;
+    // under /tmp: another user must reach it (see below)
+    let dir = std::env::temp_dir().join(format!("capstan-walk-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("locked")).unwrap();
+    std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o755)).unwrap();
+    std::fs::write(dir.join("ok.urdf"), one_link("")).unwrap();
+    std::fs::write(dir.join("locked/hidden.urdf"), one_link("")).unwrap();
+    std::fs::set_permissions(dir.join("locked"), std::fs::Permissions::from_mode(0o000)).unwrap();
+    let bad = std::ffi::OsStr::from_bytes(b"latin\xe9.urdf");
+    std::fs::write(dir.join(bad), one_link("")).unwrap();
+    // a file more than PATH_MAX (4096) bytes deep, made one folder at a time
+    let deep = Command::new("bash")
+        .arg("-c")
+        .arg("mkdir deep && cd deep && for i in $(seq 20); do d=$(printf '%0250d' $i); mkdir $d && cd $d || exit 1; done; echo '<robot name=\"r\"><link name=\"a\"/></robot>' > far.urdf")
+        .current_dir(&dir)
+        .status()
+        .unwrap();
+    assert!(deep.success());
+    let o = lint_as_nobody(&dir, &["--format", "json"]);
+    let v: serde_json::Value =
+        serde_json::from_slice(&o.stdout).unwrap_or_else(|e| panic!("{e}: {o:?}"));
+    let summary = &v["summary"];
+    assert_eq!(summary["files"], 1, "{v}");
+    assert_eq!(summary["skipped"], 3, "{v}");
+    assert_eq!(summary["warnings"], 3, "{v}");
+    let whys: Vec<String> = v["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|d| d["code"] == "E002")
+        .map(|d| format!("{} {}", d["location"]["file"], d["message"]))
+        .collect();
+    assert_eq!(whys.len(), 3, "{whys:?}");
+    assert!(
+        whys.iter()
+            .any(|w| w.contains("locked") && w.contains("cannot read the folder")),
+        "{whys:?}"
+    );
+    assert!(
+        whys.iter()
+            .any(|w| w.contains("latin") && w.contains("not UTF-8")),
+        "{whys:?}"
+    );
+    assert!(
+        whys.iter()
+            .any(|w| w.contains("deep/") && w.contains("too long")),
+        "{whys:?}"
+    );
+    assert_eq!(o.status.code(), Some(0), "warnings only");
+    let o = lint_as_nobody(&dir, &[]);
+    assert!(
+        stdout(&o).contains("in 1 file (3 paths skipped)."),
+        "{}",
+        stdout(&o)
+    );
+    std::fs::set_permissions(dir.join("locked"), std::fs::Permissions::from_mode(0o755)).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `capstan lint ARGS .` in `dir`; as nobody when run as root (root reads
+/// any folder).
+fn lint_as_nobody(dir: &Path, args: &[&str]) -> Output {
+    let mut c = if unsafe { libc::geteuid() } == 0 {
+        let mut c = Command::new("setpriv");
+        c.args(["--reuid=65534", "--regid=65534", "--clear-groups", &bin()]);
+        c
+    } else {
+        Command::new(bin())
+    };
+    c.arg("lint")
+        .args(args)
+        .arg(".")
+        .current_dir(dir)
+        .output()
+        .unwrap()
 }
 
 // ---- 17.9: nothing from the input reaches a terminal or a CI log raw ------

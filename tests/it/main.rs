@@ -32,6 +32,7 @@ mod mech11_gen;
 mod mjcf_equilibrium;
 mod mjcf_peers;
 mod mjcf_tendons;
+mod mujoco_refuses;
 mod packages_without_ros;
 mod peers_corpus;
 mod peers_smoke;

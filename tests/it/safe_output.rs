@@ -81,7 +81,7 @@ fn killing_convert_mid_write_leaves_the_old_output() {
     let input = dir.join("chain.urdf");
     std::fs::write(
         &input,
-        capstan::bench_gen::urdf(&capstan::bench_gen::Options::chain(20_000)),
+        capstan::bench_gen::urdf(&capstan::bench_gen::Options::wide(20_000, 4)),
     )
     .unwrap();
     let out = dir.join("chain.xml");

@@ -148,13 +148,17 @@ pub fn report(files: &[super::FileReport]) -> String {
     let s = super::summarize(files);
     let mut out: String = files.iter().map(|f| f.text.as_str()).collect();
     let n = s.files;
-    if n == 0 {
+    let skipped = match s.skipped {
+        0 => String::new(),
+        k => format!(" ({k} path{} skipped)", plural(k)),
+    };
+    if n == 0 && s.skipped == 0 {
         out.push_str("No URDF or xacro files found.\n");
     } else if s.errors + s.warnings == 0 {
         out.push_str(&format!("All checks passed ({n} file{}).\n", plural(n)));
     } else {
         out.push_str(&format!(
-            "Found {} error{} and {} warning{} in {n} file{}.\n",
+            "Found {} error{} and {} warning{} in {n} file{}{skipped}.\n",
             s.errors,
             plural(s.errors),
             s.warnings,

@@ -46,11 +46,14 @@ pub fn json_value(d: &Diagnostic, sources: &SourceMap) -> serde_json::Value {
 pub fn report(files: &[super::FileReport]) -> String {
     let diags: Vec<&serde_json::Value> = files.iter().flat_map(|f| &f.json).collect();
     let s = super::summarize(files);
-    let v = serde_json::json!({
+    let mut v = serde_json::json!({
         "version": 1,
         "diagnostics": diags,
         "summary": { "files": s.files, "errors": s.errors, "warnings": s.warnings },
     });
+    if s.skipped > 0 {
+        v["summary"]["skipped"] = s.skipped.into();
+    }
     let mut text = serde_json::to_string_pretty(&v).unwrap_or_default();
     text.push('\n');
     text

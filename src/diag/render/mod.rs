@@ -42,6 +42,8 @@ pub struct FileReport {
     pub count: usize,
     /// The file could not be read at all.
     pub io_error: bool,
+    /// Not a file linted: a path the folder walk skipped (its warning).
+    pub skipped: bool,
     /// The human rendering (snippets), for [`Format::Human`].
     pub text: String,
     /// The JSON objects, for [`Format::Json`].
@@ -109,14 +111,18 @@ pub fn report(format: Format, files: &[FileReport], rules: &Rules<'_>) -> String
 /// Counts over a run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Summary {
+    /// Files linted.
     pub files: usize,
+    /// Paths the folder walk skipped (each a warning too).
+    pub skipped: usize,
     pub errors: usize,
     pub warnings: usize,
 }
 
 pub fn summarize(files: &[FileReport]) -> Summary {
     Summary {
-        files: files.len(),
+        files: files.iter().filter(|f| !f.skipped).count(),
+        skipped: files.iter().filter(|f| f.skipped).count(),
         errors: files.iter().map(|f| f.errors).sum(),
         warnings: files.iter().map(|f| f.warnings).sum(),
     }

@@ -2,7 +2,10 @@
 //! conversion of formats MuJoCo cannot read (COLLADA, ASCII STL) to OBJ.
 
 use super::names::NameSet;
-use super::trimesh::{TriMesh, is_binary_stl, read_ascii_stl};
+use super::trimesh::{
+    STL_MAX_FACETS, TriMesh, is_binary_stl, read_ascii_stl, read_binary_stl, stl_facets,
+};
+use super::xml::nums;
 use super::{Inputs, Options, collada};
 use crate::diag::Diagnostic;
 use crate::lint::codes;
@@ -10,6 +13,11 @@ use crate::model::{Robot, Shape, Spanned};
 use crate::source::{FileKind, ReadError, kind_of};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The file MuJoCo reads for a mesh, and its triangles when capstan read
+/// them (to check them as MuJoCo will).
+type Readable = (PathBuf, Option<Arc<TriMesh>>);
 
 /// A file the MJCF refers to that the caller must write.
 #[derive(Debug, Clone, PartialEq)]
@@ -84,8 +92,9 @@ struct Planner<'a, 'b> {
     opts: &'a Options,
     out: Meshes,
     names: NameSet,
-    /// Resolved source file → file MuJoCo reads (`None`: unusable).
-    files: HashMap<PathBuf, Option<PathBuf>>,
+    /// Resolved source file → file MuJoCo reads and the triangles capstan
+    /// read from it, if it read them (`None`: unusable).
+    files: HashMap<PathBuf, Option<Readable>>,
     /// URIs already resolved (`None`: failed, reported once).
     seen: HashMap<String, Option<PathBuf>>,
 }
@@ -118,7 +127,20 @@ impl Planner<'_, '_> {
                 f
             }
         };
-        let Some(file) = file else { return };
+        let Some((file, mesh)) = file else { return };
+        // MuJoCo compiles each asset under its scale: refuse what it would.
+        if let Some(why) = mesh.and_then(|m| m.mujoco_refuses(scale)) {
+            let shown = nums(&scale);
+            self.bad(
+                uri,
+                format!(
+                    "MuJoCo refuses mesh `{}` at scale {shown}: {why}",
+                    source.display()
+                ),
+                diags,
+            );
+            return;
+        }
         self.out
             .by_key
             .insert(key(&uri.value, scale), self.out.assets.len());
@@ -198,7 +220,7 @@ impl Planner<'_, '_> {
         name: &str,
         uri: &Spanned<String>,
         diags: &mut Vec<Diagnostic>,
-    ) -> Option<PathBuf> {
+    ) -> Option<Readable> {
         let ext = source
             .extension()
             .and_then(|e| e.to_str())
@@ -212,10 +234,17 @@ impl Planner<'_, '_> {
         let converted = match ext.as_str() {
             "obj" | "msh" => {
                 reader.note(source);
-                return Some(source.to_path_buf());
+                return Some((source.to_path_buf(), None));
             }
             "stl" => match reader.read(source) {
-                Ok(b) if is_binary_stl(&b) => return Some(source.to_path_buf()),
+                // MuJoCo reads it as it is, unless it has too many facets
+                Ok(b) if is_binary_stl(&b) => match read_binary_stl(&b) {
+                    Ok(m) if stl_facets(&b) <= STL_MAX_FACETS => {
+                        return Some((source.to_path_buf(), Some(Arc::new(m))));
+                    }
+                    Ok(m) => Ok(m),
+                    Err(e) => Err(format!("`{}`: {e}", source.display())),
+                },
                 Ok(b) => read_ascii_stl(&String::from_utf8_lossy(&b))
                     .map_err(|e| format!("ASCII STL `{}`: {e}", source.display())),
                 Err(e) => Err(cannot_read(e)),
@@ -232,7 +261,10 @@ impl Planner<'_, '_> {
             )),
         };
         match converted {
-            Ok(mesh) => self.write_obj(&mesh, name, source, uri, diags),
+            Ok(mesh) => {
+                let path = self.write_obj(&mesh, name, source, uri, diags)?;
+                Some((path, Some(Arc::new(mesh))))
+            }
             Err(msg) => {
                 self.bad(uri, msg, diags);
                 None
@@ -240,6 +272,7 @@ impl Planner<'_, '_> {
         }
     }
 
+    /// An OBJ for a mesh MuJoCo cannot read as it is.
     fn write_obj(
         &mut self,
         mesh: &TriMesh,

@@ -19,7 +19,7 @@ pub fn document(
     inputs: &Inputs<'_>,
     opts: &Options,
     diags: &mut Vec<Diagnostic>,
-) -> String {
+) -> El {
     let robot = v.robot;
     let name = robot
         .name
@@ -69,6 +69,11 @@ pub fn document(
         root.push(eq);
     }
     push_section(&mut root, "actuator", parts.actuators);
+    root
+}
+
+/// The document's text.
+pub fn render(root: &El) -> String {
     // No `--` inside: XML comments may not contain it (the banner used to
     // quote the command line, which made every document ill-formed).
     let mut text = String::from("<!-- written by capstan convert (MJCF) -->\n");

@@ -41,15 +41,16 @@ pub fn read(text: &str) -> Result<TriMesh, String> {
     }
     let r = Reader::new(&doc, root);
     let mut mesh = TriMesh::default();
+    let global = r.global()?;
     match r.scene_nodes() {
         Some(nodes) => {
             for n in nodes {
-                r.node(n, &r.global(), &mut mesh, 0)?;
+                r.node(n, &global, &mut mesh, 0)?;
             }
         }
         None => {
             for g in r.all("geometry") {
-                r.geometry(g, &r.global(), &mut mesh)?;
+                r.geometry(g, &global, &mut mesh)?;
             }
         }
     }
@@ -104,15 +105,27 @@ impl<'d> Reader<'d> {
         self.ids.get(url?.strip_prefix('#')?).copied()
     }
 
-    /// Unit scale and up-axis correction.
-    fn global(&self) -> Mat4 {
+    /// Unit scale and up-axis correction; a unit that is not a positive
+    /// length is an error (it would collapse or mirror the mesh).
+    fn global(&self) -> Result<Mat4, String> {
         let asset = self.child(self.root, "asset");
-        let meter = asset
+        let meter = match asset
             .and_then(|a| self.child(a, "unit"))
             .and_then(|u| self.attr(u, "meter"))
-            .and_then(|m| m.trim().parse::<f64>().ok())
-            .filter(|m| m.is_finite() && *m > 0.0)
-            .unwrap_or(1.0);
+        {
+            None => 1.0,
+            Some(m) => m
+                .trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|m| m.is_finite() && *m > 0.0)
+                .ok_or_else(|| {
+                    format!(
+                        "<unit meter=\"{}\"> is not a positive length",
+                        crate::diag::text::quote(m)
+                    )
+                })?,
+        };
         let up = asset
             .and_then(|a| self.child(a, "up_axis"))
             .map(|u| self.doc.text(u).trim().to_string());
@@ -127,7 +140,7 @@ impl<'d> Reader<'d> {
             ),
             _ => Mat4::identity(),
         };
-        rot * Mat4::new_scaling(meter)
+        Ok(rot * Mat4::new_scaling(meter))
     }
 
     /// The top-level nodes of the instanced (or first) visual scene.
@@ -408,5 +421,18 @@ mod tests {
         assert!(read("<x/>").is_err());
         let bad = QUAD.replace("0 0 1 0 2 0 3 0", "0 0 1 0 2 0 9 0");
         assert!(read(&bad).unwrap_err().contains("out of range"));
+        for unit in ["0", "-1", "nan", "inf", "x"] {
+            let e = read(&QUAD.replace("0.001", unit)).unwrap_err();
+            assert!(e.contains("not a positive length"), "{unit}: {e}");
+        }
+        let nan = QUAD.replace("<translate>10 0 0</translate>", "<scale>nan 1 1</scale>");
+        assert!(read(&nan).unwrap_err().contains("not a number"));
+    }
+
+    #[test]
+    fn a_zero_scale_collapses_the_mesh_and_mujoco_would_refuse_it() {
+        let flat = QUAD.replace("<translate>10 0 0</translate>", "<scale>0 0 0</scale>");
+        let m = read(&flat).unwrap_or_default();
+        assert!(m.mujoco_refuses([1.0; 3]).is_some(), "{m:?}");
     }
 }

@@ -86,10 +86,42 @@ pub fn emit(
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags);
     }
-    let text = body::document(v, &meshes, inputs, opts, &mut diags);
+    let root = body::document(v, &meshes, inputs, opts, &mut diags);
+    if root.open_depth() > MUJOCO_MAX_OPEN_DEPTH {
+        diags.push(too_deep(v, root.open_depth()));
+        return Err(diags);
+    }
     Ok(Mjcf {
-        text,
+        text: body::render(&root),
         generated: meshes.generated,
         diags,
     })
+}
+
+/// The deepest nesting of elements with children MuJoCo's XML parser
+/// reads: tinyxml2's `TINYXML2_MAX_ELEMENT_DEPTH` is 500 and counts the
+/// document too, so `<mujoco>`, `<worldbody>` and 496 nested bodies load
+/// and one more body is "XML_ELEMENT_DEPTH_EXCEEDED". MJCF has no other
+/// way to say which body is the parent of which (no `parent` attribute;
+/// `<frame>` nests too), so a deeper tree cannot be written as one file.
+pub const MUJOCO_MAX_OPEN_DEPTH: usize = 498;
+
+/// The refusal of a body tree nested deeper than MuJoCo reads, at the
+/// deepest link.
+fn too_deep(v: &Validated<'_>, depth: usize) -> Diagnostic {
+    let deepest = v.tree.deepest(v.robot);
+    let name = deepest.map_or("?", |(l, _)| v.robot.link_name(l));
+    let bodies = deepest.map_or(0, |(_, d)| d);
+    let mut d = Diagnostic::error(
+        crate::lint::codes::MJCF_REFUSED,
+        format!(
+            "not writing MJCF: link `{name}` is {bodies} bodies deep, and MuJoCo's XML parser \
+             refuses elements nested more than {MUJOCO_MAX_OPEN_DEPTH} deep (this model: {depth})"
+        ),
+    )
+    .help("MJCF nests each body in its parent; split the chain or shorten it (docs/mjcf.md)");
+    if let Some(l) = deepest.and_then(|(l, _)| v.robot.links.get(l)) {
+        d = d.at(l.name.span);
+    }
+    d
 }

@@ -60,6 +60,28 @@ impl BodyTree {
         self.parent.get(link.index()).copied().flatten()
     }
 
+    /// The body nested deepest and how many bodies deep it is (a body
+    /// under `<worldbody>` is 1; the `world` link is no body), first in
+    /// declaration order among equals.
+    pub fn deepest(&self, robot: &Robot) -> Option<(Handle<Link>, usize)> {
+        let mut best: Option<(Handle<Link>, usize)> = None;
+        let mut stack: Vec<(Handle<Link>, usize)> = Vec::new();
+        for &r in self.roots.iter().rev() {
+            stack.push((r, usize::from(!self.is_world(robot, r))));
+        }
+        while let Some((link, depth)) = stack.pop() {
+            if best.is_none_or(|(_, d)| depth > d) {
+                best = Some((link, depth));
+            }
+            for jh in self.children_of(link).iter().rev() {
+                if let Some(c) = robot.joints.get(*jh).and_then(|j| j.child) {
+                    stack.push((c, depth + 1));
+                }
+            }
+        }
+        best
+    }
+
     /// Whether `link` is the URDF `world` link (a root named `world`).
     pub fn is_world(&self, robot: &Robot, link: Handle<Link>) -> bool {
         self.parent_of(link).is_none() && robot.link_name(link) == WORLD

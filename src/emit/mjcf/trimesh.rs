@@ -35,6 +35,95 @@ pub fn is_binary_stl(bytes: &[u8]) -> bool {
     bytes.len() as u64 == 84 + 50 * n
 }
 
+/// The most facets MuJoCo reads from a binary STL (its STL decoder
+/// refuses 0 or more than this); a larger one is converted to OBJ.
+pub const STL_MAX_FACETS: u64 = 200_000;
+
+/// The largest coordinate magnitude MuJoCo reads from a binary STL (2³⁰).
+pub const STL_MAX_COORD: f64 = 1_073_741_824.0;
+
+/// The smallest surface area MuJoCo compiles a mesh with (`mjMINVAL`; it
+/// computes the area after the asset's scale, for inertia "shell").
+pub const MIN_AREA: f64 = 1e-15;
+
+/// The facet count a binary STL declares.
+pub fn stl_facets(bytes: &[u8]) -> u64 {
+    bytes
+        .get(80..84)
+        .and_then(|c| <[u8; 4]>::try_from(c).ok())
+        .map_or(0, |c| u64::from(u32::from_le_bytes(c)))
+}
+
+/// The triangles of a binary STL (see [`is_binary_stl`]), vertices merged
+/// when their bits are equal, as MuJoCo's STL decoder does. Refuses what
+/// that decoder refuses: no facets, or a coordinate past ±2³⁰ (or not
+/// finite).
+pub fn read_binary_stl(bytes: &[u8]) -> Result<TriMesh, String> {
+    if stl_facets(bytes) == 0 {
+        return Err("a binary STL with no facets".into());
+    }
+    let mut mesh = TriMesh::default();
+    let mut index: std::collections::HashMap<[u32; 3], usize> = std::collections::HashMap::new();
+    for facet in bytes.get(84..).unwrap_or(&[]).chunks_exact(50) {
+        let mut tri = [0; 3];
+        for (k, slot) in tri.iter_mut().enumerate() {
+            let mut bits = [0u32; 3];
+            for (c, b) in bits.iter_mut().enumerate() {
+                let at = 12 + 12 * k + 4 * c;
+                let word = facet
+                    .get(at..at + 4)
+                    .and_then(|w| <[u8; 4]>::try_from(w).ok());
+                *b = u32::from_le_bytes(word.unwrap_or_default());
+            }
+            let p = bits.map(|b| f64::from(f32::from_bits(b)));
+            if p.iter().any(|v| v.is_nan() || v.abs() > STL_MAX_COORD) {
+                return Err(format!(
+                    "a vertex ({} {} {}) past MuJoCo's bound of ±2^30",
+                    p[0], p[1], p[2]
+                ));
+            }
+            *slot = *index.entry(bits).or_insert_with(|| {
+                mesh.vertices.push(p);
+                mesh.vertices.len() - 1
+            });
+        }
+        mesh.triangles.push(tri);
+    }
+    Ok(mesh)
+}
+
+impl TriMesh {
+    /// Why MuJoCo's mesh compiler refuses this mesh under the asset scale
+    /// `scale`, or `None`: a coordinate that is not finite, fewer than 4
+    /// vertices, or a surface area under [`MIN_AREA`] (a flat or
+    /// collapsed mesh, a zero scale).
+    pub fn mujoco_refuses(&self, scale: [f64; 3]) -> Option<String> {
+        if self.vertices.iter().flatten().any(|v| !v.is_finite()) {
+            return Some("a vertex coordinate is not finite".into());
+        }
+        if self.vertices.len() < 4 {
+            return Some(format!(
+                "{} distinct vertices; MuJoCo needs at least 4",
+                self.vertices.len()
+            ));
+        }
+        let at = |i: usize| {
+            let v = self.vertices.get(i).copied().unwrap_or_default();
+            nalgebra::Vector3::new(v[0] * scale[0], v[1] * scale[1], v[2] * scale[2])
+        };
+        let area: f64 = self
+            .triangles
+            .iter()
+            .map(|t| 0.5 * (at(t[1]) - at(t[0])).cross(&(at(t[2]) - at(t[0]))).norm())
+            .sum();
+        (area.is_nan() || area < MIN_AREA).then(|| {
+            format!(
+                "its surface area is {area:e} (scaled); MuJoCo refuses meshes under {MIN_AREA:e}"
+            )
+        })
+    }
+}
+
 /// The triangles of an ASCII STL (`vertex x y z` lines, three per facet).
 pub fn read_ascii_stl(text: &str) -> Result<TriMesh, String> {
     let mut mesh = TriMesh::default();
@@ -81,6 +170,45 @@ mod tests {
         assert_eq!(m.triangles, vec![[0, 1, 2]]);
         assert!(m.to_obj().ends_with("v 0 1 0\nf 1 2 3\n"));
         assert!(read_ascii_stl("solid\nvertex 1 2\n").is_err());
+    }
+
+    fn binary_stl(tris: &[[[f32; 3]; 3]]) -> Vec<u8> {
+        let mut b = vec![0u8; 80];
+        b.extend((tris.len() as u32).to_le_bytes());
+        for t in tris {
+            b.extend([0u8; 12]);
+            for v in t.iter().flatten() {
+                b.extend(v.to_le_bytes());
+            }
+            b.extend([0u8; 2]);
+        }
+        b
+    }
+
+    #[test]
+    fn what_mujoco_refuses() {
+        let o = [0.0, 0.0, 0.0];
+        let (x, y, z) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+        let tet = [[o, x, y], [o, y, z], [o, z, x], [x, z, y]];
+        let m = read_binary_stl(&binary_stl(&tet)).unwrap_or_default();
+        assert_eq!((m.vertices.len(), m.triangles.len()), (4, 4));
+        assert_eq!(m.mujoco_refuses([1.0; 3]), None);
+        assert!(
+            m.mujoco_refuses([0.0; 3])
+                .is_some_and(|e| e.contains("area"))
+        );
+        assert!(m.mujoco_refuses([1e-9; 3]).is_some(), "area 1e-18");
+        assert!(m.mujoco_refuses([f64::NAN, 1.0, 1.0]).is_some());
+        let flat = read_binary_stl(&binary_stl(&[[o, x, y]])).unwrap_or_default();
+        assert!(
+            flat.mujoco_refuses([1.0; 3])
+                .is_some_and(|e| e.contains("at least 4"))
+        );
+        assert!(read_binary_stl(&binary_stl(&[])).is_err());
+        let far = [[o, [2e9, 0.0, 0.0], y], [o, y, z], [o, z, x], [x, z, y]];
+        assert!(read_binary_stl(&binary_stl(&far)).is_err());
+        let inf = [[o, [f32::INFINITY, 0.0, 0.0], y], [o, y, z]];
+        assert!(read_binary_stl(&binary_stl(&inf)).is_err());
     }
 
     #[test]

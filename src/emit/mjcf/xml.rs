@@ -44,6 +44,22 @@ impl El {
         !self.children.is_empty()
     }
 
+    /// How many elements with children nest on the deepest path, this
+    /// one included: what MuJoCo's XML parser (tinyxml2) bounds. Elements
+    /// without children are written `<x/>` and do not count.
+    pub fn open_depth(&self) -> usize {
+        let mut deepest = 0;
+        let mut stack: Vec<(&El, usize)> = vec![(self, 1)];
+        while let Some((el, depth)) = stack.pop() {
+            if el.children.is_empty() {
+                continue;
+            }
+            deepest = deepest.max(depth);
+            stack.extend(el.children.iter().map(|c| (c, depth + 1)));
+        }
+        deepest
+    }
+
     /// The element as indented text (two spaces per level), no
     /// declaration. Iterative, so any nesting depth is fine.
     pub fn render(&self) -> String {
@@ -155,5 +171,14 @@ mod tests {
             e.render(),
             "<a x=\"1 &lt; 2 &amp; &quot;q&quot;\">\n  <b/>\n</a>\n"
         );
+    }
+
+    #[test]
+    fn open_depth_counts_elements_with_children() {
+        assert_eq!(El::new("a").open_depth(), 0);
+        let e = El::new("a")
+            .child(El::new("b").child(El::new("c").child(El::new("d"))))
+            .child(El::new("e"));
+        assert_eq!(e.open_depth(), 3);
     }
 }
