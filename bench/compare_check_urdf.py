@@ -252,7 +252,7 @@ def main():
         "(user + system, from wait4), which the other jobs on the machine disturb",
         "less. Ratio = check_urdf time / capstan time; ms/MB from the wall time.",
         "Max RSS is the largest over the repetitions. Generated inputs come from",
-        "`examples/gen_robot` (`capstan::bench_gen`).",
+        "`examples/gen_robot` (`bench/testgen/`).",
         "",
         "| input | size (MB) | links | reps | capstan wall (ms) | check_urdf wall (ms) | ratio | capstan CPU (ms) | check_urdf CPU (ms) | CPU ratio | capstan ms/MB | check_urdf ms/MB | max RSS capstan / check_urdf (MB) | exit capstan / check_urdf |",
         "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|:-:|",

@@ -63,7 +63,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
         let io = x
             .diags
             .iter()
-            .any(|d| d.code == crate::lint::codes::IO_ERROR);
+            .any(|d| d.code == crate::diag::codes::IO_ERROR);
         return Ok(if io { EXIT_ERROR } else { EXIT_FINDINGS });
     };
     super::output::limit_output(a.input.max_output_size, &reader);

@@ -5,10 +5,11 @@
 
 use super::output::{Failure, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
-use crate::config::{Config, RuleFilter, check_selector, find_config};
 use crate::diag::render::{self, FileReport, Format};
-use crate::discover::{self, Kind};
-use crate::session::{Limits, Session};
+use crate::driver::config::{Config, find_config};
+use crate::driver::discover::{self, Kind};
+use crate::driver::session::{Limits, Session};
+use crate::lint::{RuleFilter, check_selector};
 use crate::source::{PackageResolver, Reader};
 use crate::xacro::expand::ExpandOptions;
 use clap::{Args, ValueEnum};
@@ -84,7 +85,7 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
             name: r.name,
             summary: r.summary(),
             doc: r.doc,
-            severity: r.severity,
+            severity: r.severity(),
         })
     };
     let status = if reports.iter().any(|r| r.io_error) {
@@ -248,8 +249,8 @@ fn plan(
 /// A path the folder walk skipped, as a file report with one warning.
 fn skipped_report(format: Format, sk: &discover::Skipped) -> FileReport {
     let shown = sk.path.display().to_string();
-    let d = crate::diag::Diagnostic::warning(
-        crate::lint::codes::PATH_SKIPPED,
+    let d = crate::diag::Diagnostic::new(
+        crate::diag::codes::PATH_SKIPPED,
         format!("not linted: {}", sk.why),
     )
     .in_file(shown.clone());

@@ -3,17 +3,17 @@
 
 mod analyze;
 mod convert;
-mod convert_urdf;
 mod expand;
 mod graph;
 mod lint;
 mod output;
 mod rule;
 
-use crate::config::{Config, find_config};
-use crate::session::{Limits, Session};
+use crate::driver::config::{Config, find_config};
+use crate::driver::session::Limits;
+use crate::driver::session::Session;
+use crate::extension::TendonLimits;
 use crate::source::PackageResolver;
-use crate::tendon::TendonLimits;
 use crate::xacro::eval::Limits as EvalLimits;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::{Path, PathBuf};
@@ -46,7 +46,7 @@ pub enum Command {
     Analyze(analyze::AnalyzeArgs),
     /// Write the mechanism graph and kinematic tree of a robot with tendons (DOT or SVG).
     Graph(graph::GraphArgs),
-    /// Convert a robot to another format (MJCF).
+    /// Convert a robot to another format: MJCF, URDF with the tendons compiled, controller YAML, the analysis JSON.
     Convert(convert::ConvertArgs),
 }
 
@@ -211,7 +211,7 @@ impl InputArgs {
 
     /// Expansion options for xacro input (`--arg` and the limits); files
     /// are read from disk through a reader of `--max-file-size` (see
-    /// [`crate::session::Session::set_expand`] to share one).
+    /// [`crate::driver::session::Session::set_expand`] to share one).
     pub fn expand_options(&self) -> Result<crate::xacro::expand::ExpandOptions, String> {
         let mut o = crate::xacro::expand::ExpandOptions {
             files: std::sync::Arc::new(crate::xacro::expand::DiskFiles::new(self.reader())),

@@ -110,10 +110,7 @@ pub fn write_failed(msg: &str) -> i32 {
 
 /// Prints the output limit's X003 (with the flag in its help); exit 1.
 pub fn print_limit(msg: &str) -> i32 {
-    let mut d = crate::diag::Diagnostic::error(crate::lint::codes::RESOURCE_LIMIT, msg);
-    if let Some(h) = crate::diag::limit_help(msg) {
-        d = d.help(h);
-    }
+    let d = crate::diag::Limit::diagnostic(msg.to_string());
     let _ = print_refusal(&d);
     super::EXIT_FINDINGS
 }
@@ -353,7 +350,7 @@ pub fn refuse_inputs(
     out: &Path,
     reader: &Reader,
     allowed: Option<&Path>,
-    code: &'static str,
+    code: crate::diag::Code,
 ) -> Result<(), Box<crate::diag::Diagnostic>> {
     let Some(read_as) = reader.was_read(out) else {
         return Ok(());
@@ -370,7 +367,7 @@ pub fn refuse_inputs(
             read_as.display()
         )
     };
-    Err(Box::new(crate::diag::Diagnostic::error(code, msg)))
+    Err(Box::new(crate::diag::Diagnostic::new(code, msg)))
 }
 
 /// Where a command writes: `None` for stdout (`-o -` or no `-o`), or an
@@ -379,12 +376,12 @@ pub fn refuse_inputs(
 pub fn output_target<'a>(
     output: Option<&'a Path>,
     input: &Path,
-    code: &'static str,
+    code: crate::diag::Code,
 ) -> Result<Option<&'a Path>, Box<crate::diag::Diagnostic>> {
     let out = output.filter(|p| *p != Path::new("-"));
     match out {
         Some(o) if FileKey::of(o).is_some() && FileKey::of(o) == FileKey::of(input) => {
-            Err(Box::new(crate::diag::Diagnostic::error(
+            Err(Box::new(crate::diag::Diagnostic::new(
                 code,
                 format!("refusing to overwrite the input `{}`", o.display()),
             )))
@@ -412,7 +409,7 @@ pub fn write_report(
     match out {
         Some(o) => {
             if let Err(d) =
-                refuse_inputs(o, reader, None, crate::lint::codes::REPORT_OUTPUT_IS_INPUT)
+                refuse_inputs(o, reader, None, crate::diag::codes::REPORT_OUTPUT_IS_INPUT)
             {
                 return Ok(Err(print_refusal(&d)));
             }
@@ -427,7 +424,7 @@ pub fn write_report(
 
 /// [`output_target`] for the report commands: the refusal printed, exit 2.
 pub fn report_target<'a>(output: Option<&'a Path>, input: &Path) -> Result<Option<&'a Path>, i32> {
-    output_target(output, input, crate::lint::codes::REPORT_OUTPUT_IS_INPUT)
+    output_target(output, input, crate::diag::codes::REPORT_OUTPUT_IS_INPUT)
         .map_err(|d| print_refusal(&d))
 }
 

@@ -9,7 +9,6 @@
 
 mod analysis;
 pub use crate::graph::budget;
-pub mod bench;
 mod control;
 mod eliminate;
 mod equations;

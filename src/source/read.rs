@@ -100,9 +100,16 @@ impl ReadError {
 
     /// The limit message (`limit `max-file-size` exceeded: …`), for a file too large.
     pub fn limit_message(&self, path: &Path) -> Option<String> {
+        self.too_large(path)
+            .map(|what| format!("limit `max-file-size` exceeded: {what}"))
+    }
+
+    /// What was too large (`FILE is N bytes (limit M)`), for a file over
+    /// `max-file-size`.
+    pub fn too_large(&self, path: &Path) -> Option<String> {
         match self {
             ReadError::TooLarge { size, limit } => Some(format!(
-                "limit `max-file-size` exceeded: {} is {} (limit {limit})",
+                "{} is {} (limit {limit})",
                 path.display(),
                 describe_size(*size, *limit)
             )),
@@ -193,9 +200,13 @@ pub struct Reader {
     bytes: Arc<AtomicU64>,
 }
 
+/// The default of `--max-file-size` (256 MiB), which the driver's limits
+/// start from.
+pub const DEFAULT_MAX_FILE_SIZE: u64 = 256 * 1024 * 1024;
+
 impl Default for Reader {
     fn default() -> Self {
-        Reader::new(crate::session::Limits::default().max_file_size)
+        Reader::new(DEFAULT_MAX_FILE_SIZE)
     }
 }
 

@@ -4,8 +4,8 @@
 
 use crate::common;
 
+use capstan::driver::session::{Loaded, Session};
 use capstan::model::Robot;
-use capstan::session::{Loaded, Session};
 use common::peers::{describe, repo_dir, require_peer, run, scratch_dir, tool};
 use nalgebra::{DMatrix, DVector};
 use std::path::{Path, PathBuf};
@@ -130,7 +130,7 @@ fn check_output(input: &Path, text: &str, mimic_added: &[&str], dropped: &[&str]
     let errors: Vec<String> = s
         .lint(&out)
         .iter()
-        .filter(|d| d.is_error() || d.code.starts_with('R'))
+        .filter(|d| d.is_error() || d.code.as_str().starts_with('R'))
         .map(|d| format!("{} {}", d.code, d.message))
         .collect();
     assert!(errors.is_empty(), "{}: {errors:?}\n{text}", input.display());
@@ -289,14 +289,14 @@ fn lcg(seed: &mut u64) -> f64 {
 fn transmissions_reproduce_coupling(file: &Path, text: &str) {
     let mut s = Session::default();
     let input = s.load_file(file);
-    let rep = s.tendon(&input).unwrap();
+    let rep = s.analysis(&input).unwrap();
     let robot = input.robot.as_ref().unwrap();
-    let c = rep.analysis.coupling.as_ref().unwrap();
-    let plan = capstan::emit::urdf::plan(robot, &rep).unwrap();
+    let c = rep.coupling().unwrap();
+    let plan = rep.complete().unwrap().plan(robot);
     let names: Vec<String> = c
         .joints
         .iter()
-        .map(|&j| robot.joint_name(rep.built.chain.joints[j]).to_string())
+        .map(|&j| robot.joint_name(rep.built().chain.joints[j]).to_string())
         .collect();
     let (_, out) = load_text(text);
     let orobot = out.robot.as_ref().unwrap();
@@ -518,7 +518,7 @@ fn identical_through_library(
     let l = s.load_file(p);
     let (doc, robot) = (l.doc.as_ref()?, l.robot.as_ref()?);
     let opts = capstan::emit::urdf::Options::default();
-    let out = match capstan::emit::urdf::emit(doc, robot, s.tendon(&l).as_ref(), &opts) {
+    let out = match capstan::emit::urdf::emit(doc, robot, s.analysis(&l).as_ref(), &opts) {
         Ok(o) => o,
         Err(d) => return Some(format!("{}: refused {d:?}", p.display())),
     };
@@ -608,7 +608,7 @@ fn tampered_transmissions_disagree_with_the_coupling() {
         let msgs: Vec<String> = s
             .lint(&l)
             .iter()
-            .filter(|d| d.code == "R009")
+            .filter(|d| d.code.as_str() == "R009")
             .map(|d| d.message.clone())
             .collect();
         assert_eq!(msgs.len(), 1, "{msgs:?}");
@@ -691,7 +691,7 @@ fn a_joint_offset_disagrees_with_the_coupling() {
     let d: Vec<_> = s
         .lint(&l)
         .into_iter()
-        .filter(|d| d.code == "R009")
+        .filter(|d| d.code.as_str() == "R009")
         .collect();
     assert_eq!(d.len(), 1, "{d:?}");
     assert!(d[0].notes.iter().any(|n| n.contains("offset")), "{d:?}");

@@ -5,7 +5,7 @@
 
 use crate::common;
 
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use capstan::source::PackageResolver;
 use common::peers::{peer_script, python, require_peer};
 use std::collections::{BTreeMap, BTreeSet};
@@ -231,13 +231,13 @@ fn example_robot_data_matches_urdfdom_and_errors_are_real() {
         let diags = session.lint(&loaded);
         empty_authority += diags
             .iter()
-            .filter(|d| d.code == "U028" && !d.is_error())
+            .filter(|d| d.code.as_str() == "U028" && !d.is_error())
             .filter(|d| d.notes.iter().any(|n| n.contains("resource_retriever")))
             .count();
         let got: BTreeSet<&str> = diags
             .iter()
             .filter(|d| d.is_error())
-            .map(|d| d.code)
+            .map(|d| d.code.as_str())
             .collect();
         let want = expected_for(f);
         if got != want {

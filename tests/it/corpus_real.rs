@@ -10,7 +10,7 @@
 //! file.
 
 use crate::common;
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use capstan::source::PackageResolver;
 use common::mjcf::{Judge, Rng, check_with_mujoco, configs, judge_file};
 use common::peers::*;

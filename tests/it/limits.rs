@@ -7,6 +7,7 @@
 //! asserted.
 
 use crate::common;
+use crate::testgen;
 
 use common::peers::{require_peer, tool};
 use std::path::{Path, PathBuf};
@@ -45,11 +46,9 @@ fn cases(dir: &Path) -> Vec<Case> {
         flags: flags.iter().map(|s| s.to_string()).collect(),
         located,
     };
-    let chain = capstan::bench_gen::urdf(&capstan::bench_gen::Options::chain(2000));
-    let tendon_chain = capstan::bench_gen::mechanism_urdf(
-        &capstan::coupling::bench::chain(200),
-        "tendon_chain_200",
-    );
+    let chain = testgen::robot::urdf(&testgen::robot::Options::chain(2000));
+    let tendon_chain =
+        testgen::robot::mechanism_urdf(&testgen::mechanism::chain(200), "tendon_chain_200");
     let deep_expr = format!("{}1{}", "(".repeat(300), ")".repeat(300));
     let long_expr = format!("1{}", "+1".repeat(600_000));
     vec![

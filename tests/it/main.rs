@@ -7,6 +7,9 @@
 //! from `CARGO_MANIFEST_DIR`.
 
 mod common;
+/// The generators of big robots and mechanisms (`bench/testgen/`).
+#[path = "../../bench/testgen/mod.rs"]
+mod testgen;
 
 mod analysis_limits;
 mod bad_inputs;
@@ -41,7 +44,9 @@ mod rules;
 mod rules_doc;
 mod safe_output;
 mod schemas;
+mod structure;
 mod tendon_cli;
+mod testgen_robots;
 mod xacro_eval;
 mod xacro_eval_golden;
 mod xacro_expand;

@@ -8,7 +8,7 @@
 use crate::common;
 
 use capstan::diag::Severity;
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use common::equilibrium::{null_basis, solve};
 use common::mech11::{Element, Kind, Mech};
 use nalgebra::DMatrix;
@@ -47,12 +47,12 @@ fn capstan_view(m: &Mech) -> (DMatrix<f64>, DMatrix<f64>, Vec<String>, bool) {
         m.urdf_v1()
     );
     let robot = loaded.robot.as_ref().expect("robot");
-    let report = s.tendon(&loaded).expect("extension");
+    let report = s.analysis(&loaded).expect("extension");
     let errors: Vec<_> = report
-        .diags
+        .diagnostics()
         .iter()
         .filter(|d| d.severity == Severity::Error)
-        .map(|d| d.code)
+        .map(|d| d.code.as_str())
         .collect();
     assert!(
         errors.iter().all(|c| *c == "T014"),
@@ -60,13 +60,13 @@ fn capstan_view(m: &Mech) -> (DMatrix<f64>, DMatrix<f64>, Vec<String>, bool) {
         m.name,
         m.urdf_v1()
     );
-    assert!(!report.incomplete(), "{}: incomplete analysis", m.name);
-    let c = report.analysis.coupling.as_ref().expect("coupling");
+    assert!(report.is_complete(), "{}: incomplete analysis", m.name);
+    let c = report.coupling().expect("coupling");
     let names = c
         .joints
         .iter()
         .map(|&j| {
-            robot.joints[report.built.chain.joints[j]]
+            robot.joints[report.built().chain.joints[j]]
                 .name
                 .value
                 .clone()

@@ -6,7 +6,7 @@
 
 use crate::common;
 
-use capstan::session::Session;
+use capstan::driver::session::Session;
 use common::mjcf::{Judge, Rng, TOL, check_with_mujoco, configs, judge_file, num};
 use common::peers::*;
 use serde_json::{Value, json};

@@ -2,7 +2,6 @@
 //! diagnostic (a clean file is one passing case), as ruff does.
 
 use super::FileReport;
-use crate::xml::{escape_attr, escape_text};
 
 pub fn junit(files: &[FileReport]) -> String {
     let s = super::summarize(files);
@@ -42,9 +41,9 @@ pub fn junit(files: &[FileReport]) -> String {
                 escape_attr(&xml_safe(&f.path)),
                 escape_attr(&message),
                 escape_attr(d.severity.as_str()),
-                escape_text(&file),
-                escape_text(d.code),
-                escape_text(&message),
+                escape_attr(&file),
+                escape_attr(d.code),
+                escape_attr(&message),
             ));
         }
         out.push_str("  </testsuite>\n");
@@ -63,4 +62,21 @@ fn xml_safe(s: &str) -> String {
     }
     m.replace('\u{fffe}', "\\u{fffe}")
         .replace('\u{ffff}', "\\u{ffff}")
+}
+
+/// `& < > "` as entities: what is left to escape in an attribute value or
+/// in character data once [`xml_safe`] has escaped every control character
+/// (so `diag` needs nothing from the `xml` layer above it).
+fn escape_attr(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            _ => out.push(c),
+        }
+    }
+    out
 }

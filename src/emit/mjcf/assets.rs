@@ -5,12 +5,12 @@ use super::names::NameSet;
 use super::trimesh::{
     STL_MAX_FACETS, TriMesh, is_binary_stl, read_ascii_stl, read_binary_stl, stl_facets,
 };
-use super::xml::nums;
 use super::{Inputs, Options, collada};
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{Robot, Shape, Spanned};
 use crate::source::{FileKind, ReadError, kind_of};
+use crate::xml::num::nums;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -155,7 +155,7 @@ impl Planner<'_, '_> {
             if res.empty_authority {
                 let fixed = format!("package://{}", uri.value.trim_start_matches("package:///"));
                 diags.push(
-                    Diagnostic::warning(
+                    Diagnostic::new(
                         codes::MJCF_EMPTY_PACKAGE,
                         format!(
                             "`{}` has an empty package name; read as `{fixed}`",
@@ -202,12 +202,12 @@ impl Planner<'_, '_> {
     /// warning (its geoms are left out).
     fn bad(&self, uri: &Spanned<String>, msg: String, diags: &mut Vec<Diagnostic>) {
         let d = if self.opts.skip_bad_meshes {
-            Diagnostic::warning(
+            Diagnostic::new(
                 codes::MJCF_MESH_DROPPED,
                 format!("{msg}; its geoms are left out"),
             )
         } else {
-            Diagnostic::error(codes::MJCF_MESH, msg)
+            Diagnostic::new(codes::MJCF_MESH, msg)
                 .help("fix the path, or pass --skip-bad-meshes to leave such geoms out")
         };
         diags.push(d.at(uri.span));

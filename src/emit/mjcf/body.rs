@@ -5,12 +5,13 @@ use super::assets::Meshes;
 use super::names::NameSet;
 use super::parts::Parts;
 use super::physics::BodyInertial;
-use super::xml::{El, num, nums};
 use super::{Inputs, Options, Validated, actuator, pulleys, tendons};
 use crate::diag::Diagnostic;
+use crate::diag::codes;
+use crate::emit::xml::El;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
-use crate::lint::codes;
 use crate::model::{Geometry, Handle, Joint, JointKind, Link, Pose, Robot, Shape, Visual};
+use crate::xml::num::{num, nums};
 
 /// The whole document.
 pub fn document(
@@ -42,7 +43,7 @@ pub fn document(
         root.push(asset);
     }
     let mut joints = NameSet::with(robot.joints.values().map(|j| j.name.value.as_str()));
-    let pulley_geoms = match inputs.tendon.filter(|_| opts.pulley_geoms) {
+    let pulley_geoms = match inputs.analysis.filter(|_| opts.pulley_geoms) {
         Some(r) => pulleys::geoms(robot, r, |l| v.tree.is_world(robot, l)),
         None => Vec::new(),
     };
@@ -57,7 +58,7 @@ pub fn document(
     root.push(b.worldbody());
     let mut parts = Parts::default();
     actuator::actuators(robot, &mut parts, b.diags);
-    if let Some(r) = inputs.tendon {
+    if let Some(r) = inputs.analysis {
         tendons::add(robot, r, &mut parts, b.diags);
     }
     push_section(&mut root, "tendon", parts.tendons);
@@ -234,7 +235,7 @@ impl Bodies<'_, '_> {
             Some(JointKind::Floating) if top => el.push(El::new("freejoint").attr("name", name)),
             Some(JointKind::Floating) => {
                 self.diags.push(
-                    Diagnostic::warning(
+                    Diagnostic::new(
                         codes::MJCF_APPROXIMATED,
                         format!(
                             "joint `{name}`: MuJoCo allows free joints only on top-level bodies; written as slides `{name}_TX/_TY/_TZ` and a ball `{name}_ball`"
@@ -433,7 +434,7 @@ fn mimic_equalities(robot: &Robot, diags: &mut Vec<Diagnostic>) -> El {
         let Some(leader) = usable else {
             let target = m.joint_name.as_ref().map_or("?", |n| n.value.as_str());
             diags.push(
-                Diagnostic::warning(
+                Diagnostic::new(
                     codes::MJCF_MIMIC_SKIPPED,
                     format!(
                         "joint `{}` mimics `{target}`: no equality written (both must be revolute, continuous or prismatic joints of the robot)",

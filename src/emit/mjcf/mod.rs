@@ -19,7 +19,6 @@ mod tendons;
 mod tree;
 pub mod trimesh;
 mod validate;
-pub mod xml;
 
 pub use assets::GeneratedFile;
 pub use tree::{BodyTree, WORLD};
@@ -48,6 +47,16 @@ pub struct Options {
     pub pulley_geoms: bool,
 }
 
+impl Options {
+    /// Whether `flag` is on.
+    pub fn repairs(&self, flag: crate::diag::codes::Flag) -> bool {
+        match flag {
+            crate::diag::codes::Flag::FixInertia => self.fix_inertia,
+            crate::diag::codes::Flag::SkipBadMeshes => self.skip_bad_meshes,
+        }
+    }
+}
+
 /// The writer's result.
 #[derive(Debug, Clone)]
 pub struct Mjcf {
@@ -67,7 +76,7 @@ pub struct Inputs<'a> {
     /// Model name when the robot has none (the file stem).
     pub fallback_name: &'a str,
     /// The tendon extension's analysis, when the robot has the extension.
-    pub tendon: Option<&'a crate::tendon::Report>,
+    pub analysis: Option<&'a crate::analysis::Analysed>,
     /// Reads the meshes that are converted (the size limit, regular files
     /// only) and records those the output refers to, so that none of them
     /// is overwritten by an output.
@@ -112,8 +121,8 @@ fn too_deep(v: &Validated<'_>, depth: usize) -> Diagnostic {
     let deepest = v.tree.deepest(v.robot);
     let name = deepest.map_or("?", |(l, _)| v.robot.link_name(l));
     let bodies = deepest.map_or(0, |(_, d)| d);
-    let mut d = Diagnostic::error(
-        crate::lint::codes::MJCF_REFUSED,
+    let mut d = Diagnostic::new(
+        crate::diag::codes::MJCF_REFUSED,
         format!(
             "not writing MJCF: link `{name}` is {bodies} bodies deep, and MuJoCo's XML parser \
              refuses elements nested more than {MUJOCO_MAX_OPEN_DEPTH} deep (this model: {depth})"

@@ -1,5 +1,6 @@
 use crate::diag::Diagnostic;
-use crate::lint::{LintContext, codes, declare_rule};
+use crate::diag::codes;
+use crate::lint::{LintContext, declare_rule};
 use crate::model::{Shape, Spanned};
 
 declare_rule! {
@@ -40,7 +41,6 @@ declare_rule! {
     pub static RULE = {
         code: codes::MESH_NOT_FOUND,
         name: "mesh-not-found",
-        severity: Error,
         check_urdf: Accepts,
         check: Some(check),
     }
@@ -69,7 +69,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
 fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut Vec<Diagnostic>) {
     match cx.resolver.resolve(&f.value, cx.base_dir) {
         Err(e) => out.push(
-            Diagnostic::error(
+            Diagnostic::new(
                 codes::MESH_NOT_FOUND,
                 format!("{what} `{}` does not resolve: {e}", f.value),
             )
@@ -92,7 +92,7 @@ fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut V
                 None => format!("{what} file `{}` does not exist", r.path.display()),
             };
             out.push(
-                Diagnostic::error(codes::MESH_NOT_FOUND, msg)
+                Diagnostic::new(codes::MESH_NOT_FOUND, msg)
                     .at(f.span)
                     .with_label(format!("resolved from `{}`", f.value)),
             );
@@ -103,7 +103,7 @@ fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut V
 /// `package:///NAME/…`: read (as Pinocchio does), but ROS cannot.
 fn empty_authority(f: &Spanned<String>, what: &str) -> Diagnostic {
     let fixed = format!("package://{}", f.value.trim_start_matches("package:///"));
-    Diagnostic::warning(
+    Diagnostic::secondary(
         codes::MESH_NOT_FOUND,
         format!("{what} `{}` has an empty package name; read as `{fixed}`", f.value),
     )

@@ -5,6 +5,7 @@ use super::dom::{DAttr, Id};
 use super::error::{XError, XResult};
 use super::table::{Entry, TableRef, eval_in, new_table, set_item};
 use super::{Expander, MEntry, MTableRef, codes, new_mtable};
+use crate::diag::Limit;
 use crate::xacro::eval::{Value, get_boolean_value, py_str};
 use std::path::{Path, PathBuf};
 
@@ -51,8 +52,9 @@ impl Expander<'_> {
             if self.sh.filestack.borrow().len() > self.opts.max_include_depth {
                 return Err(self.limit(
                     elt,
+                    Limit::MaxIncludeDepth,
                     format!(
-                        "limit `max-include-depth` exceeded: includes nested deeper than {} (recursive include?)",
+                        "includes nested deeper than {} (recursive include?)",
                         self.opts.max_include_depth
                     ),
                 ));
@@ -92,9 +94,8 @@ impl Expander<'_> {
             let mut found = self.sh.files.glob_bounded(&path, max).map_err(|n| {
                 self.limit(
                     elt,
-                    format!(
-                        "limit `max-glob-entries` exceeded: the include pattern \"{s}\" visits more than {n} directory entries"
-                    ),
+                    Limit::MaxGlobEntries,
+                    format!("the include pattern \"{s}\" visits more than {n} directory entries"),
                 )
             })?;
             found.sort();
@@ -115,9 +116,8 @@ impl Expander<'_> {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => {
                 return Err(
-                    match crate::source::ReadError::from_io(&e).and_then(|r| r.limit_message(file))
-                    {
-                        Some(limit) => self.limit(elt, limit),
+                    match crate::source::ReadError::from_io(&e).and_then(|r| r.too_large(file)) {
+                        Some(what) => self.limit(elt, crate::diag::Limit::MaxFileSize, what),
                         None => self.err(elt, format!("{}: {e}", file.display())),
                     },
                 );

@@ -169,8 +169,8 @@ impl Scope for Env<'_> {
         let p = self.sh.abs_filename_spec(path);
         self.sh.deps.borrow_mut().push(p.clone());
         self.sh.files.read_to_string(&p).map_err(|e| {
-            match crate::source::ReadError::from_io(&e).and_then(|r| r.limit_message(&p)) {
-                Some(limit) => EvalError::limit(limit),
+            match crate::source::ReadError::from_io(&e).and_then(|r| r.too_large(&p)) {
+                Some(what) => EvalError::limit(crate::diag::Limit::MaxFileSize, what),
                 None => EvalError::new(ErrorKind::Io, format!("[Errno 2] {e}: '{}'", p.display())),
             }
         })
@@ -268,10 +268,13 @@ fn resolve_lazy(table: &TableRef, name: &str, raw: &str, sh: &Rc<Shared>) -> Eva
         }
         let depth = sh.lazy_depth.get();
         if depth >= sh.limits.max_eval_depth {
-            return Err(EvalError::limit(format!(
-                "limit `expr-eval-depth` exceeded: lazy properties nested deeper than {} (`{name}` needs a property that needs another …; the reference xacro stops at about 150 with `maximum recursion depth exceeded`)",
-                sh.limits.max_eval_depth
-            )));
+            return Err(EvalError::limit(
+                crate::diag::Limit::ExprEvalDepth,
+                format!(
+                    "lazy properties nested deeper than {} (`{name}` needs a property that needs another …; the reference xacro stops at about 150 with `maximum recursion depth exceeded`)",
+                    sh.limits.max_eval_depth
+                ),
+            ));
         }
         sh.lazy_depth.set(depth + 1);
         t.recursive.push(name.to_string());

@@ -113,9 +113,7 @@ fn skipped_by(e: &ignore::Error, root: &Path) -> Option<Skipped> {
         |c| std::io::Error::from_raw_os_error(c).to_string(),
     );
     let path = path.unwrap_or_else(|| root.to_path_buf());
-    let long = raw == Some(libc::ENAMETOOLONG)
-        || io.kind() == std::io::ErrorKind::InvalidFilename
-        || path.as_os_str().len() >= libc::PATH_MAX as usize;
+    let long = raw == Some(libc::ENAMETOOLONG) || path.as_os_str().len() >= libc::PATH_MAX as usize;
     let io = words;
     let what = if long {
         "the path is too long to open".to_string()

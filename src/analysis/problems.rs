@@ -3,8 +3,8 @@
 use super::build::Built;
 use crate::coupling::Analysis;
 use crate::diag::Diagnostic;
-use crate::graph::{ActuatorField, CarrierFault, Problem, Severity, Site};
-use crate::lint::codes;
+use crate::diag::{Limit, codes};
+use crate::graph::{ActuatorField, CarrierFault, Problem, Site};
 use crate::model::{ExtElement, Extension, Robot, Tendon};
 use crate::source::Span;
 
@@ -98,18 +98,12 @@ pub fn diagnostics(n: &Names<'_>, an: &Analysis) -> Vec<Diagnostic> {
     let joints = an.coupling.as_ref().map(|c| c.joints.clone());
     an.problems
         .iter()
-        .map(|p| {
-            let mut d = one(n, p, joints.as_deref().unwrap_or(&[]));
-            if p.severity() == Severity::Warning {
-                d.severity = crate::diag::Severity::Warning;
-            }
-            d
-        })
+        .map(|p| one(n, p, joints.as_deref().unwrap_or(&[])))
         .collect()
 }
 
-fn err(code: &'static str, msg: String, span: Option<Span>, n: &Names<'_>) -> Diagnostic {
-    Diagnostic::error(code, msg).at(span.unwrap_or(n.first_span()))
+fn err(code: crate::diag::Code, msg: String, span: Option<Span>, n: &Names<'_>) -> Diagnostic {
+    Diagnostic::new(code, msg).at(span.unwrap_or(n.first_span()))
 }
 
 fn pair(n: &Names<'_>, p: &[usize; 2]) -> String {
@@ -129,30 +123,110 @@ pub fn direction_text(n: &Names<'_>, theta: &[usize], x: &[f64]) -> String {
 fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
     use Problem::*;
     match p {
-        BadIndex { site, target, index } => err(
+        BadIndex { .. }
+        | JointSelfLoop { .. }
+        | LinkHasTwoParents { .. }
+        | NoRoot
+        | SeveralRoots { .. }
+        | Unreachable { .. } => structure(n, p),
+        BadRadius { .. }
+        | PulleyOnNonRevolute { .. }
+        | FixedToNotOnJoint { .. }
+        | DriveOnNonRevolute { .. } => mounts(n, p),
+        EmptyRoute { .. }
+        | BadSense { .. }
+        | SingleWrapNotFixedToChild { .. }
+        | NoCarrier { .. }
+        | EndsOnIdler { .. }
+        | PassiveWithActuator { .. }
+        | BadActuator { .. }
+        | OppositeRouting { .. } => routes(n, p),
+        DegeneratePair { .. }
+        | NoTransferVertex { .. }
+        | MissingCircuit { .. }
+        | DependentPairs { .. }
+        | Unanchored { .. }
+        | NotControllable { .. }
+        | Numerical { .. }
+        | OutOfTime { .. }
+        | OutOfMemory { .. } => graph(n, p, theta),
+    }
+}
+
+/// A problem of a group below with no message of its own (none: each group
+/// matches all of its variants).
+fn generic(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    err(codes::TENDON_CHAIN_NOT_TREE, p.to_string(), None, n)
+}
+
+/// The chain is not one tree, or a reference does not resolve.
+fn structure(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    use Problem::*;
+    match p {
+        BadIndex {
+            site,
+            target,
+            index,
+        } => err(
             codes::TENDON_UNKNOWN_NAME,
             format!("a reference to {target:?} #{index} does not resolve"),
             n.site_span(*site),
             n,
         ),
-        JointSelfLoop { joint } => tree(n, format!("joint `{}` connects a body to itself", n.joint(*joint)), n.joint_span(*joint)),
-        LinkHasTwoParents { link, first, second } => tree(
+        JointSelfLoop { joint } => tree(
             n,
-            format!("link `{}` is the child of joints `{}` and `{}`", n.link(*link), n.joint(*first), n.joint(*second)),
+            format!("joint `{}` connects a body to itself", n.joint(*joint)),
+            n.joint_span(*joint),
+        ),
+        LinkHasTwoParents {
+            link,
+            first,
+            second,
+        } => tree(
+            n,
+            format!(
+                "link `{}` is the child of joints `{}` and `{}`",
+                n.link(*link),
+                n.joint(*first),
+                n.joint(*second)
+            ),
             n.joint_span(*second),
         ),
         NoRoot => tree(n, "every link of the chain has a parent joint".into(), None),
-        SeveralRoots { roots } => tree(n, format!("links {} have no parent joint", n.links(roots)), None),
-        Unreachable { links } => tree(n, format!("links {} lie on a cycle of joints", n.links(links)), None),
+        SeveralRoots { roots } => tree(
+            n,
+            format!("links {} have no parent joint", n.links(roots)),
+            None,
+        ),
+        Unreachable { links } => tree(
+            n,
+            format!("links {} lie on a cycle of joints", n.links(links)),
+            None,
+        ),
+        _ => generic(n, p),
+    }
+}
+
+/// Pulleys and drives on joints that cannot carry them.
+fn mounts(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    use Problem::*;
+    match p {
         BadRadius { pulley, radius } => err(
             codes::PULLEY_BAD_RADIUS,
-            format!("pulley `{}` has radius {radius}; it must be finite and > 0", n.pulley(*pulley)),
+            format!(
+                "pulley `{}` has radius {radius}; it must be finite and > 0",
+                n.pulley(*pulley)
+            ),
             n.pulley_span(*pulley),
             n,
         ),
         PulleyOnNonRevolute { pulley, joint } => err(
             codes::TENDON_JOINT_NOT_REVOLUTE,
-            format!("pulley `{}` is on joint `{}`, which is not revolute or continuous", n.pulley(*pulley), n.joint(*joint)),
+            format!(
+                "pulley `{}` is on joint `{}`, which is not revolute or continuous",
+                n.pulley(*pulley),
+                n.joint(*joint)
+            ),
             n.pulley_span(*pulley),
             n,
         )
@@ -160,10 +234,22 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
         FixedToNotOnJoint { pulley, link } => fixed_to(n, *pulley, *link),
         DriveOnNonRevolute { drive, joint } => err(
             codes::TENDON_JOINT_NOT_REVOLUTE,
-            format!("drive `{}` is on joint `{}`, which is not revolute or continuous", n.element(*drive), n.joint(*joint)),
+            format!(
+                "drive `{}` is on joint `{}`, which is not revolute or continuous",
+                n.element(*drive),
+                n.joint(*joint)
+            ),
             n.element_span(*drive),
             n,
         ),
+        _ => generic(n, p),
+    }
+}
+
+/// Tendons whose route cannot work.
+fn routes(n: &Names<'_>, p: &Problem) -> Diagnostic {
+    use Problem::*;
+    match p {
         EmptyRoute { tendon } => err(
             codes::TENDON_EMPTY_ROUTE,
             format!("tendon `{}` has no <capstan:wrap>", n.element(*tendon)),
@@ -204,6 +290,14 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             n,
         )
         .help("route both the same way (same pair of senses), or use different pulleys"),
+        _ => generic(n, p),
+    }
+}
+
+/// Findings of the mechanism graph, the verdicts and the limits.
+fn graph(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
+    use Problem::*;
+    match p {
         DegeneratePair { pulleys, .. } => err(
             codes::DEGENERATE_PULLEY_PAIR,
             format!("pulleys {} are both rigid with the same body: the pair does nothing", pair(n, pulleys)),
@@ -247,8 +341,9 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
         ),
         OutOfTime { limit_ms } => limit(
             n,
+            Limit::MaxAnalysisTime,
             format!(
-                "limit `max-analysis-time` exceeded: the tendon analysis ran longer than {} s and was stopped",
+                "the tendon analysis ran longer than {} s and was stopped",
                 *limit_ms as f64 / 1000.0
             ),
         ),
@@ -257,21 +352,19 @@ fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             needed_bytes,
         } => limit(
             n,
+            Limit::MaxAnalysisMemory,
             format!(
-                "limit `max-analysis-memory` exceeded: the tendon analysis needs at least {needed_bytes} bytes of dense matrices, over the limit of {limit_bytes}, and was stopped before allocating them"
+                "the tendon analysis needs at least {needed_bytes} bytes of dense matrices, over the limit of {limit_bytes}, and was stopped before allocating them"
             ),
         ),
+
+        _ => generic(n, p),
     }
 }
 
 /// X003 for a resource limit of the analysis, with the flag that raises it.
-fn limit(n: &Names<'_>, msg: String) -> Diagnostic {
-    let help = crate::diag::limit_help(&msg);
-    let d = err(codes::RESOURCE_LIMIT, msg, None, n);
-    match help {
-        Some(h) => d.help(h),
-        None => d,
-    }
+fn limit(n: &Names<'_>, limit: Limit, what: String) -> Diagnostic {
+    err(codes::RESOURCE_LIMIT, limit.message(what), None, n).help(limit.help())
 }
 
 fn tree(n: &Names<'_>, msg: String, span: Option<Span>) -> Diagnostic {

@@ -1,16 +1,15 @@
 //! `capstan convert FILE --to urdf|yaml|json`: the robot with its tendon
 //! extension compiled (docs/urdf-output.md). Diagnostics go to stderr.
 
-use super::convert::{ConvertArgs, RosVersion, Target};
-use super::output::{Failure, print};
-use super::output::{atomic_write, output_target, refuse_inputs};
-use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
+use super::{ConvertArgs, RosVersion, Target};
+use crate::cli::output::{Failure, atomic_write, output_target, print, refuse_inputs};
+use crate::cli::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
+use crate::diag::codes;
 use crate::diag::render::{HumanStyle, human};
+use crate::driver::session::{Loaded, Session};
 use crate::emit::analysis::{Document, Input};
 use crate::emit::urdf::{self, Options, Ros, params::params};
-use crate::lint::codes;
-use crate::session::{Loaded, Session};
 
 /// Runs the conversion; `a.to` is not `Mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
@@ -35,7 +34,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         return Ok(EXIT_ERROR);
     }
     if a.in_place && loaded.xacro.is_some() {
-        let d = Diagnostic::error(
+        let d = Diagnostic::new(
             codes::URDF_IN_PLACE_NOT_URDF,
             format!(
                 "refusing --in-place on `{}`: it is xacro, and its macros would be replaced by their expansion",
@@ -76,7 +75,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         }
     };
     report(&session, &diags);
-    super::output::limit_output(a.input.max_output_size, &session.reader);
+    crate::cli::output::limit_output(a.input.max_output_size, &session.reader);
     if let Some(o) = out {
         let code = codes::URDF_OUTPUT_IS_INPUT;
         let allowed = a.in_place.then_some(a.file.as_path());
@@ -85,7 +84,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_ERROR);
         }
         if let Err(e) = atomic_write(o, text.as_bytes()) {
-            return Ok(super::output::write_failed(&e));
+            return Ok(crate::cli::output::write_failed(&e));
         }
     } else {
         print(&text)?;
@@ -96,7 +95,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
 type Written = Result<(String, Vec<Diagnostic>), Vec<Diagnostic>>;
 
 fn not_a_robot() -> Vec<Diagnostic> {
-    vec![Diagnostic::error(
+    vec![Diagnostic::new(
         codes::URDF_REFUSED,
         "cannot convert: the file is not a readable robot",
     )]
@@ -113,8 +112,8 @@ fn to_urdf(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
         },
         strip_extension: a.strip_extension,
     };
-    let tendon = session.tendon(loaded);
-    let w = urdf::emit(doc, robot, tendon.as_ref(), &opts)?;
+    let analysis = session.analysis(loaded);
+    let w = urdf::emit(doc, robot, analysis.as_ref(), &opts)?;
     Ok((w.text, w.diags))
 }
 
@@ -123,8 +122,8 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
     let Some(robot) = &loaded.robot else {
         return Err(not_a_robot());
     };
-    let Some(rep) = session.tendon(loaded) else {
-        return Err(vec![Diagnostic::error(
+    let Some(rep) = session.analysis(loaded) else {
+        return Err(vec![Diagnostic::new(
             codes::URDF_REFUSED,
             "cannot convert: the file has no elements of the tendon extension (urn:capstan:tendon:1)",
         )]);
@@ -135,22 +134,21 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
         let doc = Document::of(&Input {
             file: &file,
             robot,
-            report: &rep,
+            analysis: &rep,
             diags: &diags,
             sources: &session.sources,
             request: None,
         });
         return Ok((doc.to_pretty_string(), Vec::new()));
     }
-    if rep.incomplete() || rep.analysis.coupling.is_none() {
-        let mut ds: Vec<Diagnostic> = rep.diags.iter().filter(|d| d.is_error()).cloned().collect();
-        ds.push(Diagnostic::error(
+    let complete = rep.complete().map_err(|mut errors| {
+        errors.push(Diagnostic::new(
             codes::URDF_REFUSED,
             "cannot write parameters: the tendon extension has errors",
         ));
-        return Err(ds);
-    }
-    let plan = urdf::plan(robot, &rep).unwrap_or_default();
-    let v = params(robot, &rep, &plan, &a.node).unwrap_or_default();
-    Ok((crate::emit::yaml::to_yaml(&v), plan.diags))
+        errors
+    })?;
+    let plan = complete.plan(robot);
+    let v = params(robot, complete, plan, &a.node).unwrap_or_default();
+    Ok((crate::emit::yaml::to_yaml(&v), plan.diags.clone()))
 }

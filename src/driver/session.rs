@@ -2,8 +2,10 @@
 //! and the steps every command shares (read a file, parse it, read the
 //! robot, lint it).
 
-use crate::diag::Diagnostic;
-use crate::lint::{self, LintContext, codes};
+use crate::analysis::Analysed;
+use crate::diag::codes;
+use crate::diag::{Diagnostic, Limit};
+use crate::lint::{self, LintContext};
 use crate::model::Robot;
 use crate::source::{FileId, PackageResolver, Reader, SourceMap, Span, decode};
 use crate::xacro::expand::DiskFiles;
@@ -18,15 +20,15 @@ pub struct Limits {
     pub max_file_size: u64,
     pub xml: ParseOptions,
     /// Pulleys, wraps and analysis time of the tendon extension.
-    pub tendon: crate::tendon::TendonLimits,
+    pub tendon: crate::extension::TendonLimits,
 }
 
 impl Default for Limits {
     fn default() -> Self {
         Limits {
-            max_file_size: 256 * 1024 * 1024,
+            max_file_size: crate::source::DEFAULT_MAX_FILE_SIZE,
             xml: ParseOptions::default(),
-            tendon: crate::tendon::TendonLimits::default(),
+            tendon: crate::extension::TendonLimits::default(),
         }
     }
 }
@@ -106,6 +108,11 @@ fn root_start_tag(text: &str) -> Option<&str> {
     }
 }
 
+/// E001: a file that cannot be read at all.
+fn io_error(msg: String) -> Diagnostic {
+    Diagnostic::new(codes::IO_ERROR, msg)
+}
+
 #[derive(Debug, Default)]
 pub struct Session {
     pub sources: SourceMap,
@@ -158,26 +165,23 @@ impl Session {
         let name = path.display().to_string();
         // A file over the size limit is a finding (exit 1) like every other
         // limit; one that cannot be read at all is an I/O error (exit 2).
-        let fail = |msg: String, code: &'static str| {
-            let mut d = Diagnostic::error(code, msg).in_file(name.clone());
-            if let Some(h) = crate::diag::limit_help(&d.message) {
-                d = d.help(h);
-            }
+        let fail = |d: Diagnostic| {
+            let io_error = d.code == codes::IO_ERROR;
             Loaded {
                 file: None,
                 path: path.to_path_buf(),
                 doc: None,
                 robot: None,
-                diags: vec![d],
-                io_error: code == codes::IO_ERROR,
+                diags: vec![d.in_file(name.clone())],
+                io_error,
                 xacro: None,
             }
         };
         match self.reader.read(path) {
             Ok(bytes) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
             Err(e) => match e.limit_message(path) {
-                Some(msg) => fail(msg, codes::RESOURCE_LIMIT),
-                None => fail(format!("{name}: {e}"), codes::IO_ERROR),
+                Some(msg) => fail(Limit::diagnostic(msg)),
+                None => fail(io_error(format!("{name}: {e}"))),
             },
         }
     }
@@ -203,7 +207,7 @@ impl Session {
                     path: shown,
                     doc: None,
                     robot: None,
-                    diags: vec![Diagnostic::error(codes::NOT_UTF8, e.message).at(span)],
+                    diags: vec![Diagnostic::new(codes::NOT_UTF8, e.message).at(span)],
                     io_error: false,
                     xacro: None,
                 }
@@ -257,14 +261,20 @@ impl Session {
     /// A file that is not XML (binary, or text not starting with `<`): one
     /// diagnostic at its start, and none of its content kept (the source
     /// map holds it empty), so no snippet can quote it.
-    fn not_xml(&mut self, name: String, path: PathBuf, code: &'static str, why: String) -> Loaded {
+    fn not_xml(
+        &mut self,
+        name: String,
+        path: PathBuf,
+        code: crate::diag::Code,
+        why: String,
+    ) -> Loaded {
         let id = self.sources.add(name, Some(path.clone()), "");
         Loaded {
             file: Some(id),
             path,
             doc: None,
             robot: None,
-            diags: vec![Diagnostic::error(code, why).at(Span::point(id, 0))],
+            diags: vec![Diagnostic::new(code, why).at(Span::point(id, 0))],
             io_error: false,
             xacro: None,
         }
@@ -302,34 +312,30 @@ impl Session {
     /// All diagnostics for a loaded file: reading plus every lint rule,
     /// in stable order.
     pub fn lint(&self, loaded: &Loaded) -> Vec<Diagnostic> {
-        let report = self.tendon(loaded);
-        self.lint_with(loaded, report.as_ref())
+        let analysis = self.analysis(loaded);
+        self.lint_with(loaded, analysis.as_ref())
     }
 
     /// Reads and analyses the tendon extension of a loaded file, if it has one.
-    pub fn tendon(&self, loaded: &Loaded) -> Option<crate::tendon::Report> {
+    pub fn analysis(&self, loaded: &Loaded) -> Option<Analysed> {
         match (&loaded.doc, &loaded.robot) {
-            (Some(doc), Some(robot)) => crate::tendon::check(doc, robot, &self.limits.tendon),
+            (Some(doc), Some(robot)) => crate::analysis::check(doc, robot, &self.limits.tendon),
             _ => None,
         }
     }
 
-    /// [`Session::lint`] with the tendon report already computed.
-    pub fn lint_with(
-        &self,
-        loaded: &Loaded,
-        report: Option<&crate::tendon::Report>,
-    ) -> Vec<Diagnostic> {
+    /// [`Session::lint`] with the tendon extension already analysed.
+    pub fn lint_with(&self, loaded: &Loaded, analysis: Option<&Analysed>) -> Vec<Diagnostic> {
         let mut out = loaded.diags.clone();
-        if let Some(r) = report {
-            out.extend(r.diags.iter().cloned());
+        if let Some(a) = analysis {
+            out.extend(a.diagnostics().iter().cloned());
         }
         if let (Some(doc), Some(robot)) = (&loaded.doc, &loaded.robot) {
             let base = loaded
                 .file
                 .and_then(|f| self.sources.get(f))
                 .and_then(|f| f.dir());
-            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base, report);
+            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base, analysis);
             let found = lint::check(&cx);
             match &loaded.xacro {
                 Some(info) => out.extend(

@@ -12,11 +12,11 @@
 )]
 
 use super::recognize::{Form, recognize};
+use super::{Analysed as Report, Complete};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
-use crate::lint::codes;
+use crate::diag::codes;
 use crate::model::{ExtElement, Handle, Joint, Robot};
-use crate::tendon::Report;
 use nalgebra::DMatrix;
 
 /// Entries below this (relative to the row's largest) are zero.
@@ -66,9 +66,9 @@ fn column_joint(report: &Report, c: &Coupling, k: usize) -> Option<Handle<Joint>
     report.built.chain.joints.get(idx).copied()
 }
 
-/// Builds the plan (`None` without a coupling).
-pub fn plan(robot: &Robot, report: &Report) -> Option<Plan> {
-    let c = report.analysis.coupling.as_ref()?;
+/// Builds the plan of a complete analysis.
+pub(super) fn plan(robot: &Robot, complete: Complete<'_>) -> Plan {
+    let (report, c) = (complete.analysed(), complete.coupling());
     let mut p = Plan::default();
     let n = c.joints.len();
     let (pivots, rows) = pivots(&c.constraints);
@@ -76,7 +76,7 @@ pub fn plan(robot: &Robot, report: &Report) -> Option<Plan> {
     let free: Vec<usize> = (0..n).filter(|k| !pivots.contains(k)).collect();
     p.actuators = actuators(report, c);
     if p.actuators.len() != c.a_rot.nrows() {
-        return Some(p);
+        return p;
     }
     // D A_rot N with D = diag(reductions) and N the free map: D scales rows
     // (the same values as the product with the diagonal matrix), and without
@@ -89,7 +89,7 @@ pub fn plan(robot: &Robot, report: &Report) -> Option<Plan> {
         eff = &eff * free_map(&c.constraints, &pivots, &free, n);
     }
     p.blocks = blocks(report, c, &free, &eff);
-    Some(p)
+    p
 }
 
 /// Pivot column of each constraint row (its first nonzero entry).
@@ -158,7 +158,7 @@ fn mimics(
                 )
             };
             p.diags
-                .push(Diagnostic::warning(codes::URDF_CONSTRAINT_NOT_MIMIC, msg));
+                .push(Diagnostic::new(codes::URDF_CONSTRAINT_NOT_MIMIC, msg));
             continue;
         };
         let Some(leader) = column_joint(report, c, *other) else {
