@@ -186,7 +186,13 @@ impl PackageResolver {
             return Ok(dir.join(tail));
         }
         if let Some(path) = uri.strip_prefix("file://") {
-            return Ok(PathBuf::from(path));
+            // a URI: `file:///a%20b.stl` is `/a b.stl` (RFC 8089; the
+            // `localhost` host is the empty one)
+            let path = match path.strip_prefix("localhost") {
+                Some(p) if p.starts_with('/') => p,
+                _ => path,
+            };
+            return Ok(percent_decode(path));
         }
         if uri.contains("://") {
             return Err(ResolveError::BadUri {
@@ -276,6 +282,29 @@ pub(crate) fn package_name(text: &str) -> Option<String> {
     let end = text.get(start..)?.find("</name>")? + start;
     let name = text.get(start..end)?.trim();
     (!name.is_empty()).then(|| name.to_string())
+}
+
+/// A URI path with its `%XX` escapes decoded into bytes (a `%` not
+/// followed by two hex digits stays as it is).
+fn percent_decode(path: &str) -> PathBuf {
+    use std::os::unix::ffi::OsStringExt;
+    let b = path.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while let Some(&c) = b.get(i) {
+        let hex = |k: usize| b.get(k).and_then(|&h| (h as char).to_digit(16));
+        match (c, hex(i + 1), hex(i + 2)) {
+            (b'%', Some(hi), Some(lo)) => {
+                out.push(u8::try_from(hi * 16 + lo).unwrap_or(b'%'));
+                i += 3;
+            }
+            _ => {
+                out.push(c);
+                i += 1;
+            }
+        }
+    }
+    PathBuf::from(std::ffi::OsString::from_vec(out))
 }
 
 #[cfg(test)]
@@ -408,5 +437,28 @@ mod tests {
         );
         assert!(r.resolve_uri("http://example/a.stl", None).is_err());
         assert!(r.resolve_uri("package:///a.stl", None).is_err());
+    }
+
+    /// Issue 17.15: a `file://` URI is percent-decoded (bytes too, so a
+    /// name that is not UTF-8 can be named), `localhost` is no host.
+    #[test]
+    fn file_uris_are_percent_decoded() {
+        use std::os::unix::ffi::OsStrExt;
+        let r = PackageResolver::new();
+        let got = |u: &str| r.resolve_uri(u, None).unwrap();
+        assert_eq!(
+            got("file:///m/a%20b%2Fc.stl"),
+            PathBuf::from("/m/a b/c.stl")
+        );
+        assert_eq!(
+            got("file://localhost/m/x%41.stl"),
+            PathBuf::from("/m/xA.stl")
+        );
+        assert_eq!(got("file:///m/100%.stl"), PathBuf::from("/m/100%.stl"));
+        assert_eq!(got("file:///m/%zz%4"), PathBuf::from("/m/%zz%4"));
+        assert_eq!(
+            got("file:///m/%E9.stl").as_os_str().as_bytes(),
+            b"/m/\xe9.stl"
+        );
     }
 }
