@@ -1,9 +1,15 @@
 //! Whether an inertia tensor is physically possible: the check the linter
 //! (U024) and the MJCF writer (its `--fix-inertia` repair) share.
+
 #![allow(
     clippy::indexing_slicing,
     reason = "fixed-size 3×3 matrices and 3-vectors indexed by constants in 0..3"
 )]
+
+/// The smallest mass or inertia a simulator integrates: MuJoCo's `mjMINVAL`
+/// (its compiler refuses "mass and inertia of moving bodies must be larger
+/// than mjMINVAL"). Lint (U025) and the MJCF writer judge a mass by it alike.
+pub const MIN_MASS: f64 = 1e-15;
 
 use super::Inertia;
 use nalgebra::{Matrix3, SymmetricEigen};

@@ -6,6 +6,7 @@
 
 mod arena;
 mod inertia;
+pub use inertia::MIN_MASS;
 mod link;
 mod tendon;
 mod transmission;

@@ -13,7 +13,7 @@ use crate::model::{Handle, Link, Robot};
 use nalgebra::SymmetricEigen;
 
 /// MuJoCo's `mjMINVAL`: masses and inertias of moving bodies must exceed it.
-pub const MJ_MINVAL: f64 = 1e-15;
+pub const MJ_MINVAL: f64 = crate::model::MIN_MASS;
 /// Mass given to a massless moving body by `--fix-inertia` (kg).
 pub const FIX_MASS: f64 = 1e-3;
 /// Principal moment given to a moving body without inertia (kg·m²).

@@ -9,7 +9,8 @@ declare_rule! {
     /// ## What it checks
     /// `<mass value>` must not be negative. A link that moves (some joint
     /// between it and the root is not fixed) must, together with the links
-    /// welded to it by fixed joints, have a positive mass.
+    /// welded to it by fixed joints, have a mass above 1e-15 (MuJoCo's
+    /// `mjMINVAL`: a subnormal such as `1e-320` is no mass to a simulator).
     ///
     /// ## Why
     /// A massless moving body has no dynamics: MuJoCo refuses the model
@@ -61,19 +62,27 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 continue;
             }
         }
-        if moves_itself(cx, h) && rigid_mass(cx, h) <= 0.0 {
+        let mass = rigid_mass(cx, h);
+        if mass <= crate::model::MIN_MASS && moves_itself(cx, h) {
             let span = l
                 .inertial
                 .as_ref()
                 .map_or(l.span, |i| i.mass_span.unwrap_or(i.span));
-            out.push(
-                Diagnostic::new(
-                    codes::NONPOSITIVE_MASS,
-                    format!("link `{}` moves but has no mass (nor do the links fixed to it)", l.name.value),
+            let msg = if mass > 0.0 {
+                format!(
+                    "link `{}` moves but its mass {mass:e} (with the links fixed to it) is not above {:e}, which simulators take as none",
+                    l.name.value,
+                    crate::model::MIN_MASS
                 )
-                .at(span)
-                .help("give it a mass and inertia; simulators cannot integrate a massless moving body"),
-            );
+            } else {
+                format!(
+                    "link `{}` moves but has no mass (nor do the links fixed to it)",
+                    l.name.value
+                )
+            };
+            out.push(Diagnostic::new(codes::NONPOSITIVE_MASS, msg).at(span).help(
+                "give it a mass and inertia; simulators cannot integrate a massless moving body",
+            ));
         }
     }
 }
