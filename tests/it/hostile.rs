@@ -626,3 +626,105 @@ fn a_closed_pipe_keeps_the_verdict() {
         );
     }
 }
+
+// ---- 17.15: lint and convert judge a tiny mass alike ------------------------
+
+/// A moving link of mass 1e-320 (a subnormal: not zero, but no simulator
+/// integrates it) is U025 for lint and for convert alike, at the mass's
+/// position; convert counts it among the errors it names.
+#[test]
+fn a_subnormal_mass_is_judged_alike_by_lint_and_convert() {
+    let dir = scratch("tiny_mass");
+    let urdf = "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"><inertial><mass value=\"1e-320\"/><inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n</robot>\n";
+    std::fs::write(dir.join("m.urdf"), urdf).unwrap();
+    let col = urdf.lines().nth(2).unwrap().find("1e-320").unwrap() + 1;
+    let at = format!("m.urdf:3:{col}");
+    let lint = capstan_in(&dir, &["lint", "m.urdf"]);
+    assert_eq!(lint.status.code(), Some(1), "{lint:?}");
+    assert!(
+        stdout(&lint).contains("U025") && stdout(&lint).contains(&at),
+        "{}",
+        stdout(&lint)
+    );
+    let conv = capstan_in(&dir, &["convert", "m.urdf", "--to", "mjcf", "-o", "m.xml"]);
+    assert_eq!(conv.status.code(), Some(1), "{conv:?}");
+    let err = stderr(&conv);
+    assert!(err.contains("U025") && err.contains(&at), "{err}");
+    assert!(err.contains("1 error above"), "{err}");
+    assert!(!dir.join("m.xml").exists());
+    // and a normal small mass is fine for both
+    std::fs::write(dir.join("ok.urdf"), urdf.replace("1e-320", "1e-3")).unwrap();
+    let lint = capstan_in(&dir, &["lint", "ok.urdf"]);
+    assert_eq!(lint.status.code(), Some(0), "{lint:?}");
+    let conv = capstan_in(
+        &dir,
+        &["convert", "ok.urdf", "--to", "mjcf", "-o", "ok.xml"],
+    );
+    assert_eq!(conv.status.code(), Some(0), "{conv:?}");
+}
+
+// ---- 17.7: no super-linear time inside the limits --------------------------
+
+/// The inputs the adversarial test found quadratic, each linted at n/10 and
+/// n: ten times the input may take at most 30 times as long (quadratic
+/// would be 100), and the large one well under the analysis deadline.
+#[test]
+fn one_line_floods_are_linted_in_linear_time() {
+    let dir = scratch("floods");
+    type Gen = fn(usize) -> String;
+    let cases: [(&str, usize, Gen); 4] = [
+        ("suppression comments on one line", 200_000, |n| {
+            let mut s = String::from("<robot name=\"r\">");
+            for _ in 0..n {
+                s.push_str("<!-- capstan: ignore U024 -->");
+            }
+            s.push_str("<link name=\"a\"/></robot>\n");
+            s
+        }),
+        ("duplicate links on one line", 50_000, |n| {
+            let mut s = String::from("<robot name=\"r\">");
+            for _ in 0..n {
+                s.push_str("<link name=\"a\"/>");
+            }
+            s.push_str("</robot>\n");
+            s
+        }),
+        ("attributes on one element", 100_000, |n| {
+            let mut s = String::from("<robot name=\"r\"><link name=\"a\"");
+            for i in 0..n {
+                s.push_str(&format!(" x{i}=\"1\""));
+            }
+            s.push_str("/></robot>\n");
+            s
+        }),
+        ("xmlns declarations", 100_000, |n| {
+            let mut s = String::from("<robot name=\"r\"");
+            for i in 0..n {
+                s.push_str(&format!(" xmlns:p{i}=\"urn:p{i}\""));
+            }
+            s.push_str("><link name=\"a\"/></robot>\n");
+            s
+        }),
+    ];
+    for (what, n, make) in cases {
+        let time = |k: usize| {
+            let file = format!("f{k}.urdf");
+            std::fs::write(dir.join(&file), make(k)).unwrap();
+            let start = Instant::now();
+            let o = capstan_in(&dir, &["lint", "--format", "json", &file]);
+            let t = start.elapsed();
+            assert!(matches!(o.status.code(), Some(0 | 1)), "{what}: {o:?}");
+            assert!(!stdout(&o).contains("X003"), "{what}: a limit");
+            t
+        };
+        let small = (0..3).map(|_| time(n / 10)).min().unwrap();
+        let large = (0..2).map(|_| time(n)).min().unwrap();
+        let ratio = large.as_secs_f64() / small.as_secs_f64().max(0.02);
+        println!(
+            "{what}: {} in {small:?}, {n} in {large:?}, ratio {ratio:.1}",
+            n / 10
+        );
+        assert!(ratio < 30.0, "{what}: {ratio:.1} ({small:?} → {large:?})");
+        assert!(large < Duration::from_secs(20), "{what}: {large:?}");
+    }
+}

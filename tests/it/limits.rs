@@ -398,3 +398,66 @@ fn lazy_property_chains_stop_at_the_depth_guard() {
     );
     assert!(String::from_utf8_lossy(&out.stdout).contains("<link name=\"l199998\"/>"));
 }
+
+/// docs/limits.md is the list of every limit: each `Limit` is a row (with
+/// its flag in the first table, or in the guards' table when it has none),
+/// and every `--max-…` flag of the command line is a `Limit` whose default
+/// in the help is the one the page gives.
+#[test]
+fn docs_limits_lists_every_limit_with_its_default() {
+    use capstan::diag::Limit;
+    let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/limits.md"))
+        .unwrap();
+    let rows: Vec<&str> = doc.lines().filter(|l| l.starts_with("| `")).collect();
+    let row = |l: Limit| {
+        let key = if l.has_flag() {
+            format!("| `--{} ", l.name())
+        } else {
+            format!("| `{}` |", l.name())
+        };
+        rows.iter().find(|r| r.starts_with(&key)).copied()
+    };
+    for l in Limit::ALL {
+        assert!(
+            row(l).is_some(),
+            "docs/limits.md has no row for {}",
+            l.name()
+        );
+    }
+    let help = Command::new(env!("CARGO_BIN_EXE_capstan"))
+        .args(["lint", "--help"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8(help.stdout).unwrap();
+    let mut flags = 0;
+    for line in help.lines().map(str::trim) {
+        let Some(rest) = line.strip_prefix("--max-") else {
+            continue;
+        };
+        flags += 1;
+        let name = format!("max-{}", rest.split_whitespace().next().unwrap());
+        let l = Limit::ALL
+            .into_iter()
+            .find(|l| l.name() == name)
+            .unwrap_or_else(|| panic!("--{name} is no Limit"));
+        assert!(l.has_flag(), "{name}");
+        let default = line
+            .rsplit_once("[default: ")
+            .map(|(_, d)| d.trim_end_matches(']'))
+            .unwrap_or_else(|| panic!("--{name} shows no default"));
+        let r = row(l).unwrap();
+        let documented = r.split('|').nth(2).unwrap().trim();
+        // the page's default starts with the number (`60 (0: none)`) or
+        // says the same in words (the output cap)
+        let first = default.split_whitespace().next().unwrap();
+        assert!(
+            documented.starts_with(first),
+            "--{name}: help says {default:?}, docs/limits.md {documented:?}"
+        );
+    }
+    assert_eq!(
+        flags,
+        Limit::ALL.iter().filter(|l| l.has_flag()).count(),
+        "every flagged limit has a flag"
+    );
+}

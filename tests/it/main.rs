@@ -25,6 +25,7 @@ mod coupling_paper;
 mod coupling_props;
 mod determinism;
 mod equilibrium_ref;
+mod every_writer;
 mod examples_paper;
 mod goldens;
 mod hostile;
