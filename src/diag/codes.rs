@@ -269,8 +269,10 @@ codes! {
     INVALID_VERSION = "U003", Error;
     DUPLICATE_LINK = "U004", Error;
     DUPLICATE_JOINT = "U005", Error;
-    /// The first definition is used.
-    DUPLICATE_MATERIAL = "U006", Error, mjcf: Degrades("the later definitions of the material");
+    /// The first definition is used. Also a warning: a `<visual>`'s
+    /// material that redefines a registered name with another colour
+    /// (urdfdom draws the first, MuJoCo the visual's own).
+    DUPLICATE_MATERIAL = "U006", Error, also: Warning, mjcf: Degrades("the later definitions of the material");
     MISSING_ATTRIBUTE = "U007", Error;
     UNKNOWN_JOINT_TYPE = "U008", Error;
     JOINT_MISSING_LINK = "U009", Error;
@@ -291,7 +293,10 @@ codes! {
     MIMIC_CYCLE = "U022", Error, mjcf: NO_EQUALITY;
     MIMIC_TYPE_MISMATCH = "U023", Warning, mjcf: NO_EQUALITY;
     INVALID_INERTIA = "U024", Error, mjcf: Repairable(FixInertia);
-    NONPOSITIVE_MASS = "U025", Error, mjcf: Repairable(FixInertia);
+    /// Also a warning: a virtual link (no mass and no collision geometry at
+    /// or below it). Its warnings still need `--fix-inertia` for MJCF:
+    /// MuJoCo refuses a massless moving body.
+    NONPOSITIVE_MASS = "U025", Error, also: Warning, mjcf: Repairable(FixInertia);
     INVALID_NUMBER = "U026", Error;
     /// Also a warning: a `<geometry>` with a second shape (it is ignored).
     INVALID_GEOMETRY = "U027", Error, also: Warning;
@@ -301,6 +306,16 @@ codes! {
     MESH_NOT_FOUND = "U028", Error, also: Warning, mjcf: Effect::None;
     UNDEFINED_MATERIAL = "U029", Error, mjcf: Degrades("the geom's colour");
     TRANSMISSION_UNKNOWN_JOINT = "U030", Error, mjcf: Degrades("the transmission's actuator");
+    /// The MJCF writer uses the visual's inline colour (MuJoCo needs no name
+    /// when there is one).
+    MATERIAL_WITHOUT_NAME = "U031", Error, mjcf: Effect::None;
+    /// The MJCF writer uses the first, as urdfdom does.
+    REPEATED_MATERIAL = "U032", Error, mjcf: Degrades("the visual's later <material> elements (the first is used)");
+    MASS_WITHOUT_INERTIA = "U033", Error, mjcf: Repairable(FixInertia);
+    /// The MJCF (and URDF) output is written from the expansion.
+    UNEXPANDED_XACRO = "U034", Error, mjcf: Effect::None;
+    /// MJCF has capsules.
+    CAPSULE_GEOMETRY = "U035", Warning;
     // R: transmissions (ROS 1 `<transmission>`, ros2_control).
     TRANSMISSION_NO_HARDWARE_INTERFACE = "R001", Error;
     TRANSMISSION_ZERO_REDUCTION = "R002", Error;

@@ -233,7 +233,19 @@ impl Session {
             return self.not_xml(name, shown, code, n.message);
         }
         if is_xacro(path.as_deref(), &text) {
-            return self.load_xacro(shown, text);
+            let by_name = path
+                .as_deref()
+                .is_some_and(|p| p.extension().is_some_and(|e| e == "xacro"));
+            let top = FileId(u32::try_from(self.sources.len()).unwrap_or(u32::MAX));
+            let mut loaded = self.load_xacro(shown.clone(), text);
+            let same = self
+                .sources
+                .get(top)
+                .is_some_and(|f| f.path.as_deref() == Some(shown.as_path()));
+            if !by_name && same {
+                loaded.diags.extend(self.unexpanded(top));
+            }
+            return loaded;
         }
         let text: Arc<str> = Arc::from(text);
         let id = self.sources.add(name, path, text.clone());
@@ -278,6 +290,16 @@ impl Session {
             io_error: false,
             xacro: None,
         }
+    }
+
+    /// U034: what urdfdom and MuJoCo refuse in a `.urdf` that is xacro only
+    /// by use, read as it is (`top`: its id in the source map).
+    fn unexpanded(&self, top: FileId) -> Vec<Diagnostic> {
+        let Some(f) = self.sources.get(top) else {
+            return Vec::new();
+        };
+        let (raw, _) = xml::parse(&f.text, top, &self.limits.xml);
+        raw.map_or_else(Vec::new, |d| crate::urdf::unexpanded::check(&d))
     }
 
     /// Expands xacro text (read from `path`) and reads the robot.

@@ -13,6 +13,8 @@ pub mod select;
 pub mod suppress;
 
 #[cfg(test)]
+mod real_robot_tests;
+#[cfg(test)]
 mod severity_tests;
 
 pub use context::LintContext;

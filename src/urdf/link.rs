@@ -22,9 +22,7 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
             name: vel.attr_value("name").map(str::to_string),
             origin: cx.origin(vid),
             geometry: read_geometry(cx, vid, vel),
-            material: cx
-                .child(vid, "material")
-                .map(|(mid, mel)| read_material_ref(cx, mid, mel)),
+            material: read_visual_material(cx, vid),
         })
         .collect();
     let collisions = cx
@@ -215,6 +213,26 @@ fn read_color(cx: &mut Ctx<'_>, id: NodeId) -> Option<[f64; 4]> {
 fn read_texture(cx: &mut Ctx<'_>, id: NodeId) -> Option<Spanned<String>> {
     let (_, tel) = cx.child(id, "texture")?;
     cx.str(tel, "filename")
+}
+
+/// The visual's first `<material>` (urdfdom's `FirstChildElement`); each
+/// further one is U032 (MuJoCo refuses the file).
+fn read_visual_material(cx: &mut Ctx<'_>, vid: NodeId) -> Option<MaterialRef> {
+    let all: Vec<(NodeId, &Element)> = cx.children(vid, "material").collect();
+    let (&(mid, mel), rest) = all.split_first()?;
+    for (_, extra) in rest {
+        cx.push(
+            Diagnostic::new(
+                codes::REPEATED_MATERIAL,
+                "a <visual> holds more than one <material>",
+            )
+            .at(extra.start_tag)
+            .with_label("a second <material> in this <visual>")
+            .also(mel.start_tag, "the first, which urdfdom uses")
+            .help("keep one <material> per <visual>; MuJoCo refuses the file (\"repeated element: material\")"),
+        );
+    }
+    Some(read_material_ref(cx, mid, mel))
 }
 
 fn read_material_ref(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> MaterialRef {

@@ -8,6 +8,8 @@
 mod joint;
 mod link;
 mod transmission;
+pub mod unexpanded;
+pub mod urdfdom;
 pub mod values;
 
 use crate::diag::Diagnostic;

@@ -133,7 +133,18 @@ fn massless_moving_body_is_refused_or_repaired() {
     std::fs::write(&f, urdf).expect("write");
     let out = capstan(&[], &f);
     assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
-    assert!(text(&out.stderr).contains("U025"));
+    // `b` is a virtual link (no mass, no collision at or below it): a
+    // warning in lint, which MJCF still needs --fix-inertia for.
+    assert!(
+        text(&out.stderr).contains("warning[U025]"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert!(
+        text(&out.stderr).contains("1 finding above"),
+        "{}",
+        text(&out.stderr)
+    );
     let out = capstan(&["--fix-inertia"], &f);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let s = text(&out.stdout);
@@ -141,6 +152,43 @@ fn massless_moving_body_is_refused_or_repaired() {
         s.contains(r#"mass="0.001" diaginertia="1e-6 1e-6 1e-6""#),
         "{s}"
     );
+}
+
+#[test]
+fn a_moving_mass_with_zero_inertia_is_u033_and_repaired() {
+    let d = scratch("zero_inertia");
+    let f = d.join("z.urdf");
+    let urdf = r#"<robot name="z"><link name="a"/><link name="b"><inertial><mass value="2"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+      <joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>"#;
+    std::fs::write(&f, urdf).expect("write");
+    let out = capstan(&[], &f);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("error[U033]"),
+        "{}",
+        text(&out.stderr)
+    );
+    let out = capstan(&["--fix-inertia"], &f);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(text(&out.stdout).contains(r#"mass="2" diaginertia="1e-6 1e-6 1e-6""#));
+}
+
+#[test]
+fn a_colour_defined_in_an_earlier_visual_colours_later_references() {
+    let d = scratch("visual_colour");
+    let f = d.join("c.urdf");
+    let urdf = r#"<robot name="c">
+      <link name="a"><visual><geometry><box size="1 1 1"/></geometry>
+        <material name="white"><color rgba="1 1 1 1"/></material></visual></link>
+      <link name="b"><visual><geometry><box size="1 1 1"/></geometry><material name="white"/></visual></link>
+      <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint></robot>"#;
+    std::fs::write(&f, urdf).expect("write");
+    let out = capstan(&[], &f);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    // Both geoms white, as MuJoCo's importer colours them; no U029.
+    assert_eq!(text(&out.stdout).matches(r#"rgba="1 1 1 1""#).count(), 2);
+    assert!(!text(&out.stderr).contains("U029"), "{}", text(&out.stderr));
 }
 
 #[test]

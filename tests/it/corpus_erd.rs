@@ -21,13 +21,13 @@ const EXPECTED: &[(&str, &[&str], &str)] = &[
     ),
     (
         "allegro_left_hand.urdf",
-        &["U024", "U029"],
-        "finger inertias fail A+B>=C (MuJoCo refuses); material `black` never defined (urdfdom warns)",
+        &["U024"],
+        "finger inertias fail A+B>=C (MuJoCo refuses); material `black` is defined with a colour in an earlier visual, which urdfdom registers globally (no U029)",
     ),
     (
         "allegro_right_hand.urdf",
-        &["U024", "U029"],
-        "finger inertias fail A+B>=C (MuJoCo refuses); material `black` never defined (urdfdom warns)",
+        &["U024"],
+        "finger inertias fail A+B>=C (MuJoCo refuses); material `black` is defined with a colour in an earlier visual, which urdfdom registers globally (no U029)",
     ),
     (
         "anymal-kinova.urdf",
@@ -76,13 +76,13 @@ const EXPECTED: &[(&str, &[&str], &str)] = &[
     ),
     (
         "icub.urdf",
-        &["U024"],
-        "head and other inertias are ~1e-35, effectively zero, on links with mass",
+        &["U024", "U033"],
+        "head and other inertias are ~1e-35, effectively zero, on links with mass: not positive definite (U024) and below MuJoCo's mjMINVAL on a moving mass (U033)",
     ),
     (
         "icub_reduced.urdf",
-        &["U024"],
-        "head and other inertias are ~1e-35, effectively zero, on links with mass",
+        &["U024", "U033"],
+        "head and other inertias are ~1e-35, effectively zero, on links with mass: not positive definite (U024) and below MuJoCo's mjMINVAL on a moving mass (U033)",
     ),
     (
         "pr2.urdf",
@@ -96,8 +96,8 @@ const EXPECTED: &[(&str, &[&str], &str)] = &[
     ),
     (
         "romeo_laas_small.urdf",
-        &["U024", "U025", "U028"],
-        "inertias with negative eigenvalues (MuJoCo refuses); massless gripper; meshes at absolute paths of the authors' machine (/usr/Romeo/...)",
+        &["U024", "U028"],
+        "inertias with negative eigenvalues (MuJoCo refuses); the massless gripper links carry no collision geometry, so they are virtual links (U025 a warning); meshes at absolute paths of the authors' machine (/usr/Romeo/...)",
     ),
     (
         "romeo_small.urdf",

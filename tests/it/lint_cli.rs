@@ -281,14 +281,27 @@ fn ros2_control_demos_lint_as_a_repository() {
             )
         })
         .collect();
-    // The only errors are the real defect of example_11: massless virtual
-    // wheels on moving joints (MuJoCo refuses such bodies), reported in the
-    // included carlikebot description where the links are written.
-    assert!(!errors.is_empty());
-    for (file, code) in &errors {
+    // No errors (issue 12 item 4): example_11's massless virtual wheels
+    // (no collision geometry at or below them) are U025 warnings, reported
+    // in the included carlikebot description where the links are written.
+    assert!(errors.is_empty(), "{errors:?}");
+    let warnings: Vec<(String, String)> = v["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|d| d["severity"] == "warning" && d["code"] == "U025")
+        .map(|d| {
+            (
+                d["location"]["file"].as_str().unwrap_or("").to_string(),
+                d["message"].as_str().unwrap_or("").to_string(),
+            )
+        })
+        .collect();
+    assert_eq!(warnings.len(), 2, "{warnings:?}");
+    for (file, message) in &warnings {
         assert!(
-            file.contains("carlikebot") && code == "U025",
-            "unexpected error {code} in {file}"
+            file.contains("carlikebot") && message.contains("virtual link"),
+            "{file}: {message}"
         );
     }
 }

@@ -29,12 +29,10 @@ fn corpus_xacros(corpus: &std::path::Path) -> Vec<PathBuf> {
     out
 }
 
-/// Real defects capstan reports in the expanded corpus, with the reason.
-const CORPUS_DEFECTS: &[(&str, &[&str], &str)] = &[(
-    "example_11/urdf/carlikebot.urdf.xacro",
-    &["U025"],
-    "virtual steering/drive links on moving joints have no mass (MuJoCo refuses it: 'mass and inertia of moving bodies must be larger than mjMINVAL')",
-)];
+/// Real defects capstan reports in the expanded corpus, with the reason:
+/// none (example_11's virtual wheels, massless links with no collision
+/// geometry on moving joints, are U025 warnings since issue 12 item 4).
+const CORPUS_DEFECTS: &[(&str, &[&str], &str)] = &[];
 
 #[test]
 fn corpus_xacros_expand_with_reference_xacro_and_pass_check_urdf() {

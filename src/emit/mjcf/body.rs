@@ -12,6 +12,7 @@ use crate::emit::xml::El;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::model::{Geometry, Handle, Joint, JointKind, Link, Pose, Robot, Shape, Visual};
 use crate::xml::num::{num, nums};
+use std::collections::BTreeMap;
 
 /// The whole document.
 pub fn document(
@@ -51,6 +52,7 @@ pub fn document(
         v,
         meshes,
         opts,
+        colours: visual_colours(robot),
         pulley_geoms,
         joints: &mut joints,
         diags,
@@ -126,6 +128,8 @@ struct Bodies<'a, 'v> {
     meshes: &'a Meshes,
     opts: &'a Options,
     joints: &'a mut NameSet,
+    /// Colours defined inside visuals, by material name ([`visual_colours`]).
+    colours: BTreeMap<&'v str, [f64; 4]>,
     /// `--pulley-geoms` cylinders per link index.
     pulley_geoms: Vec<Vec<El>>,
     diags: &'a mut Vec<Diagnostic>,
@@ -296,7 +300,7 @@ impl Bodies<'_, '_> {
                 .attr("conaffinity", "0")
                 .attr("group", "1")
                 .attr("density", "0");
-            el.push(colour(g, self.v.robot, vis));
+            el.push(colour(g, self.v.robot, &self.colours, vis));
         }
     }
 
@@ -404,20 +408,40 @@ fn with_dynamics(mut el: El, j: &Joint) -> El {
     el
 }
 
-/// A visual's colour: its inline `rgba`, else its global material.
-fn colour(mut el: El, robot: &Robot, vis: &Visual) -> El {
+/// The first colour each material name gets inside a visual, in link
+/// order: with the top-level materials, MuJoCo's importer's table
+/// (`xml_urdf.cc`, `MakeMaterials`: every named `<material>` with a
+/// `<color>`, wherever it is, the first one of a name kept), which lets a
+/// visual refer by name to a colour defined in another link's visual.
+fn visual_colours(robot: &Robot) -> BTreeMap<&str, [f64; 4]> {
+    let mut out = BTreeMap::new();
+    for l in robot.links.values() {
+        for m in l.visuals.iter().filter_map(|v| v.material.as_ref()) {
+            if let (Some(n), Some(c)) = (&m.name, m.color) {
+                out.entry(n.value.as_str()).or_insert(c);
+            }
+        }
+    }
+    out
+}
+
+/// A visual's colour: its inline `rgba`, else its top-level material, else
+/// a colour of that name defined in another visual (as MuJoCo's importer).
+fn colour(mut el: El, robot: &Robot, inline: &BTreeMap<&str, [f64; 4]>, vis: &Visual) -> El {
     let Some(m) = &vis.material else { return el };
     if let Some(rgba) = m.color {
         el.set("rgba", nums(&rgba));
         return el;
     }
-    let global = m
-        .name
-        .as_ref()
-        .and_then(|n| robot.material_names.get(&n.value))
+    let Some(name) = &m.name else { return el };
+    let global = robot
+        .material_names
+        .get(&name.value)
         .and_then(|h| robot.materials.get(*h));
     if let Some(g) = global.filter(|g| g.color.is_some()) {
         el.set("material", &g.name.value);
+    } else if let Some(rgba) = inline.get(name.value.as_str()) {
+        el.set("rgba", nums(rgba));
     }
     el
 }

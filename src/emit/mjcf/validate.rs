@@ -32,7 +32,7 @@ pub fn validate<'r>(
 ) -> Result<Validated<'r>, Vec<Diagnostic>> {
     let mut blocking: Vec<Diagnostic> = lint
         .iter()
-        .filter(|d| d.is_error() && blocks(d.code, opts))
+        .filter(|d| (d.is_error() || repairable(d.code)) && blocks(d.code, opts))
         .cloned()
         .collect();
     if robot.links.is_empty() && blocking.is_empty() {
@@ -58,6 +58,13 @@ pub fn validate<'r>(
     })
 }
 
+/// Whether findings of `code` need a repair flag for MJCF: then its
+/// warnings block too (U025's virtual links: MuJoCo refuses a massless
+/// moving body whatever the ROS tools think of it).
+fn repairable(code: Code) -> bool {
+    matches!(code.effect(Output::Mjcf), Effect::Repairable(_))
+}
+
 /// Whether an error with `code` stops the writer under `opts`' repair flags.
 fn blocks(code: Code, opts: &Options) -> bool {
     code.effect(Output::Mjcf).blocks(|f| opts.repairs(f))
@@ -67,10 +74,15 @@ fn refuse(mut blocking: Vec<Diagnostic>, opts: &Options) -> Vec<Diagnostic> {
     let fixable = blocking
         .iter()
         .any(|d| d.code.effect(Output::Mjcf) == Effect::Repairable(Flag::FixInertia));
+    let what = if blocking.iter().all(Diagnostic::is_error) {
+        "error"
+    } else {
+        "finding"
+    };
     let mut summary = Diagnostic::new(
         codes::MJCF_REFUSED,
         format!(
-            "not writing MJCF: {} error{} above would make a model MuJoCo refuses or misreads",
+            "not writing MJCF: {} {what}{} above would make a model MuJoCo refuses or misreads",
             blocking.len(),
             if blocking.len() == 1 { "" } else { "s" }
         ),

@@ -1,16 +1,26 @@
+use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::lint::declare_rule;
+use crate::lint::{LintContext, declare_rule};
+use crate::urdf::urdfdom::{Outcome, visual_materials};
 
 declare_rule! {
     /// Two materials have the same name.
     ///
     /// ## What it checks
-    /// Every `<material>` name must be unique in the robot. The reader keeps
-    /// the first definition and points at both.
+    /// Every top-level `<material>` name must be unique in the robot (an
+    /// error: urdfdom refuses the file). The reader keeps the first
+    /// definition and points at both. A warning: a `<visual>`'s material
+    /// with its own colour and a name urdfdom has already registered (a
+    /// top-level material, or an earlier visual's: see U029), with another
+    /// colour; identical redefinitions are silent.
     ///
     /// ## Why
     /// Names are how joints, transmissions, controllers and simulators refer
     /// to materials; with two definitions, which one they get depends on the tool.
+    /// For a visual's redefinition, urdfdom (`model.cpp`, `assignMaterial`)
+    /// gives the visual the registered material, so RViz draws the first
+    /// colour; MuJoCo's importer and `convert --to mjcf` use the visual's
+    /// own colour.
     ///
     /// ## Example
     /// ```xml
@@ -30,6 +40,27 @@ declare_rule! {
         code: codes::DUPLICATE_MATERIAL,
         name: "duplicate-material",
         check_urdf: Rejects,
-        check: None,
+        check: Some(check),
+    }
+}
+
+fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    for v in visual_materials(cx.robot) {
+        let Outcome::Found { def, differs: true } = v.outcome else {
+            continue;
+        };
+        out.push(
+            Diagnostic::secondary(
+                codes::DUPLICATE_MATERIAL,
+                format!(
+                    "link `{}` redefines material `{}` with another colour: urdfdom (RViz) uses the first definition",
+                    cx.robot.link_name(v.link),
+                    v.name
+                ),
+            )
+            .at(v.material.span)
+            .also(def.span, "the definition urdfdom uses")
+            .help("give the second colour its own material name"),
+        );
     }
 }

@@ -3,15 +3,18 @@ use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
 
 declare_rule! {
-    /// `<robot>` has no `name`, or an empty one.
+    /// `<robot>` has no `name` attribute.
     ///
     /// ## What it checks
-    /// The `name` attribute of the root `<robot>` element.
+    /// The root `<robot>` element must have a `name` attribute. An empty
+    /// `name=""` is not reported: urdfdom accepts it (`model.cpp` refuses
+    /// only a missing attribute; check_urdf prints "robot name is: " and
+    /// parses the file), and so does MuJoCo's importer.
     ///
     /// ## Why
-    /// The URDF spec requires it; urdfdom refuses the file, so
-    /// robot_state_publisher and every ROS tool built on it fail to load
-    /// the robot.
+    /// The URDF spec requires it; urdfdom refuses the file ("No name given
+    /// for the robot."), so robot_state_publisher and every ROS tool built
+    /// on it fail to load the robot.
     ///
     /// ## Example
     /// ```xml
@@ -35,7 +38,7 @@ declare_rule! {
 
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let r = cx.robot;
-    let missing = r.name.as_ref().is_none_or(|n| n.value.trim().is_empty());
+    let missing = r.name.is_none();
     let is_robot = cx
         .doc
         .root
@@ -45,7 +48,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         out.push(
             Diagnostic::new(codes::MISSING_ROBOT_NAME, "the robot has no name")
                 .at(r.span)
-                .with_label("`name` attribute missing or empty")
+                .with_label("no `name` attribute")
                 .help("add name=\"…\" to <robot>"),
         );
     }

@@ -1,6 +1,7 @@
 //! One file per rule: its doc (what, why, example, fix, check_urdf) and, for
 //! rules checked on the IR, the pass.
 
+pub mod capsule_geometry;
 pub mod degenerate_pulley_pair;
 pub mod dependent_pulley_pairs;
 pub mod duplicate_joint;
@@ -15,6 +16,8 @@ pub mod joint_missing_link;
 pub mod kinematic_cycle;
 pub mod limit_order;
 pub mod link_pulley_not_coaxial;
+pub mod mass_without_inertia;
+pub mod material_without_name;
 pub mod mesh_not_found;
 pub mod mimic_cycle;
 pub mod mimic_joint_commanded;
@@ -37,6 +40,7 @@ pub mod not_utf8;
 pub mod passive_tendon_with_actuator;
 pub mod pulley_bad_radius;
 pub mod pulley_fixed_to_not_on_joint;
+pub mod repeated_material;
 pub mod resource_limit;
 pub mod tendon_bad_attribute;
 pub mod tendon_chain_not_tree;
@@ -60,6 +64,7 @@ pub mod transmission_unknown_plugin;
 pub mod transmission_zero_reduction;
 pub mod unbound_prefix;
 pub mod undefined_material;
+pub mod unexpanded_xacro;
 pub mod unknown_joint_type;
 pub mod xacro_empty;
 pub mod xacro_error;

@@ -1,17 +1,39 @@
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
+use crate::urdf::urdfdom::{Outcome, visual_materials};
 
 declare_rule! {
-    /// A visual uses a material name that is defined nowhere.
+    /// A visual uses a material name that urdfdom has not registered.
     ///
     /// ## What it checks
     /// A `<material name="…"/>` inside a `<visual>` without its own
-    /// `<color>` or `<texture>` must name a global `<material>`.
+    /// `<color rgba>` or `<texture filename>` must name a material urdfdom
+    /// has registered when it reads that visual. urdfdom 3
+    /// (`urdf_parser/src/model.cpp`, `parseURDF` and `assignMaterial`)
+    /// registers every top-level `<material>` first, then reads the links
+    /// in document order and, after each link, its visuals in order: a
+    /// visual whose material has its own colour or texture and a name not
+    /// yet registered registers it *for every later visual of the file*
+    /// (so a colour defined in one link's visual and referenced by name in
+    /// a later link is fine, and not reported). A name-only reference
+    /// before that definition (an earlier link, or an earlier visual of the
+    /// same link) is undefined for urdfdom: it looks a name up when it
+    /// reads the visual, never later. An empty `name=""` is not looked up.
+    /// Visuals urdfdom refuses (`link.cpp`'s `parseVisual`: no geometry,
+    /// `<capsule>`, a `<material>` without `name`) and the later visuals
+    /// of their link register nothing. A redefinition of a registered name
+    /// with another colour is U006's warning.
     ///
     /// ## Why
-    /// The colour is lost: urdfdom only warns, RViz draws the link in the
-    /// default colour, MuJoCo gives it none.
+    /// The colour is lost: urdfdom warns "link '…' material '…' undefined."
+    /// and leaves the visual without a material, so RViz (and everything on
+    /// robot_state_publisher's model) draws it in the default colour.
+    /// MuJoCo's importer (`xml_urdf.cc`, `MakeMaterials`) collects every
+    /// named material with a `<color>` in the file before it reads a link,
+    /// so it colours a reference to a later definition; `convert --to mjcf`
+    /// does the same. For a name defined nowhere, MuJoCo gives the geom no
+    /// colour either.
     ///
     /// ## Example
     /// ```xml
@@ -27,7 +49,8 @@ declare_rule! {
     ///
     /// ## Fix
     /// Define it: `<material name="blue"><color rgba="0 0 1 1"/></material>`
-    /// under `<robot>`, or give the visual's material a `<color>`.
+    /// under `<robot>` (top-level materials are registered before every
+    /// link), or give the visual's material a `<color>`.
     ///
     /// ## check_urdf
     /// Accepts the file, with a warning on stderr ("link 'a' material 'blue' undefined.").
@@ -40,27 +63,37 @@ declare_rule! {
 }
 
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    for l in cx.robot.links.values() {
-        for v in &l.visuals {
-            let Some(m) = &v.material else { continue };
-            let Some(name) = &m.name else { continue };
-            let inline = m.color.is_some() || m.texture.is_some();
-            if !inline && !cx.robot.material_names.contains_key(&name.value) {
-                out.push(
-                    Diagnostic::new(
-                        codes::UNDEFINED_MATERIAL,
-                        format!(
-                            "link `{}` uses material `{}`, which is not defined",
-                            l.name.value, name.value
-                        ),
-                    )
-                    .at(name.span)
-                    .help(format!(
-                        "define <material name=\"{}\"><color rgba=\"…\"/></material> under <robot>",
-                        name.value
-                    )),
-                );
-            }
-        }
+    for v in visual_materials(cx.robot) {
+        let Outcome::Undefined { later } = v.outcome else {
+            continue;
+        };
+        let link = cx.robot.link_name(v.link);
+        let Some(span) = v.material.name.as_ref().map(|n| n.span) else {
+            continue;
+        };
+        let d = Diagnostic::new(
+            codes::UNDEFINED_MATERIAL,
+            match later {
+                Some(_) => format!(
+                    "link `{link}` uses material `{}` before it is defined: urdfdom (RViz) leaves this visual uncoloured",
+                    v.name
+                ),
+                None => format!(
+                    "link `{link}` uses material `{}`, which is not defined",
+                    v.name
+                ),
+            },
+        )
+        .at(span);
+        let d = match later {
+            Some(def) => d
+                .also(def.span, "defined here, after the reference; urdfdom registers a visual's material only for later visuals (MuJoCo's importer uses it)")
+                .help("move the definition under <robot>, or into the first visual that uses the name"),
+            None => d.help(format!(
+                "define <material name=\"{}\"><color rgba=\"…\"/></material> under <robot>",
+                v.name
+            )),
+        };
+        out.push(d);
     }
 }

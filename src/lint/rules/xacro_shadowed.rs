@@ -2,15 +2,22 @@ use crate::diag::codes;
 use crate::lint::declare_rule;
 
 declare_rule! {
-    /// A property in a macro hides an outer one.
+    /// A property in a macro hides an outer one with another value.
     ///
 /// ## What it checks
 /// `<xacro:property>` inside a macro body whose name is already a
-/// property of an enclosing scope.
+/// property of an enclosing scope, with another value. An identical
+/// re-definition (the same value, or the same unevaluated text), as a
+/// file of constants included again inside a macro makes (TALOS in
+/// example-robot-data), changes nothing and is not reported. A line with
+/// `scope="parent"` that hides a property further out is told of
+/// `scope="global"`, never of what it already does.
 ///
 /// ## Why
 /// Macro bodies have their own scope: the outer property keeps its value
-/// after the macro, which surprises whoever meant to change it.
+/// after the macro, which surprises whoever meant to change it. No
+/// consumer sees it (the reference xacro is silent); it is a warning
+/// about the expansion's intent.
 ///
 /// ## Example
 /// ```xml

@@ -441,10 +441,10 @@ impl Dom {
                 DKind::Element { name, attrs }
             }
             NodeKind::Text { value, .. } if top && value.trim().is_empty() => return None,
-            NodeKind::Text { value, cdata: true } => DKind::CData(Rc::from(value.as_str())),
+            NodeKind::Text { value, cdata: true } => DKind::CData(Rc::from(eol(value).as_ref())),
             NodeKind::Text { value, .. } => DKind::Text(Rc::from(value.as_str())),
-            NodeKind::Comment(c) => DKind::Comment(Rc::from(c.as_str())),
-            NodeKind::Pi(p) => DKind::Pi(p.clone()),
+            NodeKind::Comment(c) => DKind::Comment(Rc::from(eol(c).as_ref())),
+            NodeKind::Pi(p) => DKind::Pi(eol(p).into_owned()),
             NodeKind::DocType(d) => DKind::DocType(d.clone()),
             NodeKind::Decl(_) => return None,
         };
@@ -457,5 +457,17 @@ impl Dom {
             }
         }
         Some(id)
+    }
+}
+
+/// XML's end-of-line handling (XML 1.0 §2.11), which expat applies for the
+/// reference xacro: `\r\n` and a lone `\r` become `\n`. The lossless tree
+/// keeps them as written; comments, CDATA and processing instructions hold
+/// no character references, so normalising their text is exact.
+fn eol(s: &str) -> std::borrow::Cow<'_, str> {
+    if s.contains('\r') {
+        std::borrow::Cow::Owned(s.replace("\r\n", "\n").replace('\r', "\n"))
+    } else {
+        std::borrow::Cow::Borrowed(s)
     }
 }

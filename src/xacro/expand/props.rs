@@ -129,8 +129,11 @@ impl Expander<'_> {
             }
             e => e,
         };
-        self.check_shadowing(elt, &key, &target);
+        let outer = self.shadowed(&key, &target);
         set_item(&target, &key, entry, lazy_eval, &self.sh);
+        if let Some(outer) = outer {
+            self.check_shadowing(elt, &key, &target, &outer, scope.as_deref());
+        }
         Ok(())
     }
 
@@ -147,23 +150,49 @@ impl Expander<'_> {
         get_boolean_value(&v, &cond).map_err(|e| self.eval_error(e, self.dom.attr_span(elt, attr)))
     }
 
-    /// Warn when a property defined inside a macro hides one of an outer scope.
-    fn check_shadowing(&mut self, elt: Id, key: &str, target: &TableRef) {
-        if self.macrostack.is_empty() || key.starts_with('*') {
+    /// The outer entry a property defined inside a macro would hide.
+    fn shadowed(&self, key: &str, target: &TableRef) -> Option<Entry> {
+        if self.macrostack.is_empty() || key.starts_with('*') || target.borrow().is_ns {
+            return None;
+        }
+        let parent = target.borrow().parent.clone()?;
+        table::get_entry(&parent, key)
+    }
+
+    /// Warn when a property defined inside a macro hides an outer one with
+    /// another value (an identical re-definition, as a file included again
+    /// inside a macro makes, changes nothing and is silent).
+    fn check_shadowing(
+        &mut self,
+        elt: Id,
+        key: &str,
+        target: &TableRef,
+        outer: &Entry,
+        scope: Option<&str>,
+    ) {
+        let same = match (outer, table::get_entry(target, key)) {
+            (Entry::Val(a), Some(Entry::Val(b))) => *a == b,
+            (Entry::Lazy(a), Some(Entry::Lazy(b))) => *a == b,
+            _ => false,
+        };
+        if same {
             return;
         }
-        if table::defined_above(target, key) && !target.borrow().is_ns {
-            self.warn_at(
-                codes::XACRO_SHADOWED,
-                elt,
-                format!("property `{key}` defined in a macro shadows a property of an outer scope"),
-            );
-            if let Some(d) = self.diags.last_mut() {
-                d.help = Some(
-                    "the outer value is unchanged after the macro; use scope=\"parent\" or scope=\"global\" to set it"
-                        .into(),
-                );
+        self.warn_at(
+            codes::XACRO_SHADOWED,
+            elt,
+            format!("property `{key}` defined in a macro shadows a property of an outer scope with another value"),
+        );
+        let help = match scope {
+            Some("parent") => {
+                "scope=\"parent\" sets it in the calling macro's scope, which still hides the outer one; use scope=\"global\" to set it everywhere"
             }
+            _ => {
+                "the outer value is unchanged after the macro; use scope=\"parent\" or scope=\"global\" to set it"
+            }
+        };
+        if let Some(d) = self.diags.last_mut() {
+            d.help = Some(help.into());
         }
     }
 }

@@ -319,12 +319,6 @@ pub fn contains(table: &TableRef, name: &str) -> bool {
     get_entry(table, name).is_some() || eval::is_global_symbol(name)
 }
 
-/// Whether `name` is defined in a table strictly above `table`.
-pub fn defined_above(table: &TableRef, name: &str) -> bool {
-    let parent = table.borrow().parent.clone();
-    parent.is_some_and(|p| get_entry(&p, name).is_some())
-}
-
 /// `Table._setitem`: literal-type strings; lazy strings stay unevaluated.
 pub fn set_item(table: &TableRef, name: &str, entry: Entry, unevaluated: bool, sh: &Shared) {
     if eval::is_global_symbol(name) {
