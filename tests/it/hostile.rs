@@ -728,3 +728,48 @@ fn one_line_floods_are_linted_in_linear_time() {
         assert!(large < Duration::from_secs(20), "{what}: {large:?}");
     }
 }
+
+// ---- 17.5: a COLLADA file whose nodes double ------------------------------
+
+/// 2.6 KB of COLLADA whose nodes each instance the one before twice, 24
+/// deep (16 million triangles), is refused (M005, the guard named) quickly
+/// and in little memory, and nothing is written.
+#[test]
+fn a_collada_node_doubling_bomb_is_refused() {
+    let dir = scratch("collada_bomb");
+    let nodes: String = (1..=24)
+        .map(|i| {
+            format!(
+                "<node id=\"n{i}\"><instance_node url=\"#n{p}\"/><instance_node url=\"#n{p}\"/></node>",
+                p = i - 1
+            )
+        })
+        .collect();
+    let dae = format!(
+        "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh><source id=\"p\"><float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common><accessor source=\"#pa\" count=\"3\" stride=\"3\"/></technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices><triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>0 1 2</p></triangles></mesh></geometry></library_geometries><library_nodes><node id=\"n0\"><instance_geometry url=\"#g\"/></node>{nodes}</library_nodes><library_visual_scenes><visual_scene id=\"s\"><node><instance_node url=\"#n24\"/></node></visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n"
+    );
+    assert!(dae.len() < 3000);
+    std::fs::write(dir.join("bomb.dae"), dae).unwrap();
+    std::fs::write(
+        dir.join("r.urdf"),
+        "<robot name=\"m\"><link name=\"a\"><visual><geometry><mesh filename=\"bomb.dae\"/></geometry></visual></link></robot>\n",
+    )
+    .unwrap();
+    let start = Instant::now();
+    let o = capstan_in(
+        &dir,
+        &["convert", "r.urdf", "--to", "mjcf", "-o", "out/r.xml"],
+    );
+    assert_eq!(o.status.code(), Some(1), "{o:?}");
+    let err = stderr(&o);
+    assert!(
+        err.contains("M005") && err.contains("more than 2000000"),
+        "{err}"
+    );
+    assert!(
+        start.elapsed() < Duration::from_secs(20),
+        "{:?}",
+        start.elapsed()
+    );
+    assert!(!dir.join("out/r.xml").exists());
+}

@@ -22,6 +22,12 @@ type Mat4 = Matrix4<f64>;
 /// Deepest `instance_node` chain followed (cycles end there).
 const MAX_INSTANCE_DEPTH: usize = 32;
 
+/// Most vertices, and most triangles, one COLLADA file may give once its
+/// nodes are instanced (ten times the facets MuJoCo's STL reader takes):
+/// a 2.6 KB file whose nodes each instance the one before twice, 24 deep,
+/// would otherwise make 16 million triangles (docs/limits.md).
+pub const MAX_MESH_ELEMENTS: usize = 2_000_000;
+
 /// The triangles of a COLLADA document, in metres, Z up.
 pub fn read(text: &str) -> Result<TriMesh, String> {
     let text: Arc<str> = Arc::from(text);
@@ -231,6 +237,9 @@ impl<'d> Reader<'d> {
             let (stride, voff, src) = self.inputs(mesh, prim)?;
             let positions = self.positions(src)?;
             let base = out.vertices.len();
+            if base + positions.len() > MAX_MESH_ELEMENTS {
+                return Err(too_many("vertices"));
+            }
             for p in &positions {
                 let h = m * Vector4::new(p[0], p[1], p[2], 1.0);
                 out.vertices.push([h.x, h.y, h.z]);
@@ -264,6 +273,9 @@ impl<'d> Reader<'d> {
             }
             for poly in polys {
                 fan(&poly, n, base, flip, out)?;
+                if out.triangles.len() > MAX_MESH_ELEMENTS {
+                    return Err(too_many("triangles"));
+                }
             }
         }
         Ok(())
@@ -340,6 +352,13 @@ fn index_list(text: &str, stride: usize, voff: usize) -> Result<Vec<usize>, Stri
 }
 
 /// Fan-triangulates one polygon into `out`, checking the indices.
+/// The error of a file past [`MAX_MESH_ELEMENTS`].
+fn too_many(what: &str) -> String {
+    format!(
+        "more than {MAX_MESH_ELEMENTS} {what} once its nodes are instanced (capstan's fixed guard against runaway input)"
+    )
+}
+
 fn fan(poly: &[usize], n: usize, base: usize, flip: bool, out: &mut TriMesh) -> Result<(), String> {
     if let Some(&bad) = poly.iter().find(|&&i| i >= n) {
         return Err(format!(
