@@ -1,6 +1,7 @@
 //! The human form: rustc-style snippets, optional colour, and the summary
 //! line of a lint run.
 
+use super::snippet::Paint;
 use crate::diag::{Diagnostic, Severity, text};
 use crate::source::{SourceMap, Span};
 use std::fmt::Write;
@@ -9,34 +10,6 @@ use std::fmt::Write;
 #[derive(Clone, Copy, Debug, Default)]
 pub struct HumanStyle {
     pub color: bool,
-}
-
-pub(super) struct Paint {
-    pub(super) on: bool,
-}
-
-impl Paint {
-    fn wrap(&self, code: &str, text: &str) -> String {
-        if self.on {
-            format!("\x1b[{code}m{text}\x1b[0m")
-        } else {
-            text.to_string()
-        }
-    }
-    pub(super) fn sev(&self, s: Severity, text: &str) -> String {
-        let code = match s {
-            Severity::Error => "1;31",
-            Severity::Warning => "1;33",
-            Severity::Info => "1;36",
-        };
-        self.wrap(code, text)
-    }
-    pub(super) fn blue(&self, text: &str) -> String {
-        self.wrap("1;34", text)
-    }
-    fn bold(&self, text: &str) -> String {
-        self.wrap("1", text)
-    }
 }
 
 /// Renders one diagnostic the way rustc and ruff do. Every text from the

@@ -5,7 +5,6 @@
 //! the way rustc draws it (`/` or `_^` at the start, `|` down the side,
 //! `|_^` at the end); long lines are cut around the caret.
 
-use super::human::Paint;
 use crate::diag::Severity;
 use crate::diag::text::{escape_char, is_unsafe};
 use crate::source::{SourceFile, Span};
@@ -211,6 +210,34 @@ fn multi(
 
 fn number(line: usize, gutter: usize, p: &Paint) -> String {
     p.blue(&format!("{:>w$}", line + 1, w = gutter))
+}
+
+pub(super) struct Paint {
+    pub(super) on: bool,
+}
+
+impl Paint {
+    pub(super) fn wrap(&self, code: &str, text: &str) -> String {
+        if self.on {
+            format!("\x1b[{code}m{text}\x1b[0m")
+        } else {
+            text.to_string()
+        }
+    }
+    pub(super) fn sev(&self, s: Severity, text: &str) -> String {
+        let code = match s {
+            Severity::Error => "1;31",
+            Severity::Warning => "1;33",
+            Severity::Info => "1;36",
+        };
+        self.wrap(code, text)
+    }
+    pub(super) fn blue(&self, text: &str) -> String {
+        self.wrap("1;34", text)
+    }
+    pub(super) fn bold(&self, text: &str) -> String {
+        self.wrap("1", text)
+    }
 }
 
 #[cfg(test)]
