@@ -253,6 +253,10 @@ fn lint_reports_on_devices() {
     for format in ["human", "json", "sarif", "github", "junit"] {
         let args = ["lint", input.to_str().unwrap(), "--format", format];
         let piped = Command::new(bin()).args(args).output().unwrap();
+        if piped.stdout.is_empty() {
+            // (GitHub commands for a clean file: nothing to write)
+            continue;
+        }
         let o = Command::new(bin())
             .args(args)
             .stdout(std::fs::File::create("/dev/full").unwrap())

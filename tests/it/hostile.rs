@@ -637,7 +637,8 @@ fn a_subnormal_mass_is_judged_alike_by_lint_and_convert() {
     let dir = scratch("tiny_mass");
     let urdf = "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"><inertial><mass value=\"1e-320\"/><inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n</robot>\n";
     std::fs::write(dir.join("m.urdf"), urdf).unwrap();
-    let col = urdf.lines().nth(2).unwrap().find("1e-320").unwrap() + 1;
+    // at the `<mass>` element
+    let col = urdf.lines().nth(2).unwrap().find("<mass").unwrap() + 1;
     let at = format!("m.urdf:3:{col}");
     let lint = capstan_in(&dir, &["lint", "m.urdf"]);
     assert_eq!(lint.status.code(), Some(1), "{lint:?}");
