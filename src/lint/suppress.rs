@@ -43,6 +43,7 @@ fn suppressed(doc: &Document, sups: &[Suppression], d: &Diagnostic) -> bool {
 fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
     let mut sups = Vec::new();
     let mut bad = Vec::new();
+    let mut next = NextElements::default();
     let mut ids: Vec<NodeId> = doc.top.clone();
     if let Some(root) = doc.root {
         ids.extend(doc.descendants(root));
@@ -94,7 +95,7 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
         let range = if whole_file {
             Some((0, u32::MAX))
         } else {
-            next_element(doc, id)
+            next.after(doc, id)
                 .and_then(|e| doc.node(e))
                 .map(|n| (n.span.start, n.span.end))
         };
@@ -117,22 +118,38 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
     (sups, bad)
 }
 
-/// The element after a comment among its siblings, skipping whitespace
-/// and comments.
-fn next_element(doc: &Document, comment: NodeId) -> Option<NodeId> {
-    let parent = doc.node(comment)?.parent;
-    let siblings: &[NodeId] = match parent {
-        Some(p) => &doc.element(p)?.children,
-        None => &doc.top,
-    };
-    let pos = siblings.iter().position(|&s| s == comment)?;
-    for &s in siblings.get(pos + 1..)? {
-        match &doc.node(s)?.kind {
-            NodeKind::Element(_) => return Some(s),
-            NodeKind::Text { value, .. } if value.trim().is_empty() => {}
-            NodeKind::Comment(_) => {}
-            _ => return None,
+/// The element after each comment among its siblings, skipping whitespace
+/// and comments: each list of siblings is walked once, backwards, the first
+/// time one of its comments is asked about (200,000 comments on one line
+/// were quadratic when each searched its own way forward).
+#[derive(Default)]
+struct NextElements {
+    done: std::collections::HashSet<Option<NodeId>>,
+    next: std::collections::HashMap<NodeId, NodeId>,
+}
+
+impl NextElements {
+    fn after(&mut self, doc: &Document, comment: NodeId) -> Option<NodeId> {
+        let parent = doc.node(comment)?.parent;
+        if self.done.insert(parent) {
+            let siblings: &[NodeId] = match parent {
+                Some(p) => &doc.element(p)?.children,
+                None => &doc.top,
+            };
+            let mut next = None;
+            for &s in siblings.iter().rev() {
+                match doc.node(s).map(|n| &n.kind) {
+                    Some(NodeKind::Element(_)) => next = Some(s),
+                    Some(NodeKind::Text { value, .. }) if value.trim().is_empty() => {}
+                    Some(NodeKind::Comment(_)) => {
+                        if let Some(e) = next {
+                            self.next.insert(s, e);
+                        }
+                    }
+                    _ => next = None,
+                }
+            }
         }
+        self.next.get(&comment).copied()
     }
-    None
 }
