@@ -9,7 +9,7 @@
 /// Top-level modules, lowest first.
 pub(crate) const LAYERS: &[&str] = &[
     "source",     // files, spans, decoding, package resolution
-    "diag",       // diagnostics, the code registry, limits, renderers
+    "diag",       // diagnostics, the code registry, limits, every renderer and whole-run report
     "xml",        // the lossless tree
     "xacro",      // expression evaluator and expander
     "model",      // the IR
@@ -21,7 +21,6 @@ pub(crate) const LAYERS: &[&str] = &[
     "analysis",   // the tendon analysis stage: Analysed
     "lint",       // rules on the IR and the analysis
     "emit",       // writers
-    "report",     // whole-run lint reports
     "driver",     // session, configuration, file discovery
     "cli",        // the command line
 ];

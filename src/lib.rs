@@ -40,7 +40,6 @@ pub mod kinematics;
 mod layers;
 pub mod lint;
 pub mod model;
-pub mod report;
 pub mod source;
 pub mod urdf;
 pub mod xacro;

@@ -87,9 +87,10 @@ pub(super) fn load(
             analysis,
         })),
         None => {
+            let shown = file.display().to_string();
             eprintln!(
                 "capstan: {} has no elements of the tendon extension (urn:capstan:tendon:1)",
-                file.display()
+                crate::diag::text::escape(&shown)
             );
             Ok(Err(EXIT_FINDINGS))
         }
@@ -151,6 +152,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         Err(code) => return Ok(code),
     };
     let req = request(a, &an)?;
+    super::output::limit_output(a.input.max_output_size, &an.session.reader);
     let Some((robot, diags)) = an.findings() else {
         return Ok(EXIT_ERROR);
     };
@@ -166,20 +168,36 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
     // The graph section of a large mechanism (hundreds of thousands of
     // pulley pairs) is written one edge at a time, never held as one value.
     let doc = Document::of(&input);
+    let status = if diags.iter().any(|d| d.is_error()) {
+        EXIT_FINDINGS
+    } else {
+        EXIT_CLEAN
+    };
     let text = match a.format {
         AnalyzeFormat::Json if out.is_none() => {
-            print_json(|w| doc.write_json(w))?;
+            // A reader that stops early does not change the verdict.
+            match print_json(|w| doc.write_json(w)) {
+                Ok(()) | Err(Failure::BrokenPipe) => {}
+                Err(e) => return Err(e),
+            }
             None
         }
         AnalyzeFormat::Json => {
             let path = out.unwrap_or(std::path::Path::new("-"));
+            if let Err(d) = super::output::refuse_inputs(
+                path,
+                &an.session.reader,
+                None,
+                crate::diag::codes::REPORT_OUTPUT_IS_INPUT,
+            ) {
+                return Ok(super::output::print_refusal(&d));
+            }
             let streamed = super::output::atomic_write_with(path, |w| {
-                doc.write_json(&mut *w).map_err(std::io::Error::other)?;
+                doc.write_json(&mut *w).map_err(std::io::Error::from)?;
                 w.write_all(b"\n")
             });
             if let Err(e) = streamed {
-                eprintln!("capstan: error: {e}");
-                return Ok(EXIT_ERROR);
+                return Ok(super::output::write_failed(&e));
             }
             None
         }
@@ -190,16 +208,13 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
             &crate::emit::svg::Tree::of(robot),
         )),
     };
-    if let Some(text) = text
-        && let Err(code) = write_report(out, &text)?
-    {
-        return Ok(code);
+    if let Some(text) = text {
+        match write_report(out, &an.session.reader, &text) {
+            Ok(Err(code)) => return Ok(code),
+            Ok(Ok(())) | Err(Failure::BrokenPipe) => {}
+            Err(e) => return Err(e),
+        }
     }
-    let status = if diags.iter().any(|d| d.is_error()) {
-        EXIT_FINDINGS
-    } else {
-        EXIT_CLEAN
-    };
     // The process ends here: freeing a large report (millions of small
     // allocations) costs more than building it; leave it to the OS.
     std::mem::forget(diags);

@@ -108,6 +108,9 @@ pub struct InputArgs {
     /// Longest tendon analysis of one robot, in seconds (0 for no limit).
     #[arg(long, value_name = "SECONDS", default_value_t = TendonLimits::default().max_analysis_secs())]
     pub max_analysis_time: f64,
+    /// Largest output (each file written, or stdout) in bytes [default: 16 × the bytes read, at least 64 MiB].
+    #[arg(long, value_name = "BYTES")]
+    pub max_output_size: Option<u64>,
     /// Most bytes of dense matrices in one robot's tendon analysis (0 for no limit).
     #[arg(long, value_name = "BYTES", default_value_t = TendonLimits::default().max_analysis_memory)]
     pub max_analysis_memory: u64,
@@ -126,19 +129,31 @@ impl InputArgs {
     /// applies to it ([`InputArgs::config_for`]) merged into these options
     /// ([`InputArgs::with_config`]), then the resolver, limits and xacro
     /// options (`--arg`) of the result. `lint` merges per file the same way.
+    /// Every file is read through one [`crate::source::Reader`] (the
+    /// configuration too): `--max-file-size` for each, and the record of
+    /// what was read that the writers check outputs against.
     pub fn session_for(&self, file: &Path) -> Result<Session, String> {
-        let input = match self.config_for(file)? {
+        let reader = self.reader();
+        let input = match self.config_for(file, &reader)? {
             Some(cfg) => self.with_config(&cfg),
             None => self.clone(),
         };
-        let mut session = Session::new(input.resolver()?, input.limits()?);
-        session.expand = input.expand_options()?;
+        let mut session = Session::with_reader(
+            std::sync::Arc::new(input.resolver()?),
+            input.limits()?,
+            reader,
+        );
+        session.set_expand(input.expand_options()?);
         Ok(session)
     }
 
     /// The configuration for `file`: `--config`, else the nearest
     /// capstan.toml above it; none with `--no-config`.
-    pub fn config_for(&self, file: &Path) -> Result<Option<Config>, String> {
+    pub fn config_for(
+        &self,
+        file: &Path,
+        reader: &crate::source::Reader,
+    ) -> Result<Option<Config>, String> {
         if self.no_config {
             return Ok(None);
         }
@@ -149,7 +164,7 @@ impl InputArgs {
                 abs.parent().and_then(find_config)
             }
         };
-        path.map(|p| Config::load(&p)).transpose()
+        path.map(|p| Config::load(&p, reader)).transpose()
     }
 
     /// These options with a configuration's `[packages]` (after the
@@ -189,9 +204,17 @@ impl InputArgs {
         Ok(r)
     }
 
-    /// Expansion options for xacro input (`--arg` and the limits).
+    /// The reader of a run: `--max-file-size` for every file read.
+    pub fn reader(&self) -> crate::source::Reader {
+        crate::source::Reader::new(self.max_file_size)
+    }
+
+    /// Expansion options for xacro input (`--arg` and the limits); files
+    /// are read from disk through a reader of `--max-file-size` (see
+    /// [`crate::driver::session::Session::set_expand`] to share one).
     pub fn expand_options(&self) -> Result<crate::xacro::expand::ExpandOptions, String> {
         let mut o = crate::xacro::expand::ExpandOptions {
+            files: std::sync::Arc::new(crate::xacro::expand::DiskFiles::new(self.reader())),
             max_macro_depth: self.max_macro_depth,
             max_include_depth: self.max_include_depth,
             max_nodes: self.max_expand_nodes,
@@ -306,8 +329,9 @@ where
     match result {
         Ok(code) => code,
         Err(output::Failure::BrokenPipe) => EXIT_CLEAN,
+        Err(output::Failure::Limit(msg)) => output::print_limit(&msg),
         Err(output::Failure::Usage(msg)) => {
-            eprintln!("capstan: error: {msg}");
+            output::error_line(&msg);
             EXIT_ERROR
         }
     }

@@ -434,6 +434,10 @@ codes! {
 
     /// A file could not be read (not a rule: I/O errors exit with status 2).
     IO_ERROR = "E001", Error, urdf: Blocks, yaml: Blocks;
+    /// A path the folder walk had to skip (a folder it cannot read, a path
+    /// too long to open, a robot file whose name is not UTF-8): a warning,
+    /// counted in the summary, never a silent omission.
+    PATH_SKIPPED = "E002", Warning;
 
     // M: the MJCF writer (`capstan convert --to mjcf`). Not lint rules: they
     // come from the writer's own checks and repairs.
@@ -486,6 +490,8 @@ codes! {
     URDF_MIMIC_KEPT = "C003", Warning, urdf: Degrades(&[Part::Constraint]);
     /// The output path is the input file.
     URDF_OUTPUT_IS_INPUT = "C004", Error;
+    /// `--in-place` on a file that is not plain URDF (xacro).
+    URDF_IN_PLACE_NOT_URDF = "C005", Error;
 
     // P: the report writers (`capstan analyze -o`, `capstan graph -o`). Not lint rules.
     /// The output path is the input file.

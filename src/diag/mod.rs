@@ -1,4 +1,5 @@
-//! Diagnostics: capstan's own data model, rendered by [`render`].
+//! Diagnostics: capstan's own data model, rendered by [`render`] (human,
+//! JSON, SARIF, GitHub, JUnit).
 //!
 //! Every stage (XML, URDF reader, extension reader, analysis, writers)
 //! reports problems as [`Diagnostic`] values and keeps going; only the CLI
@@ -8,6 +9,7 @@ pub mod codes;
 pub mod limit;
 pub mod located;
 pub mod render;
+pub mod text;
 
 pub use codes::Code;
 pub use limit::Limit;

@@ -287,7 +287,12 @@ fn fuzz_regressions_stop_quickly_with_a_diagnostic() {
     // nodes. Each splice of an expanded body searched for every node's
     // place from a stale hint, O(k²) in the body size k: over 10 s to reach
     // 100 000 nodes. Now it stops at the node limit at once.
-    let text = fs::read_to_string(dir.join("quadratic_splice.xacro")).unwrap();
+    // The fuzzer's file has a run of NUL bytes in a text node; XML forbids
+    // them and capstan refuses such a file as binary (source::not_xml), so
+    // they are dropped here: the regression is the splice, not the bytes.
+    let text = fs::read_to_string(dir.join("quadratic_splice.xacro"))
+        .unwrap()
+        .replace('\0', "");
     let opts = ExpandOptions {
         max_nodes: 100_000,
         files: Arc::new(MemoryFiles::new()),

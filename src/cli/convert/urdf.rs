@@ -3,7 +3,7 @@
 
 use super::{ConvertArgs, RosVersion, Target};
 use crate::analysis::Analysed;
-use crate::cli::output::{Failure, atomic_write, output_target, print};
+use crate::cli::output::{Failure, atomic_write, output_target, print, refuse_inputs};
 use crate::cli::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
@@ -29,6 +29,18 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     let errors = blocking(a.to, &session, &loaded, analysis.as_ref());
     if loaded.io_error {
         report(&session, &errors);
+        return Ok(EXIT_ERROR);
+    }
+    if a.in_place && loaded.xacro.is_some() {
+        let d = Diagnostic::new(
+            codes::URDF_IN_PLACE_NOT_URDF,
+            format!(
+                "refusing --in-place on `{}`: it is xacro, and its macros would be replaced by their expansion",
+                a.file.display()
+            ),
+        )
+        .help("write the converted URDF elsewhere with -o");
+        report(&session, &[d]);
         return Ok(EXIT_ERROR);
     }
     let target = if a.in_place {
@@ -74,10 +86,16 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         }
     };
     report(&session, &diags);
+    crate::cli::output::limit_output(a.input.max_output_size, &session.reader);
     if let Some(o) = out {
-        if let Err(e) = atomic_write(o, text.as_bytes()) {
-            eprintln!("capstan: error: {e}");
+        let code = codes::URDF_OUTPUT_IS_INPUT;
+        let allowed = a.in_place.then_some(a.file.as_path());
+        if let Err(d) = refuse_inputs(o, &session.reader, allowed, code) {
+            report(&session, &[*d]);
             return Ok(EXIT_ERROR);
+        }
+        if let Err(e) = atomic_write(o, text.as_bytes()) {
+            return Ok(crate::cli::output::write_failed(&e));
         }
     } else {
         print(&text)?;

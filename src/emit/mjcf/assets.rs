@@ -2,13 +2,22 @@
 //! conversion of formats MuJoCo cannot read (COLLADA, ASCII STL) to OBJ.
 
 use super::names::NameSet;
-use super::trimesh::{TriMesh, is_binary_stl, read_ascii_stl};
+use super::trimesh::{
+    STL_MAX_FACETS, TriMesh, is_binary_stl, read_ascii_stl, read_binary_stl, stl_facets,
+};
 use super::{Inputs, Options, collada};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Robot, Shape, Spanned};
+use crate::source::{FileKind, ReadError, kind_of};
+use crate::xml::num::nums;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The file MuJoCo reads for a mesh, and its triangles when capstan read
+/// them (to check them as MuJoCo will).
+type Readable = (PathBuf, Option<Arc<TriMesh>>);
 
 /// A file the MJCF refers to that the caller must write.
 #[derive(Debug, Clone, PartialEq)]
@@ -83,8 +92,9 @@ struct Planner<'a, 'b> {
     opts: &'a Options,
     out: Meshes,
     names: NameSet,
-    /// Resolved source file → file MuJoCo reads (`None`: unusable).
-    files: HashMap<PathBuf, Option<PathBuf>>,
+    /// Resolved source file → file MuJoCo reads and the triangles capstan
+    /// read from it, if it read them (`None`: unusable).
+    files: HashMap<PathBuf, Option<Readable>>,
     /// URIs already resolved (`None`: failed, reported once).
     seen: HashMap<String, Option<PathBuf>>,
 }
@@ -117,7 +127,20 @@ impl Planner<'_, '_> {
                 f
             }
         };
-        let Some(file) = file else { return };
+        let Some((file, mesh)) = file else { return };
+        // MuJoCo compiles each asset under its scale: refuse what it would.
+        if let Some(why) = mesh.and_then(|m| m.mujoco_refuses(scale)) {
+            let shown = nums(&scale);
+            self.bad(
+                uri,
+                format!(
+                    "MuJoCo refuses mesh `{}` at scale {shown}: {why}",
+                    source.display()
+                ),
+                diags,
+            );
+            return;
+        }
         self.out
             .by_key
             .insert(key(&uri.value, scale), self.out.assets.len());
@@ -145,15 +168,25 @@ impl Planner<'_, '_> {
             res.path
         });
         match path {
-            Ok(p) if p.is_file() => Some(std::fs::canonicalize(&p).unwrap_or(p)),
-            Ok(p) => {
-                self.bad(
-                    uri,
-                    format!("mesh file `{}` does not exist", p.display()),
-                    diags,
-                );
-                None
-            }
+            Ok(p) => match kind_of(&p) {
+                Some(FileKind::File) => Some(std::fs::canonicalize(&p).unwrap_or(p)),
+                Some(k) => {
+                    self.bad(
+                        uri,
+                        format!("mesh `{}` is {}, not a file", p.display(), k.describe()),
+                        diags,
+                    );
+                    None
+                }
+                None => {
+                    self.bad(
+                        uri,
+                        format!("mesh file `{}` does not exist", p.display()),
+                        diags,
+                    );
+                    None
+                }
+            },
             Err(e) => {
                 self.bad(
                     uri,
@@ -187,31 +220,51 @@ impl Planner<'_, '_> {
         name: &str,
         uri: &Spanned<String>,
         diags: &mut Vec<Diagnostic>,
-    ) -> Option<PathBuf> {
+    ) -> Option<Readable> {
         let ext = source
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase)
             .unwrap_or_default();
+        let reader = self.inputs.reader;
+        let cannot_read = |e: ReadError| {
+            e.limit_message(source)
+                .unwrap_or_else(|| format!("cannot read `{}`: {e}", source.display()))
+        };
         let converted = match ext.as_str() {
-            "obj" | "msh" => return Some(source.to_path_buf()),
-            "stl" => match std::fs::read(source) {
-                Ok(b) if is_binary_stl(&b) => return Some(source.to_path_buf()),
+            "obj" | "msh" => {
+                reader.note(source);
+                return Some((source.to_path_buf(), None));
+            }
+            "stl" => match reader.read(source) {
+                // MuJoCo reads it as it is, unless it has too many facets
+                Ok(b) if is_binary_stl(&b) => match read_binary_stl(&b) {
+                    Ok(m) if stl_facets(&b) <= STL_MAX_FACETS => {
+                        return Some((source.to_path_buf(), Some(Arc::new(m))));
+                    }
+                    Ok(m) => Ok(m),
+                    Err(e) => Err(format!("`{}`: {e}", source.display())),
+                },
                 Ok(b) => read_ascii_stl(&String::from_utf8_lossy(&b))
                     .map_err(|e| format!("ASCII STL `{}`: {e}", source.display())),
-                Err(e) => Err(format!("cannot read `{}`: {e}", source.display())),
+                Err(e) => Err(cannot_read(e)),
             },
-            "dae" => std::fs::read_to_string(source)
-                .map_err(|e| e.to_string())
-                .and_then(|t| collada::read(&t))
-                .map_err(|e| format!("COLLADA `{}`: {e}", source.display())),
+            "dae" => match reader.read_to_string(source) {
+                Ok(t) => {
+                    collada::read(&t).map_err(|e| format!("COLLADA `{}`: {e}", source.display()))
+                }
+                Err(e) => Err(cannot_read(e)),
+            },
             _ => Err(format!(
                 "`{}`: MuJoCo reads STL, OBJ and MSH meshes; capstan converts COLLADA (.dae) and ASCII STL, not .{ext}",
                 source.display()
             )),
         };
         match converted {
-            Ok(mesh) => self.write_obj(&mesh, name, source, uri, diags),
+            Ok(mesh) => {
+                let path = self.write_obj(&mesh, name, source, uri, diags)?;
+                Some((path, Some(Arc::new(mesh))))
+            }
             Err(msg) => {
                 self.bad(uri, msg, diags);
                 None
@@ -219,6 +272,7 @@ impl Planner<'_, '_> {
         }
     }
 
+    /// An OBJ for a mesh MuJoCo cannot read as it is.
     fn write_obj(
         &mut self,
         mesh: &TriMesh,

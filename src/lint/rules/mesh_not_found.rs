@@ -4,14 +4,15 @@ use crate::lint::{LintContext, declare_rule};
 use crate::model::{Shape, Spanned};
 
 declare_rule! {
-    /// A mesh file does not resolve, or does not exist.
+    /// A mesh file does not resolve, does not exist, or is not a file.
     ///
     /// ## What it checks
     /// Every `<mesh filename>` (and `<texture filename>`) must resolve —
     /// `package://NAME/…` through `--package`, `ROS_PACKAGE_PATH`,
     /// `AMENT_PREFIX_PATH` and the `package.xml` files above the URDF (by
     /// `<name>`, else by folder name, as ament installs packages);
-    /// relative paths against the URDF's folder — to a file that exists.
+    /// relative paths against the URDF's folder — to a file that exists
+    /// (a folder, FIFO or device by that name is reported as what it is).
     /// `package:///NAME/…` (no package name) is read as `package://NAME/…`
     /// with a warning: Pinocchio reads it, ROS's resource_retriever refuses
     /// it ("Package [] does not exist").
@@ -75,16 +76,27 @@ fn check_file(cx: &LintContext<'_>, f: &Spanned<String>, what: &str, out: &mut V
             .at(f.span)
             .help("point capstan at the package with --package NAME=DIR"),
         ),
-        Ok(r) if !r.path.is_file() => out.push(
-            Diagnostic::new(
-                codes::MESH_NOT_FOUND,
-                format!("{what} file `{}` does not exist", r.path.display()),
-            )
-            .at(f.span)
-            .with_label(format!("resolved from `{}`", f.value)),
-        ),
-        Ok(r) if r.empty_authority => out.push(empty_authority(f, what)),
-        Ok(_) => {}
+        Ok(r) => {
+            let msg = match crate::source::kind_of(&r.path) {
+                Some(crate::source::FileKind::File) => {
+                    if r.empty_authority {
+                        out.push(empty_authority(f, what));
+                    }
+                    return;
+                }
+                Some(k) => format!(
+                    "{what} `{}` is {}, not a file",
+                    r.path.display(),
+                    k.describe()
+                ),
+                None => format!("{what} file `{}` does not exist", r.path.display()),
+            };
+            out.push(
+                Diagnostic::new(codes::MESH_NOT_FOUND, msg)
+                    .at(f.span)
+                    .with_label(format!("resolved from `{}`", f.value)),
+            );
+        }
     }
 }
 

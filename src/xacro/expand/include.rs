@@ -115,7 +115,12 @@ impl Expander<'_> {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => {
-                return Err(self.err(elt, format!("{}: {e}", file.display())));
+                return Err(
+                    match crate::source::ReadError::from_io(&e).and_then(|r| r.too_large(file)) {
+                        Some(what) => self.limit(elt, crate::diag::Limit::MaxFileSize, what),
+                        None => self.err(elt, format!("{}: {e}", file.display())),
+                    },
+                );
             }
         };
         self.sh.deps.borrow_mut().push(file.to_path_buf());
@@ -127,6 +132,9 @@ impl Expander<'_> {
                     "included from {}",
                     self.describe_span(self.dom.span(elt))
                 ));
+                // An error with no place of its own (the file is not XML)
+                // points at the include.
+                e.span = e.span.or(Some(self.dom.span(elt)));
                 Err(e)
             }
         }

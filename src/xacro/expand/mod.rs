@@ -80,7 +80,7 @@ impl Default for ExpandOptions {
             parse: ParseOptions::default(),
             root_dir: PathBuf::from("."),
             banner_name: None,
-            files: Arc::new(DiskFiles),
+            files: Arc::new(DiskFiles::default()),
             document: true,
         }
     }
@@ -233,13 +233,15 @@ pub fn expand_file(
     let text = match opts.files.read_to_string(path) {
         Ok(t) => t,
         Err(e) => {
+            let d = match crate::source::ReadError::from_io(&e).and_then(|r| r.limit_message(path))
+            {
+                Some(limit) => crate::diag::Limit::diagnostic(limit),
+                None => Diagnostic::new(codes::IO_ERROR, format!("{}: {e}", path.display())),
+            };
             return Expansion {
                 doc: None,
                 text: None,
-                diags: vec![
-                    Diagnostic::new(codes::IO_ERROR, format!("{}: {e}", path.display()))
-                        .in_file(path.display().to_string()),
-                ],
+                diags: vec![d.in_file(path.display().to_string())],
                 chains: Vec::new(),
                 node_chain: Vec::new(),
                 deps: Vec::new(),
@@ -398,6 +400,15 @@ fn expand_here(
     }
 }
 
+/// The code of a file that is not XML: binary, or text that is not markup.
+fn not_xml_code(n: &crate::source::NotXml) -> crate::diag::Code {
+    if n.binary {
+        codes::NOT_UTF8
+    } else {
+        codes::XML_SYNTAX
+    }
+}
+
 impl Expander<'_> {
     fn run(&mut self, path: &Path, text: String) -> XResult<Vec<Id>> {
         let (top, root) = self.parse_top(path, text)?;
@@ -420,15 +431,28 @@ impl Expander<'_> {
 
     /// Parse the top-level file: all top-level nodes and the root.
     fn parse_top(&mut self, path: &Path, text: String) -> XResult<(Vec<Id>, Id)> {
-        let (doc, id) = self.parse_doc(path, text)?;
+        if let Some(n) = crate::source::not_xml(&text) {
+            // About the whole file: at its start, in an empty source, so
+            // nothing of it is quoted.
+            let id = self
+                .sources
+                .add(path.display().to_string(), Some(path.to_path_buf()), "");
+            let span = Some(crate::source::Span::point(id, 0));
+            return Err(XError::new(not_xml_code(&n), n.message, span));
+        }
+        let (doc, _) = self.parse_doc(path, text)?;
         let (top, root) = self.dom.import(&doc, 0);
         let root = root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))?;
-        let _ = id;
         Ok((top, root))
     }
 
     /// Parse an included file and return its root element.
     fn parse_file(&mut self, path: &Path, text: String, chain: ChainId) -> XResult<Id> {
+        if let Some(n) = crate::source::not_xml(&text) {
+            // Named, not quoted; the error points at the include.
+            let msg = format!("{}: {}", path.display(), n.message);
+            return Err(XError::new(not_xml_code(&n), msg, None));
+        }
         let (doc, _) = self.parse_doc(path, text)?;
         let (_, root) = self.dom.import(&doc, chain);
         root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))
