@@ -65,6 +65,18 @@ pub struct SourceFile {
     pub path: Option<PathBuf>,
     pub text: Arc<str>,
     line_starts: Vec<u32>,
+    /// Characters before each `MARK`-byte block: a column is counted from
+    /// the nearest mark, so that thousands of diagnostics on one long line
+    /// cost linear time, not each a scan from the line's start.
+    char_marks: Vec<u32>,
+}
+
+/// Bytes between two entries of `SourceFile::char_marks`.
+const MARK: usize = 4096;
+
+/// Whether `b` starts a character (is not a UTF-8 continuation byte).
+fn starts_char(b: u8) -> bool {
+    (b as i8) >= -0x40
 }
 
 /// A line and column, both 1-based; the column counts characters.
@@ -77,17 +89,38 @@ pub struct LineCol {
 impl SourceFile {
     pub fn new(name: String, path: Option<PathBuf>, text: Arc<str>) -> SourceFile {
         let mut line_starts = vec![0u32];
+        let mut char_marks = Vec::with_capacity(text.len() / MARK + 1);
+        let mut chars = 0usize;
         for (i, b) in text.bytes().enumerate() {
+            if i % MARK == 0 {
+                char_marks.push(clamp_u32(chars));
+            }
             if b == b'\n' {
                 line_starts.push(clamp_u32(i + 1));
             }
+            chars += usize::from(starts_char(b));
         }
         SourceFile {
             name,
             path,
             text,
             line_starts,
+            char_marks,
         }
+    }
+
+    /// Characters in `text[..offset]`, counted from the nearest mark.
+    fn chars_before(&self, offset: usize) -> usize {
+        let block = offset / MARK;
+        let Some(&mark) = self.char_marks.get(block) else {
+            return self.text.chars().count();
+        };
+        let rest = self
+            .text
+            .as_bytes()
+            .get(block * MARK..offset)
+            .unwrap_or(&[]);
+        mark as usize + rest.iter().filter(|&&b| starts_char(b)).count()
     }
 
     /// Zero-based line index containing `offset`.
@@ -104,10 +137,7 @@ impl SourceFile {
         let offset = floor_char_boundary(&self.text, offset.min(self.text.len()));
         let line = self.line_index(offset);
         let start = self.line_start(line);
-        let col = self
-            .text
-            .get(start..offset)
-            .map_or(0, |s| s.chars().count());
+        let col = self.chars_before(offset) - self.chars_before(start);
         LineCol {
             line: line + 1,
             col: col + 1,
@@ -216,5 +246,34 @@ mod tests {
         assert_eq!(f.line_col(5), LineCol { line: 2, col: 2 });
         // past the end: clamp
         assert_eq!(f.line_col(1000).line, 4);
+    }
+
+    /// Columns counted from the marks equal a plain count from the line's
+    /// start, on lines longer than several marks with multi-byte characters
+    /// straddling the mark boundaries, and at the very end of the text.
+    #[test]
+    fn line_col_from_marks_equals_counting_from_the_line_start() {
+        let line: String = (0..3 * MARK)
+            .map(|i| ['a', 'é', '€', '𝄞'][i % 7 % 4])
+            .collect();
+        let text = format!("x\n{line}\n{line}");
+        let mut sm = SourceMap::new();
+        let id = sm.add("long.urdf", None, text.as_str());
+        let f = sm.get(id).unwrap();
+        for off in (0..=text.len())
+            .filter(|&o| text.is_char_boundary(o))
+            .step_by(97)
+        {
+            let line = text[..off].matches('\n').count();
+            let start = text[..off].rfind('\n').map_or(0, |i| i + 1);
+            let want = LineCol {
+                line: line + 1,
+                col: text[start..off].chars().count() + 1,
+            };
+            assert_eq!(f.line_col(off), want, "offset {off}");
+        }
+        let end = text.len();
+        let last = text.rfind('\n').unwrap() + 1;
+        assert_eq!(f.line_col(end).col, text[last..].chars().count() + 1);
     }
 }

@@ -28,6 +28,7 @@ fn scratch(name: &str) -> PathBuf {
 /// Runs capstan in `dir`; fails the test if it takes more than 30 s (a
 /// read blocked on a FIFO, a device read until memory runs out).
 fn capstan_in(dir: &Path, args: &[&str]) -> Output {
+    use std::io::Read;
     let mut child = Command::new(bin())
         .args(args)
         .current_dir(dir)
@@ -36,15 +37,33 @@ fn capstan_in(dir: &Path, args: &[&str]) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
+    // Drain both pipes while waiting: an output larger than a pipe's buffer
+    // would otherwise stop the child at its first write past it.
+    let drain = |mut r: Box<dyn Read + Send>| {
+        std::thread::spawn(move || {
+            let mut v = Vec::new();
+            let _ = r.read_to_end(&mut v);
+            v
+        })
+    };
+    let out = drain(Box::new(child.stdout.take().unwrap()));
+    let err = drain(Box::new(child.stderr.take().unwrap()));
     let start = Instant::now();
-    while child.try_wait().unwrap().is_none() {
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
         if start.elapsed() > Duration::from_secs(30) {
             let _ = child.kill();
             panic!("capstan {args:?} did not finish in 30 s");
         }
         std::thread::sleep(Duration::from_millis(20));
+    };
+    Output {
+        status,
+        stdout: out.join().unwrap(),
+        stderr: err.join().unwrap(),
     }
-    child.wait_with_output().unwrap()
 }
 
 fn stderr(o: &Output) -> String {
@@ -773,4 +792,70 @@ fn a_collada_node_doubling_bomb_is_refused() {
         start.elapsed()
     );
     assert!(!dir.join("out/r.xml").exists());
+}
+
+// ---- 17.15: a pulley named like a link ------------------------------------
+
+/// The extension lets a pulley share a link's name (names are unique per
+/// kind). The idler `link1` and the link `link1` stay two vertices in DOT
+/// (the idler's id says so, its label shows its name) and in SVG, and each
+/// edge reaches the vertex it was built on.
+#[test]
+fn a_pulley_named_like_a_link_stays_its_own_vertex() {
+    let dir = scratch("pulley_named_like_link");
+    let example = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/tsai-lee-example1.urdf"),
+    )
+    .unwrap();
+    assert!(example.contains("<capstan:pulley name=\"p4\" joint=\"j1\" radius=\"0.0091\"/>"));
+    std::fs::write(
+        dir.join("clash.urdf"),
+        example.replace("\"p4\"", "\"link1\""),
+    )
+    .unwrap();
+    std::fs::write(dir.join("plain.urdf"), &example).unwrap();
+    let dot = |f: &str| {
+        let o = capstan_in(&dir, &["graph", "--format", "dot", f]);
+        assert_eq!(o.status.code(), Some(0), "{o:?}");
+        let text = stdout(&o);
+        let first = text.split("\n}\n").next().unwrap().to_string();
+        first
+    };
+    let (plain, clash) = (dot("plain.urdf"), dot("clash.urdf"));
+    let nodes = |g: &str| -> Vec<String> {
+        g.lines()
+            .filter(|l| !l.contains(" -- ") && l.trim_end().ends_with(';') && !l.contains("node ["))
+            .map(|l| l.trim().to_string())
+            .collect()
+    };
+    let edges = |g: &str| g.lines().filter(|l| l.contains(" -- ")).count();
+    assert_eq!(nodes(&plain).len(), nodes(&clash).len(), "{clash}");
+    assert_eq!(edges(&plain), edges(&clash));
+    assert!(
+        clash.contains("\"link1 (idler)\" [label=\"link1\", shape=box]"),
+        "{clash}"
+    );
+    // The idler's edges go to the idler, exactly where p4's went.
+    assert_eq!(
+        plain
+            .replace(
+                "\"p4\" [shape=box]",
+                "\"link1 (idler)\" [label=\"link1\", shape=box]"
+            )
+            .replace("\"p4\" --", "\"link1 (idler)\" --")
+            .replace("-- \"p4\"", "-- \"link1 (idler)\"")
+            .replace("p4-", "link1-")
+            .replace("-p4\"", "-link1\""),
+        clash
+    );
+    let svg = |f: &str| {
+        let o = capstan_in(&dir, &["graph", "--format", "svg", f]);
+        assert_eq!(o.status.code(), Some(0), "{o:?}");
+        let t = stdout(&o);
+        (
+            t.matches("class=\"idler").count(),
+            t.matches("class=\"link").count(),
+        )
+    };
+    assert_eq!(svg("plain.urdf"), svg("clash.urdf"));
 }

@@ -31,32 +31,10 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         report(&session, &errors);
         return Ok(EXIT_ERROR);
     }
-    if a.in_place && loaded.xacro.is_some() {
-        let d = Diagnostic::new(
-            codes::URDF_IN_PLACE_NOT_URDF,
-            format!(
-                "refusing --in-place on `{}`: it is xacro, and its macros would be replaced by their expansion",
-                a.file.display()
-            ),
-        )
-        .help("write the converted URDF elsewhere with -o");
-        report(&session, &[d]);
-        return Ok(EXIT_ERROR);
-    }
-    let target = if a.in_place {
-        Ok(Some(a.file.as_path()))
-    } else {
-        output_target(a.output.as_deref(), &a.file, codes::URDF_OUTPUT_IS_INPUT)
-    };
-    let out = match target {
+    let out = match out_target(a, &loaded) {
         Ok(out) => out,
         Err(d) => {
-            let d = if a.to == Target::Urdf {
-                (*d).help("to rewrite the input itself, use --in-place instead of -o")
-            } else {
-                *d
-            };
-            report(&session, &[d]);
+            report(&session, &[*d]);
             return Ok(EXIT_ERROR);
         }
     };
@@ -101,6 +79,36 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         print(&text)?;
     }
     Ok(EXIT_CLEAN)
+}
+
+/// Where the output goes (`None`: stdout), or why it cannot: `--in-place`
+/// on xacro (its macros would be replaced by their expansion), or `-o`
+/// naming the input.
+fn out_target<'a>(
+    a: &'a ConvertArgs,
+    loaded: &Loaded,
+) -> Result<Option<&'a std::path::Path>, Box<Diagnostic>> {
+    if a.in_place && loaded.xacro.is_some() {
+        let d = Diagnostic::new(
+            codes::URDF_IN_PLACE_NOT_URDF,
+            format!(
+                "refusing --in-place on `{}`: it is xacro, and its macros would be replaced by their expansion",
+                a.file.display()
+            ),
+        )
+        .help("write the converted URDF elsewhere with -o");
+        return Err(Box::new(d));
+    }
+    if a.in_place {
+        return Ok(Some(a.file.as_path()));
+    }
+    output_target(a.output.as_deref(), &a.file, codes::URDF_OUTPUT_IS_INPUT).map_err(|d| {
+        if a.to == Target::Urdf {
+            Box::new((*d).help("to rewrite the input itself, use --in-place instead of -o"))
+        } else {
+            d
+        }
+    })
 }
 
 /// The findings that stop `a.to`: errors whose code declares that they

@@ -41,6 +41,11 @@ pub struct ThinItem {
     pub from: String,
     pub kind: ThinKind,
     pub to: String,
+    /// The indices of `from` and `to` among the section's vertices: a
+    /// pulley may be named like a link (names are unique per kind), so the
+    /// pictures join edges to vertices by index, never by name.
+    #[serde(skip)]
+    pub ends: [usize; 2],
 }
 
 /// The `kind` of a thin edge.
@@ -60,6 +65,9 @@ pub struct PairItem {
     pub pulleys: [String; 2],
     pub tendons: Vec<String>,
     pub to: String,
+    /// The indices of `from` and `to` among the section's vertices.
+    #[serde(skip)]
+    pub ends: [usize; 2],
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -94,6 +102,14 @@ impl EdgeItem {
             EdgeItem::Pair(p) => &p.to,
         }
     }
+
+    /// The indices of the two ends among the section's vertices.
+    pub fn ends(&self) -> [usize; 2] {
+        match self {
+            EdgeItem::Thin(t) => t.ends,
+            EdgeItem::Pair(p) => p.ends,
+        }
+    }
 }
 
 /// An f-circuit: its pulley pair, tree path and transfer vertex.
@@ -102,6 +118,9 @@ pub struct CircuitItem {
     pub pulleys: Option<[String; 2]>,
     pub transfer_vertex: Option<String>,
     pub vertices: Vec<String>,
+    /// The index of the transfer vertex among the section's vertices.
+    #[serde(skip)]
+    pub transfer_index: Option<usize>,
 }
 
 /// The graph section of an analysis.
@@ -210,6 +229,7 @@ impl<'a> GraphSection<'a> {
                 from: self.vname(e.parent),
                 kind: ThinKind::Thin,
                 to: self.vname(e.child),
+                ends: [e.parent, e.child],
             })
         });
         let pairs = self.g.pair_edges.iter().map(move |e| {
@@ -235,6 +255,7 @@ impl<'a> GraphSection<'a> {
                     .map(|&t| element_name(&self.n, t))
                     .collect(),
                 to: self.vname(e.vertices[1]),
+                ends: e.vertices,
             })
         });
         thin.chain(pairs)
@@ -250,6 +271,7 @@ impl<'a> GraphSection<'a> {
                 .map(|p| p.pulleys.map(|k| self.pname(k))),
             transfer_vertex: f.transfer.map(|v| self.vname(v)),
             vertices: f.path.iter().map(|&v| self.vname(v)).collect(),
+            transfer_index: f.transfer,
         })
     }
 }

@@ -13,7 +13,7 @@ use crate::emit::analysis::{
 };
 use crate::emit::layout::{self, Graph, Placed, Spacing};
 use crate::emit::xml::El;
-use std::collections::BTreeMap;
+use std::collections::HashSet;
 
 /// The graph section's items, collected to be laid out.
 #[derive(Debug, Clone, Default)]
@@ -71,12 +71,16 @@ struct Edge {
 }
 
 /// The edges whose two vertices exist, with their labels and tooltips.
-fn edges(g: &GraphItems, index: &BTreeMap<&str, usize>) -> Vec<Edge> {
+fn edges(g: &GraphItems) -> Vec<Edge> {
+    let n = g.vertices.len();
     g.edges
         .iter()
         .filter_map(|e| {
-            let from = *index.get(e.from())?;
-            let to = *index.get(e.to())?;
+            // By index: a pulley may be named like a link.
+            let [from, to] = e.ends();
+            if from >= n || to >= n {
+                return None;
+            }
             let (kind, label, title) = match e {
                 EdgeItem::Thin(t) => (
                     "thin",
@@ -113,16 +117,13 @@ fn edges(g: &GraphItems, index: &BTreeMap<&str, usize>) -> Vec<Edge> {
 }
 
 /// Node sizes: ellipses for links, boxes for idlers, wider with a ring.
-fn sizes(vertices: &[VertexItem], transfer: &[&str]) -> Vec<(f64, f64)> {
+fn sizes(vertices: &[VertexItem], transfer: &HashSet<usize>) -> Vec<(f64, f64)> {
     vertices
         .iter()
-        .map(|v| {
+        .enumerate()
+        .map(|(i, v)| {
             let tw = text_width(&short(&v.name), FS);
-            let ring = if transfer.contains(&v.name.as_str()) {
-                10.0
-            } else {
-                0.0
-            };
+            let ring = if transfer.contains(&i) { 10.0 } else { 0.0 };
             if v.kind == VertexKind::Idler {
                 ((tw + 20.0).max(44.0) + ring, 32.0 + ring)
             } else {
@@ -138,16 +139,8 @@ pub fn mechanism_panel(robot: &str, g: &GraphItems) -> Panel {
     if let Some(p) = oversized(robot, vertices.len(), g.edges.len()) {
         return p;
     }
-    let mut index: BTreeMap<&str, usize> = BTreeMap::new();
-    for (i, v) in vertices.iter().enumerate() {
-        index.entry(v.name.as_str()).or_insert(i);
-    }
-    let transfer: Vec<&str> = g
-        .circuits
-        .iter()
-        .filter_map(|c| c.transfer_vertex.as_deref())
-        .collect();
-    let edges = edges(g, &index);
+    let transfer: HashSet<usize> = g.circuits.iter().filter_map(|c| c.transfer_index).collect();
+    let edges = edges(g);
     let sizes = sizes(vertices, &transfer);
     let lg = Graph {
         sizes: sizes.clone(),
@@ -241,12 +234,17 @@ fn draw_edges(edges: &[Edge], vertices: &[VertexItem], boxes: &[Boxed]) -> (El, 
 
 /// The vertices: links as ellipses (the ground grey), idlers as boxes,
 /// transfer vertices with a ring.
-fn draw_vertices(vertices: &[VertexItem], transfer: &[&str], boxes: &[Boxed], p: &Placed) -> El {
+fn draw_vertices(
+    vertices: &[VertexItem],
+    transfer: &HashSet<usize>,
+    boxes: &[Boxed],
+    p: &Placed,
+) -> El {
     let mut group = El::group("g").attr("class", "vertices");
     for (i, v) in vertices.iter().enumerate() {
         let Some(b) = boxes.get(i) else { continue };
         let idler = v.kind == VertexKind::Idler;
-        let is_transfer = transfer.contains(&v.name.as_str());
+        let is_transfer = transfer.contains(&i);
         let ground = !idler && p.layer.get(i) == Some(&0);
         let mut classes = vec![if idler { "idler" } else { "link" }];
         let mut what = if idler { "idler pulley" } else { "link" }.to_string();
