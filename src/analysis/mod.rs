@@ -22,11 +22,13 @@ pub mod kin;
 pub mod plan;
 pub mod problems;
 pub mod recognize;
+pub mod statics;
 
 pub use build::Built;
 pub use plan::Plan;
 pub use problems::Names;
 pub use recognize::{Form, GENERAL_PLUGIN};
+pub use statics::{InputPhysics, Statics};
 
 use crate::coupling::{Analysis, Coupling, analyze_guarded};
 use crate::diag::Diagnostic;
@@ -44,6 +46,10 @@ pub struct Analysed {
     built: Built,
     analysis: Analysis,
     diags: Vec<Diagnostic>,
+    /// Version 1.1's verdict and maps (a 1.1 file with a coupling only).
+    statics: Option<Statics>,
+    /// The spring of each mechanism joint (1.1).
+    joint_springs: Vec<Option<statics::JointSpring>>,
     /// What a complete analysis compiles to, made on first use.
     plan: OnceCell<Plan>,
 }
@@ -79,6 +85,7 @@ pub fn analyze(robot: &Robot, read: Read, limits: &TendonLimits) -> Analysed {
     }
     let chain = chain::build(robot, &ext, &mut diags);
     let mut built = build::build(robot, &ext, chain, &mut diags);
+    let joint_springs = statics::springs(robot, &ext, &built, &mut diags);
     if diags.iter().any(Diagnostic::is_error) {
         built.incomplete = true;
     }
@@ -95,13 +102,55 @@ pub fn analyze(robot: &Robot, read: Read, limits: &TendonLimits) -> Analysed {
             )
         });
     }
+    let statics = v11_statics(
+        robot,
+        &ext,
+        &built,
+        &mut analysis,
+        &joint_springs,
+        &mut diags,
+    );
     let names = Names {
         robot,
         ext: &ext,
         built: &built,
     };
     diags.extend(problems::diagnostics(&names, &analysis));
-    Analysed::new(ext, built, analysis, diags)
+    let mut an = Analysed::new(ext, built, analysis, diags);
+    an.statics = statics;
+    an.joint_springs = joint_springs;
+    an
+}
+
+/// Version 1.1's statics of a 1.1 file's coupling; the verdict "not
+/// controllable" becomes "not restrained": dropped when the springs
+/// restrain the mechanism, its direction the restrained certificate
+/// otherwise. A version 1 file has none (its output is unchanged).
+fn v11_statics(
+    robot: &Robot,
+    ext: &Extension,
+    built: &Built,
+    analysis: &mut Analysis,
+    joint_springs: &[Option<statics::JointSpring>],
+    diags: &mut Vec<Diagnostic>,
+) -> Option<Statics> {
+    if !ext.is_v11() {
+        return None;
+    }
+    let c = analysis.coupling.as_ref()?;
+    statics::unused_springs(robot, ext, built, c, joint_springs, diags);
+    let s = statics::statics(ext, built, c, joint_springs);
+    let r = &s.restraint;
+    analysis.problems.retain_mut(|p| match p {
+        Problem::NotControllable { direction } => {
+            if let Some(x) = &r.direction {
+                direction.clone_from(x);
+            }
+            !r.restrained
+        }
+        _ => true,
+    });
+    Some(s)
 }
 
 impl Analysed {
@@ -111,8 +160,25 @@ impl Analysed {
             built,
             analysis,
             diags,
+            statics: None,
+            joint_springs: Vec::new(),
             plan: OnceCell::new(),
         }
+    }
+
+    /// Version 1.1's verdict and maps: `None` for a version 1 file or when
+    /// the coupling could not be computed.
+    pub fn statics(&self) -> Option<&Statics> {
+        self.statics.as_ref()
+    }
+
+    /// The spring (stiffness, rest) on mechanism joint `j`, if any.
+    pub fn joint_spring(&self, j: usize) -> Option<(f64, f64)> {
+        self.joint_springs
+            .get(j)
+            .copied()
+            .flatten()
+            .map(|s| (s.stiffness, s.rest))
     }
 
     /// Whether the analysis is complete (see [`Analysed::complete`]).

@@ -120,6 +120,17 @@ pub fn direction_text(n: &Names<'_>, theta: &[usize], x: &[f64]) -> String {
     parts.join(", ")
 }
 
+/// [`direction_text`] of the joints that move only (x ≠ 0).
+pub fn moving_text(n: &Names<'_>, theta: &[usize], x: &[f64]) -> String {
+    let parts: Vec<String> = theta
+        .iter()
+        .zip(x)
+        .filter(|(_, v)| **v != 0.0)
+        .map(|(&j, v)| format!("{} = {v}", n.joint(j)))
+        .collect();
+    parts.join(", ")
+}
+
 fn one(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
     use Problem::*;
     match p {
@@ -323,6 +334,16 @@ fn graph(n: &Names<'_>, p: &Problem, theta: &[usize]) -> Diagnostic {
             n,
         )
         .help("end the tendon on a pulley with `fixed_to` its joint's child link"),
+        NotControllable { direction } if n.ext.is_v11() => err(
+            codes::NOT_CONTROLLABLE,
+            format!(
+                "the mechanism is not restrained: no admissible input and no spring resists the joint motion {}",
+                moving_text(n, theta, direction)
+            ),
+            None,
+            n,
+        )
+        .help("add a return spring on one of these joints, or tendons or drives (n joints driven only by open tendons need n + 1)"),
         NotControllable { direction } => err(
             codes::NOT_CONTROLLABLE,
             format!(

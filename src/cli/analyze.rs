@@ -6,7 +6,7 @@ use super::output::{Failure, print_json, report_target, write_report};
 use super::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
 use crate::analysis::Analysed as Analysis;
 use crate::driver::session::{Loaded, Session};
-use crate::emit::analysis::{Document, Input, TensionRequest};
+use crate::emit::analysis::{Document, EquilibriumRequest, Held, Input, TensionRequest};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 
@@ -34,6 +34,16 @@ pub struct AnalyzeArgs {
     /// joints not named get 0.
     #[arg(long, value_name = "JOINT=NM", num_args = 1..)]
     pub torque: Vec<String>,
+    /// Tendon tensions (N; a drive's torque, N·m) to find the rest posture
+    /// under, e.g. --tension t1=5 t2=1; inputs not named are held by their
+    /// actuator at 0 (version 1.1, spec §6).
+    #[arg(long, value_name = "INPUT=N", num_args = 1..)]
+    pub tension: Vec<String>,
+    /// Drawn-out tendon lengths (m; a drive's angle, rad) to find the rest
+    /// posture under, e.g. --length t1=0.004: through the tendon's
+    /// stiffness when it has one, held exactly otherwise.
+    #[arg(long, value_name = "INPUT=M", num_args = 1..)]
+    pub length: Vec<String>,
     /// Smallest tension on open tendons when distributing torques (N).
     #[arg(long, value_name = "F", default_value_t = 0.0)]
     pub min_tension: f64,
@@ -141,6 +151,64 @@ fn request(a: &AnalyzeArgs, an: &Analysed) -> Result<Option<TensionRequest>, Fai
     }))
 }
 
+/// `NAME=VALUE` with VALUE a finite number.
+fn name_value<'s>(flag: &str, t: &'s str) -> Result<(&'s str, f64), Failure> {
+    let (name, value) = t
+        .split_once('=')
+        .ok_or_else(|| Failure::Usage(format!("{flag} takes INPUT=VALUE, got `{t}`")))?;
+    let v: f64 = value
+        .trim()
+        .parse()
+        .ok()
+        .filter(|v: &f64| v.is_finite())
+        .ok_or_else(|| Failure::Usage(format!("{flag} {t}: `{value}` is not a number")))?;
+    Ok((name, v))
+}
+
+/// The `--tension`/`--length` commands by input row.
+fn equilibrium_request(
+    a: &AnalyzeArgs,
+    an: &Analysed,
+) -> Result<Option<EquilibriumRequest>, Failure> {
+    if a.tension.is_empty() && a.length.is_empty() {
+        return Ok(None);
+    }
+    let Some(c) = an.analysis.coupling() else {
+        return Ok(None);
+    };
+    let names: Vec<String> = c
+        .inputs
+        .iter()
+        .map(|i| match an.analysis.mechanism().elements.get(i.element) {
+            Some(crate::graph::Element::Tendon(t)) => t.name.clone(),
+            Some(crate::graph::Element::Drive { name, .. }) => name.clone(),
+            None => String::new(),
+        })
+        .collect();
+    let mut req = EquilibriumRequest::default();
+    for (flag, held, list) in [
+        ("--tension", Held::Tension, &a.tension),
+        ("--length", Held::Length, &a.length),
+    ] {
+        for t in list {
+            let (name, v) = name_value(flag, t)?;
+            let i = names.iter().position(|n| n == name).ok_or_else(|| {
+                Failure::Usage(format!(
+                    "{flag} {t}: `{name}` is not an input of the analysis ({})",
+                    names.join(", ")
+                ))
+            })?;
+            if req.commands.iter().any(|(j, _, _)| *j == i) {
+                return Err(Failure::Usage(format!(
+                    "{flag} {t}: `{name}` has a command already"
+                )));
+            }
+            req.commands.push((i, held, v));
+        }
+    }
+    Ok(Some(req))
+}
+
 pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
     let out = match report_target(a.output.as_deref(), &a.file) {
         Ok(o) => o,
@@ -151,6 +219,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         Err(code) => return Ok(code),
     };
     let req = request(a, &an)?;
+    let eq = equilibrium_request(a, &an)?;
     let Some((robot, diags)) = an.findings() else {
         return Ok(EXIT_ERROR);
     };
@@ -162,6 +231,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         diags: &diags,
         sources: &an.session.sources,
         request: req.as_ref(),
+        equilibrium: eq.as_ref(),
     };
     // The graph section of a large mechanism (hundreds of thousands of
     // pulley pairs) is written one edge at a time, never held as one value.

@@ -17,6 +17,7 @@ mod idlers;
 pub mod linalg;
 pub mod lp;
 mod sparse;
+pub mod statics;
 mod tension;
 
 pub use analysis::{

@@ -333,6 +333,13 @@ codes! {
     TENDON_CHAIN_NOT_TREE = "T015", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     DEGENERATE_PULLEY_PAIR = "T016", Warning;
     DEPENDENT_PULLEY_PAIRS = "T017", Warning;
+    // T018-T022: version 1.1 (springs, elastic tendons, position control).
+    BAD_STIFFNESS = "T018", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
+    SPRING_BAD_JOINT = "T019", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
+    DUPLICATE_SPRING = "T020", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
+    POSITION_WITHOUT_STIFFNESS = "T021", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
+    /// The spring is written to MJCF; the analysis has no column for it.
+    SPRING_OUTSIDE_ANALYSIS = "T022", Warning;
 
     /// A file could not be read (not a rule: I/O errors exit with status 2).
     IO_ERROR = "E001", Error, urdf: Blocks, yaml: Blocks;

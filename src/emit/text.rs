@@ -20,6 +20,8 @@ pub fn to_text(doc: &Document<'_>) -> String {
         Some(c) => {
             matrices(c, &mut out);
             verdicts(c, &mut out);
+            statics(c, &mut out);
+            equilibrium(c, &mut out);
         }
     }
     if let Some(g) = doc.graph {
@@ -206,6 +208,145 @@ fn verdicts(c: &CouplingDoc, out: &mut String) {
                 ts.error.as_deref().unwrap_or("failed")
             )),
         }
+    }
+}
+
+/// A joint motion by the joints that move.
+fn motion(joints: &[String], x: &[Num]) -> String {
+    let parts: Vec<String> = joints
+        .iter()
+        .zip(x)
+        .filter(|(_, v)| !v.is_zero())
+        .map(|(j, &v)| format!("{j} = {}", cell(v)))
+        .collect();
+    parts.join(", ")
+}
+
+/// Version 1.1: springs, restrained, the motions the springs set, G and H.
+fn statics(c: &CouplingDoc, out: &mut String) {
+    let Some(s) = &c.statics else { return };
+    let springs: Vec<String> = s
+        .springs
+        .iter()
+        .filter(|k| !k.stiffness.is_zero())
+        .map(|k| format!("{} {} at {}", k.joint, cell(k.stiffness), cell(k.rest)))
+        .collect();
+    out.push_str(&format!(
+        "springs (stiffness at rest): {}
+",
+        if springs.is_empty() {
+            "none".to_string()
+        } else {
+            springs.join(", ")
+        }
+    ));
+    match (&s.restrained, &s.unrestrained_direction) {
+        (false, dir) => out.push_str(&format!(
+            "restrained: no; no input and no spring resists the motion {}
+",
+            dir.as_deref()
+                .map_or(String::new(), |d| motion(&c.joints, d))
+        )),
+        (true, _) if c.controllable => out.push_str(
+            "restrained: yes (controllable)
+",
+        ),
+        (true, _) => {
+            let m: Vec<String> = s
+                .spring_motions
+                .iter()
+                .map(|x| motion(&c.joints, x))
+                .collect();
+            out.push_str(&format!(
+                "restrained: yes, underactuated by design: the springs set {} motion{} ({})
+",
+                m.len(),
+                if m.len() == 1 { "" } else { "s" },
+                m.join("; ")
+            ));
+        }
+    }
+    out.push_str(&format!(
+        "underactuation: {}
+",
+        s.underactuation
+    ));
+    let inputs: Vec<String> = c.tendons.iter().map(|t| t.name.clone()).collect();
+    let absent = |out: &mut String, what: &str| {
+        out.push_str(&format!(
+            "
+{what}: none
+"
+        ))
+    };
+    match &s.compliance {
+        Some(g) => table(
+            "G: θ = θ₀ + G f (rad/N)",
+            &cells(g),
+            &c.joints,
+            &inputs,
+            out,
+        ),
+        None => absent(out, "G (NᵀKN is not positive definite)"),
+    }
+    match &s.posture_map {
+        Some(h) => table("H: dθ = H ds (rad/m)", &cells(h), &c.joints, &inputs, out),
+        None => absent(
+            out,
+            "H (the held lengths cannot all be set, or leave a motion no spring resists)",
+        ),
+    }
+}
+
+/// The rest posture under `--tension`/`--length`.
+fn equilibrium(c: &CouplingDoc, out: &mut String) {
+    let Some(e) = &c.equilibrium else { return };
+    let cmds: Vec<String> = e
+        .commands
+        .iter()
+        .map(|k| {
+            let unit = match k.held {
+                super::analysis::Held::Tension => "tension",
+                super::analysis::Held::Length if k.elastic => "length (elastic)",
+                super::analysis::Held::Length => "length",
+            };
+            format!("{} {unit} {}", k.input, cell(k.value))
+        })
+        .collect();
+    out.push_str(&format!(
+        "
+equilibrium under {}
+",
+        cmds.join(", ")
+    ));
+    if let Some(err) = &e.error {
+        out.push_str(&format!(
+            "  {err}
+"
+        ));
+        return;
+    }
+    let theta = e.theta.as_deref().unwrap_or(&[]);
+    for (j, &v) in c.joints.iter().zip(theta) {
+        out.push_str(&format!("  {j} = {} rad\n", cell(v)));
+    }
+    let (f, l, t) = (
+        e.tensions.as_deref().unwrap_or(&[]),
+        e.lengths.as_deref().unwrap_or(&[]),
+        e.taut.as_deref().unwrap_or(&[]),
+    );
+    for (i, inp) in c.tendons.iter().enumerate() {
+        let slack = if t.get(i) == Some(&false) {
+            ", slack"
+        } else {
+            ""
+        };
+        out.push_str(&format!(
+            "  {}: tension {}, length {}{slack}\n",
+            inp.name,
+            f.get(i).map_or("-".into(), |&x| cell(x)),
+            l.get(i).map_or("-".into(), |&x| cell(x)),
+        ));
     }
 }
 

@@ -56,6 +56,36 @@ impl Sink {
         }
     }
 
+    /// An optional `stiffness`: finite and ≥ 0 (`zero_ok`, a spring) or
+    /// > 0 (a tendon); T018 otherwise.
+    pub fn stiffness(&mut self, el: &Element, what: &str, zero_ok: bool) -> Num {
+        let v = self.num(el, "stiffness", what, codes::BAD_STIFFNESS)?;
+        if v.value > 0.0 || (zero_ok && v.value == 0.0) {
+            return Some(v);
+        }
+        let (bound, help) = if zero_ok {
+            (
+                "≥ 0",
+                "a spring's stiffness is N·m/rad (N/m on a prismatic joint), 0 or more",
+            )
+        } else {
+            (
+                "> 0",
+                "a tendon's stiffness is N/m; leave it out for an inextensible tendon",
+            )
+        };
+        self.push(
+            Diagnostic::new(
+                codes::BAD_STIFFNESS,
+                format!("{what}: `stiffness` is {}; it must be {bound}", v.value),
+            )
+            .at(v.span)
+            .with_label(format!("not {bound}"))
+            .help(help),
+        );
+        None
+    }
+
     /// An optional number that must be finite and > 0 (T003 otherwise).
     pub fn positive(&mut self, el: &Element, attr: &str, what: &str) -> Num {
         let v = self.num(el, attr, what, codes::TENDON_BAD_ATTRIBUTE)?;

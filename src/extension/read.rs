@@ -7,8 +7,8 @@ use super::attrs::{Sink, str_attr};
 use crate::diag::Diagnostic;
 use crate::diag::{Limit, codes};
 use crate::model::{
-    Actuator, Drive, ExtElement, Extension, Mount, Pulley, Robot, Spanned, TENDON_NS, Tendon,
-    TendonType, Wrap,
+    Actuator, Control, Drive, ExtElement, Extension, Mount, Pulley, Robot, Spanned, Spring,
+    TENDON_NS, Tendon, TendonType, Wrap,
 };
 use crate::xml::{Document, Element, NodeId};
 
@@ -76,6 +76,7 @@ pub fn read_elements(
                 let h = ext.drives.push(read_drive(sink, id, el));
                 ext.elements.push(ExtElement::Drive(h));
             }
+            "spring" => ext.springs.push(read_spring(sink, id, el)),
             other => sink.push(unknown_element(el, other, "<robot>")),
         }
     }
@@ -108,7 +109,7 @@ fn unknown_element(el: &Element, local: &str, parent: &str) -> Diagnostic {
     )
     .at(el.start_tag)
     .with_label(format!("unknown `{local}` in {parent}"))
-    .help("the extension has <pulley>, <tendon> (with <wrap>, <actuator>) and <drive>")
+    .help("the extension has <pulley>, <tendon> (with <wrap>, <actuator>), <drive> and <spring>")
 }
 
 /// The attributes each element may carry (schema/capstan-tendon.xsd agrees).
@@ -117,10 +118,11 @@ fn allowed(local: &str) -> &'static [&'static str] {
         "pulley" => &[
             "name", "joint", "link", "radius", "fixed_to", "offset", "width",
         ],
-        "tendon" => &["name", "type"],
+        "tendon" => &["name", "type", "stiffness"],
         "wrap" => &["pulley", "sense"],
-        "actuator" => &["name", "reduction", "max_tension", "max_torque"],
+        "actuator" => &["name", "reduction", "max_tension", "max_torque", "control"],
         "drive" => &["joint", "name"],
+        "spring" => &["joint", "stiffness", "rest"],
         _ => &[],
     }
 }
@@ -259,6 +261,7 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Opt
         kind,
         wraps: Vec::new(),
         actuator: None,
+        stiffness: sink.stiffness(el, &what, false),
     };
     for (_, child) in doc.child_elements(id) {
         read_tendon_child(sink, &mut t, child, &what);
@@ -335,6 +338,53 @@ fn read_actuator(sink: &mut Sink, el: &Element, what: &str) -> Actuator {
         reduction: sink.num(el, "reduction", &w, codes::TENDON_BAD_ATTRIBUTE),
         max_tension: sink.num(el, "max_tension", &w, codes::TENDON_BAD_ATTRIBUTE),
         max_torque: sink.num(el, "max_torque", &w, codes::TENDON_BAD_ATTRIBUTE),
+        control: read_control(sink, el, &w),
+    }
+}
+
+/// `control="force|position"` (T003 for another value).
+fn read_control(sink: &mut Sink, el: &Element, what: &str) -> Option<Spanned<Control>> {
+    let a = el.attr("control")?;
+    let c = match a.value.trim() {
+        "force" => Control::Force,
+        "position" => Control::Position,
+        other => {
+            sink.push(
+                Diagnostic::new(
+                    codes::TENDON_BAD_ATTRIBUTE,
+                    format!("{what}: control `{other}`; use `force` or `position`"),
+                )
+                .at(a.value_span)
+                .with_label("unknown control"),
+            );
+            return None;
+        }
+    };
+    Some(Spanned::new(c, a.value_span))
+}
+
+/// `<capstan:spring joint stiffness rest>`: `joint` and `stiffness`
+/// required, stiffness finite and ≥ 0 (T018), rest finite.
+fn read_spring(sink: &mut Sink, id: NodeId, el: &Element) -> Spring {
+    check_attrs(sink, el);
+    let joint_name = sink.req_str(el, "joint", "a <capstan:spring>");
+    let what = match &joint_name {
+        Some(j) => format!("the spring on `{}`", j.value),
+        None => "a <capstan:spring>".to_string(),
+    };
+    let stiffness = if el.attr("stiffness").is_some() {
+        sink.stiffness(el, &what, true)
+    } else {
+        sink.missing(el, "stiffness", &what);
+        None
+    };
+    Spring {
+        span: el.start_tag,
+        node: id,
+        joint_name,
+        joint: None,
+        stiffness,
+        rest: sink.num(el, "rest", &what, codes::BAD_STIFFNESS),
     }
 }
 

@@ -42,6 +42,11 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
             }
         }
     }
+    for s in &mut ext.springs {
+        if let Some(n) = &s.joint_name {
+            s.joint = joint_ref(robot, n, sink);
+        }
+    }
     for h in ext.drives.handles() {
         let Some(d) = ext.drives.get_mut(h) else {
             continue;

@@ -18,6 +18,8 @@ pub struct Extension {
     pub pulleys: Arena<Pulley>,
     pub tendons: Arena<Tendon>,
     pub drives: Arena<Drive>,
+    /// Return springs (1.1), in document order.
+    pub springs: Vec<Spring>,
     /// Tendons and drives in document order.
     pub elements: Vec<ExtElement>,
     /// Pulley names; the first definition wins.
@@ -81,6 +83,9 @@ pub struct Tendon {
     pub kind: Option<TendonType>,
     pub wraps: Vec<Wrap>,
     pub actuator: Option<Actuator>,
+    /// `stiffness` (1.1, N/m): elasticity in series with the actuator;
+    /// `None` when absent (inextensible) or malformed (reported).
+    pub stiffness: Num,
 }
 
 /// `<capstan:wrap pulley sense>`.
@@ -101,6 +106,31 @@ pub struct Actuator {
     pub reduction: Num,
     pub max_tension: Num,
     pub max_torque: Num,
+    /// `control` (1.1); `None` when absent (force) or malformed (reported).
+    pub control: Option<Spanned<Control>>,
+}
+
+/// `control="force|position"` on an actuator (1.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Control {
+    /// Sets the tension (open) or torque (endless): the default.
+    Force,
+    /// Sets the drawn-out length through the tendon's stiffness.
+    Position,
+}
+
+/// `<capstan:spring joint stiffness rest>` (1.1): torque −K (θ − rest).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spring {
+    /// The start tag.
+    pub span: Span,
+    pub node: NodeId,
+    pub joint_name: Option<Spanned<String>>,
+    pub joint: Option<Handle<Joint>>,
+    /// N·m/rad (N/m); `None` when missing or bad (reported).
+    pub stiffness: Num,
+    /// rad (m), default 0; `None` when absent or malformed.
+    pub rest: Num,
 }
 
 /// `<capstan:drive joint name>`.
@@ -119,9 +149,19 @@ impl Extension {
         self.pulley_names.get(name).copied()
     }
 
+    /// True when the file uses a version 1.1 item: a spring, a tendon
+    /// stiffness or an actuator `control` (the analysis then reports the
+    /// 1.1 verdicts and maps; a version 1 file's output is unchanged).
+    pub fn is_v11(&self) -> bool {
+        !self.springs.is_empty()
+            || self.tendons.values().any(|t| {
+                t.stiffness.is_some() || t.actuator.as_ref().is_some_and(|a| a.control.is_some())
+            })
+    }
+
     /// True when the robot has no extension element at all.
     pub fn is_empty(&self) -> bool {
-        self.pulleys.is_empty() && self.elements.is_empty()
+        self.pulleys.is_empty() && self.elements.is_empty() && self.springs.is_empty()
     }
 }
 

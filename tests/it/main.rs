@@ -44,6 +44,7 @@ mod safe_output;
 mod schemas;
 mod tendon_cli;
 mod testgen_robots;
+mod underactuated;
 mod xacro_eval;
 mod xacro_eval_golden;
 mod xacro_expand;

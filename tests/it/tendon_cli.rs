@@ -218,6 +218,7 @@ fn streamed_documents_equal_the_collected_value() {
                 diags: &diags,
                 sources: &session.sources,
                 request,
+                equilibrium: None,
             };
             let value = to_json(&input);
             let doc = Document::of(&input);

@@ -120,6 +120,7 @@ fn to_values(a: &ConvertArgs, session: &Session, loaded: &Loaded) -> Written {
             diags: &diags,
             sources: &session.sources,
             request: None,
+            equilibrium: None,
         });
         return Ok((doc.to_pretty_string(), Vec::new()));
     }

@@ -156,6 +156,10 @@ pub struct CouplingDoc {
     pub open_tendon_rule: Option<OpenRuleDoc>,
     pub certificate: Certificate,
     pub tension_solution: Option<TensionSolution>,
+    /// Version 1.1: springs, restrained, G and H (`None` for version 1).
+    pub statics: Option<super::statics::StaticsDoc>,
+    /// The rest posture under `--tension`/`--length`, when asked.
+    pub equilibrium: Option<super::statics::EquilibriumDoc>,
 }
 
 /// The name of mechanism element `e` (a tendon or a drive).
@@ -215,6 +219,8 @@ impl CouplingDoc {
             }),
             certificate: certificate(c),
             tension_solution: req.map(|r| tension(c, r)),
+            statics: None,
+            equilibrium: None,
             joints,
         }
     }

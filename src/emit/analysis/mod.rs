@@ -12,6 +12,7 @@
 mod chain;
 mod coupling;
 mod graph;
+mod statics;
 mod values;
 mod wire;
 
@@ -24,6 +25,7 @@ pub use graph::{
     CircuitItem, EdgeItem, Entry, GraphSection, PairItem, PairKind, ThinItem, ThinKind, VertexItem,
     VertexKind,
 };
+pub use statics::{CommandDoc, EquilibriumDoc, EquilibriumRequest, Held, SpringDoc, StaticsDoc};
 pub use values::{Matrix, Num};
 
 use crate::analysis::Analysed;
@@ -44,6 +46,8 @@ pub struct Input<'a> {
     pub diags: &'a [Diagnostic],
     pub sources: &'a SourceMap,
     pub request: Option<&'a TensionRequest>,
+    /// `--tension`/`--length`: the commands to find the rest posture under.
+    pub equilibrium: Option<&'a EquilibriumRequest>,
 }
 
 /// One diagnostic of the file, positioned.
@@ -91,9 +95,15 @@ impl<'a> Document<'a> {
                 .collect(),
             graph: GraphSection::of(inp.robot, an),
             equivalent_chain: ChainDoc::of(inp.robot, an),
-            coupling: an
-                .coupling()
-                .map(|c| CouplingDoc::of(&names, c, inp.request)),
+            coupling: an.coupling().map(|c| {
+                let mut d = CouplingDoc::of(&names, c, inp.request);
+                d.statics = StaticsDoc::of(an, &d.joints);
+                let inputs: Vec<String> = d.tendons.iter().map(|t| t.name.clone()).collect();
+                d.equilibrium = inp
+                    .equilibrium
+                    .map(|r| statics::equilibrium_doc(an, c, r, &inputs));
+                d
+            }),
         }
     }
 

@@ -6,6 +6,7 @@ use super::coupling::{
     Certificate, ControllabilityDoc, DofCount, FactorDoc, InputDoc, InverseDoc, OpenRuleDoc,
     TensionSolution,
 };
+use super::statics::{EquilibriumDoc, SpringDoc};
 use super::{ChainDoc, DiagnosticDoc, Document, GraphSection, Matrix, Num};
 use serde::Serialize;
 
@@ -25,6 +26,8 @@ pub(super) struct Wire<'d, 'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     allowed_motions: Option<Option<&'d Matrix>>,
     complete: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    compliance: Option<&'d Matrix>,
     constraints: &'d Matrix,
     #[serde(skip_serializing_if = "Option::is_none")]
     controllability: Option<&'d ControllabilityDoc>,
@@ -33,6 +36,8 @@ pub(super) struct Wire<'d, 'a> {
     dof: Option<i64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     dof_count: Option<&'d DofCount>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    equilibrium: Option<&'d EquilibriumDoc>,
     equivalent_chain: &'d ChainDoc,
     #[serde(skip_serializing_if = "Option::is_none")]
     factorization: Option<&'d FactorDoc>,
@@ -46,8 +51,16 @@ pub(super) struct Wire<'d, 'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     open_tendon_rule: Option<Option<&'d OpenRuleDoc>>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    posture_map: Option<&'d Matrix>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     rank: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    restrained: Option<bool>,
     robot: Option<&'d str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spring_motions: Option<&'d [Vec<Num>]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    springs: Option<&'d [SpringDoc]>,
     tendons: &'d [InputDoc],
     #[serde(skip_serializing_if = "Option::is_none")]
     tension_null_space: Option<&'d Matrix>,
@@ -57,6 +70,10 @@ pub(super) struct Wire<'d, 'a> {
     tensions: Option<&'d [Num]>,
     #[serde(skip_serializing_if = "Option::is_none")]
     uncontrollable_direction: Option<&'d [Num]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    underactuation: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    unrestrained_direction: Option<&'d [Num]>,
     version: u32,
 }
 
@@ -69,7 +86,16 @@ impl<'d, 'a> Wire<'d, 'a> {
             Some(Certificate::Direction(x)) => (None, Some(x.as_slice())),
             _ => (None, None),
         };
+        let st = c.and_then(|c| c.statics.as_ref());
         Wire {
+            compliance: st.and_then(|s| s.compliance.as_ref()),
+            equilibrium: c.and_then(|c| c.equilibrium.as_ref()),
+            posture_map: st.and_then(|s| s.posture_map.as_ref()),
+            restrained: st.map(|s| s.restrained),
+            spring_motions: st.map(|s| s.spring_motions.as_slice()),
+            springs: st.map(|s| s.springs.as_slice()),
+            underactuation: st.map(|s| s.underactuation),
+            unrestrained_direction: st.and_then(|s| s.unrestrained_direction.as_deref()),
             a: c.map_or(&EMPTY, |c| &c.a),
             a_rot: c.map_or(&EMPTY, |c| &c.a_rot),
             a_rows: c.map(|c| c.a_rows.as_slice()),

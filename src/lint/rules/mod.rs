@@ -1,11 +1,13 @@
 //! One file per rule: its doc (what, why, example, fix, check_urdf) and, for
 //! rules checked on the IR, the pass.
 
+pub mod bad_stiffness;
 pub mod degenerate_pulley_pair;
 pub mod dependent_pulley_pairs;
 pub mod duplicate_joint;
 pub mod duplicate_link;
 pub mod duplicate_material;
+pub mod duplicate_spring;
 pub mod invalid_geometry;
 pub mod invalid_inertia;
 pub mod invalid_number;
@@ -35,9 +37,12 @@ pub mod not_a_robot;
 pub mod not_controllable;
 pub mod not_utf8;
 pub mod passive_tendon_with_actuator;
+pub mod position_without_stiffness;
 pub mod pulley_bad_radius;
 pub mod pulley_fixed_to_not_on_joint;
 pub mod resource_limit;
+pub mod spring_bad_joint;
+pub mod spring_outside_analysis;
 pub mod tendon_bad_attribute;
 pub mod tendon_chain_not_tree;
 pub mod tendon_duplicate_name;

@@ -441,6 +441,19 @@ pub fn command_jacobian(p: &Problem, eq: &Equilibrium) -> Option<DMatrix<f64>> {
     Some(x.rows(0, n).into_owned())
 }
 
+/// Whether the symmetric positive semi-definite `w` is definite: its
+/// Cholesky factor exists and its smallest singular value is above
+/// [`TOL_RANK`] of the largest (a Cholesky of a singular matrix can succeed
+/// on round-off: a pivot of 1e-17 where the exact one is 0).
+fn definite(w: &DMatrix<f64>) -> bool {
+    if w.nrows() == 0 {
+        return true;
+    }
+    let sv = w.clone().svd(false, false).singular_values;
+    let hi = sv.max();
+    w.clone().cholesky().is_some() && hi > 0.0 && sv.min() > TOL_RANK * hi
+}
+
 /// G = N (NᵀKN)⁻¹ Nᵀ Aᵀ (spec §6): n × rows of `a`, radians per newton of
 /// each input; None when NᵀKN is not positive definite.
 pub fn compliance(
@@ -450,6 +463,9 @@ pub fn compliance(
 ) -> Option<DMatrix<f64>> {
     let n = null_basis(c);
     let w = n.transpose() * DMatrix::from_diagonal(stiffness) * &n;
+    if !definite(&w) {
+        return None;
+    }
     let chol = w.cholesky()?;
     Some(&n * chol.solve(&(n.transpose() * a.transpose())))
 }
@@ -474,7 +490,7 @@ pub fn posture_map(
     let k = DMatrix::from_diagonal(stiffness);
     let z = null_basis(&e);
     let independent = row_basis(&e).len() == p + m;
-    if !independent || (z.ncols() > 0 && (z.transpose() * &k * &z).cholesky().is_none()) {
+    if !independent || (z.ncols() > 0 && !definite(&(z.transpose() * &k * &z))) {
         return None;
     }
     let size = n + p + m;

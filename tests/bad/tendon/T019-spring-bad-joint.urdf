@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<robot name="r" xmlns:capstan="urn:capstan:tendon:1">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+  <joint name="j1" type="continuous">
+    <parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+  </joint>
+  <capstan:pulley name="p1" joint="j1" radius="0.01" fixed_to="l1"/>
+  <link name="tip"/>
+  <joint name="tip_fixed" type="fixed"><parent link="l1"/><child link="tip"/></joint>
+  <capstan:spring joint="tip_fixed" stiffness="0.5"/>
+  <capstan:tendon name="t" type="open">
+    <capstan:wrap pulley="p1" sense="+"/>
+  </capstan:tendon>
+</robot>

@@ -1,0 +1,292 @@
+//! Version 1.1 in capstan's analysis (issue 13): the restrained verdict on
+//! hand-made pairs on both sides of the boundary (a spring added or removed
+//! flips it) with its certificate checked, and G, H and the equilibrium
+//! under commands (slack open tendons included) against the independent
+//! reference `common/equilibrium.rs` to 1e-10 on generated mechanisms.
+
+use crate::common;
+
+use capstan::analysis::Analysed;
+use capstan::coupling::statics::{Command as CCommand, equilibrium};
+use capstan::diag::Severity;
+use capstan::driver::session::Session;
+use common::equilibrium::{Command, compliance, posture_map, solve};
+use common::mech11::Mech;
+use nalgebra::{DMatrix, DVector};
+
+/// The analysis of `urdf` and its error codes.
+fn analyse(name: &str, urdf: &str) -> (Analysed, Vec<String>) {
+    let mut s = Session::default();
+    let loaded = s.load_text(format!("{name}.urdf"), None, urdf.to_string(), false);
+    let report = s.analysis(&loaded).expect("extension");
+    let codes = report
+        .diagnostics()
+        .iter()
+        .filter(|d| d.severity == Severity::Error)
+        .map(|d| d.code.as_str().to_string())
+        .collect();
+    (report, codes)
+}
+
+const LINK: &str = r#"<inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>"#;
+
+/// A two-joint planar finger: `extension` is the capstan part.
+fn finger(extension: &str) -> String {
+    format!(
+        r#"<?xml version="1.0"?>
+<robot name="f" xmlns:capstan="urn:capstan:tendon:1">
+  <link name="base"/><link name="l1">{LINK}</link><link name="l2">{LINK}</link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.05 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <capstan:pulley name="p1" joint="j1" radius="0.01"/>
+  <capstan:pulley name="p2" joint="j2" radius="0.008" fixed_to="l2"/>
+  <capstan:pulley name="q1" joint="j1" radius="0.01" fixed_to="l1"/>
+{extension}
+</robot>
+"#
+    )
+}
+
+const FLEXOR: &str = r#"<capstan:tendon name="flexor" type="open"><capstan:wrap pulley="p1" sense="+"/><capstan:wrap pulley="p2" sense="+"/><capstan:actuator name="m"/></capstan:tendon>"#;
+const ENDLESS: &str = r#"<capstan:tendon name="loop" type="endless"><capstan:wrap pulley="p1" sense="+"/><capstan:wrap pulley="p2" sense="+"/><capstan:actuator name="m"/></capstan:tendon>"#;
+const J1_ONLY: &str = r#"<capstan:tendon name="t1" type="open"><capstan:wrap pulley="q1" sense="+"/><capstan:actuator name="m1"/></capstan:tendon>"#;
+
+fn spring(joint: &str, k: f64) -> String {
+    format!(r#"<capstan:spring joint="{joint}" stiffness="{k}"/>"#)
+}
+
+/// The certificate of a verdict "not restrained": C x = 0, K x = 0, M x ≥ 0
+/// on open rows and = 0 on the others, x ≠ 0.
+fn check_certificate(an: &Analysed) -> Vec<f64> {
+    let c = an.coupling().expect("coupling");
+    let st = an.statics().expect("1.1 statics");
+    let x = st.restraint.direction.clone().expect("certificate");
+    let xv = DVector::from_column_slice(&x);
+    assert!(xv.amax() > 0.0, "x = 0");
+    assert!((&c.constraints * &xv).amax() <= 1e-12, "C x ≠ 0");
+    for (k, v) in st.springs.stiffness.iter().zip(&x) {
+        assert!(*k == 0.0 || *v == 0.0, "a spring resists x = {x:?}");
+    }
+    let mx = &c.m * &xv;
+    for (i, inp) in c.inputs.iter().enumerate() {
+        if inp.kind == capstan::coupling::InputKind::Open {
+            assert!(mx[i] >= -1e-12, "an open tendon resists x: {mx}");
+        } else {
+            assert!(mx[i].abs() <= 1e-12, "a two-way input resists x: {mx}");
+        }
+    }
+    x
+}
+
+#[test]
+fn a_spring_added_or_removed_flips_restrained() {
+    // (extension, restrained, the joints the certificate moves)
+    let cases: Vec<(String, bool, Vec<usize>)> = vec![
+        (
+            format!("{FLEXOR}{}{}", spring("j1", 0.2), spring("j2", 0.1)),
+            true,
+            vec![],
+        ),
+        (format!("{FLEXOR}{}", spring("j1", 0.2)), false, vec![1]),
+        (format!("{FLEXOR}{}", spring("j2", 0.1)), false, vec![0]),
+        (format!("{FLEXOR}{}", spring("j2", 0.0)), false, vec![0, 1]),
+        (format!("{ENDLESS}{}", spring("j2", 0.1)), true, vec![]),
+        (
+            format!(
+                "{ENDLESS}<capstan:tendon name=\"x\" type=\"open\" stiffness=\"100\"><capstan:wrap pulley=\"q1\" sense=\"+\"/><capstan:actuator name=\"m1\"/></capstan:tendon>"
+            ),
+            false,
+            vec![0, 1],
+        ),
+        (format!("{J1_ONLY}{}", spring("j1", 0.3)), true, vec![]),
+        (format!("{J1_ONLY}{}", spring("j2", 0.3)), false, vec![0]),
+    ];
+    for (k, (ext, restrained, moving)) in cases.iter().enumerate() {
+        let (an, codes) = analyse(&format!("case{k}"), &finger(ext));
+        let st = an.statics().expect("1.1 statics");
+        assert_eq!(st.restraint.restrained, *restrained, "case {k}: {ext}");
+        let t014 = codes.iter().any(|c| c == "T014");
+        assert_eq!(t014, !restrained, "case {k}: codes {codes:?}");
+        if !restrained {
+            let x = check_certificate(&an);
+            let moves: Vec<usize> = (0..x.len()).filter(|&j| x[j] != 0.0).collect();
+            assert_eq!(&moves, moving, "case {k}: x = {x:?}");
+            let msg = an
+                .diagnostics()
+                .iter()
+                .find(|d| d.code.as_str() == "T014")
+                .map(|d| d.message.clone())
+                .unwrap_or_default();
+            assert!(msg.contains("not restrained"), "{msg}");
+            for j in moving {
+                assert!(msg.contains(&format!("j{} = ", j + 1)), "{msg}");
+            }
+        } else {
+            assert!(st.restraint.direction.is_none());
+        }
+    }
+}
+
+#[test]
+fn underactuated_by_design_has_no_lint_error_and_names_the_spring_motions() {
+    let (an, codes) = analyse(
+        "finger",
+        &finger(&format!(
+            "{FLEXOR}{}{}",
+            spring("j1", 0.2),
+            spring("j2", 0.1)
+        )),
+    );
+    assert!(codes.is_empty(), "{codes:?}");
+    let c = an.coupling().unwrap();
+    assert!(!c.controllability.controllable);
+    let st = an.statics().unwrap();
+    assert_eq!(st.restraint.underactuation, 1);
+    assert_eq!(st.restraint.spring_set.len(), 1);
+    // The motion the springs set is the one the tendon does not see.
+    let x = DVector::from_column_slice(&st.restraint.spring_set[0]);
+    assert!((&c.m * &x).amax() <= 1e-12, "{x}");
+    assert_eq!(st.restraint.spring_set[0], vec![-0.8, 1.0]);
+}
+
+#[test]
+fn a_version_1_file_has_no_statics() {
+    let (an, _) = analyse("v1", &finger(FLEXOR));
+    assert!(an.statics().is_none());
+}
+
+/// capstan's analysis of a generated 1.1 mechanism, its θ joints by name.
+fn capstan_of(m: &Mech) -> Option<Analysed> {
+    let (an, codes) = analyse(&m.name, &m.urdf());
+    assert!(
+        codes.iter().all(|c| c == "T014"),
+        "{}: {codes:?}\n{}",
+        m.name,
+        m.urdf()
+    );
+    an.coupling()?;
+    Some(an)
+}
+
+fn to_capstan(c: &Command) -> CCommand {
+    match *c {
+        Command::Force(f) => CCommand::Force(f),
+        Command::Elastic { s, stiffness } => CCommand::Elastic { s, stiffness },
+        Command::Length(s) => CCommand::Length(s),
+    }
+}
+
+/// The joint order of capstan's θ equals the generator's.
+fn same_columns(an: &Analysed, m: &Mech) {
+    let c = an.coupling().unwrap();
+    let want = m.inputs();
+    let rows: Vec<Vec<f64>> = want.iter().map(|i| i.row.clone()).collect();
+    let mm = DMatrix::from_fn(rows.len(), m.columns().len(), |i, j| rows[i][j]);
+    assert_eq!(c.m.shape(), mm.shape(), "{}", m.name);
+    assert!((&c.m - &mm).amax() <= 1e-15, "{}: M", m.name);
+}
+
+#[test]
+fn g_and_h_equal_the_reference() {
+    let (mut g_n, mut h_n) = (0, 0);
+    for seed in 0..300 {
+        let m = Mech::generate(seed);
+        let Some(an) = capstan_of(&m) else { continue };
+        same_columns(&an, &m);
+        let c = an.coupling().unwrap();
+        // A generated mechanism with no 1.1 item is a version 1 file.
+        let Some(st) = an.statics() else { continue };
+        let k = DVector::from_column_slice(&st.springs.stiffness);
+        assert_eq!(st.springs.stiffness, m.springs().0, "{}", m.name);
+        assert_eq!(st.springs.rest, m.springs().1, "{}", m.name);
+        let g_ref = compliance(&k, &c.m, &m.c());
+        assert_eq!(
+            st.compliance.is_some(),
+            g_ref.is_some(),
+            "{}: G exists",
+            m.name
+        );
+        if let (Some(g), Some(r)) = (&st.compliance, &g_ref) {
+            let d = (g - r).amax();
+            assert!(
+                d <= 1e-10 * (1.0 + r.amax()),
+                "{}: G differs by {d:e}",
+                m.name
+            );
+            g_n += 1;
+        }
+        let h_ref = posture_map(&k, &c.m, &m.c());
+        assert_eq!(
+            st.posture_map.is_some(),
+            h_ref.is_some(),
+            "{}: H exists",
+            m.name
+        );
+        if let (Some(h), Some(r)) = (&st.posture_map, &h_ref) {
+            let d = (h - r).amax();
+            assert!(
+                d <= 1e-10 * (1.0 + r.amax()),
+                "{}: H differs by {d:e}",
+                m.name
+            );
+            h_n += 1;
+        }
+    }
+    eprintln!("G compared on {g_n} mechanisms, H on {h_n}");
+    assert!(g_n >= 50 && h_n >= 50, "G {g_n}, H {h_n}");
+}
+
+#[test]
+fn equilibria_equal_the_reference_slack_tendons_included() {
+    let (mut n, mut slack, mut lengths) = (0, 0, 0);
+    for seed in 0..300 {
+        let m = Mech::generate(seed);
+        let Some(cmds) = m.commands(seed) else {
+            continue;
+        };
+        let Some(an) = capstan_of(&m) else { continue };
+        let c = an.coupling().unwrap();
+        let Some(st) = an.statics() else { continue };
+        let want = solve(&m.problem(&cmds)).unwrap();
+        let ours: Vec<CCommand> = cmds.iter().map(to_capstan).collect();
+        let got =
+            equilibrium(c, &st.springs, &ours).unwrap_or_else(|e| panic!("{}: {e:?}", m.name));
+        let d = (DVector::from_column_slice(&got.theta) - &want.theta).amax();
+        assert!(d <= 1e-10, "{}: θ differs by {d:e}", m.name);
+        for (i, (a, b)) in got.tension.iter().zip(&want.tension).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-8 * (1.0 + b.abs()),
+                "{}: tension {i}: {a} vs {b}",
+                m.name
+            );
+        }
+        assert_eq!(got.taut, want.taut, "{}", m.name);
+        slack += usize::from(got.taut.iter().any(|t| !t));
+        n += 1;
+        // The same posture held by lengths: every force input of a tendon
+        // held at the length it reached (inextensible), where that leaves
+        // the posture unique.
+        let held: Vec<Command> = cmds
+            .iter()
+            .zip(m.inputs())
+            .zip(&want.length)
+            .map(|((c, info), s)| match c {
+                Command::Force(_) if info.tendon.is_some() && !info.open => Command::Length(*s),
+                other => *other,
+            })
+            .collect();
+        if let Ok(want2) = solve(&m.problem(&held)) {
+            let ours: Vec<CCommand> = held.iter().map(to_capstan).collect();
+            let got2 = equilibrium(c, &st.springs, &ours)
+                .unwrap_or_else(|e| panic!("{} held: {e:?}", m.name));
+            let d = (DVector::from_column_slice(&got2.theta) - &want2.theta).amax();
+            assert!(d <= 1e-10, "{} held lengths: θ differs by {d:e}", m.name);
+            lengths += 1;
+        }
+    }
+    eprintln!("{n} equilibria, {slack} with a slack tendon, {lengths} under held lengths");
+    assert!(
+        n >= 150 && slack >= 15 && lengths >= 30,
+        "{n} {slack} {lengths}"
+    );
+}
