@@ -181,6 +181,19 @@ impl Analysed {
             .map(|s| (s.stiffness, s.rest))
     }
 
+    /// The spring (stiffness, rest) on robot joint `h`, if it is a joint
+    /// of the chain with one (1.1; what the MJCF writer gives the joint).
+    pub fn spring_on(&self, h: crate::model::Handle<crate::model::Joint>) -> Option<(f64, f64)> {
+        let j = self
+            .built
+            .chain
+            .joint_index
+            .get(h.index())
+            .copied()
+            .flatten()?;
+        self.joint_spring(j)
+    }
+
     /// Whether the analysis is complete (see [`Analysed::complete`]).
     pub fn is_complete(&self) -> bool {
         self.complete().is_ok()

@@ -342,9 +342,10 @@ codes! {
     PASSIVE_TENDON_WITH_ACTUATOR = "T011", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     TENDON_OPPOSITE_ROUTING = "T012", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     LINK_PULLEY_NOT_COAXIAL = "T013", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
-    /// A verdict, not a defect of the description: URDF and parameters are
-    /// written.
-    NOT_CONTROLLABLE = "T014", Error;
+    /// A verdict, not a defect of the description: URDF, parameters and
+    /// MJCF are written (MuJoCo simulates an unrestrained mechanism too;
+    /// convert shows the finding as a warning naming the direction).
+    NOT_CONTROLLABLE = "T014", Error, mjcf: Effect::None;
     TENDON_CHAIN_NOT_TREE = "T015", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     DEGENERATE_PULLEY_PAIR = "T016", Warning;
     DEPENDENT_PULLEY_PAIRS = "T017", Warning;

@@ -195,8 +195,35 @@ fn hand_cases() -> Vec<Case> {
 }
 
 /// The generated mechanisms with a unique equilibrium under their
-/// commands, written as MJCF into `dir`.
+/// commands, written as MJCF into `dir` by the generator's own writer.
 fn generated_cases(dir: &std::path::Path) -> Vec<Case> {
+    generated_cases_by(dir, |m, path| {
+        std::fs::write(path, m.mjcf()).expect("write mjcf");
+    })
+}
+
+/// `capstan convert --to mjcf` of the generator's 1.1 URDF: it converts
+/// every mechanism (no controllability verdict blocks it), and one that is
+/// not restrained gets T014 as a warning.
+fn convert_with_capstan(m: &Mech, path: &std::path::Path) {
+    let urdf = path.with_extension("urdf");
+    std::fs::write(&urdf, m.urdf()).expect("write urdf");
+    let out = common::capstan(&[
+        "convert",
+        urdf.to_str().unwrap(),
+        "--to",
+        "mjcf",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{}: {stderr}", m.name);
+    assert!(!stderr.contains("error["), "{}: {stderr}", m.name);
+}
+
+/// The generated mechanisms with a unique equilibrium, written to
+/// `dir/NAME.xml` by `write`.
+fn generated_cases_by(dir: &std::path::Path, write: impl Fn(&Mech, &std::path::Path)) -> Vec<Case> {
     let mut out = Vec::new();
     for seed in 0..GENERATED {
         let m = Mech::generate(seed);
@@ -204,7 +231,7 @@ fn generated_cases(dir: &std::path::Path) -> Vec<Case> {
             continue;
         };
         let path = dir.join(format!("{}.xml", m.name));
-        std::fs::write(&path, m.mjcf()).expect("write mjcf");
+        write(&m, &path);
         let settings = if m.c().nrows() > 0 {
             json!({"timestep": EQ_TIMESTEP})
         } else {
@@ -375,4 +402,46 @@ fn mujoco_rests_where_the_reference_equilibrium_is() {
         cases.len() - hand >= 100 && gen_slack >= 10 && gen_pos >= 40 && gen_eq >= 10,
         "coverage"
     );
+}
+
+/// Issue 13 item 4: capstan's own MJCF of the generated 1.1 mechanisms
+/// (springs as stiffness/springref, force actuators as tendon motors,
+/// position actuators as tendon `<position>` with kp = stiffness, open
+/// tendons that never push) rests where the reference equilibrium is, to
+/// 1e-6 rad, slack tendons at exactly 0 N. Every generated mechanism
+/// converts, restrained or not.
+#[test]
+fn capstan_mjcf_rests_where_the_equilibrium_is() {
+    let Some(py) = require_peer("python with mujoco", python()) else {
+        return;
+    };
+    let dir = scratch_dir("mjcf_equilibrium_capstan");
+    let mut t014 = 0;
+    for seed in 0..GENERATED {
+        let m = Mech::generate(seed);
+        if m.commands(seed).is_none() {
+            let path = dir.join(format!("{}.xml", m.name));
+            convert_with_capstan(&m, &path);
+            let mjcf = std::fs::read_to_string(&path).unwrap();
+            assert!(mjcf.contains("<actuator>"), "{}: no actuators", m.name);
+            t014 += 1;
+        }
+    }
+    let cases = generated_cases_by(&dir, convert_with_capstan);
+    let eqs: Vec<Equilibrium> = cases
+        .iter()
+        .map(|c| solve(&c.problem).unwrap_or_else(|e| panic!("{}: {e}", c.name)))
+        .collect();
+    let results = run(&py, &dir, &cases);
+    assert_eq!(results.len(), cases.len());
+    let mut worst = Worst::default();
+    for ((c, eq), r) in cases.iter().zip(&eqs).zip(&results) {
+        judge(c, eq, r, &mut worst);
+    }
+    let slack = eqs.iter().filter(|e| e.taut.iter().any(|t| !t)).count();
+    eprintln!(
+        "{} capstan-converted cases ({slack} with a slack tendon, {t014} more converted without a unique rest); worst {worst:?}",
+        cases.len()
+    );
+    assert!(cases.len() >= 100 && slack >= 10, "coverage");
 }

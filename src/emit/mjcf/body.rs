@@ -55,6 +55,7 @@ pub fn document(
         colours: visual_colours(robot),
         pulley_geoms,
         joints: &mut joints,
+        analysis: inputs.analysis,
         diags,
     };
     root.push(b.worldbody());
@@ -127,6 +128,8 @@ struct Bodies<'a, 'v> {
     colours: BTreeMap<&'v str, [f64; 4]>,
     /// `--pulley-geoms` cylinders per link index.
     pulley_geoms: Vec<Vec<El>>,
+    /// The tendon extension's analysis (its springs go on the joints).
+    analysis: Option<&'a crate::analysis::Analysed>,
     diags: &'a mut Vec<Diagnostic>,
 }
 
@@ -199,7 +202,10 @@ impl Bodies<'_, '_> {
             .and_then(|j| j.parent)
             .is_none_or(|p| tree.is_world(robot, p));
         match parent_joint {
-            Some(j) => self.joints_of(&mut el, j, top),
+            Some(j) => {
+                let spring = tree.parent_of(l).and_then(|h| self.analysis?.spring_on(h));
+                self.joints_of(&mut el, j, top, spring);
+            }
             None if self.opts.floating_base => {
                 let name = self
                     .joints
@@ -220,12 +226,16 @@ impl Bodies<'_, '_> {
     }
 
     /// The MJCF joints for a URDF joint (none for fixed).
-    fn joints_of(&mut self, el: &mut El, j: &Joint, top: bool) {
+    /// `spring`: the 1.1 spring (stiffness, rest) of a hinge or slide.
+    fn joints_of(&mut self, el: &mut El, j: &Joint, top: bool, spring: Option<(f64, f64)>) {
         let name = j.name.value.as_str();
+        let sprung = |e: El| with_spring(e, spring);
         match j.kind {
-            Some(JointKind::Revolute) => el.push(scalar(j, "hinge", name, j.axis, true)),
-            Some(JointKind::Continuous) => el.push(scalar(j, "hinge", name, j.axis, false)),
-            Some(JointKind::Prismatic) => el.push(scalar(j, "slide", name, j.axis, true)),
+            Some(JointKind::Revolute) => el.push(sprung(scalar(j, "hinge", name, j.axis, true))),
+            Some(JointKind::Continuous) => {
+                el.push(sprung(scalar(j, "hinge", name, j.axis, false)));
+            }
+            Some(JointKind::Prismatic) => el.push(sprung(scalar(j, "slide", name, j.axis, true))),
             Some(JointKind::Fixed) if top && self.opts.floating_base => {
                 let n = self.joints.claim(&format!("{name}_free_joint"));
                 el.push(El::new("freejoint").attr("name", n));
@@ -389,6 +399,19 @@ fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limited: bool) -> E
         }
     }
     with_dynamics(el, j)
+}
+
+/// A 1.1 spring on a hinge or slide: `stiffness` K and `springref` Q0
+/// (left out when 0), MuJoCo's qfrc_spring = −K (q − Q0)
+/// (docs/mjcf-equilibrium.md). No `ref`: qpos0 stays 0.
+fn with_spring(mut el: El, spring: Option<(f64, f64)>) -> El {
+    if let Some((k, rest)) = spring.filter(|(k, _)| *k > 0.0) {
+        el.set("stiffness", num(k));
+        if rest != 0.0 {
+            el.set("springref", num(rest));
+        }
+    }
+    el
 }
 
 fn with_dynamics(mut el: El, j: &Joint) -> El {

@@ -12,17 +12,19 @@
 //! (`±max_torque / reduction`, the torque at the first pulley over the
 //! reduction). Drives become `<motor joint>`. Every row of C becomes a
 //! fixed tendon held at its length at `qpos0` (θ = 0) by a `<tendon>`
-//! equality with `polycoef="0 0 0 0 0"`.
+//! equality with `polycoef="0 0 0 0 0"`. Version 1.1: a position
+//! actuator is a tendon `<position>` with `kp` the tendon's stiffness, a
+//! spring the joint's `stiffness`/`springref` (docs/mjcf-equilibrium.md).
 
 use super::parts::Parts;
-use crate::analysis::{Analysed, Complete};
+use crate::analysis::{Analysed, Complete, InputPhysics};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::emit::xml::El;
 use crate::graph::{Element, Mechanism, TendonKind, TendonSpec};
 use crate::model::Robot;
-use crate::xml::num::nums;
+use crate::xml::num::{num, nums};
 
 /// Adds the extension's tendons, actuators and constraints to `parts`.
 pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {
@@ -45,8 +47,14 @@ pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Ve
         return;
     };
     let mech = analysis.mechanism();
+    let physics = |i: usize| {
+        analysis
+            .statics()
+            .and_then(|s| s.inputs.get(i).copied())
+            .unwrap_or_default()
+    };
     let mut tendon_row = 0;
-    for input in &coupling.inputs {
+    for (i, input) in coupling.inputs.iter().enumerate() {
         match (input.kind, mech.elements.get(input.element)) {
             (InputKind::Drive, Some(Element::Drive { name, joint })) => {
                 if let Some(j) = mech_joint_name(robot, complete, *joint) {
@@ -57,7 +65,7 @@ pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Ve
             (_, Some(Element::Tendon(t))) => {
                 let row = row_coefs(&columns, coupling, tendon_row);
                 tendon_row += 1;
-                actuated(mech, t, &row, parts);
+                actuated(mech, t, &row, physics(i), parts);
             }
             _ => {}
         }
@@ -100,8 +108,16 @@ pub fn gear(mech: &Mechanism, t: &TendonSpec) -> Option<f64> {
     g.is_finite().then_some(g)
 }
 
-/// The fixed tendon and motor of one actuated tendon.
-fn actuated(mech: &Mechanism, t: &TendonSpec, row: &[(&str, f64)], parts: &mut Parts) {
+/// The fixed tendon and actuator of one actuated tendon: a `<motor>`
+/// (force control), or a `<position>` with `kp` = the tendon's stiffness
+/// (1.1 `control="position"`, docs/mjcf-equilibrium.md).
+fn actuated(
+    mech: &Mechanism,
+    t: &TendonSpec,
+    row: &[(&str, f64)],
+    physics: InputPhysics,
+    parts: &mut Parts,
+) {
     let Some(g) = gear(mech, t) else { return };
     let tendon = parts.fixed(&t.name, row);
     let act = t.actuator.as_ref();
@@ -109,6 +125,10 @@ fn actuated(mech: &Mechanism, t: &TendonSpec, row: &[(&str, f64)], parts: &mut P
         .map(|a| a.name.as_str())
         .filter(|n| !n.is_empty())
         .unwrap_or(&t.name);
+    if let (true, Some(k)) = (physics.position, physics.stiffness) {
+        position(mech, t, want, &tendon, k, parts);
+        return;
+    }
     let mut el = parts.motor(want, ("tendon", &tendon), g);
     let reduction = act.map_or(1.0, |a| a.reduction);
     let range = match t.kind {
@@ -126,6 +146,40 @@ fn actuated(mech: &Mechanism, t: &TendonSpec, row: &[(&str, f64)], parts: &mut P
         let text = range_text(r);
         el.set("ctrlrange", text.clone());
         el.set("forcerange", text);
+    }
+    parts.actuators.push(el);
+}
+
+/// A position actuator on `tendon`: gear 1, so the control is the
+/// commanded drawn-out length (m) and the force, clipped to `forcerange`,
+/// the tension k (s_cmd − s). Open: `forcerange="0 HI"` (HI = max_tension
+/// or inf), so a slack tendon carries exactly 0; endless: both ways,
+/// ±max_torque / R_first when given. No `ctrlrange`, `kv` 0.
+fn position(mech: &Mechanism, t: &TendonSpec, want: &str, tendon: &str, k: f64, parts: &mut Parts) {
+    let name = parts.actuator_names.claim(want);
+    let mut el = El::new("position")
+        .attr("name", name)
+        .attr("tendon", tendon)
+        .attr("kp", num(k));
+    let act = t.actuator.as_ref();
+    let range = match t.kind {
+        TendonKind::Open => Some([
+            0.0,
+            act.and_then(|a| a.max_tension).unwrap_or(f64::INFINITY),
+        ]),
+        TendonKind::Endless => {
+            let radius = t
+                .wraps
+                .first()
+                .and_then(|w| mech.pulley(w.pulley))
+                .map(|p| p.radius);
+            act.and_then(|a| a.max_torque)
+                .zip(radius)
+                .map(|(m, r)| [-m / r, m / r])
+        }
+    };
+    if let Some(r) = range {
+        el.set("forcerange", range_text(r));
     }
     parts.actuators.push(el);
 }

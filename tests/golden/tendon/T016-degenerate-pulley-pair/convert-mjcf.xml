@@ -1,0 +1,16 @@
+<!-- written by capstan convert (MJCF) -->
+<mujoco model="r">
+  <compiler angle="radian" autolimits="true" inertiafromgeom="false"/>
+  <worldbody>
+    <body name="base">
+      <body name="l1">
+        <inertial pos="0 0 0" mass="0.1" diaginertia="0.0001 0.0001 0.0001"/>
+        <joint name="j1" type="hinge" axis="0 0 1"/>
+        <body name="l2" pos="0.1 0 0">
+          <inertial pos="0 0 0" mass="0.1" diaginertia="0.0001 0.0001 0.0001"/>
+          <joint name="j2" type="hinge" axis="0 0 1"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>

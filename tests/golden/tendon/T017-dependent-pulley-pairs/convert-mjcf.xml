@@ -1,0 +1,30 @@
+<!-- written by capstan convert (MJCF) -->
+<mujoco model="r">
+  <compiler angle="radian" autolimits="true" inertiafromgeom="false"/>
+  <worldbody>
+    <body name="base">
+      <body name="l1">
+        <inertial pos="0 0 0" mass="0.1" diaginertia="0.0001 0.0001 0.0001"/>
+        <joint name="j1" type="hinge" axis="0 0 1"/>
+        <body name="l2" pos="0.1 0 0">
+          <inertial pos="0 0 0" mass="0.1" diaginertia="0.0001 0.0001 0.0001"/>
+          <joint name="j2" type="hinge" axis="0 0 1"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <tendon>
+    <fixed name="a">
+      <joint joint="j1" coef="0.01"/>
+      <joint joint="j2" coef="0.01"/>
+    </fixed>
+    <fixed name="b">
+      <joint joint="j1" coef="0.01"/>
+      <joint joint="j2" coef="0.01"/>
+    </fixed>
+  </tendon>
+  <actuator>
+    <motor name="a" tendon="a" gear="100"/>
+    <motor name="b" tendon="b" gear="100"/>
+  </actuator>
+</mujoco>
