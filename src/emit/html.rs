@@ -8,7 +8,7 @@
 //! of the JSON document. All text goes through [`svg::esc`].
 
 use super::analysis::{
-    Certificate, ChainDoc, CouplingDoc, DiagnosticDoc, Document, FactorDoc, GraphSection,
+    Certificate, ChainDoc, CouplingDoc, DiagnosticDoc, Document, FactorDoc, GraphSection, Held,
     InverseKind, Kind, Matrix, Num,
 };
 use super::svg::{self, Tree, esc};
@@ -339,6 +339,154 @@ fn matrices(doc: &Document<'_>, out: &mut String) {
     bases(c, &inputs, out);
     rule_and_tensions(c, out);
     out.push_str("</section>\n");
+    statics(c, out);
+}
+
+/// A joint motion by the joints that move (`j1 = 1, j2 = -0.8`).
+fn motion(joints: &[String], x: &[Num]) -> String {
+    let parts: Vec<String> = joints
+        .iter()
+        .zip(x)
+        .filter(|(_, v)| !v.is_zero())
+        .map(|(j, &v)| format!("{j} = {}", cell(v)))
+        .collect();
+    parts.join(", ")
+}
+
+/// Version 1.1 (spec §6): springs, the restrained verdict, the motions the
+/// springs set, G and H, and the equilibrium under `--tension`/`--length`.
+fn statics(c: &CouplingDoc, out: &mut String) {
+    let Some(s) = &c.statics else { return };
+    out.push_str("<section id=\"statics\">\n<h2>Springs and equilibrium (extension 1.1)</h2>\n");
+    let springs: Vec<String> = s
+        .springs
+        .iter()
+        .filter(|k| !k.stiffness.is_zero())
+        .map(|k| format!("{} {} at {}", k.joint, cell(k.stiffness), cell(k.rest)))
+        .collect();
+    let list = if springs.is_empty() {
+        "none".to_string()
+    } else {
+        springs.join(", ")
+    };
+    let _ = writeln!(
+        out,
+        "<p>Springs (stiffness at rest): <code>{}</code></p>",
+        esc(&list)
+    );
+    let verdict = if !s.restrained {
+        let dir = s
+            .unrestrained_direction
+            .as_deref()
+            .map_or(String::new(), |d| motion(&c.joints, d));
+        format!(
+            "<strong>Not restrained</strong>: no input and no spring resists the motion {}.",
+            esc(&dir)
+        )
+    } else if c.controllable {
+        "<strong>Restrained</strong> (controllable).".to_string()
+    } else {
+        let m: Vec<String> = s
+            .spring_motions
+            .iter()
+            .map(|x| motion(&c.joints, x))
+            .collect();
+        format!(
+            "<strong>Restrained, underactuated by design</strong>: the springs set {} motion{} ({}).",
+            m.len(),
+            if m.len() == 1 { "" } else { "s" },
+            esc(&m.join("; "))
+        )
+    };
+    let _ = writeln!(
+        out,
+        "<p>{verdict} Underactuation n − rank(M N) = {}.</p>",
+        s.underactuation
+    );
+    let inputs: Vec<String> = c.tendons.iter().map(|t| t.name.clone()).collect();
+    match &s.compliance {
+        Some(g) => matrix(
+            out,
+            "G: θ = θ₀ + G f",
+            "rad per N of each input",
+            &grid(g),
+            &c.joints,
+            &inputs,
+        ),
+        None => out.push_str("<p class=\"note\">G: none (NᵀKN is not positive definite).</p>\n"),
+    }
+    match &s.posture_map {
+        Some(h) => matrix(out, "H: dθ = H ds", "rad per m of each input", &grid(h), &c.joints, &inputs),
+        None => out.push_str("<p class=\"note\">H: none (the held lengths cannot all be set, or leave a motion no spring resists).</p>\n"),
+    }
+    equilibrium(c, &inputs, out);
+    out.push_str("</section>\n");
+}
+
+/// The rest posture under the requested commands.
+fn equilibrium(c: &CouplingDoc, inputs: &[String], out: &mut String) {
+    let Some(e) = &c.equilibrium else { return };
+    let cmds: Vec<String> = e
+        .commands
+        .iter()
+        .map(|k| {
+            let how = match (k.held, k.elastic) {
+                (Held::Tension, _) => "tension",
+                (Held::Length, true) => "length (elastic)",
+                (Held::Length, false) => "length",
+            };
+            format!("{} {how} {}", k.input, cell(k.value))
+        })
+        .collect();
+    let _ = writeln!(out, "<h3>Equilibrium under {}</h3>", esc(&cmds.join(", ")));
+    if let Some(err) = &e.error {
+        let _ = writeln!(out, "<p class=\"note\">{}</p>", esc(err));
+        return;
+    }
+    let theta = e.theta.as_deref().unwrap_or(&[]);
+    let rows: Vec<Vec<String>> = theta.iter().map(|&v| vec![cell(v)]).collect();
+    table(out, &rows, &c.joints, &["θ (rad)".to_string()]);
+    let (f, l, t) = (
+        e.tensions.as_deref().unwrap_or(&[]),
+        e.lengths.as_deref().unwrap_or(&[]),
+        e.taut.as_deref().unwrap_or(&[]),
+    );
+    let rows: Vec<Vec<String>> = (0..inputs.len())
+        .map(|i| {
+            vec![
+                f.get(i).map_or("–".into(), |&x| cell(x)),
+                l.get(i).map_or("–".into(), |&x| cell(x)),
+                if t.get(i) == Some(&false) {
+                    "slack".into()
+                } else {
+                    "taut".into()
+                },
+            ]
+        })
+        .collect();
+    let cols = [
+        "tension".to_string(),
+        "length (m)".to_string(),
+        "state".to_string(),
+    ];
+    table(out, &rows, inputs, &cols);
+}
+
+/// A table of text cells with row and column headers.
+fn table(out: &mut String, rows: &[Vec<String>], row_names: &[String], cols: &[String]) {
+    out.push_str("<div class=\"wrap\"><table>\n<tr><th></th>");
+    for c in cols {
+        let _ = write!(out, "<th>{}</th>", esc(c));
+    }
+    out.push_str("</tr>\n");
+    for (name, row) in row_names.iter().zip(rows) {
+        let _ = write!(out, "<tr><th class=\"l\">{}</th>", esc(name));
+        for v in row {
+            let _ = write!(out, "<td>{}</td>", esc(v));
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</table></div>\n");
 }
 
 /// A, A_rot, their factorisations, M and C.

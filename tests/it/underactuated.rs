@@ -290,3 +290,181 @@ fn equilibria_equal_the_reference_slack_tendons_included() {
         "{n} {slack} {lengths}"
     );
 }
+
+/// The finger closed by the flexor against two springs, with an open
+/// elastic extensor on its own pulleys under a position actuator.
+fn finger_with_extensor() -> String {
+    finger(&format!(
+        r#"{FLEXOR}{}{}
+  <capstan:pulley name="e1" joint="j1" radius="0.01"/>
+  <capstan:pulley name="e2" joint="j2" radius="0.008" fixed_to="l2"/>
+  <capstan:tendon name="ext" type="open" stiffness="500"><capstan:wrap pulley="e1" sense="-"/><capstan:wrap pulley="e2" sense="-"/><capstan:actuator name="e" control="position"/></capstan:tendon>"#,
+        spring("j1", 0.2),
+        spring("j2", 0.1)
+    ))
+}
+
+/// The folder of the CLI test's files (kept across calls).
+fn cli_dir() -> std::path::PathBuf {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("underactuated_cli");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// `capstan analyze FILE --format json` with extra arguments.
+fn analyze_json(name: &str, urdf: &str, extra: &[&str]) -> serde_json::Value {
+    let dir = cli_dir();
+    let path = dir.join(format!("{name}.urdf"));
+    std::fs::write(&path, urdf).unwrap();
+    let mut args = vec!["analyze", path.to_str().unwrap(), "--format", "json"];
+    args.extend_from_slice(extra);
+    let out = common::capstan(&args);
+    assert!(
+        out.status.code() == Some(0),
+        "{name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn vector(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// Issue 13 item 3: `analyze --tension` and `--length` give the rest
+/// posture the reference gives, slack tendons included, and the document
+/// carries the springs, the verdict, G and H.
+#[test]
+fn analyze_tension_and_length_give_the_reference_equilibrium() {
+    let urdf = finger_with_extensor();
+    let a = [0.01, 0.008];
+    let e = [-0.01, -0.008];
+    let problem = |flex: Command, ext: Command| {
+        common::equilibrium::Problem::new(&[0.2, 0.1], &[0.0, 0.0])
+            .input(&a, true, flex)
+            .input(&e, true, ext)
+    };
+    // (arguments, the flexor's and extensor's commands, the extensor slack)
+    let elastic = |s| Command::Elastic {
+        s,
+        stiffness: 500.0,
+    };
+    let cases: Vec<(Vec<&str>, Command, Command, bool)> = vec![
+        (
+            vec!["--tension", "flexor=2"],
+            Command::Force(2.0),
+            elastic(0.0),
+            false,
+        ),
+        (
+            vec!["--tension", "flexor=2", "--length", "ext=-0.003"],
+            Command::Force(2.0),
+            elastic(-0.003),
+            true,
+        ),
+        (
+            vec!["--length", "flexor=0.004", "ext=-0.01"],
+            Command::Length(0.004),
+            elastic(-0.01),
+            true,
+        ),
+        (
+            vec!["--length", "flexor=0.004", "ext=-0.002"],
+            Command::Length(0.004),
+            elastic(-0.002),
+            false,
+        ),
+    ];
+    for (args, flex, ext, slack) in cases {
+        let v = analyze_json("finger_ext", &urdf, &args);
+        assert_eq!(v["restrained"], true, "{args:?}");
+        assert_eq!(v["controllable"], false, "{args:?}");
+        // The extensor is the flexor reversed: one motion the inputs do not set.
+        assert_eq!(v["underactuation"], 1, "{args:?}");
+        let want = solve(&problem(flex, ext)).unwrap();
+        let eq = &v["equilibrium"];
+        assert!(eq["error"].is_null(), "{args:?}: {eq}");
+        let theta = vector(&eq["theta"]);
+        let d = (DVector::from_column_slice(&theta) - &want.theta).amax();
+        assert!(d <= 1e-10, "{args:?}: θ {theta:?} vs {}", want.theta);
+        let f = vector(&eq["tensions"]);
+        for (got, w) in f.iter().zip(&want.tension) {
+            assert!(
+                (got - w).abs() <= 1e-8 * (1.0 + w.abs()),
+                "{args:?}: {f:?} vs {:?}",
+                want.tension
+            );
+        }
+        assert_eq!(eq["taut"][1], want.taut[1], "{args:?}: {eq}");
+        assert_eq!(
+            !want.taut[1], slack,
+            "{args:?}: the case is not what it claims"
+        );
+        if slack {
+            assert_eq!(f[1], 0.0, "{args:?}: a slack tendon carries nothing");
+        }
+    }
+    // The flexor alone: θ = G f with G = K⁻¹ aᵀ, and H = K⁻¹aᵀ (a K⁻¹ aᵀ)⁻¹.
+    let v = analyze_json(
+        "finger",
+        &finger(&format!(
+            "{FLEXOR}{}{}",
+            spring("j1", 0.2),
+            spring("j2", 0.1)
+        )),
+        &["--tension", "flexor=2"],
+    );
+    let g: Vec<Vec<f64>> = v["compliance"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(vector)
+        .collect();
+    assert!(
+        (g[0][0] - 0.05).abs() < 1e-15 && (g[1][0] - 0.08).abs() < 1e-15,
+        "{g:?}"
+    );
+    let h: Vec<Vec<f64>> = v["posture_map"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(vector)
+        .collect();
+    assert!(
+        (h[0][0] - 0.05 / 0.00114).abs() < 1e-9 && (h[1][0] - 0.08 / 0.00114).abs() < 1e-9,
+        "{h:?}"
+    );
+    let theta = vector(&v["equilibrium"]["theta"]);
+    assert!(
+        (theta[0] - 0.1).abs() < 1e-15 && (theta[1] - 0.16).abs() < 1e-15,
+        "{theta:?}"
+    );
+    // A name that is no input is a usage error.
+    let dir = cli_dir();
+    let path = dir.join("finger_ext.urdf");
+    let out = common::capstan(&["analyze", path.to_str().unwrap(), "--tension", "nope=1"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("`nope` is not an input"), "{stderr}");
+    // Text, YAML and HTML show the same equilibrium.
+    for (format, needle) in [
+        ("text", "equilibrium under flexor tension 2"),
+        ("yaml", "equilibrium:"),
+        ("html", "Equilibrium under flexor tension 2"),
+    ] {
+        let out = common::capstan(&[
+            "analyze",
+            path.to_str().unwrap(),
+            "--format",
+            format,
+            "--tension",
+            "flexor=2",
+        ]);
+        let s = String::from_utf8_lossy(&out.stdout);
+        assert!(s.contains(needle), "{format}: no `{needle}`:\n{s}");
+    }
+}
