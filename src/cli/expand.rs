@@ -1,14 +1,14 @@
 //! `capstan expand FILE.xacro [-o OUT] [NAME:=VALUE …]`: expand xacro like
 //! the reference `xacro` command and write the URDF.
 
-use super::output::{Failure, atomic_write, print, same_file};
+use super::output::{Failure, atomic_write, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs, parse_mapping};
 use crate::diag::render::{HumanStyle, human};
-use crate::source::SourceMap;
+use crate::source::{FileKey, SourceMap};
 use crate::xacro::expand::{ExpandOptions, expand_file};
 use clap::Args;
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
 pub struct ExpandArgs {
@@ -31,13 +31,15 @@ pub struct ExpandArgs {
 
 pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     let session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
+    let reader = session.reader.clone();
     let mut opts: ExpandOptions = session.expand;
     opts.document = false; // only the text is written
     for m in &a.mappings {
         opts.args.push(parse_mapping(m).map_err(Failure::Usage)?);
     }
-    if let Some(out) = &a.output {
-        if same_file(out, &a.file) {
+    let out = a.output.as_deref().filter(|o| *o != Path::new("-"));
+    if let Some(out) = out {
+        if FileKey::of(out).is_some() && FileKey::of(out) == FileKey::of(&a.file) {
             return Err(Failure::Usage(format!(
                 "refusing to overwrite the input file {}",
                 a.file.display()
@@ -64,14 +66,26 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
             .any(|d| d.code == crate::diag::codes::IO_ERROR);
         return Ok(if io { EXIT_ERROR } else { EXIT_FINDINGS });
     };
+    super::output::limit_output(a.input.max_output_size, &reader);
     if a.deps {
         let deps: Vec<String> = x.deps.iter().map(|p| p.display().to_string()).collect();
         print(&format!("{}\n", deps.join(" ")))?;
         return Ok(EXIT_CLEAN);
     }
-    match &a.output {
+    match out {
         None => print(&text)?,
-        Some(out) => atomic_write(out, text.as_bytes()).map_err(Failure::Usage)?,
+        Some(out) => {
+            if let Some(read) = reader.was_read(out) {
+                return Err(Failure::Usage(format!(
+                    "refusing to overwrite `{}`: it is `{}`, which the expansion read",
+                    out.display(),
+                    read.display()
+                )));
+            }
+            if let Err(e) = atomic_write(out, text.as_bytes()) {
+                return Ok(super::output::write_failed(&e));
+            }
+        }
     }
     Ok(EXIT_CLEAN)
 }

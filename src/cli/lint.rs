@@ -5,14 +5,12 @@
 
 use super::output::{Failure, print};
 use super::{ColorChoice, EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS, InputArgs};
-use crate::diag::located::locate;
-use crate::diag::render::{HumanStyle, human, json_value};
+use crate::diag::render::{self, FileReport, Format};
 use crate::driver::config::{Config, find_config};
 use crate::driver::discover::{self, Kind};
 use crate::driver::session::{Limits, Session};
 use crate::lint::{RuleFilter, check_selector};
-use crate::report::{self, FileReport};
-use crate::source::PackageResolver;
+use crate::source::{PackageResolver, Reader};
 use crate::xacro::expand::ExpandOptions;
 use clap::{Args, ValueEnum};
 use std::collections::BTreeMap;
@@ -67,26 +65,41 @@ struct Job {
 pub fn run(a: &LintArgs) -> Result<i32, Failure> {
     let cli_filter = cli_filter(a)?;
     let mut configs = Configs::new(a)?;
-    let jobs = plan(a, &mut configs, &cli_filter)?;
-    let color = a.color.enabled();
-    let limits = a.input.limits().map_err(Failure::Usage)?;
-    let reports = lint_all(jobs, limits, color, a.threads);
-    let summary = report::summarize(&reports);
-    let text = match a.format {
-        LintFormat::Human => human_report(&reports, summary),
-        LintFormat::Json => report::json(&reports),
-        LintFormat::Sarif => report::sarif(&reports),
-        LintFormat::Github => report::github(&reports),
-        LintFormat::Junit => report::junit(&reports),
+    let (jobs, skipped) = plan(a, &mut configs, &cli_filter)?;
+    let format = match a.format {
+        LintFormat::Human => Format::Human {
+            color: a.color.enabled(),
+        },
+        LintFormat::Json => Format::Json,
+        LintFormat::Sarif => Format::Sarif,
+        LintFormat::Github => Format::Github,
+        LintFormat::Junit => Format::Junit,
     };
-    print(&text)?;
-    Ok(if reports.iter().any(|r| r.io_error) {
+    let limits = a.input.limits().map_err(Failure::Usage)?;
+    let mut reports = lint_all(jobs, limits, &configs.reader, format, a.threads);
+    reports.extend(skipped.iter().map(|sk| skipped_report(format, sk)));
+    let summary = render::summarize(&reports);
+    super::output::limit_output(a.input.max_output_size, &configs.reader);
+    let rules = |code: &str| {
+        crate::lint::find_rule(code).map(|r| render::RuleDoc {
+            name: r.name,
+            summary: r.summary(),
+            doc: r.doc,
+            severity: r.severity(),
+        })
+    };
+    let status = if reports.iter().any(|r| r.io_error) {
         EXIT_ERROR
     } else if summary.errors > 0 && !a.exit_zero {
         EXIT_FINDINGS
     } else {
         EXIT_CLEAN
-    })
+    };
+    // A reader that stops early (`| head`) does not change the verdict.
+    match print(&render::report(format, &reports, &rules)) {
+        Ok(()) | Err(Failure::BrokenPipe) => Ok(status),
+        Err(e) => Err(e),
+    }
 }
 
 fn cli_filter(a: &LintArgs) -> Result<RuleFilter, Failure> {
@@ -111,6 +124,8 @@ struct Configs<'a> {
     /// Config path → loaded config and its resolver.
     loaded: BTreeMap<PathBuf, Loaded>,
     plain: Arc<PackageResolver>,
+    /// Reads every file of the run: configurations, robots, includes.
+    reader: Reader,
 }
 
 impl<'a> Configs<'a> {
@@ -121,6 +136,7 @@ impl<'a> Configs<'a> {
             by_dir: BTreeMap::new(),
             loaded: BTreeMap::new(),
             plain,
+            reader: args.input.reader(),
         };
         if let Some(p) = &args.input.config {
             c.load(p)?;
@@ -133,7 +149,7 @@ impl<'a> Configs<'a> {
         if let Some(c) = self.loaded.get(&key) {
             return Ok(c.clone());
         }
-        let cfg = Config::load(path).map_err(Failure::Usage)?;
+        let cfg = Config::load(path, &self.reader).map_err(Failure::Usage)?;
         let input = self.args.input.with_config(&cfg);
         let resolver = Arc::new(input.resolver().map_err(Failure::Usage)?);
         let expand = input.expand_options().map_err(Failure::Usage)?;
@@ -166,17 +182,24 @@ impl<'a> Configs<'a> {
 
 /// The files to lint: explicit files as given, folders walked; xacro
 /// files reduced to the top-level robots (the rest is linted through them).
-fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec<Job>, Failure> {
+fn plan(
+    a: &LintArgs,
+    configs: &mut Configs<'_>,
+    cli: &RuleFilter,
+) -> Result<(Vec<Job>, Vec<discover::Skipped>), Failure> {
     let roots = if a.paths.is_empty() {
         vec![PathBuf::from(".")]
     } else {
         a.paths.clone()
     };
     let mut files: Vec<(PathBuf, Kind, bool)> = Vec::new();
+    let mut skipped = Vec::new();
     for root in &roots {
         if root.is_dir() {
             let mut found = Vec::new();
-            for (p, k) in discover::walk(root, &|_| false) {
+            let walk = discover::walk(root, &|_| false);
+            skipped.extend(walk.skipped);
+            for (p, k) in walk.files {
                 let excluded = configs
                     .for_file(&p)?
                     .is_some_and(|c| c.0.excludes(&abs(&p)));
@@ -195,7 +218,7 @@ fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec
         .filter(|(_, k, explicit)| *k == Kind::Xacro && !explicit)
         .map(|(p, _, _)| p.clone())
         .collect();
-    let split = discover::split_xacro(&walked_xacro, &configs.plain);
+    let split = discover::split_xacro(&walked_xacro, &configs.plain, &configs.reader);
     let base = a.input.expand_options().map_err(Failure::Usage)?;
     let mut jobs = Vec::new();
     for (p, k, explicit) in files {
@@ -220,7 +243,26 @@ fn plan(a: &LintArgs, configs: &mut Configs<'_>, cli: &RuleFilter) -> Result<Vec
     }
     jobs.sort_by(|x, y| x.path.cmp(&y.path));
     jobs.dedup_by(|x, y| x.path == y.path);
-    Ok(jobs)
+    Ok((jobs, skipped))
+}
+
+/// A path the folder walk skipped, as a file report with one warning.
+fn skipped_report(format: Format, sk: &discover::Skipped) -> FileReport {
+    let shown = sk.path.display().to_string();
+    let d = crate::diag::Diagnostic::new(
+        crate::diag::codes::PATH_SKIPPED,
+        format!("not linted: {}", sk.why),
+    )
+    .in_file(shown.clone());
+    let mut r = render::file(
+        format,
+        &shown,
+        &[d],
+        &crate::source::SourceMap::new(),
+        false,
+    );
+    r.skipped = true;
+    r
 }
 
 fn abs(p: &Path) -> PathBuf {
@@ -231,7 +273,8 @@ fn abs(p: &Path) -> PathBuf {
 fn lint_all(
     jobs: Vec<Job>,
     limits: Limits,
-    color: bool,
+    reader: &Reader,
+    format: Format,
     threads: Option<usize>,
 ) -> Vec<FileReport> {
     let n = jobs.len();
@@ -247,7 +290,7 @@ fn lint_all(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(job) = jobs.get(i) else { break };
-                    let r = lint_one(job, limits, color, n == 1);
+                    let r = lint_one(job, limits, reader, format, n == 1);
                     if let Ok(mut res) = results.lock() {
                         if let Some(slot) = res.get_mut(i) {
                             *slot = Some(r);
@@ -255,7 +298,8 @@ fn lint_all(
                     }
                     let d = done.fetch_add(1, Ordering::Relaxed) + 1;
                     if progress {
-                        eprint!("\r\x1b[2K[{d}/{n}] {}", job.path.display());
+                        let shown = job.path.display().to_string();
+                        eprint!("\r\x1b[2K[{d}/{n}] {}", crate::diag::text::escape(&shown));
                     }
                 }
             });
@@ -272,9 +316,9 @@ fn lint_all(
         .collect()
 }
 
-fn lint_one(job: &Job, limits: Limits, color: bool, last: bool) -> FileReport {
-    let mut s = Session::with_shared(job.resolver.clone(), limits);
-    s.expand = job.expand.clone();
+fn lint_one(job: &Job, limits: Limits, reader: &Reader, format: Format, last: bool) -> FileReport {
+    let mut s = Session::with_reader(job.resolver.clone(), limits, reader.clone());
+    s.set_expand(job.expand.clone());
     let loaded = s.load_file(&job.path);
     let shown = job.path.display().to_string();
     let diags: Vec<_> = s
@@ -282,22 +326,7 @@ fn lint_one(job: &Job, limits: Limits, color: bool, last: bool) -> FileReport {
         .into_iter()
         .filter(|d| job.filter.enabled(d.code))
         .collect();
-    let style = HumanStyle { color };
-    let mut human_text = String::new();
-    for d in &diags {
-        human_text.push_str(&human(d, &s.sources, style));
-        human_text.push('\n');
-    }
-    let report = FileReport {
-        path: shown.clone(),
-        diagnostics: diags
-            .iter()
-            .map(|d| locate(d, &s.sources, &shown))
-            .collect(),
-        human: human_text,
-        json: diags.iter().map(|d| json_value(d, &s.sources)).collect(),
-        io_error: loaded.io_error,
-    };
+    let report = render::file(format, &shown, &diags, &s.sources, loaded.io_error);
     if last {
         // A one-file run exits once the report is printed: freeing a large
         // file's tree and model is millions of small frees (a quarter of
@@ -307,31 +336,4 @@ fn lint_one(job: &Job, limits: Limits, color: bool, last: bool) -> FileReport {
         std::mem::forget(s);
     }
     report
-}
-
-fn human_report(reports: &[FileReport], s: report::Summary) -> String {
-    let mut out: String = reports.iter().map(|r| r.human.as_str()).collect();
-    let files = s.files;
-    if files == 0 {
-        out.push_str("No URDF or xacro files found.\n");
-    } else if s.errors + s.warnings == 0 {
-        out.push_str(&format!(
-            "All checks passed ({files} file{}).\n",
-            plural(files)
-        ));
-    } else {
-        out.push_str(&format!(
-            "Found {} error{} and {} warning{} in {files} file{}.\n",
-            s.errors,
-            plural(s.errors),
-            s.warnings,
-            plural(s.warnings),
-            plural(files)
-        ));
-    }
-    out
-}
-
-fn plural(n: usize) -> &'static str {
-    if n == 1 { "" } else { "s" }
 }

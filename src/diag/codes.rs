@@ -62,6 +62,61 @@ impl Flag {
     }
 }
 
+/// A part of an output that a writer can leave out for a finding.
+///
+/// Parts other than [`Part::RobotName`] and [`Part::LaterMaterials`] are
+/// found through the finding's [`Anchor`](super::Anchor): the element it is
+/// about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Part {
+    /// The actuator of the transmission the finding is about, or of every
+    /// transmission on the joint it is about.
+    Actuator,
+    /// The `<visual>` the finding is in.
+    Visual,
+    /// The colour of the visual the finding is about.
+    Colour,
+    /// The `<limit>` of the joint the finding is about: no `range`, no
+    /// `actuatorfrcrange` (the joint is written unlimited).
+    Limit,
+    /// The equality constraint of the mimic joint the finding is about.
+    Equality,
+    /// The robot's name (the model is named after the file).
+    RobotName,
+    /// The later definitions of a material defined twice (the first is used).
+    LaterMaterials,
+    /// A passive constraint no `<mimic>` can say (URDF).
+    Constraint,
+    /// A visual's `<material>` elements after its first (the first is used).
+    ExtraMaterials,
+}
+
+impl Part {
+    /// What is left out, as the docs and warnings say it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Part::Actuator => "the actuator of that transmission (or of that joint)",
+            Part::Visual => "that visual",
+            Part::Colour => "that visual's colour",
+            Part::Limit => "that joint's limit (written unlimited)",
+            Part::Equality => "that mimic's equality constraint",
+            Part::RobotName => "the robot's name (the model is named after the file)",
+            Part::LaterMaterials => "the later definitions of the material",
+            Part::Constraint => "that passive constraint",
+            Part::ExtraMaterials => "the visual's later `<material>` elements (the first is used)",
+        }
+    }
+
+    /// Whether the part is found through the finding's anchor (else it is
+    /// one of the whole document).
+    pub fn anchored(self) -> bool {
+        !matches!(
+            self,
+            Part::RobotName | Part::LaterMaterials | Part::Constraint | Part::ExtraMaterials
+        )
+    }
+}
+
 /// What an error with a code does to one output.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Effect {
@@ -69,21 +124,41 @@ pub enum Effect {
     Blocks,
     /// Blocks unless the flag is given, which repairs it (with a warning).
     Repairable(Flag),
-    /// Written, leaving out what is named here (the finding is shown as a
-    /// warning).
-    Degrades(&'static str),
+    /// Written, leaving out the part (of one of these kinds) that the
+    /// finding is about; the finding is shown as a warning naming it. A
+    /// finding about no such part (a bad number in a joint's origin rather
+    /// than in a transmission) blocks.
+    Degrades(&'static [Part]),
     /// No effect on the output.
     None,
 }
 
 impl Effect {
-    /// Whether an error with this effect stops the output, given whether
-    /// each repair flag is on.
+    /// Whether an error with this effect stops the output whatever it is
+    /// about, given whether each repair flag is on (a [`Effect::Degrades`]
+    /// finding stops it only when the writer finds no part to leave out).
     pub fn blocks(self, flag_on: impl Fn(Flag) -> bool) -> bool {
         match self {
             Effect::Blocks => true,
             Effect::Repairable(f) => !flag_on(f),
             Effect::Degrades(_) | Effect::None => false,
+        }
+    }
+
+    /// The effect as docs/rules.md states it.
+    pub fn describe(self) -> String {
+        match self {
+            Effect::Blocks => "blocks (not written)".into(),
+            Effect::Repairable(f) => format!("blocks unless `{}` repairs it", f.as_str()),
+            Effect::Degrades(parts) => {
+                let what: Vec<&str> = parts.iter().map(|p| p.describe()).collect();
+                let mut s = format!("degrades: leaves out {}", what.join(", or "));
+                if parts.iter().any(|p| p.anchored()) {
+                    s.push_str("; a finding elsewhere blocks");
+                }
+                s
+            }
+            Effect::None => "none".into(),
         }
     }
 }
@@ -246,10 +321,16 @@ macro_rules! codes {
 use Effect::{Blocks, Degrades, Repairable};
 use Flag::{FixInertia, SkipBadMeshes};
 
-/// What the MJCF writer leaves out for a joint limit it cannot use.
-const NO_RANGE: Effect = Degrades("the joint's range (the joint is written unlimited)");
-/// What the MJCF writer leaves out for a mimic it cannot write.
-const NO_EQUALITY: Effect = Degrades("the mimic's equality constraint");
+/// A joint limit MJCF cannot use: the joint is written without it.
+const NO_RANGE: Effect = Degrades(&[Part::Limit]);
+/// A mimic MJCF cannot write: no equality for it.
+const NO_EQUALITY: Effect = Degrades(&[Part::Equality]);
+/// A transmission or ros2_control finding: MJCF has no ros2_control, so at
+/// most that actuator is left out.
+const NO_ACTUATOR: Effect = Degrades(&[Part::Actuator]);
+/// A defect inside a transmission or a visual leaves that out; elsewhere it
+/// blocks.
+const IN_PART: Effect = Degrades(&[Part::Actuator, Part::Visual]);
 /// An error that stops the tendon analysis stops every output built on it.
 const NO_ANALYSIS: Effect = Blocks;
 
@@ -265,15 +346,15 @@ codes! {
     /// The root is not `<robot>`.
     NOT_A_ROBOT = "U001", Error, urdf: Blocks, yaml: Blocks;
     /// The model is named after the file.
-    MISSING_ROBOT_NAME = "U002", Error, mjcf: Degrades("the robot's name (the model is named after the file)");
+    MISSING_ROBOT_NAME = "U002", Error, mjcf: Degrades(&[Part::RobotName]);
     INVALID_VERSION = "U003", Error;
     DUPLICATE_LINK = "U004", Error;
     DUPLICATE_JOINT = "U005", Error;
     /// The first definition is used. Also a warning: a `<visual>`'s
     /// material that redefines a registered name with another colour
     /// (urdfdom draws the first, MuJoCo the visual's own).
-    DUPLICATE_MATERIAL = "U006", Error, also: Warning, mjcf: Degrades("the later definitions of the material");
-    MISSING_ATTRIBUTE = "U007", Error;
+    DUPLICATE_MATERIAL = "U006", Error, also: Warning, mjcf: Degrades(&[Part::LaterMaterials]);
+    MISSING_ATTRIBUTE = "U007", Error, mjcf: IN_PART;
     UNKNOWN_JOINT_TYPE = "U008", Error;
     JOINT_MISSING_LINK = "U009", Error;
     MULTIPLE_PARENTS = "U010", Error;
@@ -291,41 +372,43 @@ codes! {
     MIMIC_UNKNOWN_JOINT = "U020", Error, mjcf: NO_EQUALITY;
     MIMIC_SELF = "U021", Error, mjcf: NO_EQUALITY;
     MIMIC_CYCLE = "U022", Error, mjcf: NO_EQUALITY;
-    MIMIC_TYPE_MISMATCH = "U023", Warning, mjcf: NO_EQUALITY;
+    /// A warning: the equality is written as the mimic says (the writer's
+    /// own M007 skips one on a fixed, planar or floating joint).
+    MIMIC_TYPE_MISMATCH = "U023", Warning, mjcf: Effect::None;
     INVALID_INERTIA = "U024", Error, mjcf: Repairable(FixInertia);
     /// Also a warning: a virtual link (no mass and no collision geometry at
     /// or below it). Its warnings still need `--fix-inertia` for MJCF:
     /// MuJoCo refuses a massless moving body.
     NONPOSITIVE_MASS = "U025", Error, also: Warning, mjcf: Repairable(FixInertia);
-    INVALID_NUMBER = "U026", Error;
+    INVALID_NUMBER = "U026", Error, mjcf: IN_PART;
     /// Also a warning: a `<geometry>` with a second shape (it is ignored).
-    INVALID_GEOMETRY = "U027", Error, also: Warning;
+    INVALID_GEOMETRY = "U027", Error, also: Warning, mjcf: Degrades(&[Part::Visual]);
     /// The MJCF writer resolves meshes itself (M005, M006).
     /// Also a warning: `package:///NAME/…` (empty authority), read as
     /// `package://NAME/…` as Pinocchio does.
     MESH_NOT_FOUND = "U028", Error, also: Warning, mjcf: Effect::None;
-    UNDEFINED_MATERIAL = "U029", Error, mjcf: Degrades("the geom's colour");
-    TRANSMISSION_UNKNOWN_JOINT = "U030", Error, mjcf: Degrades("the transmission's actuator");
+    UNDEFINED_MATERIAL = "U029", Error, mjcf: Degrades(&[Part::Colour]);
+    TRANSMISSION_UNKNOWN_JOINT = "U030", Error, mjcf: NO_ACTUATOR;
     /// The MJCF writer uses the visual's inline colour (MuJoCo needs no name
     /// when there is one).
     MATERIAL_WITHOUT_NAME = "U031", Error, mjcf: Effect::None;
     /// The MJCF writer uses the first, as urdfdom does.
-    REPEATED_MATERIAL = "U032", Error, mjcf: Degrades("the visual's later <material> elements (the first is used)");
+    REPEATED_MATERIAL = "U032", Error, mjcf: Degrades(&[Part::ExtraMaterials]);
     MASS_WITHOUT_INERTIA = "U033", Error, mjcf: Repairable(FixInertia);
     /// The MJCF (and URDF) output is written from the expansion.
     UNEXPANDED_XACRO = "U034", Error, mjcf: Effect::None;
     /// MJCF has capsules.
     CAPSULE_GEOMETRY = "U035", Warning;
     // R: transmissions (ROS 1 `<transmission>`, ros2_control).
-    TRANSMISSION_NO_HARDWARE_INTERFACE = "R001", Error;
-    TRANSMISSION_ZERO_REDUCTION = "R002", Error;
-    TRANSMISSION_DUPLICATE_ACTUATOR = "R003", Error;
-    TRANSMISSION_UNKNOWN_ACTUATOR = "R004", Error;
-    TRANSMISSION_UNKNOWN_PLUGIN = "R005", Error;
-    TRANSMISSION_BAD_ROLES = "R006", Error;
-    TRANSMISSION_JOINT_NOT_DECLARED = "R007", Error;
-    MIMIC_JOINT_COMMANDED = "R008", Error;
-    TRANSMISSION_DISAGREES = "R009", Error;
+    TRANSMISSION_NO_HARDWARE_INTERFACE = "R001", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_ZERO_REDUCTION = "R002", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_DUPLICATE_ACTUATOR = "R003", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_UNKNOWN_ACTUATOR = "R004", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_UNKNOWN_PLUGIN = "R005", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_BAD_ROLES = "R006", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_JOINT_NOT_DECLARED = "R007", Error, mjcf: NO_ACTUATOR;
+    MIMIC_JOINT_COMMANDED = "R008", Error, mjcf: NO_ACTUATOR;
+    TRANSMISSION_DISAGREES = "R009", Error, mjcf: NO_ACTUATOR;
     INVALID_SUPPRESSION = "S001", Error;
     // T: the tendon extension. Reader errors leave the analysis incomplete,
     // so nothing built on it (URDF, parameters) is written.
@@ -342,9 +425,8 @@ codes! {
     PASSIVE_TENDON_WITH_ACTUATOR = "T011", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     TENDON_OPPOSITE_ROUTING = "T012", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     LINK_PULLEY_NOT_COAXIAL = "T013", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
-    /// A verdict, not a defect of the description: URDF, parameters and
-    /// MJCF are written (MuJoCo simulates an unrestrained mechanism too;
-    /// convert shows the finding as a warning naming the direction).
+    /// A verdict, not a defect of the description: every output is written
+    /// (the warning names the unresisted direction).
     NOT_CONTROLLABLE = "T014", Error, mjcf: Effect::None;
     TENDON_CHAIN_NOT_TREE = "T015", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     DEGENERATE_PULLEY_PAIR = "T016", Warning;
@@ -359,6 +441,10 @@ codes! {
 
     /// A file could not be read (not a rule: I/O errors exit with status 2).
     IO_ERROR = "E001", Error, urdf: Blocks, yaml: Blocks;
+    /// A path the folder walk had to skip (a folder it cannot read, a path
+    /// too long to open, a robot file whose name is not UTF-8): a warning,
+    /// counted in the summary, never a silent omission.
+    PATH_SKIPPED = "E002", Warning;
 
     // M: the MJCF writer (`capstan convert --to mjcf`). Not lint rules: they
     // come from the writer's own checks and repairs.
@@ -406,11 +492,13 @@ codes! {
     URDF_REFUSED = "C001", Error, urdf: Blocks, yaml: Blocks;
     /// A passive constraint ties a joint to several joints (or locks it):
     /// `<mimic>` cannot say it.
-    URDF_CONSTRAINT_NOT_MIMIC = "C002", Warning, urdf: Degrades("the passive constraint (no `<mimic>` can say it)");
+    URDF_CONSTRAINT_NOT_MIMIC = "C002", Warning, urdf: Degrades(&[Part::Constraint]);
     /// A joint already has a `<mimic>` that the passive tendons contradict.
-    URDF_MIMIC_KEPT = "C003", Warning, urdf: Degrades("the passive constraint (the joint's own `<mimic>` is kept)");
+    URDF_MIMIC_KEPT = "C003", Warning, urdf: Degrades(&[Part::Constraint]);
     /// The output path is the input file.
     URDF_OUTPUT_IS_INPUT = "C004", Error;
+    /// `--in-place` on a file that is not plain URDF (xacro).
+    URDF_IN_PLACE_NOT_URDF = "C005", Error;
 
     // P: the report writers (`capstan analyze -o`, `capstan graph -o`). Not lint rules.
     /// The output path is the input file.

@@ -22,6 +22,7 @@ pub enum Limit {
     MaxWraps,
     MaxAnalysisTime,
     MaxAnalysisMemory,
+    MaxOutputSize,
     /// Fixed: nesting of the xacro expansion itself.
     ExpandDepth,
     /// Fixed: nesting of one expression's evaluation.
@@ -31,6 +32,47 @@ pub enum Limit {
 }
 
 impl Limit {
+    /// Every limit, in `docs/limits.md`'s order.
+    pub const ALL: [Limit; 19] = [
+        Limit::MaxFileSize,
+        Limit::MaxXmlDepth,
+        Limit::MaxXmlNodes,
+        Limit::MaxMacroDepth,
+        Limit::MaxIncludeDepth,
+        Limit::MaxExpandNodes,
+        Limit::MaxGlobEntries,
+        Limit::MaxExprLen,
+        Limit::MaxExprDepth,
+        Limit::MaxExprSteps,
+        Limit::MaxExprSize,
+        Limit::MaxPulleys,
+        Limit::MaxWraps,
+        Limit::MaxAnalysisTime,
+        Limit::MaxAnalysisMemory,
+        Limit::MaxOutputSize,
+        Limit::ExpandDepth,
+        Limit::ExprEvalDepth,
+        Limit::ExprCallDepth,
+    ];
+
+    /// The limit a message `limit `NAME` exceeded: …` names (one made in a
+    /// layer below `diag`, such as `source::ReadError::limit_message`).
+    pub fn named_in(message: &str) -> Option<Limit> {
+        let name = message.strip_prefix("limit `")?.split('`').next()?;
+        Limit::ALL.into_iter().find(|l| l.name() == name)
+    }
+
+    /// X003 for a finished limit message, with the help of the limit it
+    /// names (no position yet).
+    pub fn diagnostic(message: String) -> Diagnostic {
+        let help = Limit::named_in(&message).map(Limit::help);
+        let d = Diagnostic::new(codes::RESOURCE_LIMIT, message);
+        match help {
+            Some(h) => d.help(h),
+            None => d,
+        }
+    }
+
     /// The limit's name, as in `docs/limits.md` (and its flag, `--NAME`).
     pub fn name(self) -> &'static str {
         match self {
@@ -49,6 +91,7 @@ impl Limit {
             Limit::MaxWraps => "max-wraps",
             Limit::MaxAnalysisTime => "max-analysis-time",
             Limit::MaxAnalysisMemory => "max-analysis-memory",
+            Limit::MaxOutputSize => "max-output-size",
             Limit::ExpandDepth => "expand-depth",
             Limit::ExprEvalDepth => "expr-eval-depth",
             Limit::ExprCallDepth => "expr-call-depth",
@@ -96,6 +139,12 @@ mod tests {
             d.help.as_deref(),
             Some("raise it with --max-wraps if the file is genuine")
         );
+        let d = Limit::diagnostic("limit `max-output-size` exceeded: big".into());
+        assert_eq!(
+            d.help.as_deref(),
+            Some("raise it with --max-output-size if the file is genuine")
+        );
+        assert_eq!(Limit::named_in("limit `nope` exceeded"), None);
         assert_eq!(
             Limit::ExprCallDepth.help(),
             "`expr-call-depth` is a fixed guard against runaway input (docs/limits.md)"

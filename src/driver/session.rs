@@ -7,7 +7,8 @@ use crate::diag::codes;
 use crate::diag::{Diagnostic, Limit};
 use crate::lint::{self, LintContext};
 use crate::model::Robot;
-use crate::source::{FileId, PackageResolver, SourceMap, Span, decode};
+use crate::source::{FileId, PackageResolver, Reader, SourceMap, Span, decode};
+use crate::xacro::expand::DiskFiles;
 use crate::xml::{self, Document, ParseOptions};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -25,7 +26,7 @@ pub struct Limits {
 impl Default for Limits {
     fn default() -> Self {
         Limits {
-            max_file_size: 256 * 1024 * 1024,
+            max_file_size: crate::source::DEFAULT_MAX_FILE_SIZE,
             xml: ParseOptions::default(),
             tendon: crate::extension::TendonLimits::default(),
         }
@@ -117,8 +118,12 @@ pub struct Session {
     pub sources: SourceMap,
     pub resolver: Arc<PackageResolver>,
     pub limits: Limits,
-    /// Options (`--arg NAME:=VALUE`, limits) for xacro input.
+    /// Options (`--arg NAME:=VALUE`, limits) for xacro input; its files
+    /// are read through [`Session::reader`] ([`Session::set_expand`]).
     pub expand: crate::xacro::expand::ExpandOptions,
+    /// Reads every file of the session (the size limit, regular files
+    /// only) and records them, so a writer can refuse to overwrite one.
+    pub reader: Reader,
 }
 
 impl Session {
@@ -129,12 +134,30 @@ impl Session {
     /// A session sharing a resolver (and its package scan cache) with others,
     /// e.g. one session per file on worker threads.
     pub fn with_shared(resolver: Arc<PackageResolver>, limits: Limits) -> Session {
+        Session::with_reader(resolver, limits, Reader::new(limits.max_file_size))
+    }
+
+    /// A session reading through `reader` (shared with the rest of a run,
+    /// e.g. the configuration files).
+    pub fn with_reader(resolver: Arc<PackageResolver>, limits: Limits, reader: Reader) -> Session {
+        let expand = crate::xacro::expand::ExpandOptions {
+            files: Arc::new(DiskFiles::new(reader.clone())),
+            ..Default::default()
+        };
         Session {
             sources: SourceMap::new(),
             resolver,
             limits,
-            expand: crate::xacro::expand::ExpandOptions::default(),
+            expand,
+            reader,
         }
+    }
+
+    /// Sets the xacro options (`--arg`, limits); included and `load_yaml`
+    /// files are still read from disk through the session's reader.
+    pub fn set_expand(&mut self, opts: crate::xacro::expand::ExpandOptions) {
+        let files = self.expand.files.clone();
+        self.expand = crate::xacro::expand::ExpandOptions { files, ..opts };
     }
 
     /// Reads, decodes, parses and reads the robot of a file on disk.
@@ -154,21 +177,12 @@ impl Session {
                 xacro: None,
             }
         };
-        match std::fs::metadata(path) {
-            Ok(m) if m.is_dir() => return fail(io_error(format!("{name}: is a directory"))),
-            Ok(m) if m.len() > self.limits.max_file_size => {
-                return fail(Limit::MaxFileSize.exceeded(format!(
-                    "{name} is {} bytes (limit {})",
-                    m.len(),
-                    self.limits.max_file_size
-                )));
-            }
-            Ok(_) => {}
-            Err(e) => return fail(io_error(format!("{name}: {e}"))),
-        }
-        match std::fs::read(path) {
+        match self.reader.read(path) {
             Ok(bytes) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
-            Err(e) => fail(io_error(format!("{name}: {e}"))),
+            Err(e) => match e.limit_message(path) {
+                Some(msg) => fail(Limit::diagnostic(msg)),
+                None => fail(io_error(format!("{name}: {e}"))),
+            },
         }
     }
 
@@ -177,6 +191,7 @@ impl Session {
         let shown = path.clone().unwrap_or_else(|| PathBuf::from(&name));
         match decode(bytes) {
             Ok((text, bom)) => self.load_text(name, path, text, bom),
+            Err(e) if e.binary => self.not_xml(name, shown, codes::NOT_UTF8, e.message),
             Err(e) => {
                 // Keep the valid prefix so the diagnostic can show a position.
                 let prefix =
@@ -209,6 +224,14 @@ impl Session {
         bom: bool,
     ) -> Loaded {
         let shown = path.clone().unwrap_or_else(|| PathBuf::from(&name));
+        if let Some(n) = crate::source::not_xml(&text) {
+            let code = if n.binary {
+                codes::NOT_UTF8
+            } else {
+                codes::XML_SYNTAX
+            };
+            return self.not_xml(name, shown, code, n.message);
+        }
         if is_xacro(path.as_deref(), &text) {
             let by_name = path
                 .as_deref()
@@ -242,6 +265,28 @@ impl Session {
             doc,
             robot,
             diags,
+            io_error: false,
+            xacro: None,
+        }
+    }
+
+    /// A file that is not XML (binary, or text not starting with `<`): one
+    /// diagnostic at its start, and none of its content kept (the source
+    /// map holds it empty), so no snippet can quote it.
+    fn not_xml(
+        &mut self,
+        name: String,
+        path: PathBuf,
+        code: crate::diag::Code,
+        why: String,
+    ) -> Loaded {
+        let id = self.sources.add(name, Some(path.clone()), "");
+        Loaded {
+            file: Some(id),
+            path,
+            doc: None,
+            robot: None,
+            diags: vec![Diagnostic::new(code, why).at(Span::point(id, 0))],
             io_error: false,
             xacro: None,
         }

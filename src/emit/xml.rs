@@ -105,6 +105,25 @@ impl El {
         !self.children.is_empty()
     }
 
+    /// How many elements written with an end tag nest on the deepest path,
+    /// this one included: what MuJoCo's XML parser (tinyxml2) bounds.
+    /// Elements without children are written `<x/>` and do not count.
+    pub fn open_depth(&self) -> usize {
+        let mut deepest = 0;
+        let mut stack: Vec<(&El, usize)> = vec![(self, 1)];
+        while let Some((el, depth)) = stack.pop() {
+            if el.children.is_empty() && el.tooltip.is_none() && !el.group {
+                continue;
+            }
+            deepest = deepest.max(depth);
+            stack.extend(el.children.iter().filter_map(|c| match c {
+                Node::El(e) => Some((e, depth + 1)),
+                Node::Text(_) | Node::Raw(_) => None,
+            }));
+        }
+        deepest
+    }
+
     /// The element as indented text (two spaces per level), no
     /// declaration: MJCF's layout, one element per line.
     pub fn render(&self) -> String {
@@ -281,5 +300,14 @@ mod tests {
         }
         assert_eq!(e.render().matches("<b>").count(), 20_000);
         assert_eq!(e.render_flat().matches("</b>").count(), 20_000);
+    }
+
+    #[test]
+    fn open_depth_counts_elements_with_children() {
+        assert_eq!(El::new("a").open_depth(), 0);
+        let e = El::new("a")
+            .child(El::new("b").child(El::new("c").child(El::new("d"))))
+            .child(El::new("e"));
+        assert_eq!(e.open_depth(), 3);
     }
 }

@@ -39,6 +39,31 @@ impl Rule {
         self.code.status()
     }
 
+    /// What a finding does to each `convert` output, as the code declares
+    /// it (`diag::codes`): one markdown paragraph.
+    pub fn effects(&self) -> String {
+        use crate::diag::codes::Output;
+        format!(
+            "Effect on `convert` (declared by the code; `tests/it/convert_effects.rs` converts the example and checks it): MJCF: {} · URDF: {} · parameters (YAML): {}.",
+            self.code.effect(Output::Mjcf).describe(),
+            self.code.effect(Output::Urdf).describe(),
+            self.code.effect(Output::Yaml).describe()
+        )
+    }
+
+    /// What the consumers do with input that triggers the rule
+    /// ([`super::consumers`]): one markdown list, empty when the table has
+    /// no entry for the code (`tests/it/rules_doc.rs` fails then).
+    pub fn consumers(&self) -> String {
+        let Some(c) = super::consumers::of(self.code) else {
+            return String::new();
+        };
+        format!(
+            "What the consumers do with the same input:\n\n- urdfdom (check_urdf, robot_state_publisher, RViz): {}\n- ros2_control: {}\n- MuJoCo (its own URDF importer): {}\n- Gazebo (sdformat's URDF parser, gz_ros2_control): {}",
+            c.urdfdom, c.ros2_control, c.mujoco, c.gazebo
+        )
+    }
+
     /// The first line of the doc.
     pub fn summary(&self) -> &'static str {
         self.doc
@@ -117,6 +142,11 @@ pub fn rules_markdown() -> String {
             r.severity().as_str(),
             r.status().as_str()
         ));
+        out.push_str(&format!("{}\n\n", r.effects()));
+        let consumers = r.consumers();
+        if !consumers.is_empty() {
+            out.push_str(&format!("{consumers}\n\n"));
+        }
         out.push_str(&r.doc.replace("\n## ", "\n### "));
     }
     out

@@ -3,9 +3,11 @@
 //! diagnostic can show `file:line:col` and a snippet.
 
 mod decode;
+mod read;
 mod resolve;
 
-pub use decode::{DecodeError, decode};
+pub use decode::{DecodeError, NotXml, decode, not_xml};
+pub use read::{DEFAULT_MAX_FILE_SIZE, FileKey, FileKind, ReadError, Reader, kind_of};
 pub use resolve::{PackageResolver, ResolveError, Resolved};
 
 use std::path::{Path, PathBuf};

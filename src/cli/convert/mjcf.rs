@@ -2,11 +2,10 @@
 //! meshes beside it. Diagnostics go to stderr (stdout may carry the output).
 
 use super::ConvertArgs;
-use crate::cli::output::{Failure, atomic_write, output_target, print};
+use crate::cli::output::{Failure, atomic_write, output_target, print, refuse_inputs};
 use crate::cli::{EXIT_CLEAN, EXIT_ERROR, EXIT_FINDINGS};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::diag::codes::{Effect, Output};
 use crate::diag::render::{HumanStyle, human};
 use crate::driver::session::Session;
 use crate::emit::mjcf::{self, GeneratedFile, Inputs, Options};
@@ -64,6 +63,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         base_dir: base,
         fallback_name: &stem,
         analysis: analysis.as_ref(),
+        reader: &session.reader,
     };
     let result = mjcf::emit(&v, &inputs, &opts);
     let m = match result {
@@ -73,16 +73,34 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             return Ok(EXIT_FINDINGS);
         }
     };
-    report(&session, &tolerated(&lint, &opts));
+    report(&session, &v.tolerated);
     report(&session, &m.diags);
-    if let Err(e) = write_all(&m.generated, out, &m.text) {
-        eprintln!("capstan: error: {e}");
+    crate::cli::output::limit_output(a.input.max_output_size, &session.reader);
+    if let Err(d) = refuse_read_files(&m.generated, out, &session) {
+        report(&session, &[*d]);
         return Ok(EXIT_ERROR);
+    }
+    if let Err(e) = write_all(&m.generated, out, &m.text) {
+        return Ok(crate::cli::output::write_failed(&e));
     }
     if out.is_none() {
         print(&m.text)?;
     }
     Ok(EXIT_CLEAN)
+}
+
+/// Every file the run read (the robot, includes, meshes) is refused as an
+/// output, the converted meshes' paths included.
+fn refuse_read_files(
+    generated: &[GeneratedFile],
+    out: Option<&Path>,
+    session: &Session,
+) -> Result<(), Box<Diagnostic>> {
+    let written = generated.iter().map(|f| f.path.as_path()).chain(out);
+    for path in written {
+        refuse_inputs(path, &session.reader, None, codes::MJCF_OUTPUT_IS_INPUT)?;
+    }
+    Ok(())
 }
 
 /// The writer's options from the command line; meshes go beside `out`.
@@ -95,28 +113,6 @@ fn options(a: &ConvertArgs, out: Option<&Path>) -> Options {
         mesh_dir: mesh_dir(a.mesh_dir.as_deref(), out),
         pulley_geoms: a.pulley_geoms,
     }
-}
-
-/// Findings the writer tolerated (a missing robot name, duplicate
-/// materials, …) are still problems of the file: shown as warnings, unless a
-/// flag repaired them (its own warnings say so).
-fn tolerated(lint: &[Diagnostic], opts: &Options) -> Vec<Diagnostic> {
-    let repaired = |d: &&Diagnostic| match d.code.effect(Output::Mjcf) {
-        Effect::Repairable(f) => opts.repairs(f),
-        _ => false,
-    };
-    lint.iter()
-        .filter(|d| !repaired(d))
-        .cloned()
-        .map(|mut d| {
-            if d.is_error() {
-                d.severity = crate::diag::Severity::Warning;
-                d.notes
-                    .push("convert wrote the model anyway (see docs/mjcf.md)".into());
-            }
-            d
-        })
-        .collect()
 }
 
 /// The absolute folder for converted meshes.

@@ -9,7 +9,8 @@ declare_rule! {
     /// ## What it checks
     /// `<mass value>` must not be negative. A link that moves (some joint
     /// between it and the root is not fixed) must, together with the links
-    /// welded to it by fixed joints, have a positive mass.
+    /// welded to it by fixed joints, have a mass above 1e-15 (MuJoCo's
+    /// `mjMINVAL`: a subnormal such as `1e-320` is no mass to a simulator).
     ///
     /// An error, except for a *virtual link*: a massless moving link with
     /// no collision geometry and nothing with mass or collision geometry
@@ -78,21 +79,32 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 continue;
             }
         }
-        if moves_itself(cx, h) && rigid_mass(cx, h) <= 0.0 {
-            out.push(massless(cx, h, l));
+        let mass = rigid_mass(cx, h);
+        if mass <= crate::model::MIN_MASS && moves_itself(cx, h) {
+            out.push(massless(cx, h, l, mass));
         }
     }
 }
 
-fn massless(cx: &LintContext<'_>, h: Handle<Link>, l: &Link) -> Diagnostic {
+/// U025 for a moving rigid body whose `mass` (its links' together) is at
+/// most [`crate::model::MIN_MASS`].
+fn massless(cx: &LintContext<'_>, h: Handle<Link>, l: &Link, mass: f64) -> Diagnostic {
     let span = l
         .inertial
         .as_ref()
         .map_or(l.span, |i| i.mass_span.unwrap_or(i.span));
-    let msg = format!(
-        "link `{}` moves but has no mass (nor do the links fixed to it)",
-        l.name.value
-    );
+    let msg = if mass > 0.0 {
+        format!(
+            "link `{}` moves but its mass {mass:e} (with the links fixed to it) is not above {:e}, which simulators take as none",
+            l.name.value,
+            crate::model::MIN_MASS
+        )
+    } else {
+        format!(
+            "link `{}` moves but has no mass (nor do the links fixed to it)",
+            l.name.value
+        )
+    };
     if is_virtual(cx, h) {
         Diagnostic::secondary(codes::NONPOSITIVE_MASS, format!("{msg}: a virtual link"))
             .at(span)

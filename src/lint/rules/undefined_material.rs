@@ -67,6 +67,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let Outcome::Undefined { later } = v.outcome else {
             continue;
         };
+        let nowhere = later.is_none();
         let link = cx.robot.link_name(v.link);
         let Some(span) = v.material.name.as_ref().map(|n| n.span) else {
             continue;
@@ -94,6 +95,24 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 v.name
             )),
         };
-        out.push(d);
+        // A name defined nowhere leaves that visual uncoloured in MJCF (its
+        // code degrades it); one defined later is coloured, as MuJoCo's
+        // importer does, so nothing is left out.
+        let visual = cx
+            .robot
+            .links
+            .get(v.link)
+            .and_then(|l| {
+                l.visuals.iter().find(|x| {
+                    x.material
+                        .as_ref()
+                        .is_some_and(|m| std::ptr::eq(m, v.material))
+                })
+            })
+            .filter(|_| nowhere);
+        out.push(match visual {
+            Some(x) => d.about(x.node),
+            None => d,
+        });
     }
 }
