@@ -219,8 +219,7 @@ pub fn run(a: &AnalyzeArgs) -> Result<i32, Failure> {
         Ok(an) => an,
         Err(code) => return Ok(code),
     };
-    let req = request(a, &an)?;
-    let eq = equilibrium_request(a, &an)?;
+    let (req, eq) = (request(a, &an)?, equilibrium_request(a, &an)?);
     super::output::limit_output(a.input.max_output_size, &an.session.reader);
     let Some((robot, diags)) = an.findings() else {
         return Ok(EXIT_ERROR);

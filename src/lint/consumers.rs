@@ -178,6 +178,11 @@ static TABLE: &[(&str, Consumers)] = &[
     ),
     ("T016", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     ("T017", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
+    ("T018", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
+    ("T019", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
+    ("T020", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
+    ("T021", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
+    ("T022", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     // U: URDF.
     (
         "U001",
