@@ -49,6 +49,7 @@ mod schemas;
 mod structure;
 mod tendon_cli;
 mod testgen_robots;
+mod underactuated;
 mod xacro_eval;
 mod xacro_eval_golden;
 mod xacro_expand;

@@ -201,6 +201,7 @@ fn to_values(
             diags: &diags,
             sources: &session.sources,
             request: None,
+            equilibrium: None,
         });
         return Ok((doc.to_pretty_string(), Vec::new()));
     }
