@@ -817,9 +817,7 @@ fn a_pulley_named_like_a_link_stays_its_own_vertex() {
     let dot = |f: &str| {
         let o = capstan_in(&dir, &["graph", "--format", "dot", f]);
         assert_eq!(o.status.code(), Some(0), "{o:?}");
-        let text = stdout(&o);
-        let first = text.split("\n}\n").next().unwrap().to_string();
-        first
+        stdout(&o).split("\n}\n").next().unwrap().to_string()
     };
     let (plain, clash) = (dot("plain.urdf"), dot("clash.urdf"));
     let nodes = |g: &str| -> Vec<String> {
