@@ -181,7 +181,11 @@ fn convert_yaml_and_json_validate_against_the_schema() {
     let dir = scratch_dir("convert-schema");
     let bin = env!("CARGO_BIN_EXE_capstan");
     let mut outputs = Vec::new();
-    for (k, f) in urdfs("examples").iter().enumerate() {
+    // The examples, and a version 1.1 file (springs: the parameters carry
+    // the verdict, the springs and H).
+    let mut files = urdfs("examples");
+    files.push(repo_dir().join("tests/bad/tendon/T022-spring-outside-analysis.urdf"));
+    for (k, f) in files.iter().enumerate() {
         for to in ["yaml", "json"] {
             let out = Command::new(bin)
                 .arg("convert")

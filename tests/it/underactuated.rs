@@ -468,3 +468,82 @@ fn analyze_tension_and_length_give_the_reference_equilibrium() {
         assert!(s.contains(needle), "{format}: no `{needle}`:\n{s}");
     }
 }
+
+/// Issue 13 item 5: a controller gets the springs, the verdict, G and H in
+/// `convert --to yaml`'s parameter file (an underactuated coupling is no
+/// fixed ratio a `<mimic>` could hold), equal to the analysis; a version-1
+/// file's parameters have none of them.
+#[test]
+fn the_controller_parameters_carry_the_springs_g_and_h() {
+    use yaml_rust2::{Yaml, YamlLoader};
+    let params = |name: &str, urdf: &str| -> Yaml {
+        let path = cli_dir().join(format!("{name}.urdf"));
+        std::fs::write(&path, urdf).unwrap();
+        let out = common::capstan(&["convert", path.to_str().unwrap(), "--to", "yaml"]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let docs = YamlLoader::load_from_str(&String::from_utf8_lossy(&out.stdout)).unwrap();
+        docs[0]["capstan_coupling_controller"]["ros__parameters"].clone()
+    };
+    let nums = |y: &Yaml| -> Vec<f64> {
+        y.as_vec()
+            .unwrap_or_else(|| panic!("not a list: {y:?}"))
+            .iter()
+            .map(|v| v.as_f64().or_else(|| v.as_i64().map(|i| i as f64)).unwrap())
+            .collect()
+    };
+    let same = |y: &Yaml, m: &DMatrix<f64>, what: &str| {
+        assert_eq!(y["rows"].as_i64(), Some(m.nrows() as i64), "{what}");
+        assert_eq!(y["cols"].as_i64(), Some(m.ncols() as i64), "{what}");
+        let data = nums(&y["data"]);
+        for (k, v) in data.iter().enumerate() {
+            let want = m[(k / m.ncols(), k % m.ncols())];
+            assert!(
+                (v - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "{what}[{k}]: {v} vs {want}"
+            );
+        }
+    };
+    let urdf = finger_with_extensor();
+    let (an, codes) = analyse("params_extensor", &urdf);
+    assert!(codes.is_empty(), "{codes:?}");
+    let st = an.statics().expect("a 1.1 file has statics");
+    let p = params("params_extensor", &urdf);
+    assert_eq!(p["restrained"].as_bool(), Some(st.restraint.restrained));
+    assert_eq!(nums(&p["joint_stiffness"]), st.springs.stiffness);
+    assert_eq!(nums(&p["joint_spring_reference"]), st.springs.rest);
+    let g = st.compliance.as_ref().expect("G exists for the finger");
+    same(&p["G"], g, "G");
+    // H exists only where held lengths set a posture: absent here, present
+    // (and equal) for the one-tendon file of T022 whose golden holds it.
+    assert!(
+        st.posture_map.is_none() && p["H"].is_badvalue(),
+        "{:?}",
+        p["H"]
+    );
+    let t022 = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/bad/tendon/T022-spring-outside-analysis.urdf"),
+    )
+    .unwrap();
+    let (an, _) = analyse("params_t022", &t022);
+    let h = an.statics().and_then(|s| s.posture_map.clone()).expect("H");
+    same(&params("params_t022", &t022)["H"], &h, "H");
+    let v1 = params("params_v1", &finger(FLEXOR));
+    for key in [
+        "restrained",
+        "joint_stiffness",
+        "joint_spring_reference",
+        "G",
+        "H",
+    ] {
+        assert!(
+            v1[key].is_badvalue(),
+            "{key} in a version-1 file's parameters"
+        );
+    }
+}

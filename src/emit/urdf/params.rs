@@ -94,6 +94,20 @@ pub fn params(robot: &Robot, complete: Complete<'_>, plan: &Plan, node: &str) ->
     }
     p.insert("constraints".into(), flat(&c.constraints));
     p.insert("tension_null_space".into(), flat(&c.tension_null_space));
+    if let Some(s) = report.statics() {
+        // Version 1.1: an underactuated coupling is no fixed ratio, so a
+        // controller needs the springs and the equilibrium maps (spec §6).
+        p.insert("restrained".into(), json!(s.restraint.restrained));
+        let vector = |v: &[f64]| Value::Array(v.iter().map(|&x| num(x)).collect());
+        p.insert("joint_stiffness".into(), vector(&s.springs.stiffness));
+        p.insert("joint_spring_reference".into(), vector(&s.springs.rest));
+        if let Some(g) = &s.compliance {
+            p.insert("G".into(), flat(g));
+        }
+        if let Some(h) = &s.posture_map {
+            p.insert("H".into(), flat(h));
+        }
+    }
     let mut top = Map::new();
     top.insert(
         node.to_string(),

@@ -16,6 +16,10 @@ capstan_coupling_controller:
       cols: 1
       data: [1.0]
       rows: 1
+    H:
+      cols: 1
+      data: [100.0]
+      rows: 1
     R: [0.01]
     actuator_kinds: ["open"]
     actuators: ["t_actuator"]
@@ -23,8 +27,11 @@ capstan_coupling_controller:
     constraints:
       cols: 1
       rows: 0
+    joint_spring_reference: [0.0]
+    joint_stiffness: [0.0]
     joints: ["j1"]
     reductions: [1.0]
+    restrained: false
     tension_limits: [-1.0]
     tension_null_space:
       cols: 0
