@@ -61,6 +61,36 @@ pub struct Plan {
 }
 
 /// The robot joint of θ column `k`.
+/// Version 1.1: the motions the springs set (underactuation) couple joints
+/// by no fixed ratio, so no `<mimic>` can be written for them: say so,
+/// naming the joints of each motion (C006).
+fn spring_set_motions(robot: &Robot, report: &Report, c: &Coupling, p: &mut Plan) {
+    let Some(st) = report.statics() else { return };
+    // With M of full rank the inputs set every motion (the spring set is
+    // then only what open tendons cannot push): no coupling to say.
+    if st.restraint.underactuation == 0 {
+        return;
+    }
+    for x in &st.restraint.spring_set {
+        let names: Vec<String> = x
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.abs() > EPS)
+            .filter_map(|(k, _)| column_joint(report, c, k))
+            .map(|h| format!("`{}`", robot.joint_name(h)))
+            .collect();
+        if names.len() < 2 {
+            continue;
+        }
+        let msg = format!(
+            "joints {} move together as the springs set them, not the inputs (underactuated): that is no fixed ratio, so no <mimic> is written; the controller parameters (`--to yaml`) carry G and H",
+            names.join(", ")
+        );
+        p.diags
+            .push(Diagnostic::new(codes::URDF_UNDERACTUATED_NOT_MIMIC, msg));
+    }
+}
+
 fn column_joint(report: &Report, c: &Coupling, k: usize) -> Option<Handle<Joint>> {
     let idx = *c.joints.get(k)?;
     report.built.chain.joints.get(idx).copied()
@@ -84,6 +114,7 @@ pub(super) fn plan(robot: &Robot, complete: Complete<'_>) -> Plan {
     };
     let cm = cm.as_ref();
     mimics(robot, report, c, cm, (&pivots, &rows), &mut p);
+    spring_set_motions(robot, report, c, &mut p);
     let free: Vec<usize> = (0..n).filter(|k| !pivots.contains(k)).collect();
     p.actuators = actuators(report, c);
     if p.actuators.len() != c.a_rot.nrows() {

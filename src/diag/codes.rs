@@ -499,6 +499,10 @@ codes! {
     URDF_OUTPUT_IS_INPUT = "C004", Error;
     /// `--in-place` on a file that is not plain URDF (xacro).
     URDF_IN_PLACE_NOT_URDF = "C005", Error;
+    /// An underactuated coupling (motions set by springs, not by the
+    /// inputs) is no fixed ratio: no `<mimic>` says it; the controller
+    /// parameters (`--to yaml`) carry G and H.
+    URDF_UNDERACTUATED_NOT_MIMIC = "C006", Warning, urdf: Degrades(&[Part::Constraint]);
 
     // P: the report writers (`capstan analyze -o`, `capstan graph -o`). Not lint rules.
     /// The output path is the input file.

@@ -547,3 +547,46 @@ fn the_controller_parameters_carry_the_springs_g_and_h() {
         );
     }
 }
+
+/// Issue 13 item 5: `convert --to urdf` writes a `<mimic>` only for a
+/// fixed ratio. One flexor closing two sprung joints couples them through
+/// the springs, which no `<mimic>` can say: C006 names both joints and the
+/// output has no mimic; a 1.1 finger whose inputs set both joints gets no
+/// C006.
+#[test]
+fn an_underactuated_coupling_is_said_not_mimicked() {
+    let convert = |name: &str, urdf: &str| {
+        let path = cli_dir().join(format!("{name}.urdf"));
+        std::fs::write(&path, urdf).unwrap();
+        let out = common::capstan(&["convert", path.to_str().unwrap(), "--to", "urdf"]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        (
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let sprung = finger(&format!(
+        "{FLEXOR}{}{}",
+        spring("j1", 0.2),
+        spring("j2", 0.1)
+    ));
+    let (urdf, err) = convert("mimic_underactuated", &sprung);
+    assert!(err.contains("C006") && err.contains("`j1`, `j2`"), "{err}");
+    assert!(!urdf.contains("<mimic"), "{urdf}");
+    // The extensor of `finger_with_extensor` runs parallel to the flexor
+    // (rank 1): still underactuated. A tendon on j1 alone gives rank 2.
+    let (_, err) = convert("mimic_extensor", &finger_with_extensor());
+    assert!(err.contains("C006"), "{err}");
+    let full = finger(&format!(
+        "{FLEXOR}{J1_ONLY}{}{}",
+        spring("j1", 0.2),
+        spring("j2", 0.1)
+    ));
+    let (_, err) = convert("mimic_full_rank", &full);
+    assert!(!err.contains("C006"), "{err}");
+}
