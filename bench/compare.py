@@ -83,19 +83,8 @@ def alternate(commands, reps, env=None, cwd=None):
     for _ in range(reps):
         for argv, t in zip(commands, out):
             if argv is not None:
-                t.add(run_timed_env(argv, env, cwd))
+                t.add(run_timed(argv, env, cwd))
     return out
-
-
-def run_timed_env(argv, env, cwd):
-    if env is None and cwd is None:
-        return run_timed(argv)
-    with open(os.devnull, "wb") as null:
-        t0 = time.perf_counter()
-        proc = subprocess.Popen(argv, stdout=null, stderr=null, env=env, cwd=cwd)
-        _, status, ru = os.wait4(proc.pid, 0)
-        wall = time.perf_counter() - t0
-    return wall, ru.ru_maxrss * 1024, os.waitstatus_to_exitcode(status), ru.ru_utime + ru.ru_stime
 
 
 def ms(s):

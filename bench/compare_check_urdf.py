@@ -54,11 +54,11 @@ def peer_python():
     return p if os.path.isfile(p) else None
 
 
-def run_timed(argv):
+def run_timed(argv, env=None, cwd=None):
     """(wall seconds, max RSS in bytes, exit code, CPU seconds) of one run."""
     with open(os.devnull, "wb") as null:
         t0 = time.perf_counter()
-        proc = subprocess.Popen(argv, stdout=null, stderr=null)
+        proc = subprocess.Popen(argv, stdout=null, stderr=null, env=env, cwd=cwd)
         _, status, ru = os.wait4(proc.pid, 0)
         wall = time.perf_counter() - t0
     proc.returncode = os.waitstatus_to_exitcode(status)
