@@ -100,6 +100,10 @@ impl SourceFile {
             }
             chars += usize::from(starts_char(b));
         }
+        if text.len() % MARK == 0 {
+            // The end of the text starts a block of its own.
+            char_marks.push(clamp_u32(chars));
+        }
         SourceFile {
             name,
             path,
@@ -113,7 +117,7 @@ impl SourceFile {
     fn chars_before(&self, offset: usize) -> usize {
         let block = offset / MARK;
         let Some(&mark) = self.char_marks.get(block) else {
-            return self.text.chars().count();
+            return 0;
         };
         let rest = self
             .text
