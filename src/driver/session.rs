@@ -178,7 +178,15 @@ impl Session {
             }
         };
         match self.reader.read(path) {
-            Ok(bytes) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
+            Ok(bytes) => match decode(&bytes) {
+                // The bytes go before the text is parsed: a large file is
+                // held once as its tree's source, not three times.
+                Ok((text, bom)) => {
+                    drop(bytes);
+                    self.load_text(name, Some(path.to_path_buf()), text, bom)
+                }
+                Err(_) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
+            },
             Err(e) => match e.limit_message(path) {
                 Some(msg) => fail(Limit::diagnostic(msg)),
                 None => fail(io_error(format!("{name}: {e}"))),

@@ -107,5 +107,5 @@ impl Sink {
 /// A string attribute with its value span.
 pub fn str_attr(el: &Element, attr: &str) -> Option<Spanned<String>> {
     el.attr(attr)
-        .map(|a| Spanned::new(a.value.clone(), a.value_span))
+        .map(|a| Spanned::new(a.value.to_string(), a.value_span))
 }

@@ -40,9 +40,21 @@ fn suppressed(doc: &Document, sups: &[Suppression], d: &Diagnostic) -> bool {
     })
 }
 
+/// Most files hold no `capstan:` comment: one pass over the node list says
+/// so without walking the tree in document order.
+fn has_capstan_comment(doc: &Document) -> bool {
+    (0..doc.len()).any(|i| {
+        doc.node(NodeId(u32::try_from(i).unwrap_or(u32::MAX)))
+            .is_some_and(|n| matches!(&n.kind, NodeKind::Comment(t) if t.contains("capstan:")))
+    })
+}
+
 fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
     let mut sups = Vec::new();
     let mut bad = Vec::new();
+    if !has_capstan_comment(doc) {
+        return (sups, bad);
+    }
     let mut next = NextElements::default();
     let mut ids: Vec<NodeId> = doc.top.clone();
     if let Some(root) = doc.root {

@@ -71,6 +71,10 @@ impl<T> Arena<T> {
     pub fn new() -> Arena<T> {
         Arena::default()
     }
+    /// Room for `n` more items without growing.
+    pub fn reserve(&mut self, n: usize) {
+        self.items.reserve_exact(n);
+    }
     pub fn push(&mut self, item: T) -> Handle<T> {
         let h = Handle::new(self.items.len());
         self.items.push(item);

@@ -46,6 +46,18 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
     }
     robot.name = cx.str(rel, "name");
     robot.version = cx.str(rel, "version");
+    // Links and joints are large: room for exactly as many as there are,
+    // not up to twice that from doubling.
+    let (mut links, mut joints) = (0, 0);
+    for (_, el) in doc.child_elements(root) {
+        match el.name.as_str() {
+            "link" => links += 1,
+            "joint" => joints += 1,
+            _ => {}
+        }
+    }
+    robot.links.reserve(links);
+    robot.joints.reserve(joints);
     for (id, el) in doc.child_elements(root) {
         if el.ns.is_some() {
             robot.other.push(id);

@@ -34,7 +34,7 @@ impl<'d> Ctx<'d> {
     /// A string attribute.
     pub fn str(&self, el: &Element, name: &str) -> Option<Spanned<String>> {
         el.attr(name)
-            .map(|a| Spanned::new(a.value.clone(), a.value_span))
+            .map(|a| Spanned::new(a.value.to_string(), a.value_span))
     }
 
     /// A required string attribute; reports U007 when missing.

@@ -13,9 +13,10 @@ pub struct RefError {
 /// In attribute values (`attr = true`) literal tabs, newlines and carriage
 /// returns become spaces, as XML 1.0 §3.3.3 requires (references to them
 /// are kept).
-pub fn unescape(raw: &str, attr: bool) -> Result<String, RefError> {
+/// Text with nothing to replace is borrowed, not copied.
+pub fn unescape(raw: &str, attr: bool) -> Result<std::borrow::Cow<'_, str>, RefError> {
     if !(raw.contains('&') || attr && raw.contains(['\t', '\n', '\r'])) {
-        return Ok(raw.to_string());
+        return Ok(std::borrow::Cow::Borrowed(raw));
     }
     let mut out = String::with_capacity(raw.len());
     let mut rest = raw;
@@ -62,7 +63,7 @@ pub fn unescape(raw: &str, attr: bool) -> Result<String, RefError> {
         base += i + semi + 1;
     }
     out.push_str(rest);
-    Ok(out)
+    Ok(std::borrow::Cow::Owned(out))
 }
 
 fn resolve(name: &str) -> Option<char> {

@@ -17,6 +17,11 @@ pub use parse::{ParseOptions, is_name, parse};
 use crate::source::{FileId, Span};
 use std::sync::Arc;
 
+/// The text of a name, attribute value or text node: stored inline up to
+/// 24 bytes (nearly every URDF name, number list and whitespace run), so a
+/// large file's tree is not a million small heap strings.
+pub type XStr = compact_str::CompactString;
+
 /// Index of a node in a [`Document`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct NodeId(pub u32);
@@ -55,10 +60,12 @@ pub struct Node {
 
 #[derive(Debug, Clone)]
 pub enum NodeKind {
-    Element(Element),
+    /// Boxed: an element is four times the size of the other kinds, and
+    /// the node list holds as many texts (the whitespace between tags).
+    Element(Box<Element>),
     /// Character data, unescaped. `cdata` marks `<![CDATA[…]]>` sections.
     Text {
-        value: String,
+        value: XStr,
         cdata: bool,
     },
     Comment(String),
@@ -73,7 +80,7 @@ pub enum NodeKind {
 #[derive(Debug, Clone)]
 pub struct Element {
     /// The qualified name as written (`capstan:pulley`).
-    pub name: String,
+    pub name: XStr,
     /// The namespace URI the prefix (or default namespace) is bound to.
     pub ns: Option<Arc<str>>,
     pub attrs: Vec<Attr>,
@@ -112,11 +119,11 @@ impl Element {
 #[derive(Debug, Clone)]
 pub struct Attr {
     /// Qualified name as written.
-    pub name: String,
+    pub name: XStr,
     /// The namespace URI of a prefixed attribute.
     pub ns: Option<Arc<str>>,
     /// Value with references replaced and whitespace normalised (XML 1.0 §3.3.3).
-    pub value: String,
+    pub value: XStr,
     /// `name="value"` as a whole.
     pub span: Span,
     pub name_span: Span,
@@ -196,6 +203,18 @@ impl Document {
             }
         }
         s
+    }
+
+    /// Room for `n` more nodes without growing (the parser reserves an
+    /// estimate from the text, so a large file is not copied at every
+    /// doubling of the node list).
+    pub fn reserve(&mut self, n: usize) {
+        self.nodes.reserve_exact(n);
+    }
+
+    /// Gives back room reserved beyond the nodes there are.
+    pub fn shrink_to_fit(&mut self) {
+        self.nodes.shrink_to_fit();
     }
 
     /// Adds a node (not yet linked to a parent).

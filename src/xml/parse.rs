@@ -1,7 +1,7 @@
 //! Building the tree from quick-xml events.
 
 use super::escape::unescape;
-use super::{Attr, Document, Element, NodeId, NodeKind};
+use super::{Attr, Document, Element, NodeId, NodeKind, XStr};
 use crate::diag::{Diagnostic, Limit};
 use crate::source::{FileId, Span};
 use quick_xml::Reader;
@@ -68,6 +68,9 @@ struct Builder<'a> {
     ns_marks: Vec<usize>,
     /// A run of text and references not yet turned into a node.
     pending_text: Option<(usize, usize)>,
+    /// The attributes of the tag being read, moved into an exactly sized
+    /// list for its element (one allocation per element, not a growing one).
+    scratch: Vec<Attr>,
     diags: Vec<Diagnostic>,
 }
 
@@ -75,6 +78,12 @@ impl<'a> Builder<'a> {
     fn new(text: &'a Arc<str>, file: FileId, opts: &'a ParseOptions) -> Builder<'a> {
         let mut doc = Document::new(file);
         doc.source = text.clone();
+        // Every node but the text between tags starts with `<`, and there
+        // is at most one text node after each tag: twice the count of `<`
+        // bounds the node list (clamped by the node limit), given back at
+        // the end of the parse.
+        let tags = text.bytes().filter(|&b| b == b'<').count();
+        doc.reserve((2 * tags + 1).min(opts.max_nodes.saturating_add(1)));
         Builder {
             text,
             file,
@@ -84,6 +93,7 @@ impl<'a> Builder<'a> {
             ns: vec![("xml".into(), Arc::from(XML_NS))],
             ns_marks: Vec::new(),
             pending_text: None,
+            scratch: Vec::new(),
             diags: Vec::new(),
         }
     }
@@ -123,6 +133,7 @@ impl<'a> Builder<'a> {
                 }
                 Event::Eof => {
                     self.flush_text()?;
+                    self.doc.shrink_to_fit();
                     return self.finish();
                 }
                 _ => self.flush_text()?,
@@ -133,7 +144,7 @@ impl<'a> Builder<'a> {
                 Event::Empty(e) => self.open(&e, start, end, true)?,
                 Event::End(_) => self.close(start, end),
                 Event::CData(c) => {
-                    let value = String::from_utf8_lossy(&c).into_owned();
+                    let value = XStr::from(String::from_utf8_lossy(&c));
                     self.leaf(NodeKind::Text { value, cdata: true }, start, end)?;
                 }
                 Event::Comment(c) => {
@@ -212,7 +223,7 @@ impl<'a> Builder<'a> {
         self.check_count(s)?;
         self.leaf(
             NodeKind::Text {
-                value,
+                value: XStr::from(value),
                 cdata: false,
             },
             s,
@@ -276,7 +287,7 @@ impl<'a> Builder<'a> {
                 .at(self.span(start, end))
                 .into());
         }
-        let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+        let name = XStr::from(String::from_utf8_lossy(e.name().as_ref()));
         if !is_name(&name) {
             return Err(self
                 .syntax(
@@ -286,7 +297,8 @@ impl<'a> Builder<'a> {
                 )
                 .into());
         }
-        let attrs = self.attributes(e, start, end)?;
+        self.attributes(e, start, end)?;
+        let mut attrs = std::mem::take(&mut self.scratch);
         let pushed = self.push_ns(&attrs);
         let el_ns = self.resolve_prefix(
             name.split_once(':').map_or("", |(p, _)| p),
@@ -294,21 +306,21 @@ impl<'a> Builder<'a> {
             start,
             &name,
         );
-        let mut attrs: Vec<Attr> = attrs
-            .into_iter()
-            .map(|mut a| {
-                if let Some((p, _)) = a.name.split_once(':') {
-                    if p != "xmlns" {
-                        a.ns = self.resolve_prefix(p, false, a.name_span.start as usize, &a.name);
-                    }
+        for a in &mut attrs {
+            if let Some((p, _)) = a.name.split_once(':') {
+                if p != "xmlns" {
+                    a.ns = self.resolve_prefix(p, false, a.name_span.start as usize, &a.name);
                 }
-                a
-            })
-            .collect();
-        // A Vec grows to room for 4 attributes at its first push; most URDF
-        // elements have one or two, and the unused room (104 bytes each)
-        // was a fifth of the resident memory on large files.
-        attrs.shrink_to_fit();
+            }
+        }
+        // Moving them into a list made for their number allocates exactly the attributes there are (a
+        // growing Vec keeps room for 4, 104 bytes each, and most URDF
+        // elements have one or two); the scratch list keeps its room for
+        // the next tag.
+        let mut exact: Vec<Attr> = Vec::with_capacity(attrs.len());
+        exact.append(&mut attrs);
+        self.scratch = attrs;
+        let attrs = exact;
         let el = Element {
             name,
             ns: el_ns,
@@ -317,7 +329,9 @@ impl<'a> Builder<'a> {
             start_tag: self.span(start, end),
             end_tag: None,
         };
-        let id = self.doc.push(NodeKind::Element(el), self.span(start, end));
+        let id = self
+            .doc
+            .push(NodeKind::Element(Box::new(el)), self.span(start, end));
         self.attach(id, start)?;
         if empty {
             self.pop_ns(pushed);
@@ -343,17 +357,28 @@ impl<'a> Builder<'a> {
         }
     }
 
-    fn attributes(
+    fn attributes(&mut self, e: &BytesStart<'_>, start: usize, end: usize) -> Result<(), Fatal> {
+        let mut out = std::mem::take(&mut self.scratch);
+        out.clear();
+        let result = self.read_attributes(e, start, end, &mut out);
+        self.scratch = out;
+        result
+    }
+
+    /// Reads the attributes of one tag into `out`.
+    fn read_attributes(
         &mut self,
         e: &BytesStart<'_>,
         start: usize,
         end: usize,
-    ) -> Result<Vec<Attr>, Fatal> {
-        let mut out = Vec::new();
-        // Duplicates are found with a set: quick-xml's own check compares
-        // each attribute with every earlier one (100,000 attributes on one
-        // element took 27 s).
-        let mut seen: HashSet<String> = HashSet::new();
+        out: &mut Vec<Attr>,
+    ) -> Result<(), Fatal> {
+        // Duplicates: a tag with a few attributes compares with the earlier
+        // ones; past `SMALL` they go into a set (quick-xml's own check
+        // compares each attribute with every earlier one: 100,000
+        // attributes on one element took 27 s).
+        const SMALL: usize = 8;
+        let mut seen: HashSet<XStr> = HashSet::new();
         for a in e.attributes().with_checks(false) {
             let a = match a {
                 Ok(a) => a,
@@ -366,13 +391,21 @@ impl<'a> Builder<'a> {
             };
             let key = a.key.as_ref();
             let k0 = self.offset_of(key).unwrap_or(start);
-            let name = String::from_utf8_lossy(key).into_owned();
+            let name = XStr::from(String::from_utf8_lossy(key));
             if !is_name(&name) {
                 return Err(self
                     .syntax(k0, key.len().max(1), bad_name("attribute", &name))
                     .into());
             }
-            if !seen.insert(name.clone()) {
+            let twice = if out.len() < SMALL {
+                out.iter().any(|o| o.name == name)
+            } else {
+                if seen.is_empty() {
+                    seen.extend(out.iter().map(|o| o.name.clone()));
+                }
+                !seen.insert(name.clone())
+            };
+            if twice {
                 let msg = format!(
                     "bad attribute: `{name}` is given twice in this element (XML allows each attribute once)"
                 );
@@ -392,14 +425,14 @@ impl<'a> Builder<'a> {
             out.push(Attr {
                 name,
                 ns: None,
-                value,
+                value: XStr::from(value),
                 span: self.span(k0, v0 + raw_val.len() + 1),
                 name_span: self.span(k0, k0 + key.len()),
                 value_span: self.span(v0, v0 + raw_val.len()),
                 quote,
             });
         }
-        Ok(out)
+        Ok(())
     }
 
     /// Byte offset of a slice borrowed from the source text.

@@ -101,10 +101,10 @@ fn canon(text: &str) -> Vec<Canon> {
 fn canon_node(doc: &Document, id: NodeId) -> Option<Canon> {
     match &doc.node(id)?.kind {
         NodeKind::Element(e) => Some(Canon::Elem(
-            e.name.clone(),
+            e.name.to_string(),
             e.attrs
                 .iter()
-                .map(|a| (a.name.clone(), a.value.clone()))
+                .map(|a| (a.name.to_string(), a.value.to_string()))
                 .collect(),
             e.children
                 .iter()

@@ -271,8 +271,8 @@ fn remount_link_pulleys(doc: &mut Document, robot: &Robot, r: &Analysed) {
         let arm = robot.joint_name(lp.arm).to_string();
         if let Some(e) = doc.element_mut(p.node) {
             for a in e.attrs.iter_mut().filter(|a| a.name == "link") {
-                a.name = "joint".to_string();
-                a.value = arm.clone();
+                a.name = "joint".into();
+                a.value = arm.as_str().into();
             }
         }
         if lp.flip {
@@ -300,7 +300,7 @@ fn flip_wraps(doc: &mut Document, r: &Analysed, name: &str) {
     for id in wraps {
         if let Some(e) = doc.element_mut(id) {
             for a in e.attrs.iter_mut().filter(|a| a.name == "sense") {
-                a.value = if a.value.trim() == "-" { "+" } else { "-" }.to_string();
+                a.value = if a.value.trim() == "-" { "+" } else { "-" }.into();
             }
         }
     }

@@ -57,7 +57,7 @@ pub fn text_node(doc: &mut Document, s: &str) -> NodeId {
     let span = no_span(doc);
     doc.push(
         NodeKind::Text {
-            value: s.to_string(),
+            value: s.into(),
             cdata: false,
         },
         span,
@@ -72,9 +72,9 @@ pub fn build(doc: &mut Document, spec: &Spec, indent: &str, unit: &str) -> NodeI
         .attrs
         .iter()
         .map(|(n, v)| Attr {
-            name: n.clone(),
+            name: n.into(),
             ns: None,
-            value: v.clone(),
+            value: v.into(),
             span,
             name_span: span,
             value_span: span,
@@ -82,14 +82,14 @@ pub fn build(doc: &mut Document, spec: &Spec, indent: &str, unit: &str) -> NodeI
         })
         .collect();
     let el = Element {
-        name: spec.name.clone(),
+        name: spec.name.as_str().into(),
         ns: None,
         attrs,
         children: Vec::new(),
         start_tag: span,
         end_tag: None,
     };
-    let id = doc.push(NodeKind::Element(el), span);
+    let id = doc.push(NodeKind::Element(Box::new(el)), span);
     if let Some(t) = &spec.text {
         let t = text_node(doc, t);
         doc.append(id, t);

@@ -62,18 +62,18 @@ fn convert(
                 }
             }
             let prefix = name.split_once(':').map_or("", |(p, _)| p);
-            NodeKind::Element(Element {
-                name: name.to_string(),
+            NodeKind::Element(Box::new(Element {
+                name: (&**name).into(),
                 ns: resolve(ns, prefix),
                 attrs: attrs
                     .iter()
                     .map(|a| Attr {
-                        name: a.name.to_string(),
+                        name: (&*a.name).into(),
                         ns: a
                             .name
                             .split_once(':')
                             .and_then(|(p, _)| (p != "xmlns").then(|| resolve(ns, p)).flatten()),
-                        value: a.value.to_string(),
+                        value: (&*a.value).into(),
                         span: a.span,
                         name_span: a.span,
                         value_span: a.span,
@@ -83,14 +83,14 @@ fn convert(
                 children: Vec::new(),
                 start_tag: span,
                 end_tag: None,
-            })
+            }))
         }
         DKind::Text(t) => NodeKind::Text {
-            value: t.to_string(),
+            value: (&**t).into(),
             cdata: false,
         },
         DKind::CData(t) => NodeKind::Text {
-            value: t.to_string(),
+            value: (&**t).into(),
             cdata: true,
         },
         DKind::Comment(c) => NodeKind::Comment(c.to_string()),
