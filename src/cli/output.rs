@@ -141,7 +141,9 @@ pub fn print_json(
     write: impl FnOnce(&mut dyn Write) -> serde_json::Result<()>,
 ) -> Result<(), Failure> {
     let out = std::io::stdout().lock();
-    let mut w = Capped::new(std::io::BufWriter::with_capacity(1 << 16, out));
+    // The buffer outside the cap: serde's many small writes land in the
+    // buffer's inline copy, and the cap counts 64 KiB chunks.
+    let mut w = std::io::BufWriter::with_capacity(1 << 16, Capped::new(out));
     write(&mut w).map_err(|e| match std::io::Error::from(e) {
         io if io.kind() == std::io::ErrorKind::BrokenPipe => Failure::BrokenPipe,
         io => Failure::from(io),
@@ -182,7 +184,7 @@ pub fn atomic_write_with(
     match target(path)? {
         Target::Direct => {
             let f = open_direct(path).map_err(fail)?;
-            let mut w = Capped::new(std::io::BufWriter::with_capacity(1 << 16, f));
+            let mut w = std::io::BufWriter::with_capacity(1 << 16, Capped::new(f));
             write(&mut w).and_then(|()| w.flush()).map_err(fail)
         }
         Target::Replace { file, like } => replace(&file, like.as_ref(), write).map_err(fail),
@@ -268,9 +270,9 @@ fn replace(
     std::fs::create_dir_all(dir)?;
     let (tmp, f) = create_temporary(dir, file)?;
     let run = || -> std::io::Result<()> {
-        let mut w = Capped::new(std::io::BufWriter::with_capacity(1 << 16, f));
+        let mut w = std::io::BufWriter::with_capacity(1 << 16, Capped::new(f));
         write(&mut w)?;
-        let f = w.inner.into_inner().map_err(|e| e.into_error())?;
+        let f = w.into_inner().map_err(|e| e.into_error())?.inner;
         if let Some(m) = like {
             keep_mode_and_owner(&f, m)?;
         }
