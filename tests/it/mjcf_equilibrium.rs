@@ -445,3 +445,279 @@ fn capstan_mjcf_rests_where_the_equilibrium_is() {
     );
     assert!(cases.len() >= 100 && slack >= 10, "coverage");
 }
+
+/// How one input of an example is declared in its file (not computed):
+/// its actuator, its tendon, the MJCF motor gear (reduction / R_first; 1
+/// for a position actuator) and, under a position actuator, the tendon's
+/// stiffness.
+struct Declared {
+    actuator: &'static str,
+    tendon: &'static str,
+    gear: f64,
+    stiffness: Option<f64>,
+}
+
+const fn force(actuator: &'static str, tendon: &'static str, gear: f64) -> Declared {
+    Declared {
+        actuator,
+        tendon,
+        gear,
+        stiffness: None,
+    }
+}
+
+const fn position(actuator: &'static str, tendon: &'static str, stiffness: f64) -> Declared {
+    Declared {
+        actuator,
+        tendon,
+        gear: 1.0,
+        stiffness: Some(stiffness),
+    }
+}
+
+/// One command held on one example of examples/ (issue 13 item 6): the
+/// `capstan analyze` arguments that give its equilibrium.
+struct ExampleCommand {
+    file: &'static str,
+    tag: &'static str,
+    args: &'static [&'static str],
+    inputs: &'static [Declared],
+    /// Open tendons that must be slack at rest.
+    slack: usize,
+}
+
+const FLEXOR_A: &[Declared] = &[force("flexor_motor", "flexor", 1.0 / 0.009)];
+const FLEXOR_B: &[Declared] = &[force("gripper_motor", "flexor", 1.0 / 0.010)];
+const COUPLED: &[Declared] = &[
+    position("knuckle_motor", "knuckle_loop", 4000.0),
+    position("j0_motor", "j0_flexor", 2000.0),
+];
+const JPL: &[Declared] = &[
+    position("m1", "t1", 2000.0),
+    position("m2", "t2", 2000.0),
+    position("m3", "t3", 1000.0),
+    position("m4", "t4", 1000.0),
+];
+
+/// The commands, chosen so that every rest is inside the joint limits and
+/// the actuators' force ranges; the coupled finger's second command is
+/// shorter than the flexor at the springs' rest, so the flexor is slack.
+const EXAMPLE_COMMANDS: &[ExampleCommand] = &[
+    ExampleCommand {
+        file: "underactuated-finger.urdf",
+        tag: "5 N",
+        args: &["--tension", "flexor=5"],
+        inputs: FLEXOR_A,
+        slack: 0,
+    },
+    ExampleCommand {
+        file: "underactuated-finger.urdf",
+        tag: "2.2 N",
+        args: &["--tension", "flexor=2.2"],
+        inputs: FLEXOR_A,
+        slack: 0,
+    },
+    ExampleCommand {
+        file: "gripper-finger.urdf",
+        tag: "6 N",
+        args: &["--tension", "flexor=6"],
+        inputs: FLEXOR_B,
+        slack: 0,
+    },
+    ExampleCommand {
+        file: "gripper-finger.urdf",
+        tag: "1.5 N",
+        args: &["--tension", "flexor=1.5"],
+        inputs: FLEXOR_B,
+        slack: 0,
+    },
+    ExampleCommand {
+        file: "coupled-distal.urdf",
+        tag: "both pull",
+        args: &["--length", "knuckle_loop=0.006", "j0_flexor=0.015"],
+        inputs: COUPLED,
+        slack: 0,
+    },
+    ExampleCommand {
+        file: "coupled-distal.urdf",
+        tag: "flexor slack",
+        args: &["--length", "knuckle_loop=0.008", "j0_flexor=0.001"],
+        inputs: COUPLED,
+        slack: 1,
+    },
+    ExampleCommand {
+        file: "jpl-elastic.urdf",
+        tag: "flexed",
+        args: &["--length", "t1=0.008", "t2=0.001", "t3=0.006", "t4=0.002"],
+        inputs: JPL,
+        slack: 0,
+    },
+    ExampleCommand {
+        file: "jpl-elastic.urdf",
+        tag: "turned back",
+        args: &["--length", "t1=0.001", "t2=0.006", "t3=0.002", "t4=0.007"],
+        inputs: JPL,
+        slack: 0,
+    },
+];
+
+fn floats(v: &Value, what: &str) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("{what}: not an array: {v}"))
+        .iter()
+        .map(|x| num(x, what))
+        .collect()
+}
+
+/// capstan's own analysis of one example under one command: the case
+/// MuJoCo is run on (its MJCF written by `capstan convert`) and capstan's
+/// equilibrium, which MuJoCo's rest must equal.
+fn example_case(c: &ExampleCommand, dir: &std::path::Path) -> (Case, Equilibrium) {
+    let file = common::example(c.file);
+    let name = format!("{} {}", c.file, c.tag);
+    let mjcf = dir.join(c.file).with_extension("xml");
+    let out = common::capstan(&[
+        "convert",
+        &file,
+        "--to",
+        "mjcf",
+        "-o",
+        mjcf.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{name}: {stderr}");
+    assert!(!stderr.contains("error["), "{name}: {stderr}");
+    let mut args = vec!["analyze", file.as_str(), "--format", "json"];
+    args.extend(c.args);
+    let out = common::capstan(&args);
+    assert_eq!(out.status.code(), Some(0), "{name}: {}", describe(&out));
+    let j: Value = serde_json::from_slice(&out.stdout).expect("analyze json");
+    let joints: Vec<String> = j["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .collect();
+    let springs = j["springs"].as_array().expect("springs");
+    let stiffness: Vec<f64> = springs.iter().map(|s| num(&s["stiffness"], "k")).collect();
+    let rest: Vec<f64> = springs.iter().map(|s| num(&s["rest"], "rest")).collect();
+    let mut problem = Problem::new(&stiffness, &rest);
+    for row in j["constraints"].as_array().unwrap() {
+        problem = problem.constraint(&floats(row, "constraint"));
+    }
+    let tendons = j["tendons"].as_array().unwrap();
+    let eq = &j["equilibrium"];
+    let values = floats(
+        &Value::Array(
+            eq["commands"]
+                .as_array()
+                .unwrap_or_else(|| panic!("{name}: no equilibrium: {eq}"))
+                .iter()
+                .map(|c| c["value"].clone())
+                .collect(),
+        ),
+        "command",
+    );
+    assert_eq!(tendons.len(), c.inputs.len(), "{name}: inputs");
+    for (i, (t, d)) in tendons.iter().zip(c.inputs).enumerate() {
+        assert_eq!(t["name"], json!(d.tendon), "{name}");
+        assert_eq!(eq["commands"][i]["input"], json!(d.tendon), "{name}");
+        let command = match d.stiffness {
+            None => Command::Force(values[i]),
+            Some(stiffness) => Command::Elastic {
+                s: values[i],
+                stiffness,
+            },
+        };
+        problem = problem.input(&floats(&j["M"][i], "M"), t["kind"] == "open", command);
+    }
+    let capstan_eq = Equilibrium {
+        theta: floats(&eq["theta"], "theta").into(),
+        tension: floats(&eq["tensions"], "tensions"),
+        length: floats(&eq["lengths"], "lengths"),
+        taut: eq["taut"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t.as_bool().unwrap())
+            .collect(),
+        consistent_splits: 1,
+    };
+    let case = Case {
+        name,
+        mjcf,
+        joints,
+        actuators: c
+            .inputs
+            .iter()
+            .map(|d| act(d.actuator, Some(d.tendon), d.gear))
+            .collect(),
+        problem,
+        settings: json!({}),
+    };
+    (case, capstan_eq)
+}
+
+/// Issue 13 item 6: every example of examples/ that uses extension 1.1,
+/// converted by capstan and held at its commands in MuJoCo (gravity off,
+/// joint damping), rests where `capstan analyze --tension/--length` says:
+/// joint angles within 1e-6 rad, tensions and tendon lengths to the
+/// judge's tolerances, the slack flexor at exactly 0 N. capstan's
+/// equilibrium is also held against the independent reference
+/// (`common/equilibrium.rs`, 1e-10), so the two cannot agree on a wrong
+/// posture the file's data do not give.
+#[test]
+fn examples_rest_where_capstan_says() {
+    let Some(py) = require_peer("python with mujoco", python()) else {
+        return;
+    };
+    let dir = scratch_dir("mjcf_equilibrium_examples");
+    let mut covered: Vec<&str> = EXAMPLE_COMMANDS.iter().map(|c| c.file).collect();
+    covered.dedup();
+    let mut with_11: Vec<String> = std::fs::read_dir(repo_dir().join("examples"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
+        .filter(|p| {
+            let t = std::fs::read_to_string(p).unwrap();
+            ["<capstan:spring", "stiffness=", "control="]
+                .iter()
+                .any(|k| t.contains(k))
+        })
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    with_11.sort();
+    let mut sorted = covered.clone();
+    sorted.sort();
+    assert_eq!(sorted, with_11, "every 1.1 example has commands here");
+    let (cases, eqs): (Vec<Case>, Vec<Equilibrium>) = EXAMPLE_COMMANDS
+        .iter()
+        .map(|c| example_case(c, &dir))
+        .unzip();
+    for ((c, eq), cmd) in cases.iter().zip(&eqs).zip(EXAMPLE_COMMANDS) {
+        let reference = solve(&c.problem).unwrap_or_else(|e| panic!("{}: {e}", c.name));
+        let d = (&reference.theta - &eq.theta).amax();
+        assert!(
+            d <= 1e-10,
+            "{}: capstan {} vs reference {}",
+            c.name,
+            eq.theta,
+            reference.theta
+        );
+        assert_eq!(reference.taut, eq.taut, "{}", c.name);
+        let slack = eq.taut.iter().filter(|t| !**t).count();
+        assert_eq!(slack, cmd.slack, "{}: slack tendons", c.name);
+        assert!(
+            eq.theta.iter().any(|t| t.abs() > 0.3),
+            "{}: a command that moves the finger visibly",
+            c.name
+        );
+    }
+    let results = run(&py, &dir, &cases);
+    assert_eq!(results.len(), cases.len());
+    let mut worst = Worst::default();
+    for ((c, eq), r) in cases.iter().zip(&eqs).zip(&results) {
+        judge(c, eq, r, &mut worst);
+    }
+    eprintln!("{} example cases; worst {worst:?}", cases.len());
+}
