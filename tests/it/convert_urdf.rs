@@ -302,10 +302,21 @@ fn transmissions_reproduce_coupling(file: &Path, text: &str) {
     let orobot = out.robot.as_ref().unwrap();
     let trs = transmissions(orobot, out.doc.as_ref().unwrap());
     assert!(!trs.is_empty(), "{}", file.display());
-    let motions = c
+    let mut motions = c
         .motions
         .clone()
         .unwrap_or_else(|| DMatrix::identity(names.len(), names.len()));
+    // An underactuated mechanism (version 1.1): the transmissions invert
+    // the inputs only on the motions they set (the row space of A_rot
+    // within the allowed motions); the springs set the rest, which no
+    // transmission can say (C006, checked by the caller).
+    if rep
+        .statics()
+        .is_some_and(|s| s.restraint.underactuation > 0)
+    {
+        let set = &motions * (&c.a_rot * &motions).transpose();
+        motions = set;
+    }
     let mut seed = 7u64;
     for _ in 0..20 {
         let z = DVector::from_fn(motions.ncols(), |_, _| lcg(&mut seed));
@@ -353,7 +364,19 @@ fn paper_examples_transmissions_reproduce_a_rot() {
     for f in examples() {
         let (code, out, err) = convert(&f, &[]);
         assert_eq!(code, 0, "{err}");
-        transmissions_reproduce_coupling(&f, &out);
+        let text = std::fs::read_to_string(&f).unwrap();
+        let underactuated = ["underactuated-finger", "gripper-finger", "coupled-distal"]
+            .iter()
+            .any(|n| f.ends_with(format!("{n}.urdf")));
+        assert_eq!(
+            err.contains("warning[C006]"),
+            underactuated,
+            "{}: {err}",
+            f.display()
+        );
+        if text.contains("urn:capstan:tendon:1") {
+            transmissions_reproduce_coupling(&f, &out);
+        }
     }
 }
 
