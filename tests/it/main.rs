@@ -25,6 +25,7 @@ mod coupling_control;
 mod coupling_paper;
 mod coupling_props;
 mod determinism;
+mod docs_output;
 mod equilibrium_ref;
 mod every_writer;
 mod examples_paper;

@@ -8,7 +8,9 @@
 //! pins the MuJoCo semantics capstan's writer relies on (springs as
 //! stiffness/springref, force actuators as tendon motors, position
 //! actuators with kp = tendon stiffness, open tendons that never push,
-//! slack through forcerange, stiffened passive equalities).
+//! slack through forcerange, stiffened passive equalities). The 1.1
+//! examples of examples/ (issue 13 item 6), converted by capstan, rest
+//! where `capstan analyze --tension/--length` says.
 
 use crate::common;
 
