@@ -766,3 +766,87 @@ fn a_joint_offset_disagrees_with_the_coupling() {
     assert_eq!(d.len(), 1, "{d:?}");
     assert!(d[0].notes.iter().any(|n| n.contains("offset")), "{d:?}");
 }
+
+/// The `<gazebo reference=J>` blocks of a URDF text: (joint, springStiffness,
+/// springReference), document order.
+fn gazebo_springs(text: &str) -> Vec<(String, f64, f64)> {
+    let (_, l) = load_text(text);
+    let doc = l.doc.as_ref().unwrap();
+    let root = doc.root.unwrap();
+    let mut out = Vec::new();
+    for (id, e) in doc.child_elements(root) {
+        if e.name != "gazebo" {
+            continue;
+        }
+        let joint = e.attr_value("reference").unwrap_or("").to_string();
+        let value = |tag: &str| {
+            let c = doc
+                .child_elements(id)
+                .find(|(_, c)| c.name == tag)
+                .unwrap_or_else(|| panic!("<gazebo reference={joint}> without <{tag}>"));
+            doc.text(c.0).trim().parse::<f64>().unwrap()
+        };
+        out.push((
+            joint.clone(),
+            value("springStiffness"),
+            value("springReference"),
+        ));
+    }
+    out
+}
+
+/// A spring as the file declares it: joint, stiffness, rest.
+type Tag = (&'static str, f64, f64);
+
+/// Issue 13 item 5 (Gazebo): each `capstan:spring` is written as the joint
+/// tags sdformat's URDF parser reads into the joint's axis dynamics
+/// (`<gazebo reference="J"><springStiffness>K</springStiffness>
+/// <springReference>Q0</springReference></gazebo>`), with the spring's own
+/// values, also with `--strip-extension` (where they are all that is left
+/// of the springs); check_urdf accepts the output, a joint without a spring
+/// gets none, and converting the output again changes nothing.
+#[test]
+fn springs_become_gazebo_spring_tags() {
+    let check = tool("check_urdf");
+    let dir = scratch_dir("convert-urdf-gazebo-springs");
+    let cases: &[(&str, &[Tag])] = &[
+        (
+            "gripper-finger.urdf",
+            &[("j1", 0.08, 0.0), ("j2", 0.05, 0.0), ("j3", 0.03, 0.2)],
+        ),
+        (
+            "coupled-distal.urdf",
+            &[("j2", 0.04, 0.1), ("j3", 0.02, 0.1)],
+        ),
+        (
+            "underactuated-finger.urdf",
+            &[("j1", 0.06, 0.0), ("j2", 0.03, 0.0)],
+        ),
+        ("jpl-elastic.urdf", &[]),
+    ];
+    for (file, want) in cases {
+        let f = repo_dir().join("examples").join(file);
+        let want: Vec<(String, f64, f64)> = want
+            .iter()
+            .map(|(j, k, q)| (j.to_string(), *k, *q))
+            .collect();
+        for args in [&[][..], &["--strip-extension"]] {
+            let (code, out, err) = convert(&f, args);
+            assert_eq!(code, 0, "{file} {args:?}: {err}");
+            assert_eq!(gazebo_springs(&out), want, "{file} {args:?}");
+            let p = dir.join(format!("{file}{}", args.len()));
+            std::fs::write(&p, &out).unwrap();
+            if let Some(c) = &check {
+                let r = run(c, [&p]);
+                assert!(r.status.success(), "check_urdf {file}: {}", describe(&r));
+            }
+            let (code, again, err) = convert(&p, args);
+            assert_eq!(code, 0, "{file} {args:?} again: {err}");
+            assert_eq!(
+                again, out,
+                "{file} {args:?}: a second run changed the output"
+            );
+        }
+    }
+    require_peer("check_urdf", check);
+}

@@ -3,9 +3,10 @@
 //!
 //! Edits: `link` pulleys and their joints removed (the equivalent
 //! open-loop chain); a `<mimic>` for each passive constraint between two
-//! joints; transmissions (ros2_control or ROS 1) for the inputs; with
-//! `--strip-extension` the `capstan:` elements removed. Everything else is
-//! copied byte for byte.
+//! joints; transmissions (ros2_control or ROS 1) for the inputs; each
+//! `capstan:spring` as Gazebo's `<gazebo reference="JOINT">` spring tags;
+//! with `--strip-extension` the `capstan:` elements removed. Everything
+//! else is copied byte for byte.
 
 mod blocks;
 pub mod params;
@@ -70,6 +71,7 @@ pub fn emit(
         diags.extend(p.diags.iter().cloned());
         add_mimics(&mut doc, robot, p, &mut diags);
         add_transmissions(&mut doc, root, robot, p, opts.ros);
+        add_gazebo_springs(&mut doc, root, robot, r);
     }
     if opts.strip_extension {
         strip(&mut doc, root);
@@ -226,6 +228,47 @@ fn ros2_control(doc: &mut Document, root: NodeId, robot: &Robot, p: &Plan, unit:
     block.children.extend(joints);
     block.children.extend(trans);
     tree::append_spec(doc, root, &block, unit);
+}
+
+/// The children of a `<gazebo reference=…>` block capstan writes for a
+/// spring: sdformat's URDF parser reads them into the joint's
+/// `<axis><dynamics>` (`spring_stiffness`, `spring_reference`).
+const GAZEBO_SPRING: [&str; 2] = ["springStiffness", "springReference"];
+
+/// Writes each spring of the extension as Gazebo's joint tags,
+/// `<gazebo reference="J"><springStiffness>K</springStiffness>
+/// <springReference>Q0</springReference></gazebo>`, replacing a block of
+/// only those tags for the same joint (one an earlier run wrote), so a
+/// second run changes nothing. A spring whose joint or stiffness was not
+/// read (reported) is left out.
+fn add_gazebo_springs(doc: &mut Document, root: NodeId, robot: &Robot, r: &Analysed) {
+    let unit = tree::unit(doc, root);
+    for s in &r.ext().springs {
+        let (Some(j), Some(k)) = (s.joint, s.stiffness.as_ref().map(|n| n.value)) else {
+            continue;
+        };
+        let name = robot.joint_name(j);
+        let ours: Vec<NodeId> = doc
+            .child_elements(root)
+            .filter(|(id, e)| {
+                e.name == "gazebo"
+                    && e.attr_value("reference") == Some(name)
+                    && doc
+                        .child_elements(*id)
+                        .all(|(_, c)| GAZEBO_SPRING.contains(&c.name.as_str()))
+            })
+            .map(|(id, _)| id)
+            .collect();
+        for id in ours {
+            tree::remove(doc, root, id);
+        }
+        let rest = s.rest.as_ref().map_or(0.0, |n| n.value);
+        let spec = Spec::new("gazebo")
+            .attr("reference", name)
+            .child(Spec::new(GAZEBO_SPRING[0]).text(fmt_num(k)))
+            .child(Spec::new(GAZEBO_SPRING[1]).text(fmt_num(rest)));
+        tree::append_spec(doc, root, &spec, &unit);
+    }
 }
 
 /// Appends `spec` to `parent`, first removing any child of the same tag and

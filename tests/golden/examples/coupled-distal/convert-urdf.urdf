@@ -137,4 +137,12 @@
       <param name="inverse">0.6621621621621624 0.472972972972973</param>
     </transmission>
   </ros2_control>
+  <gazebo reference="j2">
+    <springStiffness>0.04</springStiffness>
+    <springReference>0.1</springReference>
+  </gazebo>
+  <gazebo reference="j3">
+    <springStiffness>0.02</springStiffness>
+    <springReference>0.1</springReference>
+  </gazebo>
 </robot>

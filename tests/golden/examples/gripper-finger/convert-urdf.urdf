@@ -127,4 +127,16 @@
       <param name="inverse">0.5000000000000002 0.4 0.30000000000000004</param>
     </transmission>
   </ros2_control>
+  <gazebo reference="j1">
+    <springStiffness>0.08</springStiffness>
+    <springReference>0</springReference>
+  </gazebo>
+  <gazebo reference="j2">
+    <springStiffness>0.05</springStiffness>
+    <springReference>0</springReference>
+  </gazebo>
+  <gazebo reference="j3">
+    <springStiffness>0.03</springStiffness>
+    <springReference>0.2</springReference>
+  </gazebo>
 </robot>

@@ -95,4 +95,12 @@
       <param name="inverse">0.6923076923076925 0.4615384615384618</param>
     </transmission>
   </ros2_control>
+  <gazebo reference="j1">
+    <springStiffness>0.06</springStiffness>
+    <springReference>0</springReference>
+  </gazebo>
+  <gazebo reference="j2">
+    <springStiffness>0.03</springStiffness>
+    <springReference>0</springReference>
+  </gazebo>
 </robot>

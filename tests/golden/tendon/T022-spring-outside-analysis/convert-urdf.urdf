@@ -30,4 +30,8 @@
       </joint>
     </transmission>
   </ros2_control>
+  <gazebo reference="j2">
+    <springStiffness>0.5</springStiffness>
+    <springReference>0</springReference>
+  </gazebo>
 </robot>
