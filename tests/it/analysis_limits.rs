@@ -219,7 +219,7 @@ fn long_tendon(n: usize) -> Mechanism {
 
 /// The best of three timings of `f`.
 fn best(f: impl Fn()) -> Duration {
-    (0..3)
+    (0..5)
         .map(|_| {
             let t = Instant::now();
             f();
@@ -229,12 +229,13 @@ fn best(f: impl Fn()) -> Duration {
         .unwrap()
 }
 
-/// Checks on wraps and pulley pairs are linear: a hundred times the wraps
-/// (2,000 to 200,000) take at most 1,000 times as long (linear is 100 times,
-/// a few hundred with the cache effects of a loaded machine; quadratic would
-/// be 10,000 times), for a tendon that T009 rejects pair by pair and for one
-/// of valid wraps that is analysed to the end. The small case is timed over
-/// ten runs so that the clock's resolution does not decide the ratio.
+/// Checks on wraps and pulley pairs are linear: ten times the wraps (20,000
+/// to 200,000) take at most 50 times as long (linear is 10 times, quadratic
+/// would be 100 times), for a tendon that T009 rejects pair by pair and for
+/// one of valid wraps that is analysed to the end. Both sizes are past the
+/// caches, so cache effects do not decide the ratio (2,000 wraps took 18 µs
+/// and a loaded machine stretched the ratio of 2,000 to 200,000 from 300 to
+/// 1,350), and each is the best of five runs.
 #[test]
 fn wraps_and_pairs_are_checked_in_linear_time() {
     let invalid = |w: usize| {
@@ -253,11 +254,11 @@ fn wraps_and_pairs_are_checked_in_linear_time() {
         assert!(!c.controllability.controllable);
     };
     for (what, run) in [("invalid", &invalid as &dyn Fn(usize)), ("valid", &valid)] {
-        let small = best(|| (0..10).for_each(|_| run(2_000))) / 10;
+        let small = best(|| run(20_000));
         let large = best(|| run(200_000));
         let ratio = large.as_secs_f64() / small.as_secs_f64().max(1e-7);
-        println!("{what}: 2,000 wraps {small:?}, 200,000 wraps {large:?}, ratio {ratio:.1}");
-        assert!(ratio < 1_000.0, "{what}: {ratio}");
+        println!("{what}: 20,000 wraps {small:?}, 200,000 wraps {large:?}, ratio {ratio:.1}");
+        assert!(ratio < 50.0, "{what}: {ratio}");
     }
 }
 
