@@ -173,31 +173,37 @@ except Exception as e:
 
 
 def mjcf_rows(capstan, gen, py, tmp, reps):
-    f = generate(gen, tmp, ["chain", "20000"])
-    out = os.path.join(tmp, "chain.xml")
+    # The chain is 20,000 bodies deep, past MuJoCo's XML nesting limit, so
+    # capstan refuses it (M001) and the row times the refusal; the wide
+    # tree (branching 10, 5 deep) is the conversion MuJoCo could load.
+    rows = ["| input | capstan wall ms | capstan CPU ms | capstan peak MB | capstan exit | MuJoCo import wall ms | MuJoCo's import |",
+            "|---|--:|--:|--:|:-:|--:|---|"]
     script = os.path.join(tmp, "mujoco_import.py")
     with open(script, "w") as fh:
         fh.write(MUJOCO_IMPORT)
-    # MuJoCo's import of a chain this deep can run for minutes before it
-    # refuses: it is timed once, under a bound.
-    peer = ["timeout", str(PEER_TIMEOUT), py, script, f] if py else None
-    (cap,) = alternate([[capstan, "convert", "--to", "mjcf", f, "-o", out]], reps)
-    why, mj_wall = "–", None
-    if py:
-        t0 = time.perf_counter()
-        r = subprocess.run(peer, capture_output=True, text=True)
-        mj_wall = time.perf_counter() - t0
-        if r.returncode == 124:
-            why = "did not finish within %d s" % PEER_TIMEOUT
-        elif r.returncode == 0:
-            why = "loads"
-        else:
-            why = "refuses: " + r.stdout.strip().replace("|", "/")[:80]
-    return ["| input | capstan wall ms | capstan peak MB | capstan exit | MuJoCo import wall ms | MuJoCo's import |",
-            "|---|--:|--:|:-:|--:|---|",
-            "| chain 20,000 links | %s | %.0f | %s | %s | %s |" % (
-                ms(cap.median_wall()), cap.peak_mb(), "/".join(map(str, sorted(cap.codes))),
-                ms(mj_wall), why)]
+    for label, args in [("chain 20,000 links", ["chain", "20000"]),
+                        ("wide tree 20,000 links", ["wide", "20000"])]:
+        f = generate(gen, tmp, args)
+        out = os.path.join(tmp, "_".join(args) + ".xml")
+        # MuJoCo's import of a model this large can run for minutes: it is
+        # timed once, under a bound.
+        peer = ["timeout", str(PEER_TIMEOUT), py, script, f] if py else None
+        (cap,) = alternate([[capstan, "convert", "--to", "mjcf", f, "-o", out]], reps)
+        why, mj_wall = "–", None
+        if py:
+            t0 = time.perf_counter()
+            r = subprocess.run(peer, capture_output=True, text=True)
+            mj_wall = time.perf_counter() - t0
+            if r.returncode == 124:
+                why = "did not finish within %d s" % PEER_TIMEOUT
+            elif r.returncode == 0:
+                why = "loads"
+            else:
+                why = "refuses: " + r.stdout.strip().replace("|", "/")[:80]
+        rows.append("| %s | %s | %s | %.0f | %s | %s | %s |" % (
+            label, ms(cap.median_wall()), ms(cap.median_cpu()), cap.peak_mb(),
+            "/".join(map(str, sorted(cap.codes))), ms(mj_wall), why))
+    return rows
 
 
 def erd(py):

@@ -14,7 +14,10 @@ use std::path::{Path, PathBuf};
 /// `--to mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     let mut session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
-    let loaded = session.load_file(&a.file);
+    // One file per run, and the process exits after writing: freeing a
+    // large file's tree and model is millions of small frees (12% of
+    // converting a 20,000-link tree), so they are left to the OS.
+    let loaded = std::mem::ManuallyDrop::new(session.load_file(&a.file));
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
     };
@@ -23,7 +26,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
             eprintln!("{}", human(d, &s.sources, style));
         }
     };
-    let analysis = session.analysis(&loaded);
+    let analysis = std::mem::ManuallyDrop::new(session.analysis(&loaded));
     let lint = session.lint_with(&loaded, analysis.as_ref());
     if loaded.io_error {
         report(&session, &lint);

@@ -16,7 +16,10 @@ use crate::emit::urdf::{self, Options, Ros, params::params};
 /// Runs the conversion; `a.to` is not `Mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     let mut session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
-    let loaded = session.load_file(&a.file);
+    // One file per run, and the process exits after writing: freeing a
+    // large file's tree and model is millions of small frees (12% of
+    // converting a 20,000-link tree), so they are left to the OS.
+    let loaded = std::mem::ManuallyDrop::new(session.load_file(&a.file));
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
     };
