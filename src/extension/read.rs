@@ -109,7 +109,7 @@ fn unknown_element(el: &Element, local: &str, parent: &str) -> Diagnostic {
     )
     .at(el.start_tag)
     .with_label(format!("unknown `{local}` in {parent}"))
-    .help("the extension has <pulley>, <tendon> (with <wrap>, <actuator>), <drive> and <spring>")
+    .help("the extension has <pulley>, <tendon> (with <wrap>, <via>, <actuator>), <drive> and <spring>")
 }
 
 /// The attributes each element may carry (schema/capstan-tendon.xsd agrees).
@@ -120,6 +120,7 @@ fn allowed(local: &str) -> &'static [&'static str] {
         ],
         "tendon" => &["name", "type", "stiffness"],
         "wrap" => &["pulley", "sense"],
+        "via" => &["link", "xyz"],
         "actuator" => &["name", "reduction", "max_tension", "max_torque", "control"],
         "drive" => &["joint", "name"],
         "spring" => &["joint", "stiffness", "rest"],
@@ -262,11 +263,68 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Opt
         wraps: Vec::new(),
         actuator: None,
         stiffness: sink.stiffness(el, &what, false),
+        vias: Vec::new(),
     };
     for (_, child) in doc.child_elements(id) {
         read_tendon_child(sink, &mut t, child, &what);
     }
+    let last = t.wraps.len().saturating_sub(1);
+    for v in t
+        .vias
+        .iter()
+        .filter(|v| v.after >= last && !t.wraps.is_empty())
+    {
+        sink.push(via_outside(v.span, &what, "after the last <wrap>"));
+    }
+    t.vias.retain(|v| v.after < last);
     Some(t)
+}
+
+/// T003: a via point that is not between two wraps.
+fn via_outside(span: crate::source::Span, what: &str, place: &str) -> Diagnostic {
+    Diagnostic::new(
+        codes::TENDON_BAD_ATTRIBUTE,
+        format!("{what} has a <via> {place}; via points go between two wraps"),
+    )
+    .at(span)
+    .with_label("not between two wraps")
+    .help("put each <capstan:via> after the <wrap> it leaves and before the next one")
+}
+
+/// `<capstan:via link xyz>` (1.1): `link` and `xyz` required, xyz three
+/// finite numbers (T003 otherwise); `after` the wrap it follows.
+fn read_via(sink: &mut Sink, el: &Element, what: &str, after: usize) -> crate::model::Via {
+    check_attrs(sink, el);
+    let w = format!("a <via> of {what}");
+    let link_name = sink.req_str(el, "link", &w);
+    let xyz = match el.attr("xyz") {
+        None => {
+            sink.missing(el, "xyz", &w);
+            None
+        }
+        Some(a) => match crate::urdf::values::parse_vec::<3>(&a.value) {
+            Ok(v) => Some(Spanned::new(v, a.value_span)),
+            Err(why) => {
+                sink.push(
+                    Diagnostic::new(
+                        codes::TENDON_BAD_ATTRIBUTE,
+                        format!("{w}: `xyz` = \"{}\": {why}", a.value),
+                    )
+                    .at(a.value_span)
+                    .with_label(why)
+                    .help("write three finite numbers in metres, in the link's frame, e.g. `0.02 0 0`"),
+                );
+                None
+            }
+        },
+    };
+    crate::model::Via {
+        span: el.start_tag,
+        after,
+        link_name,
+        link: None,
+        xyz,
+    }
 }
 
 fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: &Element, what: &str) {
@@ -280,6 +338,21 @@ fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: &Element, what: &st
                 sink.push(order_error(child, what, "a <wrap> after the <actuator>"));
             }
             t.wraps.push(read_wrap(sink, child, what));
+        }
+        "via" => {
+            if t.actuator.is_some() {
+                sink.push(order_error(child, what, "a <via> after the <actuator>"));
+            }
+            let Some(after) = t.wraps.len().checked_sub(1) else {
+                sink.push(via_outside(
+                    child.start_tag,
+                    what,
+                    "before the first <wrap>",
+                ));
+                return;
+            };
+            let v = read_via(sink, child, what, after);
+            t.vias.push(v);
         }
         "actuator" => {
             if t.actuator.is_some() {

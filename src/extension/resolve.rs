@@ -41,6 +41,11 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
                 ));
             }
         }
+        for v in &mut t.vias {
+            if let Some(n) = &v.link_name {
+                v.link = link_ref(robot, n, sink);
+            }
+        }
     }
     for s in &mut ext.springs {
         if let Some(n) = &s.joint_name {

@@ -86,6 +86,23 @@ pub struct Tendon {
     /// `stiffness` (1.1, N/m): elasticity in series with the actuator;
     /// `None` when absent (inextensible) or malformed (reported).
     pub stiffness: Num,
+    /// `<capstan:via>` points (1.1) between the wraps, in document order:
+    /// geometry only, the explicit path of a spatial tendon (docs/mjcf.md).
+    pub vias: Vec<Via>,
+}
+
+/// `<capstan:via link="L" xyz="x y z"/>` (1.1): a point the tendon passes,
+/// fixed in link L, between wrap `after` and wrap `after + 1`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Via {
+    pub span: Span,
+    /// Index of the wrap it follows.
+    pub after: usize,
+    pub link_name: Option<Spanned<String>>,
+    pub link: Option<Handle<Link>>,
+    /// The point in the link's frame (metres); `None` when missing or bad
+    /// (reported).
+    pub xyz: Option<Spanned<[f64; 3]>>,
 }
 
 /// `<capstan:wrap pulley sense>`.
