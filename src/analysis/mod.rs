@@ -22,6 +22,7 @@ pub mod kin;
 pub mod plan;
 pub mod problems;
 pub mod recognize;
+pub mod route;
 pub mod statics;
 
 pub use build::Built;
