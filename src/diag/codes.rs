@@ -438,6 +438,9 @@ codes! {
     POSITION_WITHOUT_STIFFNESS = "T021", Error, urdf: NO_ANALYSIS, yaml: NO_ANALYSIS;
     /// The spring is written to MJCF; the analysis has no column for it.
     SPRING_OUTSIDE_ANALYSIS = "T022", Warning;
+    /// A spatial route that lifts off a pulley inside the joint limits: the
+    /// MJCF is written, the tendon follows A only over the contact range.
+    TENDON_LIFTS_OFF = "T023", Warning;
 
     /// A file could not be read (not a rule: I/O errors exit with status 2).
     IO_ERROR = "E001", Error, urdf: Blocks, yaml: Blocks;
@@ -473,6 +476,8 @@ codes! {
     MJCF_OUTPUT_IS_INPUT = "M011", Error;
     /// The tendon extension could not be analysed: no MJCF tendons written.
     MJCF_TENDONS_SKIPPED = "M012", Warning;
+    /// `--tendons spatial`: a tendon without a route stays a fixed tendon.
+    MJCF_TENDON_NOT_ROUTED = "M013", Warning;
     /// xacro expansion failed (the reference xacro rejects the input too).
     XACRO_ERROR = "XA001", Error, urdf: Blocks, yaml: Blocks;
     /// A warning the reference xacro also prints (unknown attributes, …).

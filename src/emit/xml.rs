@@ -56,6 +56,12 @@ impl El {
         self.attrs.push((key, value.into()));
     }
 
+    /// The same element with `key` = `value` as its first attribute.
+    pub fn with_first(mut self, key: &'static str, value: impl Into<String>) -> El {
+        self.attrs.insert(0, (key, value.into()));
+        self
+    }
+
     /// Adds a child in place.
     pub fn push(&mut self, child: El) {
         self.children.push(Node::El(child));

@@ -183,6 +183,7 @@ static TABLE: &[(&str, Consumers)] = &[
     ("T020", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     ("T021", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     ("T022", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
+    ("T023", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     // U: URDF.
     (
         "U001",

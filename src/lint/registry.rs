@@ -185,6 +185,7 @@ static RULES: &[&Rule] = &[
     &rules::duplicate_spring::RULE,
     &rules::position_without_stiffness::RULE,
     &rules::spring_outside_analysis::RULE,
+    &rules::tendon_lifts_off::RULE,
     &rules::not_a_robot::RULE,
     &rules::missing_robot_name::RULE,
     &rules::invalid_version::RULE,

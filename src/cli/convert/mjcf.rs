@@ -112,6 +112,7 @@ fn options(a: &ConvertArgs, out: Option<&Path>) -> Options {
         skip_bad_meshes: a.skip_bad_meshes,
         mesh_dir: mesh_dir(a.mesh_dir.as_deref(), out),
         pulley_geoms: a.pulley_geoms,
+        spatial_tendons: a.tendons == super::TendonsArg::Spatial,
     }
 }
 

@@ -36,6 +36,16 @@ pub enum RosVersion {
     Two,
 }
 
+/// How `--to mjcf` writes the tendon extension's tendons.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TendonsArg {
+    /// Fixed tendons: the rows of A over the joints (no geometry).
+    #[default]
+    Fixed,
+    /// Spatial tendons routed over cylinder geoms on the pulleys' axes.
+    Spatial,
+}
+
 #[derive(Args, Debug)]
 pub struct ConvertArgs {
     /// The URDF file to convert.
@@ -71,6 +81,10 @@ pub struct ConvertArgs {
     /// extension's pulleys.
     #[arg(long)]
     pub pulley_geoms: bool,
+    /// `--to mjcf`: the extension's tendons as fixed tendons (A's rows) or
+    /// as spatial tendons routed over the pulleys (docs/mjcf.md).
+    #[arg(long, value_enum, default_value_t)]
+    pub tendons: TendonsArg,
     /// `--to urdf`: ROS 1 or ros2_control transmissions.
     #[arg(long, value_enum, default_value_t)]
     pub ros: RosVersion,

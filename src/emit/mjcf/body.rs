@@ -5,7 +5,7 @@ use super::assets::Meshes;
 use super::names::NameSet;
 use super::parts::Parts;
 use super::physics::BodyInertial;
-use super::{Inputs, Options, Validated, actuator, pulleys, tendons};
+use super::{Inputs, Options, Validated, actuator, pulleys, spatial, tendons};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::emit::xml::El;
@@ -44,9 +44,17 @@ pub fn document(
         root.push(asset);
     }
     let mut joints = NameSet::with(robot.joints.values().map(|j| j.name.value.as_str()));
-    let pulley_geoms = match inputs.analysis.filter(|_| opts.pulley_geoms) {
-        Some(r) => pulleys::geoms(robot, r, |l| v.tree.is_world(robot, l)),
-        None => Vec::new(),
+    let spatial = inputs
+        .analysis
+        .filter(|_| opts.spatial_tendons)
+        .and_then(|r| spatial::plan(robot, r, |l| v.tree.is_world(robot, l), diags));
+    let (pulley_geoms, world_extras) = match (&spatial, inputs.analysis) {
+        (Some(s), _) => (s.extras.clone(), s.world.clone()),
+        (None, Some(r)) if opts.pulley_geoms => (
+            pulleys::geoms(robot, r, |l| v.tree.is_world(robot, l)),
+            Vec::new(),
+        ),
+        _ => (Vec::new(), Vec::new()),
     };
     let mut b = Bodies {
         v,
@@ -54,6 +62,7 @@ pub fn document(
         opts,
         colours: visual_colours(robot),
         pulley_geoms,
+        world_extras,
         joints: &mut joints,
         analysis: inputs.analysis,
         diags,
@@ -62,7 +71,7 @@ pub fn document(
     let mut parts = Parts::default();
     actuator::actuators(robot, &v.omitted, &mut parts, b.diags);
     if let Some(r) = inputs.analysis {
-        tendons::add(robot, r, &mut parts, b.diags);
+        tendons::add(robot, r, spatial.as_ref(), &mut parts, b.diags);
     }
     push_section(&mut root, "tendon", parts.tendons);
     let mut eq = mimic_equalities(robot, &v.omitted.equalities, b.diags);
@@ -131,8 +140,11 @@ struct Bodies<'a, 'v> {
     joints: &'a mut NameSet,
     /// Colours defined inside visuals, by material name ([`visual_colours`]).
     colours: BTreeMap<&'v str, [f64; 4]>,
-    /// `--pulley-geoms` cylinders per link index.
+    /// `--pulley-geoms` cylinders, or the spatial tendons' geoms and
+    /// sites, per link index.
     pulley_geoms: Vec<Vec<El>>,
+    /// The spatial tendons' geoms and sites on a `world` link.
+    world_extras: Vec<El>,
     /// The tendon extension's analysis (its springs go on the joints).
     analysis: Option<&'a crate::analysis::Analysed>,
     diags: &'a mut Vec<Diagnostic>,
@@ -182,6 +194,9 @@ impl Bodies<'_, '_> {
             } else if let Some(slot) = built.get_mut(l.index()) {
                 *slot = Some(el);
             }
+        }
+        for c in std::mem::take(&mut self.world_extras) {
+            world.push(c);
         }
         for c in world_children {
             world.push(c);

@@ -16,6 +16,7 @@ mod omit;
 mod parts;
 pub mod physics;
 mod pulleys;
+mod spatial;
 mod tendons;
 mod tree;
 pub mod trimesh;
@@ -46,6 +47,9 @@ pub struct Options {
     pub mesh_dir: Option<PathBuf>,
     /// Add visual cylinders for the tendon extension's pulleys.
     pub pulley_geoms: bool,
+    /// Write the extension's tendons as `<spatial>` tendons routed over
+    /// cylinder geoms (`--tendons spatial`) instead of fixed tendons.
+    pub spatial_tendons: bool,
 }
 
 impl Options {

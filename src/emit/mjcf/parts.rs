@@ -37,6 +37,14 @@ impl Parts {
         name
     }
 
+    /// Adds a `<spatial>` tendon (`el`, its path) named `want` (made
+    /// unique) and returns the name it got.
+    pub fn spatial(&mut self, want: &str, el: &El) -> String {
+        let name = self.tendon_names.claim(want);
+        self.tendons.push(el.clone().with_first("name", &name));
+        name
+    }
+
     /// A `<motor>` named `want` (made unique) on `target` (`joint` or
     /// `tendon` = `name`), gear left out when 1; the caller adds ranges and
     /// pushes it to `actuators`.

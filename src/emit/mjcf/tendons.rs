@@ -17,17 +17,25 @@
 //! spring the joint's `stiffness`/`springref` (docs/mjcf-equilibrium.md).
 
 use super::parts::Parts;
+use super::spatial::Spatial;
 use crate::analysis::{Analysed, Complete, InputPhysics};
 use crate::coupling::{Coupling, InputKind};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::emit::xml::El;
 use crate::graph::{Element, Mechanism, TendonKind, TendonSpec};
-use crate::model::Robot;
+use crate::model::{ExtElement, Robot};
 use crate::xml::num::{num, nums};
 
-/// Adds the extension's tendons, actuators and constraints to `parts`.
-pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Vec<Diagnostic>) {
+/// Adds the extension's tendons, actuators and constraints to `parts`;
+/// with `spatial`, each routed tendon is its `<spatial>` element.
+pub fn add(
+    robot: &Robot,
+    analysis: &Analysed,
+    spatial: Option<&Spatial>,
+    parts: &mut Parts,
+    diags: &mut Vec<Diagnostic>,
+) {
     let complete = match analysis.complete() {
         Ok(c) => c,
         Err(_) => {
@@ -53,6 +61,12 @@ pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Ve
             .and_then(|s| s.inputs.get(i).copied())
             .unwrap_or_default()
     };
+    let routed = |element: usize| -> Option<&El> {
+        let Some(ExtElement::Tendon(h)) = analysis.built().elements.get(element) else {
+            return None;
+        };
+        spatial?.tendon(*h)
+    };
     let mut tendon_row = 0;
     for (i, input) in coupling.inputs.iter().enumerate() {
         match (input.kind, mech.elements.get(input.element)) {
@@ -65,12 +79,42 @@ pub fn add(robot: &Robot, analysis: &Analysed, parts: &mut Parts, diags: &mut Ve
             (_, Some(Element::Tendon(t))) => {
                 let row = row_coefs(&columns, coupling, tendon_row);
                 tendon_row += 1;
-                actuated(mech, t, &row, physics(i), parts);
+                let physics = physics(i);
+                let route = routed(input.element).filter(|_| !physics.position);
+                actuated(mech, t, &row, route, physics, parts);
             }
             _ => {}
         }
     }
-    passive(&columns, coupling, parts);
+    let inputs: Vec<usize> = coupling.inputs.iter().map(|i| i.element).collect();
+    let passive_routes: Option<Vec<(&str, &El)>> = mech
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(e, el)| matches!(el, Element::Tendon(_)) && !inputs.contains(e))
+        .map(|(e, el)| match el {
+            Element::Tendon(t) => routed(e).map(|r| (t.name.as_str(), r)),
+            Element::Drive { .. } => None,
+        })
+        .collect();
+    match passive_routes {
+        Some(routes) if !routes.is_empty() => passive_spatial(&routes, parts),
+        _ => passive(&columns, coupling, parts),
+    }
+}
+
+/// Spatial: each passive tendon held at its length at `qpos0` (its own
+/// row of the passive constraints; together they span C's rows).
+fn passive_spatial(routes: &[(&str, &El)], parts: &mut Parts) {
+    for (name, el) in routes {
+        let name = parts.spatial(name, el);
+        parts.equalities.push(
+            El::new("tendon")
+                .attr("name", format!("{name}_holds"))
+                .attr("tendon1", name)
+                .attr("polycoef", "0 0 0 0 0"),
+        );
+    }
 }
 
 /// MJCF joint name of every θ column (`None` if one has none).
@@ -111,15 +155,21 @@ pub fn gear(mech: &Mechanism, t: &TendonSpec) -> Option<f64> {
 /// The fixed tendon and actuator of one actuated tendon: a `<motor>`
 /// (force control), or a `<position>` with `kp` = the tendon's stiffness
 /// (1.1 `control="position"`, docs/mjcf-equilibrium.md).
+/// With `route` (a spatial tendon, length L0 − s) the motor's gear is −g,
+/// so its moment g·A and its force are the fixed tendon's.
 fn actuated(
     mech: &Mechanism,
     t: &TendonSpec,
     row: &[(&str, f64)],
+    route: Option<&El>,
     physics: InputPhysics,
     parts: &mut Parts,
 ) {
     let Some(g) = gear(mech, t) else { return };
-    let tendon = parts.fixed(&t.name, row);
+    let (tendon, sign) = match route {
+        Some(el) => (parts.spatial(&t.name, el), -1.0),
+        None => (parts.fixed(&t.name, row), 1.0),
+    };
     let act = t.actuator.as_ref();
     let want = act
         .map(|a| a.name.as_str())
@@ -129,7 +179,7 @@ fn actuated(
         position(mech, t, want, &tendon, k, parts);
         return;
     }
-    let mut el = parts.motor(want, ("tendon", &tendon), g);
+    let mut el = parts.motor(want, ("tendon", &tendon), sign * g);
     let reduction = act.map_or(1.0, |a| a.reduction);
     let range = match t.kind {
         TendonKind::Open => {

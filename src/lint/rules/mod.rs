@@ -53,6 +53,7 @@ pub mod tendon_duplicate_name;
 pub mod tendon_empty_route;
 pub mod tendon_end_not_anchored;
 pub mod tendon_joint_not_revolute;
+pub mod tendon_lifts_off;
 pub mod tendon_no_carrier;
 pub mod tendon_opposite_routing;
 pub mod tendon_single_wrap_not_fixed;
