@@ -36,6 +36,7 @@ mod lint_cli;
 mod mech11_gen;
 mod mjcf_equilibrium;
 mod mjcf_peers;
+mod mjcf_spatial;
 mod mjcf_tendons;
 mod mujoco_refuses;
 mod packages_without_ros;

@@ -1,0 +1,106 @@
+<?xml version="1.0"?>
+<!-- Tsai & Lee 1988, Example 1 (Fig. 5): three-DOF arm driven by endless tendons, link 1 driven directly; radii in the special proportions R4 = R2, R5 = R6 = R3 of Eq. 13. -->
+<robot name="arm3" xmlns:capstan="urn:capstan:tendon:1">
+  <link name="base">
+    <inertial>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <mass value="0.5"/>
+      <inertia ixx="0.000132292" ixy="0" ixz="0" iyy="0.000132292" iyz="0" izz="5.625e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.05"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.05"/></geometry>
+    </collision>
+  </link>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.000177917" ixy="0" ixz="0" iyy="0.000177917" iyz="0" izz="2.25e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.1"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.1"/></geometry>
+    </collision>
+  </link>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.000677917" ixy="0" ixz="0" iyy="0.000677917" iyz="0" izz="2.25e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.2"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.2"/></geometry>
+    </collision>
+  </link>
+  <link name="link3">
+    <inertial>
+      <origin xyz="0.075 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.00038625" ixy="0" ixz="0" iyy="0.00038625" iyz="0" izz="2.25e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.075 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.15"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.075 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.15"/></geometry>
+    </collision>
+  </link>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="link1"/>
+    <origin xyz="0 0 0.05" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <parent link="link1"/>
+    <child link="link2"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
+  </joint>
+  <joint name="j3" type="revolute">
+    <parent link="link2"/>
+    <child link="link3"/>
+    <origin xyz="0.2 0 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
+  </joint>
+  <capstan:drive joint="j1" name="m1"/>
+  <capstan:pulley name="p4" joint="j1" radius="0.0091"/>
+  <capstan:pulley name="p5" joint="j1" radius="0.0067"/>
+  <capstan:pulley name="p2" joint="j2" radius="0.0091" fixed_to="link2"/>
+  <capstan:pulley name="p6" joint="j2" radius="0.0067"/>
+  <capstan:pulley name="p3" joint="j3" radius="0.0067" fixed_to="link3"/>
+  <capstan:tendon name="t4" type="endless">
+    <capstan:wrap pulley="p4" sense="+"/>
+    <capstan:via link="link1" xyz="0.03 0 0"/>
+    <capstan:via link="link1" xyz="0.03 0 0.1"/>
+    <capstan:wrap pulley="p2" sense="+"/>
+    <capstan:actuator name="m4" max_torque="2"/>
+  </capstan:tendon>
+  <capstan:tendon name="t5" type="endless">
+    <capstan:wrap pulley="p5" sense="+"/>
+    <capstan:via link="link1" xyz="0.03 0 0"/>
+    <capstan:via link="link1" xyz="-0.03 0 0.1"/>
+    <capstan:wrap pulley="p6" sense="+"/>
+    <capstan:wrap pulley="p3" sense="+"/>
+    <capstan:actuator name="m5" max_torque="2"/>
+  </capstan:tendon>
+</robot>
