@@ -484,3 +484,102 @@ fn examples_without_vias_stay_fixed_naming_the_pair() {
         }
     }
 }
+
+/// Bad via points: each is a coded diagnostic at the value's line and
+/// column (the reader's T001/T003), or, for a geometry the route cannot
+/// use, M013 saying why while the tendon stays fixed.
+#[test]
+fn bad_via_points_are_coded_diagnostics() {
+    let dir = scratch("bad_vias");
+    let good =
+        std::fs::read_to_string(repo("tests/bad/tendon/T023-tendon-lifts-off.urdf")).expect("read");
+    let via = r#"<capstan:via link="l1" xyz="0.05 0.03 0"/>"#;
+    let wrap1 = r#"<capstan:wrap pulley="p1" sense="+"/>"#;
+    let cases: [(&str, String, &str, &str); 6] = [
+        (
+            "xyz",
+            good.replace(via, r#"<capstan:via link="l1" xyz="0.05 zero 0"/>"#),
+            "lint",
+            "[T003]",
+        ),
+        (
+            "short",
+            good.replace(via, r#"<capstan:via link="l1" xyz="0.05 0"/>"#),
+            "lint",
+            "[T003]",
+        ),
+        (
+            "link",
+            good.replace(via, r#"<capstan:via link="nope" xyz="0.05 0.03 0"/>"#),
+            "lint",
+            "[T001]",
+        ),
+        (
+            "before",
+            good.replace(via, "")
+                .replace(wrap1, &format!("{via}{wrap1}")),
+            "lint",
+            "[T003]",
+        ),
+        (
+            "carrier",
+            good.replace(via, r#"<capstan:via link="l2" xyz="-0.05 0.03 0"/>"#),
+            "spatial",
+            "not on the carrier",
+        ),
+        (
+            "plane",
+            good.replace(via, r#"<capstan:via link="l1" xyz="0.05 0.03 0.001"/>"#),
+            "spatial",
+            "off the plane of pulley `p1`",
+        ),
+    ];
+    for (name, text, how, want) in cases {
+        let f = dir.join(format!("{name}.urdf"));
+        std::fs::write(&f, &text).expect("write");
+        let out = if how == "lint" {
+            capstan(&["lint", "--color", "never"], &f)
+        } else {
+            Command::new(env!("CARGO_BIN_EXE_capstan"))
+                .arg("convert")
+                .arg(&f)
+                .args([
+                    "--to",
+                    "mjcf",
+                    "--tendons",
+                    "spatial",
+                    "--color",
+                    "never",
+                    "-o",
+                ])
+                .arg(dir.join(format!("{name}.xml")))
+                .output()
+                .expect("run")
+        };
+        let all = format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(!all.contains("panicked"), "{name}: {all}");
+        let at = all
+            .find(want)
+            .unwrap_or_else(|| panic!("{name}: no `{want}` in {all}"));
+        // The diagnostic points at a line and column of the file.
+        let rest = &all[at..];
+        let pos = rest.lines().find(|l| l.contains("-->")).unwrap_or("");
+        let loc: Vec<&str> = pos.rsplit(':').take(2).collect();
+        assert!(
+            loc.len() == 2 && loc.iter().all(|p| p.trim().parse::<u32>().is_ok()),
+            "{name}: no line:col in {all}"
+        );
+        if how == "spatial" {
+            assert!(all.contains("warning[M013]"), "{name}: {all}");
+            let xml = std::fs::read_to_string(dir.join(format!("{name}.xml"))).expect("mjcf");
+            assert!(
+                xml.contains("<fixed name=\"t\"") && !xml.contains("<spatial"),
+                "{name}: {xml}"
+            );
+        }
+    }
+}

@@ -65,6 +65,49 @@ fn examples_validate_against_the_xsd() {
     }
 }
 
+/// Version 1.1 via points (issue 16): the routed examples validate, and a
+/// via before the first wrap or with a bad `xyz` does not.
+#[test]
+fn via_points_validate_against_the_xsd() {
+    let Some(xmllint) = require_peer("xmllint", tool("xmllint")) else {
+        return;
+    };
+    let dir = scratch_dir("xsd-vias");
+    let routed = urdfs("tests/data/mjcf/spatial");
+    assert!(routed.len() >= 4);
+    for f in routed
+        .iter()
+        .chain([&repo_dir().join("tests/bad/tendon/T023-tendon-lifts-off.urdf")])
+    {
+        let doc = extract(f, &dir);
+        let (ok, why) = xmllint_ok(&xmllint, &doc);
+        assert!(ok, "{}: {why}", f.display());
+    }
+    let good =
+        std::fs::read_to_string(repo_dir().join("tests/bad/tendon/T023-tendon-lifts-off.urdf"))
+            .unwrap();
+    let first_via = r#"<capstan:via link="l1" xyz="0.05 0.03 0"/>"#;
+    for (name, bad) in [
+        (
+            "before",
+            good.replace(first_via, "").replace(
+                r#"<capstan:wrap pulley="p1" sense="+"/>"#,
+                &format!("{first_via}<capstan:wrap pulley=\"p1\" sense=\"+\"/>"),
+            ),
+        ),
+        (
+            "xyz",
+            good.replace(first_via, r#"<capstan:via link="l1" xyz="0.05 nan"/>"#),
+        ),
+    ] {
+        let f = dir.join(format!("{name}.urdf"));
+        std::fs::write(&f, bad).unwrap();
+        let doc = extract(&f, &dir);
+        let (ok, why) = xmllint_ok(&xmllint, &doc);
+        assert!(!ok, "{name} should fail the schema: {why}");
+    }
+}
+
 #[test]
 fn bad_attribute_values_fail_the_xsd_too() {
     let Some(xmllint) = require_peer("xmllint", tool("xmllint")) else {
