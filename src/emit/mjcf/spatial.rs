@@ -102,7 +102,6 @@ pub fn plan(
                     diags.extend(route::lift_off(robot, analysis, r));
                 }
             }
-            Err(NotRouted::Incomplete) => {}
             Err(why) => diags.push(not_routed(robot, analysis, t, why)),
         }
     }
@@ -236,7 +235,10 @@ fn not_routed(robot: &Robot, analysis: &Analysed, t: &Tendon, why: &NotRouted) -
             format!("at the zero configuration it does not wrap pulley `{}` (wrap angle {} rad)", p(*a), nums(&[*phi])),
             "the tendon leaves that pulley at the zero configuration; check the senses and the geometry".to_string(),
         ),
-        NotRouted::Incomplete => (String::new(), String::new()),
+        NotRouted::Incomplete => (
+            "its sites could not be placed on the links its joints join".to_string(),
+            "route the tendon over consecutive axes, proximal to distal".to_string(),
+        ),
     };
     let _ = robot;
     Diagnostic::new(
