@@ -7,6 +7,8 @@
 mod arena;
 mod inertia;
 pub use inertia::MIN_MASS;
+#[cfg(feature = "urdf-rs")]
+pub mod interop;
 mod link;
 mod tendon;
 mod transmission;

@@ -50,6 +50,7 @@ mod structure;
 mod tendon_cli;
 mod testgen_robots;
 mod underactuated;
+mod urdf_rs_interop;
 mod xacro_eval;
 mod xacro_eval_golden;
 mod xacro_expand;
