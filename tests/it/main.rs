@@ -34,6 +34,7 @@ mod html_browser;
 mod limits;
 mod lint_cli;
 mod mech11_gen;
+mod mesh_cache;
 mod mjcf_equilibrium;
 mod mjcf_peers;
 mod mjcf_tendons;

@@ -1,6 +1,14 @@
 //! Mesh assets: resolving URDF mesh URIs, unique asset names, and the
 //! conversion of formats MuJoCo cannot read (COLLADA, ASCII STL) to OBJ.
+//!
+//! The meshes are read and converted on a small pool of threads first
+//! (`prepare`; at most `available_parallelism`), each distinct file once,
+//! and a mesh already converted into the mesh folder by an earlier run is
+//! taken from there ([`super::cache`]); the assets, names and diagnostics
+//! are then made in link order from those results, so the output does not
+//! depend on the threads.
 
+use super::cache::{self, Entry, Manifest};
 use super::names::NameSet;
 use super::trimesh::{
     STL_MAX_FACETS, TriMesh, is_binary_stl, read_ascii_stl, read_binary_stl, stl_facets,
@@ -9,9 +17,9 @@ use super::{Inputs, Options, collada};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Robot, Shape, Spanned};
-use crate::source::{FileKind, ReadError, kind_of};
+use crate::source::{FileKind, ReadError, Reader, kind_of};
 use crate::xml::num::nums;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -41,6 +49,10 @@ pub struct Meshes {
     pub assets: Vec<MeshAsset>,
     by_key: HashMap<(String, [u64; 3]), usize>,
     pub generated: Vec<GeneratedFile>,
+    /// Meshes converted to OBJ by this run.
+    pub converted: usize,
+    /// Converted meshes taken from the mesh folder's cache unchanged.
+    pub cached: usize,
 }
 
 impl Meshes {
@@ -63,6 +75,12 @@ pub fn plan_meshes(
     opts: &Options,
     diags: &mut Vec<Diagnostic>,
 ) -> Meshes {
+    let manifest = opts
+        .mesh_dir
+        .as_deref()
+        .map(Manifest::load)
+        .unwrap_or_default();
+    let prepared = prepare(robot, inputs, opts, &manifest);
     let mut p = Planner {
         inputs,
         opts,
@@ -70,21 +88,194 @@ pub fn plan_meshes(
         names: NameSet::default(),
         files: HashMap::new(),
         seen: HashMap::new(),
+        prepared,
+        manifest,
+        entries: BTreeMap::new(),
     };
-    for link in robot.links.values() {
+    for (filename, scale) in mesh_geoms(robot, opts) {
+        p.add(filename, scale, diags);
+    }
+    p.finish_manifest();
+    p.out
+}
+
+/// Every mesh geom the output uses, in link order (collisions, then
+/// visuals).
+fn mesh_geoms<'r>(
+    robot: &'r Robot,
+    opts: &Options,
+) -> impl Iterator<Item = (&'r Spanned<String>, [f64; 3])> {
+    let no_visual = opts.no_visual;
+    robot.links.values().flat_map(move |link| {
         let collisions = link.collisions.iter().map(|c| &c.geometry);
         let visuals = link
             .visuals
             .iter()
-            .filter(|_| !opts.no_visual)
+            .filter(move |_| !no_visual)
             .map(|v| &v.geometry);
-        for g in collisions.chain(visuals).flatten() {
-            if let Shape::Mesh { filename, scale } = &g.shape {
-                p.add(filename, *scale, diags);
-            }
+        collisions
+            .chain(visuals)
+            .flatten()
+            .filter_map(|g| match &g.shape {
+                Shape::Mesh { filename, scale } => Some((filename, *scale)),
+                _ => None,
+            })
+    })
+}
+
+/// What reading a mesh file gave.
+enum Conversion {
+    /// MuJoCo reads the file as it is (with its triangles, when read).
+    AsIs(Option<Arc<TriMesh>>),
+    /// An OBJ for it: converted now, or (`hit`, its name) verified in the
+    /// mesh folder's cache.
+    Obj {
+        mesh: TriMesh,
+        obj: Vec<u8>,
+        key: String,
+        hit: Option<String>,
+    },
+}
+
+/// The most threads the meshes are converted on.
+const MAX_THREADS: usize = 8;
+
+/// Reads and converts every distinct STL and COLLADA file the robot's
+/// mesh geoms resolve to, on at most `available_parallelism` threads.
+/// Resolution here is silent: the planner resolves again in order and
+/// reports; a file it does not find here it reads itself.
+fn prepare(
+    robot: &Robot,
+    inputs: &Inputs<'_>,
+    opts: &Options,
+    manifest: &Manifest,
+) -> HashMap<PathBuf, Result<Conversion, String>> {
+    let mut jobs: Vec<(PathBuf, String)> = Vec::new();
+    let mut seen = HashSet::new();
+    for (uri, _) in mesh_geoms(robot, opts) {
+        let Ok(res) = inputs.resolver.resolve(&uri.value, inputs.base_dir) else {
+            continue;
+        };
+        if kind_of(&res.path) != Some(FileKind::File) {
+            continue;
+        }
+        let path = std::fs::canonicalize(&res.path).unwrap_or(res.path);
+        let ext = extension(&path);
+        if matches!(ext.as_str(), "stl" | "dae") && seen.insert(path.clone()) {
+            jobs.push((path, ext));
         }
     }
-    p.out
+    let cache = opts.mesh_dir.as_deref().map(|d| (d, manifest));
+    let reader = inputs.reader;
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(MAX_THREADS)
+        .min(jobs.len());
+    if threads <= 1 {
+        return jobs
+            .into_iter()
+            .map(|(p, ext)| {
+                let c = convert(reader, &p, &ext, cache);
+                (p, c)
+            })
+            .collect();
+    }
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let jobs = &jobs;
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut done = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some((p, ext)) = jobs.get(i) else {
+                            return done;
+                        };
+                        done.push((p.clone(), convert(reader, p, ext, cache)));
+                    }
+                })
+            })
+            .collect();
+        // A worker that panicked left its files unprepared: the planner
+        // reads them itself.
+        workers
+            .into_iter()
+            .filter_map(|w| w.join().ok())
+            .flatten()
+            .collect()
+    })
+}
+
+/// The lower-case extension of a path.
+fn extension(path: &Path) -> String {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .unwrap_or_default()
+}
+
+/// Reads an STL or COLLADA file and converts what MuJoCo cannot read to
+/// OBJ, unless the mesh folder's cache has that OBJ for these bytes.
+fn convert(
+    reader: &Reader,
+    source: &Path,
+    ext: &str,
+    cache: Option<(&Path, &Manifest)>,
+) -> Result<Conversion, String> {
+    let cannot_read = |e: ReadError| {
+        e.limit_message(source)
+            .unwrap_or_else(|| format!("cannot read `{}`: {e}", source.display()))
+    };
+    let to_obj = |kind: &str, bytes: &[u8], read: &dyn Fn() -> Result<TriMesh, String>| {
+        let key = cache::key(kind, bytes);
+        if let Some(hit) = cache.and_then(|(dir, m)| m.lookup(dir, &key, None)) {
+            return Ok(Conversion::Obj {
+                mesh: hit.mesh,
+                obj: hit.obj,
+                key,
+                hit: Some(hit.name),
+            });
+        }
+        let mesh = read()?;
+        let obj = match cache {
+            Some(_) => mesh.to_obj().into_bytes(),
+            None => Vec::new(),
+        };
+        Ok(Conversion::Obj {
+            mesh,
+            obj,
+            key,
+            hit: None,
+        })
+    };
+    match ext {
+        "stl" => match reader.read(source) {
+            // MuJoCo reads it as it is, unless it has too many facets
+            Ok(b) if is_binary_stl(&b) => match read_binary_stl(&b) {
+                Ok(m) if stl_facets(&b) <= STL_MAX_FACETS => {
+                    Ok(Conversion::AsIs(Some(Arc::new(m))))
+                }
+                Ok(m) => to_obj("stl-binary", &b, &|| Ok(m.clone())),
+                Err(e) => Err(format!("`{}`: {e}", source.display())),
+            },
+            Ok(b) => to_obj("stl-ascii", &b, &|| {
+                read_ascii_stl(&String::from_utf8_lossy(&b))
+                    .map_err(|e| format!("ASCII STL `{}`: {e}", source.display()))
+            }),
+            Err(e) => Err(cannot_read(e)),
+        },
+        "dae" => match reader.read_to_string(source) {
+            Ok(t) => to_obj("dae", t.as_bytes(), &|| {
+                collada::read(&t).map_err(|e| format!("COLLADA `{}`: {e}", source.display()))
+            }),
+            Err(e) => Err(cannot_read(e)),
+        },
+        _ => Err(format!(
+            "`{}`: MuJoCo reads STL, OBJ and MSH meshes; capstan converts COLLADA (.dae) and ASCII STL, not .{ext}",
+            source.display()
+        )),
+    }
 }
 
 struct Planner<'a, 'b> {
@@ -97,6 +288,12 @@ struct Planner<'a, 'b> {
     files: HashMap<PathBuf, Option<Readable>>,
     /// URIs already resolved (`None`: failed, reported once).
     seen: HashMap<String, Option<PathBuf>>,
+    /// What `prepare` read and converted, by source file.
+    prepared: HashMap<PathBuf, Result<Conversion, String>>,
+    /// The mesh folder's cache as this run found it.
+    manifest: Manifest,
+    /// The cache entries of the OBJ files this run refers to.
+    entries: BTreeMap<String, Entry>,
 }
 
 impl Planner<'_, '_> {
@@ -221,48 +418,27 @@ impl Planner<'_, '_> {
         uri: &Spanned<String>,
         diags: &mut Vec<Diagnostic>,
     ) -> Option<Readable> {
-        let ext = source
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase)
-            .unwrap_or_default();
-        let reader = self.inputs.reader;
-        let cannot_read = |e: ReadError| {
-            e.limit_message(source)
-                .unwrap_or_else(|| format!("cannot read `{}`: {e}", source.display()))
-        };
-        let converted = match ext.as_str() {
-            "obj" | "msh" => {
-                reader.note(source);
-                return Some((source.to_path_buf(), None));
+        let ext = extension(source);
+        if matches!(ext.as_str(), "obj" | "msh") {
+            self.inputs.reader.note(source);
+            return Some((source.to_path_buf(), None));
+        }
+        let done = match self.prepared.remove(source) {
+            Some(done) => done,
+            None => {
+                let cache = self.opts.mesh_dir.as_deref().map(|d| (d, &self.manifest));
+                convert(self.inputs.reader, source, &ext, cache)
             }
-            "stl" => match reader.read(source) {
-                // MuJoCo reads it as it is, unless it has too many facets
-                Ok(b) if is_binary_stl(&b) => match read_binary_stl(&b) {
-                    Ok(m) if stl_facets(&b) <= STL_MAX_FACETS => {
-                        return Some((source.to_path_buf(), Some(Arc::new(m))));
-                    }
-                    Ok(m) => Ok(m),
-                    Err(e) => Err(format!("`{}`: {e}", source.display())),
-                },
-                Ok(b) => read_ascii_stl(&String::from_utf8_lossy(&b))
-                    .map_err(|e| format!("ASCII STL `{}`: {e}", source.display())),
-                Err(e) => Err(cannot_read(e)),
-            },
-            "dae" => match reader.read_to_string(source) {
-                Ok(t) => {
-                    collada::read(&t).map_err(|e| format!("COLLADA `{}`: {e}", source.display()))
-                }
-                Err(e) => Err(cannot_read(e)),
-            },
-            _ => Err(format!(
-                "`{}`: MuJoCo reads STL, OBJ and MSH meshes; capstan converts COLLADA (.dae) and ASCII STL, not .{ext}",
-                source.display()
-            )),
         };
-        match converted {
-            Ok(mesh) => {
-                let path = self.write_obj(&mesh, name, source, uri, diags)?;
+        match done {
+            Ok(Conversion::AsIs(mesh)) => Some((source.to_path_buf(), mesh)),
+            Ok(Conversion::Obj {
+                mesh,
+                obj,
+                key,
+                hit,
+            }) => {
+                let path = self.write_obj(name, obj, key, hit, source, uri, diags)?;
                 Some((path, Some(Arc::new(mesh))))
             }
             Err(msg) => {
@@ -272,11 +448,18 @@ impl Planner<'_, '_> {
         }
     }
 
-    /// An OBJ for a mesh MuJoCo cannot read as it is.
+    /// An OBJ for a mesh MuJoCo cannot read as it is: written unless the
+    /// cache already holds it under this name, and entered in the cache.
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the conversion's parts and where it is reported"
+    )]
     fn write_obj(
         &mut self,
-        mesh: &TriMesh,
         name: &str,
+        obj: Vec<u8>,
+        key: String,
+        hit: Option<String>,
         source: &Path,
         uri: &Spanned<String>,
         diags: &mut Vec<Diagnostic>,
@@ -292,11 +475,60 @@ impl Planner<'_, '_> {
             );
             return None;
         };
-        let path = dir.join(format!("{name}.obj"));
-        self.out.generated.push(GeneratedFile {
-            path: path.clone(),
-            bytes: mesh.to_obj().into_bytes(),
-        });
+        let file = format!("{name}.obj");
+        let path = dir.join(&file);
+        // A hit under another name (the same bytes used twice): this name
+        // may be cached too.
+        let here = match hit.as_deref() {
+            Some(h) if h == file => true,
+            Some(_) => self
+                .manifest
+                .lookup(dir, &key, Some(&file))
+                .is_some_and(|h| h.name == file),
+            None => false,
+        };
+        let entry = match self.manifest.entries.get(&file) {
+            Some(e) if here => e.clone(),
+            _ => Entry {
+                key,
+                sha: cache::sha256_hex(&obj),
+                len: obj.len() as u64,
+            },
+        };
+        if here {
+            self.out.cached += 1;
+        } else {
+            if hit.is_none() {
+                self.out.converted += 1;
+            } else {
+                self.out.cached += 1;
+            }
+            self.out.generated.push(GeneratedFile {
+                path: path.clone(),
+                bytes: obj,
+            });
+        }
+        self.entries.insert(file, entry);
         Some(path)
+    }
+
+    /// The manifest with this run's OBJ files, written (after the meshes)
+    /// only when it changed.
+    fn finish_manifest(&mut self) {
+        let Some(dir) = &self.opts.mesh_dir else {
+            return;
+        };
+        if self.entries.is_empty() {
+            return;
+        }
+        let mut m = self.manifest.clone();
+        m.entries.extend(std::mem::take(&mut self.entries));
+        let text = m.render();
+        if m.on_disk.as_deref() != Some(text.as_str()) {
+            self.out.generated.push(GeneratedFile {
+                path: dir.join(cache::MANIFEST),
+                bytes: text.into_bytes(),
+            });
+        }
     }
 }

@@ -10,6 +10,7 @@
 mod actuator;
 mod assets;
 mod body;
+mod cache;
 pub mod collada;
 mod names;
 mod omit;
@@ -67,6 +68,11 @@ pub struct Mjcf {
     pub generated: Vec<GeneratedFile>,
     /// Warnings (repairs, skipped items).
     pub diags: Vec<Diagnostic>,
+    /// Meshes this run converted to OBJ.
+    pub meshes_converted: usize,
+    /// Converted meshes found unchanged in the mesh folder's cache (not
+    /// converted again; not in `generated` when already under their name).
+    pub meshes_cached: usize,
 }
 
 /// Everything `emit` reads besides the validated robot.
@@ -105,6 +111,8 @@ pub fn emit(
         text: body::render(&root),
         generated: meshes.generated,
         diags,
+        meshes_converted: meshes.converted,
+        meshes_cached: meshes.cached,
     })
 }
 

@@ -23,6 +23,44 @@ impl TriMesh {
         }
         s
     }
+
+    /// The mesh of an OBJ [`TriMesh::to_obj`] wrote (the mesh cache reads
+    /// its files back with it); `None` for any other text.
+    pub fn from_obj(text: &str) -> Option<TriMesh> {
+        let mut mesh = TriMesh::default();
+        let mut lines = text.lines();
+        if lines.next() != Some("# written by capstan") {
+            return None;
+        }
+        for line in lines {
+            let mut w = line.split(' ');
+            let tag = w.next()?;
+            let mut three = || -> Option<[&str; 3]> {
+                let v = [w.next()?, w.next()?, w.next()?];
+                w.next().is_none().then_some(v)
+            };
+            match tag {
+                "v" if mesh.triangles.is_empty() => {
+                    let [x, y, z] = three()?;
+                    let p = |s: &str| s.parse::<f64>().ok();
+                    mesh.vertices.push([p(x)?, p(y)?, p(z)?]);
+                }
+                "f" => {
+                    let [a, b, c] = three()?;
+                    let n = mesh.vertices.len();
+                    let i = |s: &str| {
+                        s.parse::<usize>()
+                            .ok()
+                            .filter(|&i| (1..=n).contains(&i))
+                            .map(|i| i - 1)
+                    };
+                    mesh.triangles.push([i(a)?, i(b)?, i(c)?]);
+                }
+                _ => return None,
+            }
+        }
+        Some(mesh)
+    }
 }
 
 /// Whether `bytes` is a binary STL: 80-byte header, triangle count, and
