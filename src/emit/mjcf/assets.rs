@@ -132,7 +132,8 @@ enum Conversion {
     Obj {
         mesh: TriMesh,
         obj: Vec<u8>,
-        key: String,
+        /// The cache entry the OBJ gets (hashed on the worker thread).
+        entry: Entry,
         hit: Option<String>,
     },
 }
@@ -230,10 +231,15 @@ fn convert(
     let to_obj = |kind: &str, bytes: &[u8], read: &dyn Fn() -> Result<TriMesh, String>| {
         let key = cache::key(kind, bytes);
         if let Some(hit) = cache.and_then(|(dir, m)| m.lookup(dir, &key, None)) {
+            let entry = Entry {
+                key,
+                sha: hit.sha,
+                len: hit.obj.len() as u64,
+            };
             return Ok(Conversion::Obj {
                 mesh: hit.mesh,
                 obj: hit.obj,
-                key,
+                entry,
                 hit: Some(hit.name),
             });
         }
@@ -242,10 +248,15 @@ fn convert(
             Some(_) => mesh.to_obj().into_bytes(),
             None => Vec::new(),
         };
+        let entry = Entry {
+            key,
+            sha: cache::sha256_hex(&obj),
+            len: obj.len() as u64,
+        };
         Ok(Conversion::Obj {
             mesh,
             obj,
-            key,
+            entry,
             hit: None,
         })
     };
@@ -435,10 +446,10 @@ impl Planner<'_, '_> {
             Ok(Conversion::Obj {
                 mesh,
                 obj,
-                key,
+                entry,
                 hit,
             }) => {
-                let path = self.write_obj(name, obj, key, hit, source, uri, diags)?;
+                let path = self.write_obj(name, obj, entry, hit, source, uri, diags)?;
                 Some((path, Some(Arc::new(mesh))))
             }
             Err(msg) => {
@@ -458,7 +469,7 @@ impl Planner<'_, '_> {
         &mut self,
         name: &str,
         obj: Vec<u8>,
-        key: String,
+        entry: Entry,
         hit: Option<String>,
         source: &Path,
         uri: &Spanned<String>,
@@ -483,17 +494,9 @@ impl Planner<'_, '_> {
             Some(h) if h == file => true,
             Some(_) => self
                 .manifest
-                .lookup(dir, &key, Some(&file))
+                .lookup(dir, &entry.key, Some(&file))
                 .is_some_and(|h| h.name == file),
             None => false,
-        };
-        let entry = match self.manifest.entries.get(&file) {
-            Some(e) if here => e.clone(),
-            _ => Entry {
-                key,
-                sha: cache::sha256_hex(&obj),
-                len: obj.len() as u64,
-            },
         };
         if here {
             self.out.cached += 1;

@@ -55,6 +55,8 @@ pub struct Manifest {
 pub struct Hit {
     pub name: String,
     pub obj: Vec<u8>,
+    /// The OBJ's hex SHA-256 (verified).
+    pub sha: String,
     pub mesh: TriMesh,
 }
 
@@ -174,6 +176,7 @@ fn verify(dir: &Path, name: &str, e: &Entry) -> Option<Hit> {
     Some(Hit {
         name: name.to_string(),
         obj,
+        sha: e.sha.clone(),
         mesh,
     })
 }
