@@ -253,7 +253,7 @@ fn a_changed_source_or_a_tampered_manifest_is_converted_again() {
         .map(|l| {
             if l.starts_with("p0.obj ") {
                 let mut w: Vec<&str> = l.split(' ').collect();
-                w[2] = "0000000000000000000000000000000000000000000000000000000000000000";
+                w[2] = "0000000000000000";
                 w.join(" ")
             } else if l.starts_with("p2.obj ") {
                 "p2.obj garbage".to_string()

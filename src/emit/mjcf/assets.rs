@@ -250,7 +250,7 @@ fn convert(
         };
         let entry = Entry {
             key,
-            sha: cache::sha256_hex(&obj),
+            sha: cache::content_hash(&obj),
             len: obj.len() as u64,
         };
         Ok(Conversion::Obj {

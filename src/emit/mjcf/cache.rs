@@ -2,9 +2,14 @@
 //! `convert --to mjcf` into the same mesh folder converts no mesh again.
 //!
 //! The folder holds the OBJ files and a manifest, [`MANIFEST`], one line
-//! per OBJ: its file name, the key (SHA-256 of [`CONVERTER_VERSION`], the
-//! converter's kind and the source's bytes), the SHA-256 and length of the
-//! OBJ. A cached OBJ is used only when its source's key is in the manifest
+//! per OBJ: its file name, the key (the content hash of
+//! [`CONVERTER_VERSION`], the converter's kind and the source's bytes), the
+//! content hash and length of the OBJ. The content hash is the standard
+//! library's SipHash-1-3 with its fixed keys (64 bits, about 2 GB/s; SHA-256
+//! cost as much as the conversion itself): it guards against stale and
+//! corrupted entries, not against someone who can write the mesh folder,
+//! who could write any OBJ there with or without a cache. Should the
+//! standard library change the algorithm, every entry is a miss. A cached OBJ is used only when its source's key is in the manifest
 //! and the file there is a regular file (not a link) of that length and
 //! hash, which capstan's OBJ reader reads back; anything else (a changed
 //! source, a truncated, edited or replaced OBJ, a malformed manifest line)
@@ -22,7 +27,7 @@ use std::path::Path;
 pub const MANIFEST: &str = ".capstan-mesh-cache";
 
 /// The manifest's first line.
-const HEADER: &str = "# capstan mesh cache 1: OBJ key sha256 bytes";
+const HEADER: &str = "# capstan mesh cache 1: OBJ key hash bytes (SipHash-1-3)";
 
 /// The converters' version: change it whenever the OBJ written for the
 /// same source bytes changes (the COLLADA reader, the STL readers, the
@@ -35,9 +40,9 @@ const MAX_CACHED: u64 = 1 << 30;
 /// One cached OBJ.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Entry {
-    /// Hex SHA-256 of the converter version, kind and source bytes.
+    /// Hex content hash of the converter version, kind and source bytes.
     pub key: String,
-    /// Hex SHA-256 of the OBJ.
+    /// Hex content hash of the OBJ.
     pub sha: String,
     pub len: u64,
 }
@@ -55,34 +60,34 @@ pub struct Manifest {
 pub struct Hit {
     pub name: String,
     pub obj: Vec<u8>,
-    /// The OBJ's hex SHA-256 (verified).
+    /// The OBJ's hex content hash (verified).
     pub sha: String,
     pub mesh: TriMesh,
 }
 
 /// The key of a source converted by `kind` (`dae`, `stl`).
 pub fn key(kind: &str, source: &[u8]) -> String {
-    let mut h = Sha256::new();
-    h.update(CONVERTER_VERSION.as_bytes());
-    h.update(b"\0");
-    h.update(kind.as_bytes());
-    h.update(b"\0");
-    h.update(source);
-    hex(&h.finish())
+    hash_parts(&[CONVERTER_VERSION.as_bytes(), kind.as_bytes(), source])
 }
 
-/// Hex SHA-256 of `bytes`.
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    let mut h = Sha256::new();
-    h.update(bytes);
-    hex(&h.finish())
+/// The hex content hash of `bytes`.
+pub fn content_hash(bytes: &[u8]) -> String {
+    hash_parts(&[bytes])
 }
 
-fn hex(d: &[u8]) -> String {
-    d.iter().fold(String::with_capacity(64), |mut s, b| {
-        let _ = write!(s, "{b:02x}");
-        s
-    })
+/// SipHash-1-3 (keys 0, 0) over each part with its length, as 16 hex digits.
+fn hash_parts(parts: &[&[u8]]) -> String {
+    use std::hash::Hasher;
+    #[allow(
+        deprecated,
+        reason = "SipHasher13 is not public; DefaultHasher::new is SipHash-1-3 with fixed keys"
+    )]
+    let mut h = std::hash::DefaultHasher::new();
+    for p in parts {
+        h.write_u64(p.len() as u64);
+        h.write(p);
+    }
+    format!("{:016x}", h.finish())
 }
 
 /// A regular file (never through a link) of at most `max` bytes.
@@ -118,7 +123,7 @@ impl Manifest {
             else {
                 continue;
             };
-            let is_hash = |s: &str| s.len() == 64 && s.bytes().all(|b| b.is_ascii_hexdigit());
+            let is_hash = |s: &str| s.len() == 16 && s.bytes().all(|b| b.is_ascii_hexdigit());
             let Ok(len) = len.parse::<u64>() else {
                 continue;
             };
@@ -169,7 +174,7 @@ fn verify(dir: &Path, name: &str, e: &Entry) -> Option<Hit> {
         return None;
     }
     let obj = read_regular(&dir.join(name), MAX_CACHED.min(e.len))?;
-    if obj.len() as u64 != e.len || sha256_hex(&obj) != e.sha {
+    if obj.len() as u64 != e.len || content_hash(&obj) != e.sha {
         return None;
     }
     let mesh = TriMesh::from_obj(std::str::from_utf8(&obj).ok()?)?;
@@ -181,153 +186,35 @@ fn verify(dir: &Path, name: &str, e: &Entry) -> Option<Hit> {
     })
 }
 
-/// SHA-256 (FIPS 180-4), for the cache keys: no dependency for 60 lines.
-struct Sha256 {
-    state: [u32; 8],
-    block: Vec<u8>,
-    length: u64,
-}
-
-const K: [u32; 64] = [
-    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
-    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
-    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
-    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
-    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
-    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2,
-];
-
-impl Sha256 {
-    fn new() -> Sha256 {
-        Sha256 {
-            state: [
-                0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab,
-                0x5be0cd19,
-            ],
-            block: Vec::with_capacity(64),
-            length: 0,
-        }
-    }
-
-    fn update(&mut self, mut data: &[u8]) {
-        self.length = self.length.wrapping_add(data.len() as u64);
-        if !self.block.is_empty() {
-            let take = (64 - self.block.len()).min(data.len());
-            let (head, rest) = data.split_at(take);
-            self.block.extend_from_slice(head);
-            data = rest;
-            if self.block.len() == 64 {
-                let block = std::mem::take(&mut self.block);
-                self.compress(&block);
-                self.block = block;
-                self.block.clear();
-            }
-        }
-        let mut chunks = data.chunks_exact(64);
-        for c in &mut chunks {
-            self.compress(c);
-        }
-        self.block.extend_from_slice(chunks.remainder());
-    }
-
-    fn finish(mut self) -> [u8; 32] {
-        let bits = self.length.wrapping_mul(8);
-        let mut tail = std::mem::take(&mut self.block);
-        tail.push(0x80);
-        while tail.len() % 64 != 56 {
-            tail.push(0);
-        }
-        tail.extend_from_slice(&bits.to_be_bytes());
-        for c in tail.chunks_exact(64) {
-            self.compress(c);
-        }
-        let mut out = [0u8; 32];
-        for (o, s) in out.chunks_exact_mut(4).zip(self.state) {
-            o.copy_from_slice(&s.to_be_bytes());
-        }
-        out
-    }
-
-    #[allow(
-        clippy::indexing_slicing,
-        reason = "w is [u32; 64] indexed by 16..64 minus at most 16, and chunks_exact(4) gives 4 bytes"
-    )]
-    fn compress(&mut self, block: &[u8]) {
-        let mut w = [0u32; 64];
-        for (wi, c) in w.iter_mut().zip(block.chunks_exact(4)) {
-            *wi = u32::from_be_bytes([c[0], c[1], c[2], c[3]]);
-        }
-        for i in 16..64 {
-            let s0 = w[i - 15].rotate_right(7) ^ w[i - 15].rotate_right(18) ^ (w[i - 15] >> 3);
-            let s1 = w[i - 2].rotate_right(17) ^ w[i - 2].rotate_right(19) ^ (w[i - 2] >> 10);
-            w[i] = w[i - 16]
-                .wrapping_add(s0)
-                .wrapping_add(w[i - 7])
-                .wrapping_add(s1);
-        }
-        let [mut a, mut b, mut c, mut d, mut e, mut f, mut g, mut h] = self.state;
-        for (k, wi) in K.iter().zip(w) {
-            let s1 = e.rotate_right(6) ^ e.rotate_right(11) ^ e.rotate_right(25);
-            let ch = (e & f) ^ (!e & g);
-            let t1 = h
-                .wrapping_add(s1)
-                .wrapping_add(ch)
-                .wrapping_add(*k)
-                .wrapping_add(wi);
-            let s0 = a.rotate_right(2) ^ a.rotate_right(13) ^ a.rotate_right(22);
-            let maj = (a & b) ^ (a & c) ^ (b & c);
-            let t2 = s0.wrapping_add(maj);
-            h = g;
-            g = f;
-            f = e;
-            e = d.wrapping_add(t1);
-            d = c;
-            c = b;
-            b = a;
-            a = t1.wrapping_add(t2);
-        }
-        for (s, v) in self.state.iter_mut().zip([a, b, c, d, e, f, g, h]) {
-            *s = s.wrapping_add(v);
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn sha256_matches_the_fips_vectors() {
-        assert_eq!(
-            sha256_hex(b"abc"),
-            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
-        );
-        assert_eq!(
-            sha256_hex(b""),
-            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"
-        );
-        let long = b"abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq";
-        assert_eq!(
-            sha256_hex(long),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1"
-        );
-        // Split updates give the same digest as one.
-        let data: Vec<u8> = (0..1000u32).map(|i| (i * 7 % 251) as u8).collect();
-        for cut in [0, 1, 63, 64, 65, 500, 999] {
-            let mut h = Sha256::new();
-            h.update(&data[..cut]);
-            h.update(&data[cut..]);
-            assert_eq!(hex(&h.finish()), sha256_hex(&data), "cut at {cut}");
+    fn the_hash_sees_every_byte_and_the_converter() {
+        let data: Vec<u8> = (0..5000u32).map(|i| (i * 7 % 251) as u8).collect();
+        let base = content_hash(&data);
+        assert_eq!(base.len(), 16);
+        assert_eq!(base, content_hash(&data.clone()), "stable");
+        for at in [0, 1, 63, 64, 2500, 4999] {
+            let mut d = data.clone();
+            d[at] ^= 1;
+            assert_ne!(content_hash(&d), base, "a flipped bit at {at}");
         }
+        assert_ne!(content_hash(&data[..4999]), base, "truncated");
+        assert_ne!(
+            key("dae", &data),
+            key("stl-ascii", &data),
+            "the converter is in the key"
+        );
+        assert_ne!(key("dae", &data), content_hash(&data));
     }
 
     #[test]
     fn malformed_manifest_lines_are_dropped() {
         let dir = std::env::temp_dir().join(format!("capstan-cache-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        let h = "a".repeat(64);
+        let h = "a".repeat(16);
         let text = format!(
             "{HEADER}\nok.obj {h} {h} 3\n../up.obj {h} {h} 3\nshort.obj {h} 3\nx.obj {h} zz 3\n.hidden.obj {h} {h} 3\n"
         );
