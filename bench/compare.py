@@ -228,7 +228,9 @@ def mesh_rows(capstan, py, tmp, reps):
             os.makedirs(d)
             argv = [capstan, "convert", "--to", "mjcf", hits[0], "-o", os.path.join(d, "robot.xml")] + flags
             first.add(run_timed(argv))
-            objs = len([n for n in os.listdir(d) if n.endswith(".obj")])
+            # converted meshes go beside the output, in robot_meshes/
+            md = os.path.join(d, "robot_meshes")
+            objs = len([n for n in os.listdir(md) if n.endswith(".obj")]) if os.path.isdir(md) else 0
             second.add(run_timed(argv))
         a, b = first.median_wall(), second.median_wall()
         rows.append("| %s | %s | %s | %.2f | %d |" % (label, ms(a), ms(b), b / a, objs))
