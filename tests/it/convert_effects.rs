@@ -367,18 +367,7 @@ fn judge(check_urdf: &Path, file: &Path) -> Option<std::process::ExitStatus> {
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
-    let start = std::time::Instant::now();
-    loop {
-        if let Some(st) = child.try_wait().unwrap() {
-            return Some(st);
-        }
-        if start.elapsed() > std::time::Duration::from_secs(20) {
-            let _ = child.kill();
-            let _ = child.wait();
-            return None;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
+    crate::common::wait_at_most(&mut child, std::time::Duration::from_secs(20))
 }
 
 #[test]

@@ -48,16 +48,8 @@ fn capstan_in(dir: &Path, args: &[&str]) -> Output {
     };
     let out = drain(Box::new(child.stdout.take().unwrap()));
     let err = drain(Box::new(child.stderr.take().unwrap()));
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        if start.elapsed() > Duration::from_secs(30) {
-            let _ = child.kill();
-            panic!("capstan {args:?} did not finish in 30 s");
-        }
-        std::thread::sleep(Duration::from_millis(20));
+    let Some(status) = crate::common::wait_at_most(&mut child, Duration::from_secs(30)) else {
+        panic!("capstan {args:?} did not finish in 30 s");
     };
     Output {
         status,
