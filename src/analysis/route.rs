@@ -111,6 +111,9 @@ pub struct Segment {
     /// Proximal and distal end, in the link's frame.
     pub from: Vec3,
     pub to: Vec3,
+    /// The pulleys the tendon wraps just before and just after this piece
+    /// (`None` before the first wrap and after the last).
+    pub between: [Option<Handle<Pulley>>; 2],
 }
 
 impl Segment {
@@ -794,8 +797,22 @@ fn segments(
 ) -> Vec<Segment> {
     let mut out = Vec::new();
     let mut k = 0;
-    for pair in path.windows(2) {
+    let wrap = |item: &PathItem| match item {
+        PathItem::Wrap { pulley, .. } => Some(*pulley),
+        PathItem::Site { .. } => None,
+    };
+    // The next wrap at or after each item (one backward pass: linear).
+    let mut next = vec![None; path.len()];
+    let mut seen = None;
+    for (slot, item) in next.iter_mut().zip(path).rev() {
+        seen = wrap(item).or(seen);
+        *slot = seen;
+    }
+    let mut before = None;
+    for (i, pair) in path.windows(2).enumerate() {
         let [a, b] = pair else { continue };
+        before = wrap(a).or(before);
+        let after = next.get(i + 1).copied().flatten();
         let seg = match (a, b) {
             (PathItem::Site { at: p, .. }, PathItem::Site { at: q, .. }) => {
                 Some((p.link, p.world, q.world))
@@ -815,6 +832,7 @@ fn segments(
                 link,
                 from: f.anchor(link, from).local,
                 to: f.anchor(link, to).local,
+                between: [before, after],
             });
         }
     }

@@ -441,6 +441,10 @@ codes! {
     /// A spatial route that lifts off a pulley inside the joint limits: the
     /// MJCF is written, the tendon follows A only over the contact range.
     TENDON_LIFTS_OFF = "T023", Warning;
+    /// A straight tendon segment passes through the collision geometry of a
+    /// link other than its carrier and its pulleys' links, at some sampled
+    /// configuration within the limits: every output is written.
+    TENDON_CLEARANCE = "T024", Warning;
 
     /// A file could not be read (not a rule: I/O errors exit with status 2).
     IO_ERROR = "E001", Error, urdf: Blocks, yaml: Blocks;

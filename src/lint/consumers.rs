@@ -184,6 +184,7 @@ static TABLE: &[(&str, Consumers)] = &[
     ("T021", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     ("T022", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     ("T023", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
+    ("T024", c!(UD_EXT, R2C_EXT, MJ_EXT, GZ_EXT)),
     // U: URDF.
     (
         "U001",

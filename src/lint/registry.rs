@@ -186,6 +186,7 @@ static RULES: &[&Rule] = &[
     &rules::position_without_stiffness::RULE,
     &rules::spring_outside_analysis::RULE,
     &rules::tendon_lifts_off::RULE,
+    &rules::tendon_clearance::RULE,
     &rules::not_a_robot::RULE,
     &rules::missing_robot_name::RULE,
     &rules::invalid_version::RULE,

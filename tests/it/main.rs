@@ -50,6 +50,7 @@ mod rules_doc;
 mod safe_output;
 mod schemas;
 mod structure;
+mod tendon_clearance;
 mod tendon_cli;
 mod testgen_robots;
 mod underactuated;

@@ -49,6 +49,7 @@ pub mod spring_bad_joint;
 pub mod spring_outside_analysis;
 pub mod tendon_bad_attribute;
 pub mod tendon_chain_not_tree;
+pub mod tendon_clearance;
 pub mod tendon_duplicate_name;
 pub mod tendon_empty_route;
 pub mod tendon_end_not_anchored;

@@ -1,0 +1,397 @@
+//! T024: the straight segments of `crate::analysis::route` against the
+//! links' collision geometry (issue 16 part 2), with parry's
+//! ray casts and point projections, over a deterministic sample of
+//! configurations within the joint limits.
+
+use crate::analysis::{kin, route};
+use crate::diag::{Diagnostic, codes};
+use crate::kinematics::math::{Iso3, Point3, iso_from_xyz_rpy};
+use crate::lint::context::LintContext;
+use crate::lint::declare_rule;
+use crate::model::{Handle, JointKind, Link, Pulley, Robot, Shape};
+use parry3d_f64::query::Ray;
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, Shape as Solid3};
+use std::collections::BTreeSet;
+use std::f64::consts::FRAC_PI_2;
+
+/// Random configurations checked besides zero and the limits' corners.
+pub const SAMPLES: usize = 32;
+/// Joints whose limits' corners are all checked (2^8 = 256 configurations).
+pub const CORNER_JOINTS: usize = 8;
+/// A segment passes through a shape when it goes deeper than this (m):
+/// touching the surface is clearance.
+pub const DEPTH_TOL: f64 = 1e-6;
+/// Seed of the random sample (the same configurations on every run).
+const SEED: u64 = 0x5eed_c1ea_4a0c_e016;
+
+declare_rule! {
+    /// A tendon segment passes through the collision geometry of another link.
+    ///
+    /// ## What it checks
+    /// Between two pulleys a tendon runs straight (the common tangent of the two pulleys, or
+    /// through the user's `<capstan:via>` points; docs/mjcf.md, "Spatial tendons"). Each such
+    /// segment is checked against the `<collision>` boxes, cylinders, spheres and capsules of
+    /// every link except the segment's own carrier and the links on either side of its two
+    /// pulleys' joints (a pulley sits in its joint, which both links' shapes usually enclose:
+    /// real fingers route tendons inside their phalanges). The check runs at the zero
+    /// configuration, at every corner of the limits of the first 8 movable joints, and at 32
+    /// random configurations within the limits (a fixed seed: the same on every run); a
+    /// continuous joint ranges over ±π. The warning names the tendon, the two pulleys, the link
+    /// and the first configuration found where the segment goes more than 1 µm into the shape.
+    /// The segments from the first end and to the last end are not checked: where those ends
+    /// sit is capstan's choice, not the file's. Meshes are not checked yet.
+    ///
+    /// ## Why
+    /// A tendon cannot run through a solid link: the real tendon rubs or is cut, and the
+    /// routing (or the collision geometry) is wrong. A warning, not an error: the analysis
+    /// (A, the statics) does not depend on the collision shapes, which are often coarse
+    /// envelopes, so the outputs stay as correct as the routing; MuJoCo does not collide
+    /// tendons with geoms and simulates the file either way.
+    ///
+    /// ## Example
+    /// ```xml
+    /// <robot name="r" xmlns:capstan="urn:capstan:tendon:1">
+    ///   <link name="base"/>
+    ///   <link name="l1"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+    ///   <joint name="j1" type="revolute">
+    ///     <parent link="base"/><child link="l1"/><axis xyz="0 1 0"/>
+    ///     <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    ///   </joint>
+    ///   <link name="l2"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+    ///   <joint name="j2" type="revolute">
+    ///     <parent link="l1"/><child link="l2"/><origin xyz="0.1 0 0"/><axis xyz="0 1 0"/>
+    ///     <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    ///   </joint>
+    ///   <link name="bar">
+    ///     <collision><origin xyz="0.05 0 0"/><geometry><box size="0.01 0.05 0.04"/></geometry></collision>
+    ///   </link>
+    ///   <joint name="weld" type="fixed"><parent link="base"/><child link="bar"/></joint>
+    ///   <capstan:drive joint="j1" name="m1"/>
+    ///   <capstan:drive joint="j2" name="m2"/>
+    ///   <capstan:pulley name="p1" joint="j1" radius="0.01"/>
+    ///   <capstan:pulley name="p2" joint="j2" radius="0.01" fixed_to="l2"/>
+    ///   <capstan:tendon name="t" type="open">
+    ///     <capstan:wrap pulley="p1" sense="+"/>
+    ///     <capstan:wrap pulley="p2" sense="+"/>
+    ///   </capstan:tendon>
+    /// </robot>
+    /// ```
+    /// The bar, welded to the base, crosses the tendon's path from `p1` to `p2` at zero.
+    ///
+    /// ## Fix
+    /// Route the tendon around the link (`<capstan:via>` points, another pulley), or correct the
+    /// link's collision geometry if it is larger than the part.
+    ///
+    /// ## check_urdf
+    /// Accepts the file: urdfdom ignores elements in other namespaces.
+    pub static RULE = {
+        code: codes::TENDON_CLEARANCE,
+        name: "tendon-clearance",
+        check_urdf: Accepts,
+        check: Some(check),
+    }
+}
+
+/// One collision shape: its link and pose in the link's frame.
+struct Solid {
+    link: Handle<Link>,
+    pose: Iso3,
+    shape: Box<dyn Solid3>,
+}
+
+/// A segment to check: tendon, its link, ends and the links it may touch.
+struct Piece<'a> {
+    tendon: usize,
+    seg: &'a route::Segment,
+    pulleys: [Handle<Pulley>; 2],
+    allowed: Vec<Handle<Link>>,
+}
+
+fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(a) = cx.analysis else { return };
+    if a.complete().is_err() {
+        return;
+    }
+    let solids = solids(cx.robot);
+    if solids.is_empty() {
+        return;
+    }
+    let routes = route::routes(cx.robot, a);
+    let pieces = pieces(cx.robot, a, &routes);
+    if pieces.is_empty() {
+        return;
+    }
+    let Ok(k) = kin::robot_kin(cx.robot, &[], &[]) else {
+        return;
+    };
+    // One finding per tendon, pulley pair and link (a span through a via or
+    // its midpoint site is several segments).
+    let mut found: BTreeSet<(usize, usize, usize, usize)> = BTreeSet::new();
+    let mut hits = Vec::new();
+    for q in configurations(cx.robot, &k) {
+        let Ok(poses) = k.model.forward(&q.values) else {
+            continue;
+        };
+        for p in &pieces {
+            let Some((from, to)) = p.seg.in_world(&poses) else {
+                continue;
+            };
+            for s in solids.iter().filter(|s| !p.allowed.contains(&s.link)) {
+                let key = (
+                    p.tendon,
+                    p.pulleys[0].index(),
+                    p.pulleys[1].index(),
+                    s.link.index(),
+                );
+                if found.contains(&key) {
+                    continue;
+                }
+                let Some(pose) = poses.get(s.link.index()) else {
+                    continue;
+                };
+                if penetrates(from.into(), to.into(), &(pose * s.pose), &*s.shape) {
+                    found.insert(key);
+                    hits.push((key, p.pulleys, s.link, q.text(cx.robot)));
+                }
+            }
+        }
+    }
+    hits.sort_by_key(|h| h.0);
+    let ext = a.ext();
+    for ((tendon, ..), [p1, p2], link, at) in hits {
+        let Some(t) = routes
+            .tendons
+            .get(tendon)
+            .and_then(|tr| ext.tendons.get(tr.tendon))
+        else {
+            continue;
+        };
+        let pulley = |h: Handle<Pulley>| ext.pulleys.get(h).map_or("?", |p| p.name.value.as_str());
+        let link = cx
+            .robot
+            .links
+            .get(link)
+            .map_or("?", |l| l.name.value.as_str());
+        out.push(
+            Diagnostic::new(
+                codes::TENDON_CLEARANCE,
+                format!(
+                    "tendon `{}` passes through the collision geometry of link `{link}` between pulleys `{}` and `{}` {at}",
+                    t.name.value,
+                    pulley(p1),
+                    pulley(p2),
+                ),
+            )
+            .at(t.span)
+            .help("route the tendon around the link (via points, another pulley) or correct the link's collision geometry"),
+        );
+    }
+}
+
+/// Whether the segment from `a` to `b` goes deeper than `DEPTH_TOL` into
+/// the shape: the piece of it inside the shape (from the first entry, a
+/// ray cast from `a`, to the last exit, one from `b`) is longer than that
+/// and its midpoint lies more than that inside.
+fn penetrates(a: Point3, b: Point3, pose: &Iso3, shape: &dyn Solid3) -> bool {
+    let d = b - a;
+    let len = d.norm();
+    if len.is_nan() || len <= DEPTH_TOL {
+        return false;
+    }
+    let dir = d / len;
+    let (Some(t0), Some(t1)) = (
+        shape.cast_ray(pose, &Ray::new(a, dir), len, true),
+        shape.cast_ray(pose, &Ray::new(b, -dir), len, true),
+    ) else {
+        return false;
+    };
+    let inside = len - t0 - t1;
+    if inside.is_nan() || inside <= DEPTH_TOL {
+        return false;
+    }
+    let mid = a + dir * (t0 + inside / 2.0);
+    let p = shape.project_point(pose, &mid, false);
+    p.is_inside && (p.point - mid).norm() > DEPTH_TOL
+}
+
+/// The collision primitives of every link (meshes left out).
+fn solids(robot: &Robot) -> Vec<Solid> {
+    let mut out = Vec::new();
+    for (link, l) in robot.links.iter() {
+        for c in &l.collisions {
+            let Some(g) = &c.geometry else { continue };
+            let origin = iso_from_xyz_rpy(c.origin.xyz, c.origin.rpy);
+            // parry's cylinders and capsules lie along y; URDF's along z.
+            let z_up = Iso3::rotation(nalgebra::Vector3::x() * FRAC_PI_2);
+            let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && *x > 0.0);
+            let (shape, pose): (Box<dyn Solid3>, Iso3) = match g.shape {
+                Shape::Box { size } if finite(&size) => (
+                    Box::new(Cuboid::new((nalgebra::Vector3::from(size)) / 2.0)),
+                    origin,
+                ),
+                Shape::Cylinder { radius, length } if finite(&[radius, length]) => {
+                    (Box::new(Cylinder::new(length / 2.0, radius)), origin * z_up)
+                }
+                Shape::Sphere { radius } if finite(&[radius]) => {
+                    (Box::new(Ball::new(radius)), origin)
+                }
+                Shape::Capsule { radius, length } if finite(&[radius, length]) => {
+                    (Box::new(Capsule::new_z(length / 2.0, radius)), origin)
+                }
+                _ => continue,
+            };
+            out.push(Solid { link, pose, shape });
+        }
+    }
+    out
+}
+
+/// The segments between two wraps of every routed tendon, with the links
+/// they may pass through: their carrier, and the parent, child and
+/// `fixed_to` link of each of the two pulleys.
+fn pieces<'a>(
+    robot: &Robot,
+    a: &crate::analysis::Analysed,
+    routes: &'a route::Routes,
+) -> Vec<Piece<'a>> {
+    let ext = a.ext();
+    let links_of = |h: Handle<Pulley>| -> Vec<Handle<Link>> {
+        let Some(p) = ext.pulleys.get(h) else {
+            return Vec::new();
+        };
+        let mut v: Vec<Handle<Link>> = p
+            .fixed_to
+            .as_ref()
+            .and_then(|(_, l)| *l)
+            .into_iter()
+            .collect();
+        if let crate::model::Mount::Joint { joint: Some(j), .. } = &p.mount {
+            if let Some(j) = robot.joints.get(*j) {
+                v.extend(j.parent);
+                v.extend(j.child);
+            }
+        }
+        v
+    };
+    let mut out = Vec::new();
+    for (tendon, tr) in routes.tendons.iter().enumerate() {
+        let Ok(r) = &tr.route else { continue };
+        for seg in &r.segments {
+            let [Some(p1), Some(p2)] = seg.between else {
+                continue;
+            };
+            let mut allowed = vec![seg.link];
+            allowed.extend(links_of(p1));
+            allowed.extend(links_of(p2));
+            out.push(Piece {
+                tendon,
+                seg,
+                pulleys: [p1, p2],
+                allowed,
+            });
+        }
+    }
+    out
+}
+
+/// A configuration: the joint values in the kinematic tree's layout, and
+/// the robot joints set away from zero (for the message).
+struct Config {
+    values: Vec<f64>,
+    set: Vec<(usize, f64)>,
+}
+
+impl Config {
+    fn text(&self, robot: &Robot) -> String {
+        if self.set.is_empty() {
+            return "at the zero configuration".to_string();
+        }
+        let parts: Vec<String> = self
+            .set
+            .iter()
+            .filter_map(|&(j, v)| {
+                let name = &robot.joints.get(Handle::new(j))?.name.value;
+                Some(format!("{name} = {}", crate::xml::num::num(v)))
+            })
+            .collect();
+        format!("at {}", parts.join(", "))
+    }
+}
+
+/// The range of each movable 1-dof joint of the tree: (robot joint, q index, lo, hi).
+fn ranges(robot: &Robot, k: &kin::RobotKin) -> Vec<(usize, usize, f64, f64)> {
+    let mut out = Vec::new();
+    for (tree, &rj) in k.joints.iter().enumerate() {
+        let Some(j) = robot.joints.get(Handle::new(rj)) else {
+            continue;
+        };
+        if j.mimic.is_some() {
+            continue;
+        }
+        let (lo, hi) = match (j.kind, &j.limit) {
+            (Some(JointKind::Continuous), _) => (-std::f64::consts::PI, std::f64::consts::PI),
+            (Some(JointKind::Revolute | JointKind::Prismatic), Some(l)) => (
+                l.lower.as_ref().map_or(0.0, |v| v.value),
+                l.upper.as_ref().map_or(0.0, |v| v.value),
+            ),
+            _ => continue,
+        };
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            continue;
+        }
+        if let Ok(i) = k.model.layout().q_index(tree) {
+            out.push((rj, i, lo, hi));
+        }
+    }
+    out
+}
+
+/// Zero, the corners of the first `CORNER_JOINTS` ranges, and `SAMPLES`
+/// seeded random configurations.
+fn configurations(robot: &Robot, k: &kin::RobotKin) -> Vec<Config> {
+    let ranges = ranges(robot, k);
+    let zero = k.model.layout().neutral();
+    let make = |vals: &[(usize, usize, f64)]| {
+        let mut values = zero.clone();
+        let mut set = Vec::new();
+        for &(rj, i, v) in vals {
+            if let Some(slot) = values.get_mut(i) {
+                *slot = v;
+                if v != 0.0 {
+                    set.push((rj, v));
+                }
+            }
+        }
+        set.sort_by_key(|s| s.0);
+        Config { values, set }
+    };
+    let mut out = vec![make(&[])];
+    let corner = ranges.get(..ranges.len().min(CORNER_JOINTS)).unwrap_or(&[]);
+    for bits in 0..(1u32 << corner.len()) {
+        let vals: Vec<(usize, usize, f64)> = corner
+            .iter()
+            .enumerate()
+            .map(|(b, &(rj, i, lo, hi))| (rj, i, if bits >> b & 1 == 1 { hi } else { lo }))
+            .collect();
+        out.push(make(&vals));
+    }
+    let mut state = SEED;
+    for _ in 0..SAMPLES {
+        let vals: Vec<(usize, usize, f64)> = ranges
+            .iter()
+            .map(|&(rj, i, lo, hi)| (rj, i, lo + unit(&mut state) * (hi - lo)))
+            .collect();
+        out.push(make(&vals));
+    }
+    out
+}
+
+/// SplitMix64 mapped to [0, 1).
+fn unit(state: &mut u64) -> f64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
