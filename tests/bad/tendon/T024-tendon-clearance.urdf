@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- T024: a bar welded to the base crosses the straight path of t from p1 to p2 (carrier l1): the tendon would run through it. -->
+<!-- T024: a bar welded to the base crosses the straight path of t from p1 to p2 (carrier l1): the tendon would run through it (one open tendon for two joints: T014 too). -->
 <robot name="clearance" xmlns:capstan="urn:capstan:tendon:1">
   <link name="base"/>
   <link name="l1"><inertial><mass value="0.1"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
@@ -16,8 +16,6 @@
     <collision><origin xyz="0.05 0 0"/><geometry><box size="0.01 0.05 0.04"/></geometry></collision>
   </link>
   <joint name="weld" type="fixed"><parent link="base"/><child link="bar"/></joint>
-  <capstan:drive joint="j1" name="m1"/>
-  <capstan:drive joint="j2" name="m2"/>
   <capstan:pulley name="p1" joint="j1" radius="0.01"/>
   <capstan:pulley name="p2" joint="j2" radius="0.01" fixed_to="l2"/>
   <capstan:tendon name="t" type="open">

@@ -1,25 +1,26 @@
 A:
   - [0.01, 0.01]
 A_rot:
-  - [1.0, 0.0]
-  - [0.0, 1.0]
   - [1.0, 1.0]
 A_rows: ["t"]
 M:
-  - [1.0, 0.0]
-  - [0.0, 1.0]
   - [0.01, 0.01]
 allowed_motions: null
 complete: true
 constraints: []
 controllability:
   motions: 2
-  rank: 2
-controllable: true
+  rank: 1
+controllable: false
 diagnostics:
+  - code: "T014"
+    column: 3
+    line: 19
+    message: "the mechanism is not controllable: no admissible inputs resist the joint motion j1 = -1, j2 = 1"
+    severity: "error"
   - code: "T024"
     column: 3
-    line: 23
+    line: 21
     message: "tendon `t` passes through the collision geometry of link `bar` between pulleys `p1` and `p2` at the zero configuration"
     severity: "warning"
 dof: 2
@@ -50,8 +51,6 @@ factorization:
   R: [0.01, 0.01]
 factorization_rot:
   B:
-    - [1.0, 0.0]
-    - [0.0, 1.0]
     - [1.0, 1.0]
   R: [1.0, 1.0]
 file: "tests/bad/tendon/T024-tendon-clearance.urdf"
@@ -93,20 +92,18 @@ graph:
 inverse:
   kind: "pseudo_inverse"
   matrix:
-    - [0.6666666666666667, -0.33333333333333354, 0.33333333333333337]
-    - [-0.3333333333333335, 0.666666666666667, 0.33333333333333337]
+    - [0.49999999999999994]
+    - [0.5000000000000001]
 joints: ["j1", "j2"]
-open_tendon_rule: null
-rank: 2
+open_tendon_rule:
+  joints: 2
+  open_tendons: 1
+  satisfied: false
+rank: 1
 robot: "clearance"
 tendons:
-  - kind: "drive"
-    name: "m1"
-  - kind: "drive"
-    name: "m2"
   - kind: "open"
     name: "t"
-tension_null_space:
-  - [-0.01, -0.01, 1.0]
-tensions: [-0.01, -0.01, 1.0]
+tension_null_space: []
+uncontrollable_direction: [-1.0, 1.0]
 version: 1

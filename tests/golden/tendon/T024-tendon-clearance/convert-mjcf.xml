@@ -23,8 +23,6 @@
     </fixed>
   </tendon>
   <actuator>
-    <motor name="m1" joint="j1"/>
-    <motor name="m2" joint="j2"/>
     <motor name="t" tendon="t" gear="100" ctrlrange="0 inf" forcerange="0 inf"/>
   </actuator>
 </mujoco>
