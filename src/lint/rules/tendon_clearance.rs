@@ -9,6 +9,7 @@ use crate::kinematics::math::{Iso3, Point3, iso_from_xyz_rpy};
 use crate::lint::context::LintContext;
 use crate::lint::declare_rule;
 use crate::model::{Handle, JointKind, Link, Pulley, Robot, Shape};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::query::Ray;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, Shape as Solid3};
 use std::collections::BTreeSet;
@@ -21,6 +22,9 @@ pub const CORNER_JOINTS: usize = 8;
 /// A segment passes through a shape when it goes deeper than this (m):
 /// touching the surface is clearance.
 pub const DEPTH_TOL: f64 = 1e-6;
+/// Segment–shape pairs past which the rule does not run: the work is
+/// pairs × configurations (at most 1 + 2^8 + 32), bounded for any input.
+pub const MAX_PAIRS: usize = 1_000_000;
 /// Seed of the random sample (the same configurations on every run).
 const SEED: u64 = 0x5eed_c1ea_4a0c_e016;
 
@@ -39,7 +43,8 @@ declare_rule! {
     /// continuous joint ranges over ±π. The warning names the tendon, the two pulleys, the link
     /// and the first configuration found where the segment goes more than 1 µm into the shape.
     /// The segments from the first end and to the last end are not checked: where those ends
-    /// sit is capstan's choice, not the file's. Meshes are not checked yet.
+    /// sit is capstan's choice, not the file's. Meshes are not checked yet, nor robots with more
+    /// than 1,000,000 segment–shape pairs (the work is bounded for any input).
     ///
     /// ## Why
     /// A tendon cannot run through a solid link: the real tendon rubs or is cut, and the
@@ -121,41 +126,13 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if pieces.is_empty() {
         return;
     }
+    if pieces.len().saturating_mul(solids.len()) > MAX_PAIRS {
+        return;
+    }
     let Ok(k) = kin::robot_kin(cx.robot, &[], &[]) else {
         return;
     };
-    // One finding per tendon, pulley pair and link (a span through a via or
-    // its midpoint site is several segments).
-    let mut found: BTreeSet<(usize, usize, usize, usize)> = BTreeSet::new();
-    let mut hits = Vec::new();
-    for q in configurations(cx.robot, &k) {
-        let Ok(poses) = k.model.forward(&q.values) else {
-            continue;
-        };
-        for p in &pieces {
-            let Some((from, to)) = p.seg.in_world(&poses) else {
-                continue;
-            };
-            for s in solids.iter().filter(|s| !p.allowed.contains(&s.link)) {
-                let key = (
-                    p.tendon,
-                    p.pulleys[0].index(),
-                    p.pulleys[1].index(),
-                    s.link.index(),
-                );
-                if found.contains(&key) {
-                    continue;
-                }
-                let Some(pose) = poses.get(s.link.index()) else {
-                    continue;
-                };
-                if penetrates(from.into(), to.into(), &(pose * s.pose), &*s.shape) {
-                    found.insert(key);
-                    hits.push((key, p.pulleys, s.link, q.text(cx.robot)));
-                }
-            }
-        }
-    }
+    let mut hits = scan(cx.robot, &k, &pieces, &solids);
     hits.sort_by_key(|h| h.0);
     let ext = a.ext();
     for ((tendon, ..), [p1, p2], link, at) in hits {
@@ -186,6 +163,62 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .help("route the tendon around the link (via points, another pulley) or correct the link's collision geometry"),
         );
     }
+}
+
+/// A finding: (tendon, pulleys, link) key, the pulleys, the link and the
+/// configuration where the segment first went through.
+type Hit = (
+    (usize, usize, usize, usize),
+    [Handle<Pulley>; 2],
+    Handle<Link>,
+    String,
+);
+
+/// Every segment against every shape not allowed to it, over the sampled
+/// configurations; the first configuration of each finding.
+fn scan(robot: &Robot, k: &kin::RobotKin, pieces: &[Piece<'_>], solids: &[Solid]) -> Vec<Hit> {
+    // One finding per tendon, pulley pair and link (a span through a via or
+    // its midpoint site is several segments).
+    let mut found: BTreeSet<(usize, usize, usize, usize)> = BTreeSet::new();
+    let mut hits = Vec::new();
+    for q in configurations(robot, k) {
+        let Ok(poses) = k.model.forward(&q.values) else {
+            continue;
+        };
+        // Each shape in the world and its bounding box, once per configuration.
+        let placed: Vec<(Iso3, Aabb)> = solids
+            .iter()
+            .map(|s| {
+                let pose = poses.get(s.link.index()).map_or(s.pose, |p| p * s.pose);
+                (pose, s.shape.compute_aabb(&pose))
+            })
+            .collect();
+        for p in pieces {
+            let Some((from, to)) = p.seg.in_world(&poses) else {
+                continue;
+            };
+            let bounds = Aabb::new(from.inf(&to).into(), from.sup(&to).into());
+            for (s, (pose, aabb)) in solids.iter().zip(&placed) {
+                if p.allowed.contains(&s.link) || !aabb.intersects(&bounds) {
+                    continue;
+                }
+                let key = (
+                    p.tendon,
+                    p.pulleys[0].index(),
+                    p.pulleys[1].index(),
+                    s.link.index(),
+                );
+                if found.contains(&key) {
+                    continue;
+                }
+                if penetrates(from.into(), to.into(), pose, &*s.shape) {
+                    found.insert(key);
+                    hits.push((key, p.pulleys, s.link, q.text(robot)));
+                }
+            }
+        }
+    }
+    hits
 }
 
 /// Whether the segment from `a` to `b` goes deeper than `DEPTH_TOL` into
