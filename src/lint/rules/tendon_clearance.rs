@@ -244,7 +244,10 @@ fn penetrates(a: Point3, b: Point3, pose: &Iso3, shape: &dyn Solid3) -> bool {
     }
     let mid = a + dir * (t0 + inside / 2.0);
     let p = shape.project_point(pose, &mid, false);
-    p.is_inside && (p.point - mid).norm() > DEPTH_TOL
+    // At a ball's exact centre parry's projection is 0/0 (NaN): that
+    // point is as deep as any.
+    let depth = (p.point - mid).norm();
+    p.is_inside && (depth.is_nan() || depth > DEPTH_TOL)
 }
 
 /// The collision primitives of every link (meshes left out).
@@ -252,31 +255,39 @@ fn solids(robot: &Robot) -> Vec<Solid> {
     let mut out = Vec::new();
     for (link, l) in robot.links.iter() {
         for c in &l.collisions {
-            let Some(g) = &c.geometry else { continue };
-            let origin = iso_from_xyz_rpy(c.origin.xyz, c.origin.rpy);
-            // parry's cylinders and capsules lie along y; URDF's along z.
-            let z_up = Iso3::rotation(nalgebra::Vector3::x() * FRAC_PI_2);
-            let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && *x > 0.0);
-            let (shape, pose): (Box<dyn Solid3>, Iso3) = match g.shape {
-                Shape::Box { size } if finite(&size) => (
-                    Box::new(Cuboid::new((nalgebra::Vector3::from(size)) / 2.0)),
-                    origin,
-                ),
-                Shape::Cylinder { radius, length } if finite(&[radius, length]) => {
-                    (Box::new(Cylinder::new(length / 2.0, radius)), origin * z_up)
-                }
-                Shape::Sphere { radius } if finite(&[radius]) => {
-                    (Box::new(Ball::new(radius)), origin)
-                }
-                Shape::Capsule { radius, length } if finite(&[radius, length]) => {
-                    (Box::new(Capsule::new_z(length / 2.0, radius)), origin)
-                }
-                _ => continue,
-            };
-            out.push(Solid { link, pose, shape });
+            if let Some(s) = c
+                .geometry
+                .as_ref()
+                .and_then(|g| placed(&c.origin, &g.shape))
+            {
+                let (pose, shape) = s;
+                out.push(Solid { link, pose, shape });
+            }
         }
     }
     out
+}
+
+/// A primitive in its link's frame (`None` for a mesh or bad sizes).
+fn placed(origin: &crate::model::Pose, shape: &Shape) -> Option<(Iso3, Box<dyn Solid3>)> {
+    let origin = iso_from_xyz_rpy(origin.xyz, origin.rpy);
+    // parry's cylinders lie along y, URDF's along z.
+    let z_up = Iso3::rotation(nalgebra::Vector3::x() * FRAC_PI_2);
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && *x > 0.0);
+    Some(match *shape {
+        Shape::Box { size } if finite(&size) => (
+            origin,
+            Box::new(Cuboid::new(nalgebra::Vector3::from(size) / 2.0)),
+        ),
+        Shape::Cylinder { radius, length } if finite(&[radius, length]) => {
+            (origin * z_up, Box::new(Cylinder::new(length / 2.0, radius)))
+        }
+        Shape::Sphere { radius } if finite(&[radius]) => (origin, Box::new(Ball::new(radius))),
+        Shape::Capsule { radius, length } if finite(&[radius, length]) => {
+            (origin, Box::new(Capsule::new_z(length / 2.0, radius)))
+        }
+        _ => return None,
+    })
 }
 
 /// The segments between two wraps of every routed tendon, with the links
@@ -427,4 +438,95 @@ fn unit(state: &mut u64) -> f64 {
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     z ^= z >> 31;
     (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A `<collision>` of `shape` at `xyz`, as the rule places it.
+    fn solid(shape: Shape, xyz: [f64; 3]) -> Solid {
+        let origin = crate::model::Pose {
+            xyz,
+            rpy: [0.0; 3],
+            span: None,
+        };
+        let (pose, shape) = placed(&origin, &shape).expect("a primitive");
+        Solid {
+            link: Handle::new(0),
+            pose,
+            shape,
+        }
+    }
+
+    fn through(s: &Solid, a: [f64; 3], b: [f64; 3]) -> bool {
+        penetrates(a.into(), b.into(), &s.pose, &*s.shape)
+    }
+
+    #[test]
+    fn urdf_cylinders_and_capsules_lie_along_z() {
+        for shape in [
+            Shape::Cylinder {
+                radius: 0.01,
+                length: 0.1,
+            },
+            Shape::Capsule {
+                radius: 0.01,
+                length: 0.1,
+            },
+        ] {
+            let s = solid(shape.clone(), [0.0; 3]);
+            // Across the axis at z = 0.04: inside a z-long shape only.
+            assert!(
+                through(&s, [-1.0, 0.0, 0.04], [1.0, 0.0, 0.04]),
+                "{shape:?}"
+            );
+            // At y = 0.04 (inside were the shape along y): outside.
+            assert!(
+                !through(&s, [-1.0, 0.04, 0.0], [1.0, 0.04, 0.0]),
+                "{shape:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn boxes_and_spheres_at_their_origin() {
+        let b = solid(
+            Shape::Box {
+                size: [0.02, 0.04, 0.06],
+            },
+            [1.0, 0.0, 0.0],
+        );
+        assert!(through(&b, [1.0, -1.0, 0.02], [1.0, 1.0, 0.02]));
+        assert!(!through(&b, [1.0, -1.0, 0.04], [1.0, 1.0, 0.04]));
+        // A segment that ends before the box is clear.
+        assert!(!through(&b, [0.0, 0.0, 0.0], [0.98, 0.0, 0.0]));
+        let s = solid(Shape::Sphere { radius: 0.05 }, [0.0, 0.0, 1.0]);
+        assert!(through(&s, [0.0, 0.0, 0.0], [0.0, 0.0, 2.0]));
+        assert!(!through(&s, [0.06, 0.0, 0.0], [0.06, 0.0, 2.0]));
+    }
+
+    #[test]
+    fn touching_a_face_is_clearance() {
+        let b = solid(
+            Shape::Box {
+                size: [0.02, 0.02, 0.02],
+            },
+            [0.0; 3],
+        );
+        // Along the top face, and grazing an edge.
+        assert!(!through(&b, [-1.0, 0.0, 0.01], [1.0, 0.0, 0.01]));
+        assert!(!through(&b, [-1.0, 0.01, 0.01], [1.0, 0.01, 0.01]));
+        assert!(through(&b, [-1.0, 0.0, 0.009], [1.0, 0.0, 0.009]));
+    }
+
+    #[test]
+    fn the_sample_is_seeded_and_within_limits() {
+        let mut a = SEED;
+        let mut b = SEED;
+        let xs: Vec<f64> = (0..100).map(|_| unit(&mut a)).collect();
+        assert_eq!(xs, (0..100).map(|_| unit(&mut b)).collect::<Vec<_>>());
+        assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
+        assert!(xs.windows(2).any(|w| w[0] != w[1]));
+    }
 }
