@@ -5,20 +5,38 @@
 
 /// One number.
 pub fn num(v: f64) -> String {
+    let mut s = String::new();
+    push_num(&mut s, v);
+    s
+}
+
+/// Appends [`num`]`(v)` to `out` (no allocation of its own: a converted
+/// model writes hundreds of thousands of numbers).
+pub fn push_num(out: &mut String, v: f64) {
+    use std::fmt::Write;
     if v == 0.0 {
-        return "0".to_string();
+        out.push('0');
+        return;
     }
     let a = v.abs();
-    if (1e-5..1e16).contains(&a) {
-        format!("{v}")
+    // Writing into a String cannot fail.
+    let _ = if (1e-5..1e16).contains(&a) {
+        write!(out, "{v}")
     } else {
-        format!("{v:e}")
-    }
+        write!(out, "{v:e}")
+    };
 }
 
 /// Numbers separated by spaces.
 pub fn nums(vs: &[f64]) -> String {
-    vs.iter().map(|&v| num(v)).collect::<Vec<_>>().join(" ")
+    let mut s = String::with_capacity(vs.len() * 8);
+    for (i, &v) in vs.iter().enumerate() {
+        if i > 0 {
+            s.push(' ');
+        }
+        push_num(&mut s, v);
+    }
+    s
 }
 
 #[cfg(test)]
@@ -35,5 +53,7 @@ mod tests {
         assert_eq!(num(7.0), "7");
         assert_eq!(num(1e-7), "1e-7");
         assert_eq!(nums(&[1.5, -0.0]), "1.5 0");
+        assert_eq!(nums(&[]), "");
+        assert_eq!(nums(&[f64::NAN, f64::INFINITY, -1e-9]), "NaN inf -1e-9");
     }
 }

@@ -329,6 +329,7 @@ fn expand_here(
         root_dir: opts.root_dir.clone(),
         files: opts.files.clone(),
         lazy_depth: std::cell::Cell::new(0),
+        found: RefCell::default(),
     });
     let mut x = Expander {
         dom: Dom::default(),

@@ -89,6 +89,10 @@ pub struct Shared {
     pub files: std::sync::Arc<dyn super::Files>,
     /// Lazy properties being resolved, one inside the other.
     pub lazy_depth: std::cell::Cell<usize>,
+    /// `$(find)` answers of this run by (package, folder of the file): the
+    /// resolver scans folders, and a description asks for its own package
+    /// hundreds of times (5% of expanding PR2 before this memo).
+    pub found: RefCell<HashMap<(String, Option<PathBuf>), Option<PathBuf>>>,
 }
 
 impl Shared {
@@ -134,9 +138,19 @@ impl SubstArgs for Shared {
 
     fn find(&self, pkg: &str) -> EvalResult<String> {
         let from = self.current_dir();
-        self.files
-            .find_package(&self.resolver, pkg, from.as_deref())
-            .map(|p| p.to_string_lossy().into_owned())
+        let key = (pkg.to_string(), from);
+        let known = self.found.borrow().get(&key).cloned();
+        let dir = match known {
+            Some(dir) => dir,
+            None => {
+                let dir = self
+                    .files
+                    .find_package(&self.resolver, pkg, key.1.as_deref());
+                self.found.borrow_mut().insert(key, dir.clone());
+                dir
+            }
+        };
+        dir.map(|p| p.to_string_lossy().into_owned())
             .ok_or_else(|| {
                 EvalError::new(
                     ErrorKind::Subst,
