@@ -69,6 +69,9 @@ pub struct Message {
     pub text: String,
 }
 
+/// A `$(find)` question: the package and the folder of the file asking.
+pub type FindKey = (String, Option<PathBuf>);
+
 /// State shared by every scope of one run.
 pub struct Shared {
     /// `$(arg)` values: the CLI mappings plus `xacro:arg` defaults.
@@ -92,7 +95,7 @@ pub struct Shared {
     /// `$(find)` answers of this run by (package, folder of the file): the
     /// resolver scans folders, and a description asks for its own package
     /// hundreds of times (5% of expanding PR2 before this memo).
-    pub found: RefCell<HashMap<(String, Option<PathBuf>), Option<PathBuf>>>,
+    pub found: RefCell<HashMap<FindKey, Option<PathBuf>>>,
 }
 
 impl Shared {
