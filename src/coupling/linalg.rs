@@ -320,43 +320,115 @@ fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     Some(out)
 }
 
+/// Columns per block of the blocked QR steps below: a block of columns of
+/// 1000 rows (256 KB) stays in the cache while every reflection of a panel
+/// is applied to it.
+const QR_BLOCK: usize = 32;
+
 /// Pseudo-inverse of a tall matrix of full column rank: nalgebra's
-/// `QR::new`, `q()`, `r()` and `solve_upper_triangular`, step by step.
+/// `QR::new`, `q()`, `r()` and `solve_upper_triangular`, with the same
+/// floating-point operations on every column in the same order, only
+/// grouped by blocks of columns so the matrix is not streamed through the
+/// cache once per Householder step (issue 14 item 1: a 1001 × 1000 A_rot).
+/// Each column still receives nalgebra's reflections (a `dotc` and an
+/// `axpy`) and its triangular-solve updates one after the other, so the
+/// result is bit for bit nalgebra's.
 fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let (nr, nc) = a.shape();
     let min = nr.min(nc);
     let mut m = a.clone();
-    let mut diag = Vec::with_capacity(min);
-    for i in 0..min {
-        if budget::expired() {
-            return None;
-        }
-        diag.push(nalgebra::linalg::householder::clear_column_unchecked(
-            &mut m,
-            i,
-            0,
-            None::<&mut DVector<f64>>,
-        ));
-    }
+    let diag = householder_blocked(&mut m, min)?;
     let mut q = DMatrix::<f64>::identity(nr, min);
-    for i in (0..min).rev() {
-        if budget::expired() {
-            return None;
+    for k0 in (0..min).step_by(QR_BLOCK) {
+        let k1 = (k0 + QR_BLOCK).min(min);
+        for i in (0..k1).rev() {
+            if budget::expired() {
+                return None;
+            }
+            // Reflection i touches the columns i.. of Q (nalgebra's `q()`
+            // applies them from the last to the first).
+            let axis = m.view_range(i.., i);
+            let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
+            let mut rows = q.view_range_mut(i.., i.max(k0)..k1);
+            refl.reflect_with_sign(&mut rows, ComplexField::signum(diag[i]));
         }
-        let axis = m.view_range(i.., i);
-        let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
-        let mut rows = q.view_range_mut(i.., i..);
-        refl.reflect_with_sign(&mut rows, ComplexField::signum(diag[i]));
     }
     let mut r = m.rows(0, min).upper_triangle();
     r.set_partial_diagonal(diag.iter().map(|e| ComplexField::modulus(*e)));
     let mut x = q.transpose();
-    for k in 0..x.ncols() {
-        if budget::expired() || !r.solve_upper_triangular_mut(&mut x.column_mut(k)) {
-            return None;
+    solve_upper_blocked(&r, &mut x).then_some(x)
+}
+
+/// nalgebra's `QR::new` steps (`clear_column_unchecked` for each column in
+/// turn) on `m`, returning the diagonal. A panel of [`QR_BLOCK`] columns is
+/// reduced first, then its reflections are applied, in order, to each
+/// later column: every column sees the same reflections in the same order.
+fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
+    let nc = m.ncols();
+    let mut diag = Vec::with_capacity(min);
+    // The sign of each applied reflection; `None` when the column was zero
+    // and nalgebra applies none.
+    let mut signs: Vec<Option<f64>> = Vec::with_capacity(min);
+    for i0 in (0..min).step_by(QR_BLOCK) {
+        let i1 = (i0 + QR_BLOCK).min(min);
+        for i in i0..i1 {
+            if budget::expired() {
+                return None;
+            }
+            let (mut left, mut right) = m.columns_range_pair_mut(i, i + 1..i1);
+            let mut axis = left.rows_range_mut(i..);
+            let (norm, not_zero) = nalgebra::linalg::householder::reflection_axis_mut(&mut axis);
+            let sign = not_zero.then(|| norm.signum());
+            if let Some(sign) = sign {
+                let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
+                refl.reflect_with_sign(&mut right.rows_range_mut(i..), sign);
+            }
+            diag.push(norm);
+            signs.push(sign);
+        }
+        for j in i1..nc {
+            if j % QR_BLOCK == 0 && budget::expired() {
+                return None;
+            }
+            let (panel, mut col) = m.columns_range_pair_mut(i0..i1, j);
+            for i in i0..i1 {
+                let Some(sign) = signs[i] else { continue };
+                let axis = panel.view_range(i.., i - i0);
+                let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
+                refl.reflect_with_sign(&mut col.rows_range_mut(i..), sign);
+            }
         }
     }
-    Some(x)
+    Some(diag)
+}
+
+/// nalgebra's `solve_upper_triangular_mut(r, x)` (back substitution, one
+/// right-hand side at a time), over blocks of right-hand sides so each
+/// column of `r` is read once per block; `false` on a zero diagonal entry
+/// or the deadline.
+fn solve_upper_blocked(r: &DMatrix<f64>, x: &mut DMatrix<f64>) -> bool {
+    let dim = r.nrows();
+    let ncols = x.ncols();
+    for k0 in (0..ncols).step_by(QR_BLOCK) {
+        let k1 = (k0 + QR_BLOCK).min(ncols);
+        for i in (0..dim).rev() {
+            if i % QR_BLOCK == 0 && budget::expired() {
+                return false;
+            }
+            let d = r[(i, i)];
+            if d == 0.0 {
+                return false;
+            }
+            let rcol = r.view_range(..i, i);
+            for k in k0..k1 {
+                let mut b = x.column_mut(k);
+                let coeff = b[i] / d;
+                b[i] = coeff;
+                b.rows_range_mut(..i).axpy(-coeff, &rcol, 1.0);
+            }
+        }
+    }
+    true
 }
 
 /// A⁺ = F⁺ C⁺ for A = C F: F the rows of A's reduced row echelon form (full
@@ -479,6 +551,31 @@ mod tests {
             let theirs = qr.r().solve_upper_triangular(&qr.q().transpose());
             let ours = qr_pinv(&a);
             assert!(same(&ours.unwrap(), &theirs.unwrap()), "{r} x {c}");
+        }
+    }
+
+    /// Sizes past the block size, with a zero column (nalgebra applies no
+    /// reflection for it) and triangular shapes like A_rot's.
+    #[test]
+    fn blocked_qr_pinv_is_nalgebras_bit_for_bit() {
+        for (k, (r, c)) in [(33, 32), (70, 65), (101, 100), (97, 97), (200, 64)]
+            .into_iter()
+            .enumerate()
+        {
+            let mut a = random(k as u64 + 70, r, c, 60) + DMatrix::identity(r, c);
+            if k == 1 {
+                a.column_mut(40).fill(0.0);
+            }
+            if k == 2 {
+                a.fill_upper_triangle(0.0, 1);
+            }
+            let qr = a.clone().qr();
+            let theirs = qr.r().solve_upper_triangular(&qr.q().transpose());
+            let ours = qr_pinv(&a);
+            match (ours, theirs) {
+                (Some(o), Some(t)) => assert!(same(&o, &t), "{r} x {c}"),
+                (o, t) => assert_eq!(o.is_some(), t.is_some(), "{r} x {c}"),
+            }
         }
     }
 

@@ -4,35 +4,42 @@
 use super::attrs::Sink;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Extension, Mount, Robot, Spanned};
+use crate::model::{Extension, Handle, Joint, Link, Mount, Robot, Spanned};
 use crate::source::Span;
-use std::collections::BTreeMap;
+use std::collections::HashMap;
 
 /// Resolves every name of `ext`; unknown and duplicate names are reported.
+/// Every lookup is a hash-map probe: a 1000-joint chain has 500,000
+/// pulleys and wraps (issue 14 item 1).
 pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
     index_pulleys(ext, sink);
     check_tendon_names(ext, sink);
+    let names = Names::of(robot);
     for h in ext.pulleys.handles() {
         let Some(p) = ext.pulleys.get_mut(h) else {
             continue;
         };
         match &mut p.mount {
-            Mount::Joint { name, joint } => *joint = joint_ref(robot, name, sink),
-            Mount::Link { name, link } => *link = link_ref(robot, name, sink),
+            Mount::Joint { name, joint } => *joint = names.joint(name, sink),
+            Mount::Link { name, link } => *link = names.link(name, sink),
             Mount::Invalid => {}
         }
         if let Some((name, link)) = &mut p.fixed_to {
-            *link = link_ref(robot, name, sink);
+            *link = names.link(name, sink);
         }
     }
-    let names = ext.pulley_names.clone();
-    for h in ext.tendons.handles() {
-        let Some(t) = ext.tendons.get_mut(h) else {
+    let Extension {
+        tendons,
+        pulley_names,
+        ..
+    } = &mut *ext;
+    for h in tendons.handles() {
+        let Some(t) = tendons.get_mut(h) else {
             continue;
         };
         for w in &mut t.wraps {
             let Some(n) = &w.pulley_name else { continue };
-            w.pulley = names.get(&n.value).copied();
+            w.pulley = pulley_names.get(n.value.as_str()).copied();
             if w.pulley.is_none() {
                 sink.push(unknown(
                     "pulley",
@@ -43,13 +50,13 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
         }
         for v in &mut t.vias {
             if let Some(n) = &v.link_name {
-                v.link = link_ref(robot, n, sink);
+                v.link = names.link(n, sink);
             }
         }
     }
     for s in &mut ext.springs {
         if let Some(n) = &s.joint_name {
-            s.joint = joint_ref(robot, n, sink);
+            s.joint = names.joint(n, sink);
         }
     }
     for h in ext.drives.handles() {
@@ -57,7 +64,7 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
             continue;
         };
         if let Some(n) = &d.joint_name {
-            d.joint = joint_ref(robot, n, sink);
+            d.joint = names.joint(n, sink);
         }
     }
 }
@@ -72,32 +79,48 @@ fn unknown(what: &str, n: &Spanned<String>, help: &str) -> Diagnostic {
     .help(help.to_string())
 }
 
-fn joint_ref(
-    robot: &Robot,
-    n: &Spanned<String>,
-    sink: &mut Sink,
-) -> Option<crate::model::Handle<crate::model::Joint>> {
-    let h = robot.joint(&n.value);
-    if h.is_none() {
-        sink.push(unknown("joint", n, "name a <joint> of this robot"));
-    }
-    h
+/// The robot's joint and link names as hash maps (the first definition
+/// of a name wins, as in `Robot::joint` and `Robot::link`).
+struct Names<'a> {
+    joints: HashMap<&'a str, Handle<Joint>>,
+    links: HashMap<&'a str, Handle<Link>>,
 }
 
-fn link_ref(
-    robot: &Robot,
-    n: &Spanned<String>,
-    sink: &mut Sink,
-) -> Option<crate::model::Handle<crate::model::Link>> {
-    let h = robot.link(&n.value);
-    if h.is_none() {
-        sink.push(unknown("link", n, "name a <link> of this robot"));
+impl<'a> Names<'a> {
+    fn of(robot: &'a Robot) -> Self {
+        Names {
+            joints: robot
+                .joint_names
+                .iter()
+                .map(|(k, &h)| (k.as_str(), h))
+                .collect(),
+            links: robot
+                .link_names
+                .iter()
+                .map(|(k, &h)| (k.as_str(), h))
+                .collect(),
+        }
     }
-    h
+
+    fn joint(&self, n: &Spanned<String>, sink: &mut Sink) -> Option<Handle<Joint>> {
+        let h = self.joints.get(n.value.as_str()).copied();
+        if h.is_none() {
+            sink.push(unknown("joint", n, "name a <joint> of this robot"));
+        }
+        h
+    }
+
+    fn link(&self, n: &Spanned<String>, sink: &mut Sink) -> Option<Handle<Link>> {
+        let h = self.links.get(n.value.as_str()).copied();
+        if h.is_none() {
+            sink.push(unknown("link", n, "name a <link> of this robot"));
+        }
+        h
+    }
 }
 
 fn index_pulleys(ext: &mut Extension, sink: &mut Sink) {
-    let mut map = BTreeMap::new();
+    let mut map = HashMap::with_capacity(ext.pulleys.len());
     for (h, p) in ext.pulleys.iter() {
         if let Some(&first) = map.get(&p.name.value) {
             let first_span = ext.pulleys.get(first).map(|f| f.name.span);
@@ -110,7 +133,7 @@ fn index_pulleys(ext: &mut Extension, sink: &mut Sink) {
 }
 
 fn check_tendon_names(ext: &Extension, sink: &mut Sink) {
-    let mut seen: BTreeMap<&str, Span> = BTreeMap::new();
+    let mut seen: HashMap<&str, Span> = HashMap::with_capacity(ext.tendons.len());
     for t in ext.tendons.values() {
         if let Some(&first) = seen.get(t.name.value.as_str()) {
             sink.push(duplicate("tendon", &t.name, Some(first)));
