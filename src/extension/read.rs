@@ -373,7 +373,12 @@ fn order_error(el: &Element, what: &str, item: &str) -> Diagnostic {
 
 fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
     check_attrs(sink, el);
-    let pulley_name = sink.req_str(el, "pulley", &format!("a <wrap> of {what}"));
+    // The description is made only for a message: a 1000-joint chain has
+    // 500,000 wraps (issue 14 item 1).
+    let pulley_name = str_attr(el, "pulley");
+    if pulley_name.is_none() {
+        sink.missing(el, "pulley", &format!("a <wrap> of {what}"));
+    }
     let sense = match el.attr("sense") {
         None => {
             sink.missing(el, "sense", &format!("a <wrap> of {what}"));

@@ -301,14 +301,186 @@ fn streamed<I>(items: I) -> Streamed<I> {
     Streamed(std::cell::RefCell::new(Some(items)))
 }
 
+impl<'a> GraphSection<'a> {
+    fn vstr(self, v: usize) -> &'a str {
+        let mech = &self.n.built.mech;
+        match self.g.vertices.get(v) {
+            Some(Vertex::Link(l)) => mech.links.get(*l).map_or("", String::as_str),
+            Some(Vertex::Idler(p)) => mech.pulleys.get(*p).map_or("", |p| p.name.as_str()),
+            None => "",
+        }
+    }
+
+    fn jstr(self, j: usize) -> &'a str {
+        self.n
+            .built
+            .mech
+            .joints
+            .get(j)
+            .map_or("", |x| x.name.as_str())
+    }
+
+    fn pstr(self, p: usize) -> &'a str {
+        self.n
+            .built
+            .mech
+            .pulleys
+            .get(p)
+            .map_or("", |x| x.name.as_str())
+    }
+
+    fn estr(self, e: usize) -> &'a str {
+        match self.n.built.mech.elements.get(e) {
+            Some(crate::graph::Element::Tendon(t)) => t.name.as_str(),
+            Some(crate::graph::Element::Drive { name, .. }) => name.as_str(),
+            None => "",
+        }
+    }
+
+    /// The edges as [`GraphSection::edges`] makes them, borrowing every
+    /// name: the serialized form of each [`EdgeItem`] without its strings
+    /// copied (500,000 pulley pairs at n = 1000; issue 14 item 1).
+    fn edge_refs(self) -> impl Iterator<Item = EdgeRef<'a>> + 'a {
+        let thin = self.g.thin_edges.iter().map(move |e| {
+            EdgeRef::Thin(ThinRef {
+                axis: self.jstr(e.joint),
+                from: self.vstr(e.parent),
+                kind: ThinKind::Thin,
+                to: self.vstr(e.child),
+            })
+        });
+        let pairs = self.g.pair_edges.iter().map(move |e| {
+            EdgeRef::Pair(PairRef {
+                axes: e.axes.map(|a| self.jstr(a)),
+                carrier: self
+                    .n
+                    .built
+                    .mech
+                    .links
+                    .get(e.carrier)
+                    .map_or("", String::as_str),
+                from: self.vstr(e.vertices[0]),
+                kind: match e.routing {
+                    Routing::Parallel => PairKind::Double,
+                    Routing::Cross => PairKind::Heavy,
+                },
+                pulleys: e.pulleys.map(|p| self.pstr(p)),
+                tendons: NameList {
+                    sec: self,
+                    idx: &e.tendons,
+                    elements: true,
+                },
+                to: self.vstr(e.vertices[1]),
+            })
+        });
+        thin.chain(pairs)
+    }
+
+    /// The f-circuits as [`GraphSection::circuits`] makes them, borrowing.
+    fn circuit_refs(self) -> impl Iterator<Item = CircuitRef<'a>> + 'a {
+        self.g.circuits.iter().map(move |f| CircuitRef {
+            pulleys: self
+                .g
+                .pair_edges
+                .get(f.pair)
+                .map(|p| p.pulleys.map(|k| self.pstr(k))),
+            transfer_vertex: f.transfer.map(|v| self.vstr(v)),
+            vertices: NameList {
+                sec: self,
+                idx: &f.path,
+                elements: false,
+            },
+        })
+    }
+
+    /// The vertices as [`GraphSection::vertices`] makes them, borrowing.
+    fn vertex_refs(self) -> impl Iterator<Item = VertexRef<'a>> + 'a {
+        self.g
+            .vertices
+            .iter()
+            .enumerate()
+            .map(move |(i, v)| VertexRef {
+                kind: match v {
+                    Vertex::Link(_) => VertexKind::Link,
+                    Vertex::Idler(_) => VertexKind::Idler,
+                },
+                name: self.vstr(i),
+            })
+    }
+}
+
+/// The names of elements (tendons, drives) or of vertices, by index.
+struct NameList<'a> {
+    sec: GraphSection<'a>,
+    idx: &'a [usize],
+    elements: bool,
+}
+
+impl Serialize for NameList<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let sec = self.sec;
+        if self.elements {
+            s.collect_seq(self.idx.iter().map(|&e| sec.estr(e)))
+        } else {
+            s.collect_seq(self.idx.iter().map(|&v| sec.vstr(v)))
+        }
+    }
+}
+
+/// [`VertexItem`]'s serialized form, the name borrowed.
+#[derive(Serialize)]
+struct VertexRef<'a> {
+    kind: VertexKind,
+    name: &'a str,
+}
+
+/// [`EdgeItem`]'s serialized form, the names borrowed.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum EdgeRef<'a> {
+    Thin(ThinRef<'a>),
+    Pair(PairRef<'a>),
+}
+
+/// [`ThinItem`]'s serialized form (same keys, same order).
+#[derive(Serialize)]
+struct ThinRef<'a> {
+    axis: &'a str,
+    from: &'a str,
+    kind: ThinKind,
+    to: &'a str,
+}
+
+/// [`PairItem`]'s serialized form (same keys, same order).
+#[derive(Serialize)]
+struct PairRef<'a> {
+    axes: [&'a str; 2],
+    carrier: &'a str,
+    from: &'a str,
+    kind: PairKind,
+    pulleys: [&'a str; 2],
+    tendons: NameList<'a>,
+    to: &'a str,
+}
+
+/// [`CircuitItem`]'s serialized form (same keys, same order).
+#[derive(Serialize)]
+struct CircuitRef<'a> {
+    pulleys: Option<[&'a str; 2]>,
+    transfer_vertex: Option<&'a str>,
+    vertices: NameList<'a>,
+}
+
 impl Serialize for GraphSection<'_> {
-    /// The section, its lists streamed item by item (keys in sorted order).
+    /// The section, its lists streamed item by item (keys in sorted order),
+    /// each item serialized from borrowed names (the same keys and values
+    /// as the owned items of [`GraphSection::edges`] and the others).
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut m = s.serialize_map(Some(4))?;
-        m.serialize_entry("edges", &streamed(self.edges()))?;
-        m.serialize_entry("f_circuits", &streamed(self.circuits()))?;
+        m.serialize_entry("edges", &streamed(self.edge_refs()))?;
+        m.serialize_entry("f_circuits", &streamed(self.circuit_refs()))?;
         m.serialize_entry("paper_F", &self.paper_f())?;
-        m.serialize_entry("vertices", &streamed(self.vertices()))?;
+        m.serialize_entry("vertices", &streamed(self.vertex_refs()))?;
         m.end()
     }
 }

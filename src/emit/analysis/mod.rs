@@ -107,9 +107,14 @@ impl<'a> Document<'a> {
         }
     }
 
-    /// Writes the document, compact, the graph section streamed.
+    /// Writes the document, compact, the graph section streamed. The
+    /// serializer's many small writes go to a buffer of a known type here
+    /// (inlined, not one call through `w` each: 221 MB at n = 1000, issue
+    /// 14 item 1); writes of a whole buffer pass through `w`'s own.
     pub fn write_json<W: std::io::Write>(&self, w: W) -> serde_json::Result<()> {
-        serde_json::to_writer(w, self)
+        let mut b = std::io::BufWriter::with_capacity(1 << 16, w);
+        serde_json::to_writer(&mut b, self)?;
+        std::io::Write::flush(&mut b).map_err(serde_json::Error::io)
     }
 
     /// The document pretty-printed (two-space indent) with a final newline.
