@@ -391,8 +391,8 @@ fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
                 return None;
             }
             let (panel, mut col) = m.columns_range_pair_mut(i0..i1, j);
-            for i in i0..i1 {
-                let Some(sign) = signs[i] else { continue };
+            for (i, &sign) in (i0..i1).zip(&signs[i0..i1]) {
+                let Some(sign) = sign else { continue };
                 let axis = panel.view_range(i.., i - i0);
                 let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
                 refl.reflect_with_sign(&mut col.rows_range_mut(i..), sign);
