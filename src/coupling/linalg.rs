@@ -12,8 +12,10 @@
 //! column or row, so `--max-analysis-time` stops it within a few milliseconds
 //! even at thousands of columns. The inverse and the QR pseudo-inverse run
 //! nalgebra's own steps (LU Gauss steps, Householder reflections, triangular
-//! solves one right-hand side at a time) in nalgebra's order, only with the
-//! deadline polled between steps, so their results are bit for bit those of
+//! solves one right-hand side at a time) in nalgebra's order for each
+//! column, only with the deadline polled between steps and the QR's columns
+//! taken in blocks (so a 1001 × 1000 matrix is not streamed through the
+//! cache once per step), so their results are bit for bit those of
 //! `try_inverse` and `QR` + `solve_upper_triangular`.
 
 use nalgebra::{ComplexField, DMatrix, DVector, Reflection, Unit};
