@@ -11,6 +11,7 @@ pub(crate) const LAYERS: &[&str] = &[
     "source",     // files, spans, decoding, package resolution
     "diag",       // diagnostics, the code registry, limits, every renderer and whole-run report
     "xml",        // the lossless tree
+    "mesh",       // triangle meshes: the STL, OBJ and COLLADA readers
     "xacro",      // expression evaluator and expander
     "model",      // the IR
     "urdf",       // reader: tree → Robot

@@ -150,6 +150,7 @@ pub mod kinematics;
 #[cfg(test)]
 mod layers;
 pub mod lint;
+pub mod mesh;
 pub mod model;
 pub mod source;
 pub mod urdf;

@@ -10,12 +10,13 @@
 
 use super::cache::{self, Entry, Manifest};
 use super::names::NameSet;
-use super::trimesh::{
-    STL_MAX_FACETS, TriMesh, is_binary_stl, read_ascii_stl, read_binary_stl, stl_facets,
-};
-use super::{Inputs, Options, collada};
+use super::{Inputs, Options};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::mesh::trimesh::{
+    STL_MAX_FACETS, TriMesh, is_binary_stl, read_ascii_stl, read_binary_stl, stl_facets,
+};
+use crate::mesh::{collada, extension};
 use crate::model::{Robot, Shape, Spanned};
 use crate::source::{FileKind, ReadError, Reader, kind_of};
 use crate::xml::num::nums;
@@ -154,13 +155,9 @@ fn prepare(
     let mut jobs: Vec<(PathBuf, String)> = Vec::new();
     let mut seen = HashSet::new();
     for (uri, _) in mesh_geoms(robot, opts) {
-        let Ok(res) = inputs.resolver.resolve(&uri.value, inputs.base_dir) else {
+        let Some(path) = crate::mesh::resolve(inputs.resolver, &uri.value, inputs.base_dir) else {
             continue;
         };
-        if kind_of(&res.path) != Some(FileKind::File) {
-            continue;
-        }
-        let path = std::fs::canonicalize(&res.path).unwrap_or(res.path);
         let ext = extension(&path);
         if matches!(ext.as_str(), "stl" | "dae") && seen.insert(path.clone()) {
             jobs.push((path, ext));
@@ -206,14 +203,6 @@ fn prepare(
             .flatten()
             .collect()
     })
-}
-
-/// The lower-case extension of a path.
-fn extension(path: &Path) -> String {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .unwrap_or_default()
 }
 
 /// Reads an STL or COLLADA file and converts what MuJoCo cannot read to

@@ -18,7 +18,7 @@
 //! converting would write. Nothing here writes: the manifest is one more
 //! [`super::GeneratedFile`], written after the meshes by the caller.
 
-use super::trimesh::TriMesh;
+use crate::mesh::trimesh::TriMesh;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;

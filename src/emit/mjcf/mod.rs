@@ -11,7 +11,6 @@ mod actuator;
 mod assets;
 mod body;
 mod cache;
-pub mod collada;
 mod names;
 mod omit;
 mod parts;
@@ -20,7 +19,6 @@ mod pulleys;
 mod spatial;
 mod tendons;
 mod tree;
-pub mod trimesh;
 mod validate;
 
 pub use assets::GeneratedFile;

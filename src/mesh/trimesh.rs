@@ -1,5 +1,6 @@
-//! Triangle meshes in memory: what the COLLADA and ASCII STL readers
-//! produce and the OBJ text MuJoCo is given instead.
+//! Triangle meshes in memory: what the STL, OBJ and COLLADA readers
+//! produce, and the OBJ text MuJoCo is given instead of COLLADA and ASCII
+//! STL (`emit::mjcf`).
 
 use crate::xml::num::num;
 
