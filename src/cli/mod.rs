@@ -114,6 +114,9 @@ pub struct InputArgs {
     /// Most bytes of dense matrices in one robot's tendon analysis (0 for no limit).
     #[arg(long, value_name = "BYTES", default_value_t = TendonLimits::default().max_analysis_memory)]
     pub max_analysis_memory: u64,
+    /// Random joint configurations the tendon clearance rule (T024) checks, besides zero and the limits' corners (at most 10000).
+    #[arg(long, value_name = "N", default_value_t = crate::lint::rules::tendon_clearance::SAMPLES)]
+    pub clearance_samples: usize,
 }
 
 /// `NAME:=VALUE` → (NAME, VALUE).
@@ -260,8 +263,20 @@ impl InputArgs {
                 )?,
                 max_analysis_memory: self.max_analysis_memory,
             },
+            clearance_samples: clearance_samples(self.clearance_samples)?,
         })
     }
+}
+
+/// `--clearance-samples N`, refused past its limit.
+fn clearance_samples(n: usize) -> Result<usize, String> {
+    use crate::lint::rules::tendon_clearance::MAX_SAMPLES;
+    if n > MAX_SAMPLES {
+        return Err(format!(
+            "--clearance-samples takes at most {MAX_SAMPLES} configurations (docs/limits.md), got {n}"
+        ));
+    }
+    Ok(n)
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]

@@ -343,6 +343,9 @@ codes! {
     RESOURCE_LIMIT = "X003", Error, urdf: Blocks, yaml: Blocks;
     /// A namespace prefix is not declared.
     UNBOUND_PREFIX = "X004", Warning;
+    /// A check was not run because its input is past the bound that keeps
+    /// its work finite (`docs/limits.md`): every output is written.
+    CHECK_NOT_RUN = "X005", Warning;
     /// The root is not `<robot>`.
     NOT_A_ROBOT = "U001", Error, urdf: Blocks, yaml: Blocks;
     /// The model is named after the file.

@@ -21,6 +21,9 @@ pub struct Limits {
     pub xml: ParseOptions,
     /// Pulleys, wraps and analysis time of the tendon extension.
     pub tendon: crate::extension::TendonLimits,
+    /// Random configurations the tendon clearance rule (T024) checks
+    /// (`--clearance-samples`, at most `tendon_clearance::MAX_SAMPLES`).
+    pub clearance_samples: usize,
 }
 
 impl Default for Limits {
@@ -29,6 +32,7 @@ impl Default for Limits {
             max_file_size: crate::source::DEFAULT_MAX_FILE_SIZE,
             xml: ParseOptions::default(),
             tendon: crate::extension::TendonLimits::default(),
+            clearance_samples: crate::lint::rules::tendon_clearance::SAMPLES,
         }
     }
 }
@@ -365,7 +369,10 @@ impl Session {
                 .file
                 .and_then(|f| self.sources.get(f))
                 .and_then(|f| f.dir());
-            let cx = LintContext::new(robot, doc, &self.sources, &self.resolver, base, analysis);
+            let mut cx =
+                LintContext::new(robot, doc, &self.sources, &self.resolver, base, analysis);
+            cx.reader = Some(&self.reader);
+            cx.clearance_samples = self.limits.clearance_samples;
             let found = lint::check(&cx);
             match &loaded.xacro {
                 Some(info) => out.extend(

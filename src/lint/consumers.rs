@@ -538,6 +538,15 @@ static TABLE: &[(&str, Consumers)] = &[
             "accepts it; namespace-aware tools in the chain (xacro) refuse it"
         ),
     ),
+    (
+        "X005",
+        c!(
+            "accepts the file: it checks no tendon (they are elements in another namespace)",
+            "as urdfdom",
+            "accepts it: its importer reads no tendon extension",
+            "as urdfdom"
+        ),
+    ),
     // XA: xacro.
     ("XA001", c!(XA_ALL, XA_ALL, XA_ALL, XA_ALL)),
     ("XA002", c!(XA_ALL, XA_ALL, XA_ALL, XA_ALL)),

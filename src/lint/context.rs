@@ -4,9 +4,13 @@
 
 use crate::analysis::Analysed;
 use crate::model::{Handle, Joint, Link, Robot};
-use crate::source::{PackageResolver, SourceMap};
+use crate::source::{PackageResolver, Reader, SourceMap};
 use crate::xml::Document;
 use std::path::Path;
+
+/// Random configurations T024 checks unless told (`--clearance-samples`;
+/// `lint::rules::tendon_clearance::SAMPLES`).
+pub const CLEARANCE_SAMPLES: usize = 32;
 
 pub struct LintContext<'a> {
     pub robot: &'a Robot,
@@ -22,6 +26,11 @@ pub struct LintContext<'a> {
     /// The tendon extension's analysis, computed once by the session (the
     /// analysis is the expensive part of a lint and runs under its limits).
     pub analysis: Option<&'a Analysed>,
+    /// Reads the files a rule opens (collision meshes, T024) under the
+    /// run's size limit; `None`: a reader of the default limit.
+    pub reader: Option<&'a Reader>,
+    /// Random configurations T024 checks (`--clearance-samples`).
+    pub clearance_samples: usize,
 }
 
 impl<'a> LintContext<'a> {
@@ -53,6 +62,8 @@ impl<'a> LintContext<'a> {
             parents,
             children,
             analysis,
+            reader: None,
+            clearance_samples: CLEARANCE_SAMPLES,
         }
     }
 

@@ -226,6 +226,7 @@ static RULES: &[&Rule] = &[
     &rules::not_utf8::RULE,
     &rules::resource_limit::RULE,
     &rules::unbound_prefix::RULE,
+    &rules::check_not_run::RULE,
     &rules::xacro_error::RULE,
     &rules::xacro_warning::RULE,
     &rules::xacro_unused_arg::RULE,

@@ -52,6 +52,7 @@ pub fn session() -> Session {
             max_analysis_time: Some(Duration::from_secs(2)),
             max_analysis_memory: 1 << 28,
         },
+        ..Limits::default()
     };
     let mut s = Session::new(PackageResolver::new(), limits);
     s.expand = expand_options(MemoryFiles::default());

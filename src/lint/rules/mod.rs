@@ -3,6 +3,7 @@
 
 pub mod bad_stiffness;
 pub mod capsule_geometry;
+pub mod check_not_run;
 pub mod degenerate_pulley_pair;
 pub mod dependent_pulley_pairs;
 pub mod duplicate_joint;

@@ -1,7 +1,8 @@
 //! T024: the straight segments of `crate::analysis::route` against the
-//! links' collision geometry (issue 16 part 2), with parry's
-//! ray casts and point projections, over a deterministic sample of
-//! configurations within the joint limits.
+//! links' collision geometry (issue 16 part 2): primitives and meshes, with
+//! parry's ray casts and point projections, over a deterministic sample of
+//! configurations within the joint limits (mimic joints and the mimics the
+//! passive tendons make follow their leaders).
 
 use crate::analysis::{kin, route};
 use crate::diag::{Diagnostic, codes};
@@ -9,22 +10,38 @@ use crate::kinematics::math::{Iso3, Point3, iso_from_xyz_rpy};
 use crate::lint::context::LintContext;
 use crate::lint::declare_rule;
 use crate::model::{Handle, JointKind, Link, Pulley, Robot, Shape};
+use crate::source::Reader;
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
-use parry3d_f64::query::Ray;
-use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, Shape as Solid3};
-use std::collections::BTreeSet;
+use parry3d_f64::query::{PointQueryWithLocation, Ray, RayCast};
+use parry3d_f64::shape::{
+    Ball, Capsule, Cuboid, Cylinder, Shape as Solid3, TriMesh as Mesh3, TriMeshFlags,
+};
+use std::collections::{BTreeSet, HashMap};
 use std::f64::consts::FRAC_PI_2;
+use std::path::PathBuf;
+use std::sync::Arc;
 
-/// Random configurations checked besides zero and the limits' corners.
-pub const SAMPLES: usize = 32;
+/// Random configurations checked besides zero and the limits' corners, by
+/// default (`--clearance-samples N`).
+pub const SAMPLES: usize = crate::lint::context::CLEARANCE_SAMPLES;
+/// The most random configurations `--clearance-samples` takes.
+pub const MAX_SAMPLES: usize = 10_000;
 /// Joints whose limits' corners are all checked (2^8 = 256 configurations).
 pub const CORNER_JOINTS: usize = 8;
 /// A segment passes through a shape when it goes deeper than this (m):
 /// touching the surface is clearance.
 pub const DEPTH_TOL: f64 = 1e-6;
-/// Segment–shape pairs past which the rule does not run: the work is
-/// pairs × configurations (at most 1 + 2^8 + 32), bounded for any input.
+/// Segment–shape pairs past which the rule does not run (X005): the work
+/// is pairs × configurations (at most 1 + 2^8 + `MAX_SAMPLES`), bounded
+/// for any input.
 pub const MAX_PAIRS: usize = 1_000_000;
+/// Triangles of the collision meshes (each distinct file and scale once)
+/// past which the rule does not run (X005): each is held with its bounding
+/// tree, and a query on a mesh costs the log of its triangles.
+pub const MAX_MESH_TRIANGLES: usize = 1_000_000;
+/// Surface crossings of one segment with one mesh followed; past them the
+/// rest of the segment is one piece.
+const MAX_CROSSINGS: usize = 64;
 /// Seed of the random sample (the same configurations on every run).
 const SEED: u64 = 0x5eed_c1ea_4a0c_e016;
 
@@ -34,17 +51,33 @@ declare_rule! {
     /// ## What it checks
     /// Between two pulleys a tendon runs straight (the common tangent of the two pulleys, or
     /// through the user's `<capstan:via>` points; docs/mjcf.md, "Spatial tendons"). Each such
-    /// segment is checked against the `<collision>` boxes, cylinders, spheres and capsules of
-    /// every link except the segment's own carrier and the links on either side of its two
-    /// pulleys' joints (a pulley sits in its joint, which both links' shapes usually enclose:
-    /// real fingers route tendons inside their phalanges). The check runs at the zero
-    /// configuration, at every corner of the limits of the first 8 movable joints, and at 32
-    /// random configurations within the limits (a fixed seed: the same on every run); a
-    /// continuous joint ranges over ±π. The warning names the tendon, the two pulleys, the link
-    /// and the first configuration found where the segment goes more than 1 µm into the shape.
-    /// The segments from the first end and to the last end are not checked: where those ends
-    /// sit is capstan's choice, not the file's. Meshes are not checked yet, nor robots with more
-    /// than 1,000,000 segment–shape pairs (the work is bounded for any input).
+    /// segment is checked against the `<collision>` boxes, cylinders, spheres, capsules and
+    /// meshes of every link except the segment's own carrier and the links on either side of
+    /// its two pulleys' joints (a pulley sits in its joint, which both links' shapes usually
+    /// enclose: real fingers route tendons inside their phalanges).
+    ///
+    /// A mesh (binary or ASCII STL, OBJ, COLLADA `.dae`) is found the way `mesh-not-found`
+    /// (U028) finds it, and scaled by its `scale`; it is taken as a closed surface, turned outward if
+    /// its triangles wind inward, and the segment goes through it where a piece of it between
+    /// two crossings of the surface lies inside. A mesh that does not resolve (U028 reports
+    /// it), cannot be read or is not a mesh capstan reads (MuJoCo's `.msh`; `convert --to
+    /// mjcf` reports those, M005) is left out of this check, silently.
+    ///
+    /// The check runs at the zero configuration, at every corner of the limits of the first
+    /// 8 movable joints, and at 32 random configurations within the limits
+    /// (`--clearance-samples N` sets how many, at most 10,000; a fixed seed: the same on every
+    /// run); a continuous joint ranges over ±π. A mimic joint is not sampled: it takes
+    /// `multiplier · leader + offset`; so is a joint that passive tendons tie to one other
+    /// joint (the `<mimic>` the URDF writer makes of it). Passive constraints among three or
+    /// more joints are not followed: those joints are sampled independently, so a finding
+    /// may be at a configuration the tendons do not allow. The warning names the tendon, the
+    /// two pulleys, the link and the first configuration found where the segment goes more
+    /// than 1 µm into the shape. The segments from the first end and to the last end are not
+    /// checked: where those ends sit is capstan's choice, not the file's.
+    ///
+    /// The work is bounded for any input: past 1,000,000 segment–collision pairs, or
+    /// 1,000,000 triangles of collision meshes, the check is not run and X005
+    /// (`check-not-run`) says so at the first routed tendon.
     ///
     /// ## Why
     /// A tendon cannot run through a solid link: the real tendon rubs or is cut, and the
@@ -101,7 +134,10 @@ declare_rule! {
 struct Solid {
     link: Handle<Link>,
     pose: Iso3,
-    shape: Box<dyn Solid3>,
+    shape: Arc<dyn Solid3>,
+    /// The same shape when it is a triangle mesh (a surface: inside is
+    /// found between crossings, by its pseudo-normals).
+    mesh: Option<Arc<Mesh3>>,
 }
 
 /// A segment to check: tendon, its link, ends and the links it may touch.
@@ -112,35 +148,55 @@ struct Piece<'a> {
     allowed: Vec<Handle<Link>>,
 }
 
+/// Why the check was not run (X005).
+enum NotRun {
+    Pairs { pieces: usize, shapes: usize },
+    Triangles(usize),
+}
+
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(a) = cx.analysis else { return };
-    if a.complete().is_err() {
-        return;
-    }
-    let solids = solids(cx.robot);
-    if solids.is_empty() {
-        return;
-    }
+    let Ok(complete) = a.complete() else { return };
     let routes = route::routes(cx.robot, a);
     let pieces = pieces(cx.robot, a, &routes);
-    if pieces.is_empty() {
+    let ext = a.ext();
+    let tendon_of = |i: usize| {
+        routes
+            .tendons
+            .get(i)
+            .and_then(|tr| ext.tendons.get(tr.tendon))
+    };
+    let Some(first) = pieces.first().and_then(|p| tendon_of(p.tendon)) else {
+        return;
+    };
+    let shapes = collision_count(cx.robot);
+    if shapes == 0 {
         return;
     }
-    if pieces.len().saturating_mul(solids.len()) > MAX_PAIRS {
-        return;
-    }
+    let solids = if pieces.len().saturating_mul(shapes) > MAX_PAIRS {
+        Err(NotRun::Pairs {
+            pieces: pieces.len(),
+            shapes,
+        })
+    } else {
+        solids(cx)
+    };
+    let solids = match solids {
+        Ok(s) => s,
+        Err(why) => {
+            out.push(not_run(&why).at(first.span));
+            return;
+        }
+    };
     let Ok(k) = kin::robot_kin(cx.robot, &[], &[]) else {
         return;
     };
-    let mut hits = scan(cx.robot, &k, &pieces, &solids);
+    let follow = followers(cx.robot, &k, &complete.plan(cx.robot).mimics);
+    let configs = configurations(cx.robot, &k, cx.clearance_samples, &follow);
+    let mut hits = scan(cx.robot, &k, &configs, &pieces, &solids);
     hits.sort_by_key(|h| h.0);
-    let ext = a.ext();
     for ((tendon, ..), [p1, p2], link, at) in hits {
-        let Some(t) = routes
-            .tendons
-            .get(tendon)
-            .and_then(|tr| ext.tendons.get(tr.tendon))
-        else {
+        let Some(t) = tendon_of(tendon) else {
             continue;
         };
         let pulley = |h: Handle<Pulley>| ext.pulleys.get(h).map_or("?", |p| p.name.value.as_str());
@@ -165,6 +221,24 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     }
 }
 
+/// X005: the clearance check was not run, and why.
+fn not_run(why: &NotRun) -> Diagnostic {
+    let because = match *why {
+        NotRun::Pairs { pieces, shapes } => format!(
+            "{pieces} tendon segments × {shapes} collision shapes = {} pairs, past its bound of {MAX_PAIRS}",
+            pieces.saturating_mul(shapes)
+        ),
+        NotRun::Triangles(n) => format!(
+            "the collision meshes have {n} triangles or more, past its bound of {MAX_MESH_TRIANGLES}"
+        ),
+    };
+    Diagnostic::new(
+        codes::CHECK_NOT_RUN,
+        format!("tendon-clearance (T024) was not run: {because}"),
+    )
+    .help("the bound keeps lint's work finite on any file (docs/limits.md); check the clearance on a smaller model, or simplify the collision geometry")
+}
+
 /// A finding: (tendon, pulleys, link) key, the pulleys, the link and the
 /// configuration where the segment first went through.
 type Hit = (
@@ -176,12 +250,18 @@ type Hit = (
 
 /// Every segment against every shape not allowed to it, over the sampled
 /// configurations; the first configuration of each finding.
-fn scan(robot: &Robot, k: &kin::RobotKin, pieces: &[Piece<'_>], solids: &[Solid]) -> Vec<Hit> {
+fn scan(
+    robot: &Robot,
+    k: &kin::RobotKin,
+    configs: &[Config],
+    pieces: &[Piece<'_>],
+    solids: &[Solid],
+) -> Vec<Hit> {
     // One finding per tendon, pulley pair and link (a span through a via or
     // its midpoint site is several segments).
     let mut found: BTreeSet<(usize, usize, usize, usize)> = BTreeSet::new();
     let mut hits = Vec::new();
-    for q in configurations(robot, k) {
+    for q in configs {
         let Ok(poses) = k.model.forward(&q.values) else {
             continue;
         };
@@ -211,7 +291,11 @@ fn scan(robot: &Robot, k: &kin::RobotKin, pieces: &[Piece<'_>], solids: &[Solid]
                 if found.contains(&key) {
                     continue;
                 }
-                if penetrates(from.into(), to.into(), pose, &*s.shape) {
+                let through = match &s.mesh {
+                    Some(m) => penetrates_mesh(from.into(), to.into(), pose, m),
+                    None => penetrates(from.into(), to.into(), pose, &*s.shape),
+                };
+                if through {
                     found.insert(key);
                     hits.push((key, p.pulleys, s.link, q.text(robot)));
                 }
@@ -250,22 +334,157 @@ fn penetrates(a: Point3, b: Point3, pose: &Iso3, shape: &dyn Solid3) -> bool {
     p.is_inside && (depth.is_nan() || depth > DEPTH_TOL)
 }
 
-/// The collision primitives of every link (meshes left out).
-fn solids(robot: &Robot) -> Vec<Solid> {
+/// Whether the segment from `a` to `b` goes deeper than `DEPTH_TOL` into
+/// a closed triangle mesh: the segment is cut where it crosses the surface
+/// (at most `MAX_CROSSINGS` times), and a piece between two cuts whose
+/// midpoint lies more than that inside is through.
+fn penetrates_mesh(a: Point3, b: Point3, pose: &Iso3, mesh: &Mesh3) -> bool {
+    let d = b - a;
+    let len = d.norm();
+    if len.is_nan() || len <= DEPTH_TOL {
+        return false;
+    }
+    let dir = d / len;
+    let mut cuts = vec![0.0];
+    let mut t = 0.0;
+    while cuts.len() <= MAX_CROSSINGS && t < len {
+        let Some(hit) = mesh.cast_ray(pose, &Ray::new(a + dir * t, dir), len - t, false) else {
+            break;
+        };
+        cuts.push(t + hit);
+        // Past this crossing (and the triangles sharing its edge).
+        t += hit + DEPTH_TOL;
+    }
+    cuts.push(len);
+    cuts.windows(2).any(|w| match *w {
+        [s, e] if e - s > DEPTH_TOL => {
+            // parry tells inside from outside by the pseudo-normals only
+            // through this call (not `project_point`).
+            let mid = pose.inverse_transform_point(&(a + dir * ((s + e) / 2.0)));
+            let (p, _) = mesh.project_local_point_and_get_location(&mid, false);
+            p.is_inside && (p.point - mid).norm() > DEPTH_TOL
+        }
+        _ => false,
+    })
+}
+
+/// Collision geometries of every link (each one a pair per segment in the
+/// bound, whether or not it is a shape the check can use).
+fn collision_count(robot: &Robot) -> usize {
+    robot
+        .links
+        .values()
+        .map(|l| l.collisions.iter().filter(|c| c.geometry.is_some()).count())
+        .sum()
+}
+
+/// The collision shapes of every link: primitives, and the meshes that
+/// resolve and read (each file and scale made once); past
+/// `MAX_MESH_TRIANGLES` triangles, the reason the check is not run.
+fn solids(cx: &LintContext<'_>) -> Result<Vec<Solid>, NotRun> {
+    let own;
+    let reader = match cx.reader {
+        Some(r) => r,
+        None => {
+            own = Reader::default();
+            &own
+        }
+    };
+    let mut files: HashMap<PathBuf, Option<Arc<crate::mesh::TriMesh>>> = HashMap::new();
+    let mut made: HashMap<(PathBuf, [u64; 3]), Option<Arc<Mesh3>>> = HashMap::new();
+    let mut triangles = 0usize;
     let mut out = Vec::new();
-    for (link, l) in robot.links.iter() {
+    for (link, l) in cx.robot.links.iter() {
         for c in &l.collisions {
-            if let Some(s) = c
-                .geometry
-                .as_ref()
-                .and_then(|g| placed(&c.origin, &g.shape))
-            {
-                let (pose, shape) = s;
-                out.push(Solid { link, pose, shape });
+            let Some(g) = &c.geometry else { continue };
+            let origin = iso_from_xyz_rpy(c.origin.xyz, c.origin.rpy);
+            let Shape::Mesh { filename, scale } = &g.shape else {
+                if let Some((pose, shape)) = placed(&c.origin, &g.shape) {
+                    let shape = Arc::from(shape);
+                    out.push(Solid {
+                        link,
+                        pose,
+                        shape,
+                        mesh: None,
+                    });
+                }
+                continue;
+            };
+            let Some(path) = crate::mesh::resolve(cx.resolver, &filename.value, cx.base_dir) else {
+                continue;
+            };
+            let key = (path.clone(), scale.map(f64::to_bits));
+            let shape = match made.get(&key) {
+                Some(s) => s.clone(),
+                None => {
+                    let tri = files
+                        .entry(path.clone())
+                        .or_insert_with(|| crate::mesh::read(reader, &path).ok().map(Arc::new))
+                        .clone();
+                    let s = match tri {
+                        Some(m) => {
+                            triangles = triangles.saturating_add(m.triangles.len());
+                            if triangles > MAX_MESH_TRIANGLES {
+                                return Err(NotRun::Triangles(triangles));
+                            }
+                            solid_mesh(&m, *scale)
+                        }
+                        None => None,
+                    };
+                    made.insert(key, s.clone());
+                    s
+                }
+            };
+            if let Some(mesh) = shape {
+                out.push(Solid {
+                    link,
+                    pose: origin,
+                    shape: mesh.clone(),
+                    mesh: Some(mesh),
+                });
             }
         }
     }
-    out
+    Ok(out)
+}
+
+/// A mesh under its `scale` as parry's triangle mesh, wound outward (a
+/// negative signed volume is turned), with the pseudo-normals that tell
+/// inside from outside; `None` for a mesh with a coordinate that is not
+/// finite or an index out of range.
+fn solid_mesh(m: &crate::mesh::TriMesh, scale: [f64; 3]) -> Option<Arc<Mesh3>> {
+    let vertices: Vec<Point3> = m
+        .vertices
+        .iter()
+        .map(|v| Point3::new(v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]))
+        .collect();
+    if u32::try_from(vertices.len()).is_err()
+        || vertices
+            .iter()
+            .any(|p| !p.coords.iter().all(|c| c.is_finite()))
+    {
+        return None;
+    }
+    let mut indices: Vec<[u32; 3]> = Vec::with_capacity(m.triangles.len());
+    let mut volume = 0.0;
+    for t in &m.triangles {
+        let [a, b, c] = t.map(|i| vertices.get(i));
+        let (Some(a), Some(b), Some(c)) = (a, b, c) else {
+            return None;
+        };
+        volume += a.coords.dot(&b.coords.cross(&c.coords));
+        indices.push(t.map(|i| u32::try_from(i).unwrap_or(u32::MAX)));
+    }
+    if volume < 0.0 {
+        for t in &mut indices {
+            t.swap(1, 2);
+        }
+    }
+    let flags = TriMeshFlags::ORIENTED
+        | TriMeshFlags::MERGE_DUPLICATE_VERTICES
+        | TriMeshFlags::DELETE_DEGENERATE_TRIANGLES;
+    let mesh = Mesh3::with_flags(vertices, indices, flags).ok()?;
+    (mesh.num_triangles() > 0).then(|| Arc::new(mesh))
 }
 
 /// A primitive in its link's frame (`None` for a mesh or bad sizes).
@@ -362,14 +581,68 @@ impl Config {
     }
 }
 
-/// The range of each movable 1-dof joint of the tree: (robot joint, q index, lo, hi).
-fn ranges(robot: &Robot, k: &kin::RobotKin) -> Vec<(usize, usize, f64, f64)> {
+/// A joint that follows another: `q[at] = multiplier · q[leader] + offset`.
+struct Follower {
+    /// Robot joint and q index of the follower, q index of the leader.
+    joint: usize,
+    at: usize,
+    leader: usize,
+    multiplier: f64,
+    offset: f64,
+}
+
+/// The URDF's mimic joints, and the joints that passive tendons tie to
+/// one other joint (the URDF writer's mimics, offset 0) that are not
+/// mimics already.
+fn followers(
+    robot: &Robot,
+    k: &kin::RobotKin,
+    plan: &[crate::analysis::plan::MimicPlan],
+) -> Vec<Follower> {
+    let q_of = |j: Handle<crate::model::Joint>| {
+        let tree = (*k.tree_joint.get(j.index())?)?;
+        k.model.layout().q_index(tree).ok()
+    };
+    let mut out = Vec::new();
+    for (h, j) in robot.joints.iter() {
+        let Some(m) = &j.mimic else { continue };
+        if let (Some(at), Some(leader)) = (q_of(h), m.joint.and_then(q_of)) {
+            out.push(Follower {
+                joint: h.index(),
+                at,
+                leader,
+                multiplier: m.multiplier(),
+                offset: m.offset(),
+            });
+        }
+    }
+    for m in plan {
+        let mimic = robot
+            .joints
+            .get(m.follower)
+            .is_some_and(|j| j.mimic.is_some());
+        if let (false, Some(at), Some(leader)) = (mimic, q_of(m.follower), q_of(m.leader)) {
+            out.push(Follower {
+                joint: m.follower.index(),
+                at,
+                leader,
+                multiplier: m.multiplier,
+                offset: 0.0,
+            });
+        }
+    }
+    out
+}
+
+/// The range of each movable 1-dof joint of the tree that follows no
+/// other: (robot joint, q index, lo, hi).
+fn ranges(robot: &Robot, k: &kin::RobotKin, follow: &[Follower]) -> Vec<(usize, usize, f64, f64)> {
     let mut out = Vec::new();
     for (tree, &rj) in k.joints.iter().enumerate() {
         let Some(j) = robot.joints.get(Handle::new(rj)) else {
             continue;
         };
-        if j.mimic.is_some() {
+        if j.mimic.is_some() || follow.iter().any(|f| f.joint == rj) {
             continue;
         }
         let (lo, hi) = match (j.kind, &j.limit) {
@@ -390,10 +663,15 @@ fn ranges(robot: &Robot, k: &kin::RobotKin) -> Vec<(usize, usize, f64, f64)> {
     out
 }
 
-/// Zero, the corners of the first `CORNER_JOINTS` ranges, and `SAMPLES`
-/// seeded random configurations.
-fn configurations(robot: &Robot, k: &kin::RobotKin) -> Vec<Config> {
-    let ranges = ranges(robot, k);
+/// Zero, the corners of the first `CORNER_JOINTS` ranges, and `samples`
+/// seeded random configurations; each follower set from its leader.
+fn configurations(
+    robot: &Robot,
+    k: &kin::RobotKin,
+    samples: usize,
+    follow: &[Follower],
+) -> Vec<Config> {
+    let ranges = ranges(robot, k, follow);
     let zero = k.model.layout().neutral();
     let make = |vals: &[(usize, usize, f64)]| {
         let mut values = zero.clone();
@@ -404,6 +682,21 @@ fn configurations(robot: &Robot, k: &kin::RobotKin) -> Vec<Config> {
                 if v != 0.0 {
                     set.push((rj, v));
                 }
+            }
+        }
+        // A follower of a follower is set once its leader is: as many
+        // passes as followers.
+        for _ in 0..follow.len() {
+            for f in follow {
+                let v = values.get(f.leader).map(|q| f.multiplier * q + f.offset);
+                if let (Some(v), Some(slot)) = (v, values.get_mut(f.at)) {
+                    *slot = v;
+                }
+            }
+        }
+        for f in follow {
+            if let Some(&v) = values.get(f.at).filter(|v| **v != 0.0) {
+                set.push((f.joint, v));
             }
         }
         set.sort_by_key(|s| s.0);
@@ -420,7 +713,7 @@ fn configurations(robot: &Robot, k: &kin::RobotKin) -> Vec<Config> {
         out.push(make(&vals));
     }
     let mut state = SEED;
-    for _ in 0..SAMPLES {
+    for _ in 0..samples.min(MAX_SAMPLES) {
         let vals: Vec<(usize, usize, f64)> = ranges
             .iter()
             .map(|&(rj, i, lo, hi)| (rj, i, lo + unit(&mut state) * (hi - lo)))
@@ -455,7 +748,8 @@ mod tests {
         Solid {
             link: Handle::new(0),
             pose,
-            shape,
+            shape: Arc::from(shape),
+            mesh: None,
         }
     }
 
@@ -528,5 +822,114 @@ mod tests {
         assert_eq!(xs, (0..100).map(|_| unit(&mut b)).collect::<Vec<_>>());
         assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
         assert!(xs.windows(2).any(|w| w[0] != w[1]));
+    }
+
+    /// A cube of side 2 at the origin as 12 triangles, wound outward, or
+    /// inward with `flip`.
+    fn cube(flip: bool) -> crate::mesh::TriMesh {
+        let mut vertices = Vec::new();
+        for i in 0..8 {
+            let c = |b: usize| if i >> b & 1 == 1 { 1.0 } else { -1.0 };
+            vertices.push([c(0), c(1), c(2)]);
+        }
+        // Each face as two triangles, counter-clockwise seen from outside.
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        let mut triangles = Vec::new();
+        for [a, b, c, d] in quads {
+            for t in [[a, b, c], [a, c, d]] {
+                triangles.push(if flip { [t[0], t[2], t[1]] } else { t });
+            }
+        }
+        crate::mesh::TriMesh {
+            vertices,
+            triangles,
+        }
+    }
+
+    fn through_mesh(m: &crate::mesh::TriMesh, scale: [f64; 3], a: [f64; 3], b: [f64; 3]) -> bool {
+        let shape = solid_mesh(m, scale).expect("a mesh");
+        penetrates_mesh(a.into(), b.into(), &Iso3::identity(), &shape)
+    }
+
+    #[test]
+    fn meshes_either_way_round_and_scaled() {
+        for flip in [false, true] {
+            let m = cube(flip);
+            // Through, beside, ending before, wholly inside, along a face.
+            assert!(
+                through_mesh(&m, [1.0; 3], [-3.0, 0.2, 0.1], [3.0, 0.2, 0.1]),
+                "{flip}"
+            );
+            assert!(
+                !through_mesh(&m, [1.0; 3], [-3.0, 1.5, 0.0], [3.0, 1.5, 0.0]),
+                "{flip}"
+            );
+            assert!(
+                !through_mesh(&m, [1.0; 3], [-3.0, 0.0, 0.0], [-1.5, 0.0, 0.0]),
+                "{flip}"
+            );
+            assert!(
+                through_mesh(&m, [1.0; 3], [-0.5, 0.0, 0.0], [0.5, 0.0, 0.0]),
+                "{flip}"
+            );
+            assert!(
+                !through_mesh(&m, [1.0; 3], [-3.0, 1.0, 0.0], [3.0, 1.0, 0.0]),
+                "{flip}"
+            );
+            // Scaled by 0.5 along y: y = 0.7 is outside.
+            assert!(through_mesh(
+                &m,
+                [1.0, 1.0, 1.0],
+                [-3.0, 0.7, 0.0],
+                [3.0, 0.7, 0.0]
+            ));
+            assert!(!through_mesh(
+                &m,
+                [1.0, 0.5, 1.0],
+                [-3.0, 0.7, 0.0],
+                [3.0, 0.7, 0.0]
+            ));
+        }
+        // A mesh with a vertex that is not finite, or an index past the end.
+        let mut bad = cube(false);
+        bad.vertices[0][0] = f64::NAN;
+        assert!(solid_mesh(&bad, [1.0; 3]).is_none());
+        let mut bad = cube(false);
+        bad.triangles[0][0] = 8;
+        assert!(solid_mesh(&bad, [1.0; 3]).is_none());
+    }
+
+    /// Two cubes side by side as one mesh (a concave union): a segment
+    /// through both walls and the gap between them is through, one in the
+    /// gap only is not.
+    #[test]
+    fn a_concave_mesh_is_cut_at_each_crossing() {
+        let mut m = cube(false);
+        let right = cube(false);
+        let n = m.vertices.len();
+        m.vertices
+            .extend(right.vertices.iter().map(|v| [v[0] + 3.0, v[1], v[2]]));
+        m.triangles
+            .extend(right.triangles.iter().map(|t| t.map(|i| i + n)));
+        assert!(through_mesh(
+            &m,
+            [1.0; 3],
+            [-3.0, 0.0, 0.0],
+            [6.0, 0.0, 0.0]
+        ));
+        assert!(!through_mesh(
+            &m,
+            [1.0; 3],
+            [1.2, -3.0, 0.0],
+            [1.8, 3.0, 0.0]
+        ));
+        assert!(through_mesh(&m, [1.0; 3], [1.5, 0.0, 0.0], [3.5, 0.0, 0.0]));
     }
 }
