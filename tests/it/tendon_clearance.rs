@@ -135,19 +135,23 @@ fn a_collision_found_only_away_from_zero_names_its_configuration() {
     );
 }
 
+/// The examples, and the four routed with via points (whose tendons, unlike
+/// the examples' fixed ones, have segments to check).
 #[test]
 fn every_example_is_clean() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut seen = 0;
-    for e in std::fs::read_dir(&root).unwrap().flatten() {
-        let p = e.path();
-        if p.extension().is_some_and(|x| x == "urdf") {
-            let out = lint(&p);
-            assert!(!out.contains("T024"), "{}:\n{out}", p.display());
-            seen += 1;
+    for dir in ["examples", "tests/data/mjcf/spatial"] {
+        for e in std::fs::read_dir(repo.join(dir)).unwrap().flatten() {
+            let p = e.path();
+            if p.extension().is_some_and(|x| x == "urdf") {
+                let out = lint(&p);
+                assert!(!out.contains("T024"), "{}:\n{out}", p.display());
+                seen += 1;
+            }
         }
     }
-    assert!(seen >= 6, "only {seen} examples");
+    assert!(seen >= 10, "only {seen} examples");
 }
 
 /// Finger `a`'s proximal box replaced by the unit cube of `tests/data/mesh`
