@@ -31,8 +31,11 @@ fn every_example_triggers_its_rule() {
     let mut with_example = 0;
     for r in all_rules() {
         let Some(example) = r.example() else {
+            // Not UTF-8, past a resource limit, past a rule's bound (X005:
+            // a million segment–shape pairs, tests/it/tendon_clearance.rs):
+            // no small XML example can show them.
             assert!(
-                matches!(r.code.as_str(), "X002" | "X003"),
+                matches!(r.code.as_str(), "X002" | "X003" | "X005"),
                 "{} has no ```xml example",
                 r.code
             );

@@ -932,4 +932,47 @@ mod tests {
         ));
         assert!(through_mesh(&m, [1.0; 3], [1.5, 0.0, 0.0], [3.5, 0.0, 0.0]));
     }
+
+    /// A joint that passive tendons tie to one other (the URDF writer's
+    /// mimic, here given directly) takes its leader's value in every
+    /// configuration, corners and random ones, and is not sampled itself.
+    #[test]
+    fn a_passive_mimic_follows_its_leader() {
+        let limit = r#"<axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>"#;
+        let text = format!(
+            r#"<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+              <joint name="j1" type="revolute"><parent link="a"/><child link="b"/>{limit}</joint>
+              <joint name="j2" type="revolute"><parent link="b"/><child link="c"/>{limit}</joint>
+            </robot>"#
+        );
+        let mut session = crate::driver::session::Session::default();
+        let loaded = session.load_text("r.urdf".into(), None, text, false);
+        let robot = loaded.robot.as_ref().expect("a robot");
+        let k = kin::robot_kin(robot, &[], &[]).expect("a tree");
+        let joint = |n: &str| {
+            robot
+                .joints
+                .iter()
+                .find(|(_, j)| j.name.value == n)
+                .map(|(h, _)| h)
+                .expect("a joint")
+        };
+        let plan = [crate::analysis::plan::MimicPlan {
+            follower: joint("j2"),
+            leader: joint("j1"),
+            multiplier: -0.5,
+        }];
+        let follow = followers(robot, &k, &plan);
+        let configs = configurations(robot, &k, 20, &follow);
+        // Zero, j1's two corners (j2 is not sampled), 20 random ones.
+        assert_eq!(configs.len(), 1 + 2 + 20);
+        let q = |c: &Config, n: &str| {
+            let tree = k.tree_joint[joint(n).index()].expect("in the tree");
+            c.values[k.model.layout().q_index(tree).expect("a q index")]
+        };
+        for c in &configs {
+            assert_eq!(q(c, "j2"), -0.5 * q(c, "j1"));
+        }
+        assert!(configs.iter().any(|c| q(c, "j1") != 0.0));
+    }
 }
