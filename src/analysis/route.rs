@@ -3,7 +3,9 @@
 //! `convert --to mjcf --tendons spatial` (docs/mjcf.md, "Spatial tendons")
 //! and for any check of the path against the robot's geometry.
 //!
-//! A pulley is a circle on its joint axis (radius, `offset` along the axis).
+//! A pulley is a circle on its joint axis (radius, `offset` along the axis);
+//! a `link` pulley on its arm joint's axis, in the plane of the pulley
+//! link's own joint (an idler whose sense is about the arm joint's axis).
 //! Between two consecutive pulleys the tendon is the straight common
 //! tangent on the side their senses give: drawn out at its first end the
 //! tendon moves toward the proximal pulley and turns each pulley σ about
@@ -21,8 +23,13 @@
 //! which the tendon keeps contact (wrap angle in (0, π − gap)) is centred
 //! on the joint limits. The wrap angle on pulley k changes by ∓θ_k, so the
 //! path length is L = L0 − Σ σ_k R_k θ_k: its gradient is −(row of A).
+//! L0, the length at zero (straight pieces plus arcs), is
+//! [`Route::length0`]: what a position actuator on the spatial tendon
+//! subtracts so that its control is the length drawn out, as on a fixed
+//! tendon.
 
 use super::Analysed;
+use super::chain::LinkPulley;
 use crate::diag::{Diagnostic, codes};
 use crate::kinematics::math::{Iso3, Vec3, any_perpendicular, iso_from_xyz_rpy};
 use crate::model::{Handle, Joint, JointKind, Link, Mount, Pulley, Robot, Tendon, Via};
@@ -49,7 +56,9 @@ pub struct Routes {
 #[derive(Debug, Clone, PartialEq)]
 pub struct PulleyGeom {
     pub pulley: Handle<Pulley>,
-    /// The link it is fixed to, or for an idler its joint's parent.
+    /// The link it is fixed to, for an idler its joint's parent, for a
+    /// `link` pulley that link itself (it turns about its own axis, which
+    /// is the arm joint's, so the cylinder is the same shape there).
     pub link: Handle<Link>,
     /// Centre and unit axis (the URDF axis' way) in the link's frame.
     pub centre: Vec3,
@@ -164,6 +173,10 @@ pub struct Route {
     pub segments: Vec<Segment>,
     /// One per wrap.
     pub contact: Vec<Contact>,
+    /// The path length at the zero configuration (m): the straight pieces
+    /// and the arcs R φ0 of the wraps. MuJoCo's `tendon_length0`; the
+    /// length at θ is L0 − A θ inside the contact ranges.
+    pub length0: f64,
 }
 
 /// Why a tendon has no route (it stays a fixed tendon).
@@ -174,7 +187,8 @@ pub enum NotRouted {
     /// No common tangent: the two circles overlap (crossed) or one holds the
     /// other (outer).
     NoTangent(Handle<Pulley>, Handle<Pulley>),
-    /// A pulley given by `link` (not supported yet).
+    /// A pulley given by `link` that the analysis did not resolve to an
+    /// arm joint (T013 reports it).
     LinkPulley(Handle<Pulley>),
     /// The last pulley is an idler: nothing holds the end.
     EndsOnIdler(Handle<Pulley>),
@@ -213,6 +227,8 @@ struct Frames<'a> {
     poses: Vec<Iso3>,
     /// Rigid body of each robot link (links welded by fixed joints share one).
     body: &'a [Option<usize>],
+    /// The `link` pulleys resolved to their arm joints.
+    link_pulleys: &'a [LinkPulley],
 }
 
 impl Frames<'_> {
@@ -234,6 +250,10 @@ impl Frames<'_> {
         self.poses
             .get(link.index())
             .map_or(local, |p| (p * nalgebra::Point3::from(local)).coords)
+    }
+
+    fn link_pulley(&self, h: Handle<Pulley>) -> Option<&LinkPulley> {
+        self.link_pulleys.iter().find(|lp| lp.pulley == h)
     }
 }
 
@@ -261,6 +281,7 @@ pub fn routes(robot: &Robot, analysis: &Analysed) -> Routes {
         robot,
         poses,
         body: &analysis.built().chain.body,
+        link_pulleys: &analysis.built().chain.link_pulleys,
     };
     let mut out = Routes::default();
     let mut used = vec![false; ext.pulleys.len()];
@@ -295,16 +316,22 @@ fn wrap_geom(
     sense: i8,
 ) -> Result<W, NotRouted> {
     let p = analysis.ext().pulleys.get(h).ok_or(NotRouted::Incomplete)?;
-    let joint = match &p.mount {
-        Mount::Joint { joint: Some(j), .. } => *j,
-        Mount::Link { .. } => return Err(NotRouted::LinkPulley(h)),
-        _ => return Err(NotRouted::Incomplete),
+    // A `link` pulley turns about its arm joint's axis; its sense is
+    // written about its own joint's axis, flipped when that points the
+    // other way (the analysis' rule, spec §2).
+    let (joint, flip) = match &p.mount {
+        Mount::Joint { joint: Some(j), .. } => (*j, 1.0),
+        Mount::Link { .. } => {
+            let lp = f.link_pulley(h).ok_or(NotRouted::LinkPulley(h))?;
+            (lp.arm, if lp.flip { -1.0 } else { 1.0 })
+        }
+        Mount::Joint { joint: None, .. } | Mount::Invalid => return Err(NotRouted::Incomplete),
     };
     let j = f.robot.joints.get(joint).ok_or(NotRouted::Incomplete)?;
     let (Some(parent), Some(child)) = (j.parent, j.child) else {
         return Err(NotRouted::Incomplete);
     };
-    let (c, a) = joint_axis(f, j, p).ok_or(NotRouted::Incomplete)?;
+    let (c, a) = pulley_axis(f, h, p).ok_or(NotRouted::Incomplete)?;
     let limits = match (j.kind, &j.limit) {
         (Some(JointKind::Revolute), Some(l)) => Some((
             l.lower.as_ref().map_or(0.0, |v| v.value),
@@ -316,7 +343,7 @@ fn wrap_geom(
     Ok(W {
         pulley: h,
         joint,
-        sigma: f64::from(sense),
+        sigma: f64::from(sense) * flip,
         c,
         a,
         r: p.radius.as_ref().ok_or(NotRouted::Incomplete)?.value,
@@ -327,27 +354,47 @@ fn wrap_geom(
     })
 }
 
-/// The pulley's centre and unit axis in the world at zero.
-fn joint_axis(f: &Frames<'_>, j: &Joint, p: &Pulley) -> Option<(Vec3, Vec3)> {
+/// A joint's origin moved `offset` along its unit axis, and that axis, in
+/// the world at zero.
+fn joint_axis(f: &Frames<'_>, j: &Joint, offset: f64) -> Option<(Vec3, Vec3)> {
     let parent = f.poses.get(j.parent?.index())?;
     let frame = parent * iso_from_xyz_rpy(j.origin.xyz, j.origin.rpy);
     let a = frame.rotation * Vec3::from(j.axis);
     let a = crate::kinematics::math::normalize(&a)?;
-    let offset = p.offset.as_ref().map_or(0.0, |o| o.value);
     Some((frame.translation.vector + a * offset, a))
 }
 
-/// The cylinder of one pulley, on its fixed link or its joint's parent.
+/// The pulley's centre and unit axis (its joint's way) in the world at
+/// zero. A `joint` pulley: `offset` along the joint's axis from its
+/// origin. A `link` pulley: on its arm joint's axis, in the plane of its
+/// own joint's origin moved `offset` along its own axis (where the pulley
+/// link is), the axis the arm joint's.
+fn pulley_axis(f: &Frames<'_>, h: Handle<Pulley>, p: &Pulley) -> Option<(Vec3, Vec3)> {
+    let offset = p.offset.as_ref().map_or(0.0, |o| o.value);
+    match &p.mount {
+        Mount::Joint { joint: Some(j), .. } => joint_axis(f, f.robot.joints.get(*j)?, offset),
+        Mount::Link { .. } => {
+            let lp = f.link_pulley(h)?;
+            let (ac, aa) = joint_axis(f, f.robot.joints.get(lp.arm)?, 0.0)?;
+            let (oc, _) = joint_axis(f, f.robot.joints.get(lp.own)?, offset)?;
+            Some((ac + aa * aa.dot(&(oc - ac)), aa))
+        }
+        Mount::Joint { joint: None, .. } | Mount::Invalid => None,
+    }
+}
+
+/// The cylinder of one pulley: on its fixed link or its joint's parent, or
+/// for a `link` pulley in that link.
 fn pulley_geom(f: &Frames<'_>, h: Handle<Pulley>, p: &Pulley) -> Option<PulleyGeom> {
-    let Mount::Joint {
-        joint: Some(jh), ..
-    } = &p.mount
-    else {
-        return None;
+    let (c, a) = pulley_axis(f, h, p)?;
+    let link = match &p.mount {
+        Mount::Joint { joint: Some(j), .. } => {
+            let j = f.robot.joints.get(*j)?;
+            p.fixed_to.as_ref().and_then(|(_, l)| *l).or(j.parent)?
+        }
+        Mount::Link { .. } => f.robot.joints.get(f.link_pulley(h)?.own)?.child?,
+        Mount::Joint { joint: None, .. } | Mount::Invalid => return None,
     };
-    let j = f.robot.joints.get(*jh)?;
-    let (c, a) = joint_axis(f, j, p)?;
-    let link = p.fixed_to.as_ref().and_then(|(_, l)| *l).or(j.parent)?;
     let pose = f.poses.get(link.index())?;
     let radius = p.radius.as_ref()?.value;
     Some(PulleyGeom {
@@ -671,12 +718,14 @@ fn assemble(
         role: SiteRole::End,
         at: end,
     });
-    let segments = segments(f, &path, prox, dist);
+    let (segments, straight) = segments(f, &path, prox, dist);
+    let arcs: f64 = ws.iter().zip(&contact).map(|(w, c)| w.r * c.wrap0).sum();
     Ok(Route {
         tendon: h,
         path,
         segments,
         contact,
+        length0: straight + arcs,
     })
 }
 
@@ -788,14 +837,16 @@ fn wrap_contact(
 }
 
 /// The straight pieces: first end → first pulley, between pulleys (through
-/// their sites), last pulley → last end; each in the frame of its link.
+/// their sites), last pulley → last end; each in the frame of its link;
+/// and their total length at zero.
 fn segments(
     f: &Frames<'_>,
     path: &[PathItem],
     prox: &[Option<Vec3>],
     dist: &[Option<Vec3>],
-) -> Vec<Segment> {
+) -> (Vec<Segment>, f64) {
     let mut out = Vec::new();
+    let mut length = 0.0;
     let mut k = 0;
     let wrap = |item: &PathItem| match item {
         PathItem::Wrap { pulley, .. } => Some(*pulley),
@@ -828,6 +879,7 @@ fn segments(
             (PathItem::Wrap { .. }, PathItem::Wrap { .. }) => None,
         };
         if let Some((link, from, to)) = seg {
+            length += (to - from).norm();
             out.push(Segment {
                 link,
                 from: f.anchor(link, from).local,
@@ -836,7 +888,7 @@ fn segments(
             });
         }
     }
-    out
+    (out, length)
 }
 
 /// T023 for every wrap of `r` whose contact range does not cover its

@@ -11,7 +11,10 @@
 //! length of a spatial tendon is its path length L = L0 − s, so its
 //! Jacobian is −(row of A) and its motor's gear is −g (the writer in
 //! `tendons.rs`): the moment, and so `qfrc_actuator`, is that of the fixed
-//! tendon. A tendon that has no route stays a fixed tendon with M013; a
+//! tendon; a position actuator is a `<general>` whose bias subtracts L0, so
+//! its control is still the length drawn out. A `link` pulley's cylinder is
+//! in the pulley link's own body (it turns about its own axis, the arm
+//! joint's). A tendon that has no route stays a fixed tendon with M013; a
 //! route whose contact range is narrower than a joint's limits is T023.
 
 use super::names::NameSet;
@@ -32,14 +35,16 @@ pub struct Spatial {
     pub extras: Vec<Vec<El>>,
     /// Items on a `world` link, in the world body.
     pub world: Vec<El>,
-    /// The `<spatial>` element (unnamed) of each routed tendon.
-    tendons: BTreeMap<usize, El>,
+    /// The `<spatial>` element (unnamed) of each routed tendon and its
+    /// length at `qpos0` (m, [`Route::length0`]).
+    tendons: BTreeMap<usize, (El, f64)>,
 }
 
 impl Spatial {
-    /// The `<spatial>` element of tendon `h`, when it has a route.
-    pub fn tendon(&self, h: Handle<Tendon>) -> Option<&El> {
-        self.tendons.get(&h.index())
+    /// The `<spatial>` element of tendon `h` and its length at `qpos0`,
+    /// when it has a route.
+    pub fn tendon(&self, h: Handle<Tendon>) -> Option<(&El, f64)> {
+        self.tendons.get(&h.index()).map(|(el, l0)| (el, *l0))
     }
 }
 
@@ -95,7 +100,7 @@ pub fn plan(
                     &mut sites,
                     &is_world,
                 );
-                out.tendons.insert(tr.tendon.index(), el);
+                out.tendons.insert(tr.tendon.index(), (el, r.length0));
                 // With via points the route is the user's, and lint reports
                 // its T023 (already among the writer's findings).
                 if t.vias.is_empty() {
@@ -212,8 +217,8 @@ fn not_routed(robot: &Robot, analysis: &Analysed, t: &Tendon, why: &NotRouted) -
             "check the radii, the senses and the joint origins".to_string(),
         ),
         NotRouted::LinkPulley(a) => (
-            format!("pulley `{}` is given by `link`, which spatial routing does not support yet", p(*a)),
-            "give the pulley by `joint` (and `fixed_to`)".to_string(),
+            format!("pulley `{}` is given by `link` and is coaxial with no arm joint", p(*a)),
+            "see T013: the pulley link's joint must share its axis with an arm joint".to_string(),
         ),
         NotRouted::EndsOnIdler(a) => (
             format!("its last pulley `{}` is an idler: nothing holds the end", p(*a)),

@@ -13,7 +13,8 @@
 //! reduction). Drives become `<motor joint>`. Every row of C becomes a
 //! fixed tendon held at its length at `qpos0` (θ = 0) by a `<tendon>`
 //! equality with `polycoef="0 0 0 0 0"`. Version 1.1: a position
-//! actuator is a tendon `<position>` with `kp` the tendon's stiffness, a
+//! actuator is a tendon `<position>` with `kp` the tendon's stiffness (on
+//! a spatial tendon a `<general>` that subtracts its length at `qpos0`), a
 //! spring the joint's `stiffness`/`springref` (docs/mjcf-equilibrium.md).
 
 use super::parts::Parts;
@@ -61,7 +62,7 @@ pub fn add(
             .and_then(|s| s.inputs.get(i).copied())
             .unwrap_or_default()
     };
-    let routed = |element: usize| -> Option<&El> {
+    let routed = |element: usize| -> Option<(&El, f64)> {
         let Some(ExtElement::Tendon(h)) = analysis.built().elements.get(element) else {
             return None;
         };
@@ -80,8 +81,7 @@ pub fn add(
                 let row = row_coefs(&columns, coupling, tendon_row);
                 tendon_row += 1;
                 let physics = physics(i);
-                let route = routed(input.element).filter(|_| !physics.position);
-                actuated(mech, t, &row, route, physics, parts);
+                actuated(mech, t, &row, routed(input.element), physics, parts);
             }
             _ => {}
         }
@@ -93,7 +93,7 @@ pub fn add(
         .enumerate()
         .filter(|(e, el)| matches!(el, Element::Tendon(_)) && !inputs.contains(e))
         .map(|(e, el)| match el {
-            Element::Tendon(t) => routed(e).map(|r| (t.name.as_str(), r)),
+            Element::Tendon(t) => routed(e).map(|(r, _)| (t.name.as_str(), r)),
             Element::Drive { .. } => None,
         })
         .collect();
@@ -155,20 +155,21 @@ pub fn gear(mech: &Mechanism, t: &TendonSpec) -> Option<f64> {
 /// The fixed tendon and actuator of one actuated tendon: a `<motor>`
 /// (force control), or a `<position>` with `kp` = the tendon's stiffness
 /// (1.1 `control="position"`, docs/mjcf-equilibrium.md).
-/// With `route` (a spatial tendon, length L0 − s) the motor's gear is −g,
-/// so its moment g·A and its force are the fixed tendon's.
+/// With `route` (a spatial tendon, length L0 − s, and its L0) the motor's
+/// gear is −g, so its moment g·A and its force are the fixed tendon's, and
+/// a position actuator subtracts L0 (see [`position`]).
 fn actuated(
     mech: &Mechanism,
     t: &TendonSpec,
     row: &[(&str, f64)],
-    route: Option<&El>,
+    route: Option<(&El, f64)>,
     physics: InputPhysics,
     parts: &mut Parts,
 ) {
     let Some(g) = gear(mech, t) else { return };
-    let (tendon, sign) = match route {
-        Some(el) => (parts.spatial(&t.name, el), -1.0),
-        None => (parts.fixed(&t.name, row), 1.0),
+    let (tendon, sign, length0) = match route {
+        Some((el, l0)) => (parts.spatial(&t.name, el), -1.0, Some(l0)),
+        None => (parts.fixed(&t.name, row), 1.0, None),
     };
     let act = t.actuator.as_ref();
     let want = act
@@ -176,7 +177,7 @@ fn actuated(
         .filter(|n| !n.is_empty())
         .unwrap_or(&t.name);
     if let (true, Some(k)) = (physics.position, physics.stiffness) {
-        position(mech, t, want, &tendon, k, parts);
+        position(mech, t, want, (&tendon, length0), k, parts);
         return;
     }
     let mut el = parts.motor(want, ("tendon", &tendon), sign * g);
@@ -205,12 +206,34 @@ fn actuated(
 /// the tension k (s_cmd − s). Open: `forcerange="0 HI"` (HI = max_tension
 /// or inf), so a slack tendon carries exactly 0; endless: both ways,
 /// ±max_torque / R_first when given. No `ctrlrange`, `kv` 0.
-fn position(mech: &Mechanism, t: &TendonSpec, want: &str, tendon: &str, k: f64, parts: &mut Parts) {
+///
+/// On a spatial tendon (`length0` = Some(L0)) MuJoCo's length is
+/// L = L0 − s, so the same law is a `<general>` with gear −1 (actuator
+/// length −L = s − L0, moment A), gain k and affine bias (−k·L0, −k):
+/// F = k·ctrl − k·L0 − k·(s − L0) = k (ctrl − s): the control is still
+/// the length drawn out and the force the tension.
+fn position(
+    mech: &Mechanism,
+    t: &TendonSpec,
+    want: &str,
+    (tendon, length0): (&str, Option<f64>),
+    k: f64,
+    parts: &mut Parts,
+) {
     let name = parts.actuator_names.claim(want);
-    let mut el = El::new("position")
-        .attr("name", name)
-        .attr("tendon", tendon)
-        .attr("kp", num(k));
+    let mut el = match length0 {
+        None => El::new("position")
+            .attr("name", name)
+            .attr("tendon", tendon)
+            .attr("kp", num(k)),
+        Some(l0) => El::new("general")
+            .attr("name", name)
+            .attr("tendon", tendon)
+            .attr("gear", "-1")
+            .attr("gainprm", num(k))
+            .attr("biastype", "affine")
+            .attr("biasprm", nums(&[-k * l0, -k])),
+    };
     let act = t.actuator.as_ref();
     let range = match t.kind {
         TendonKind::Open => Some([

@@ -292,7 +292,8 @@ fn placed(origin: &crate::model::Pose, shape: &Shape) -> Option<(Iso3, Box<dyn S
 
 /// The segments between two wraps of every routed tendon, with the links
 /// they may pass through: their carrier, and the parent, child and
-/// `fixed_to` link of each of the two pulleys.
+/// `fixed_to` link of each of the two pulleys (for a `link` pulley, its
+/// arm joint's parent and child and the pulley link itself).
 fn pieces<'a>(
     robot: &Robot,
     a: &crate::analysis::Analysed,
@@ -309,11 +310,23 @@ fn pieces<'a>(
             .and_then(|(_, l)| *l)
             .into_iter()
             .collect();
-        if let crate::model::Mount::Joint { joint: Some(j), .. } = &p.mount {
-            if let Some(j) = robot.joints.get(*j) {
-                v.extend(j.parent);
-                v.extend(j.child);
+        let joint = match &p.mount {
+            crate::model::Mount::Joint { joint: Some(j), .. } => Some(*j),
+            // A `link` pulley: that link itself, and its arm joint's links.
+            crate::model::Mount::Link { link, .. } => {
+                v.extend(*link);
+                a.built()
+                    .chain
+                    .link_pulleys
+                    .iter()
+                    .find(|lp| lp.pulley == h)
+                    .map(|lp| lp.arm)
             }
+            _ => None,
+        };
+        if let Some(j) = joint.and_then(|j| robot.joints.get(j)) {
+            v.extend(j.parent);
+            v.extend(j.child);
         }
         v
     };
