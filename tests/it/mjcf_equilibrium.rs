@@ -18,7 +18,8 @@ use common::equilibrium::{Command, Equilibrium, Problem, solve};
 use common::mech11::Mech;
 use common::peers::*;
 use serde_json::{Value, json};
-use std::path::PathBuf;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 
 /// The issue's tolerance on joint angles (rad).
 const TOL_THETA: f64 = 1e-6;
@@ -47,6 +48,9 @@ struct Case {
     actuators: Vec<Actuator>,
     problem: Problem,
     settings: Value,
+    /// Spatial tendons (`--tendons spatial`) → their length at `qpos0`
+    /// (capstan's L0): MuJoCo's length is then L0 − s, not s.
+    length0: BTreeMap<String, f64>,
 }
 
 impl Case {
@@ -100,6 +104,7 @@ fn finger2(tag: &str, f: f64, s: f64) -> Case {
                 },
             ),
         settings: json!({}),
+        length0: BTreeMap::new(),
     }
 }
 
@@ -125,6 +130,7 @@ fn pulley1(tag: &str, f: f64, s: f64) -> Case {
                 },
             ),
         settings: json!({}),
+        length0: BTreeMap::new(),
     }
 }
 
@@ -158,6 +164,7 @@ fn jpl(tag: &str, s: [f64; 4]) -> Case {
             .collect(),
         problem,
         settings: json!({}),
+        length0: BTreeMap::new(),
     }
 }
 
@@ -179,6 +186,7 @@ fn hand(tag: &str, torque: f64, flex: f64, thumb: f64) -> Case {
             .input(&[0.0, 0.01, 0.007, 0.0], true, Command::Force(flex))
             .input(&[0.012, 0.0, 0.0, -0.01], false, Command::Force(thumb)),
         settings: json!({"timestep": EQ_TIMESTEP}),
+        length0: BTreeMap::new(),
     }
 }
 
@@ -250,6 +258,7 @@ fn generated_cases_by(dir: &std::path::Path, write: impl Fn(&Mech, &std::path::P
                 .collect(),
             problem: m.problem(&cmds),
             settings,
+            length0: BTreeMap::new(),
         });
     }
     out
@@ -343,7 +352,10 @@ fn judge(c: &Case, eq: &Equilibrium, r: &Value, worst: &mut Worst) {
             );
         }
         if let Some(t) = &a.tendon {
-            let l = num(&r["tendons"][t], &format!("{n} tendon {t}"));
+            let mut l = num(&r["tendons"][t], &format!("{n} tendon {t}"));
+            if let Some(l0) = c.length0.get(t) {
+                l = l0 - l;
+            }
             worst.length = worst.length.max((l - length).abs());
             assert!(
                 (l - length).abs() <= row * TOL_THETA * c.joints.len() as f64,
@@ -575,20 +587,42 @@ fn floats(v: &Value, what: &str) -> Vec<f64> {
 /// MuJoCo is run on (its MJCF written by `capstan convert`) and capstan's
 /// equilibrium, which MuJoCo's rest must equal.
 fn example_case(c: &ExampleCommand, dir: &std::path::Path) -> (Case, Equilibrium) {
-    let file = common::example(c.file);
-    let name = format!("{} {}", c.file, c.tag);
-    let mjcf = dir.join(c.file).with_extension("xml");
+    example_case_in(c, dir, &common::example(c.file), "fixed")
+}
+
+/// [`example_case`] for the robot in `file` (an example, or one routed
+/// with via points), its tendons written as `tendons` (`fixed` or
+/// `spatial`; spatial: every tendon must route, and the case knows each
+/// one's L0 from capstan's routes).
+fn example_case_in(
+    c: &ExampleCommand,
+    dir: &std::path::Path,
+    file: &str,
+    tendons: &str,
+) -> (Case, Equilibrium) {
+    let file = file.to_string();
+    let name = format!("{} {} ({tendons})", c.file, c.tag);
+    let stem = c.file.trim_end_matches(".urdf");
+    let mjcf = dir.join(format!("{stem}-{tendons}.xml"));
     let out = common::capstan(&[
         "convert",
         &file,
         "--to",
         "mjcf",
+        "--tendons",
+        tendons,
         "-o",
         mjcf.to_str().unwrap(),
     ]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{name}: {stderr}");
     assert!(!stderr.contains("error["), "{name}: {stderr}");
+    assert!(!stderr.contains("[M013]"), "{name}: {stderr}");
+    let length0 = if tendons == "spatial" {
+        spatial_length0(Path::new(&file))
+    } else {
+        BTreeMap::new()
+    };
     let mut args = vec!["analyze", file.as_str(), "--format", "json"];
     args.extend(c.args);
     let out = common::capstan(&args);
@@ -656,6 +690,7 @@ fn example_case(c: &ExampleCommand, dir: &std::path::Path) -> (Case, Equilibrium
             .collect(),
         problem,
         settings: json!({}),
+        length0,
     };
     (case, capstan_eq)
 }
@@ -722,4 +757,132 @@ fn examples_rest_where_capstan_says() {
         judge(c, eq, r, &mut worst);
     }
     eprintln!("{} example cases; worst {worst:?}", cases.len());
+}
+
+/// Every tendon of `file` routed, with its length at the zero
+/// configuration as capstan computes it (`Route::length0`).
+fn spatial_length0(file: &Path) -> BTreeMap<String, f64> {
+    let mut s = capstan::driver::session::Session::default();
+    let loaded = s.load_file(file);
+    let robot = loaded.robot.as_ref().expect("robot");
+    let report = s.analysis(&loaded).expect("extension");
+    capstan::analysis::route::routes(robot, &report)
+        .tendons
+        .iter()
+        .map(|tr| {
+            let t = &report
+                .ext()
+                .tendons
+                .get(tr.tendon)
+                .expect("tendon")
+                .name
+                .value;
+            let r = tr
+                .route
+                .as_ref()
+                .unwrap_or_else(|e| panic!("{}: {t} not routed: {e:?}", file.display()));
+            (t.clone(), r.length0)
+        })
+        .collect()
+}
+
+/// The robots whose position actuators become `<general>` actuators on
+/// spatial tendons: the coupled-distal finger as written (its axes are
+/// parallel) and the Stanford/JPL finger of jpl-elastic.urdf routed with
+/// via points (tests/data/mjcf/spatial/jpl-elastic-routed.urdf).
+const SPATIAL_POSITION: &[(&str, &str)] = &[
+    ("coupled-distal.urdf", "examples/coupled-distal.urdf"),
+    (
+        "jpl-elastic.urdf",
+        "tests/data/mjcf/spatial/jpl-elastic-routed.urdf",
+    ),
+];
+
+/// Issue 16 part 1: position actuators on spatial tendons. The same
+/// commands as [`examples_rest_where_capstan_says`], held on the MJCF of
+/// `--tendons spatial` (a `<general>` actuator whose bias subtracts the
+/// tendon's length at `qpos0`, L0, which capstan computes and writes) and
+/// of `--tendons fixed`: MuJoCo rests where `capstan analyze` says (1e-6
+/// rad) in both, the two rests agree, and the spatial tendons' drawn-out
+/// length L0 − L is s. Every rest is inside the routes' contact ranges
+/// (checked: outside them a spatial tendon no longer follows A).
+#[test]
+fn spatial_position_actuators_rest_where_capstan_says() {
+    let Some(py) = require_peer("python with mujoco", python()) else {
+        return;
+    };
+    let dir = scratch_dir("mjcf_equilibrium_spatial");
+    let mut cases = Vec::new();
+    let mut eqs = Vec::new();
+    for c in EXAMPLE_COMMANDS {
+        let Some((_, file)) = SPATIAL_POSITION.iter().find(|(e, _)| *e == c.file) else {
+            continue;
+        };
+        let file = repo_dir().join(file);
+        let file = file.to_str().unwrap();
+        for tendons in ["spatial", "fixed"] {
+            let (case, eq) = example_case_in(c, &dir, file, tendons);
+            if tendons == "spatial" {
+                assert!(
+                    case.length0.len() == c.inputs.len(),
+                    "{}: {:?}",
+                    case.name,
+                    case.length0
+                );
+                inside_contact_ranges(Path::new(file), &case, &eq);
+            }
+            cases.push(case);
+            eqs.push(eq);
+        }
+    }
+    assert_eq!(cases.len(), 8, "four commands, two tendon forms each");
+    let mjcf = std::fs::read_to_string(&cases[0].mjcf).unwrap();
+    assert!(
+        mjcf.contains("<general ") && mjcf.contains("<spatial"),
+        "{mjcf}"
+    );
+    let results = run(&py, &dir, &cases);
+    let mut worst = Worst::default();
+    for ((c, eq), r) in cases.iter().zip(&eqs).zip(&results) {
+        judge(c, eq, r, &mut worst);
+    }
+    let mut apart: f64 = 0.0;
+    for (pair, res) in cases.chunks(2).zip(results.chunks(2)) {
+        for j in &pair[0].joints {
+            let (a, b) = (num(&res[0]["qpos"][j], j), num(&res[1]["qpos"][j], j));
+            apart = apart.max((a - b).abs());
+            assert!(
+                (a - b).abs() <= TOL_THETA,
+                "{}: {j} = {a} spatial, {b} fixed",
+                pair[0].name
+            );
+        }
+    }
+    eprintln!(
+        "{} spatial/fixed cases; worst {worst:?}; spatial vs fixed rest {apart:e} rad",
+        cases.len()
+    );
+}
+
+/// The equilibrium θ of `case` is inside every contact range of the
+/// routes of `file`, so the spatial tendons follow A there.
+fn inside_contact_ranges(file: &Path, case: &Case, eq: &Equilibrium) {
+    let mut s = capstan::driver::session::Session::default();
+    let loaded = s.load_file(file);
+    let robot = loaded.robot.as_ref().expect("robot");
+    let report = s.analysis(&loaded).expect("extension");
+    for tr in capstan::analysis::route::routes(robot, &report).tendons {
+        let r = tr.route.expect("routed");
+        for c in &r.contact {
+            let j = &robot.joints.get(c.joint).expect("joint").name.value;
+            let k = case.joints.iter().position(|x| x == j).expect("joint in θ");
+            let th = eq.theta[k];
+            assert!(
+                c.range.0 < th && th < c.range.1,
+                "{}: {j} = {th} at rest, outside the contact range {:?}",
+                case.name,
+                c.range
+            );
+        }
+    }
 }

@@ -7,9 +7,12 @@
 //! tendon's Jacobian is −(its row of A, from `capstan analyze --format
 //! json`) to 1e-9, its length change −A·θ, it wraps every pulley, the
 //! passive tendons' equalities hold rows spanning C, and every actuator
-//! gives the same `qfrc_actuator` as with `--tendons fixed`. The examples
-//! as they are (first two axes perpendicular) stay fixed tendons with
-//! M013 naming the pair.
+//! gives the same `qfrc_actuator` as with `--tendons fixed`; capstan's L0
+//! (`Route::length0`) is MuJoCo's length at `qpos0`. The files include
+//! the 1.1 examples whose axes are parallel (springs, elastic tendons,
+//! position actuators) and the finger with its idler as a `link` pulley.
+//! The tsai-lee examples as they are (first two axes perpendicular) stay
+//! fixed tendons with M013 naming the pair.
 
 use crate::common;
 
@@ -31,6 +34,14 @@ const MARGIN: f64 = 0.05;
 const SAMPLES: usize = 6;
 /// Seeds of the generated planar mechanisms.
 const SEEDS: std::ops::Range<u64> = 1..13;
+
+/// The examples whose consecutive axes are all parallel: every tendon
+/// routes as written.
+const ROUTED_EXAMPLES: &[&str] = &[
+    "coupled-distal.urdf",
+    "gripper-finger.urdf",
+    "underactuated-finger.urdf",
+];
 
 const EXAMPLES: &[&str] = &[
     "tsai-lee-fig4.urdf",
@@ -208,15 +219,16 @@ fn analysis(path: &Path) -> Analysis {
     }
 }
 
-/// The routed tendons and the box of joint values (by name) where every
-/// routed wrap keeps contact, inside the limits.
-fn contact_box(path: &Path) -> (Vec<String>, BTreeMap<String, (f64, f64)>) {
+/// The routed tendons with their lengths at zero (capstan's L0), and the
+/// box of joint values (by name) where every routed wrap keeps contact,
+/// inside the limits.
+fn contact_box(path: &Path) -> (BTreeMap<String, f64>, BTreeMap<String, (f64, f64)>) {
     let mut s = Session::default();
     let loaded = s.load_file(path);
     let robot = loaded.robot.as_ref().expect("robot");
     let report = s.analysis(&loaded).expect("extension");
     let routes = route::routes(robot, &report);
-    let mut routed = Vec::new();
+    let mut routed = BTreeMap::new();
     let mut bounds: BTreeMap<String, (f64, f64)> = BTreeMap::new();
     for j in robot.joints.values() {
         if let Some(l) = &j.limit {
@@ -228,7 +240,7 @@ fn contact_box(path: &Path) -> (Vec<String>, BTreeMap<String, (f64, f64)>) {
     for tr in &routes.tendons {
         let t = report.ext().tendons.get(tr.tendon).expect("tendon");
         let Ok(r) = &tr.route else { continue };
-        routed.push(t.name.value.clone());
+        routed.insert(t.name.value.clone(), r.length0);
         for c in &r.contact {
             let name = &robot.joints.get(c.joint).expect("joint").name.value;
             let b = bounds.entry(name.clone()).or_insert((-1.0, 1.0));
@@ -259,7 +271,8 @@ struct Case {
     spatial: PathBuf,
     fixed: PathBuf,
     configs: Vec<Value>,
-    routed: Vec<String>,
+    /// Routed tendon → capstan's length at zero.
+    routed: BTreeMap<String, f64>,
     analysis: Analysis,
 }
 
@@ -317,7 +330,7 @@ fn judge(c: &Case, res: &Value) -> usize {
         for (t, a) in &c.analysis.a {
             let ten = &s["tendons"][t];
             let j = row(&ten["J"], joints);
-            let routed = c.routed.contains(t);
+            let routed = c.routed.contains_key(t);
             let want: Vec<f64> = a.iter().map(|x| if routed { -x } else { *x }).collect();
             for (i, (got, w)) in j.iter().zip(&want).enumerate() {
                 assert!(
@@ -327,7 +340,29 @@ fn judge(c: &Case, res: &Value) -> usize {
                     joints[i]
                 );
             }
+            if let (0, Some(l0)) = (k, c.routed.get(t)) {
+                // capstan's L0 is MuJoCo's length at qpos0.
+                for key in ["length0", "length"] {
+                    let got = ten[key].as_f64().unwrap();
+                    assert!(
+                        (got - l0).abs() <= TOL,
+                        "{}: tendon {t}: MuJoCo's {key} at qpos0 is {got}, capstan's L0 {l0}",
+                        c.name
+                    );
+                }
+            }
             if routed {
+                // Joints outside θ (a `link` pulley's own hinge) are not
+                // moved by the tendon.
+                for (dof, x) in ten["J"].as_object().unwrap() {
+                    if !joints.contains(dof) {
+                        assert!(
+                            x.as_f64().unwrap().abs() <= TOL,
+                            "{}: tendon {t} at {q}: d/d{dof} = {x}, not in θ",
+                            c.name
+                        );
+                    }
+                }
                 let dl = ten["length"].as_f64().unwrap() - ten["length0"].as_f64().unwrap();
                 let s_drawn: f64 = a.iter().zip(&theta).map(|(x, t)| x * t).sum();
                 assert!(
@@ -429,6 +464,17 @@ fn spatial_tendons_follow_a_in_mujoco() {
         &repo("tests/data/mjcf/passive.urdf"),
         11,
     ));
+    // The examples whose axes are parallel route as written (springs,
+    // elastic tendons, position actuators).
+    for (k, e) in ROUTED_EXAMPLES.iter().enumerate() {
+        let name = e.trim_end_matches(".urdf");
+        cases.push(case(
+            &dir,
+            name,
+            &repo(&format!("examples/{e}")),
+            17 + k as u64,
+        ));
+    }
     for seed in SEEDS {
         let p = dir.join(format!("planar{seed}.urdf"));
         std::fs::write(&p, planar(seed)).expect("write");
@@ -444,6 +490,17 @@ fn spatial_tendons_follow_a_in_mujoco() {
     for (c, r) in cases.iter().zip(res["files"].as_array().expect("files")) {
         compared += judge(c, r);
         routed += c.routed.len();
+    }
+    // Every tendon of the routed examples and of the `link` pulley files
+    // is spatial.
+    for c in &cases {
+        let routes_all =
+            ROUTED_EXAMPLES.iter().any(|e| c.urdf.ends_with(e)) || c.name.contains("link-pulley");
+        if routes_all {
+            for t in c.analysis.a.keys() {
+                assert!(c.routed.contains_key(t), "{}: {t} not routed", c.name);
+            }
+        }
     }
     // Every routed example's tendons and most generated ones are spatial.
     assert!(routed >= 30, "only {routed} spatial tendons");
@@ -582,4 +639,75 @@ fn bad_via_points_are_coded_diagnostics() {
             );
         }
     }
+}
+
+/// `link` pulleys (issue 16 part 1): the idler p8 of the routed finger
+/// modelled as a CAD body, hung from j2's parent on its axis reversed
+/// (senses flipped) or from its child on the same axis. Every tendon is
+/// spatial, p8's cylinder is in the pulley link's own body (which keeps
+/// its own hinge), and it is where the `joint` pulley's cylinder is.
+/// MuJoCo's verdict on these files is `spatial_tendons_follow_a_in_mujoco`
+/// (they are in tests/data/mjcf/spatial/).
+#[test]
+fn link_pulleys_are_cylinders_in_their_own_bodies() {
+    let dir = scratch("link_pulleys");
+    let joint = repo("tests/data/mjcf/spatial/tsai-lee-finger-routed.urdf");
+    let want = routes_of(&joint);
+    for file in [
+        "tsai-lee-finger-link-pulley-routed.urdf",
+        "tsai-lee-finger-link-pulley-child-routed.urdf",
+    ] {
+        let p = repo(&format!("tests/data/mjcf/spatial/{file}"));
+        let out = dir.join(format!("{file}.xml"));
+        let stderr = convert(&p, &out, "spatial");
+        assert!(!stderr.contains("M013"), "{file}: {stderr}");
+        let text = std::fs::read_to_string(&out).expect("mjcf");
+        assert_eq!(text.matches("<spatial").count(), 4, "{file}: {text}");
+        let body = text.find("<body name=\"p8_body\"").expect("p8_body");
+        let rest = &text[body..];
+        let end = rest.find("</body>").expect("end of p8_body");
+        let inner = &rest[..end];
+        assert!(
+            inner.contains("<joint name=\"p8_joint\"") && inner.contains("name=\"pulley_p8\""),
+            "{file}: {inner}"
+        );
+        // Same path as the `joint` pulley's: every site and tangent point
+        // and L0 (the route is the same shape).
+        let got = routes_of(&p);
+        assert_eq!(got.len(), want.len(), "{file}");
+        for ((t, l0, pts), (t2, l02, pts2)) in got.iter().zip(&want) {
+            assert_eq!(t, t2);
+            assert!((l0 - l02).abs() <= TOL, "{file}: {t}: L0 {l0} vs {l02}");
+            for (a, b) in pts.iter().zip(pts2) {
+                assert!((a - b).norm() <= TOL, "{file}: {t}: {a} vs {b}");
+            }
+        }
+    }
+}
+
+/// Each tendon's name, L0 and the world positions of its segments' ends.
+fn routes_of(path: &Path) -> Vec<(String, f64, Vec<nalgebra::Vector3<f64>>)> {
+    let mut s = Session::default();
+    let loaded = s.load_file(path);
+    let robot = loaded.robot.as_ref().expect("robot");
+    let report = s.analysis(&loaded).expect("extension");
+    let kin = capstan::analysis::kin::robot_kin(robot, &[], &[]).expect("kin");
+    let poses = kin.model.zero_pose().expect("poses");
+    route::routes(robot, &report)
+        .tendons
+        .iter()
+        .map(|tr| {
+            let t = &report.ext().tendons.get(tr.tendon).unwrap().name.value;
+            let r = tr.route.as_ref().unwrap_or_else(|e| panic!("{t}: {e:?}"));
+            let pts = r
+                .segments
+                .iter()
+                .flat_map(|s| {
+                    let (a, b) = s.in_world(&poses).expect("world");
+                    [a, b]
+                })
+                .collect();
+            (t.clone(), r.length0, pts)
+        })
+        .collect()
 }

@@ -1,0 +1,128 @@
+<?xml version="1.0"?>
+<!-- The Stanford/JPL finger of Tsai & Lee 1988, Example 2 (spec section 4's routing, as
+     examples/tsai-lee-finger.urdf), with capstan extension 1.1 (docs/examples/jpl-elastic.md):
+     each of the four open tendons is elastic (a stiffness lumped between its motor and its first
+     pulley; t3 and t4 run one link further and are the softer) and its motor is
+     position-controlled: it sets the length drawn out, and the tendon pulls through its
+     stiffness. No springs: the finger is controllable, its posture is set by the tendons alone. -->
+<!-- examples/jpl-elastic.urdf routed for spatial tendons (issue 16 part 1): via points on link1 carry each tendon from j1's pulleys to j2's plane (j1 is perpendicular to j2); t3 reaches the idler p8 from above and t4 from below, so each wraps it by about π/2 at zero and keeps contact over the commanded postures. -->
+<robot name="stanford_jpl_finger" xmlns:capstan="urn:capstan:tendon:1">
+  <link name="base">
+    <inertial>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <mass value="0.5"/>
+      <inertia ixx="0.000132292" ixy="0" ixz="0" iyy="0.000132292" iyz="0" izz="5.625e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.05"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.025" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.05"/></geometry>
+    </collision>
+  </link>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.000177917" ixy="0" ixz="0" iyy="0.000177917" iyz="0" izz="2.25e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.1"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.015" length="0.1"/></geometry>
+    </collision>
+  </link>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.000677917" ixy="0" ixz="0" iyy="0.000677917" iyz="0" izz="2.25e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.2"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.2"/></geometry>
+    </collision>
+  </link>
+  <link name="link3">
+    <inertial>
+      <origin xyz="0.075 0 0" rpy="0 1.5707963267948966 0"/>
+      <mass value="0.2"/>
+      <inertia ixx="0.00038625" ixy="0" ixz="0" iyy="0.00038625" iyz="0" izz="2.25e-05"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.075 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.15"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0.075 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.15"/></geometry>
+    </collision>
+  </link>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="link1"/>
+    <origin xyz="0 0 0.05" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
+  </joint>
+  <joint name="j2" type="revolute">
+    <parent link="link1"/>
+    <child link="link2"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
+  </joint>
+  <joint name="j3" type="revolute">
+    <parent link="link2"/>
+    <child link="link3"/>
+    <origin xyz="0.2 0 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
+  </joint>
+  <capstan:pulley name="p4" joint="j1" radius="0.010"/>
+  <capstan:pulley name="p5" joint="j1" radius="0.010"/>
+  <capstan:pulley name="p6" joint="j1" radius="0.010"/>
+  <capstan:pulley name="p7" joint="j1" radius="0.010"/>
+  <capstan:pulley name="p2" joint="j2" radius="0.008" fixed_to="link2"/>
+  <capstan:pulley name="p8" joint="j2" radius="0.008"/>
+  <capstan:pulley name="p3" joint="j3" radius="0.006" fixed_to="link3"/>
+  <capstan:tendon name="t1" type="open" stiffness="2000">
+    <capstan:wrap pulley="p4" sense="+"/>
+    <capstan:via link="link1" xyz="0.03 0 0"/>
+    <capstan:via link="link1" xyz="0.03 0 0.1"/>
+    <capstan:wrap pulley="p2" sense="+"/>
+    <capstan:actuator name="m1" control="position" max_tension="40"/>
+  </capstan:tendon>
+  <capstan:tendon name="t2" type="open" stiffness="2000">
+    <capstan:wrap pulley="p5" sense="+"/>
+    <capstan:via link="link1" xyz="0.03 0 0"/>
+    <capstan:via link="link1" xyz="0.03 0 0.1"/>
+    <capstan:wrap pulley="p2" sense="-"/>
+    <capstan:actuator name="m2" control="position" max_tension="40"/>
+  </capstan:tendon>
+  <capstan:tendon name="t3" type="open" stiffness="1000">
+    <capstan:wrap pulley="p6" sense="-"/>
+    <capstan:via link="link1" xyz="0.03 0 0"/>
+    <capstan:via link="link1" xyz="-0.008 0 0.13"/>
+    <capstan:wrap pulley="p8" sense="+"/>
+    <capstan:wrap pulley="p3" sense="+"/>
+    <capstan:actuator name="m3" control="position" max_tension="40"/>
+  </capstan:tendon>
+  <capstan:tendon name="t4" type="open" stiffness="1000">
+    <capstan:wrap pulley="p7" sense="-"/>
+    <capstan:via link="link1" xyz="0.03 0 0"/>
+    <capstan:via link="link1" xyz="-0.008 0 0.07"/>
+    <capstan:wrap pulley="p8" sense="-"/>
+    <capstan:wrap pulley="p3" sense="-"/>
+    <capstan:actuator name="m4" control="position" max_tension="40"/>
+  </capstan:tendon>
+</robot>
