@@ -74,12 +74,13 @@
     <axis xyz="0 0 1"/>
     <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
   </joint>
+  <!-- j2 bends to 1.3, not 1.5 as in examples/: at 1.5 link2 folds down beside link1 and its collision cylinder lies inside the base's (so do the tendons routed in it, T024). -->
   <joint name="j2" type="revolute">
     <parent link="link1"/>
     <child link="link2"/>
     <origin xyz="0 0 0.1" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.5" upper="1.5" effort="5" velocity="2"/>
+    <limit lower="-1.5" upper="1.3" effort="5" velocity="2"/>
   </joint>
   <joint name="j3" type="revolute">
     <parent link="link2"/>
