@@ -366,3 +366,62 @@ fn past_the_pair_bound_x005_says_t024_did_not_run() {
     assert!(out.contains(&at), "no {at} in\n{out}");
     assert!(took.as_secs() < 20, "{took:?}");
 }
+
+/// A binary STL of a flat `n` × `n` grid of squares, two triangles each.
+fn grid_stl(n: usize) -> Vec<u8> {
+    let mut b = vec![0u8; 80];
+    b.extend_from_slice(&((2 * n * n) as u32).to_le_bytes());
+    let h = 0.01 / n as f32;
+    for i in 0..n {
+        for k in 0..n {
+            let (x, y) = (i as f32 * h, k as f32 * h);
+            let q = [[x, y], [x + h, y], [x + h, y + h], [x, y + h]];
+            for t in [[0, 1, 2], [0, 2, 3]] {
+                b.extend_from_slice(&[0u8; 12]);
+                for v in t {
+                    for c in [q[v][0], q[v][1], 0.0] {
+                        b.extend_from_slice(&c.to_le_bytes());
+                    }
+                }
+                b.extend_from_slice(&[0u8; 2]);
+            }
+        }
+    }
+    b
+}
+
+/// A 20,000-triangle collision mesh at 51 scales on the palm (each scale is
+/// its own solid): past 1,000,000 mesh triangles the check is not run and
+/// X005 says so at the first tendon, whatever the segment–shape pairs.
+#[test]
+fn past_the_triangle_bound_x005_says_t024_did_not_run() {
+    let dir = scratch("triangles");
+    std::fs::write(dir.join("grid.stl"), grid_stl(100)).unwrap();
+    let meshes: String = (0..51)
+        .map(|i| {
+            let s = format!("1.{i:03}");
+            format!(
+                "<collision><origin xyz=\"-0.2 0 0\"/><geometry><mesh filename=\"grid.stl\" scale=\"{s} {s} {s}\"/></geometry></collision>"
+            )
+        })
+        .collect();
+    let text = hand(0.02).replacen("</link>", &format!("{meshes}</link>"), 1);
+    let path = dir.join("hand.urdf");
+    std::fs::write(&path, &text).unwrap();
+    let (_, out) = lint_with(&path, &["--color", "never"]);
+    assert!(!out.contains("T024]"), "{out}");
+    assert_eq!(out.matches("warning[X005]").count(), 1, "{out}");
+    assert!(
+        out.contains("tendon-clearance (T024) was not run: ")
+            && out.contains("triangles or more, past its bound of 1000000"),
+        "{out}"
+    );
+    let at = format!("{}:{}:3", path.display(), tendon_line(&text, "ta"));
+    assert!(out.contains(&at), "no {at} in\n{out}");
+    // One scale fewer is 1,000,000 triangles: inside the bound, checked.
+    let inside = text.replace("scale=\"1.050 1.050 1.050\"", "scale=\"1.000 1.000 1.000\"");
+    assert_ne!(inside, text);
+    std::fs::write(&path, &inside).unwrap();
+    let (_, out) = lint_with(&path, &["--color", "never"]);
+    assert!(!out.contains("X005"), "{out}");
+}
