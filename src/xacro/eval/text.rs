@@ -11,8 +11,8 @@
 //! `invalid expression` error. A text made of a single token returns that
 //! token's typed value; otherwise the parts are joined with `str()`.
 
+use foldhash::HashMap;
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::rc::Rc;
 
 use super::ast::Expr;
@@ -131,7 +131,7 @@ const PARSE_CACHE_BYTES: usize = 8 << 20;
 thread_local! {
     static PARSED: RefCell<ParseCache> = RefCell::new(ParseCache {
         limits: (0, 0),
-        map: HashMap::new(),
+        map: HashMap::default(),
         bytes: 0,
     });
 }

@@ -7,7 +7,7 @@
 
 use crate::source::Span;
 use crate::xml::{Document, NodeId, NodeKind};
-use std::collections::HashSet;
+use foldhash::HashSet;
 use std::rc::Rc;
 
 /// Shared, immutable text: cloning a node (every macro call copies the

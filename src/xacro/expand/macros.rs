@@ -8,7 +8,7 @@ use super::table::{self, Entry, TableRef, eval_in, new_table, set_item};
 use super::{Chain, Expander, MEntry, MTableRef, Macro, codes, new_mtable};
 use crate::diag::Limit;
 use crate::xacro::eval::py_str;
-use std::collections::HashMap;
+use foldhash::HashMap;
 use std::rc::Rc;
 
 impl Expander<'_> {
@@ -34,7 +34,7 @@ impl Expander<'_> {
             name = stripped.to_string();
         }
         let mut list = Vec::new();
-        let mut defaults = HashMap::new();
+        let mut defaults = HashMap::default();
         let mut rest = params;
         while !rest.is_empty() {
             let ((p, value), r) = parse_macro_arg(&rest);

@@ -29,8 +29,8 @@ use crate::xacro::eval::{Limits as EvalLimits, MessageLevel};
 use crate::xml::{Document, ParseOptions};
 use dom::{ChainId, DKind, Dom, Id};
 use error::XResult;
+use foldhash::HashMap;
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::Arc;
@@ -166,7 +166,7 @@ pub(crate) type MTableRef = Rc<RefCell<MTable>>;
 
 fn new_mtable(parent: Option<MTableRef>) -> MTableRef {
     Rc::new(RefCell::new(MTable {
-        map: HashMap::new(),
+        map: HashMap::default(),
         parent,
     }))
 }
@@ -349,7 +349,7 @@ fn expand_here(
         declared_args: Vec::new(),
         ns_macro_tables: Vec::new(),
         ns_symbol_tables: Vec::new(),
-        parsed: HashMap::new(),
+        parsed: HashMap::default(),
     };
     let result = x.run(path, text);
     x.flush_messages(None);

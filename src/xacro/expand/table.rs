@@ -8,8 +8,9 @@ use crate::xacro::eval::{
     self, ErrorKind, EvalError, EvalResult, Limits, MessageLevel, PyObject, Scope, SubstArgs,
     Value, eval_literal,
 };
+use foldhash::{HashMap, HashSet};
 use std::cell::RefCell;
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
