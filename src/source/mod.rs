@@ -88,23 +88,17 @@ pub struct LineCol {
 
 impl SourceFile {
     pub fn new(name: String, path: Option<PathBuf>, text: Arc<str>) -> SourceFile {
-        // Block by block: counting a block's characters and finding its
-        // newlines as two tight loops (vectorised) instead of one loop with
-        // a test per byte; 2% of expanding PR2 was this (issue 14 item 3).
         let mut line_starts = vec![0u32];
         let mut char_marks = Vec::with_capacity(text.len() / MARK + 1);
         let mut chars = 0usize;
-        for (k, block) in text.as_bytes().chunks(MARK).enumerate() {
-            char_marks.push(clamp_u32(chars));
-            let base = k * MARK;
-            line_starts.extend(
-                block
-                    .iter()
-                    .enumerate()
-                    .filter(|&(_, &b)| b == b'\n')
-                    .map(|(i, _)| clamp_u32(base + i + 1)),
-            );
-            chars += block.iter().filter(|&&b| starts_char(b)).count();
+        for (i, b) in text.bytes().enumerate() {
+            if i % MARK == 0 {
+                char_marks.push(clamp_u32(chars));
+            }
+            if b == b'\n' {
+                line_starts.push(clamp_u32(i + 1));
+            }
+            chars += usize::from(starts_char(b));
         }
         if text.len() % MARK == 0 {
             // The end of the text starts a block of its own.
