@@ -12,7 +12,7 @@
 //! Numbers are the writers' own: MJCF and URDF use [`crate::xml::num`], SVG
 //! its coordinate format.
 
-use crate::xml::escape::{escape_attr, escape_markup};
+use crate::xml::escape::{escape_attr_into, escape_markup_into};
 
 /// One element being built.
 #[derive(Debug, Clone, Default)]
@@ -143,7 +143,7 @@ impl El {
                 }
                 Frame::Open(Item::El(el), depth) => {
                     indent(&mut out, depth);
-                    el.open_tag(&mut out, escape_attr);
+                    el.open_tag(&mut out, escape_attr_into);
                     if el.tooltip.is_none() && el.children.is_empty() {
                         out.push_str("/>\n");
                         continue;
@@ -164,7 +164,7 @@ impl El {
                 }
                 Frame::Open(Item::Text(t), depth) => {
                     indent(&mut out, depth);
-                    out.push_str(&escape_markup(t));
+                    escape_markup_into(&mut out, t);
                     out.push('\n');
                 }
                 Frame::Open(Item::Raw(r), _) => out.push_str(r),
@@ -181,7 +181,7 @@ impl El {
             match frame {
                 Frame::Close(el, _) => close_tag(&mut out, el),
                 Frame::Open(Item::El(el), _) => {
-                    el.open_tag(&mut out, escape_markup);
+                    el.open_tag(&mut out, escape_markup_into);
                     if el.tooltip.is_none() && el.children.is_empty() && !el.group {
                         out.push_str("/>\n");
                         continue;
@@ -191,7 +191,7 @@ impl El {
                         tooltip(&mut out, t);
                     }
                     if let [Node::Text(t)] = el.children.as_slice() {
-                        out.push_str(&escape_markup(t));
+                        escape_markup_into(&mut out, t);
                         close_tag(&mut out, el);
                         continue;
                     }
@@ -200,7 +200,7 @@ impl El {
                     stack.extend(el.children.iter().rev().map(|c| Frame::Open(c.item(), 0)));
                 }
                 Frame::Open(Item::Text(t), _) => {
-                    out.push_str(&escape_markup(t));
+                    escape_markup_into(&mut out, t);
                     out.push('\n');
                 }
                 Frame::Open(Item::Raw(r), _) => out.push_str(r),
@@ -209,14 +209,14 @@ impl El {
         out
     }
 
-    fn open_tag(&self, out: &mut String, escape: fn(&str) -> String) {
+    fn open_tag(&self, out: &mut String, escape: fn(&mut String, &str)) {
         out.push('<');
         out.push_str(self.name);
         for (k, v) in &self.attrs {
             out.push(' ');
             out.push_str(k);
             out.push_str("=\"");
-            out.push_str(&escape(v));
+            escape(out, v);
             out.push('"');
         }
     }
@@ -253,7 +253,7 @@ fn close_tag(out: &mut String, el: &El) {
 
 fn tooltip(out: &mut String, t: &str) {
     out.push_str("<title>");
-    out.push_str(&escape_markup(t));
+    escape_markup_into(out, t);
     out.push_str("</title>");
 }
 

@@ -168,9 +168,10 @@ pub fn parse_number(s: &str) -> Result<f64, String> {
     if t.is_empty() {
         return Err("empty, expected a number".into());
     }
-    let lower = t.to_ascii_lowercase();
-    let plain = lower.trim_start_matches(['+', '-']);
-    if plain.starts_with("inf") || plain.starts_with("nan") {
+    // Compared without case in place (no lowercased copy per number).
+    let plain = t.trim_start_matches(['+', '-']).as_bytes();
+    let head = plain.get(..3).unwrap_or(plain);
+    if head.eq_ignore_ascii_case(b"inf") || head.eq_ignore_ascii_case(b"nan") {
         return Err(format!("`{t}` is not a finite number"));
     }
     if !t
@@ -188,12 +189,14 @@ pub fn parse_number(s: &str) -> Result<f64, String> {
 
 /// Parses exactly `N` whitespace-separated finite numbers.
 pub fn parse_vec<const N: usize>(s: &str) -> Result<[f64; N], String> {
-    let parts: Vec<&str> = s.split_whitespace().collect();
-    if parts.len() != N {
-        return Err(format!("expected {N} numbers, found {}", parts.len()));
+    // Counted, then parsed: the count is checked first, as before, without
+    // a list of the parts.
+    let found = s.split_whitespace().count();
+    if found != N {
+        return Err(format!("expected {N} numbers, found {found}"));
     }
     let mut out = [0.0; N];
-    for (o, p) in out.iter_mut().zip(parts) {
+    for (o, p) in out.iter_mut().zip(s.split_whitespace()) {
         *o = parse_number(p)?;
     }
     Ok(out)

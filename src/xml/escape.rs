@@ -108,6 +108,18 @@ pub fn escape_text(s: &str) -> String {
 /// unpaired surrogates cannot occur in `str`) replaced by U+FFFD.
 pub fn escape_markup(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
+    escape_markup_into(&mut out, s);
+    out
+}
+
+/// [`escape_markup`] appended to `out` (no string of its own; text with
+/// nothing to escape is copied in one step).
+pub fn escape_markup_into(out: &mut String, s: &str) {
+    let plain = |b: u8| b >= 0x20 && !matches!(b, b'&' | b'<' | b'>' | b'"' | b'\'' | 0xEF);
+    if s.bytes().all(plain) {
+        out.push_str(s);
+        return;
+    }
     for c in s.chars() {
         match c {
             '&' => out.push_str("&amp;"),
@@ -120,13 +132,26 @@ pub fn escape_markup(s: &str) -> String {
             c => out.push(c),
         }
     }
-    out
 }
 
 /// Escapes an attribute value for double quotes; whitespace that would be
 /// normalised away is written as character references.
 pub fn escape_attr(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
+    escape_attr_into(&mut out, s);
+    out
+}
+
+/// [`escape_attr`] appended to `out` (no string of its own; a value with
+/// nothing to escape, as every number, is copied in one step).
+pub fn escape_attr_into(out: &mut String, s: &str) {
+    if !s
+        .bytes()
+        .any(|b| matches!(b, b'&' | b'<' | b'>' | b'"' | b'\n' | b'\r' | b'\t'))
+    {
+        out.push_str(s);
+        return;
+    }
     for c in s.chars() {
         match c {
             '&' => out.push_str("&amp;"),
@@ -139,7 +164,6 @@ pub fn escape_attr(s: &str) -> String {
             _ => out.push(c),
         }
     }
-    out
 }
 
 #[cfg(test)]
