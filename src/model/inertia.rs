@@ -30,6 +30,11 @@ impl Inertia {
         p.sort_by(f64::total_cmp);
         let scale = p[2].abs().max(f64::MIN_POSITIVE);
         let tol = 1e-9 * scale;
+        if p[0] > tol && p[0] + p[1] >= p[2] - tol {
+            // Possible: no message, so no moments formatted (three
+            // `{:e}` strings per link were 4% of converting 20,000 links).
+            return None;
+        }
         let [a, b, c] = p.map(fmt);
         if p[0] <= tol {
             return Some(format!(

@@ -287,7 +287,9 @@ impl<'a> Builder<'a> {
                 .at(self.span(start, end))
                 .into());
         }
-        let name = XStr::from(String::from_utf8_lossy(e.name().as_ref()));
+        // The tag is a slice of the `&str` source, so its bytes are UTF-8:
+        // no lossy conversion and no `Cow` step.
+        let name = XStr::from(std::str::from_utf8(e.name().as_ref()).unwrap_or("\u{FFFD}"));
         if !is_name(&name) {
             return Err(self
                 .syntax(
@@ -391,7 +393,7 @@ impl<'a> Builder<'a> {
             };
             let key = a.key.as_ref();
             let k0 = self.offset_of(key).unwrap_or(start);
-            let name = XStr::from(String::from_utf8_lossy(key));
+            let name = XStr::from(std::str::from_utf8(key).unwrap_or("\u{FFFD}"));
             if !is_name(&name) {
                 return Err(self
                     .syntax(k0, key.len().max(1), bad_name("attribute", &name))
