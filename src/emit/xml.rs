@@ -134,24 +134,31 @@ impl El {
     /// declaration: MJCF's layout, one element per line.
     pub fn render(&self) -> String {
         let mut out = String::new();
+        self.render_into(&mut out);
+        out
+    }
+
+    /// [`El::render`] appended to `out` (a caller with a banner writes both
+    /// into one buffer, not the document copied after it).
+    pub fn render_into(&self, out: &mut String) {
         let mut stack = vec![Frame::Open(Item::El(self), 0)];
         while let Some(frame) = stack.pop() {
             match frame {
                 Frame::Close(el, depth) => {
-                    indent(&mut out, depth);
-                    close_tag(&mut out, el);
+                    indent(out, depth);
+                    close_tag(out, el);
                 }
                 Frame::Open(Item::El(el), depth) => {
-                    indent(&mut out, depth);
-                    el.open_tag(&mut out, escape_attr_into);
+                    indent(out, depth);
+                    el.open_tag(out, escape_attr_into);
                     if el.tooltip.is_none() && el.children.is_empty() {
                         out.push_str("/>\n");
                         continue;
                     }
                     out.push_str(">\n");
                     if let Some(t) = &el.tooltip {
-                        indent(&mut out, depth + 1);
-                        tooltip(&mut out, t);
+                        indent(out, depth + 1);
+                        tooltip(out, t);
                         out.push('\n');
                     }
                     stack.push(Frame::Close(el, depth));
@@ -163,14 +170,13 @@ impl El {
                     );
                 }
                 Frame::Open(Item::Text(t), depth) => {
-                    indent(&mut out, depth);
-                    escape_markup_into(&mut out, t);
+                    indent(out, depth);
+                    escape_markup_into(out, t);
                     out.push('\n');
                 }
                 Frame::Open(Item::Raw(r), _) => out.push_str(r),
             }
         }
-        out
     }
 
     /// The element in SVG's layout (see the module doc).

@@ -90,7 +90,7 @@ pub fn render(root: &El) -> String {
     // No `--` inside: XML comments may not contain it (the banner used to
     // quote the command line, which made every document ill-formed).
     let mut text = String::from("<!-- written by capstan convert (MJCF) -->\n");
-    text.push_str(&root.render());
+    root.render_into(&mut text);
     text
 }
 
