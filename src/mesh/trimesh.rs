@@ -2,7 +2,8 @@
 //! produce, and the OBJ text MuJoCo is given instead of COLLADA and ASCII
 //! STL (`emit::mjcf`).
 
-use crate::xml::num::num;
+use crate::xml::num::push_num;
+use std::fmt::Write;
 
 /// Vertices and triangles (indices into `vertices`).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -17,50 +18,18 @@ impl TriMesh {
         let mut s = String::with_capacity(self.vertices.len() * 40 + self.triangles.len() * 24);
         s.push_str("# written by capstan\n");
         for v in &self.vertices {
-            s.push_str(&format!("v {} {} {}\n", num(v[0]), num(v[1]), num(v[2])));
+            s.push('v');
+            for &c in v {
+                s.push(' ');
+                push_num(&mut s, c);
+            }
+            s.push('\n');
         }
         for t in &self.triangles {
-            s.push_str(&format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1));
+            // Writing into a String cannot fail.
+            let _ = writeln!(s, "f {} {} {}", t[0] + 1, t[1] + 1, t[2] + 1);
         }
         s
-    }
-
-    /// The mesh of an OBJ [`TriMesh::to_obj`] wrote (the mesh cache reads
-    /// its files back with it); `None` for any other text.
-    pub fn from_obj(text: &str) -> Option<TriMesh> {
-        let mut mesh = TriMesh::default();
-        let mut lines = text.lines();
-        if lines.next() != Some("# written by capstan") {
-            return None;
-        }
-        for line in lines {
-            let mut w = line.split(' ');
-            let tag = w.next()?;
-            let mut three = || -> Option<[&str; 3]> {
-                let v = [w.next()?, w.next()?, w.next()?];
-                w.next().is_none().then_some(v)
-            };
-            match tag {
-                "v" if mesh.triangles.is_empty() => {
-                    let [x, y, z] = three()?;
-                    let p = |s: &str| s.parse::<f64>().ok();
-                    mesh.vertices.push([p(x)?, p(y)?, p(z)?]);
-                }
-                "f" => {
-                    let [a, b, c] = three()?;
-                    let n = mesh.vertices.len();
-                    let i = |s: &str| {
-                        s.parse::<usize>()
-                            .ok()
-                            .filter(|&i| (1..=n).contains(&i))
-                            .map(|i| i - 1)
-                    };
-                    mesh.triangles.push([i(a)?, i(b)?, i(c)?]);
-                }
-                _ => return None,
-            }
-        }
-        Some(mesh)
     }
 }
 

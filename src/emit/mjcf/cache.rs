@@ -168,7 +168,8 @@ impl Manifest {
 }
 
 /// The OBJ `name` in `dir` if it is the regular file the entry describes
-/// and capstan's OBJ reader reads it.
+/// (its length and hash: the bytes capstan wrote) and the OBJ reader reads
+/// it.
 fn verify(dir: &Path, name: &str, e: &Entry) -> Option<Hit> {
     if !plain_name(name) {
         return None;
@@ -177,7 +178,7 @@ fn verify(dir: &Path, name: &str, e: &Entry) -> Option<Hit> {
     if obj.len() as u64 != e.len || content_hash(&obj) != e.sha {
         return None;
     }
-    let mesh = TriMesh::from_obj(std::str::from_utf8(&obj).ok()?)?;
+    let mesh = crate::mesh::obj::read(std::str::from_utf8(&obj).ok()?).ok()?;
     Some(Hit {
         name: name.to_string(),
         obj,
