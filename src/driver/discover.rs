@@ -207,7 +207,7 @@ fn scan(f: &Path, resolver: &PackageResolver, reader: &Reader) -> (Vec<PathBuf>,
     };
     for id in doc.descendants(root) {
         let Some(e) = doc.element(id) else { continue };
-        if e.name == "xacro:include" {
+        if e.name() == "xacro:include" {
             if let Some(p) = e
                 .attr_value("filename")
                 .and_then(|v| resolve_include(v, dir, resolver))
@@ -226,7 +226,7 @@ fn scan(f: &Path, resolver: &PackageResolver, reader: &Reader) -> (Vec<PathBuf>,
     let inst = is_robot
         && doc
             .child_elements(root)
-            .any(|(_, e)| !definitions.contains(&e.name.as_str()));
+            .any(|(_, e)| !definitions.contains(&e.name()));
     (out, inst)
 }
 

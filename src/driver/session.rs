@@ -398,8 +398,7 @@ impl Session {
         };
         let mut best: Option<(usize, Vec<u32>)> = None;
         for id in std::iter::once(root).chain(doc.descendants(root)) {
-            let Some(n) = doc.node(id) else { continue };
-            let s = n.span;
+            let Some(s) = doc.span(id) else { continue };
             if s.file != span.file || s.start > span.start || s.end < span.end {
                 continue;
             }

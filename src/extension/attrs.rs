@@ -19,19 +19,19 @@ impl Sink {
     }
 
     /// Reports a bad or missing attribute (T003) at `el`'s start tag.
-    pub fn missing(&mut self, el: &Element, attr: &str, what: &str) {
+    pub fn missing(&mut self, el: Element<'_>, attr: &str, what: &str) {
         self.push(
             Diagnostic::new(
                 codes::TENDON_BAD_ATTRIBUTE,
                 format!("{what} has no `{attr}` attribute"),
             )
-            .at(el.start_tag)
+            .at(el.start_tag())
             .with_label(format!("`{attr}` required here")),
         );
     }
 
     /// A required string attribute (T003 when missing).
-    pub fn req_str(&mut self, el: &Element, attr: &str, what: &str) -> Option<Spanned<String>> {
+    pub fn req_str(&mut self, el: Element<'_>, attr: &str, what: &str) -> Option<Spanned<String>> {
         let v = str_attr(el, attr);
         if v.is_none() {
             self.missing(el, attr, what);
@@ -40,14 +40,14 @@ impl Sink {
     }
 
     /// An optional finite number (T003 when malformed, `code` overrides).
-    pub fn num(&mut self, el: &Element, attr: &str, what: &str, code: crate::diag::Code) -> Num {
+    pub fn num(&mut self, el: Element<'_>, attr: &str, what: &str, code: crate::diag::Code) -> Num {
         let a = el.attr(attr)?;
-        match parse_number(&a.value) {
-            Ok(v) => Some(Spanned::new(v, a.value_span)),
+        match parse_number(a.value()) {
+            Ok(v) => Some(Spanned::new(v, a.value_span())),
             Err(why) => {
                 self.push(
-                    Diagnostic::new(code, format!("{what}: `{attr}` = \"{}\": {why}", a.value))
-                        .at(a.value_span)
+                    Diagnostic::new(code, format!("{what}: `{attr}` = \"{}\": {why}", a.value()))
+                        .at(a.value_span())
                         .with_label(why)
                         .help("write a finite decimal number, e.g. `0.01`"),
                 );
@@ -58,7 +58,7 @@ impl Sink {
 
     /// An optional `stiffness`: finite and ≥ 0 (`zero_ok`, a spring) or
     /// > 0 (a tendon); T018 otherwise.
-    pub fn stiffness(&mut self, el: &Element, what: &str, zero_ok: bool) -> Num {
+    pub fn stiffness(&mut self, el: Element<'_>, what: &str, zero_ok: bool) -> Num {
         let v = self.num(el, "stiffness", what, codes::BAD_STIFFNESS)?;
         if v.value > 0.0 || (zero_ok && v.value == 0.0) {
             return Some(v);
@@ -87,7 +87,7 @@ impl Sink {
     }
 
     /// An optional number that must be finite and > 0 (T003 otherwise).
-    pub fn positive(&mut self, el: &Element, attr: &str, what: &str) -> Num {
+    pub fn positive(&mut self, el: Element<'_>, attr: &str, what: &str) -> Num {
         let v = self.num(el, attr, what, codes::TENDON_BAD_ATTRIBUTE)?;
         if v.value > 0.0 {
             return Some(v);
@@ -105,7 +105,7 @@ impl Sink {
 }
 
 /// A string attribute with its value span.
-pub fn str_attr(el: &Element, attr: &str) -> Option<Spanned<String>> {
+pub fn str_attr(el: Element<'_>, attr: &str) -> Option<Spanned<String>> {
     el.attr(attr)
-        .map(|a| Spanned::new(a.value.to_string(), a.value_span))
+        .map(|a| Spanned::new(a.value().to_string(), a.value_span()))
 }

@@ -24,9 +24,9 @@ pub fn extension_document(doc: &Document, robot: &Robot) -> Option<String> {
     let mut out =
         format!("<?xml version=\"1.0\"?>\n<capstan_x:extension xmlns:capstan_x=\"{TENDON_NS}\"");
     let root = doc.root.and_then(|r| doc.element(r));
-    for a in root.into_iter().flat_map(|r| &r.attrs) {
-        if a.name.starts_with("xmlns:") && a.name != "xmlns:capstan_x" {
-            out.push_str(&format!(" {}=\"{}\"", a.name, escape_attr(&a.value)));
+    for a in root.into_iter().flat_map(|r| r.attrs()) {
+        if a.name().starts_with("xmlns:") && a.name() != "xmlns:capstan_x" {
+            out.push_str(&format!(" {}=\"{}\"", a.name(), escape_attr(a.value())));
         }
     }
     out.push_str(">\n");

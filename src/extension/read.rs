@@ -13,8 +13,8 @@ use crate::model::{
 use crate::xml::{Document, Element, NodeId};
 
 /// Whether `el` is an element of the extension namespace.
-pub fn is_ext(el: &Element) -> bool {
-    el.ns.as_deref() == Some(TENDON_NS)
+pub fn is_ext(el: Element<'_>) -> bool {
+    el.ns() == Some(TENDON_NS)
 }
 
 /// True when the robot has at least one extension element.
@@ -84,30 +84,30 @@ pub fn read_elements(
 }
 
 /// The wrap element of tendon `id` past the first `budget` wraps, if any.
-fn nth_wrap(doc: &Document, id: NodeId, budget: usize) -> Option<&Element> {
+fn nth_wrap(doc: &Document, id: NodeId, budget: usize) -> Option<Element<'_>> {
     doc.child_elements(id)
         .map(|(_, c)| c)
-        .filter(|c| is_ext(c) && c.local_name() == "wrap")
+        .filter(|c| is_ext(*c) && c.local_name() == "wrap")
         .nth(budget)
 }
 
 /// X003 for a count limit of the extension, at the element past it.
-fn over_limit(el: &Element, limit: Limit, what: String) -> Diagnostic {
+fn over_limit(el: Element<'_>, limit: Limit, what: String) -> Diagnostic {
     limit
         .exceeded(format!("{what}; the tendon extension was not analysed"))
-        .at(el.start_tag)
+        .at(el.start_tag())
         .with_label("past the limit")
 }
 
-fn unknown_element(el: &Element, local: &str, parent: &str) -> Diagnostic {
+fn unknown_element(el: Element<'_>, local: &str, parent: &str) -> Diagnostic {
     Diagnostic::new(
         codes::TENDON_BAD_ATTRIBUTE,
         format!(
             "`{}` is not an element of the tendon extension here",
-            el.name
+            el.name()
         ),
     )
-    .at(el.start_tag)
+    .at(el.start_tag())
     .with_label(format!("unknown `{local}` in {parent}"))
     .help("the extension has <pulley>, <tendon> (with <wrap>, <via>, <actuator>), <drive> and <spring>")
 }
@@ -130,26 +130,26 @@ fn allowed(local: &str) -> &'static [&'static str] {
 
 /// Reports unqualified attributes the extension does not define (T003);
 /// attributes in other namespaces are left to their owners.
-fn check_attrs(sink: &mut Sink, el: &Element) {
+fn check_attrs(sink: &mut Sink, el: Element<'_>) {
     let ok = allowed(el.local_name());
-    for a in &el.attrs {
-        let is_ns_decl = a.name == "xmlns" || a.name.starts_with("xmlns:");
-        if is_ns_decl || a.ns.is_some() || ok.contains(&a.name.as_str()) {
+    for a in el.attrs() {
+        let is_ns_decl = a.name() == "xmlns" || a.name().starts_with("xmlns:");
+        if is_ns_decl || a.ns().is_some() || ok.contains(&a.name()) {
             continue;
         }
         sink.push(
             Diagnostic::new(
                 codes::TENDON_BAD_ATTRIBUTE,
-                format!("`<{}>` has no attribute `{}`", el.name, a.name),
+                format!("`<{}>` has no attribute `{}`", el.name(), a.name()),
             )
-            .at(a.name_span)
+            .at(a.name_span())
             .with_label("unknown attribute")
             .help(format!("its attributes are: {}", ok.join(", "))),
         );
     }
 }
 
-fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
+fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
     check_attrs(sink, el);
     let name = sink.req_str(el, "name", "a <capstan:pulley>")?;
     let what = format!("pulley `{}`", name.value);
@@ -172,7 +172,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
                         if both { "both" } else { "neither" }
                     ),
                 )
-                .at(el.start_tag)
+                .at(el.start_tag())
                 .help("`joint=\"J\"` for a pulley on J's axis, `link=\"L\"` for a pulley modelled as link L"),
             );
             Mount::Invalid
@@ -186,7 +186,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
                 codes::TENDON_BAD_ATTRIBUTE,
                 format!("{what}: `fixed_to` is for pulleys given by `joint`"),
             )
-            .at(el.start_tag)
+            .at(el.start_tag())
             .help("a `link` pulley is an idler on its arm joint; remove `fixed_to`"),
         );
     }
@@ -194,7 +194,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
     let width = sink.positive(el, "width", &what);
     Some(Pulley {
         name,
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         mount,
         radius,
@@ -205,11 +205,11 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: &Element) -> Option<Pulley> {
 }
 
 /// `radius`: required, finite, > 0 (T002 otherwise).
-fn read_radius(sink: &mut Sink, el: &Element, what: &str) -> crate::model::Num {
+fn read_radius(sink: &mut Sink, el: Element<'_>, what: &str) -> crate::model::Num {
     let Some(a) = el.attr("radius") else {
         sink.push(
             Diagnostic::new(codes::PULLEY_BAD_RADIUS, format!("{what} has no `radius`"))
-                .at(el.start_tag)
+                .at(el.start_tag())
                 .with_label("`radius` required here")
                 .help("give the pitch radius in metres, e.g. radius=\"0.01\""),
         );
@@ -222,7 +222,7 @@ fn read_radius(sink: &mut Sink, el: &Element, what: &str) -> crate::model::Num {
     sink.push(
         Diagnostic::new(
             codes::PULLEY_BAD_RADIUS,
-            format!("{what} has radius {}; it must be > 0", a.value),
+            format!("{what} has radius {}; it must be > 0", a.value()),
         )
         .at(v.span)
         .with_label("not > 0")
@@ -231,7 +231,7 @@ fn read_radius(sink: &mut Sink, el: &Element, what: &str) -> crate::model::Num {
     None
 }
 
-fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Option<Tendon> {
+fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Tendon> {
     check_attrs(sink, el);
     let name = sink.req_str(el, "name", "a <capstan:tendon>")?;
     let what = format!("tendon `{}`", name.value);
@@ -240,7 +240,7 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Opt
             sink.missing(el, "type", &what);
             None
         }
-        Some(a) => match a.value.as_str() {
+        Some(a) => match a.value() {
             "open" => Some(TendonType::Open),
             "endless" => Some(TendonType::Endless),
             other => {
@@ -249,7 +249,7 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Opt
                         codes::TENDON_BAD_ATTRIBUTE,
                         format!("{what} has type `{other}`; use `open` or `endless`"),
                     )
-                    .at(a.value_span),
+                    .at(a.value_span()),
                 );
                 None
             }
@@ -257,7 +257,7 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: &Element) -> Opt
     };
     let mut t = Tendon {
         name,
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         kind,
         wraps: Vec::new(),
@@ -293,7 +293,7 @@ fn via_outside(span: crate::source::Span, what: &str, place: &str) -> Diagnostic
 
 /// `<capstan:via link xyz>` (1.1): `link` and `xyz` required, xyz three
 /// finite numbers (T003 otherwise); `after` the wrap it follows.
-fn read_via(sink: &mut Sink, el: &Element, what: &str, after: usize) -> crate::model::Via {
+fn read_via(sink: &mut Sink, el: Element<'_>, what: &str, after: usize) -> crate::model::Via {
     check_attrs(sink, el);
     let w = format!("a <via> of {what}");
     let link_name = sink.req_str(el, "link", &w);
@@ -302,15 +302,15 @@ fn read_via(sink: &mut Sink, el: &Element, what: &str, after: usize) -> crate::m
             sink.missing(el, "xyz", &w);
             None
         }
-        Some(a) => match crate::urdf::values::parse_vec::<3>(&a.value) {
-            Ok(v) => Some(Spanned::new(v, a.value_span)),
+        Some(a) => match crate::urdf::values::parse_vec::<3>(a.value()) {
+            Ok(v) => Some(Spanned::new(v, a.value_span())),
             Err(why) => {
                 sink.push(
                     Diagnostic::new(
                         codes::TENDON_BAD_ATTRIBUTE,
-                        format!("{w}: `xyz` = \"{}\": {why}", a.value),
+                        format!("{w}: `xyz` = \"{}\": {why}", a.value()),
                     )
-                    .at(a.value_span)
+                    .at(a.value_span())
                     .with_label(why)
                     .help("write three finite numbers in metres, in the link's frame, e.g. `0.02 0 0`"),
                 );
@@ -319,7 +319,7 @@ fn read_via(sink: &mut Sink, el: &Element, what: &str, after: usize) -> crate::m
         },
     };
     crate::model::Via {
-        span: el.start_tag,
+        span: el.start_tag(),
         after,
         link_name,
         link: None,
@@ -327,7 +327,7 @@ fn read_via(sink: &mut Sink, el: &Element, what: &str, after: usize) -> crate::m
     }
 }
 
-fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: &Element, what: &str) {
+fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: Element<'_>, what: &str) {
     if !is_ext(child) {
         sink.push(unknown_element(child, child.local_name(), what));
         return;
@@ -345,7 +345,7 @@ fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: &Element, what: &st
             }
             let Some(after) = t.wraps.len().checked_sub(1) else {
                 sink.push(via_outside(
-                    child.start_tag,
+                    child.start_tag(),
                     what,
                     "before the first <wrap>",
                 ));
@@ -365,13 +365,13 @@ fn read_tendon_child(sink: &mut Sink, t: &mut Tendon, child: &Element, what: &st
     }
 }
 
-fn order_error(el: &Element, what: &str, item: &str) -> Diagnostic {
+fn order_error(el: Element<'_>, what: &str, item: &str) -> Diagnostic {
     Diagnostic::new(codes::TENDON_BAD_ATTRIBUTE, format!("{what} has {item}"))
-        .at(el.start_tag)
+        .at(el.start_tag())
         .help("list the wraps first, then at most one <actuator>")
 }
 
-fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
+fn read_wrap(sink: &mut Sink, el: Element<'_>, what: &str) -> Wrap {
     check_attrs(sink, el);
     // The description is made only for a message: a 1000-joint chain has
     // 500,000 wraps (issue 14 item 1).
@@ -384,34 +384,34 @@ fn read_wrap(sink: &mut Sink, el: &Element, what: &str) -> Wrap {
             sink.missing(el, "sense", &format!("a <wrap> of {what}"));
             None
         }
-        Some(a) => match a.value.trim() {
-            "+" => Some(Spanned::new(1, a.value_span)),
-            "-" => Some(Spanned::new(-1, a.value_span)),
+        Some(a) => match a.value().trim() {
+            "+" => Some(Spanned::new(1, a.value_span())),
+            "-" => Some(Spanned::new(-1, a.value_span())),
             other => {
                 sink.push(
                     Diagnostic::new(
                         codes::TENDON_BAD_ATTRIBUTE,
                         format!("{what}: wrap sense `{other}`; use `+` or `-`"),
                     )
-                    .at(a.value_span),
+                    .at(a.value_span()),
                 );
                 None
             }
         },
     };
     Wrap {
-        span: el.start_tag,
+        span: el.start_tag(),
         pulley_name,
         pulley: None,
         sense,
     }
 }
 
-fn read_actuator(sink: &mut Sink, el: &Element, what: &str) -> Actuator {
+fn read_actuator(sink: &mut Sink, el: Element<'_>, what: &str) -> Actuator {
     check_attrs(sink, el);
     let w = format!("the actuator of {what}");
     Actuator {
-        span: el.start_tag,
+        span: el.start_tag(),
         name: sink.req_str(el, "name", &w),
         reduction: sink.num(el, "reduction", &w, codes::TENDON_BAD_ATTRIBUTE),
         max_tension: sink.num(el, "max_tension", &w, codes::TENDON_BAD_ATTRIBUTE),
@@ -421,9 +421,9 @@ fn read_actuator(sink: &mut Sink, el: &Element, what: &str) -> Actuator {
 }
 
 /// `control="force|position"` (T003 for another value).
-fn read_control(sink: &mut Sink, el: &Element, what: &str) -> Option<Spanned<Control>> {
+fn read_control(sink: &mut Sink, el: Element<'_>, what: &str) -> Option<Spanned<Control>> {
     let a = el.attr("control")?;
-    let c = match a.value.trim() {
+    let c = match a.value().trim() {
         "force" => Control::Force,
         "position" => Control::Position,
         other => {
@@ -432,18 +432,18 @@ fn read_control(sink: &mut Sink, el: &Element, what: &str) -> Option<Spanned<Con
                     codes::TENDON_BAD_ATTRIBUTE,
                     format!("{what}: control `{other}`; use `force` or `position`"),
                 )
-                .at(a.value_span)
+                .at(a.value_span())
                 .with_label("unknown control"),
             );
             return None;
         }
     };
-    Some(Spanned::new(c, a.value_span))
+    Some(Spanned::new(c, a.value_span()))
 }
 
 /// `<capstan:spring joint stiffness rest>`: `joint` and `stiffness`
 /// required, stiffness finite and ≥ 0 (T018), rest finite.
-fn read_spring(sink: &mut Sink, id: NodeId, el: &Element) -> Spring {
+fn read_spring(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Spring {
     check_attrs(sink, el);
     let joint_name = sink.req_str(el, "joint", "a <capstan:spring>");
     let what = match &joint_name {
@@ -457,7 +457,7 @@ fn read_spring(sink: &mut Sink, id: NodeId, el: &Element) -> Spring {
         None
     };
     Spring {
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         joint_name,
         joint: None,
@@ -466,10 +466,10 @@ fn read_spring(sink: &mut Sink, id: NodeId, el: &Element) -> Spring {
     }
 }
 
-fn read_drive(sink: &mut Sink, id: NodeId, el: &Element) -> Drive {
+fn read_drive(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Drive {
     check_attrs(sink, el);
     Drive {
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         name: sink.req_str(el, "name", "a <capstan:drive>"),
         joint_name: sink.req_str(el, "joint", "a <capstan:drive>"),

@@ -9,6 +9,7 @@
 use super::select::{check_selector, matches};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
+use crate::source::Span;
 use crate::xml::{Document, NodeId, NodeKind};
 
 struct Suppression {
@@ -45,7 +46,7 @@ fn suppressed(doc: &Document, sups: &[Suppression], d: &Diagnostic) -> bool {
 fn has_capstan_comment(doc: &Document) -> bool {
     (0..doc.len()).any(|i| {
         doc.node(NodeId(u32::try_from(i).unwrap_or(u32::MAX)))
-            .is_some_and(|n| matches!(&n.kind, NodeKind::Comment(t) if t.contains("capstan:")))
+            .is_some_and(|n| matches!(n, NodeKind::Comment(t) if t.contains("capstan:")))
     })
 }
 
@@ -61,10 +62,10 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
         ids.extend(doc.descendants(root));
     }
     for id in ids {
-        let Some(node) = doc.node(id) else { continue };
-        let NodeKind::Comment(text) = &node.kind else {
+        let Some(NodeKind::Comment(text)) = doc.node(id) else {
             continue;
         };
+        let span = doc.span(id).unwrap_or(Span::point(doc.file, 0));
         let Some(rest) = text.trim().strip_prefix("capstan:") else {
             continue;
         };
@@ -79,7 +80,7 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
                     codes::INVALID_SUPPRESSION,
                     "a `capstan:` comment must say `ignore` or `ignore-file`",
                 )
-                .at(node.span)
+                .at(span)
                 .help("write <!-- capstan: ignore U024 --> before the element"),
             );
             continue;
@@ -95,21 +96,21 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
                     codes::INVALID_SUPPRESSION,
                     "a suppression comment names no rule",
                 )
-                .at(node.span)
+                .at(span)
                 .help("name the codes to silence: <!-- capstan: ignore U024 -->"),
             );
             continue;
         }
         if let Some(e) = list.iter().find_map(|c| check_selector(c).err()) {
-            bad.push(Diagnostic::new(codes::INVALID_SUPPRESSION, e).at(node.span));
+            bad.push(Diagnostic::new(codes::INVALID_SUPPRESSION, e).at(span));
             continue;
         }
         let range = if whole_file {
             Some((0, u32::MAX))
         } else {
             next.after(doc, id)
-                .and_then(|e| doc.node(e))
-                .map(|n| (n.span.start, n.span.end))
+                .and_then(|e| doc.span(e))
+                .map(|s| (s.start, s.end))
         };
         match range {
             Some((start, end)) => sups.push(Suppression {
@@ -122,7 +123,7 @@ fn collect(doc: &Document) -> (Vec<Suppression>, Vec<Diagnostic>) {
                     codes::INVALID_SUPPRESSION,
                     "a suppression comment must come just before an element",
                 )
-                .at(node.span)
+                .at(span)
                 .help("use `ignore-file` to silence a rule in the whole file"),
             ),
         }
@@ -142,15 +143,16 @@ struct NextElements {
 
 impl NextElements {
     fn after(&mut self, doc: &Document, comment: NodeId) -> Option<NodeId> {
-        let parent = doc.node(comment)?.parent;
+        doc.span(comment)?;
+        let parent = doc.parent(comment);
         if self.done.insert(parent) {
-            let siblings: &[NodeId] = match parent {
-                Some(p) => &doc.element(p)?.children,
-                None => &doc.top,
+            let siblings: Vec<NodeId> = match parent {
+                Some(p) => doc.element(p)?.children().collect(),
+                None => doc.top.clone(),
             };
             let mut next = None;
             for &s in siblings.iter().rev() {
-                match doc.node(s).map(|n| &n.kind) {
+                match doc.node(s) {
                     Some(NodeKind::Element(_)) => next = Some(s),
                     Some(NodeKind::Text { value, .. }) if value.trim().is_empty() => {}
                     Some(NodeKind::Comment(_)) => {

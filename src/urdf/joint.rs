@@ -8,7 +8,7 @@ use crate::model::{
 };
 use crate::xml::{Element, NodeId};
 
-pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
+pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint> {
     let name = cx.req_str(el, "name", "a <joint>")?;
     let what = format!("joint `{}`", name.value);
     let (kind, kind_span) = joint_kind(cx, el, &what);
@@ -17,19 +17,19 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
     let parent_name = link_ref(cx, id, "parent", &what);
     let child_name = link_ref(cx, id, "child", &what);
     let limit = cx.child(id, "limit").map(|(_, l)| Limit {
-        span: l.start_tag,
+        span: l.start_tag(),
         lower: cx.num(l, "lower"),
         upper: cx.num(l, "upper"),
         effort: cx.num(l, "effort"),
         velocity: cx.num(l, "velocity"),
     });
     let dynamics = cx.child(id, "dynamics").map(|(_, d)| Dynamics {
-        span: d.start_tag,
+        span: d.start_tag(),
         damping: cx.num(d, "damping"),
         friction: cx.num(d, "friction"),
     });
     let mimic = cx.child(id, "mimic").map(|(_, m)| Mimic {
-        span: m.start_tag,
+        span: m.start_tag(),
         joint_name: cx.req_str(m, "joint", "a <mimic>"),
         joint: None,
         multiplier: cx.num(m, "multiplier"),
@@ -37,14 +37,14 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
     });
     let safety = safety_controller(cx, id);
     let calibration = cx.child(id, "calibration").map(|(_, c)| Calibration {
-        span: c.start_tag,
+        span: c.start_tag(),
         rising: cx.num(c, "rising"),
         falling: cx.num(c, "falling"),
         reference_position: cx.num(c, "reference_position"),
     });
     Some(Joint {
         name,
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         kind,
         kind_span,
@@ -66,25 +66,25 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Joint> {
 /// The `type` attribute and its span (U007 when missing, U008 when unknown).
 fn joint_kind(
     cx: &mut Ctx<'_>,
-    el: &Element,
+    el: Element<'_>,
     what: &str,
 ) -> (Option<JointKind>, Option<crate::source::Span>) {
     let Some(a) = el.attr("type") else {
         cx.missing(el, "attribute `type`", what);
         return (None, None);
     };
-    let k = JointKind::parse(&a.value);
+    let k = JointKind::parse(a.value());
     if k.is_none() {
         cx.push(
             Diagnostic::new(
                 codes::UNKNOWN_JOINT_TYPE,
-                format!("{what} has unknown type `{}`", a.value),
+                format!("{what} has unknown type `{}`", a.value()),
             )
-            .at(a.value_span)
+            .at(a.value_span())
             .help("use revolute, continuous, prismatic, fixed, floating or planar"),
         );
     }
-    (k, Some(a.value_span))
+    (k, Some(a.value_span()))
 }
 
 /// `<axis xyz>` (x when absent or malformed) and the span it came from.
@@ -92,7 +92,7 @@ fn axis(cx: &mut Ctx<'_>, id: NodeId) -> ([f64; 3], Option<crate::source::Span>)
     match cx.child(id, "axis") {
         Some((_, ael)) => match cx.vec::<3>(ael, "xyz") {
             Some((v, s)) => (v, Some(s)),
-            None => ([1.0, 0.0, 0.0], Some(ael.start_tag)),
+            None => ([1.0, 0.0, 0.0], Some(ael.start_tag())),
         },
         None => ([1.0, 0.0, 0.0], None),
     }
@@ -101,7 +101,7 @@ fn axis(cx: &mut Ctx<'_>, id: NodeId) -> ([f64; 3], Option<crate::source::Span>)
 fn safety_controller(cx: &mut Ctx<'_>, id: NodeId) -> Option<SafetyController> {
     cx.child(id, "safety_controller")
         .map(|(_, s)| SafetyController {
-            span: s.start_tag,
+            span: s.start_tag(),
             soft_lower_limit: cx.num(s, "soft_lower_limit"),
             soft_upper_limit: cx.num(s, "soft_upper_limit"),
             k_position: cx.num(s, "k_position"),

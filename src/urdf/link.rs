@@ -8,7 +8,7 @@ use crate::model::{
 };
 use crate::xml::{Element, NodeId};
 
-pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
+pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> {
     let name = cx.req_str(el, "name", "a <link>")?;
     let inertial = cx
         .child(id, "inertial")
@@ -20,7 +20,7 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
         .map(|(vid, vel)| {
             let from = cx.diags.len();
             let v = Visual {
-                span: vel.start_tag,
+                span: vel.start_tag(),
                 node: vid,
                 name: vel.attr_value("name").map(str::to_string),
                 origin: cx.origin(vid),
@@ -36,7 +36,7 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
         .collect::<Vec<_>>()
         .into_iter()
         .map(|(cid, cel)| Collision {
-            span: cel.start_tag,
+            span: cel.start_tag(),
             name: cel.attr_value("name").map(str::to_string),
             origin: cx.origin(cid),
             geometry: read_geometry(cx, cid, cel),
@@ -44,7 +44,7 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
         .collect();
     Some(Link {
         name,
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         inertial,
         visuals,
@@ -52,10 +52,10 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Link> {
     })
 }
 
-fn read_inertial(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Inertial {
+fn read_inertial(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Inertial {
     let origin = cx.origin(id);
     let (mass, mass_span) = match cx.child(id, "mass") {
-        Some((_, mel)) => (cx.req_num(mel, "value", "<mass>"), Some(mel.start_tag)),
+        Some((_, mel)) => (cx.req_num(mel, "value", "<mass>"), Some(mel.start_tag())),
         None => {
             cx.missing(el, "<mass> element", "an <inertial>");
             (None, None)
@@ -69,7 +69,7 @@ fn read_inertial(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Inertial {
         }
     };
     Inertial {
-        span: el.start_tag,
+        span: el.start_tag(),
         origin,
         mass,
         mass_span,
@@ -77,7 +77,7 @@ fn read_inertial(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Inertial {
     }
 }
 
-fn read_inertia(cx: &mut Ctx<'_>, el: &Element) -> Option<Inertia> {
+fn read_inertia(cx: &mut Ctx<'_>, el: Element<'_>) -> Option<Inertia> {
     let mut v = [0.0; 6];
     let mut ok = true;
     for (slot, name) in v.iter_mut().zip(["ixx", "ixy", "ixz", "iyy", "iyz", "izz"]) {
@@ -87,7 +87,7 @@ fn read_inertia(cx: &mut Ctx<'_>, el: &Element) -> Option<Inertia> {
         }
     }
     ok.then_some(Inertia {
-        span: el.start_tag,
+        span: el.start_tag(),
         ixx: v[0],
         ixy: v[1],
         ixz: v[2],
@@ -97,17 +97,17 @@ fn read_inertia(cx: &mut Ctx<'_>, el: &Element) -> Option<Inertia> {
     })
 }
 
-fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: &Element) -> Option<Geometry> {
+fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: Element<'_>) -> Option<Geometry> {
     let Some((gid, gel)) = cx.child(parent, "geometry") else {
-        let what = format!("a <{}>", parent_el.name);
+        let what = format!("a <{}>", parent_el.name());
         cx.missing(parent_el, "<geometry> element", &what);
         return None;
     };
-    let shapes: Vec<(NodeId, &Element)> = cx.doc.child_elements(gid).collect();
+    let shapes: Vec<(NodeId, Element<'_>)> = cx.doc.child_elements(gid).collect();
     let Some(&(_, sel)) = shapes.first() else {
         cx.push(
             Diagnostic::new(codes::INVALID_GEOMETRY, "<geometry> holds no shape")
-                .at(gel.start_tag)
+                .at(gel.start_tag())
                 .help("add one of <box>, <cylinder>, <sphere>, <mesh> or <capsule>"),
         );
         return None;
@@ -118,23 +118,23 @@ fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: &Element) -> Optio
                 codes::INVALID_GEOMETRY,
                 format!(
                     "<geometry> holds more than one shape; `<{}>` is ignored",
-                    extra.name
+                    extra.name()
                 ),
             )
-            .at(extra.start_tag)
+            .at(extra.start_tag())
             .help("give each <visual> or <collision> one shape"),
         );
     }
     let shape = read_shape(cx, sel)?;
     Some(Geometry {
-        span: sel.start_tag,
+        span: sel.start_tag(),
         shape,
     })
 }
 
-fn read_shape(cx: &mut Ctx<'_>, el: &Element) -> Option<Shape> {
-    let what = format!("a <{}>", el.name);
-    let shape = match (el.ns.is_none(), el.name.as_str()) {
+fn read_shape(cx: &mut Ctx<'_>, el: Element<'_>) -> Option<Shape> {
+    let what = format!("a <{}>", el.name());
+    let shape = match (el.ns().is_none(), el.name()) {
         (true, "box") => {
             if el.attr("size").is_none() {
                 cx.missing(el, "attribute `size`", &what);
@@ -175,8 +175,8 @@ fn read_shape(cx: &mut Ctx<'_>, el: &Element) -> Option<Shape> {
         }
         _ => {
             cx.push(
-                Diagnostic::new(codes::INVALID_GEOMETRY, format!("unknown geometry `<{}>`", el.name))
-                    .at(el.start_tag)
+                Diagnostic::new(codes::INVALID_GEOMETRY, format!("unknown geometry `<{}>`", el.name()))
+                    .at(el.start_tag())
                     .help("URDF knows <box>, <cylinder>, <sphere> and <mesh>; <capsule> is a common extension"),
             );
             return None;
@@ -186,7 +186,7 @@ fn read_shape(cx: &mut Ctx<'_>, el: &Element) -> Option<Shape> {
     Some(shape)
 }
 
-fn check_sizes(cx: &mut Ctx<'_>, el: &Element, shape: &Shape) {
+fn check_sizes(cx: &mut Ctx<'_>, el: Element<'_>, shape: &Shape) {
     let bad = match shape {
         Shape::Box { size } => size.iter().any(|&s| s <= 0.0),
         Shape::Cylinder { radius, length } | Shape::Capsule { radius, length } => {
@@ -199,9 +199,9 @@ fn check_sizes(cx: &mut Ctx<'_>, el: &Element, shape: &Shape) {
         cx.push(
             Diagnostic::new(
                 codes::INVALID_GEOMETRY,
-                format!("<{}> has a zero or negative size", el.name),
+                format!("<{}> has a zero or negative size", el.name()),
             )
-            .at(el.start_tag)
+            .at(el.start_tag())
             .help("sizes and radii must be positive (mesh scales non-zero)"),
         );
     }
@@ -224,7 +224,7 @@ fn read_texture(cx: &mut Ctx<'_>, id: NodeId) -> Option<Spanned<String>> {
 /// The visual's first `<material>` (urdfdom's `FirstChildElement`); each
 /// further one is U032 (MuJoCo refuses the file).
 fn read_visual_material(cx: &mut Ctx<'_>, vid: NodeId) -> Option<MaterialRef> {
-    let all: Vec<(NodeId, &Element)> = cx.children(vid, "material").collect();
+    let all: Vec<(NodeId, Element<'_>)> = cx.children(vid, "material").collect();
     let (&(mid, mel), rest) = all.split_first()?;
     for (_, extra) in rest {
         cx.push(
@@ -232,28 +232,28 @@ fn read_visual_material(cx: &mut Ctx<'_>, vid: NodeId) -> Option<MaterialRef> {
                 codes::REPEATED_MATERIAL,
                 "a <visual> holds more than one <material>",
             )
-            .at(extra.start_tag)
+            .at(extra.start_tag())
             .with_label("a second <material> in this <visual>")
-            .also(mel.start_tag, "the first, which urdfdom uses")
+            .also(mel.start_tag(), "the first, which urdfdom uses")
             .help("keep one <material> per <visual>; MuJoCo refuses the file (\"repeated element: material\")"),
         );
     }
     Some(read_material_ref(cx, mid, mel))
 }
 
-fn read_material_ref(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> MaterialRef {
+fn read_material_ref(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> MaterialRef {
     MaterialRef {
-        span: el.start_tag,
+        span: el.start_tag(),
         name: cx.str(el, "name"),
         color: read_color(cx, id),
         texture: read_texture(cx, id),
     }
 }
 
-pub fn read_global_material(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Option<Material> {
+pub fn read_global_material(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Material> {
     let name = cx.req_str(el, "name", "a global <material>")?;
     Some(Material {
-        span: el.start_tag,
+        span: el.start_tag(),
         name,
         color: read_color(cx, id),
         texture: read_texture(cx, id),

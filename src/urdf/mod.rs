@@ -32,14 +32,14 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
     let Some(rel) = doc.element(root) else {
         return (robot, cx.diags);
     };
-    robot.span = rel.start_tag;
-    if rel.name != "robot" || rel.ns.is_some() {
+    robot.span = rel.start_tag();
+    if rel.name() != "robot" || rel.ns().is_some() {
         cx.push(
             Diagnostic::new(
                 codes::NOT_A_ROBOT,
-                format!("the root element is `<{}>`, not `<robot>`", rel.name),
+                format!("the root element is `<{}>`, not `<robot>`", rel.name()),
             )
-            .at(rel.start_tag)
+            .at(rel.start_tag())
             .help("a URDF file has one <robot name=\"…\"> root element"),
         );
         return (robot, cx.diags);
@@ -50,7 +50,7 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
     // not up to twice that from doubling.
     let (mut links, mut joints) = (0, 0);
     for (_, el) in doc.child_elements(root) {
-        match el.name.as_str() {
+        match el.name() {
             "link" => links += 1,
             "joint" => joints += 1,
             _ => {}
@@ -59,11 +59,11 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
     robot.links.reserve(links);
     robot.joints.reserve(joints);
     for (id, el) in doc.child_elements(root) {
-        if el.ns.is_some() {
+        if el.ns().is_some() {
             robot.other.push(id);
             continue;
         }
-        match el.name.as_str() {
+        match el.name() {
             "link" => {
                 if let Some(l) = link::read_link(&mut cx, id, el) {
                     robot.links.push(l);

@@ -7,14 +7,14 @@ use crate::model::{
 };
 use crate::xml::{Element, NodeId};
 
-pub fn read_ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
+pub fn read_ros1(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Transmission {
     let from = cx.diags.len();
     let t = ros1(cx, id, el);
     cx.anchor_since(from, id);
     t
 }
 
-fn ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
+fn ros1(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Transmission {
     // The old format put the type in an attribute.
     let kind = cx.child_text(id, "type").or_else(|| cx.str(el, "type"));
     let joints = cx
@@ -22,7 +22,7 @@ fn ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
         .collect::<Vec<_>>()
         .into_iter()
         .map(|(jid, jel)| TransmissionJoint {
-            span: jel.start_tag,
+            span: jel.start_tag(),
             name: cx.str(jel, "name"),
             hardware_interfaces: texts(cx, jid, "hardwareInterface"),
             role: cx.child_text(jid, "role"),
@@ -35,7 +35,7 @@ fn ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
         .collect::<Vec<_>>()
         .into_iter()
         .map(|(aid, ael)| TransmissionActuator {
-            span: ael.start_tag,
+            span: ael.start_tag(),
             name: cx.str(ael, "name"),
             hardware_interfaces: texts(cx, aid, "hardwareInterface"),
             role: cx.child_text(aid, "role"),
@@ -43,7 +43,7 @@ fn ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
         })
         .collect();
     Transmission {
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         name: cx.str(el, "name"),
         kind,
@@ -55,7 +55,7 @@ fn ros1(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Transmission {
 fn texts(cx: &Ctx<'_>, id: NodeId, local: &'static str) -> Vec<Spanned<String>> {
     cx.children(id, local)
         .map(|(cid, cel)| {
-            let span = cx.doc.node(cid).map_or(cel.start_tag, |n| n.span);
+            let span = cx.doc.span(cid).unwrap_or(cel.start_tag());
             Spanned::new(cx.doc.text(cid).trim().to_string(), span)
         })
         .collect()
@@ -67,14 +67,14 @@ fn names(cx: &Ctx<'_>, id: NodeId, local: &'static str) -> Vec<Spanned<String>> 
         .collect()
 }
 
-pub fn read_ros2(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Ros2Control {
+pub fn read_ros2(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Ros2Control {
     let hardware_plugin = cx
         .child(id, "hardware")
         .and_then(|(hid, _)| cx.child_text(hid, "plugin"));
     let joints = cx
         .children(id, "joint")
         .map(|(jid, jel)| Ros2Joint {
-            span: jel.start_tag,
+            span: jel.start_tag(),
             name: cx.str(jel, "name"),
             mimic: cx.str(jel, "mimic"),
             command_interfaces: names(cx, jid, "command_interface"),
@@ -88,7 +88,7 @@ pub fn read_ros2(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Ros2Control {
         .map(|(tid, tel)| {
             let from = cx.diags.len();
             let t = Ros2Transmission {
-                span: tel.start_tag,
+                span: tel.start_tag(),
                 node: tid,
                 name: cx.str(tel, "name"),
                 plugin: cx.child_text(tid, "plugin"),
@@ -100,7 +100,7 @@ pub fn read_ros2(cx: &mut Ctx<'_>, id: NodeId, el: &Element) -> Ros2Control {
         })
         .collect();
     Ros2Control {
-        span: el.start_tag,
+        span: el.start_tag(),
         node: id,
         name: cx.str(el, "name"),
         kind: cx.str(el, "type"),
@@ -115,7 +115,7 @@ fn items(cx: &mut Ctx<'_>, id: NodeId, local: &'static str) -> Vec<Ros2Transmiss
         .collect::<Vec<_>>()
         .into_iter()
         .map(|(iid, iel)| Ros2TransmissionItem {
-            span: iel.start_tag,
+            span: iel.start_tag(),
             name: cx.str(iel, "name"),
             role: cx.str(iel, "role"),
             mechanical_reduction: cx.child_num(iid, "mechanical_reduction"),

@@ -40,20 +40,16 @@ pub fn check(raw: &Document) -> Vec<Diagnostic> {
     let mut stack: Vec<_> = raw.root.into_iter().collect();
     while let Some(id) = stack.pop() {
         let Some(el) = raw.element(id) else { continue };
-        if el.ns.is_some() {
+        if el.ns().is_some() {
             continue;
         }
         let numeric = NUMERIC
             .iter()
-            .find(|(n, _)| *n == el.name)
+            .find(|(n, _)| *n == el.name())
             .map_or(&[][..], |(_, a)| *a);
-        for a in el
-            .attrs
-            .iter()
-            .filter(|a| numeric.contains(&a.name.as_str()))
-        {
-            if a.value.contains("${") || a.value.contains("$(") {
-                out.push(finding(&el.name, a));
+        for a in el.attrs().filter(|a| numeric.contains(&a.name())) {
+            if a.value().contains("${") || a.value().contains("$(") {
+                out.push(finding(el.name(), a));
             }
         }
         let children: Vec<_> = raw.child_elements(id).map(|(c, _)| c).collect();
@@ -62,15 +58,15 @@ pub fn check(raw: &Document) -> Vec<Diagnostic> {
     out
 }
 
-fn finding(element: &str, a: &crate::xml::Attr) -> Diagnostic {
+fn finding(element: &str, a: crate::xml::Attr<'_>) -> Diagnostic {
     Diagnostic::new(
         codes::UNEXPANDED_XACRO,
         format!(
             "<{element} {}> holds an unexpanded xacro substitution; urdfdom and MuJoCo read this .urdf as it is and refuse it",
-            a.name
+            a.name()
         ),
     )
-    .at(a.value_span)
+    .at(a.value_span())
     .with_label("not a number until xacro runs")
     .note("capstan expanded the file as xacro because its root declares xmlns:xacro; the other findings are about the expansion")
     .help("run xacro and ship its output, or rename the file to .urdf.xacro so every tool expands it")

@@ -32,13 +32,13 @@ impl<'d> Ctx<'d> {
     }
 
     /// A string attribute.
-    pub fn str(&self, el: &Element, name: &str) -> Option<Spanned<String>> {
+    pub fn str(&self, el: Element<'_>, name: &str) -> Option<Spanned<String>> {
         el.attr(name)
-            .map(|a| Spanned::new(a.value.to_string(), a.value_span))
+            .map(|a| Spanned::new(a.value().to_string(), a.value_span()))
     }
 
     /// A required string attribute; reports U007 when missing.
-    pub fn req_str(&mut self, el: &Element, name: &str, what: &str) -> Option<Spanned<String>> {
+    pub fn req_str(&mut self, el: Element<'_>, name: &str, what: &str) -> Option<Spanned<String>> {
         let v = self.str(el, name);
         if v.is_none() {
             self.missing(el, &format!("attribute `{name}`"), what);
@@ -47,28 +47,28 @@ impl<'d> Ctx<'d> {
     }
 
     /// Reports a missing attribute or child element (U007).
-    pub fn missing(&mut self, el: &Element, item: &str, what: &str) {
+    pub fn missing(&mut self, el: Element<'_>, item: &str, what: &str) {
         self.push(
             Diagnostic::new(codes::MISSING_ATTRIBUTE, format!("{what} has no {item}"))
-                .at(el.start_tag)
+                .at(el.start_tag())
                 .with_label(format!("{item} required here")),
         );
     }
 
     /// A finite number attribute; reports U025 when malformed.
-    pub fn num(&mut self, el: &Element, name: &str) -> Num {
+    pub fn num(&mut self, el: Element<'_>, name: &str) -> Num {
         let a = el.attr(name)?;
-        match parse_number(&a.value) {
-            Ok(v) => Some(Spanned::new(v, a.value_span)),
+        match parse_number(a.value()) {
+            Ok(v) => Some(Spanned::new(v, a.value_span())),
             Err(why) => {
-                self.bad_number(a.value_span, name, &a.value, why);
+                self.bad_number(a.value_span(), name, a.value(), why);
                 None
             }
         }
     }
 
     /// A required number attribute.
-    pub fn req_num(&mut self, el: &Element, name: &str, what: &str) -> Num {
+    pub fn req_num(&mut self, el: Element<'_>, name: &str, what: &str) -> Num {
         if el.attr(name).is_none() {
             self.missing(el, &format!("attribute `{name}`"), what);
             return None;
@@ -77,12 +77,12 @@ impl<'d> Ctx<'d> {
     }
 
     /// A vector of `N` numbers; `None` when absent or malformed (reported).
-    pub fn vec<const N: usize>(&mut self, el: &Element, name: &str) -> Option<([f64; N], Span)> {
+    pub fn vec<const N: usize>(&mut self, el: Element<'_>, name: &str) -> Option<([f64; N], Span)> {
         let a = el.attr(name)?;
-        match parse_vec::<N>(&a.value) {
-            Ok(v) => Some((v, a.value_span)),
+        match parse_vec::<N>(a.value()) {
+            Ok(v) => Some((v, a.value_span())),
             Err(why) => {
-                self.bad_number(a.value_span, name, &a.value, why);
+                self.bad_number(a.value_span(), name, a.value(), why);
                 None
             }
         }
@@ -110,15 +110,15 @@ impl<'d> Ctx<'d> {
         Pose {
             xyz,
             rpy,
-            span: Some(el.start_tag),
+            span: Some(el.start_tag()),
         }
     }
 
     /// The first child element named `local` (no namespace).
-    pub fn child(&self, parent: NodeId, local: &str) -> Option<(NodeId, &'d Element)> {
+    pub fn child(&self, parent: NodeId, local: &str) -> Option<(NodeId, Element<'d>)> {
         self.doc
             .child_elements(parent)
-            .find(|(_, e)| e.ns.is_none() && e.name == local)
+            .find(|(_, e)| e.ns().is_none() && e.name() == local)
     }
 
     /// All child elements named `local` (no namespace).
@@ -126,17 +126,17 @@ impl<'d> Ctx<'d> {
         &self,
         parent: NodeId,
         local: &'static str,
-    ) -> impl Iterator<Item = (NodeId, &'d Element)> + 'd {
+    ) -> impl Iterator<Item = (NodeId, Element<'d>)> + 'd {
         self.doc
             .child_elements(parent)
-            .filter(move |(_, e)| e.ns.is_none() && e.name == local)
+            .filter(move |(_, e)| e.ns().is_none() && e.name() == local)
     }
 
     /// Text of a child element, trimmed, with its span.
     pub fn child_text(&self, parent: NodeId, local: &str) -> Option<Spanned<String>> {
         let (id, el) = self.child(parent, local)?;
         let t = self.doc.text(id);
-        let span = self.doc.node(id).map_or(el.start_tag, |n| n.span);
+        let span = self.doc.span(id).unwrap_or(el.start_tag());
         Some(Spanned::new(t.trim().to_string(), span))
     }
 

@@ -5,6 +5,13 @@
 //! all whitespace are kept, so [`write::to_string`] reproduces an
 //! unchanged document byte for byte. Nodes built or changed in memory
 //! lose their raw text and are written in a canonical form.
+//!
+//! The tree is flat: nodes, elements and attributes live in three lists of
+//! small fixed-size records, and every name, value and text is a range of
+//! the source text (or, when it had references to replace or was built in
+//! memory, of one buffer the document owns). Parsing allocates a handful of
+//! growing lists, not a few strings per element; [`Element`] and [`Attr`]
+//! are borrowed views that read those records.
 
 pub mod escape;
 pub mod num;
@@ -17,11 +24,6 @@ pub use parse::{ParseOptions, is_name, parse};
 use crate::source::{FileId, Span};
 use std::sync::Arc;
 
-/// The text of a name, attribute value or text node: stored inline up to
-/// 24 bytes (nearly every URDF name, number list and whitespace run), so a
-/// large file's tree is not a million small heap strings.
-pub type XStr = compact_str::CompactString;
-
 /// Index of a node in a [`Document`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct NodeId(pub u32);
@@ -32,11 +34,94 @@ impl From<NodeId> for crate::diag::Anchor {
     }
 }
 
+/// "No node" in the links of [`Node`].
+const NONE: u32 = u32::MAX;
+/// The flag of a [`Str`] held in the document's own buffer.
+const OWNED: u32 = 1 << 31;
+
+/// A string of the document: `len` bytes at `off` of the source text, or of
+/// the document's own buffer when `len` has the [`OWNED`] bit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Str {
+    off: u32,
+    len: u32,
+}
+
+/// What a node is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Element,
+    Text,
+    CData,
+    Comment,
+    Pi,
+    Decl,
+    DocType,
+}
+
+/// One node: 28 bytes. Children are a linked list (`first`/`last` of the
+/// element, `next` of each child), so appending is O(1) without a list per
+/// element.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    /// The whole node, from `<` of the start tag to `>` of the end tag.
+    span: Span,
+    parent: u32,
+    next: u32,
+    /// The element's index in `elems`, or the text's index in `strs`.
+    data: u32,
+    kind: Kind,
+    /// Whether the source bytes in `span` are still this node's text.
+    /// Cleared by every change of the node.
+    raw: bool,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct ElemData {
+    name: Str,
+    /// 0: no namespace; else 1 + the index in `nss`.
+    ns: u32,
+    attr_start: u32,
+    attr_len: u32,
+    first: u32,
+    last: u32,
+    /// End of the start tag (it starts where the node does).
+    tag_end: u32,
+    /// Start of the end tag (it ends where the node does); `NONE` when
+    /// self-closing or built.
+    end_tag: u32,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct AttrData {
+    name: Str,
+    value: Str,
+    /// `name="value"` as a whole.
+    span: Span,
+    /// Start of the value between the quotes; `NONE` for an attribute
+    /// built in memory, whose three spans are all `span`.
+    value_start: u32,
+    /// 0: no namespace; else 1 + the index in `nss`.
+    ns: u32,
+    quote: u8,
+}
+
 /// A parsed (or built) XML document.
 #[derive(Debug, Clone)]
 pub struct Document {
     pub file: FileId,
     nodes: Vec<Node>,
+    elems: Vec<ElemData>,
+    attrs: Vec<AttrData>,
+    /// The value of each text, comment, PI, declaration and doctype node.
+    strs: Vec<Str>,
+    /// Text that is not a range of the source: values with references
+    /// replaced, and everything built in memory.
+    owned: String,
+    /// Namespace URIs, each once, and where each is in that list (a file
+    /// may declare 100,000 of them).
+    nss: Vec<Arc<str>>,
+    ns_index: foldhash::HashMap<Arc<str>, u32>,
     /// Top-level nodes in order (declaration, comments, whitespace, root…).
     pub top: Vec<NodeId>,
     /// The root element.
@@ -47,90 +132,208 @@ pub struct Document {
     pub bom: bool,
 }
 
-#[derive(Debug, Clone)]
-pub struct Node {
-    pub kind: NodeKind,
-    /// The whole node, from `<` of the start tag to `>` of the end tag.
-    pub span: Span,
-    pub parent: Option<NodeId>,
-    /// Whether the source bytes in `span` are still this node's text.
-    /// Cleared by every mutation.
-    pub raw: bool,
-}
-
-#[derive(Debug, Clone)]
-pub enum NodeKind {
-    /// Boxed: an element is four times the size of the other kinds, and
-    /// the node list holds as many texts (the whitespace between tags).
-    Element(Box<Element>),
+/// What a node holds, borrowed from its document.
+#[derive(Clone, Copy, Debug)]
+pub enum NodeKind<'a> {
+    Element(Element<'a>),
     /// Character data, unescaped. `cdata` marks `<![CDATA[…]]>` sections.
     Text {
-        value: XStr,
+        value: &'a str,
         cdata: bool,
     },
-    Comment(String),
+    Comment(&'a str),
     /// `<?target content?>` (content as written).
-    Pi(String),
+    Pi(&'a str),
     /// `<?xml …?>` (content as written).
-    Decl(String),
+    Decl(&'a str),
     /// `<!DOCTYPE …>` (content as written).
-    DocType(String),
+    DocType(&'a str),
 }
 
-#[derive(Debug, Clone)]
-pub struct Element {
+/// An element of a [`Document`], borrowed.
+#[derive(Clone, Copy)]
+pub struct Element<'a> {
+    doc: &'a Document,
+    id: NodeId,
+    d: &'a ElemData,
+}
+
+impl std::fmt::Debug for Element<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Element")
+            .field("id", &self.id)
+            .field("name", &self.name())
+            .finish_non_exhaustive()
+    }
+}
+
+impl<'a> Element<'a> {
+    pub fn id(&self) -> NodeId {
+        self.id
+    }
+
     /// The qualified name as written (`capstan:pulley`).
-    pub name: XStr,
-    /// The namespace URI the prefix (or default namespace) is bound to.
-    pub ns: Option<Arc<str>>,
-    pub attrs: Vec<Attr>,
-    pub children: Vec<NodeId>,
-    /// `<name …>` or `<name …/>`.
-    pub start_tag: Span,
-    /// `</name>`; `None` when self-closing.
-    pub end_tag: Option<Span>,
-}
+    pub fn name(&self) -> &'a str {
+        self.doc.str(self.d.name)
+    }
 
-impl Element {
     /// The name without its prefix.
-    pub fn local_name(&self) -> &str {
-        self.name.rsplit_once(':').map_or(&self.name, |(_, l)| l)
+    pub fn local_name(&self) -> &'a str {
+        let n = self.name();
+        n.rsplit_once(':').map_or(n, |(_, l)| l)
     }
 
     /// The prefix, if any.
-    pub fn prefix(&self) -> Option<&str> {
-        self.name.split_once(':').map(|(p, _)| p)
+    pub fn prefix(&self) -> Option<&'a str> {
+        self.name().split_once(':').map(|(p, _)| p)
     }
 
-    pub fn attr(&self, name: &str) -> Option<&Attr> {
-        self.attrs.iter().find(|a| a.name == name)
+    /// The namespace URI the prefix (or default namespace) is bound to.
+    pub fn ns(&self) -> Option<&'a str> {
+        self.doc.ns(self.d.ns)
     }
 
-    pub fn attr_value(&self, name: &str) -> Option<&str> {
-        self.attr(name).map(|a| a.value.as_str())
+    /// The attributes in source order.
+    pub fn attrs(&self) -> impl DoubleEndedIterator<Item = Attr<'a>> + ExactSizeIterator + use<'a> {
+        let doc = self.doc;
+        self.attr_slice().iter().map(move |d| Attr { doc, d })
+    }
+
+    fn attr_slice(&self) -> &'a [AttrData] {
+        let s = self.d.attr_start as usize;
+        self.doc
+            .attrs
+            .get(s..s + self.d.attr_len as usize)
+            .unwrap_or(&[])
+    }
+
+    pub fn attr(&self, name: &str) -> Option<Attr<'a>> {
+        self.attrs().find(|a| a.name() == name)
+    }
+
+    pub fn attr_value(&self, name: &str) -> Option<&'a str> {
+        self.attr(name).map(|a| a.value())
     }
 
     /// Whether the element is `local` in namespace `ns`.
     pub fn is(&self, ns: Option<&str>, local: &str) -> bool {
-        self.local_name() == local && self.ns.as_deref() == ns
+        self.local_name() == local && self.ns() == ns
+    }
+
+    /// The child nodes in order.
+    pub fn children(&self) -> Children<'a> {
+        Children {
+            doc: self.doc,
+            cur: self.d.first,
+        }
+    }
+
+    pub fn has_children(&self) -> bool {
+        self.d.first != NONE
+    }
+
+    pub fn first_child(&self) -> Option<NodeId> {
+        (self.d.first != NONE).then_some(NodeId(self.d.first))
+    }
+
+    pub fn last_child(&self) -> Option<NodeId> {
+        (self.d.last != NONE).then_some(NodeId(self.d.last))
+    }
+
+    /// `<name …>` or `<name …/>`.
+    pub fn start_tag(&self) -> Span {
+        let s = self.doc.span_of(self.id);
+        Span {
+            end: self.d.tag_end,
+            ..s
+        }
+    }
+
+    /// `</name>`; `None` when self-closing (or built in memory).
+    pub fn end_tag(&self) -> Option<Span> {
+        let s = self.doc.span_of(self.id);
+        (self.d.end_tag != NONE).then_some(Span {
+            start: self.d.end_tag,
+            ..s
+        })
     }
 }
 
-#[derive(Debug, Clone)]
-pub struct Attr {
+/// An attribute of an [`Element`], borrowed.
+#[derive(Clone, Copy)]
+pub struct Attr<'a> {
+    doc: &'a Document,
+    d: &'a AttrData,
+}
+
+impl std::fmt::Debug for Attr<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}={:?}", self.name(), self.value())
+    }
+}
+
+impl<'a> Attr<'a> {
     /// Qualified name as written.
-    pub name: XStr,
-    /// The namespace URI of a prefixed attribute.
-    pub ns: Option<Arc<str>>,
+    pub fn name(&self) -> &'a str {
+        self.doc.str(self.d.name)
+    }
+
     /// Value with references replaced and whitespace normalised (XML 1.0 §3.3.3).
-    pub value: XStr,
+    pub fn value(&self) -> &'a str {
+        self.doc.str(self.d.value)
+    }
+
+    /// The namespace URI of a prefixed attribute.
+    pub fn ns(&self) -> Option<&'a str> {
+        self.doc.ns(self.d.ns)
+    }
+
     /// `name="value"` as a whole.
-    pub span: Span,
-    pub name_span: Span,
+    pub fn span(&self) -> Span {
+        self.d.span
+    }
+
+    pub fn name_span(&self) -> Span {
+        if self.d.value_start == NONE {
+            return self.d.span;
+        }
+        let end = self.d.span.start.saturating_add(self.d.name.len & !OWNED);
+        Span { end, ..self.d.span }
+    }
+
     /// The value between the quotes.
-    pub value_span: Span,
+    pub fn value_span(&self) -> Span {
+        if self.d.value_start == NONE {
+            return self.d.span;
+        }
+        Span {
+            start: self.d.value_start,
+            end: self.d.span.end.saturating_sub(1).max(self.d.value_start),
+            ..self.d.span
+        }
+    }
+
     /// The quote character used.
-    pub quote: u8,
+    pub fn quote(&self) -> u8 {
+        self.d.quote
+    }
+}
+
+/// The children of an element, in order.
+#[derive(Clone)]
+pub struct Children<'a> {
+    doc: &'a Document,
+    cur: u32,
+}
+
+impl Iterator for Children<'_> {
+    type Item = NodeId;
+    fn next(&mut self) -> Option<NodeId> {
+        let n = self.doc.nodes.get(self.cur as usize)?;
+        let id = NodeId(self.cur);
+        self.cur = n.next;
+        Some(id)
+    }
 }
 
 impl Document {
@@ -139,6 +342,12 @@ impl Document {
         Document {
             file,
             nodes: Vec::new(),
+            elems: Vec::new(),
+            attrs: Vec::new(),
+            strs: Vec::new(),
+            owned: String::new(),
+            nss: Vec::new(),
+            ns_index: Default::default(),
             top: Vec::new(),
             root: None,
             source: Arc::from(""),
@@ -146,12 +355,107 @@ impl Document {
         }
     }
 
-    pub fn node(&self, id: NodeId) -> Option<&Node> {
+    fn str(&self, s: Str) -> &str {
+        let (text, len) = if s.len & OWNED != 0 {
+            (self.owned.as_str(), s.len & !OWNED)
+        } else {
+            (&*self.source, s.len)
+        };
+        let off = s.off as usize;
+        text.get(off..off + len as usize).unwrap_or("")
+    }
+
+    /// `s` copied into the document's buffer. The buffer holds at most
+    /// 4 GiB (file and expansion limits keep documents far below it);
+    /// past that the string is stored empty rather than wrapping around.
+    fn own(&mut self, s: &str) -> Str {
+        let off = self.owned.len();
+        match (u32::try_from(off), u32::try_from(s.len())) {
+            (Ok(o), Ok(l)) if l < OWNED && off + s.len() <= u32::MAX as usize => {
+                self.owned.push_str(s);
+                Str {
+                    off: o,
+                    len: l | OWNED,
+                }
+            }
+            _ => Str { off: 0, len: OWNED },
+        }
+    }
+
+    /// The range `start..end` of the source text as a string.
+    fn source_str(start: usize, end: usize) -> Str {
+        let off = u32::try_from(start).unwrap_or(u32::MAX);
+        let len = u32::try_from(end.saturating_sub(start)).unwrap_or(0) & !OWNED;
+        Str { off, len }
+    }
+
+    fn ns(&self, i: u32) -> Option<&str> {
+        let i = i.checked_sub(1)? as usize;
+        self.nss.get(i).map(|u| &**u)
+    }
+
+    fn intern_ns(&mut self, uri: Option<&str>) -> u32 {
+        let Some(uri) = uri else { return 0 };
+        if let Some(&i) = self.ns_index.get(uri) {
+            return i;
+        }
+        let Ok(i) = u32::try_from(self.nss.len() + 1) else {
+            return 0;
+        };
+        let uri: Arc<str> = Arc::from(uri);
+        self.nss.push(uri.clone());
+        self.ns_index.insert(uri, i);
+        i
+    }
+
+    fn slot(&self, id: NodeId) -> Option<&Node> {
         self.nodes.get(id.0 as usize)
     }
 
-    pub fn node_mut(&mut self, id: NodeId) -> Option<&mut Node> {
-        self.nodes.get_mut(id.0 as usize)
+    fn span_of(&self, id: NodeId) -> Span {
+        self.slot(id).map_or(Span::point(self.file, 0), |n| n.span)
+    }
+
+    /// What node `id` holds.
+    pub fn node(&self, id: NodeId) -> Option<NodeKind<'_>> {
+        let n = self.slot(id)?;
+        let text = || self.strs.get(n.data as usize).map_or("", |&s| self.str(s));
+        Some(match n.kind {
+            Kind::Element => NodeKind::Element(self.element(id)?),
+            Kind::Text => NodeKind::Text {
+                value: text(),
+                cdata: false,
+            },
+            Kind::CData => NodeKind::Text {
+                value: text(),
+                cdata: true,
+            },
+            Kind::Comment => NodeKind::Comment(text()),
+            Kind::Pi => NodeKind::Pi(text()),
+            Kind::Decl => NodeKind::Decl(text()),
+            Kind::DocType => NodeKind::DocType(text()),
+        })
+    }
+
+    /// The whole node, from `<` of the start tag to `>` of the end tag.
+    pub fn span(&self, id: NodeId) -> Option<Span> {
+        self.slot(id).map(|n| n.span)
+    }
+
+    pub fn parent(&self, id: NodeId) -> Option<NodeId> {
+        self.slot(id)
+            .and_then(|n| (n.parent != NONE).then_some(NodeId(n.parent)))
+    }
+
+    /// The node after `id` among its parent's children.
+    pub fn next_sibling(&self, id: NodeId) -> Option<NodeId> {
+        self.slot(id)
+            .and_then(|n| (n.next != NONE).then_some(NodeId(n.next)))
+    }
+
+    /// Whether the source bytes of `id` are still its text.
+    pub fn is_raw(&self, id: NodeId) -> bool {
+        self.slot(id).is_some_and(|n| n.raw)
     }
 
     pub fn len(&self) -> usize {
@@ -162,42 +466,30 @@ impl Document {
         self.nodes.is_empty()
     }
 
-    pub fn element(&self, id: NodeId) -> Option<&Element> {
-        match &self.node(id)?.kind {
-            NodeKind::Element(e) => Some(e),
-            _ => None,
+    pub fn element(&self, id: NodeId) -> Option<Element<'_>> {
+        let n = self.slot(id)?;
+        if n.kind != Kind::Element {
+            return None;
         }
-    }
-
-    /// The element, marked as changed (its raw text is dropped).
-    pub fn element_mut(&mut self, id: NodeId) -> Option<&mut Element> {
-        let node = self.node_mut(id)?;
-        node.raw = false;
-        match &mut node.kind {
-            NodeKind::Element(e) => Some(e),
-            _ => None,
-        }
+        let d = self.elems.get(n.data as usize)?;
+        Some(Element { doc: self, id, d })
     }
 
     /// Child elements of `id`, in order.
-    pub fn child_elements(&self, id: NodeId) -> impl Iterator<Item = (NodeId, &Element)> + '_ {
+    pub fn child_elements(&self, id: NodeId) -> impl Iterator<Item = (NodeId, Element<'_>)> + '_ {
         self.element(id)
-            .map(|e| e.children.as_slice())
-            .unwrap_or(&[])
-            .iter()
-            .filter_map(move |&c| self.element(c).map(|e| (c, e)))
+            .map(|e| e.children())
+            .into_iter()
+            .flatten()
+            .filter_map(move |c| self.element(c).map(|e| (c, e)))
     }
 
     /// The concatenated text of the direct text children of `id`.
     pub fn text(&self, id: NodeId) -> String {
         let mut s = String::new();
         if let Some(e) = self.element(id) {
-            for &c in &e.children {
-                if let Some(Node {
-                    kind: NodeKind::Text { value, .. },
-                    ..
-                }) = self.node(c)
-                {
+            for c in e.children() {
+                if let Some(NodeKind::Text { value, .. }) = self.node(c) {
                     s.push_str(value);
                 }
             }
@@ -208,60 +500,231 @@ impl Document {
     /// Room for `n` more nodes without growing (the parser reserves an
     /// estimate from the text, so a large file is not copied at every
     /// doubling of the node list).
-    pub fn reserve(&mut self, n: usize) {
-        self.nodes.reserve_exact(n);
+    pub fn reserve(&mut self, nodes: usize, elems: usize, attrs: usize) {
+        self.nodes.reserve_exact(nodes);
+        self.elems.reserve_exact(elems);
+        self.attrs.reserve_exact(attrs);
+        self.strs.reserve_exact(nodes.saturating_sub(elems));
     }
 
     /// Gives back room reserved beyond the nodes there are.
     pub fn shrink_to_fit(&mut self) {
         self.nodes.shrink_to_fit();
+        self.elems.shrink_to_fit();
+        self.attrs.shrink_to_fit();
+        self.strs.shrink_to_fit();
+        self.owned.shrink_to_fit();
     }
 
-    /// Adds a node (not yet linked to a parent).
-    pub fn push(&mut self, kind: NodeKind, span: Span) -> NodeId {
-        let id = NodeId(u32::try_from(self.nodes.len()).unwrap_or(u32::MAX));
+    fn push_node(&mut self, kind: Kind, data: u32, span: Span) -> NodeId {
+        let id = NodeId(u32::try_from(self.nodes.len()).unwrap_or(NONE));
         self.nodes.push(Node {
-            kind,
             span,
-            parent: None,
+            parent: NONE,
+            next: NONE,
+            data,
+            kind,
             raw: false,
         });
         id
     }
 
-    /// Appends `child` to the children of element `parent`.
-    pub fn append(&mut self, parent: NodeId, child: NodeId) {
-        if let Some(e) = self.element_mut(parent) {
-            e.children.push(child);
+    fn push_str_node(&mut self, kind: Kind, value: Str, span: Span) -> NodeId {
+        let data = u32::try_from(self.strs.len()).unwrap_or(NONE);
+        self.strs.push(value);
+        self.push_node(kind, data, span)
+    }
+
+    /// Adds an element (not yet linked to a parent) with no attributes;
+    /// [`Document::push_attr`] gives it some.
+    pub fn push_element(&mut self, name: &str, ns: Option<&str>, span: Span) -> NodeId {
+        let name = self.own(name);
+        let ns = self.intern_ns(ns);
+        self.push_elem_data(name, ns, span.end, NONE, span)
+    }
+
+    fn push_elem_data(
+        &mut self,
+        name: Str,
+        ns: u32,
+        tag_end: u32,
+        end_tag: u32,
+        span: Span,
+    ) -> NodeId {
+        let data = u32::try_from(self.elems.len()).unwrap_or(NONE);
+        let attr_start = u32::try_from(self.attrs.len()).unwrap_or(NONE);
+        self.elems.push(ElemData {
+            name,
+            ns,
+            attr_start,
+            attr_len: 0,
+            first: NONE,
+            last: NONE,
+            tag_end,
+            end_tag,
+        });
+        self.push_node(Kind::Element, data, span)
+    }
+
+    /// Adds an attribute to element `id` (after its others), built in
+    /// memory: its name, value and whole spans are all `span`.
+    pub fn push_attr(&mut self, id: NodeId, name: &str, ns: Option<&str>, value: &str, span: Span) {
+        let name = self.own(name);
+        let value = self.own(value);
+        let ns = self.intern_ns(ns);
+        self.push_attr_data(
+            id,
+            AttrData {
+                name,
+                value,
+                span,
+                value_start: NONE,
+                ns,
+                quote: b'"',
+            },
+        );
+    }
+
+    fn push_attr_data(&mut self, id: NodeId, a: AttrData) {
+        let Some(ei) = self
+            .slot(id)
+            .filter(|n| n.kind == Kind::Element)
+            .map(|n| n.data as usize)
+        else {
+            return;
+        };
+        let Some(&e) = self.elems.get(ei) else { return };
+        let (s, l) = (e.attr_start as usize, e.attr_len as usize);
+        if s + l != self.attrs.len() {
+            // Not the last element's list: move the list to the end first.
+            let moved: Vec<AttrData> = self.attrs.get(s..s + l).unwrap_or(&[]).to_vec();
+            self.attrs.extend(moved);
+            if let Some(e) = self.elems.get_mut(ei) {
+                e.attr_start = u32::try_from(self.attrs.len() - l).unwrap_or(NONE);
+            }
         }
-        if let Some(n) = self.node_mut(child) {
-            n.parent = Some(parent);
+        self.attrs.push(a);
+        if let Some(e) = self.elems.get_mut(ei) {
+            e.attr_len += 1;
+        }
+        if let Some(n) = self.nodes.get_mut(id.0 as usize) {
+            n.raw = false;
         }
     }
 
-    /// The child list of element `id`, for inserting or removing children.
-    /// Unlike [`Document::element_mut`] the element's own start and end tags
-    /// stay raw (the writer writes children from the list), so an element
-    /// whose children change keeps its tags byte for byte. A self-closing
-    /// source element has no end tag to keep and is marked changed.
-    pub fn children_mut(&mut self, id: NodeId) -> Option<&mut Vec<NodeId>> {
-        let node = self.node_mut(id)?;
-        if let NodeKind::Element(e) = &node.kind
-            && e.end_tag.is_none()
-        {
+    /// Adds a text node (not yet linked to a parent).
+    pub fn push_text(&mut self, value: &str, cdata: bool, span: Span) -> NodeId {
+        let v = self.own(value);
+        let kind = if cdata { Kind::CData } else { Kind::Text };
+        self.push_str_node(kind, v, span)
+    }
+
+    /// Adds a comment (not yet linked to a parent).
+    pub fn push_comment(&mut self, value: &str, span: Span) -> NodeId {
+        let v = self.own(value);
+        self.push_str_node(Kind::Comment, v, span)
+    }
+
+    /// Adds a processing instruction (content as written).
+    pub fn push_pi(&mut self, value: &str, span: Span) -> NodeId {
+        let v = self.own(value);
+        self.push_str_node(Kind::Pi, v, span)
+    }
+
+    /// Adds a doctype (content as written).
+    pub fn push_doctype(&mut self, value: &str, span: Span) -> NodeId {
+        let v = self.own(value);
+        self.push_str_node(Kind::DocType, v, span)
+    }
+
+    fn elem_index(&self, id: NodeId) -> Option<usize> {
+        self.slot(id)
+            .filter(|n| n.kind == Kind::Element)
+            .map(|n| n.data as usize)
+    }
+
+    /// Appends `child` to the children of element `parent`, keeping the
+    /// parent's raw flag (the builder and the parser link this way).
+    fn link(&mut self, parent: NodeId, child: NodeId) {
+        let Some(ei) = self.elem_index(parent) else {
+            return;
+        };
+        let Some(last) = self.elems.get(ei).map(|e| e.last) else {
+            return;
+        };
+        if last == NONE {
+            if let Some(e) = self.elems.get_mut(ei) {
+                e.first = child.0;
+            }
+        } else if let Some(n) = self.nodes.get_mut(last as usize) {
+            n.next = child.0;
+        }
+        if let Some(e) = self.elems.get_mut(ei) {
+            e.last = child.0;
+        }
+        if let Some(n) = self.nodes.get_mut(child.0 as usize) {
+            n.parent = parent.0;
+            n.next = NONE;
+        }
+    }
+
+    /// Appends `child` to the children of element `parent`.
+    pub fn append(&mut self, parent: NodeId, child: NodeId) {
+        self.link(parent, child);
+        if let Some(n) = self.nodes.get_mut(parent.0 as usize) {
+            n.raw = false;
+        }
+    }
+
+    /// Replaces the child list of element `id`, for inserting or removing
+    /// children. The element's own start and end tags stay raw (the
+    /// writer writes children from the list), so an element whose children
+    /// change keeps its tags byte for byte. A self-closing source element
+    /// has no end tag to keep and is marked changed.
+    pub fn set_children(&mut self, id: NodeId, kids: &[NodeId]) {
+        let Some(ei) = self.elem_index(id) else {
+            return;
+        };
+        let self_closing = self.elems.get(ei).is_some_and(|e| e.end_tag == NONE);
+        if let Some(e) = self.elems.get_mut(ei) {
+            e.first = NONE;
+            e.last = NONE;
+        }
+        for &k in kids {
+            self.link(id, k);
+        }
+        if self_closing && let Some(n) = self.nodes.get_mut(id.0 as usize) {
+            n.raw = false;
+        }
+    }
+
+    /// Renames attribute `name` of element `id` to `new_name` and sets its
+    /// value; the element is marked changed. Returns whether it was there.
+    pub fn set_attr(&mut self, id: NodeId, name: &str, new_name: &str, value: &str) -> bool {
+        let Some(e) = self.element(id) else {
+            return false;
+        };
+        let start = e.d.attr_start as usize;
+        let Some(i) = e.attrs().position(|a| a.name() == name) else {
+            return false;
+        };
+        let n = self.own(new_name);
+        let v = self.own(value);
+        if let Some(a) = self.attrs.get_mut(start + i) {
+            a.name = n;
+            a.value = v;
+        }
+        if let Some(node) = self.nodes.get_mut(id.0 as usize) {
             node.raw = false;
         }
-        match &mut node.kind {
-            NodeKind::Element(e) => Some(&mut e.children),
-            _ => None,
-        }
+        true
     }
 
     /// Iterates over all nodes below `id` (not including it) in document order.
     pub fn descendants(&self, id: NodeId) -> Descendants<'_> {
         let mut stack = Vec::new();
-        if let Some(e) = self.element(id) {
-            stack.extend(e.children.iter().rev().copied());
+        if let Some(f) = self.element(id).and_then(|e| e.first_child()) {
+            stack.push(f);
         }
         Descendants { doc: self, stack }
     }
@@ -277,8 +740,11 @@ impl Iterator for Descendants<'_> {
     type Item = NodeId;
     fn next(&mut self) -> Option<NodeId> {
         let id = self.stack.pop()?;
-        if let Some(e) = self.doc.element(id) {
-            self.stack.extend(e.children.iter().rev().copied());
+        if let Some(s) = self.doc.next_sibling(id) {
+            self.stack.push(s);
+        }
+        if let Some(f) = self.doc.element(id).and_then(|e| e.first_child()) {
+            self.stack.push(f);
         }
         Some(id)
     }
@@ -310,11 +776,12 @@ mod tests {
             .collect();
         assert_eq!(kids, ["link", "pulley"]);
         let (_, p) = doc.child_elements(root).nth(1).unwrap();
-        assert_eq!(p.ns.as_deref(), Some("urn:capstan:tendon:1"));
+        assert_eq!(p.ns(), Some("urn:capstan:tendon:1"));
         let (_, l) = doc.child_elements(root).next().unwrap();
         let a = l.attr("name").unwrap();
-        assert_eq!(&src[a.value_span.range()], "a");
-        assert_eq!(&src[a.span.range()], "name = \"a\"");
+        assert_eq!(&src[a.value_span().range()], "a");
+        assert_eq!(&src[a.span().range()], "name = \"a\"");
+        assert_eq!(&src[a.name_span().range()], "name");
     }
 
     #[test]
@@ -323,7 +790,7 @@ mod tests {
         let mut doc = doc.unwrap();
         let root = doc.root.unwrap();
         let (lid, _) = doc.child_elements(root).next().unwrap();
-        doc.element_mut(lid).unwrap().attrs[0].value = "b\"".into();
+        assert!(doc.set_attr(lid, "name", "name", "b\""));
         assert_eq!(
             write::to_string(&doc),
             "<robot name=\"r\">\n  <link name=\"b&quot;\"/>\n</robot>"

@@ -1,7 +1,7 @@
 //! Building the tree from quick-xml events.
 
 use super::escape::unescape;
-use super::{Attr, Document, Element, NodeId, NodeKind, XStr};
+use super::{AttrData, Document, Kind, NONE, NodeId, Str};
 use crate::diag::{Diagnostic, Limit};
 use crate::source::{FileId, Span};
 use quick_xml::Reader;
@@ -62,15 +62,16 @@ struct Builder<'a> {
     doc: Document,
     /// Open elements.
     stack: Vec<NodeId>,
-    /// In-scope namespace bindings (prefix, uri); "" is the default namespace.
-    ns: Vec<(String, Arc<str>)>,
+    /// In-scope namespace bindings (prefix, uri as an index of the
+    /// document's namespaces, 0 when the binding is empty); "" is the
+    /// default namespace.
+    ns: Vec<(&'a str, u32)>,
     /// How many bindings each open element pushed.
     ns_marks: Vec<usize>,
     /// A run of text and references not yet turned into a node.
     pending_text: Option<(usize, usize)>,
-    /// The attributes of the tag being read, moved into an exactly sized
-    /// list for its element (one allocation per element, not a growing one).
-    scratch: Vec<Attr>,
+    /// The attributes of the tag being read, before its element exists.
+    scratch: Vec<AttrData>,
     diags: Vec<Diagnostic>,
 }
 
@@ -82,15 +83,23 @@ impl<'a> Builder<'a> {
         // is at most one text node after each tag: twice the count of `<`
         // bounds the node list (clamped by the node limit), given back at
         // the end of the parse.
-        let tags = text.bytes().filter(|&b| b == b'<').count();
-        doc.reserve((2 * tags + 1).min(opts.max_nodes.saturating_add(1)));
+        // Attributes are about one per `=`; both estimates are given back
+        // at the end of the parse.
+        let (mut tags, mut eqs) = (0usize, 0usize);
+        for &b in text.as_bytes() {
+            tags += usize::from(b == b'<');
+            eqs += usize::from(b == b'=');
+        }
+        let nodes = (2 * tags + 1).min(opts.max_nodes.saturating_add(1));
+        doc.reserve(nodes, tags.min(nodes), eqs);
+        let xml_ns = doc.intern_ns(Some(XML_NS));
         Builder {
             text,
             file,
             opts,
             doc,
             stack: Vec::new(),
-            ns: vec![("xml".into(), Arc::from(XML_NS))],
+            ns: vec![("xml", xml_ns)],
             ns_marks: Vec::new(),
             pending_text: None,
             scratch: Vec::new(),
@@ -144,24 +153,24 @@ impl<'a> Builder<'a> {
                 Event::Empty(e) => self.open(&e, start, end, true)?,
                 Event::End(_) => self.close(start, end),
                 Event::CData(c) => {
-                    let value = XStr::from(String::from_utf8_lossy(&c));
-                    self.leaf(NodeKind::Text { value, cdata: true }, start, end)?;
+                    let v = self.borrowed(&c);
+                    self.leaf(Kind::CData, v, start, end)?;
                 }
                 Event::Comment(c) => {
-                    let value = String::from_utf8_lossy(&c).into_owned();
-                    self.leaf(NodeKind::Comment(value), start, end)?;
+                    let v = self.borrowed(&c);
+                    self.leaf(Kind::Comment, v, start, end)?;
                 }
                 Event::PI(p) => {
-                    let value = String::from_utf8_lossy(&p).into_owned();
-                    self.leaf(NodeKind::Pi(value), start, end)?;
+                    let v = self.borrowed(&p);
+                    self.leaf(Kind::Pi, v, start, end)?;
                 }
                 Event::Decl(d) => {
-                    let value = String::from_utf8_lossy(&d).into_owned();
-                    self.leaf(NodeKind::Decl(value), start, end)?;
+                    let v = self.borrowed(&d);
+                    self.leaf(Kind::Decl, v, start, end)?;
                 }
                 Event::DocType(d) => {
-                    let value = String::from_utf8_lossy(&d).into_owned();
-                    self.leaf(NodeKind::DocType(value), start, end)?;
+                    let v = self.borrowed(&d);
+                    self.leaf(Kind::DocType, v, start, end)?;
                 }
                 Event::Text(_) | Event::GeneralRef(_) | Event::Eof => {}
             }
@@ -183,7 +192,7 @@ impl<'a> Builder<'a> {
             let (name, tag) = self
                 .doc
                 .element(open)
-                .map(|e| (e.name.clone(), e.start_tag))
+                .map(|e| (e.name().to_string(), e.start_tag()))
                 .unwrap_or_default();
             return Err(
                 Diagnostic::new(XML_SYNTAX, format!("element `<{name}>` is never closed"))
@@ -221,39 +230,38 @@ impl<'a> Builder<'a> {
                 .into());
         }
         self.check_count(s)?;
-        self.leaf(
-            NodeKind::Text {
-                value: XStr::from(value),
-                cdata: false,
-            },
-            s,
-            e,
-        )
+        let v = match value {
+            std::borrow::Cow::Borrowed(_) => Document::source_str(s, e),
+            std::borrow::Cow::Owned(o) => self.doc.own(&o),
+        };
+        self.leaf(Kind::Text, v, s, e)
     }
 
-    fn leaf(&mut self, kind: NodeKind, start: usize, end: usize) -> Result<(), Fatal> {
-        let id = self.doc.push(kind, self.span(start, end));
+    /// A string of the source text that quick-xml handed back: its range
+    /// when it is a slice of the text (always, for a `&str` reader), else
+    /// a copy.
+    fn borrowed(&mut self, part: &[u8]) -> Str {
+        match self.offset_of(part) {
+            Some(at) => Document::source_str(at, at + part.len()),
+            None => {
+                let s = String::from_utf8_lossy(part);
+                self.doc.own(&s)
+            }
+        }
+    }
+
+    fn leaf(&mut self, kind: Kind, value: Str, start: usize, end: usize) -> Result<(), Fatal> {
+        let id = self.doc.push_str_node(kind, value, self.span(start, end));
         self.attach(id, start)
     }
 
     fn attach(&mut self, id: NodeId, at: usize) -> Result<(), Fatal> {
-        if let Some(n) = self.doc.node_mut(id) {
+        if let Some(n) = self.doc.nodes.get_mut(id.0 as usize) {
             n.raw = true;
         }
         match self.stack.last().copied() {
-            Some(parent) => {
-                if let Some(n) = self.doc.node_mut(id) {
-                    n.parent = Some(parent);
-                }
-                // Direct access: attaching must not clear the parent's raw flag.
-                if let Some(super::Node {
-                    kind: NodeKind::Element(e),
-                    ..
-                }) = self.doc.node_mut(parent)
-                {
-                    e.children.push(id);
-                }
-            }
+            // Linking must not clear the parent's raw flag.
+            Some(parent) => self.doc.link(parent, id),
             None => {
                 let is_elem = self.doc.element(id).is_some();
                 if is_elem {
@@ -287,54 +295,51 @@ impl<'a> Builder<'a> {
                 .at(self.span(start, end))
                 .into());
         }
-        // The tag is a slice of the `&str` source, so its bytes are UTF-8:
-        // no lossy conversion and no `Cow` step.
-        let name = XStr::from(std::str::from_utf8(e.name().as_ref()).unwrap_or("\u{FFFD}"));
-        if !is_name(&name) {
+        // The tag is a slice of the `&str` source, so its bytes are UTF-8.
+        let raw_name = e.name().into_inner();
+        let n0 = self.offset_of(raw_name).unwrap_or(start + 1);
+        let text: &'a str = self.text;
+        let name: &'a str = text.get(n0..n0 + raw_name.len()).unwrap_or("\u{FFFD}");
+        if !is_name(name) {
             return Err(self
                 .syntax(
                     start,
                     (end - start).min(name.len() + 1).max(1),
-                    bad_name("element", &name),
+                    bad_name("element", name),
                 )
                 .into());
         }
         self.attributes(e, start, end)?;
-        let mut attrs = std::mem::take(&mut self.scratch);
+        let attrs = std::mem::take(&mut self.scratch);
         let pushed = self.push_ns(&attrs);
         let el_ns = self.resolve_prefix(
             name.split_once(':').map_or("", |(p, _)| p),
             true,
             start,
-            &name,
-        );
-        for a in &mut attrs {
-            if let Some((p, _)) = a.name.split_once(':') {
-                if p != "xmlns" {
-                    a.ns = self.resolve_prefix(p, false, a.name_span.start as usize, &a.name);
-                }
-            }
-        }
-        // Moving them into a list made for their number allocates exactly the attributes there are (a
-        // growing Vec keeps room for 4, 104 bytes each, and most URDF
-        // elements have one or two); the scratch list keeps its room for
-        // the next tag.
-        let mut exact: Vec<Attr> = Vec::with_capacity(attrs.len());
-        exact.append(&mut attrs);
-        self.scratch = attrs;
-        let attrs = exact;
-        let el = Element {
             name,
-            ns: el_ns,
-            attrs,
-            children: Vec::new(),
-            start_tag: self.span(start, end),
-            end_tag: None,
-        };
-        let id = self
-            .doc
-            .push(NodeKind::Element(Box::new(el)), self.span(start, end));
+        );
+        let id = self.doc.push_elem_data(
+            Document::source_str(n0, n0 + name.len()),
+            el_ns,
+            u32::try_from(end).unwrap_or(NONE),
+            NONE,
+            self.span(start, end),
+        );
+        for mut a in attrs.iter().copied() {
+            // Attribute names of a parsed tag are ranges of the source.
+            let an: &'a str = text.get(source_range(a.name)).unwrap_or("");
+            if let Some((p, _)) = an.split_once(':')
+                && p != "xmlns"
+            {
+                a.ns = self.resolve_prefix(p, false, a.span.start as usize, an);
+            }
+            self.doc.push_attr_data(id, a);
+        }
+        self.scratch = attrs;
         self.attach(id, start)?;
+        if let Some(n) = self.doc.nodes.get_mut(id.0 as usize) {
+            n.raw = true;
+        }
         if empty {
             self.pop_ns(pushed);
         } else {
@@ -350,12 +355,13 @@ impl<'a> Builder<'a> {
         };
         let pushed = self.ns_marks.pop().unwrap_or(0);
         self.pop_ns(pushed);
-        let file = self.file;
-        if let Some(n) = self.doc.node_mut(id) {
-            n.span = Span::new(file, n.span.start as usize, end);
-            if let NodeKind::Element(e) = &mut n.kind {
-                e.end_tag = Some(Span::new(file, start, end));
-            }
+        let Some(n) = self.doc.nodes.get_mut(id.0 as usize) else {
+            return;
+        };
+        n.span.end = u32::try_from(end).unwrap_or(NONE);
+        let ei = n.data as usize;
+        if let Some(e) = self.doc.elems.get_mut(ei) {
+            e.end_tag = u32::try_from(start).unwrap_or(NONE);
         }
     }
 
@@ -373,14 +379,16 @@ impl<'a> Builder<'a> {
         e: &BytesStart<'_>,
         start: usize,
         end: usize,
-        out: &mut Vec<Attr>,
+        out: &mut Vec<AttrData>,
     ) -> Result<(), Fatal> {
         // Duplicates: a tag with a few attributes compares with the earlier
         // ones; past `SMALL` they go into a set (quick-xml's own check
         // compares each attribute with every earlier one: 100,000
         // attributes on one element took 27 s).
         const SMALL: usize = 8;
-        let mut seen: HashSet<XStr> = HashSet::new();
+        let text: &'a str = self.text;
+        let mut names: Vec<&'a str> = Vec::new();
+        let mut seen: HashSet<&'a str> = HashSet::new();
         for a in e.attributes().with_checks(false) {
             let a = match a {
                 Ok(a) => a,
@@ -393,20 +401,21 @@ impl<'a> Builder<'a> {
             };
             let key = a.key.as_ref();
             let k0 = self.offset_of(key).unwrap_or(start);
-            let name = XStr::from(std::str::from_utf8(key).unwrap_or("\u{FFFD}"));
-            if !is_name(&name) {
+            let name: &'a str = text.get(k0..k0 + key.len()).unwrap_or("\u{FFFD}");
+            if !is_name(name) {
                 return Err(self
-                    .syntax(k0, key.len().max(1), bad_name("attribute", &name))
+                    .syntax(k0, key.len().max(1), bad_name("attribute", name))
                     .into());
             }
-            let twice = if out.len() < SMALL {
-                out.iter().any(|o| o.name == name)
+            let twice = if names.len() < SMALL {
+                names.contains(&name)
             } else {
                 if seen.is_empty() {
-                    seen.extend(out.iter().map(|o| o.name.clone()));
+                    seen.extend(names.iter().copied());
                 }
-                !seen.insert(name.clone())
+                !seen.insert(name)
             };
+            names.push(name);
             if twice {
                 let msg = format!(
                     "bad attribute: `{name}` is given twice in this element (XML allows each attribute once)"
@@ -415,22 +424,24 @@ impl<'a> Builder<'a> {
             }
             let raw_val: &[u8] = a.value.as_ref();
             let v0 = self.offset_of(raw_val).unwrap_or(k0);
-            let raw = std::str::from_utf8(raw_val).unwrap_or("");
+            let raw = text.get(v0..v0 + raw_val.len()).unwrap_or("");
             let value = unescape(raw, true)
                 .map_err(|r| Box::new(self.syntax(v0 + r.offset, r.len, r.message)))?;
-            let quote = self
-                .text
+            let value = match value {
+                std::borrow::Cow::Borrowed(_) => Document::source_str(v0, v0 + raw.len()),
+                std::borrow::Cow::Owned(o) => self.doc.own(&o),
+            };
+            let quote = text
                 .as_bytes()
                 .get(v0.wrapping_sub(1))
                 .copied()
                 .unwrap_or(b'"');
-            out.push(Attr {
-                name,
-                ns: None,
-                value: XStr::from(value),
+            out.push(AttrData {
+                name: Document::source_str(k0, k0 + key.len()),
+                value,
                 span: self.span(k0, v0 + raw_val.len() + 1),
-                name_span: self.span(k0, k0 + key.len()),
-                value_span: self.span(v0, v0 + raw_val.len()),
+                value_start: u32::try_from(v0).unwrap_or(NONE),
+                ns: 0,
                 quote,
             });
         }
@@ -444,18 +455,26 @@ impl<'a> Builder<'a> {
         (p >= base && p + part.len() <= base + self.text.len()).then(|| p - base)
     }
 
-    fn push_ns(&mut self, attrs: &[Attr]) -> usize {
+    fn push_ns(&mut self, attrs: &[AttrData]) -> usize {
+        let text: &'a str = self.text;
         let mut n = 0;
         for a in attrs {
-            let prefix = if a.name == "xmlns" {
+            // Attribute names of a parsed tag are ranges of the source.
+            let name: &'a str = text.get(source_range(a.name)).unwrap_or("");
+            let prefix = if name == "xmlns" {
                 ""
-            } else if let Some(p) = a.name.strip_prefix("xmlns:") {
+            } else if let Some(p) = name.strip_prefix("xmlns:") {
                 p
             } else {
                 continue;
             };
-            self.ns
-                .push((prefix.to_string(), Arc::from(a.value.as_str())));
+            let uri = self.doc.str(a.value).to_string();
+            let i = if uri.is_empty() {
+                0
+            } else {
+                self.doc.intern_ns(Some(&uri))
+            };
+            self.ns.push((prefix, i));
             n += 1;
         }
         n
@@ -466,25 +485,19 @@ impl<'a> Builder<'a> {
         self.ns.truncate(keep);
     }
 
-    fn resolve_prefix(
-        &mut self,
-        prefix: &str,
-        element: bool,
-        at: usize,
-        name: &str,
-    ) -> Option<Arc<str>> {
+    /// The namespace (index) `prefix` is bound to; 0 for none.
+    fn resolve_prefix(&mut self, prefix: &str, element: bool, at: usize, name: &str) -> u32 {
         if prefix.is_empty() && !element {
-            return None;
+            return 0;
         }
         let found = self
             .ns
             .iter()
             .rev()
-            .find(|(p, _)| p == prefix)
-            .map(|(_, u)| u.clone());
+            .find(|(p, _)| *p == prefix)
+            .map(|&(_, u)| u);
         match found {
-            Some(u) if u.is_empty() => None,
-            Some(u) => Some(u),
+            Some(u) => u,
             None => {
                 if !prefix.is_empty() {
                     self.diags.push(
@@ -500,10 +513,15 @@ impl<'a> Builder<'a> {
                         .help(format!("declare it on the root, e.g. xmlns:{prefix}=\"…\"")),
                     );
                 }
-                None
+                0
             }
         }
     }
+}
+
+/// The byte range of a string of the source text.
+fn source_range(s: Str) -> std::ops::Range<usize> {
+    s.off as usize..s.off as usize + s.len as usize
 }
 
 fn pos(r: &Reader<&[u8]>) -> usize {

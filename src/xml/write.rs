@@ -35,9 +35,8 @@ pub fn write_node(doc: &Document, id: NodeId, out: &mut String) {
 }
 
 fn raw_slice(doc: &Document, id: NodeId, part: Option<crate::source::Span>) -> Option<&str> {
-    let node = doc.node(id)?;
     let span = part?;
-    (node.raw && span.file == doc.file)
+    (doc.is_raw(id) && span.file == doc.file)
         .then(|| doc.source.get(span.range()))
         .flatten()
 }
@@ -46,37 +45,41 @@ fn enter(doc: &Document, id: NodeId, out: &mut String, stack: &mut Vec<Step>) {
     let Some(node) = doc.node(id) else {
         return;
     };
-    if let NodeKind::Element(e) = &node.kind {
-        if let Some(raw) = raw_slice(doc, id, Some(e.start_tag)) {
+    if let NodeKind::Element(e) = node {
+        if let Some(raw) = raw_slice(doc, id, Some(e.start_tag())) {
             out.push_str(raw);
         } else {
             out.push('<');
-            out.push_str(&e.name);
-            for a in &e.attrs {
+            out.push_str(e.name());
+            for a in e.attrs() {
                 out.push(' ');
-                out.push_str(&a.name);
+                out.push_str(a.name());
                 out.push_str("=\"");
-                out.push_str(&escape_attr(&a.value));
+                out.push_str(&escape_attr(a.value()));
                 out.push('"');
             }
-            if e.children.is_empty() {
+            if !e.has_children() {
                 out.push_str("/>");
                 return;
             }
             out.push('>');
         }
-        if e.end_tag.is_none() && node.raw {
+        if e.end_tag().is_none() && doc.is_raw(id) {
             return; // self-closing in the source
         }
         stack.push(Step::Exit(id));
-        stack.extend(e.children.iter().rev().map(|&c| Step::Enter(c)));
+        let mark = stack.len();
+        stack.extend(e.children().map(Step::Enter));
+        if let Some(kids) = stack.get_mut(mark..) {
+            kids.reverse();
+        }
         return;
     }
-    if let Some(raw) = raw_slice(doc, id, Some(node.span)) {
+    if let Some(raw) = raw_slice(doc, id, doc.span(id)) {
         out.push_str(raw);
         return;
     }
-    match &node.kind {
+    match node {
         NodeKind::Text { value, cdata: true } => {
             out.push_str("<![CDATA[");
             out.push_str(value);
@@ -111,11 +114,11 @@ fn exit(doc: &Document, id: NodeId, out: &mut String) {
     let Some(e) = doc.element(id) else {
         return;
     };
-    if let Some(raw) = raw_slice(doc, id, e.end_tag) {
+    if let Some(raw) = raw_slice(doc, id, e.end_tag()) {
         out.push_str(raw);
     } else {
         out.push_str("</");
-        out.push_str(&e.name);
+        out.push_str(e.name());
         out.push('>');
     }
 }

@@ -206,7 +206,7 @@ fn transmissions(robot: &Robot, doc: &capstan::xml::Document) -> Vec<Trans> {
     let mut out = Vec::new();
     for rc in &robot.ros2_control {
         for (tid, t) in doc.child_elements(rc.node) {
-            if t.name != "transmission" {
+            if t.name() != "transmission" {
                 continue;
             }
             let mut tr = Trans {
@@ -218,11 +218,11 @@ fn transmissions(robot: &Robot, doc: &capstan::xml::Document) -> Vec<Trans> {
             for (cid, c) in doc.child_elements(tid) {
                 let child = |n: &str, d: f64| {
                     doc.child_elements(cid)
-                        .find(|(_, e)| e.name == n)
+                        .find(|(_, e)| e.name() == n)
                         .map_or(d, |(i, _)| doc.text(i).trim().parse().unwrap())
                 };
                 let name = c.attr_value("name").unwrap_or("").to_string();
-                match c.name.as_str() {
+                match c.name() {
                     "plugin" => tr.plugin = doc.text(cid).trim().to_string(),
                     "actuator" => tr
                         .actuators
@@ -775,14 +775,14 @@ fn gazebo_springs(text: &str) -> Vec<(String, f64, f64)> {
     let root = doc.root.unwrap();
     let mut out = Vec::new();
     for (id, e) in doc.child_elements(root) {
-        if e.name != "gazebo" {
+        if e.name() != "gazebo" {
             continue;
         }
         let joint = e.attr_value("reference").unwrap_or("").to_string();
         let value = |tag: &str| {
             let c = doc
                 .child_elements(id)
-                .find(|(_, c)| c.name == tag)
+                .find(|(_, c)| c.name() == tag)
                 .unwrap_or_else(|| panic!("<gazebo reference={joint}> without <{tag}>"));
             doc.text(c.0).trim().parse::<f64>().unwrap()
         };

@@ -51,11 +51,11 @@ fn by_id(doc: &Document, id: &str) -> NodeId {
 }
 
 /// `<g>` elements below `at` whose class list starts with `class`.
-fn classed<'a>(doc: &'a Document, at: NodeId, class: &str) -> Vec<&'a capstan::xml::Element> {
+fn classed<'a>(doc: &'a Document, at: NodeId, class: &str) -> Vec<capstan::xml::Element<'a>> {
     doc.descendants(at)
         .filter_map(|n| doc.element(n))
         .filter(|e| {
-            e.name == "g"
+            e.name() == "g"
                 && e.attr_value("class")
                     .and_then(|c| c.split(' ').next())
                     .is_some_and(|c| c == class)
@@ -75,7 +75,7 @@ fn svg_is_well_formed_and_has_every_vertex_and_edge() {
         let svg = ok_stdout(&["graph", &f, "--format", "svg"]);
         let doc = svg_doc(&svg);
         let root = doc.element(doc.root.unwrap()).unwrap();
-        assert_eq!(root.name, "svg");
+        assert_eq!(root.name(), "svg");
         assert_eq!(root.attr_value("xmlns"), Some("http://www.w3.org/2000/svg"));
         let g = by_id(&doc, "mechanism-graph");
         let vertices = v["graph"]["vertices"].as_array().unwrap();

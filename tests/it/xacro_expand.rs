@@ -99,17 +99,13 @@ fn canon(text: &str) -> Vec<Canon> {
 }
 
 fn canon_node(doc: &Document, id: NodeId) -> Option<Canon> {
-    match &doc.node(id)?.kind {
+    match doc.node(id)? {
         NodeKind::Element(e) => Some(Canon::Elem(
-            e.name.to_string(),
-            e.attrs
-                .iter()
-                .map(|a| (a.name.to_string(), a.value.to_string()))
+            e.name().to_string(),
+            e.attrs()
+                .map(|a| (a.name().to_string(), a.value().to_string()))
                 .collect(),
-            e.children
-                .iter()
-                .filter_map(|&c| canon_node(doc, c))
-                .collect(),
+            e.children().filter_map(|c| canon_node(doc, c)).collect(),
         )),
         NodeKind::Text { value, .. } if !value.trim().is_empty() => Some(Canon::Text(
             value.split_whitespace().collect::<Vec<_>>().join(" "),

@@ -55,19 +55,22 @@ fn output_nodes_point_into_the_macro_body_and_know_their_call_site() {
     let root = doc.root.unwrap();
     let links: Vec<_> = doc.child_elements(root).map(|(id, _)| id).collect();
     assert_eq!(links.len(), 2);
-    let src = &sm.get(doc.node(links[0]).unwrap().span.file).unwrap().text;
+    let src = &sm.get(doc.span(links[0]).unwrap().file).unwrap().text;
     for (i, &l) in links.iter().enumerate() {
-        let span = doc.node(l).unwrap().span;
+        let span = doc.span(l).unwrap();
         assert_eq!(&src[span.range()], "<link name=\"${n}\"/>");
         let chain = x.call_chain(l);
         assert_eq!(chain.len(), 1);
         assert_eq!(chain[0].macro_name, "wheel");
         let call = &src[chain[0].call_span.range()];
         assert_eq!(call, format!("<xacro:wheel n=\"{}\"/>", ["a", "b"][i]));
-        let NodeKind::Element(e) = &doc.node(l).unwrap().kind else {
+        let NodeKind::Element(e) = doc.node(l).unwrap() else {
             panic!()
         };
-        assert_eq!(&src[e.attrs[0].span.range()], "name=\"${n}\"");
+        assert_eq!(
+            &src[e.attrs().next().unwrap().span().range()],
+            "name=\"${n}\""
+        );
     }
 }
 

@@ -251,11 +251,11 @@ fn add_gazebo_springs(doc: &mut Document, root: NodeId, robot: &Robot, r: &Analy
         let ours: Vec<NodeId> = doc
             .child_elements(root)
             .filter(|(id, e)| {
-                e.name == "gazebo"
+                e.name() == "gazebo"
                     && e.attr_value("reference") == Some(name)
                     && doc
                         .child_elements(*id)
-                        .all(|(_, c)| GAZEBO_SPRING.contains(&c.name.as_str()))
+                        .all(|(_, c)| GAZEBO_SPRING.contains(&c.name()))
             })
             .map(|(id, _)| id)
             .collect();
@@ -282,7 +282,7 @@ fn replace_spec(doc: &mut Document, parent: NodeId, spec: &tree::Spec, unit: &st
         .map(|(_, v)| v.as_str());
     let stale: Vec<NodeId> = doc
         .child_elements(parent)
-        .filter(|(_, e)| e.name == spec.name && name.is_some() && e.attr_value("name") == name)
+        .filter(|(_, e)| e.name() == spec.name && name.is_some() && e.attr_value("name") == name)
         .map(|(id, _)| id)
         .collect();
     for id in stale {
@@ -295,7 +295,7 @@ fn replace_spec(doc: &mut Document, parent: NodeId, spec: &tree::Spec, unit: &st
 fn strip(doc: &mut Document, root: NodeId) {
     let ext: Vec<NodeId> = doc
         .child_elements(root)
-        .filter(|(_, e)| e.ns.as_deref() == Some(TENDON_NS))
+        .filter(|(_, e)| e.ns() == Some(TENDON_NS))
         .map(|(id, _)| id)
         .collect();
     for id in ext {
@@ -312,12 +312,7 @@ fn remount_link_pulleys(doc: &mut Document, robot: &Robot, r: &Analysed) {
             continue;
         };
         let arm = robot.joint_name(lp.arm).to_string();
-        if let Some(e) = doc.element_mut(p.node) {
-            for a in e.attrs.iter_mut().filter(|a| a.name == "link") {
-                a.name = "joint".into();
-                a.value = arm.as_str().into();
-            }
-        }
+        doc.set_attr(p.node, "link", "joint", &arm);
         if lp.flip {
             flip_wraps(doc, r, &p.name.value);
         }
@@ -341,10 +336,12 @@ fn flip_wraps(doc: &mut Document, r: &Analysed, name: &str) {
         })
         .collect();
     for id in wraps {
-        if let Some(e) = doc.element_mut(id) {
-            for a in e.attrs.iter_mut().filter(|a| a.name == "sense") {
-                a.value = if a.value.trim() == "-" { "+" } else { "-" }.into();
-            }
+        let flipped = doc
+            .element(id)
+            .and_then(|e| e.attr_value("sense"))
+            .map(|v| if v.trim() == "-" { "+" } else { "-" });
+        if let Some(v) = flipped {
+            doc.set_attr(id, "sense", "sense", v);
         }
     }
 }

@@ -6,7 +6,7 @@
 //! [`crate::xml::write::to_string`]; new nodes are written canonically.
 
 use crate::source::Span;
-use crate::xml::{Attr, Document, Element, NodeId, NodeKind};
+use crate::xml::{Document, NodeId, NodeKind};
 
 /// An element to build: name, attributes, text or children.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,41 +55,17 @@ fn no_span(doc: &Document) -> Span {
 /// A text node.
 pub fn text_node(doc: &mut Document, s: &str) -> NodeId {
     let span = no_span(doc);
-    doc.push(
-        NodeKind::Text {
-            value: s.into(),
-            cdata: false,
-        },
-        span,
-    )
+    doc.push_text(s, false, span)
 }
 
 /// Builds `spec` as a subtree; children go on their own lines, indented
 /// by `indent` + `unit`.
 pub fn build(doc: &mut Document, spec: &Spec, indent: &str, unit: &str) -> NodeId {
     let span = no_span(doc);
-    let attrs = spec
-        .attrs
-        .iter()
-        .map(|(n, v)| Attr {
-            name: n.into(),
-            ns: None,
-            value: v.into(),
-            span,
-            name_span: span,
-            value_span: span,
-            quote: b'"',
-        })
-        .collect();
-    let el = Element {
-        name: spec.name.as_str().into(),
-        ns: None,
-        attrs,
-        children: Vec::new(),
-        start_tag: span,
-        end_tag: None,
-    };
-    let id = doc.push(NodeKind::Element(Box::new(el)), span);
+    let id = doc.push_element(&spec.name, None, span);
+    for (n, v) in &spec.attrs {
+        doc.push_attr(id, n, None, v, span);
+    }
     if let Some(t) = &spec.text {
         let t = text_node(doc, t);
         doc.append(id, t);
@@ -110,11 +86,11 @@ pub fn build(doc: &mut Document, spec: &Spec, indent: &str, unit: &str) -> NodeI
 
 /// Whitespace-only text.
 fn is_ws(doc: &Document, id: NodeId) -> Option<&str> {
-    match doc.node(id).map(|n| &n.kind) {
+    match doc.node(id) {
         Some(NodeKind::Text {
             value,
             cdata: false,
-        }) if value.trim().is_empty() => Some(value.as_str()),
+        }) if value.trim().is_empty() => Some(value),
         _ => None,
     }
 }
@@ -124,7 +100,7 @@ fn is_ws(doc: &Document, id: NodeId) -> Option<&str> {
 pub fn indents(doc: &Document, parent: NodeId) -> (String, String) {
     let kids = doc
         .element(parent)
-        .map(|e| e.children.clone())
+        .map(|e| e.children().collect::<Vec<_>>())
         .unwrap_or_default();
     let after_nl = |s: &str| s.rsplit('\n').next().unwrap_or("").to_string();
     let child = kids
@@ -157,7 +133,7 @@ pub fn append_spec(doc: &mut Document, parent: NodeId, spec: &Spec, unit: &str) 
     let (child_indent, _) = indents(doc, parent);
     let closing = doc
         .element(parent)
-        .and_then(|e| e.children.last().copied())
+        .and_then(|e| e.last_child())
         .filter(|&k| is_ws(doc, k).is_some());
     let has_ws = closing.is_some();
     let ws = text_node(
@@ -169,7 +145,8 @@ pub fn append_spec(doc: &mut Document, parent: NodeId, spec: &Spec, unit: &str) 
         },
     );
     let id = build(doc, spec, &child_indent, unit);
-    if let Some(kids) = doc.children_mut(parent) {
+    if let Some(e) = doc.element(parent) {
+        let mut kids: Vec<NodeId> = e.children().collect();
         let at = if has_ws {
             kids.len().saturating_sub(1)
         } else {
@@ -181,11 +158,7 @@ pub fn append_spec(doc: &mut Document, parent: NodeId, spec: &Spec, unit: &str) 
         if has_ws {
             kids.insert(at, ws);
         }
-    }
-    for n in [id, ws] {
-        if let Some(node) = doc.node_mut(n) {
-            node.parent = Some(parent);
-        }
+        doc.set_children(parent, &kids);
     }
     id
 }
@@ -194,7 +167,7 @@ pub fn append_spec(doc: &mut Document, parent: NodeId, spec: &Spec, unit: &str) 
 pub fn remove(doc: &mut Document, parent: NodeId, child: NodeId) {
     let kids = doc
         .element(parent)
-        .map(|e| e.children.clone())
+        .map(|e| e.children().collect::<Vec<_>>())
         .unwrap_or_default();
     let Some(pos) = kids.iter().position(|&k| k == child) else {
         return;
@@ -203,7 +176,9 @@ pub fn remove(doc: &mut Document, parent: NodeId, child: NodeId) {
         .checked_sub(1)
         .and_then(|p| kids.get(p).copied())
         .filter(|&k| is_ws(doc, k).is_some());
-    if let Some(list) = doc.children_mut(parent) {
-        list.retain(|&k| k != child && Some(k) != ws_before);
-    }
+    let kept: Vec<NodeId> = kids
+        .into_iter()
+        .filter(|&k| k != child && Some(k) != ws_before)
+        .collect();
+    doc.set_children(parent, &kept);
 }

@@ -63,7 +63,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 let written = |attr: &str| {
                     cx.doc
                         .child_elements(j.node)
-                        .find(|(_, e)| e.ns.is_none() && e.name == "limit")
+                        .find(|(_, e)| e.ns().is_none() && e.name() == "limit")
                         .is_some_and(|(_, e)| e.attr(attr).is_some())
                 };
                 for what in ["effort", "velocity"] {

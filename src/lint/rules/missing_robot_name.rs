@@ -43,7 +43,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         .doc
         .root
         .and_then(|id| cx.doc.element(id))
-        .is_some_and(|e| e.name == "robot" && e.ns.is_none());
+        .is_some_and(|e| e.name() == "robot" && e.ns().is_none());
     if missing && is_robot {
         out.push(
             Diagnostic::new(codes::MISSING_ROBOT_NAME, "the robot has no name")

@@ -36,7 +36,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         .doc
         .root
         .and_then(|r| cx.doc.element(r))
-        .is_some_and(|e| e.name == "robot" && e.ns.is_none());
+        .is_some_and(|e| e.name() == "robot" && e.ns().is_none());
     if is_robot && cx.robot.links.is_empty() {
         out.push(Diagnostic::new(codes::NO_LINKS, "the robot has no links").at(cx.robot.span));
     }

@@ -68,10 +68,10 @@ fn zero(n: &Num, what: &str, owner: &str, out: &mut Vec<Diagnostic>) {
 /// Whether the `k`-th `<actuator>` of the ROS 1 transmission `node` has a
 /// `<mechanicalReduction>` element (the reader keeps only its number).
 fn has_reduction_element(cx: &LintContext<'_>, node: NodeId, k: usize) -> bool {
-    let plain = |e: &crate::xml::Element, name: &str| e.ns.is_none() && e.name == name;
+    let plain = |e: crate::xml::Element<'_>, name: &str| e.ns().is_none() && e.name() == name;
     cx.doc
         .child_elements(node)
-        .filter(|(_, e)| plain(e, "actuator"))
+        .filter(|(_, e)| plain(*e, "actuator"))
         .nth(k)
         .is_some_and(|(aid, _)| {
             cx.doc

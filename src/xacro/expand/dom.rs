@@ -426,31 +426,31 @@ impl Dom {
         top: bool,
     ) -> Option<Id> {
         let n = doc.node(nid)?;
-        let kind = match &n.kind {
+        let kind = match n {
             NodeKind::Element(e) => {
-                let name = self.intern(&e.name);
+                let name = self.intern(e.name());
                 let attrs = e
-                    .attrs
-                    .iter()
+                    .attrs()
                     .map(|a| DAttr {
-                        name: self.intern(&a.name),
-                        value: Rc::from(a.value.as_str()),
-                        span: a.span,
+                        name: self.intern(a.name()),
+                        value: Rc::from(a.value()),
+                        span: a.span(),
                     })
                     .collect();
                 DKind::Element { name, attrs }
             }
             NodeKind::Text { value, .. } if top && value.trim().is_empty() => return None,
             NodeKind::Text { value, cdata: true } => DKind::CData(Rc::from(eol(value).as_ref())),
-            NodeKind::Text { value, .. } => DKind::Text(Rc::from(value.as_str())),
+            NodeKind::Text { value, .. } => DKind::Text(Rc::from(value)),
             NodeKind::Comment(c) => DKind::Comment(Rc::from(eol(c).as_ref())),
             NodeKind::Pi(p) => DKind::Pi(eol(p).into_owned()),
-            NodeKind::DocType(d) => DKind::DocType(d.clone()),
+            NodeKind::DocType(d) => DKind::DocType(d.to_string()),
             NodeKind::Decl(_) => return None,
         };
-        let id = self.alloc(kind, n.span, chain);
-        if let NodeKind::Element(e) = &n.kind {
-            for &c in &e.children {
+        let span = doc.span(nid)?;
+        let id = self.alloc(kind, span, chain);
+        if let NodeKind::Element(e) = n {
+            for c in e.children() {
                 if let Some(cid) = self.import_node(doc, c, chain, false) {
                     self.append_merging_text(id, cid);
                 }

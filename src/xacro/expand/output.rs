@@ -3,7 +3,7 @@
 
 use super::dom::{ChainId, DKind, Dom, Id};
 use crate::source::{FileId, SourceMap};
-use crate::xml::{Attr, Document, Element, NodeId, NodeKind};
+use crate::xml::{Document, NodeId};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -52,7 +52,7 @@ fn convert(
 ) -> Option<NodeId> {
     let span = dom.span(id);
     let mark = ns.len();
-    let kind = match dom.kind(id)? {
+    let nid = match dom.kind(id)? {
         DKind::Element { name, attrs } => {
             for a in attrs {
                 if &*a.name == "xmlns" {
@@ -62,42 +62,23 @@ fn convert(
                 }
             }
             let prefix = name.split_once(':').map_or("", |(p, _)| p);
-            NodeKind::Element(Box::new(Element {
-                name: (&**name).into(),
-                ns: resolve(ns, prefix),
-                attrs: attrs
-                    .iter()
-                    .map(|a| Attr {
-                        name: (&*a.name).into(),
-                        ns: a
-                            .name
-                            .split_once(':')
-                            .and_then(|(p, _)| (p != "xmlns").then(|| resolve(ns, p)).flatten()),
-                        value: (&*a.value).into(),
-                        span: a.span,
-                        name_span: a.span,
-                        value_span: a.span,
-                        quote: b'"',
-                    })
-                    .collect(),
-                children: Vec::new(),
-                start_tag: span,
-                end_tag: None,
-            }))
+            let el_ns = resolve(ns, prefix);
+            let nid = doc.push_element(name, el_ns.as_deref(), span);
+            for a in attrs {
+                let a_ns = a
+                    .name
+                    .split_once(':')
+                    .and_then(|(p, _)| (p != "xmlns").then(|| resolve(ns, p)).flatten());
+                doc.push_attr(nid, &a.name, a_ns.as_deref(), &a.value, a.span);
+            }
+            nid
         }
-        DKind::Text(t) => NodeKind::Text {
-            value: (&**t).into(),
-            cdata: false,
-        },
-        DKind::CData(t) => NodeKind::Text {
-            value: (&**t).into(),
-            cdata: true,
-        },
-        DKind::Comment(c) => NodeKind::Comment(c.to_string()),
-        DKind::Pi(p) => NodeKind::Pi(p.clone()),
-        DKind::DocType(d) => NodeKind::DocType(d.clone()),
+        DKind::Text(t) => doc.push_text(t, false, span),
+        DKind::CData(t) => doc.push_text(t, true, span),
+        DKind::Comment(c) => doc.push_comment(c, span),
+        DKind::Pi(p) => doc.push_pi(p, span),
+        DKind::DocType(d) => doc.push_doctype(d, span),
     };
-    let nid = doc.push(kind, span);
     chains.push(dom.chain(id));
     for c in dom.children(id) {
         if let Some(cid) = convert(dom, c, doc, chains, ns) {
