@@ -284,6 +284,30 @@ fn lint_all(
     let progress = std::io::stderr().is_terminal() && n > 20;
     let cores = std::thread::available_parallelism().map_or(1, |p| p.get());
     let workers = threads.unwrap_or(cores).clamp(1, n.max(1));
+    let show = |d: usize, job: &Job| {
+        if progress {
+            let shown = job.path.display().to_string();
+            eprint!("\r\x1b[2K[{d}/{n}] {}", crate::diag::text::escape(&shown));
+        }
+    };
+    if workers == 1 {
+        // One worker runs on this thread: glibc grows a second thread's
+        // heap a page at a time with an mprotect each (12% of linting the
+        // 20,000-link chain), the main heap in steps of its top pad.
+        let reports = jobs
+            .iter()
+            .enumerate()
+            .map(|(i, job)| {
+                let r = lint_one(job, limits, reader, format, n == 1);
+                show(i + 1, job);
+                r
+            })
+            .collect();
+        if progress {
+            eprint!("\r\x1b[2K");
+        }
+        return reports;
+    }
     std::thread::scope(|s| {
         for _ in 0..workers {
             s.spawn(|| {
@@ -296,11 +320,7 @@ fn lint_all(
                             *slot = Some(r);
                         }
                     }
-                    let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-                    if progress {
-                        let shown = job.path.display().to_string();
-                        eprint!("\r\x1b[2K[{d}/{n}] {}", crate::diag::text::escape(&shown));
-                    }
+                    show(done.fetch_add(1, Ordering::Relaxed) + 1, job);
                 }
             });
         }

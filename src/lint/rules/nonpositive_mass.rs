@@ -155,7 +155,9 @@ pub(super) fn rigid_group(cx: &LintContext<'_>, start: Handle<Link>) -> Vec<Hand
 }
 
 /// The link and every link reached from it down the joints `follow`
-/// accepts (iterative, each link once).
+/// accepts (iterative, each link once). The links seen are a set of the
+/// group's own size: rules ask this of every link, and a list over all
+/// links per call made the 20,000-link chain's lint quadratic in memset.
 fn below(
     cx: &LintContext<'_>,
     start: Handle<Link>,
@@ -163,11 +165,10 @@ fn below(
 ) -> Vec<Handle<Link>> {
     let mut out = Vec::new();
     let mut stack = vec![start];
-    let mut seen = vec![false; cx.robot.links.len()];
+    let mut seen: foldhash::HashSet<usize> = foldhash::HashSet::default();
     while let Some(h) = stack.pop() {
-        match seen.get_mut(h.index()) {
-            Some(s) if !*s => *s = true,
-            _ => continue,
+        if h.index() >= cx.robot.links.len() || !seen.insert(h.index()) {
+            continue;
         }
         out.push(h);
         for &j in cx.children.get(h.index()).map_or(&[][..], Vec::as_slice) {
