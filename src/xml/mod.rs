@@ -59,13 +59,15 @@ enum Kind {
     DocType,
 }
 
-/// One node: 28 bytes. Children are a linked list (`first`/`last` of the
+/// One node: 24 bytes. Children are a linked list (`first`/`last` of the
 /// element, `next` of each child), so appending is O(1) without a list per
 /// element.
 #[derive(Clone, Copy, Debug)]
 struct Node {
-    /// The whole node, from `<` of the start tag to `>` of the end tag.
-    span: Span,
+    /// The whole node, from `<` of the start tag to `>` of the end tag, in
+    /// the document's file (or the node's entry of `files`).
+    start: u32,
+    end: u32,
     parent: u32,
     next: u32,
     /// The element's index in `elems`, or the text's index in `strs`.
@@ -111,9 +113,13 @@ struct AttrData {
 pub struct Document {
     pub file: FileId,
     nodes: Vec<Node>,
+    /// The file of each node's span, when some node is not in `file` (a
+    /// xacro expansion's nodes come from many files); empty otherwise.
+    files: Vec<FileId>,
     elems: Vec<ElemData>,
     attrs: Vec<AttrData>,
-    /// The value of each text, comment, PI, declaration and doctype node.
+    /// The value of each text, comment, PI, declaration and doctype node
+    /// (but a parsed text that is its own source range).
     strs: Vec<Str>,
     /// Text that is not a range of the source: values with references
     /// replaced, and everything built in memory.
@@ -342,6 +348,7 @@ impl Document {
         Document {
             file,
             nodes: Vec::new(),
+            files: Vec::new(),
             elems: Vec::new(),
             attrs: Vec::new(),
             strs: Vec::new(),
@@ -413,13 +420,21 @@ impl Document {
     }
 
     fn span_of(&self, id: NodeId) -> Span {
-        self.slot(id).map_or(Span::point(self.file, 0), |n| n.span)
+        self.span(id).unwrap_or(Span::point(self.file, 0))
     }
 
     /// What node `id` holds.
     pub fn node(&self, id: NodeId) -> Option<NodeKind<'_>> {
         let n = self.slot(id)?;
-        let text = || self.strs.get(n.data as usize).map_or("", |&s| self.str(s));
+        // A parsed text with nothing to replace is its own source range
+        // (most texts: the whitespace between tags) and has no entry.
+        let text = || match self.strs.get(n.data as usize) {
+            Some(&s) => self.str(s),
+            None => self
+                .source
+                .get(n.start as usize..n.end as usize)
+                .unwrap_or(""),
+        };
         Some(match n.kind {
             Kind::Element => NodeKind::Element(self.element(id)?),
             Kind::Text => NodeKind::Text {
@@ -439,7 +454,13 @@ impl Document {
 
     /// The whole node, from `<` of the start tag to `>` of the end tag.
     pub fn span(&self, id: NodeId) -> Option<Span> {
-        self.slot(id).map(|n| n.span)
+        let n = self.slot(id)?;
+        let file = self.files.get(id.0 as usize).copied().unwrap_or(self.file);
+        Some(Span {
+            file,
+            start: n.start,
+            end: n.end,
+        })
     }
 
     pub fn parent(&self, id: NodeId) -> Option<NodeId> {
@@ -504,7 +525,6 @@ impl Document {
         self.nodes.reserve_exact(nodes);
         self.elems.reserve_exact(elems);
         self.attrs.reserve_exact(attrs);
-        self.strs.reserve_exact(nodes.saturating_sub(elems));
     }
 
     /// Gives back room reserved beyond the nodes there are.
@@ -518,8 +538,15 @@ impl Document {
 
     fn push_node(&mut self, kind: Kind, data: u32, span: Span) -> NodeId {
         let id = NodeId(u32::try_from(self.nodes.len()).unwrap_or(NONE));
+        if span.file != self.file && self.files.is_empty() {
+            self.files = vec![self.file; self.nodes.len()];
+        }
+        if !self.files.is_empty() {
+            self.files.push(span.file);
+        }
         self.nodes.push(Node {
-            span,
+            start: span.start,
+            end: span.end,
             parent: NONE,
             next: NONE,
             data,

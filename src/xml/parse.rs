@@ -230,11 +230,16 @@ impl<'a> Builder<'a> {
                 .into());
         }
         self.check_count(s)?;
-        let v = match value {
-            std::borrow::Cow::Borrowed(_) => Document::source_str(s, e),
-            std::borrow::Cow::Owned(o) => self.doc.own(&o),
+        let span = self.span(s, e);
+        let id = match value {
+            // The text is its span: no string entry.
+            std::borrow::Cow::Borrowed(_) => self.doc.push_node(Kind::Text, NONE, span),
+            std::borrow::Cow::Owned(o) => {
+                let v = self.doc.own(&o);
+                self.doc.push_str_node(Kind::Text, v, span)
+            }
         };
-        self.leaf(Kind::Text, v, s, e)
+        self.attach(id, s)
     }
 
     /// A string of the source text that quick-xml handed back: its range
@@ -358,7 +363,7 @@ impl<'a> Builder<'a> {
         let Some(n) = self.doc.nodes.get_mut(id.0 as usize) else {
             return;
         };
-        n.span.end = u32::try_from(end).unwrap_or(NONE);
+        n.end = u32::try_from(end).unwrap_or(NONE);
         let ei = n.data as usize;
         if let Some(e) = self.doc.elems.get_mut(ei) {
             e.end_tag = u32::try_from(start).unwrap_or(NONE);
