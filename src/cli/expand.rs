@@ -34,6 +34,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     let reader = session.reader.clone();
     let mut opts: ExpandOptions = session.expand;
     opts.document = false; // only the text is written
+    opts.exit_after = true; // the process ends after writing it
     for m in &a.mappings {
         opts.args.push(parse_mapping(m).map_err(Failure::Usage)?);
     }
@@ -46,8 +47,14 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
             )));
         }
     }
-    let mut sources = SourceMap::new();
-    let x = expand_file(&a.file, &mut sources, &session.resolver, &opts);
+    // The sources and the expansion are left to the OS at exit, not freed.
+    let mut sources = std::mem::ManuallyDrop::new(SourceMap::new());
+    let x = std::mem::ManuallyDrop::new(expand_file(
+        &a.file,
+        &mut sources,
+        &session.resolver,
+        &opts,
+    ));
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
     };
@@ -57,7 +64,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
         err.push('\n');
     }
     let _ = std::io::stderr().write_all(err.as_bytes());
-    let Some(text) = x.text else {
+    let Some(text) = &x.text else {
         // A file that cannot be read is an I/O error; anything wrong in
         // the xacro (X003 limits included) is a finding, as in lint.
         let io = x
@@ -73,7 +80,7 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
         return Ok(EXIT_CLEAN);
     }
     match out {
-        None => print(&text)?,
+        None => print(text)?,
         Some(out) => {
             if let Some(read) = reader.was_read(out) {
                 return Err(Failure::Usage(format!(

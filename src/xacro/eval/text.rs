@@ -136,6 +136,17 @@ thread_local! {
     });
 }
 
+/// Leaves this thread's parsed expressions to the OS instead of freeing
+/// them when the thread ends (for a process about to exit).
+pub fn forget_parse_cache() {
+    PARSED.with(|c| {
+        if let Ok(mut c) = c.try_borrow_mut() {
+            std::mem::forget(std::mem::take(&mut c.map));
+            c.bytes = 0;
+        }
+    });
+}
+
 /// [`parse_expr`] through the thread's cache (errors are not cached).
 fn parse_cached(src: &str, limits: &Limits) -> EvalResult<Rc<Expr>> {
     let lim = (limits.max_expr_len, limits.max_depth);

@@ -65,6 +65,11 @@ pub struct ExpandOptions {
     /// Build [`Expansion::doc`] (the span-carrying document that lint and
     /// convert read); `false` when only the output text is needed.
     pub document: bool,
+    /// The process exits right after this expansion (the `expand`
+    /// command): the expander's DOM, tables and parsed files are left to
+    /// the OS instead of being freed one allocation at a time. `false` in
+    /// a library or a long-running process, where they must be freed.
+    pub exit_after: bool,
 }
 
 impl Default for ExpandOptions {
@@ -82,6 +87,7 @@ impl Default for ExpandOptions {
             banner_name: None,
             files: Arc::new(DiskFiles::default()),
             document: true,
+            exit_after: false,
         }
     }
 }
@@ -354,6 +360,24 @@ fn expand_here(
     let result = x.run(path, text);
     x.flush_messages(None);
     let deps = sh.deps.borrow().clone();
+    let out = finish(&mut x, result, path, opts, deps);
+    if opts.exit_after {
+        // Freeing the DOM, the tables and the parsed files was 7% of
+        // expanding PR2; the process is about to exit.
+        crate::xacro::eval::forget_parse_cache();
+        std::mem::forget(x);
+    }
+    out
+}
+
+/// The [`Expansion`] of a finished run.
+fn finish(
+    x: &mut Expander<'_>,
+    result: XResult<Vec<Id>>,
+    path: &Path,
+    opts: &ExpandOptions,
+    deps: Vec<PathBuf>,
+) -> Expansion {
     match result {
         Ok(top) => {
             x.post_checks(&top);
