@@ -14,6 +14,15 @@ pub fn py_str(v: &Value) -> String {
     }
 }
 
+/// Appends Python `str(v)` to `out` ([`py_str`] without a `String` of its own).
+pub fn write_py_str(v: &Value, out: &mut String) {
+    match v {
+        Value::Str(s) => out.push_str(s),
+        Value::Object(o) => out.push_str(&o.py_str()),
+        other => write_repr(other, out),
+    }
+}
+
 /// Python `repr(v)`.
 pub fn py_repr(v: &Value) -> String {
     let mut out = String::new();

@@ -36,14 +36,14 @@ pub mod yaml;
 
 pub use builtins::is_global_symbol;
 pub use error::{ErrorKind, EvalError, EvalResult};
-pub use format::{float_repr, py_repr, py_str};
+pub use format::{float_repr, py_repr, py_str, write_py_str};
 pub use host::{EmptyScope, MessageLevel, NoSubst, Scope, SubstArgs};
 pub use limits::Limits;
 pub use literal::{convert_auto, eval_literal, get_boolean_value};
 pub use parser::parse_expr;
 pub use text::{
-    Piece, eval_expr, eval_expr_with, eval_extension, eval_text, eval_text_str, eval_text_with,
-    forget_parse_cache, lex_text, resolve_args,
+    Piece, eval_expr, eval_expr_with, eval_extension, eval_text, eval_text_str, eval_text_into,
+    eval_text_with, forget_parse_cache, lex_text, resolve_args,
 };
 pub use value::{Dict, PyObject, Value};
 pub use yaml::{load_yaml_str, parse_yaml};

@@ -17,7 +17,7 @@ use std::rc::Rc;
 
 use super::ast::Expr;
 use super::error::{ErrorKind, EvalError, EvalResult};
-use super::format::py_str;
+use super::format::{py_str, write_py_str};
 use super::host::{Scope, SubstArgs};
 use super::interp::{Ctx, Mode};
 use super::limits::Limits;
@@ -218,6 +218,84 @@ pub fn eval_text_with(
         }
     }
     Ok(Value::str(out))
+}
+
+/// `str()` of [`eval_text_with`]'s value, appended to `out`: what xacro
+/// writes into attributes and text. Same pieces, same evaluation order and
+/// the same errors, without a `Value` per literal piece or a `String` per
+/// piece and per result.
+pub fn eval_text_into(
+    text: &str,
+    scope: &dyn Scope,
+    subst: &dyn SubstArgs,
+    limits: &Limits,
+    out: &mut String,
+) -> EvalResult<()> {
+    if !text.contains('$') {
+        out.push_str(text);
+        return Ok(());
+    }
+    // Lex the whole text first: an invalid piece is an error before any
+    // piece is evaluated, as in `lex_text`.
+    let mut count = 0usize;
+    let mut rest = text;
+    while !rest.is_empty() {
+        let (_, len) = next_piece(rest).ok_or_else(|| {
+            EvalError::new(ErrorKind::Xacro, format!("invalid expression: {rest}"))
+        })?;
+        count += 1;
+        rest = rest.get(len..).unwrap_or("");
+    }
+    let eval_piece = |p: Piece<'_>| -> EvalResult<Option<Value>> {
+        Ok(match p {
+            Piece::Text(_) => None,
+            Piece::Expr(e) => Some(handle_expr(e, scope, subst, limits)?),
+            Piece::Extension(x) => Some(handle_extension(x, scope, subst, limits)?),
+        })
+    };
+    if count == 1 {
+        let (p, _) = next_piece(text).ok_or_else(|| {
+            EvalError::new(ErrorKind::Xacro, format!("invalid expression: {text}"))
+        })?;
+        match (eval_piece(p.clone())?, p) {
+            (Some(v), _) => {
+                super::value::check_expanded_size(&v, limits.max_size)?;
+                write_py_str(&v, out);
+            }
+            (None, Piece::Text(t)) => out.push_str(t),
+            (None, _) => {}
+        }
+        return Ok(());
+    }
+    let mut results: Vec<Result<Value, &str>> = Vec::with_capacity(count);
+    let mut rest = text;
+    while !rest.is_empty() {
+        let Some((p, len)) = next_piece(rest) else {
+            break;
+        };
+        rest = rest.get(len..).unwrap_or("");
+        results.push(match p {
+            Piece::Text(t) => Err(t),
+            p => Ok(eval_piece(p)?.unwrap_or(Value::None)),
+        });
+    }
+    for r in results.iter().flatten() {
+        super::value::check_expanded_size(r, limits.max_size)?;
+    }
+    let start = out.len();
+    for r in &results {
+        match r {
+            Ok(v) => write_py_str(v, out),
+            Err(t) => out.push_str(t),
+        }
+        if out.len() - start > limits.max_size {
+            return Err(EvalError::limit(
+                Limit::MaxExprSize,
+                "substituted text too large",
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// [`eval_text`] followed by `str()`: what xacro writes into attributes.

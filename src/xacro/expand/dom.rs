@@ -212,10 +212,10 @@ impl Dom {
     }
 
     /// Set the value of the attribute at position `i`.
-    pub fn set_attr_at(&mut self, id: Id, i: usize, value: String) {
+    pub fn set_attr_at(&mut self, id: Id, i: usize, value: &str) {
         if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
             if let Some(a) = attrs.get_mut(i) {
-                a.value = value.into();
+                a.value = Rc::from(value);
             }
         }
     }

@@ -206,6 +206,8 @@ pub(crate) struct Expander<'a> {
     ns_symbol_tables: Vec<TableRef>,
     /// Files parsed so far, by path (a file included twice is parsed once).
     parsed: HashMap<PathBuf, Parsed>,
+    /// Reused for the text of every evaluated attribute and text node.
+    buf: String,
 }
 
 /// One parsed file.
@@ -356,6 +358,7 @@ fn expand_here(
         ns_macro_tables: Vec::new(),
         ns_symbol_tables: Vec::new(),
         parsed: HashMap::default(),
+        buf: String::new(),
     };
     let result = x.run(path, text);
     x.flush_messages(None);

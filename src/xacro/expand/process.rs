@@ -3,7 +3,8 @@
 
 use super::dom::{DKind, Id};
 use super::error::{XError, XResult};
-use super::table::{self, Entry, TableRef, eval_in};
+use super::table::{self, Entry, TableRef, eval_in, eval_in_into};
+use std::rc::Rc;
 use super::{Expander, MTableRef, codes};
 use crate::diag::Limit;
 use crate::xacro::eval::{EvalError, Value, get_boolean_value, py_str};
@@ -52,13 +53,20 @@ impl Expander<'_> {
                 }
                 Some(DKind::Text(t)) if t.contains('$') => {
                     let t = t.clone();
-                    let v = self.eval_str(&t, symbols, n)?;
-                    if !v.trim().is_empty() {
-                        eval_comments = false;
+                    let mut buf = std::mem::take(&mut self.buf);
+                    buf.clear();
+                    let r = eval_in_into(&t, symbols, &self.sh, &mut buf)
+                        .map_err(|e| self.eval_error(e, self.dom.span(n)));
+                    if r.is_ok() {
+                        if !buf.trim().is_empty() {
+                            eval_comments = false;
+                        }
+                        if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
+                            *d = Rc::from(buf.as_str());
+                        }
                     }
-                    if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
-                        *d = v.into();
-                    }
+                    self.buf = buf;
+                    r?;
                 }
                 // No `$`: evaluating gives the text back.
                 Some(DKind::Text(t)) if !t.trim().is_empty() => eval_comments = false,
@@ -100,8 +108,15 @@ impl Expander<'_> {
             }
             if a.value.contains('$') {
                 let (text, span) = (a.value.clone(), a.span);
-                let v = eval_in(&text, symbols, &self.sh).map_err(|e| self.eval_error(e, span))?;
-                self.dom.set_attr_at(node, i, py_str(&v));
+                let mut buf = std::mem::take(&mut self.buf);
+                buf.clear();
+                let r = eval_in_into(&text, symbols, &self.sh, &mut buf)
+                    .map_err(|e| self.eval_error(e, span));
+                if r.is_ok() {
+                    self.dom.set_attr_at(node, i, &buf);
+                }
+                self.buf = buf;
+                r?;
             }
             // Without `$` the value evaluates to itself.
             i += 1;

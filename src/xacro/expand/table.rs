@@ -244,6 +244,20 @@ pub fn eval_in(text: &str, table: &TableRef, sh: &Rc<Shared>) -> EvalResult<Valu
     eval::eval_text_with(text, &env, &**sh, &sh.limits)
 }
 
+/// `str()` of [`eval_in`]'s value, appended to `out`.
+pub fn eval_in_into(
+    text: &str,
+    table: &TableRef,
+    sh: &Rc<Shared>,
+    out: &mut String,
+) -> EvalResult<()> {
+    let env = Env {
+        table: table.clone(),
+        sh,
+    };
+    eval::eval_text_into(text, &env, &**sh, &sh.limits, out)
+}
+
 /// Look `name` up along the chain, resolving a lazy value in the table
 /// that defines it.
 pub fn get(table: &TableRef, name: &str, sh: &Rc<Shared>) -> EvalResult<Option<Value>> {
