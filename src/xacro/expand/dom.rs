@@ -367,19 +367,69 @@ impl Dom {
     }
 
     /// Deep clone of a subtree; clones get `chain` when it is `Some`.
+    ///
+    /// Nodes are allocated in document order (as a recursive copy would)
+    /// and linked as they are made, with no detach-and-append per child.
     pub fn clone_deep(&mut self, id: Id, chain: Option<ChainId>) -> Id {
         let Some(src) = self.nodes.get(id) else {
             return id;
         };
-        let kind = src.kind.clone();
-        let span = src.span;
-        let ch = chain.unwrap_or(src.chain);
-        let mut cur = src.first;
+        let (kind, span, ch, first) = (
+            src.kind.clone(),
+            src.span,
+            chain.unwrap_or(src.chain),
+            src.first,
+        );
         let new = self.alloc(kind, span, ch);
-        while let Some(k) = cur {
-            cur = self.next_sibling(k);
-            let c = self.clone_deep(k, chain);
-            self.append(new, c);
+        // (next source node to copy, the copy's parent)
+        let mut stack: Vec<(Id, Id)> = Vec::new();
+        if let Some(f) = first {
+            stack.push((f, new));
+        }
+        while let Some(&mut (k, parent)) = stack.last_mut() {
+            let Some(s) = self.nodes.get(k) else {
+                stack.pop();
+                continue;
+            };
+            let (kind, span, ch, first, next) = (
+                s.kind.clone(),
+                s.span,
+                chain.unwrap_or(s.chain),
+                s.first,
+                s.next,
+            );
+            match (next, stack.last_mut()) {
+                (Some(n), Some(top)) => top.0 = n,
+                _ => {
+                    stack.pop();
+                }
+            }
+            let c = self.nodes.len();
+            let last = self.nodes.get(parent).and_then(|p| p.last);
+            self.nodes.push(DNode {
+                kind,
+                parent: Some(parent),
+                first: None,
+                last: None,
+                prev: last,
+                next: None,
+                span,
+                chain: ch,
+            });
+            match last {
+                Some(l) => self.set_next(Some(l), Some(c)),
+                None => {
+                    if let Some(p) = self.nodes.get_mut(parent) {
+                        p.first = Some(c);
+                    }
+                }
+            }
+            if let Some(p) = self.nodes.get_mut(parent) {
+                p.last = Some(c);
+            }
+            if let Some(f) = first {
+                stack.push((f, c));
+            }
         }
         new
     }

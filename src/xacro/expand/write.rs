@@ -34,9 +34,20 @@ pub fn to_pretty(dom: &Dom, top: &[Id], file: &str) -> String {
         out.push_str("-->\n");
     }
     for &t in top {
-        write_node(dom, t, "", &mut out);
+        write_node(dom, t, 0, &mut out);
     }
     out
+}
+
+/// Appends `depth` levels of two-space indentation.
+fn indent_to(depth: usize, out: &mut String) {
+    const SPACES: &str = "                                                                ";
+    let mut n = depth * 2;
+    while n > 0 {
+        let k = n.min(SPACES.len());
+        out.push_str(SPACES.get(..k).unwrap_or(""));
+        n -= k;
+    }
 }
 
 fn escape(s: &str, out: &mut String) {
@@ -59,10 +70,10 @@ fn escape(s: &str, out: &mut String) {
     out.push_str(rest);
 }
 
-fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
+fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
     match dom.kind(id) {
         Some(DKind::Element { name, attrs }) => {
-            out.push_str(indent);
+            indent_to(depth, out);
             out.push('<');
             out.push_str(name);
             let write_attr = |a: &super::dom::DAttr, out: &mut String| {
@@ -94,22 +105,21 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
                 }
             }
             out.push_str(">\n");
-            let inner = format!("{indent}  ");
             for k in dom.children(id) {
                 if let Some(DKind::Text(t)) = dom.kind(k) {
                     if t.is_empty() || t.chars().all(char::is_whitespace) {
                         continue;
                     }
                 }
-                write_node(dom, k, &inner, out);
+                write_node(dom, k, depth + 1, out);
             }
-            out.push_str(indent);
+            indent_to(depth, out);
             out.push_str("</");
             out.push_str(name);
             out.push_str(">\n");
         }
         Some(DKind::Text(t)) => {
-            out.push_str(indent);
+            indent_to(depth, out);
             escape(t, out);
             out.push('\n');
         }
@@ -119,13 +129,13 @@ fn write_node(dom: &Dom, id: Id, indent: &str, out: &mut String) {
             out.push_str("]]>");
         }
         Some(DKind::Comment(c)) => {
-            out.push_str(indent);
+            indent_to(depth, out);
             out.push_str("<!--");
             out.push_str(c);
             out.push_str("-->\n");
         }
         Some(DKind::Pi(p)) => {
-            out.push_str(indent);
+            indent_to(depth, out);
             out.push_str("<?");
             out.push_str(p);
             out.push_str("?>\n");
