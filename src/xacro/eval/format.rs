@@ -4,6 +4,7 @@
 use super::error::{EvalError, EvalResult};
 use super::value::{IterKind, Value};
 use crate::diag::Limit;
+use std::fmt::Write as _;
 
 /// Python `str(v)`.
 pub fn py_str(v: &Value) -> String {
@@ -130,6 +131,24 @@ pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
             "-inf".into()
         };
     }
+    if let Some((m, k)) = short_decimal(f) {
+        let mut out = String::with_capacity(24);
+        out.push_str(if f < 0.0 { "-" } else { plus });
+        let p = 10u64.pow(k);
+        let (int, frac) = (m / p, m % p);
+        let _ = write!(out, "{int}");
+        if k > 0 {
+            let _ = write!(out, ".{frac:0width$}", width = k as usize);
+        } else if add_dot_zero {
+            out.push_str(".0");
+        }
+        return out;
+    }
+    general_repr(f, add_dot_zero, plus)
+}
+
+/// [`float_repr_flags`] of a finite `f` from its shortest digits.
+fn general_repr(f: f64, add_dot_zero: bool, plus: &str) -> String {
     let (neg, digits, exp) = shortest_digits(f);
     let sign = if neg { "-" } else { plus };
     let decpt = exp + 1;
@@ -138,6 +157,43 @@ pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
     } else {
         format!("{sign}{}", sci(&digits, exp))
     }
+}
+
+/// `|f|` as `m / 10^k` with the fewest decimals `k` that read back as `f`,
+/// when that decimal is the only one with `k` decimals that does (so it is
+/// the shortest round-trip repr, Python's and [`shortest_digits`]'s) and
+/// `f` is written without an exponent (1e-4 <= |f| < 1e15). `None`
+/// otherwise, and the general path decides.
+///
+/// `m as f64 / 10^k` is the correctly rounded quotient of two exact
+/// values, i.e. exactly what reading the decimal back gives. Requiring
+/// `ulp * 10^k < 0.5` makes the decimals with `k` places further apart
+/// than the values that read back as `f`, so there is at most one, and
+/// the rounded product `|f| * 10^k` is within 0.1 of it when it exists
+/// (so no fewer decimals were missed either).
+fn short_decimal(f: f64) -> Option<(u64, u32)> {
+    let a = f.abs();
+    if !(1e-4..1e15).contains(&a) {
+        return None;
+    }
+    let ulp = f64::from_bits(a.to_bits() + 1) - a;
+    let mut p = 1.0f64;
+    for k in 0..=15u32 {
+        if ulp * p >= 0.5 {
+            return None;
+        }
+        let x = a * p;
+        if x >= 9.0e15 {
+            return None;
+        }
+        let m = x.round();
+        if m / p == a {
+            // m < 9e15 < 2^63: exact as an integer
+            return Some((m as u64, k));
+        }
+        p *= 10.0;
+    }
+    None
 }
 
 /// Shortest round-trip decimal digits of `|f|` and the exponent of the first digit.
@@ -896,6 +952,52 @@ fn pct_int(arg: &Value, ty: char, allow_float: bool) -> EvalResult<i64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The shortcut of [`short_decimal`] writes what the general path
+    /// writes, on decimal-looking values, neighbours and random bits.
+    #[test]
+    fn short_decimal_is_shortest_repr() {
+        let mut vals: Vec<f64> = Vec::new();
+        for k in 0..=16i32 {
+            let p = 10f64.powi(k);
+            for m in [1u64, 3, 7, 25, 99, 123, 5000, 12345, 999_999, 1_234_567_891, 314_159_265_358_979] {
+                vals.push(m as f64 / p);
+                vals.push(m as f64 * p);
+            }
+        }
+        for i in 0..20000u64 {
+            vals.push(i as f64 / 1000.0);
+            vals.push(i as f64 * 0.001);
+            vals.push((i as f64 * 0.1).sin());
+            vals.push(0.1 * i as f64 + 0.2);
+        }
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..50_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            vals.push(f64::from_bits(x));
+            vals.push(f64::from_bits((x >> 12) | 0x3FF0_0000_0000_0000) * 1e3);
+        }
+        let mut more = Vec::new();
+        for &v in &vals {
+            if v.is_finite() && v != 0.0 {
+                more.push(f64::from_bits(v.to_bits() + 1));
+                more.push(f64::from_bits(v.to_bits() - 1));
+                more.push(-v);
+            }
+        }
+        vals.extend(more);
+        let mut hits = 0;
+        for v in vals.into_iter().filter(|v| v.is_finite()) {
+            for (dot, plus) in [(true, ""), (false, ""), (false, "+")] {
+                let want = general_repr(v, dot, plus);
+                assert_eq!(float_repr_flags(v, dot, plus == "+"), want, "{v:e}");
+            }
+            hits += usize::from(short_decimal(v).is_some());
+        }
+        assert!(hits > 50_000, "{hits}");
+    }
 
     #[test]
     fn float_reprs() {
