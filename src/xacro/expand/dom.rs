@@ -341,9 +341,37 @@ impl Dom {
         }
     }
 
+    /// Whether `a` is `n` or one of its ancestors.
+    fn is_ancestor_or_self(&self, a: Id, n: Id) -> bool {
+        let mut cur = Some(n);
+        let mut steps = 0;
+        while let Some(c) = cur {
+            if c == a || steps > self.nodes.len() {
+                return true; // (a cycle counts as "yes": the general path)
+            }
+            steps += 1;
+            cur = self.parent(c);
+        }
+        false
+    }
+
     /// xacro's `replace_node(node, by, content_only)`: `node` is replaced
     /// by the nodes `by` (or, with `content_only`, by their children).
     pub fn replace_node(&mut self, node: Id, by: &[Id], content_only: bool) {
+        if let ([b], true, Some(p)) = (by, content_only, self.parent(node)) {
+            // The common case (a macro body, an `if`'s content, a block
+            // copy, none of them holding `node`'s parent): move the
+            // children one by one, with no list.
+            if !self.is_ancestor_or_self(*b, p) {
+                let mut cur = self.first_child(*b);
+                while let Some(c) = cur {
+                    cur = self.next_sibling(c);
+                    self.insert_before(c, node);
+                }
+                self.detach(node);
+                return;
+            }
+        }
         let mut new: Vec<Id> = Vec::new();
         for &b in by {
             if content_only {
