@@ -92,22 +92,42 @@ pub fn parse_py_float(s: &str) -> Option<f64> {
 
 /// xacro's `Table._eval_literal` for a property value string.
 pub fn eval_literal(value: &str) -> Value {
+    typed_literal(value).unwrap_or_else(|| Value::str(value))
+}
+
+/// [`eval_literal`], or `None` when its value is the string `value` itself
+/// (so a caller holding the text can keep it instead of copying it).
+pub fn typed_literal(value: &str) -> Option<Value> {
     if value.len() >= 2 && value.starts_with('\'') && value.ends_with('\'') {
-        return Value::str(value.get(1..value.len() - 1).unwrap_or(""));
+        return Some(Value::str(value.get(1..value.len() - 1).unwrap_or("")));
     }
     if value.contains('_') {
-        return Value::str(value);
+        return None;
     }
-    if let Ok(Some(i)) = parse_py_int(value, 10) {
-        return Value::Int(i);
+    // A plain decimal integer (no spaces, no underscores, 18 digits at
+    // most, so no overflow): what `parse_py_int(value, 10)` gives.
+    let digits = value.strip_prefix(['-', '+']).unwrap_or(value);
+    if !digits.is_empty() && digits.len() <= 18 && digits.bytes().all(|b| b.is_ascii_digit()) {
+        if let Ok(i) = value.parse::<i64>() {
+            return Some(Value::Int(i));
+        }
     }
-    if let Some(f) = parse_py_float(value) {
-        return Value::Float(f);
+    // Neither an int nor a float starts otherwise (after spaces).
+    let numeric = value.trim_start().as_bytes().first().is_some_and(|b| {
+        b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'i' | b'I' | b'n' | b'N')
+    });
+    if numeric {
+        if let Ok(Some(i)) = parse_py_int(value, 10) {
+            return Some(Value::Int(i));
+        }
+        if let Some(f) = parse_py_float(value) {
+            return Some(Value::Float(f));
+        }
     }
     match value {
-        "true" | "True" => Value::Bool(true),
-        "false" | "False" => Value::Bool(false),
-        _ => Value::str(value),
+        "true" | "True" => Some(Value::Bool(true)),
+        "false" | "False" => Some(Value::Bool(false)),
+        _ => None,
     }
 }
 

@@ -6,7 +6,7 @@ use super::dom::Id;
 use crate::source::PackageResolver;
 use crate::xacro::eval::{
     self, ErrorKind, EvalError, EvalResult, Limits, MessageLevel, PyObject, Scope, SubstArgs,
-    Value, eval_literal,
+    Value,
 };
 use foldhash::{HashMap, HashSet};
 use std::cell::RefCell;
@@ -329,7 +329,7 @@ fn resolve_lazy(table: &TableRef, name: &str, raw: &str, sh: &Rc<Shared>) -> Eva
 /// `_eval_literal` applied to a typed value (only strings change).
 pub fn literal_typed(v: Value) -> Value {
     match &v {
-        Value::Str(s) => eval_literal(s),
+        Value::Str(s) => eval::typed_literal(s).unwrap_or(v),
         _ => v,
     }
 }
@@ -358,9 +358,11 @@ pub fn set_item(table: &TableRef, name: &str, entry: Entry, unevaluated: bool, s
     }
     let entry = match entry {
         Entry::Val(v) => Entry::Val(literal_typed(v)),
-        Entry::Lazy(raw) => match eval_literal(&raw) {
-            Value::Str(s) if unevaluated => Entry::Lazy(s.to_string()),
-            v => Entry::Val(v),
+        Entry::Lazy(raw) => match eval::typed_literal(&raw) {
+            None if unevaluated => Entry::Lazy(raw),
+            None => Entry::Val(Value::str(raw)),
+            Some(Value::Str(s)) if unevaluated => Entry::Lazy(s.to_string()),
+            Some(v) => Entry::Val(v),
         },
         e => e,
     };
