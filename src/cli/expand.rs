@@ -49,12 +49,8 @@ pub fn run(a: &ExpandArgs) -> Result<i32, Failure> {
     }
     // The sources and the expansion are left to the OS at exit, not freed.
     let mut sources = std::mem::ManuallyDrop::new(SourceMap::new());
-    let x = std::mem::ManuallyDrop::new(expand_file(
-        &a.file,
-        &mut sources,
-        &session.resolver,
-        &opts,
-    ));
+    let x =
+        std::mem::ManuallyDrop::new(expand_file(&a.file, &mut sources, &session.resolver, &opts));
     let style = HumanStyle {
         color: a.color.enabled_stderr(),
     };

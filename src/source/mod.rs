@@ -261,7 +261,9 @@ mod tests {
     /// The word-at-a-time scan of `SourceFile::new` finds what a byte loop finds.
     #[test]
     fn line_and_char_scan_matches_bytewise() {
-        let pieces = ["a", "\n", "é", "日本", "🦀", "\r\n", "xyzw", "\n\n", "\u{80}"];
+        let pieces = [
+            "a", "\n", "é", "日本", "🦀", "\r\n", "xyzw", "\n\n", "\u{80}",
+        ];
         let mut x = 0x2545_F491_4F6C_DD1Du64;
         for len in [0usize, 1, 7, 8, 9, 4095, 4096, 4097, 9000, 20000] {
             let mut t = String::new();

@@ -42,7 +42,7 @@ pub use limits::Limits;
 pub use literal::{convert_auto, eval_literal, get_boolean_value, typed_literal};
 pub use parser::parse_expr;
 pub use text::{
-    Piece, eval_expr, eval_expr_with, eval_extension, eval_text, eval_text_str, eval_text_into,
+    Piece, eval_expr, eval_expr_with, eval_extension, eval_text, eval_text_into, eval_text_str,
     eval_text_with, forget_parse_cache, lex_text, resolve_args,
 };
 pub use value::{Dict, PyObject, Value};

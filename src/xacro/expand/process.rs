@@ -4,10 +4,10 @@
 use super::dom::{DKind, Id};
 use super::error::{XError, XResult};
 use super::table::{self, Entry, TableRef, eval_in, eval_in_into};
-use std::rc::Rc;
 use super::{Expander, MTableRef, codes};
 use crate::diag::Limit;
 use crate::xacro::eval::{EvalError, Value, get_boolean_value, py_str};
+use std::rc::Rc;
 
 impl Expander<'_> {
     /// `eval_all(node, macros, symbols)`.

@@ -5,8 +5,7 @@
 use super::dom::Id;
 use crate::source::PackageResolver;
 use crate::xacro::eval::{
-    self, ErrorKind, EvalError, EvalResult, Limits, MessageLevel, PyObject, Scope, SubstArgs,
-    Value,
+    self, ErrorKind, EvalError, EvalResult, Limits, MessageLevel, PyObject, Scope, SubstArgs, Value,
 };
 use foldhash::{HashMap, HashSet};
 use std::cell::RefCell;
