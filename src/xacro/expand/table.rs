@@ -5,8 +5,7 @@
 use super::dom::Id;
 use crate::source::PackageResolver;
 use crate::xacro::eval::{
-    self, ErrorKind, EvalError, EvalResult, Limits, MessageLevel, PyObject, Scope, SubstArgs,
-    Value, eval_literal,
+    self, ErrorKind, EvalError, EvalResult, Limits, MessageLevel, PyObject, Scope, SubstArgs, Value,
 };
 use foldhash::{HashMap, HashSet};
 use std::cell::RefCell;
@@ -244,6 +243,20 @@ pub fn eval_in(text: &str, table: &TableRef, sh: &Rc<Shared>) -> EvalResult<Valu
     eval::eval_text_with(text, &env, &**sh, &sh.limits)
 }
 
+/// `str()` of [`eval_in`]'s value, appended to `out`.
+pub fn eval_in_into(
+    text: &str,
+    table: &TableRef,
+    sh: &Rc<Shared>,
+    out: &mut String,
+) -> EvalResult<()> {
+    let env = Env {
+        table: table.clone(),
+        sh,
+    };
+    eval::eval_text_into(text, &env, &**sh, &sh.limits, out)
+}
+
 /// Look `name` up along the chain, resolving a lazy value in the table
 /// that defines it.
 pub fn get(table: &TableRef, name: &str, sh: &Rc<Shared>) -> EvalResult<Option<Value>> {
@@ -315,7 +328,7 @@ fn resolve_lazy(table: &TableRef, name: &str, raw: &str, sh: &Rc<Shared>) -> Eva
 /// `_eval_literal` applied to a typed value (only strings change).
 pub fn literal_typed(v: Value) -> Value {
     match &v {
-        Value::Str(s) => eval_literal(s),
+        Value::Str(s) => eval::typed_literal(s).unwrap_or(v),
         _ => v,
     }
 }
@@ -344,9 +357,11 @@ pub fn set_item(table: &TableRef, name: &str, entry: Entry, unevaluated: bool, s
     }
     let entry = match entry {
         Entry::Val(v) => Entry::Val(literal_typed(v)),
-        Entry::Lazy(raw) => match eval_literal(&raw) {
-            Value::Str(s) if unevaluated => Entry::Lazy(s.to_string()),
-            v => Entry::Val(v),
+        Entry::Lazy(raw) => match eval::typed_literal(&raw) {
+            None if unevaluated => Entry::Lazy(raw),
+            None => Entry::Val(Value::str(raw)),
+            Some(Value::Str(s)) if unevaluated => Entry::Lazy(s.to_string()),
+            Some(v) => Entry::Val(v),
         },
         e => e,
     };
