@@ -18,7 +18,7 @@
 //! cache once per step), so their results are bit for bit those of
 //! `try_inverse` and `QR` + `solve_upper_triangular`.
 
-use nalgebra::{ComplexField, DMatrix, DVector, Reflection, Unit};
+use nalgebra::{ComplexField, DMatrix, DVector};
 
 use super::budget;
 
@@ -334,13 +334,18 @@ const QR_BLOCK: usize = 32;
 /// cache once per Householder step (issue 14 item 1: a 1001 × 1000 A_rot).
 /// Each column still receives nalgebra's reflections (a `dotc` and an
 /// `axpy`) and its triangular-solve updates one after the other, so the
-/// result is bit for bit nalgebra's.
+/// result is bit for bit nalgebra's. The O(n³) updates run on contiguous
+/// column slices ([`dot`], [`reflect`]), which the compiler vectorizes
+/// (nalgebra's strided loops it does not); R is read from the factored
+/// matrix in place.
 fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let (nr, nc) = a.shape();
     let min = nr.min(nc);
     let mut m = a.clone();
     let diag = householder_blocked(&mut m, min)?;
     let mut q = DMatrix::<f64>::identity(nr, min);
+    let ms = m.as_slice();
+    let qs = q.as_mut_slice();
     for k0 in (0..min).step_by(QR_BLOCK) {
         let k1 = (k0 + QR_BLOCK).min(min);
         for i in (0..k1).rev() {
@@ -349,16 +354,46 @@ fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
             }
             // Reflection i touches the columns i.. of Q (nalgebra's `q()`
             // applies them from the last to the first).
-            let axis = m.view_range(i.., i);
-            let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
-            let mut rows = q.view_range_mut(i.., i.max(k0)..k1);
-            refl.reflect_with_sign(&mut rows, ComplexField::signum(diag[i]));
+            let axis = ms.get(i * nr + i..(i + 1) * nr)?;
+            let sign = ComplexField::signum(*diag.get(i)?);
+            for j in i.max(k0)..k1 {
+                reflect(axis, qs.get_mut(j * nr + i..(j + 1) * nr)?, sign);
+            }
         }
     }
-    let mut r = m.rows(0, min).upper_triangle();
-    r.set_partial_diagonal(diag.iter().map(|e| ComplexField::modulus(*e)));
     let mut x = q.transpose();
-    solve_upper_blocked(&r, &mut x).then_some(x)
+    solve_upper_blocked(&m, &diag, &mut x).then_some(x)
+}
+
+/// nalgebra's `dotc` of two real vectors of equal length (its eight
+/// accumulators, summed in its order, then the tail), on slices.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0_f64; 8];
+    let (ca, cb) = (a.chunks_exact(8), b.chunks_exact(8));
+    let (ta, tb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for ((s, &p), &q) in acc.iter_mut().zip(x).zip(y) {
+            *s += p * q;
+        }
+    }
+    let mut res = 0.0;
+    res += acc[0] + acc[4];
+    res += acc[1] + acc[5];
+    res += acc[2] + acc[6];
+    res += acc[3] + acc[7];
+    for (&p, &q) in ta.iter().zip(tb) {
+        res += p * q;
+    }
+    res
+}
+
+/// nalgebra's `Reflection::reflect_with_sign` (bias 0) on one column:
+/// `col = f·axis + sign·col` with `f = −2·sign·(axis · col)`.
+fn reflect(axis: &[f64], col: &mut [f64], sign: f64) {
+    let factor = dot(axis, col) * (sign * -2.0);
+    for (y, &x) in col.iter_mut().zip(axis) {
+        *y = factor * x + sign * *y;
+    }
 }
 
 /// nalgebra's `QR::new` steps (`clear_column_unchecked` for each column in
@@ -366,7 +401,7 @@ fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 /// reduced first, then its reflections are applied, in order, to each
 /// later column: every column sees the same reflections in the same order.
 fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
-    let nc = m.ncols();
+    let (nr, nc) = m.shape();
     let mut diag = Vec::with_capacity(min);
     // The sign of each applied reflection; `None` when the column was zero
     // and nalgebra applies none.
@@ -377,27 +412,28 @@ fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
             if budget::expired() {
                 return None;
             }
-            let (mut left, mut right) = m.columns_range_pair_mut(i, i + 1..i1);
-            let mut axis = left.rows_range_mut(i..);
+            let mut axis = m.view_range_mut(i.., i);
             let (norm, not_zero) = nalgebra::linalg::householder::reflection_axis_mut(&mut axis);
             let sign = not_zero.then(|| norm.signum());
             if let Some(sign) = sign {
-                let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
-                refl.reflect_with_sign(&mut right.rows_range_mut(i..), sign);
+                let (left, right) = m.as_mut_slice().split_at_mut((i + 1) * nr);
+                let axis = left.get(i * nr + i..)?;
+                for col in right.chunks_exact_mut(nr).take(i1 - i - 1) {
+                    reflect(axis, col.get_mut(i..)?, sign);
+                }
             }
             diag.push(norm);
             signs.push(sign);
         }
-        for j in i1..nc {
+        let (left, right) = m.as_mut_slice().split_at_mut(i1 * nr);
+        for (j, col) in (i1..nc).zip(right.chunks_exact_mut(nr)) {
             if j % QR_BLOCK == 0 && budget::expired() {
                 return None;
             }
-            let (panel, mut col) = m.columns_range_pair_mut(i0..i1, j);
-            for (i, &sign) in (i0..i1).zip(&signs[i0..i1]) {
+            for (i, &sign) in (i0..i1).zip(signs.get(i0..i1)?) {
                 let Some(sign) = sign else { continue };
-                let axis = panel.view_range(i.., i - i0);
-                let refl = Reflection::new(Unit::new_unchecked(axis), 0.0);
-                refl.reflect_with_sign(&mut col.rows_range_mut(i..), sign);
+                let axis = left.get(i * nr + i..(i + 1) * nr)?;
+                reflect(axis, col.get_mut(i..)?, sign);
             }
         }
     }
@@ -405,28 +441,40 @@ fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
 }
 
 /// nalgebra's `solve_upper_triangular_mut(r, x)` (back substitution, one
-/// right-hand side at a time), over blocks of right-hand sides so each
-/// column of `r` is read once per block; `false` on a zero diagonal entry
-/// or the deadline.
-fn solve_upper_blocked(r: &DMatrix<f64>, x: &mut DMatrix<f64>) -> bool {
-    let dim = r.nrows();
+/// right-hand side at a time) for the R of a QR: its strict upper triangle
+/// is that of the factored `m`, its diagonal the moduli of `diag`. Over
+/// blocks of right-hand sides so each column of R is read once per block;
+/// `false` on a zero diagonal entry or the deadline.
+fn solve_upper_blocked(m: &DMatrix<f64>, diag: &[f64], x: &mut DMatrix<f64>) -> bool {
+    let nr = m.nrows();
+    let dim = diag.len();
     let ncols = x.ncols();
+    let ms = m.as_slice();
+    let xs = x.as_mut_slice();
     for k0 in (0..ncols).step_by(QR_BLOCK) {
         let k1 = (k0 + QR_BLOCK).min(ncols);
         for i in (0..dim).rev() {
             if i % QR_BLOCK == 0 && budget::expired() {
                 return false;
             }
-            let d = r[(i, i)];
+            let d = ComplexField::modulus(diag[i]);
             if d == 0.0 {
                 return false;
             }
-            let rcol = r.view_range(..i, i);
-            for k in k0..k1 {
-                let mut b = x.column_mut(k);
-                let coeff = b[i] / d;
-                b[i] = coeff;
-                b.rows_range_mut(..i).axpy(-coeff, &rcol, 1.0);
+            let Some(rcol) = ms.get(i * nr..i * nr + i) else {
+                return false;
+            };
+            for b in xs.chunks_exact_mut(dim).skip(k0).take(k1 - k0) {
+                let (above, rest) = b.split_at_mut(i);
+                let Some(bi) = rest.first_mut() else {
+                    return false;
+                };
+                let coeff = *bi / d;
+                *bi = coeff;
+                let minus = -coeff;
+                for (y, &r) in above.iter_mut().zip(rcol) {
+                    *y = minus * r + *y;
+                }
             }
         }
     }
