@@ -4,7 +4,7 @@
     reason = "the graph's own vectors are sized from the mechanism, whose indices graph::validate checked before MechanismGraph::build runs (analyze calls them in that order)"
 )]
 
-use std::collections::HashMap;
+use foldhash::HashMap;
 
 use super::circuit::circuits;
 use super::mechanism::{Element, Mechanism};
@@ -77,9 +77,20 @@ fn routing(s0: i8, s1: i8) -> Routing {
 }
 
 fn pair_edges(m: &Mechanism, pv: &[usize], problems: &mut Vec<Problem>) -> Vec<PairEdge> {
-    let mut edges: Vec<PairEdge> = Vec::new();
-    // Only looked up, never iterated: the edges keep their order of first use.
-    let mut index: HashMap<(usize, usize, Routing), usize> = HashMap::new();
+    let windows: usize = m
+        .elements
+        .iter()
+        .map(|el| match el {
+            Element::Tendon(t) => t.wraps.len().saturating_sub(1),
+            _ => 0,
+        })
+        .sum();
+    let mut edges: Vec<PairEdge> = Vec::with_capacity(windows);
+    // Only looked up, never iterated: the edges keep their order of first
+    // use. One entry per pulley pair, holding its parallel and its cross
+    // edge, so a wrap costs one (seeded foldhash) lookup.
+    let mut index: HashMap<(usize, usize), [Option<usize>; 2]> =
+        HashMap::with_capacity_and_hasher(windows, Default::default());
     for (e, element) in m.elements.iter().enumerate() {
         let Element::Tendon(t) = element else {
             continue;
@@ -96,24 +107,24 @@ fn pair_edges(m: &Mechanism, pv: &[usize], problems: &mut Vec<Problem>) -> Vec<P
                 continue;
             };
             let r = routing(w[0].sense, w[1].sense);
-            if let Some(&at) = index.get(&(i, k, r)) {
+            let (this, other) = match r {
+                Routing::Parallel => (0, 1),
+                Routing::Cross => (1, 0),
+            };
+            let slot = index.entry((i, k)).or_insert([None, None]);
+            if let Some(at) = slot[this] {
                 edges[at].tendons.push(e);
                 continue;
             }
-            let other = if r == Routing::Parallel {
-                Routing::Cross
-            } else {
-                Routing::Parallel
-            };
-            if let Some(&at) = index.get(&(i, k, other)) {
+            if let Some(at) = slot[other] {
                 let first = edges[at].tendons.first().copied().unwrap_or(e);
                 problems.push(Problem::OppositeRouting {
                     pulleys: [i, k],
                     tendons: [first, e],
                 });
             }
+            slot[this] = Some(edges.len());
             let carrier = m.joint(pk.joint).map_or(0, |j| j.parent);
-            index.insert((i, k, r), edges.len());
             edges.push(PairEdge {
                 pulleys: [i, k],
                 senses: [w[0].sense, w[1].sense],

@@ -35,10 +35,22 @@ impl VertexTree {
         Some((e, g.thin_edges.get(e)?.parent))
     }
 
-    /// Tree path from `u` to `v`: vertices and edges.
-    fn path(&self, g: &MechanismGraph, u: usize, v: usize) -> Option<(Vec<usize>, Vec<usize>)> {
+    /// Tree path from `u` to `v`: vertices and edges. `vb` and `eb` are
+    /// scratch space for the half from `v` (so a path costs its own two
+    /// vectors only).
+    fn path(
+        &self,
+        g: &MechanismGraph,
+        u: usize,
+        v: usize,
+        vb: &mut Vec<usize>,
+        eb: &mut Vec<usize>,
+    ) -> Option<(Vec<usize>, Vec<usize>)> {
         let (mut a, mut b) = (u, v);
-        let (mut va, mut ea, mut vb, mut eb) = (vec![a], Vec::new(), vec![b], Vec::new());
+        let (mut va, mut ea) = (vec![a], Vec::new());
+        vb.clear();
+        eb.clear();
+        vb.push(b);
         let depth = |x: usize| self.depth.get(x).copied().unwrap_or(0);
         while a != b {
             if depth(a) >= depth(b) {
@@ -54,8 +66,8 @@ impl VertexTree {
             }
         }
         vb.pop();
-        va.extend(vb.into_iter().rev());
-        ea.extend(eb.into_iter().rev());
+        va.extend(vb.iter().rev());
+        ea.extend(eb.iter().rev());
         Some((va, ea))
     }
 }
@@ -64,12 +76,13 @@ impl VertexTree {
 pub(crate) fn circuits(g: &MechanismGraph, problems: &mut Vec<Problem>) -> Vec<FCircuit> {
     let vt = vertex_tree(g);
     let mut out = Vec::with_capacity(g.pair_edges.len());
+    let (mut vb, mut eb, mut levels) = (Vec::new(), Vec::new(), Vec::new());
     for (k, pair) in g.pair_edges.iter().enumerate() {
         if super::budget::tick() {
             break;
         }
         let [u, v] = pair.vertices;
-        let Some((path, edges)) = vt.path(g, u, v) else {
+        let Some((path, edges)) = vt.path(g, u, v, &mut vb, &mut eb) else {
             problems.push(Problem::MissingCircuit {
                 pulleys: pair.pulleys,
             });
@@ -81,10 +94,12 @@ pub(crate) fn circuits(g: &MechanismGraph, problems: &mut Vec<Problem>) -> Vec<F
                 vertex: u,
             });
         }
-        let levels: Vec<usize> = edges
-            .iter()
-            .filter_map(|&e| g.thin_edges.get(e).map(|t| t.joint))
-            .collect();
+        levels.clear();
+        levels.extend(
+            edges
+                .iter()
+                .filter_map(|&e| g.thin_edges.get(e).map(|t| t.joint)),
+        );
         let transfer = transfer_vertex(&path, &levels, pair.carrier);
         if transfer.is_none() {
             problems.push(Problem::NoTransferVertex {
