@@ -1,6 +1,6 @@
 //! The whole analysis of a mechanism: validation, graph, elimination, matrices, verdicts.
 
-use std::collections::HashMap;
+use foldhash::HashMap;
 
 use nalgebra::{DMatrix, DVector};
 

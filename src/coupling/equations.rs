@@ -9,12 +9,77 @@
 use crate::graph::{Mechanism, PairEdge};
 
 /// `Σ idler coef·ψ + Σ θ coef·θ = 0`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PairEquation {
     /// (pulley index, coefficient) for the idlers involved (0, 1 or 2).
-    pub idlers: Vec<(usize, f64)>,
-    /// (θ column, coefficient).
-    pub theta: Vec<(usize, f64)>,
+    pub idlers: Terms,
+    /// (θ column, coefficient): 0, 1 or 2.
+    pub theta: Terms,
+}
+
+/// At most two `(index, coefficient)` terms, held inline: a pair equation
+/// has at most two of each kind, and a chain of 1000 joints has 500,000
+/// equations (two vectors each were a tenth of the elimination).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Terms {
+    len: usize,
+    items: [(usize, f64); 2],
+}
+
+impl Terms {
+    /// Appends `t`; a third term is dropped (no equation has one).
+    pub fn push(&mut self, t: (usize, f64)) {
+        if let Some(slot) = self.items.get_mut(self.len) {
+            *slot = t;
+            self.len += 1;
+        }
+    }
+
+    /// The terms, in the order pushed.
+    pub fn as_slice(&self) -> &[(usize, f64)] {
+        self.items.get(..self.len).unwrap_or(&[])
+    }
+
+    /// Iterates over the terms.
+    pub fn iter(&self) -> std::slice::Iter<'_, (usize, f64)> {
+        self.as_slice().iter()
+    }
+
+    /// Number of terms.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// [`super::sparse::merge`] of the terms, inline: sorted by index
+    /// (stably), equal indices summed in order, exact zeros dropped.
+    pub fn merged(self) -> Terms {
+        let mut out = Terms::default();
+        let mut items = self.items;
+        if self.len == 2 && items[1].0 < items[0].0 {
+            items.swap(0, 1);
+        }
+        for &(c, v) in items.get(..self.len).unwrap_or(&[]) {
+            match out.len.checked_sub(1).and_then(|i| out.items.get_mut(i)) {
+                Some(last) if last.0 == c => last.1 += v,
+                _ => out.push((c, v)),
+            }
+        }
+        let mut kept = Terms::default();
+        for &t in out.iter() {
+            if t.1 != 0.0 {
+                kept.push(t);
+            }
+        }
+        kept
+    }
+}
+
+impl<'a> IntoIterator for &'a Terms {
+    type Item = &'a (usize, f64);
+    type IntoIter = std::slice::Iter<'a, (usize, f64)>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
 }
 
 /// Where a pulley sits relative to its joint.
@@ -47,8 +112,8 @@ pub(crate) fn pair_equation(
     let ci = f64::from(e.senses[0]) * ri;
     let ck = f64::from(e.senses[1]) * rk;
     let mut eq = PairEquation {
-        idlers: Vec::new(),
-        theta: Vec::new(),
+        idlers: Terms::default(),
+        theta: Terms::default(),
     };
     let theta = |joint: usize, coef: f64, eq: &mut PairEquation| {
         if let Some(c) = col.get(joint).copied().flatten() {

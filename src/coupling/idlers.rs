@@ -9,7 +9,7 @@
 //! its first idler. Expressions are only expanded (by walking the base chain)
 //! for inputs and residuals, so a tendon of w wraps costs O(w).
 
-use super::equations::PairEquation;
+use super::equations::{PairEquation, Terms};
 use super::sparse::{SparseRow, merge};
 
 #[derive(Debug, Clone)]
@@ -18,7 +18,7 @@ enum Node {
     Known {
         base: Option<usize>,
         scale: f64,
-        terms: SparseRow,
+        terms: Terms,
     },
 }
 
@@ -57,7 +57,7 @@ impl IdlerSolution {
     }
 
     fn combine(&self, eq: &PairEquation) -> Option<SparseRow> {
-        let mut out: Vec<(usize, f64)> = eq.theta.clone();
+        let mut out: Vec<(usize, f64)> = eq.theta.as_slice().to_vec();
         for &(p, c) in &eq.idlers {
             out.extend(self.expand(p)?.into_iter().map(|(v, x)| (v, c * x)));
         }
@@ -67,16 +67,32 @@ impl IdlerSolution {
 
 /// Solves the equations for the idlers of `pulleys` pulleys, θ having `n_theta` columns.
 pub(crate) fn solve(eqs: &[PairEquation], pulleys: usize, n_theta: usize) -> IdlerSolution {
-    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); pulleys];
+    // The equations of each idler, flat (`adj[start[p]..start[p + 1]]`, in
+    // equation order): one allocation, not one vector per pulley.
+    let mut start = vec![0usize; pulleys + 1];
+    for eq in eqs {
+        for &(p, _) in &eq.idlers {
+            if let Some(s) = start.get_mut(p + 1) {
+                *s += 1;
+            }
+        }
+    }
+    for p in 0..pulleys {
+        start[p + 1] += start[p];
+    }
+    let mut fill = start.clone();
+    let mut adj = vec![0usize; start[pulleys]];
     for (e, eq) in eqs.iter().enumerate() {
         for &(p, _) in &eq.idlers {
-            if let Some(a) = adj.get_mut(p) {
-                a.push(e);
+            if let Some(f) = fill.get_mut(p) {
+                adj[*f] = e;
+                *f += 1;
             }
         }
     }
     let mut s = Walker {
         eqs,
+        start,
         adj,
         done: vec![false; eqs.len()],
         sol: IdlerSolution {
@@ -94,13 +110,15 @@ pub(crate) fn solve(eqs: &[PairEquation], pulleys: usize, n_theta: usize) -> Idl
         }
     }
     for p in 0..pulleys {
-        if matches!(s.sol.nodes[p], Node::Unknown) && !s.adj[p].is_empty() {
+        if matches!(s.sol.nodes[p], Node::Unknown) && s.start[p] < s.start[p + 1] {
             let z = n_theta + s.sol.free;
             s.sol.free += 1;
+            let mut terms = Terms::default();
+            terms.push((z, 1.0));
             s.sol.nodes[p] = Node::Known {
                 base: None,
                 scale: 0.0,
-                terms: vec![(z, 1.0)],
+                terms,
             };
             s.queue.push(p);
             s.walk();
@@ -111,7 +129,9 @@ pub(crate) fn solve(eqs: &[PairEquation], pulleys: usize, n_theta: usize) -> Idl
 
 struct Walker<'a> {
     eqs: &'a [PairEquation],
-    adj: Vec<Vec<usize>>,
+    /// Where each pulley's equations start in `adj` (`pulleys + 1` entries).
+    start: Vec<usize>,
+    adj: Vec<usize>,
     done: Vec<bool>,
     sol: IdlerSolution,
     queue: Vec<usize>,
@@ -128,13 +148,13 @@ impl Walker<'_> {
                 self.queue.clear();
                 return;
             }
-            let incident = std::mem::take(&mut self.adj[p]);
-            for &e in &incident {
+            let (from, to) = (self.start[p], self.start[p + 1]);
+            for k in from..to {
+                let e = self.adj[k];
                 if !self.done[e] {
                     self.visit(e);
                 }
             }
-            self.adj[p] = incident;
         }
     }
 
@@ -142,36 +162,39 @@ impl Walker<'_> {
     fn visit(&mut self, e: usize) {
         self.done[e] = true;
         let eq = &self.eqs[e];
-        let unknown: Vec<(usize, f64)> = eq
-            .idlers
-            .iter()
-            .copied()
-            .filter(|&(p, _)| !self.known(p))
-            .collect();
+        let mut unknown = Terms::default();
+        for &(p, c) in &eq.idlers {
+            if !self.known(p) {
+                unknown.push((p, c));
+            }
+        }
         match unknown.as_slice() {
             [] => {
                 if let Some(row) = self.sol.combine(eq) {
                     self.sol.residuals.push(row);
                 }
             }
-            [(u, cu)] => {
-                let base = eq.idlers.iter().find(|&&(p, _)| p != *u).copied();
-                let terms = eq.theta.iter().map(|&(c, v)| (c, -v / cu)).collect();
+            &[(u, cu)] => {
+                let base = eq.idlers.iter().find(|&&(p, _)| p != u).copied();
+                let mut terms = Terms::default();
+                for &(c, v) in &eq.theta {
+                    terms.push((c, -v / cu));
+                }
                 let node = match base {
                     Some((b, cb)) => Node::Known {
                         base: Some(b),
                         scale: -cb / cu,
-                        terms: merge(terms),
+                        terms: terms.merged(),
                     },
                     None => Node::Known {
                         base: None,
                         scale: 0.0,
-                        terms: merge(terms),
+                        terms: terms.merged(),
                     },
                 };
-                self.sol.nodes[*u] = node;
+                self.sol.nodes[u] = node;
                 self.sol.determining += 1;
-                self.queue.push(*u);
+                self.queue.push(u);
             }
             _ => self.done[e] = false,
         }
