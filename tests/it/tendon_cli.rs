@@ -186,6 +186,46 @@ fn analysis_files() -> Vec<std::path::PathBuf> {
     files
 }
 
+/// The graph section's own JSON writer (`GraphSection::write_json`, spliced
+/// into the document) escapes names as serde_json does: a pulley and a link
+/// named with a quote, a backslash, a tab and a non-ASCII letter.
+#[test]
+fn streamed_graph_escapes_names_like_serde() {
+    use capstan::emit::analysis::{Document, Input, to_json};
+    let text = std::fs::read_to_string(repo_dir().join("examples").join("tsai-lee-fig4.urdf"))
+        .unwrap()
+        .replace(r#""pj""#, r#""p&quot;j\&#9;é""#)
+        .replace(r#""link1""#, r#""li\nk&quot;1""#);
+    let path = scratch_dir("escaped-names").join("fig4-escaped.urdf");
+    std::fs::write(&path, text).unwrap();
+    let mut session = capstan::driver::session::Session::new(
+        capstan::source::PackageResolver::new(),
+        capstan::driver::session::Limits::default(),
+    );
+    let loaded = session.load_file(&path);
+    let robot = loaded.robot.as_ref().unwrap();
+    let report = session.analysis(&loaded).unwrap();
+    let diags = session.lint_with(&loaded, Some(&report));
+    let file = path.display().to_string();
+    let input = Input {
+        file: &file,
+        robot,
+        analysis: &report,
+        diags: &diags,
+        sources: &session.sources,
+        request: None,
+        equilibrium: None,
+    };
+    let value = to_json(&input);
+    assert!(!value["graph"].is_null());
+    let mut streamed = Vec::new();
+    Document::of(&input).write_json(&mut streamed).unwrap();
+    let shown = String::from_utf8_lossy(&streamed).into_owned();
+    assert!(shown.contains(r#""p\"j\\\té""#), "{shown}");
+    assert!(shown.contains(r#""li\\nk\"1""#), "{shown}");
+    assert!(streamed == serde_json::to_vec(&value).unwrap(), "{shown}");
+}
+
 /// `analyze --format json|yaml|text|html` and `convert --to json` write the
 /// graph section one edge at a time (`Document`); the bytes must equal those
 /// written from the collected value of `to_json`, the one `serde_json::Value`

@@ -484,3 +484,230 @@ impl Serialize for GraphSection<'_> {
         m.end()
     }
 }
+
+/// `s` as serde_json writes a string: quoted, with `"`, `\` and control
+/// characters escaped; names without them (all of them, nearly always)
+/// are copied whole.
+fn json_str(out: &mut Vec<u8>, s: &str) {
+    let b = s.as_bytes();
+    if b.iter().all(|&c| c >= 0x20 && c != b'"' && c != b'\\') {
+        out.reserve(b.len() + 2);
+        out.push(b'"');
+        out.extend_from_slice(b);
+        out.push(b'"');
+    } else {
+        // Writing into a vector cannot fail.
+        let _ = serde_json::to_writer(&mut *out, s);
+    }
+}
+
+/// The names of one list (links, joints, pulleys, elements), each quoted
+/// and escaped once ([`json_str`]) into one buffer: an idler's name is
+/// written eight times over the section.
+struct Quoted {
+    text: Vec<u8>,
+    ends: Vec<usize>,
+}
+
+impl Quoted {
+    fn of<'s>(names: impl Iterator<Item = &'s str>) -> Quoted {
+        let mut q = Quoted {
+            text: Vec::new(),
+            ends: Vec::new(),
+        };
+        for n in names {
+            json_str(&mut q.text, n);
+            q.ends.push(q.text.len());
+        }
+        q
+    }
+
+    /// Name `i` as JSON; `""` when there is none (as the section's
+    /// lookups write a missing name).
+    fn get(&self, i: usize) -> &[u8] {
+        let from = match i.checked_sub(1) {
+            None => 0,
+            Some(j) => self.ends.get(j).copied().unwrap_or(usize::MAX),
+        };
+        let to = self.ends.get(i).copied().unwrap_or(0);
+        self.text.get(from..to).unwrap_or(b"\"\"")
+    }
+}
+
+/// The quoted names of the section's four lists.
+struct Names4 {
+    links: Quoted,
+    joints: Quoted,
+    pulleys: Quoted,
+    elements: Quoted,
+}
+
+impl Names4 {
+    /// The name of vertex `v` (a link's or an idler's), as [`GraphSection::vstr`].
+    fn vertex(&self, sec: GraphSection<'_>, v: usize) -> &[u8] {
+        match sec.g.vertices.get(v) {
+            Some(Vertex::Link(l)) => self.links.get(*l),
+            Some(Vertex::Idler(p)) => self.pulleys.get(*p),
+            None => b"\"\"",
+        }
+    }
+
+    /// `[a,b]` of two names of `list`.
+    fn pair(&self, out: &mut Vec<u8>, list: &Quoted, [a, b]: [usize; 2]) {
+        out.push(b'[');
+        out.extend_from_slice(list.get(a));
+        out.push(b',');
+        out.extend_from_slice(list.get(b));
+        out.push(b']');
+    }
+}
+
+impl GraphSection<'_> {
+    /// The section as compact JSON: the bytes `serde_json::to_writer` makes
+    /// of it (keys in the same order, strings escaped the same way), written
+    /// straight into a byte buffer handed to `w` every 64 KiB, without a
+    /// serializer call per key and value (the section is 185 of the 222 MB
+    /// at n = 1000; issue 14 item 1).
+    pub fn write_json<W: std::io::Write>(self, w: &mut W) -> std::io::Result<()> {
+        let mech = &self.n.built.mech;
+        let q = Names4 {
+            links: Quoted::of(mech.links.iter().map(String::as_str)),
+            joints: Quoted::of(mech.joints.iter().map(|j| j.name.as_str())),
+            pulleys: Quoted::of(mech.pulleys.iter().map(|p| p.name.as_str())),
+            elements: Quoted::of((0..mech.elements.len()).map(|e| self.estr(e))),
+        };
+        let mut out = Chunked {
+            buf: Vec::with_capacity(2 * CHUNK),
+            w,
+        };
+        out.buf.extend_from_slice(b"{\"edges\":[");
+        self.write_edges(&q, &mut out)?;
+        out.buf.extend_from_slice(b"],\"f_circuits\":[");
+        self.write_circuits(&q, &mut out)?;
+        out.buf.extend_from_slice(b"],\"paper_F\":");
+        out.buf
+            .extend_from_slice(self.paper_f().to_string().as_bytes());
+        out.buf.extend_from_slice(b",\"vertices\":[");
+        for (i, v) in self.g.vertices.iter().enumerate() {
+            if i > 0 {
+                out.buf.push(b',');
+            }
+            out.buf.extend_from_slice(match v {
+                Vertex::Link(_) => &b"{\"kind\":\"link\",\"name\":"[..],
+                Vertex::Idler(_) => &b"{\"kind\":\"idler\",\"name\":"[..],
+            });
+            out.buf.extend_from_slice(q.vertex(self, i));
+            out.buf.push(b'}');
+            out.spill()?;
+        }
+        out.buf.extend_from_slice(b"]}");
+        out.w.write_all(&out.buf)
+    }
+
+    /// The items of `"edges"`: thin edges, then pulley pairs.
+    fn write_edges<W: std::io::Write>(
+        self,
+        q: &Names4,
+        out: &mut Chunked<'_, W>,
+    ) -> std::io::Result<()> {
+        for (k, e) in self.g.thin_edges.iter().enumerate() {
+            let b = &mut out.buf;
+            if k > 0 {
+                b.push(b',');
+            }
+            b.extend_from_slice(b"{\"axis\":");
+            b.extend_from_slice(q.joints.get(e.joint));
+            b.extend_from_slice(b",\"from\":");
+            b.extend_from_slice(q.vertex(self, e.parent));
+            b.extend_from_slice(b",\"kind\":\"thin\",\"to\":");
+            b.extend_from_slice(q.vertex(self, e.child));
+            b.push(b'}');
+            out.spill()?;
+        }
+        let mut first = self.g.thin_edges.is_empty();
+        for e in &self.g.pair_edges {
+            let b = &mut out.buf;
+            if !std::mem::take(&mut first) {
+                b.push(b',');
+            }
+            b.extend_from_slice(b"{\"axes\":");
+            q.pair(b, &q.joints, e.axes);
+            b.extend_from_slice(b",\"carrier\":");
+            b.extend_from_slice(q.links.get(e.carrier));
+            b.extend_from_slice(b",\"from\":");
+            b.extend_from_slice(q.vertex(self, e.vertices[0]));
+            b.extend_from_slice(match e.routing {
+                Routing::Parallel => &b",\"kind\":\"double\",\"pulleys\":"[..],
+                Routing::Cross => &b",\"kind\":\"heavy\",\"pulleys\":"[..],
+            });
+            q.pair(b, &q.pulleys, e.pulleys);
+            b.extend_from_slice(b",\"tendons\":[");
+            for (k, &t) in e.tendons.iter().enumerate() {
+                if k > 0 {
+                    b.push(b',');
+                }
+                b.extend_from_slice(q.elements.get(t));
+            }
+            b.extend_from_slice(b"],\"to\":");
+            b.extend_from_slice(q.vertex(self, e.vertices[1]));
+            b.push(b'}');
+            out.spill()?;
+        }
+        Ok(())
+    }
+
+    /// The items of `"f_circuits"`.
+    fn write_circuits<W: std::io::Write>(
+        self,
+        q: &Names4,
+        out: &mut Chunked<'_, W>,
+    ) -> std::io::Result<()> {
+        for (k, f) in self.g.circuits.iter().enumerate() {
+            let b = &mut out.buf;
+            if k > 0 {
+                b.push(b',');
+            }
+            b.extend_from_slice(b"{\"pulleys\":");
+            match self.g.pair_edges.get(f.pair) {
+                Some(p) => q.pair(b, &q.pulleys, p.pulleys),
+                None => b.extend_from_slice(b"null"),
+            }
+            b.extend_from_slice(b",\"transfer_vertex\":");
+            match f.transfer {
+                Some(v) => b.extend_from_slice(q.vertex(self, v)),
+                None => b.extend_from_slice(b"null"),
+            }
+            b.extend_from_slice(b",\"vertices\":[");
+            for (k, &v) in f.path.iter().enumerate() {
+                if k > 0 {
+                    b.push(b',');
+                }
+                b.extend_from_slice(q.vertex(self, v));
+            }
+            b.extend_from_slice(b"]}");
+            out.spill()?;
+        }
+        Ok(())
+    }
+}
+
+/// Bytes handed to the writer of [`GraphSection::write_json`] every
+/// [`CHUNK`] bytes.
+const CHUNK: usize = 1 << 16;
+
+/// A byte buffer in front of a writer.
+struct Chunked<'w, W> {
+    buf: Vec<u8>,
+    w: &'w mut W,
+}
+
+impl<W: std::io::Write> Chunked<'_, W> {
+    /// Writes the buffer out once it holds a chunk.
+    fn spill(&mut self) -> std::io::Result<()> {
+        if self.buf.len() >= CHUNK {
+            self.w.write_all(&self.buf)?;
+            self.buf.clear();
+        }
+        Ok(())
+    }
+}

@@ -111,10 +111,41 @@ impl<'a> Document<'a> {
     /// serializer's many small writes go to a buffer of a known type here
     /// (inlined, not one call through `w` each: 221 MB at n = 1000, issue
     /// 14 item 1); writes of a whole buffer pass through `w`'s own.
+    ///
+    /// The graph section is written by [`GraphSection::write_json`] into the
+    /// place of `"graph":null` in the rest of the document (which serde
+    /// writes): the same bytes as serializing the whole document.
     pub fn write_json<W: std::io::Write>(&self, w: W) -> serde_json::Result<()> {
+        use std::io::Write;
         let mut b = std::io::BufWriter::with_capacity(1 << 16, w);
-        serde_json::to_writer(&mut b, self)?;
-        std::io::Write::flush(&mut b).map_err(serde_json::Error::io)
+        match self.graph.and_then(|g| self.graph_slot().map(|(rest, at)| (g, rest, at))) {
+            Some((g, rest, at)) => {
+                let (head, tail) = rest.split_at(at);
+                b.write_all(head).map_err(serde_json::Error::io)?;
+                g.write_json(&mut b).map_err(serde_json::Error::io)?;
+                b.write_all(tail.get(4..).unwrap_or_default())
+                    .map_err(serde_json::Error::io)?;
+            }
+            None => serde_json::to_writer(&mut b, self)?,
+        }
+        b.flush().map_err(serde_json::Error::io)
+    }
+
+    /// The compact JSON of the document with `"graph":null`, and where that
+    /// `null` starts: right after `,"file":FILE,"graph":`, which nothing
+    /// before it can contain (a quote inside a string is escaped, and a
+    /// string's closing quote is followed by `,`, `:`, `]` or `}`, never a
+    /// key). `None` if it is not found (then the caller serializes the
+    /// document as a whole).
+    fn graph_slot(&self) -> Option<(Vec<u8>, usize)> {
+        let rest = serde_json::to_vec(&wire::Wire::of(self, None)).ok()?;
+        let mut needle = b",\"file\":".to_vec();
+        serde_json::to_writer(&mut needle, &self.file).ok()?;
+        needle.extend_from_slice(b",\"graph\":");
+        let text = std::str::from_utf8(&rest).ok()?;
+        let at = text.find(std::str::from_utf8(&needle).ok()?)? + needle.len();
+        rest.get(at..)?.starts_with(b"null").then_some(())?;
+        Some((rest, at))
     }
 
     /// The document pretty-printed (two-space indent) with a final newline.
