@@ -86,11 +86,14 @@ fn pair_edges(m: &Mechanism, pv: &[usize], problems: &mut Vec<Problem>) -> Vec<P
         })
         .sum();
     let mut edges: Vec<PairEdge> = Vec::with_capacity(windows);
-    // Only looked up, never iterated: the edges keep their order of first
-    // use. One entry per pulley pair, holding its parallel and its cross
-    // edge, so a wrap costs one (seeded foldhash) lookup.
-    let mut index: HashMap<(usize, usize), [Option<usize>; 2]> =
-        HashMap::with_capacity_and_hasher(windows, Default::default());
+    // The parallel and the cross edge of each pulley pair (i, k): for the
+    // first k that follows pulley i, in a slot of i's own (most pulleys
+    // start one pair: an array indexed by pulley, in document order, no
+    // hashing); further pairs of i in a seeded foldhash map. Only looked
+    // up, never iterated: the edges keep their order of first use.
+    let mut first: Vec<(usize, [Option<usize>; 2])> =
+        vec![(usize::MAX, [None, None]); m.pulleys.len()];
+    let mut more: HashMap<(usize, usize), [Option<usize>; 2]> = HashMap::default();
     for (e, element) in m.elements.iter().enumerate() {
         let Element::Tendon(t) = element else {
             continue;
@@ -111,7 +114,14 @@ fn pair_edges(m: &Mechanism, pv: &[usize], problems: &mut Vec<Problem>) -> Vec<P
                 Routing::Parallel => (0, 1),
                 Routing::Cross => (1, 0),
             };
-            let slot = index.entry((i, k)).or_insert([None, None]);
+            let slot = match first.get_mut(i) {
+                Some((at, slot)) if *at == k => slot,
+                Some((at, slot)) if *at == usize::MAX => {
+                    *at = k;
+                    slot
+                }
+                _ => more.entry((i, k)).or_insert([None, None]),
+            };
             if let Some(at) = slot[this] {
                 edges[at].tendons.push(e);
                 continue;

@@ -35,54 +35,67 @@ impl VertexTree {
         Some((e, g.thin_edges.get(e)?.parent))
     }
 
-    /// Tree path from `u` to `v`: vertices and edges. `vb` and `eb` are
-    /// scratch space for the half from `v` (so a path costs its own two
-    /// vectors only).
+    /// Tree path from `u` to `v`: vertices and edges, each in a vector of
+    /// its exact length; `s` is scratch space for the two halves.
     fn path(
         &self,
         g: &MechanismGraph,
         u: usize,
         v: usize,
-        vb: &mut Vec<usize>,
-        eb: &mut Vec<usize>,
+        s: &mut Scratch,
     ) -> Option<(Vec<usize>, Vec<usize>)> {
         let (mut a, mut b) = (u, v);
-        let (mut va, mut ea) = (vec![a], Vec::new());
-        vb.clear();
-        eb.clear();
-        vb.push(b);
+        for h in [&mut s.va, &mut s.ea, &mut s.vb, &mut s.eb] {
+            h.clear();
+        }
+        s.va.push(a);
+        s.vb.push(b);
         let depth = |x: usize| self.depth.get(x).copied().unwrap_or(0);
         while a != b {
             if depth(a) >= depth(b) {
                 let (e, p) = self.up(g, a)?;
-                ea.push(e);
-                va.push(p);
+                s.ea.push(e);
+                s.va.push(p);
                 a = p;
             } else {
                 let (e, p) = self.up(g, b)?;
-                eb.push(e);
-                vb.push(p);
+                s.eb.push(e);
+                s.vb.push(p);
                 b = p;
             }
         }
-        vb.pop();
-        va.extend(vb.iter().rev());
-        ea.extend(eb.iter().rev());
+        s.vb.pop();
+        let mut va = Vec::with_capacity(s.va.len() + s.vb.len());
+        va.extend_from_slice(&s.va);
+        va.extend(s.vb.iter().rev());
+        let mut ea = Vec::with_capacity(s.ea.len() + s.eb.len());
+        ea.extend_from_slice(&s.ea);
+        ea.extend(s.eb.iter().rev());
         Some((va, ea))
     }
+}
+
+/// Reused buffers of [`VertexTree::path`] and [`circuits`].
+#[derive(Default)]
+struct Scratch {
+    va: Vec<usize>,
+    ea: Vec<usize>,
+    vb: Vec<usize>,
+    eb: Vec<usize>,
+    levels: Vec<usize>,
 }
 
 /// The f-circuit of every pair edge, with problems for characteristics (iii), (iv), (vi).
 pub(crate) fn circuits(g: &MechanismGraph, problems: &mut Vec<Problem>) -> Vec<FCircuit> {
     let vt = vertex_tree(g);
     let mut out = Vec::with_capacity(g.pair_edges.len());
-    let (mut vb, mut eb, mut levels) = (Vec::new(), Vec::new(), Vec::new());
+    let mut s = Scratch::default();
     for (k, pair) in g.pair_edges.iter().enumerate() {
         if super::budget::tick() {
             break;
         }
         let [u, v] = pair.vertices;
-        let Some((path, edges)) = vt.path(g, u, v, &mut vb, &mut eb) else {
+        let Some((path, edges)) = vt.path(g, u, v, &mut s) else {
             problems.push(Problem::MissingCircuit {
                 pulleys: pair.pulleys,
             });
@@ -94,13 +107,13 @@ pub(crate) fn circuits(g: &MechanismGraph, problems: &mut Vec<Problem>) -> Vec<F
                 vertex: u,
             });
         }
-        levels.clear();
-        levels.extend(
+        s.levels.clear();
+        s.levels.extend(
             edges
                 .iter()
                 .filter_map(|&e| g.thin_edges.get(e).map(|t| t.joint)),
         );
-        let transfer = transfer_vertex(&path, &levels, pair.carrier);
+        let transfer = transfer_vertex(&path, &s.levels, pair.carrier);
         if transfer.is_none() {
             problems.push(Problem::NoTransferVertex {
                 pulleys: pair.pulleys,
