@@ -473,7 +473,7 @@ fn solve_upper_blocked(m: &DMatrix<f64>, diag: &[f64], x: &mut DMatrix<f64>) -> 
                 *bi = coeff;
                 let minus = -coeff;
                 for (y, &r) in above.iter_mut().zip(rcol) {
-                    *y = minus * r + *y;
+                    *y += minus * r;
                 }
             }
         }

@@ -118,7 +118,10 @@ impl<'a> Document<'a> {
     pub fn write_json<W: std::io::Write>(&self, w: W) -> serde_json::Result<()> {
         use std::io::Write;
         let mut b = std::io::BufWriter::with_capacity(1 << 16, w);
-        match self.graph.and_then(|g| self.graph_slot().map(|(rest, at)| (g, rest, at))) {
+        match self
+            .graph
+            .and_then(|g| self.graph_slot().map(|(rest, at)| (g, rest, at)))
+        {
             Some((g, rest, at)) => {
                 let (head, tail) = rest.split_at(at);
                 b.write_all(head).map_err(serde_json::Error::io)?;
