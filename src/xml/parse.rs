@@ -85,11 +85,8 @@ impl<'a> Builder<'a> {
         // the end of the parse.
         // Attributes are about one per `=`; both estimates are given back
         // at the end of the parse.
-        let (mut tags, mut eqs) = (0usize, 0usize);
-        for &b in text.as_bytes() {
-            tags += usize::from(b == b'<');
-            eqs += usize::from(b == b'=');
-        }
+        let tags = memchr::memchr_iter(b'<', text.as_bytes()).count();
+        let eqs = memchr::memchr_iter(b'=', text.as_bytes()).count();
         let nodes = (2 * tags + 1).min(opts.max_nodes.saturating_add(1));
         doc.reserve(nodes, tags.min(nodes), eqs);
         let xml_ns = doc.intern_ns(Some(XML_NS));
