@@ -35,6 +35,16 @@ pub fn read_elements(
     sink: &mut Sink,
 ) -> (Extension, bool) {
     let mut ext = Extension::default();
+    // The pulley list sized up front (at most the limit): grown by
+    // doubling, its copies of a 1000-joint chain's 500,000 pulleys were 5%
+    // of the analysis.
+    let declared = robot
+        .other
+        .iter()
+        .filter_map(|&id| doc.element(id))
+        .filter(|&el| is_ext(el) && el.local_name() == "pulley")
+        .count();
+    ext.pulleys.reserve(declared.min(limits.max_pulleys));
     let (mut pulleys, mut wraps) = (0usize, 0usize);
     for &id in &robot.other {
         let Some(el) = doc.element(id) else { continue };
@@ -265,6 +275,11 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: Element<'_>) -> 
         stiffness: sink.stiffness(el, &what, false),
         vias: Vec::new(),
     };
+    let n_wraps = doc
+        .child_elements(id)
+        .filter(|&(_, c)| is_ext(c) && c.local_name() == "wrap")
+        .count();
+    t.wraps.reserve_exact(n_wraps);
     for (_, child) in doc.child_elements(id) {
         read_tendon_child(sink, &mut t, child, &what);
     }
