@@ -158,6 +158,7 @@ struct Model {
     fix_inertia: bool,
     skip_bad_meshes: bool,
     pulley_geoms: bool,
+    spatial_tendons: bool,
 }
 
 fn origin(s: &mut String, o: &Origin) {
@@ -400,6 +401,7 @@ fuzz_target!(|m: Model| {
         skip_bad_meshes: m.skip_bad_meshes,
         mesh_dir: None,
         pulley_geoms: m.pulley_geoms,
+        spatial_tendons: m.spatial_tendons,
     };
     let Ok(v) = validate(robot, &lint, &opts) else {
         return;
@@ -427,6 +429,6 @@ fuzz_target!(|m: Model| {
     let root = doc
         .root
         .and_then(|r| doc.element(r))
-        .map(|e| e.name.clone());
-    assert_eq!(root.as_deref(), Some("mujoco"), "{}", out.text);
+        .map(|e| e.name());
+    assert_eq!(root, Some("mujoco"), "{}", out.text);
 });

@@ -33,6 +33,7 @@ fuzz_target!(|data: &[u8]| {
         diags: &diags,
         sources: &s.sources,
         request: request.as_ref(),
+        equilibrium: None,
     };
     let _ = capstan::emit::yaml::to_yaml(&to_json(&input));
     let doc = Document::of(&input);

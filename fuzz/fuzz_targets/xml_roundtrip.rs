@@ -26,9 +26,7 @@ fn parse_str(sm: &mut SourceMap, name: &str, text: &str) -> Option<Document> {
 fn canonical(doc: &Document) -> String {
     let mut d = doc.clone();
     for i in 0..d.len() {
-        if let Some(n) = d.node_mut(capstan::xml::NodeId(i as u32)) {
-            n.raw = false;
-        }
+        d.mark_changed(capstan::xml::NodeId(i as u32));
     }
     write::to_string(&d)
 }
@@ -44,16 +42,16 @@ fn shape(doc: &Document) -> Vec<String> {
             out.push("end".into());
             continue;
         }
-        match &n.kind {
+        match n {
             NodeKind::Element(e) => {
                 let attrs: Vec<String> = e
-                    .attrs
-                    .iter()
-                    .map(|a| format!("{}={:?}@{:?}", a.name, a.value, a.ns))
+                    .attrs()
+                    .map(|a| format!("{}={:?}@{:?}", a.name(), a.value(), a.ns()))
                     .collect();
-                out.push(format!("<{} {:?} {}", e.name, e.ns, attrs.join(" ")));
+                out.push(format!("<{} {:?} {}", e.name(), e.ns(), attrs.join(" ")));
                 stack.push((id, true));
-                stack.extend(e.children.iter().rev().map(|&c| (c, false)));
+                let kids: Vec<_> = e.children().collect();
+                stack.extend(kids.into_iter().rev().map(|c| (c, false)));
             }
             NodeKind::Text { value, cdata } => out.push(format!("text {cdata} {value:?}")),
             NodeKind::Comment(c) => out.push(format!("comment {c:?}")),

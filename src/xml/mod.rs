@@ -479,6 +479,14 @@ impl Document {
         self.slot(id).is_some_and(|n| n.raw)
     }
 
+    /// Marks `id` changed: the writer writes it canonically, not as its
+    /// source bytes.
+    pub fn mark_changed(&mut self, id: NodeId) {
+        if let Some(n) = self.nodes.get_mut(id.0 as usize) {
+            n.raw = false;
+        }
+    }
+
     pub fn len(&self) -> usize {
         self.nodes.len()
     }
