@@ -9,8 +9,8 @@
 #![no_main]
 
 use arbitrary::Arbitrary;
-use capstan::emit::mjcf::{Inputs, Options, emit, validate};
 use capstan::driver::session::Session;
+use capstan::emit::mjcf::{Inputs, Options, emit, validate};
 use capstan::source::{PackageResolver, SourceMap};
 use capstan::xml::{ParseOptions, parse};
 use libfuzzer_sys::fuzz_target;
@@ -426,9 +426,6 @@ fuzz_target!(|m: Model| {
             out.text
         );
     };
-    let root = doc
-        .root
-        .and_then(|r| doc.element(r))
-        .map(|e| e.name());
+    let root = doc.root.and_then(|r| doc.element(r)).map(|e| e.name());
     assert_eq!(root, Some("mujoco"), "{}", out.text);
 });

@@ -5,8 +5,8 @@
 #![allow(dead_code)]
 
 use capstan::driver::session::{Limits, Session};
-use capstan::source::PackageResolver;
 use capstan::extension::TendonLimits;
+use capstan::source::PackageResolver;
 use capstan::xacro::eval::Limits as EvalLimits;
 use capstan::xacro::expand::{ExpandOptions, MemoryFiles};
 use capstan::xml::ParseOptions;
