@@ -715,7 +715,9 @@ impl Document {
     /// children. The element's own start and end tags stay raw (the
     /// writer writes children from the list), so an element whose children
     /// change keeps its tags byte for byte. A self-closing source element
-    /// has no end tag to keep and is marked changed.
+    /// has no end tag to keep and is marked changed. A node is in one child
+    /// list at a time (the lists are linked through the nodes): `kids` are
+    /// this element's children or nodes not yet linked anywhere.
     pub fn set_children(&mut self, id: NodeId, kids: &[NodeId]) {
         let Some(ei) = self.elem_index(id) else {
             return;
