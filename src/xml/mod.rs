@@ -183,10 +183,15 @@ impl<'a> Element<'a> {
         self.doc.str(self.d.name)
     }
 
-    /// The name without its prefix.
+    /// The name without its prefix. (A byte loop: names are short, and
+    /// readers ask this of every element several times; `rsplit_once`'s
+    /// memrchr was 3.5% of reading a tendon chain.)
     pub fn local_name(&self) -> &'a str {
         let n = self.name();
-        n.rsplit_once(':').map_or(n, |(_, l)| l)
+        match n.as_bytes().iter().rposition(|&b| b == b':') {
+            Some(i) => n.get(i + 1..).unwrap_or(n),
+            None => n,
+        }
     }
 
     /// The prefix, if any.
@@ -214,7 +219,11 @@ impl<'a> Element<'a> {
     }
 
     pub fn attr(&self, name: &str) -> Option<Attr<'a>> {
-        self.attrs().find(|a| a.name() == name)
+        // Lengths first: most attributes differ in length from the one
+        // asked for, and the length is in the record.
+        let len = u32::try_from(name.len()).ok()?;
+        self.attrs()
+            .find(|a| a.d.name.len & !OWNED == len && a.name() == name)
     }
 
     pub fn attr_value(&self, name: &str) -> Option<&'a str> {
