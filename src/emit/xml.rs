@@ -13,12 +13,20 @@
 //! its coordinate format.
 
 use crate::xml::escape::{escape_attr_into, escape_markup_into};
+use crate::xml::num::push_num;
 
 /// One element being built.
 #[derive(Debug, Clone, Default)]
 pub struct El {
     name: &'static str,
-    attrs: Vec<(&'static str, String)>,
+    /// The start tag's attributes as written, ` key="value"` each in
+    /// insertion order, so writing the tag copies one string. A value
+    /// neither layout escapes (every number, most names) is in place; any
+    /// other is in `escaped`, its place here empty.
+    attrs: String,
+    /// Values to escape when written (the layout chooses how): the offset
+    /// in `attrs` each goes at (after its `="`) and the value, in order.
+    escaped: Vec<(usize, String)>,
     /// A `<title>` written inline after the start tag (an SVG tooltip).
     tooltip: Option<String>,
     /// Written with an end tag even when empty (an SVG group).
@@ -46,20 +54,80 @@ impl El {
     }
 
     /// Adds an attribute (builder style).
-    pub fn attr(mut self, key: &'static str, value: impl Into<String>) -> El {
-        self.attrs.push((key, value.into()));
+    pub fn attr(mut self, key: &'static str, value: impl AsRef<str>) -> El {
+        self.set(key, value);
         self
     }
 
     /// Adds an attribute in place.
-    pub fn set(&mut self, key: &'static str, value: impl Into<String>) {
-        self.attrs.push((key, value.into()));
+    pub fn set(&mut self, key: &'static str, value: impl AsRef<str>) {
+        let value = value.as_ref();
+        self.start_attr(key);
+        if is_plain(value) {
+            self.attrs.push_str(value);
+        } else {
+            self.escaped.push((self.attrs.len(), value.to_owned()));
+        }
+        self.attrs.push('"');
+    }
+
+    /// Adds a number attribute (builder style), written as
+    /// [`crate::xml::num`] straight into the tag.
+    pub fn attr_num(mut self, key: &'static str, value: f64) -> El {
+        self.set_num(key, value);
+        self
+    }
+
+    /// Adds a number attribute in place ([`El::attr_num`]).
+    pub fn set_num(&mut self, key: &'static str, value: f64) {
+        self.start_attr(key);
+        push_num(&mut self.attrs, value);
+        self.attrs.push('"');
+    }
+
+    /// Adds an attribute of numbers separated by spaces (builder style),
+    /// as [`crate::xml::num::nums`] writes them, straight into the tag.
+    pub fn attr_nums(mut self, key: &'static str, values: &[f64]) -> El {
+        self.set_nums(key, values);
+        self
+    }
+
+    /// Adds an attribute of numbers in place ([`El::attr_nums`]).
+    pub fn set_nums(&mut self, key: &'static str, values: &[f64]) {
+        self.start_attr(key);
+        for (i, &v) in values.iter().enumerate() {
+            if i > 0 {
+                self.attrs.push(' ');
+            }
+            push_num(&mut self.attrs, v);
+        }
+        self.attrs.push('"');
+    }
+
+    /// ` key="` (the first one reserves room for a typical tag's worth).
+    fn start_attr(&mut self, key: &'static str) {
+        if self.attrs.capacity() == 0 {
+            self.attrs.reserve(ATTRS_CAPACITY);
+        }
+        self.attrs.push(' ');
+        self.attrs.push_str(key);
+        self.attrs.push_str("=\"");
     }
 
     /// The same element with `key` = `value` as its first attribute.
-    pub fn with_first(mut self, key: &'static str, value: impl Into<String>) -> El {
-        self.attrs.insert(0, (key, value.into()));
-        self
+    pub fn with_first(self, key: &'static str, value: impl AsRef<str>) -> El {
+        let mut first = El::new(self.name);
+        first.set(key, value);
+        let shift = first.attrs.len();
+        first.attrs.push_str(&self.attrs);
+        first
+            .escaped
+            .extend(self.escaped.into_iter().map(|(at, v)| (at + shift, v)));
+        El {
+            attrs: first.attrs,
+            escaped: first.escaped,
+            ..self
+        }
     }
 
     /// Adds a child in place.
@@ -218,14 +286,27 @@ impl El {
     fn open_tag(&self, out: &mut String, escape: fn(&mut String, &str)) {
         out.push('<');
         out.push_str(self.name);
-        for (k, v) in &self.attrs {
-            out.push(' ');
-            out.push_str(k);
-            out.push_str("=\"");
+        let mut from = 0;
+        for (at, v) in &self.escaped {
+            out.push_str(self.attrs.get(from..*at).unwrap_or_default());
             escape(out, v);
-            out.push('"');
+            from = *at;
         }
+        out.push_str(self.attrs.get(from..).unwrap_or_default());
     }
+}
+
+/// Room the first attribute reserves: most MJCF tags' attributes fit
+/// (one allocation per element, not one per doubling).
+const ATTRS_CAPACITY: usize = 64;
+
+/// Whether neither layout's escaping changes `value` (so it is written
+/// as is): what [`escape_markup_into`] copies in one step, which
+/// [`escape_attr_into`] copies too.
+fn is_plain(value: &str) -> bool {
+    value
+        .bytes()
+        .all(|b| b >= 0x20 && !matches!(b, b'&' | b'<' | b'>' | b'"' | b'\'' | 0xEF))
 }
 
 /// What is left to write: a node to open (at a depth), or an element to close.

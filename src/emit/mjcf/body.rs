@@ -11,7 +11,6 @@ use crate::diag::codes;
 use crate::emit::xml::El;
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::model::{Geometry, Handle, Joint, JointKind, Limit, Link, Pose, Robot, Shape, Visual};
-use crate::xml::num::{num, nums};
 use std::collections::BTreeMap;
 
 /// The whole document.
@@ -117,7 +116,7 @@ fn assets_el(robot: &Robot, meshes: &Meshes) -> El {
             asset.push(
                 El::new("material")
                     .attr("name", &m.name.value)
-                    .attr("rgba", nums(&rgba)),
+                    .attr_nums("rgba", &rgba),
             );
         }
     }
@@ -126,7 +125,7 @@ fn assets_el(robot: &Robot, meshes: &Meshes) -> El {
             .attr("name", &a.name)
             .attr("file", a.file.to_string_lossy());
         if a.scale != [1.0; 3] {
-            el.set("scale", nums(&a.scale));
+            el.set_nums("scale", &a.scale);
         }
         asset.push(el);
     }
@@ -359,19 +358,19 @@ impl Bodies<'_, '_> {
         match &g.shape {
             Shape::Box { size } => {
                 el.set("type", "box");
-                el.set("size", nums(&size.map(|s| s / 2.0)));
+                el.set_nums("size", &size.map(|s| s / 2.0));
             }
             Shape::Cylinder { radius, length } => {
                 el.set("type", "cylinder");
-                el.set("size", nums(&[*radius, length / 2.0]));
+                el.set_nums("size", &[*radius, length / 2.0]);
             }
             Shape::Capsule { radius, length } => {
                 el.set("type", "capsule");
-                el.set("size", nums(&[*radius, length / 2.0]));
+                el.set_nums("size", &[*radius, length / 2.0]);
             }
             Shape::Sphere { radius } => {
                 el.set("type", "sphere");
-                el.set("size", num(*radius));
+                el.set_num("size", *radius);
             }
             Shape::Mesh { filename, scale } => {
                 let a = self.meshes.lookup(&filename.value, *scale)?;
@@ -387,11 +386,11 @@ impl Bodies<'_, '_> {
 /// `pos` and `quat` (w x y z) of a URDF origin, left out when identity.
 fn set_pose(el: &mut El, o: &Pose) {
     if o.xyz != [0.0; 3] {
-        el.set("pos", nums(&o.xyz));
+        el.set_nums("pos", &o.xyz);
     }
     if o.rpy != [0.0; 3] {
         let q = rpy_to_quat(o.rpy);
-        el.set("quat", nums(&[q.w, q.i, q.j, q.k]));
+        el.set_nums("quat", &[q.w, q.i, q.j, q.k]);
     }
 }
 
@@ -402,18 +401,18 @@ fn inertial_el(i: &BodyInertial) -> Option<El> {
         return None;
     }
     let mut el = El::new("inertial")
-        .attr("pos", nums(&i.pos))
-        .attr("mass", num(i.mass));
+        .attr_nums("pos", &i.pos)
+        .attr_num("mass", i.mass);
     // Rotating into the body frame leaves rounding noise (~1e-17 of the
     // trace) in the off-diagonal terms; such terms are written as 0.
     let noise = 1e-15 * m.trace().abs();
     let off = [m[(0, 1)], m[(0, 2)], m[(1, 2)]].map(|x| if x.abs() <= noise { 0.0 } else { x });
     if off == [0.0; 3] {
-        el.set("diaginertia", nums(&[m[(0, 0)], m[(1, 1)], m[(2, 2)]]));
+        el.set_nums("diaginertia", &[m[(0, 0)], m[(1, 1)], m[(2, 2)]]);
     } else {
-        el.set(
+        el.set_nums(
             "fullinertia",
-            nums(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], off[0], off[1], off[2]]),
+            &[m[(0, 0)], m[(1, 1)], m[(2, 2)], off[0], off[1], off[2]],
         );
     }
     Some(el)
@@ -425,13 +424,13 @@ fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limits: [Option<&Li
     let [range, forces] = limits;
     let mut el = El::new("joint")
         .attr("name", name)
-        .attr("type", kind.to_string())
-        .attr("axis", nums(&axis));
+        .attr("type", kind)
+        .attr_nums("axis", &axis);
     if let Some(l) = range {
         let lo = l.lower.as_ref().map_or(0.0, |n| n.value);
         let hi = l.upper.as_ref().map_or(0.0, |n| n.value);
         if lo < hi {
-            el.set("range", nums(&[lo, hi]));
+            el.set_nums("range", &[lo, hi]);
         }
     }
     if let Some(e) = forces
@@ -439,7 +438,7 @@ fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limits: [Option<&Li
         .map(|e| e.value.abs())
     {
         if e > 0.0 {
-            el.set("actuatorfrcrange", nums(&[-e, e]));
+            el.set_nums("actuatorfrcrange", &[-e, e]);
         }
     }
     with_dynamics(el, j)
@@ -450,9 +449,9 @@ fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limits: [Option<&Li
 /// (docs/mjcf-equilibrium.md). No `ref`: qpos0 stays 0.
 fn with_spring(mut el: El, spring: Option<(f64, f64)>) -> El {
     if let Some((k, rest)) = spring.filter(|(k, _)| *k > 0.0) {
-        el.set("stiffness", num(k));
+        el.set_num("stiffness", k);
         if rest != 0.0 {
-            el.set("springref", num(rest));
+            el.set_num("springref", rest);
         }
     }
     el
@@ -461,10 +460,10 @@ fn with_spring(mut el: El, spring: Option<(f64, f64)>) -> El {
 fn with_dynamics(mut el: El, j: &Joint) -> El {
     if let Some(d) = &j.dynamics {
         if let Some(v) = d.damping.as_ref().map(|n| n.value).filter(|v| *v > 0.0) {
-            el.set("damping", num(v));
+            el.set_num("damping", v);
         }
         if let Some(v) = d.friction.as_ref().map(|n| n.value).filter(|v| *v > 0.0) {
-            el.set("frictionloss", num(v));
+            el.set_num("frictionloss", v);
         }
     }
     el
@@ -492,7 +491,7 @@ fn visual_colours(robot: &Robot) -> BTreeMap<&str, [f64; 4]> {
 fn colour(mut el: El, robot: &Robot, inline: &BTreeMap<&str, [f64; 4]>, vis: &Visual) -> El {
     let Some(m) = &vis.material else { return el };
     if let Some(rgba) = m.color {
-        el.set("rgba", nums(&rgba));
+        el.set_nums("rgba", &rgba);
         return el;
     }
     let Some(name) = &m.name else { return el };
@@ -503,7 +502,7 @@ fn colour(mut el: El, robot: &Robot, inline: &BTreeMap<&str, [f64; 4]>, vis: &Vi
     if let Some(g) = global.filter(|g| g.color.is_some()) {
         el.set("material", &g.name.value);
     } else if let Some(rgba) = inline.get(name.value.as_str()) {
-        el.set("rgba", nums(rgba));
+        el.set_nums("rgba", rgba);
     }
     el
 }
@@ -546,7 +545,7 @@ fn mimic_equalities(
                 .attr("name", format!("{}_mimic", j.name.value))
                 .attr("joint1", &j.name.value)
                 .attr("joint2", &leader.name.value)
-                .attr("polycoef", nums(&[off, mult, 0.0, 0.0, 0.0])),
+                .attr_nums("polycoef", &[off, mult, 0.0, 0.0, 0.0]),
         );
     }
     eq

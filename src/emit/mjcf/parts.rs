@@ -3,7 +3,6 @@
 
 use super::names::NameSet;
 use crate::emit::xml::El;
-use crate::xml::num::num;
 
 /// Elements for `<tendon>`, `<equality>` and `<actuator>`.
 #[derive(Debug, Default)]
@@ -30,7 +29,7 @@ impl Parts {
             el.push(
                 El::new("joint")
                     .attr("joint", *joint)
-                    .attr("coef", num(*coef)),
+                    .attr_num("coef", *coef),
             );
         }
         self.tendons.push(el);
@@ -52,7 +51,7 @@ impl Parts {
         let name = self.actuator_names.claim(want);
         let mut el = El::new("motor").attr("name", name).attr(target.0, target.1);
         if gear != 1.0 {
-            el.set("gear", num(gear));
+            el.set_num("gear", gear);
         }
         el
     }

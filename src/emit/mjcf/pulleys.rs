@@ -14,7 +14,6 @@ use crate::analysis::Analysed;
 use crate::emit::xml::El;
 use crate::kinematics::math::{UnitQuat, Vec3, rpy_to_quat, z_to};
 use crate::model::{Handle, Link, Mount, Pulley, Robot};
-use crate::xml::num::nums;
 
 /// Geoms per robot link index.
 pub fn geoms(
@@ -72,9 +71,9 @@ fn pulley(robot: &Robot, p: &Pulley) -> Option<(Handle<Link>, El)> {
 fn cylinder(radius: f64, width: f64, pos: Vec3, rot: UnitQuat) -> El {
     El::new("geom")
         .attr("type", "cylinder")
-        .attr("size", nums(&[radius, width / 2.0]))
-        .attr("pos", nums(&[pos.x, pos.y, pos.z]))
-        .attr("quat", nums(&[rot.w, rot.i, rot.j, rot.k]))
+        .attr_nums("size", &[radius, width / 2.0])
+        .attr_nums("pos", &[pos.x, pos.y, pos.z])
+        .attr_nums("quat", &[rot.w, rot.i, rot.j, rot.k])
         .attr("contype", "0")
         .attr("conaffinity", "0")
         .attr("group", "1")

@@ -73,9 +73,9 @@ pub fn plan(
         let el = El::new("geom")
             .attr("name", &name)
             .attr("type", "cylinder")
-            .attr("size", nums(&[g.radius, g.width / 2.0]))
-            .attr("pos", vec3(&g.centre))
-            .attr("quat", nums(&[rot.w, rot.i, rot.j, rot.k]))
+            .attr_nums("size", &[g.radius, g.width / 2.0])
+            .attr_nums("pos", &vec3(&g.centre))
+            .attr_nums("quat", &[rot.w, rot.i, rot.j, rot.k])
             .attr("contype", "0")
             .attr("conaffinity", "0")
             .attr("group", "1")
@@ -179,13 +179,13 @@ impl Spatial {
 fn site(name: &str, pos: &Vec3) -> El {
     El::new("site")
         .attr("name", name)
-        .attr("pos", vec3(pos))
+        .attr_nums("pos", &vec3(pos))
         .attr("size", "0.001")
         .attr("group", "3")
 }
 
-fn vec3(v: &Vec3) -> String {
-    nums(&[v.x, v.y, v.z])
+fn vec3(v: &Vec3) -> [f64; 3] {
+    [v.x, v.y, v.z]
 }
 
 fn pulley_name(analysis: &Analysed, h: Handle<crate::model::Pulley>) -> String {

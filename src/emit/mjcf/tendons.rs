@@ -26,7 +26,7 @@ use crate::diag::codes;
 use crate::emit::xml::El;
 use crate::graph::{Element, Mechanism, TendonKind, TendonSpec};
 use crate::model::{ExtElement, Robot};
-use crate::xml::num::{num, nums};
+use crate::xml::num::nums;
 
 /// Adds the extension's tendons, actuators and constraints to `parts`;
 /// with `spatial`, each routed tendon is its `<spatial>` element.
@@ -195,7 +195,7 @@ fn actuated(
     };
     if let Some(r) = range {
         let text = range_text(r);
-        el.set("ctrlrange", text.clone());
+        el.set("ctrlrange", &text);
         el.set("forcerange", text);
     }
     parts.actuators.push(el);
@@ -225,14 +225,14 @@ fn position(
         None => El::new("position")
             .attr("name", name)
             .attr("tendon", tendon)
-            .attr("kp", num(k)),
+            .attr_num("kp", k),
         Some(l0) => El::new("general")
             .attr("name", name)
             .attr("tendon", tendon)
             .attr("gear", "-1")
-            .attr("gainprm", num(k))
+            .attr_num("gainprm", k)
             .attr("biastype", "affine")
-            .attr("biasprm", nums(&[-k * l0, -k])),
+            .attr_nums("biasprm", &[-k * l0, -k]),
     };
     let act = t.actuator.as_ref();
     let range = match t.kind {
