@@ -209,42 +209,23 @@ impl El {
     /// [`El::render`] appended to `out` (a caller with a banner writes both
     /// into one buffer, not the document copied after it).
     pub fn render_into(&self, out: &mut String) {
-        let mut stack = vec![Frame::Open(Item::El(self), 0)];
-        while let Some(frame) = stack.pop() {
-            match frame {
-                Frame::Close(el, depth) => {
-                    indent(out, depth);
-                    close_tag(out, el);
-                }
-                Frame::Open(Item::El(el), depth) => {
-                    indent(out, depth);
-                    el.open_tag(out, escape_attr_into);
-                    if el.tooltip.is_none() && el.children.is_empty() {
-                        out.push_str("/>\n");
-                        continue;
-                    }
-                    out.push_str(">\n");
-                    if let Some(t) = &el.tooltip {
-                        indent(out, depth + 1);
-                        tooltip(out, t);
-                        out.push('\n');
-                    }
-                    stack.push(Frame::Close(el, depth));
-                    stack.extend(
-                        el.children
-                            .iter()
-                            .rev()
-                            .map(|c| Frame::Open(c.item(), depth + 1)),
-                    );
-                }
-                Frame::Open(Item::Text(t), depth) => {
-                    indent(out, depth);
-                    escape_markup_into(out, t);
-                    out.push('\n');
-                }
-                Frame::Open(Item::Raw(r), _) => out.push_str(r),
-            }
-        }
+        render_frames(out, vec![Frame::Open(Item::El(self), 0)]);
+    }
+
+    /// The start tag in [`El::render`]'s layout at `depth`, without its
+    /// `>` or `/>` ([`end_start_tag`]): the first part of an element written
+    /// in parts, for a writer that streams a tree too big to build first
+    /// (MJCF's bodies). Then [`El::render_children_at`] and [`end_tag_at`];
+    /// the tooltip is not written.
+    pub fn render_start_at(&self, out: &mut String, depth: usize) {
+        indent(out, depth);
+        self.open_tag(out, escape_attr_into);
+    }
+
+    /// The children in [`El::render`]'s layout, each at `depth`.
+    pub fn render_children_at(&self, out: &mut String, depth: usize) {
+        let frames = self.children.iter().rev();
+        render_frames(out, frames.map(|c| Frame::Open(c.item(), depth)).collect());
     }
 
     /// The element in SVG's layout (see the module doc).
@@ -253,7 +234,7 @@ impl El {
         let mut stack = vec![Frame::Open(Item::El(self), 0)];
         while let Some(frame) = stack.pop() {
             match frame {
-                Frame::Close(el, _) => close_tag(&mut out, el),
+                Frame::Close(el, _) => close_tag(&mut out, el.name),
                 Frame::Open(Item::El(el), _) => {
                     el.open_tag(&mut out, escape_markup_into);
                     if el.tooltip.is_none() && el.children.is_empty() && !el.group {
@@ -266,7 +247,7 @@ impl El {
                     }
                     if let [Node::Text(t)] = el.children.as_slice() {
                         escape_markup_into(&mut out, t);
-                        close_tag(&mut out, el);
+                        close_tag(&mut out, el.name);
                         continue;
                     }
                     out.push('\n');
@@ -332,9 +313,60 @@ impl Node {
     }
 }
 
-fn close_tag(out: &mut String, el: &El) {
+/// Writes `stack` (popped from its end) in [`El::render`]'s layout.
+fn render_frames<'a>(out: &mut String, mut stack: Vec<Frame<'a>>) {
+    while let Some(frame) = stack.pop() {
+        match frame {
+            Frame::Close(el, depth) => {
+                indent(out, depth);
+                close_tag(out, el.name);
+            }
+            Frame::Open(Item::El(el), depth) => {
+                indent(out, depth);
+                el.open_tag(out, escape_attr_into);
+                if el.tooltip.is_none() && el.children.is_empty() {
+                    out.push_str("/>\n");
+                    continue;
+                }
+                out.push_str(">\n");
+                if let Some(t) = &el.tooltip {
+                    indent(out, depth + 1);
+                    tooltip(out, t);
+                    out.push('\n');
+                }
+                stack.push(Frame::Close(el, depth));
+                stack.extend(
+                    el.children
+                        .iter()
+                        .rev()
+                        .map(|c| Frame::Open(c.item(), depth + 1)),
+                );
+            }
+            Frame::Open(Item::Text(t), depth) => {
+                indent(out, depth);
+                escape_markup_into(out, t);
+                out.push('\n');
+            }
+            Frame::Open(Item::Raw(r), _) => out.push_str(r),
+        }
+    }
+}
+
+/// Ends a start tag [`El::render_start_at`] wrote: `/>` when the element
+/// is `empty`, else `>` (its children and [`end_tag_at`] follow).
+pub fn end_start_tag(out: &mut String, empty: bool) {
+    out.push_str(if empty { "/>\n" } else { ">\n" });
+}
+
+/// The end tag of an element written in parts, at `depth`.
+pub fn end_tag_at(out: &mut String, name: &str, depth: usize) {
+    indent(out, depth);
+    close_tag(out, name);
+}
+
+fn close_tag(out: &mut String, name: &str) {
     out.push_str("</");
-    out.push_str(el.name);
+    out.push_str(name);
     out.push_str(">\n");
 }
 

@@ -8,19 +8,20 @@ use super::physics::BodyInertial;
 use super::{Inputs, Options, Validated, actuator, pulleys, spatial, tendons};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::emit::xml::El;
+use crate::emit::xml::{El, end_start_tag, end_tag_at};
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::model::{Geometry, Handle, Joint, JointKind, Limit, Link, Pose, Robot, Shape, Visual};
 use std::collections::BTreeMap;
 
-/// The whole document.
+/// The whole document and how deep it nests ([`El::open_depth`] of the
+/// elements written: the bodies are text inside `<worldbody>`).
 pub fn document(
     v: &Validated<'_>,
     meshes: &Meshes,
     inputs: &Inputs<'_>,
     opts: &Options,
     diags: &mut Vec<Diagnostic>,
-) -> El {
+) -> (El, usize) {
     let robot = v.robot;
     let name = robot
         .name
@@ -66,7 +67,8 @@ pub fn document(
         analysis: inputs.analysis,
         diags,
     };
-    root.push(b.worldbody());
+    let (world, bodies_deep) = b.worldbody();
+    root.push(world);
     let mut parts = Parts::default();
     actuator::actuators(robot, &v.omitted, &mut parts, b.diags);
     if let Some(r) = inputs.analysis {
@@ -81,7 +83,12 @@ pub fn document(
         root.push(eq);
     }
     push_section(&mut root, "actuator", parts.actuators);
-    root
+    // <mujoco> is 1 deep, <worldbody> 2, a root body with children 3.
+    let depth = match bodies_deep {
+        0 => root.open_depth(),
+        n => root.open_depth().max(n + 2),
+    };
+    (root, depth)
 }
 
 /// The document's text.
@@ -151,56 +158,67 @@ struct Bodies<'a, 'v> {
 
 impl Bodies<'_, '_> {
     /// `<worldbody>`: root links (or the children of a `world` link),
-    /// built children-first so any depth works without recursion.
-    fn worldbody(&mut self) -> El {
+    /// written as text as the tree is walked (any depth, no recursion, no
+    /// element tree of the whole model), and how many bodies deep the
+    /// deepest body with children is (0: none).
+    ///
+    /// Each body's own elements are built and written children-first (the
+    /// order the joint names are claimed in), into one buffer; the nesting
+    /// is then written from it in document order.
+    fn worldbody(&mut self) -> (El, usize) {
         let robot = self.v.robot;
         let tree = &self.v.tree;
-        // Pre-order of the links that become bodies.
-        let mut order: Vec<Handle<Link>> = Vec::new();
-        let mut stack: Vec<Handle<Link>> = tree.roots.iter().rev().copied().collect();
-        while let Some(l) = stack.pop() {
-            order.push(l);
-            for jh in tree.children_of(l).iter().rev() {
-                if let Some(c) = robot.joints.get(*jh).and_then(|j| j.child) {
-                    stack.push(c);
-                }
+        let child_links = |l: Handle<Link>| {
+            tree.children_of(l)
+                .iter()
+                .filter_map(|jh| robot.joints.get(*jh).and_then(|j| j.child))
+        };
+        // Pre-order of the links that become bodies, with how many bodies
+        // deep each is (a root 1; a `world` link 0, no body).
+        let mut order: Vec<(Handle<Link>, usize)> = Vec::new();
+        let mut stack: Vec<(Handle<Link>, usize)> = tree
+            .roots
+            .iter()
+            .rev()
+            .map(|&r| (r, usize::from(!tree.is_world(robot, r))))
+            .collect();
+        while let Some((l, level)) = stack.pop() {
+            order.push((l, level));
+            let first = stack.len();
+            stack.extend(child_links(l).map(|c| (c, level + 1)));
+            if let Some(kids) = stack.get_mut(first..) {
+                kids.reverse();
             }
         }
-        let mut built: Vec<Option<El>> = vec![None; robot.links.len()];
-        let mut world = El::new("worldbody");
-        let mut world_children: Vec<El> = Vec::new();
-        for &l in order.iter().rev() {
-            let mut kids: Vec<El> = Vec::new();
-            for jh in tree.children_of(l) {
-                let child = robot.joints.get(*jh).and_then(|j| j.child);
-                if let Some(el) = child
-                    .and_then(|c| built.get_mut(c.index()))
-                    .and_then(Option::take)
-                {
-                    kids.push(el);
-                }
-            }
+        // Each body's start tag and its own elements, children first:
+        // where they are in `own` (start, end of the start tag, end).
+        let mut own = String::new();
+        let mut spans: Vec<Option<([usize; 3], bool)>> = vec![None; robot.links.len()];
+        for &(l, level) in order.iter().rev() {
             if tree.is_world(robot, l) {
-                world_children.splice(0..0, kids);
                 continue;
             }
-            let mut el = self.body(l);
-            for k in kids {
-                el.push(k);
-            }
-            if tree.parent_of(l).is_none() {
-                world_children.insert(0, el);
-            } else if let Some(slot) = built.get_mut(l.index()) {
-                *slot = Some(el);
+            let el = self.body(l);
+            let has_own = el.has_children();
+            let start = own.len();
+            // <mujoco> is at depth 0, <worldbody> 1, a root body 2.
+            el.render_start_at(&mut own, level + 1);
+            let tag = own.len();
+            el.render_children_at(&mut own, level + 2);
+            if let Some(slot) = spans.get_mut(l.index()) {
+                *slot = Some(([start, tag, own.len()], has_own));
             }
         }
+        let has_kids = |l: Handle<Link>| child_links(l).next().is_some();
+        let (text, deepest) = nest(&order, &own, &spans, has_kids);
+        let mut world = El::new("worldbody");
         for c in std::mem::take(&mut self.world_extras) {
             world.push(c);
         }
-        for c in world_children {
-            world.push(c);
+        if !text.is_empty() {
+            world = world.raw(text);
         }
-        world
+        (world, deepest)
     }
 
     /// One body without its children.
@@ -381,6 +399,49 @@ impl Bodies<'_, '_> {
         set_pose(&mut el, origin);
         Some(el)
     }
+}
+
+/// The body tree's text from each body's written parts (`spans` into
+/// `own`, by link), nested in the pre-order `order` (link, level), and
+/// the level of the deepest body with children.
+fn nest(
+    order: &[(Handle<Link>, usize)],
+    own: &str,
+    spans: &[Option<([usize; 3], bool)>],
+    has_kids: impl Fn(Handle<Link>) -> bool,
+) -> (String, usize) {
+    let mut text = String::with_capacity(own.len() + order.len() * 24);
+    let mut deepest = 0;
+    // The levels of the bodies still open.
+    let mut open: Vec<usize> = Vec::new();
+    for &(l, level) in order {
+        while open.last().is_some_and(|&o| o >= level) {
+            if let Some(o) = open.pop() {
+                end_tag_at(&mut text, "body", o + 1);
+            }
+        }
+        let Some(Some(([start, tag, end], has_own))) = spans.get(l.index()).copied() else {
+            continue;
+        };
+        text.push_str(own.get(start..tag).unwrap_or_default());
+        let kids = has_kids(l);
+        let empty = !has_own && !kids;
+        end_start_tag(&mut text, empty);
+        if empty {
+            continue;
+        }
+        deepest = deepest.max(level);
+        text.push_str(own.get(tag..end).unwrap_or_default());
+        if kids {
+            open.push(level);
+        } else {
+            end_tag_at(&mut text, "body", level + 1);
+        }
+    }
+    while let Some(o) = open.pop() {
+        end_tag_at(&mut text, "body", o + 1);
+    }
+    (text, deepest)
 }
 
 /// `pos` and `quat` (w x y z) of a URDF origin, left out when identity.

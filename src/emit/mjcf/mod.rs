@@ -104,9 +104,9 @@ pub fn emit(
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags);
     }
-    let root = body::document(v, &meshes, inputs, opts, &mut diags);
-    if root.open_depth() > MUJOCO_MAX_OPEN_DEPTH {
-        diags.push(too_deep(v, root.open_depth()));
+    let (root, depth) = body::document(v, &meshes, inputs, opts, &mut diags);
+    if depth > MUJOCO_MAX_OPEN_DEPTH {
+        diags.push(too_deep(v, depth));
         return Err(diags);
     }
     Ok(Mjcf {
