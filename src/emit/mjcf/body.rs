@@ -8,20 +8,20 @@ use super::physics::BodyInertial;
 use super::{Inputs, Options, Validated, actuator, pulleys, spatial, tendons};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::emit::xml::El;
+use crate::emit::xml::{El, end_start_tag, end_tag_at};
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::model::{Geometry, Handle, Joint, JointKind, Limit, Link, Pose, Robot, Shape, Visual};
-use crate::xml::num::{num, nums};
 use std::collections::BTreeMap;
 
-/// The whole document.
+/// The whole document and how deep it nests ([`El::open_depth`] of the
+/// elements written: the bodies are text inside `<worldbody>`).
 pub fn document(
     v: &Validated<'_>,
     meshes: &Meshes,
     inputs: &Inputs<'_>,
     opts: &Options,
     diags: &mut Vec<Diagnostic>,
-) -> El {
+) -> (El, usize) {
     let robot = v.robot;
     let name = robot
         .name
@@ -67,7 +67,8 @@ pub fn document(
         analysis: inputs.analysis,
         diags,
     };
-    root.push(b.worldbody());
+    let (world, bodies_deep) = b.worldbody();
+    root.push(world);
     let mut parts = Parts::default();
     actuator::actuators(robot, &v.omitted, &mut parts, b.diags);
     if let Some(r) = inputs.analysis {
@@ -82,7 +83,12 @@ pub fn document(
         root.push(eq);
     }
     push_section(&mut root, "actuator", parts.actuators);
-    root
+    // <mujoco> is 1 deep, <worldbody> 2, a root body with children 3.
+    let depth = match bodies_deep {
+        0 => root.open_depth(),
+        n => root.open_depth().max(n + 2),
+    };
+    (root, depth)
 }
 
 /// The document's text.
@@ -117,7 +123,7 @@ fn assets_el(robot: &Robot, meshes: &Meshes) -> El {
             asset.push(
                 El::new("material")
                     .attr("name", &m.name.value)
-                    .attr("rgba", nums(&rgba)),
+                    .attr_nums("rgba", &rgba),
             );
         }
     }
@@ -126,7 +132,7 @@ fn assets_el(robot: &Robot, meshes: &Meshes) -> El {
             .attr("name", &a.name)
             .attr("file", a.file.to_string_lossy());
         if a.scale != [1.0; 3] {
-            el.set("scale", nums(&a.scale));
+            el.set_nums("scale", &a.scale);
         }
         asset.push(el);
     }
@@ -152,56 +158,67 @@ struct Bodies<'a, 'v> {
 
 impl Bodies<'_, '_> {
     /// `<worldbody>`: root links (or the children of a `world` link),
-    /// built children-first so any depth works without recursion.
-    fn worldbody(&mut self) -> El {
+    /// written as text as the tree is walked (any depth, no recursion, no
+    /// element tree of the whole model), and how many bodies deep the
+    /// deepest body with children is (0: none).
+    ///
+    /// Each body's own elements are built and written children-first (the
+    /// order the joint names are claimed in), into one buffer; the nesting
+    /// is then written from it in document order.
+    fn worldbody(&mut self) -> (El, usize) {
         let robot = self.v.robot;
         let tree = &self.v.tree;
-        // Pre-order of the links that become bodies.
-        let mut order: Vec<Handle<Link>> = Vec::new();
-        let mut stack: Vec<Handle<Link>> = tree.roots.iter().rev().copied().collect();
-        while let Some(l) = stack.pop() {
-            order.push(l);
-            for jh in tree.children_of(l).iter().rev() {
-                if let Some(c) = robot.joints.get(*jh).and_then(|j| j.child) {
-                    stack.push(c);
-                }
+        let child_links = |l: Handle<Link>| {
+            tree.children_of(l)
+                .iter()
+                .filter_map(|jh| robot.joints.get(*jh).and_then(|j| j.child))
+        };
+        // Pre-order of the links that become bodies, with how many bodies
+        // deep each is (a root 1; a `world` link 0, no body).
+        let mut order: Vec<(Handle<Link>, usize)> = Vec::new();
+        let mut stack: Vec<(Handle<Link>, usize)> = tree
+            .roots
+            .iter()
+            .rev()
+            .map(|&r| (r, usize::from(!tree.is_world(robot, r))))
+            .collect();
+        while let Some((l, level)) = stack.pop() {
+            order.push((l, level));
+            let first = stack.len();
+            stack.extend(child_links(l).map(|c| (c, level + 1)));
+            if let Some(kids) = stack.get_mut(first..) {
+                kids.reverse();
             }
         }
-        let mut built: Vec<Option<El>> = vec![None; robot.links.len()];
-        let mut world = El::new("worldbody");
-        let mut world_children: Vec<El> = Vec::new();
-        for &l in order.iter().rev() {
-            let mut kids: Vec<El> = Vec::new();
-            for jh in tree.children_of(l) {
-                let child = robot.joints.get(*jh).and_then(|j| j.child);
-                if let Some(el) = child
-                    .and_then(|c| built.get_mut(c.index()))
-                    .and_then(Option::take)
-                {
-                    kids.push(el);
-                }
-            }
+        // Each body's start tag and its own elements, children first:
+        // where they are in `own` (start, end of the start tag, end).
+        let mut own = String::new();
+        let mut spans: Vec<Option<([usize; 3], bool)>> = vec![None; robot.links.len()];
+        for &(l, level) in order.iter().rev() {
             if tree.is_world(robot, l) {
-                world_children.splice(0..0, kids);
                 continue;
             }
-            let mut el = self.body(l);
-            for k in kids {
-                el.push(k);
-            }
-            if tree.parent_of(l).is_none() {
-                world_children.insert(0, el);
-            } else if let Some(slot) = built.get_mut(l.index()) {
-                *slot = Some(el);
+            let el = self.body(l);
+            let has_own = el.has_children();
+            let start = own.len();
+            // <mujoco> is at depth 0, <worldbody> 1, a root body 2.
+            el.render_start_at(&mut own, level + 1);
+            let tag = own.len();
+            el.render_children_at(&mut own, level + 2);
+            if let Some(slot) = spans.get_mut(l.index()) {
+                *slot = Some(([start, tag, own.len()], has_own));
             }
         }
+        let has_kids = |l: Handle<Link>| child_links(l).next().is_some();
+        let (text, deepest) = nest(&order, &own, &spans, has_kids);
+        let mut world = El::new("worldbody");
         for c in std::mem::take(&mut self.world_extras) {
             world.push(c);
         }
-        for c in world_children {
-            world.push(c);
+        if !text.is_empty() {
+            world = world.raw(text);
         }
-        world
+        (world, deepest)
     }
 
     /// One body without its children.
@@ -359,19 +376,19 @@ impl Bodies<'_, '_> {
         match &g.shape {
             Shape::Box { size } => {
                 el.set("type", "box");
-                el.set("size", nums(&size.map(|s| s / 2.0)));
+                el.set_nums("size", &size.map(|s| s / 2.0));
             }
             Shape::Cylinder { radius, length } => {
                 el.set("type", "cylinder");
-                el.set("size", nums(&[*radius, length / 2.0]));
+                el.set_nums("size", &[*radius, length / 2.0]);
             }
             Shape::Capsule { radius, length } => {
                 el.set("type", "capsule");
-                el.set("size", nums(&[*radius, length / 2.0]));
+                el.set_nums("size", &[*radius, length / 2.0]);
             }
             Shape::Sphere { radius } => {
                 el.set("type", "sphere");
-                el.set("size", num(*radius));
+                el.set_num("size", *radius);
             }
             Shape::Mesh { filename, scale } => {
                 let a = self.meshes.lookup(&filename.value, *scale)?;
@@ -384,14 +401,57 @@ impl Bodies<'_, '_> {
     }
 }
 
+/// The body tree's text from each body's written parts (`spans` into
+/// `own`, by link), nested in the pre-order `order` (link, level), and
+/// the level of the deepest body with children.
+fn nest(
+    order: &[(Handle<Link>, usize)],
+    own: &str,
+    spans: &[Option<([usize; 3], bool)>],
+    has_kids: impl Fn(Handle<Link>) -> bool,
+) -> (String, usize) {
+    let mut text = String::with_capacity(own.len() + order.len() * 24);
+    let mut deepest = 0;
+    // The levels of the bodies still open.
+    let mut open: Vec<usize> = Vec::new();
+    for &(l, level) in order {
+        while open.last().is_some_and(|&o| o >= level) {
+            if let Some(o) = open.pop() {
+                end_tag_at(&mut text, "body", o + 1);
+            }
+        }
+        let Some(Some(([start, tag, end], has_own))) = spans.get(l.index()).copied() else {
+            continue;
+        };
+        text.push_str(own.get(start..tag).unwrap_or_default());
+        let kids = has_kids(l);
+        let empty = !has_own && !kids;
+        end_start_tag(&mut text, empty);
+        if empty {
+            continue;
+        }
+        deepest = deepest.max(level);
+        text.push_str(own.get(tag..end).unwrap_or_default());
+        if kids {
+            open.push(level);
+        } else {
+            end_tag_at(&mut text, "body", level + 1);
+        }
+    }
+    while let Some(o) = open.pop() {
+        end_tag_at(&mut text, "body", o + 1);
+    }
+    (text, deepest)
+}
+
 /// `pos` and `quat` (w x y z) of a URDF origin, left out when identity.
 fn set_pose(el: &mut El, o: &Pose) {
     if o.xyz != [0.0; 3] {
-        el.set("pos", nums(&o.xyz));
+        el.set_nums("pos", &o.xyz);
     }
     if o.rpy != [0.0; 3] {
         let q = rpy_to_quat(o.rpy);
-        el.set("quat", nums(&[q.w, q.i, q.j, q.k]));
+        el.set_nums("quat", &[q.w, q.i, q.j, q.k]);
     }
 }
 
@@ -402,18 +462,18 @@ fn inertial_el(i: &BodyInertial) -> Option<El> {
         return None;
     }
     let mut el = El::new("inertial")
-        .attr("pos", nums(&i.pos))
-        .attr("mass", num(i.mass));
+        .attr_nums("pos", &i.pos)
+        .attr_num("mass", i.mass);
     // Rotating into the body frame leaves rounding noise (~1e-17 of the
     // trace) in the off-diagonal terms; such terms are written as 0.
     let noise = 1e-15 * m.trace().abs();
     let off = [m[(0, 1)], m[(0, 2)], m[(1, 2)]].map(|x| if x.abs() <= noise { 0.0 } else { x });
     if off == [0.0; 3] {
-        el.set("diaginertia", nums(&[m[(0, 0)], m[(1, 1)], m[(2, 2)]]));
+        el.set_nums("diaginertia", &[m[(0, 0)], m[(1, 1)], m[(2, 2)]]);
     } else {
-        el.set(
+        el.set_nums(
             "fullinertia",
-            nums(&[m[(0, 0)], m[(1, 1)], m[(2, 2)], off[0], off[1], off[2]]),
+            &[m[(0, 0)], m[(1, 1)], m[(2, 2)], off[0], off[1], off[2]],
         );
     }
     Some(el)
@@ -425,13 +485,13 @@ fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limits: [Option<&Li
     let [range, forces] = limits;
     let mut el = El::new("joint")
         .attr("name", name)
-        .attr("type", kind.to_string())
-        .attr("axis", nums(&axis));
+        .attr("type", kind)
+        .attr_nums("axis", &axis);
     if let Some(l) = range {
         let lo = l.lower.as_ref().map_or(0.0, |n| n.value);
         let hi = l.upper.as_ref().map_or(0.0, |n| n.value);
         if lo < hi {
-            el.set("range", nums(&[lo, hi]));
+            el.set_nums("range", &[lo, hi]);
         }
     }
     if let Some(e) = forces
@@ -439,7 +499,7 @@ fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limits: [Option<&Li
         .map(|e| e.value.abs())
     {
         if e > 0.0 {
-            el.set("actuatorfrcrange", nums(&[-e, e]));
+            el.set_nums("actuatorfrcrange", &[-e, e]);
         }
     }
     with_dynamics(el, j)
@@ -450,9 +510,9 @@ fn scalar(j: &Joint, kind: &str, name: &str, axis: [f64; 3], limits: [Option<&Li
 /// (docs/mjcf-equilibrium.md). No `ref`: qpos0 stays 0.
 fn with_spring(mut el: El, spring: Option<(f64, f64)>) -> El {
     if let Some((k, rest)) = spring.filter(|(k, _)| *k > 0.0) {
-        el.set("stiffness", num(k));
+        el.set_num("stiffness", k);
         if rest != 0.0 {
-            el.set("springref", num(rest));
+            el.set_num("springref", rest);
         }
     }
     el
@@ -461,10 +521,10 @@ fn with_spring(mut el: El, spring: Option<(f64, f64)>) -> El {
 fn with_dynamics(mut el: El, j: &Joint) -> El {
     if let Some(d) = &j.dynamics {
         if let Some(v) = d.damping.as_ref().map(|n| n.value).filter(|v| *v > 0.0) {
-            el.set("damping", num(v));
+            el.set_num("damping", v);
         }
         if let Some(v) = d.friction.as_ref().map(|n| n.value).filter(|v| *v > 0.0) {
-            el.set("frictionloss", num(v));
+            el.set_num("frictionloss", v);
         }
     }
     el
@@ -492,7 +552,7 @@ fn visual_colours(robot: &Robot) -> BTreeMap<&str, [f64; 4]> {
 fn colour(mut el: El, robot: &Robot, inline: &BTreeMap<&str, [f64; 4]>, vis: &Visual) -> El {
     let Some(m) = &vis.material else { return el };
     if let Some(rgba) = m.color {
-        el.set("rgba", nums(&rgba));
+        el.set_nums("rgba", &rgba);
         return el;
     }
     let Some(name) = &m.name else { return el };
@@ -503,7 +563,7 @@ fn colour(mut el: El, robot: &Robot, inline: &BTreeMap<&str, [f64; 4]>, vis: &Vi
     if let Some(g) = global.filter(|g| g.color.is_some()) {
         el.set("material", &g.name.value);
     } else if let Some(rgba) = inline.get(name.value.as_str()) {
-        el.set("rgba", nums(rgba));
+        el.set_nums("rgba", rgba);
     }
     el
 }
@@ -546,7 +606,7 @@ fn mimic_equalities(
                 .attr("name", format!("{}_mimic", j.name.value))
                 .attr("joint1", &j.name.value)
                 .attr("joint2", &leader.name.value)
-                .attr("polycoef", nums(&[off, mult, 0.0, 0.0, 0.0])),
+                .attr_nums("polycoef", &[off, mult, 0.0, 0.0, 0.0]),
         );
     }
     eq
