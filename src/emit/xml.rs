@@ -418,6 +418,48 @@ mod tests {
     }
 
     #[test]
+    fn numbers_and_a_first_attribute_are_written_like_strings() {
+        use crate::xml::num::{num, nums};
+        let v = [0.1, -2.0, 1e-7, 123456.789];
+        let by_num = El::new("a").attr_num("x", v[0]).attr_nums("v", &v);
+        let by_str = El::new("a").attr("x", num(v[0])).attr("v", nums(&v));
+        assert_eq!(by_num.render(), by_str.render());
+        let mut set = El::new("a");
+        set.set_num("x", v[0]);
+        set.set_nums("v", &v);
+        assert_eq!(set.render(), by_str.render());
+        // A value that needs escaping, put first, escaped in each layout.
+        let e = El::new("a").attr("y", "2").with_first("name", "a<'b'>&\"");
+        assert_eq!(
+            e.render(),
+            "<a name=\"a&lt;'b'&gt;&amp;&quot;\" y=\"2\"/>\n"
+        );
+        assert_eq!(
+            e.render_flat(),
+            "<a name=\"a&lt;&#39;b&#39;&gt;&amp;&quot;\" y=\"2\"/>\n"
+        );
+    }
+
+    #[test]
+    fn an_element_written_in_parts_equals_its_render() {
+        let e = El::new("body")
+            .attr("name", "l&1")
+            .child(El::new("geom").attr_num("size", 0.5))
+            .child(El::new("body").attr("name", "l2"));
+        let mut out = String::new();
+        e.render_start_at(&mut out, 1);
+        end_start_tag(&mut out, false);
+        e.render_children_at(&mut out, 2);
+        end_tag_at(&mut out, "body", 1);
+        let whole = El::new("w").child(e.clone()).render();
+        assert_eq!(format!("<w>\n{out}</w>\n"), whole);
+        let mut empty = String::new();
+        El::new("site").render_start_at(&mut empty, 0);
+        end_start_tag(&mut empty, true);
+        assert_eq!(empty, El::new("site").render());
+    }
+
+    #[test]
     fn deep_nesting_is_iterative() {
         let mut e = El::new("b");
         for _ in 0..20_000 {
