@@ -174,10 +174,6 @@ impl std::fmt::Debug for Element<'_> {
 }
 
 impl<'a> Element<'a> {
-    pub fn id(&self) -> NodeId {
-        self.id
-    }
-
     /// The qualified name as written (`capstan:pulley`).
     pub fn name(&self) -> &'a str {
         self.doc.str(self.d.name)
