@@ -219,7 +219,7 @@ impl<'a> Element<'a> {
         // asked for, and the length is in the record.
         let len = u32::try_from(name.len()).ok()?;
         self.attrs()
-            .find(|a| a.d.name.len & !OWNED == len && a.name() == name)
+            .find(|a| a.d.name.len & !OWNED == len && parse::same_bytes(a.name(), name))
     }
 
     pub fn attr_value(&self, name: &str) -> Option<&'a str> {

@@ -9,6 +9,8 @@ use quick_xml::events::{BytesStart, Event};
 use std::collections::HashSet;
 use std::sync::Arc;
 
+mod fast;
+
 use crate::diag::codes::{UNBOUND_PREFIX as XML_UNBOUND_PREFIX, XML_SYNTAX};
 
 /// A diagnostic that stops the parse (boxed: it travels through `?`).
@@ -41,6 +43,13 @@ pub fn parse(
     file: FileId,
     opts: &ParseOptions,
 ) -> (Option<Document>, Vec<Diagnostic>) {
+    // The one-pass reader reads plain documents; everything else, and
+    // every error, is read (again) by the quick-xml reader.
+    let mut b = Builder::new(text, file, opts);
+    if b.run_fast().is_ok() {
+        let diags = std::mem::take(&mut b.diags);
+        return (Some(b.doc), diags);
+    }
     let mut b = Builder::new(text, file, opts);
     match b.run() {
         Ok(()) => {
@@ -70,8 +79,15 @@ struct Builder<'a> {
     ns_marks: Vec<usize>,
     /// A run of text and references not yet turned into a node.
     pending_text: Option<(usize, usize)>,
+    /// Whether that text is known to hold no reference (set by the fast
+    /// reader, which has looked).
+    pending_plain: bool,
     /// The attributes of the tag being read, before its element exists.
     scratch: Vec<AttrData>,
+    /// The attribute names of the tag being read, and past a few of them
+    /// the same as a set, for the duplicate check.
+    names: Vec<&'a str>,
+    seen: HashSet<&'a str>,
     diags: Vec<Diagnostic>,
 }
 
@@ -99,7 +115,10 @@ impl<'a> Builder<'a> {
             ns: vec![("xml", xml_ns)],
             ns_marks: Vec::new(),
             pending_text: None,
+            pending_plain: false,
             scratch: Vec::new(),
+            names: Vec::new(),
+            seen: HashSet::new(),
             diags: Vec::new(),
         }
     }
@@ -218,8 +237,12 @@ impl<'a> Builder<'a> {
             return Ok(());
         };
         let raw = self.text.get(s..e).unwrap_or("");
-        let value = unescape(raw, false)
-            .map_err(|r| Box::new(self.syntax(s + r.offset, r.len, r.message)))?;
+        let value = if std::mem::take(&mut self.pending_plain) {
+            std::borrow::Cow::Borrowed(raw)
+        } else {
+            unescape(raw, false)
+                .map_err(|r| Box::new(self.syntax(s + r.offset, r.len, r.message)))?
+        };
         if self.stack.is_empty() && !value.trim().is_empty() {
             let lead = raw.len() - raw.trim_start().len();
             return Err(self
@@ -312,14 +335,23 @@ impl<'a> Builder<'a> {
                 .into());
         }
         self.attributes(e, start, end)?;
+        self.open_with(n0, name, start, end, empty)
+    }
+
+    /// Makes the element of a start tag whose name is `name` (at `n0` of
+    /// the source) and whose attributes are in `scratch`, checked.
+    fn open_with(
+        &mut self,
+        n0: usize,
+        name: &'a str,
+        start: usize,
+        end: usize,
+        empty: bool,
+    ) -> Result<(), Fatal> {
+        let text: &'a str = self.text;
         let attrs = std::mem::take(&mut self.scratch);
         let pushed = self.push_ns(&attrs);
-        let el_ns = self.resolve_prefix(
-            name.split_once(':').map_or("", |(p, _)| p),
-            true,
-            start,
-            name,
-        );
+        let el_ns = self.resolve_prefix(prefix(name).unwrap_or(""), true, start, name);
         let id = self.doc.push_elem_data(
             Document::source_str(n0, n0 + name.len()),
             el_ns,
@@ -330,7 +362,7 @@ impl<'a> Builder<'a> {
         for mut a in attrs.iter().copied() {
             // Attribute names of a parsed tag are ranges of the source.
             let an: &'a str = text.get(source_range(a.name)).unwrap_or("");
-            if let Some((p, _)) = an.split_once(':')
+            if let Some(p) = prefix(an)
                 && p != "xmlns"
             {
                 a.ns = self.resolve_prefix(p, false, a.span.start as usize, an);
@@ -383,14 +415,8 @@ impl<'a> Builder<'a> {
         end: usize,
         out: &mut Vec<AttrData>,
     ) -> Result<(), Fatal> {
-        // Duplicates: a tag with a few attributes compares with the earlier
-        // ones; past `SMALL` they go into a set (quick-xml's own check
-        // compares each attribute with every earlier one: 100,000
-        // attributes on one element took 27 s).
-        const SMALL: usize = 8;
         let text: &'a str = self.text;
-        let mut names: Vec<&'a str> = Vec::new();
-        let mut seen: HashSet<&'a str> = HashSet::new();
+        self.start_tag();
         for a in e.attributes().with_checks(false) {
             let a = match a {
                 Ok(a) => a,
@@ -409,44 +435,81 @@ impl<'a> Builder<'a> {
                     .syntax(k0, key.len().max(1), bad_name("attribute", name))
                     .into());
             }
-            let twice = if names.len() < SMALL {
-                names.contains(&name)
-            } else {
-                if seen.is_empty() {
-                    seen.extend(names.iter().copied());
-                }
-                !seen.insert(name)
-            };
-            names.push(name);
-            if twice {
-                let msg = format!(
-                    "bad attribute: `{name}` is given twice in this element (XML allows each attribute once)"
-                );
-                return Err(self.syntax(k0, key.len().max(1), msg).into());
-            }
             let raw_val: &[u8] = a.value.as_ref();
             let v0 = self.offset_of(raw_val).unwrap_or(k0);
             let raw = text.get(v0..v0 + raw_val.len()).unwrap_or("");
-            let value = unescape(raw, true)
-                .map_err(|r| Box::new(self.syntax(v0 + r.offset, r.len, r.message)))?;
-            let value = match value {
-                std::borrow::Cow::Borrowed(_) => Document::source_str(v0, v0 + raw.len()),
-                std::borrow::Cow::Owned(o) => self.doc.own(&o),
-            };
-            let quote = text
-                .as_bytes()
-                .get(v0.wrapping_sub(1))
-                .copied()
-                .unwrap_or(b'"');
-            out.push(AttrData {
-                name: Document::source_str(k0, k0 + key.len()),
-                value,
-                span: self.span(k0, v0 + raw_val.len() + 1),
-                value_start: u32::try_from(v0).unwrap_or(NONE),
-                ns: 0,
-                quote,
-            });
+            self.push_attr(k0, name, v0, raw, false, out)?;
         }
+        Ok(())
+    }
+
+    /// Forgets the attribute names of the tag before. A set grown by one
+    /// huge tag is dropped, not cleared, so that every later tag does not
+    /// pay for its size.
+    fn start_tag(&mut self) {
+        self.names.clear();
+        if !self.seen.is_empty() {
+            self.seen = HashSet::new();
+        }
+    }
+
+    /// Adds the attribute `name` (at `k0`) with the raw value `raw` (at
+    /// `v0`, between its quotes) to `out`: refused when the tag already
+    /// has it or the value holds a bad reference. `plain`: the value is
+    /// known to need no unescaping.
+    fn push_attr(
+        &mut self,
+        k0: usize,
+        name: &'a str,
+        v0: usize,
+        raw: &str,
+        plain: bool,
+        out: &mut Vec<AttrData>,
+    ) -> Result<(), Fatal> {
+        // Duplicates: a tag with a few attributes compares with the earlier
+        // ones; past `SMALL` they go into a set (quick-xml's own check
+        // compares each attribute with every earlier one: 100,000
+        // attributes on one element took 27 s).
+        const SMALL: usize = 8;
+        let twice = if self.names.len() < SMALL {
+            self.names.iter().any(|n| same_bytes(n, name))
+        } else {
+            if self.seen.is_empty() {
+                self.seen.extend(self.names.iter().copied());
+            }
+            !self.seen.insert(name)
+        };
+        self.names.push(name);
+        if twice {
+            let msg = format!(
+                "bad attribute: `{name}` is given twice in this element (XML allows each attribute once)"
+            );
+            return Err(self.syntax(k0, name.len().max(1), msg).into());
+        }
+        let value = if plain {
+            std::borrow::Cow::Borrowed(raw)
+        } else {
+            unescape(raw, true)
+                .map_err(|r| Box::new(self.syntax(v0 + r.offset, r.len, r.message)))?
+        };
+        let value = match value {
+            std::borrow::Cow::Borrowed(_) => Document::source_str(v0, v0 + raw.len()),
+            std::borrow::Cow::Owned(o) => self.doc.own(&o),
+        };
+        let quote = self
+            .text
+            .as_bytes()
+            .get(v0.wrapping_sub(1))
+            .copied()
+            .unwrap_or(b'"');
+        out.push(AttrData {
+            name: Document::source_str(k0, k0 + name.len()),
+            value,
+            span: self.span(k0, v0 + raw.len() + 1),
+            value_start: u32::try_from(v0).unwrap_or(NONE),
+            ns: 0,
+            quote,
+        });
         Ok(())
     }
 
@@ -519,6 +582,18 @@ impl<'a> Builder<'a> {
             }
         }
     }
+}
+
+/// The part of a name before its first `:` (a loop: names are short, and
+/// a call to `memchr` costs more than it finds).
+fn prefix(name: &str) -> Option<&str> {
+    let i = name.bytes().position(|b| b == b':')?;
+    name.get(..i)
+}
+
+/// Whether two short strings are equal, compared inline.
+pub(super) fn same_bytes(a: &str, b: &str) -> bool {
+    a.len() == b.len() && a.bytes().zip(b.bytes()).all(|(x, y)| x == y)
 }
 
 /// The byte range of a string of the source text.
