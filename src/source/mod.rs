@@ -64,6 +64,15 @@ pub struct SourceFile {
     /// Path on disk, when the file came from disk.
     pub path: Option<PathBuf>,
     pub text: Arc<str>,
+    /// Built the first time a line or column is asked for: most files of
+    /// a run have no finding to place (the 440,000 lines of a 20,000-link
+    /// chain otherwise cost 3% of `lint`).
+    index: std::sync::OnceLock<LineIndex>,
+}
+
+/// Where lines start, and characters before each block.
+#[derive(Debug)]
+struct LineIndex {
     line_starts: Vec<u32>,
     /// Characters before each `MARK`-byte block: a column is counted from
     /// the nearest mark, so that thousands of diagnostics on one long line
@@ -71,7 +80,7 @@ pub struct SourceFile {
     char_marks: Vec<u32>,
 }
 
-/// Bytes between two entries of `SourceFile::char_marks`.
+/// Bytes between two entries of `LineIndex::char_marks`.
 const MARK: usize = 4096;
 
 /// Whether `b` starts a character (is not a UTF-8 continuation byte).
@@ -88,6 +97,21 @@ pub struct LineCol {
 
 impl SourceFile {
     pub fn new(name: String, path: Option<PathBuf>, text: Arc<str>) -> SourceFile {
+        SourceFile {
+            name,
+            path,
+            text,
+            index: std::sync::OnceLock::new(),
+        }
+    }
+
+    fn index(&self) -> &LineIndex {
+        self.index.get_or_init(|| LineIndex::new(&self.text))
+    }
+}
+
+impl LineIndex {
+    fn new(text: &str) -> LineIndex {
         // Eight bytes at a time (SWAR): a word's newlines are the zero
         // bytes of `word ^ 0x0a…`, its continuation bytes (`10xxxxxx`) are
         // counted from their top two bits. 1.66 M -> 0.76 M instructions
@@ -130,19 +154,18 @@ impl SourceFile {
             // The end of the text starts a block of its own.
             char_marks.push(clamp_u32(chars));
         }
-        SourceFile {
-            name,
-            path,
-            text,
+        LineIndex {
             line_starts,
             char_marks,
         }
     }
+}
 
+impl SourceFile {
     /// Characters in `text[..offset]`, counted from the nearest mark.
     fn chars_before(&self, offset: usize) -> usize {
         let block = offset / MARK;
-        let Some(&mark) = self.char_marks.get(block) else {
+        let Some(&mark) = self.index().char_marks.get(block) else {
             return 0;
         };
         let rest = self
@@ -156,7 +179,7 @@ impl SourceFile {
     /// Zero-based line index containing `offset`.
     pub fn line_index(&self, offset: usize) -> usize {
         let off = clamp_u32(offset.min(self.text.len()));
-        match self.line_starts.binary_search(&off) {
+        match self.index().line_starts.binary_search(&off) {
             Ok(i) => i,
             Err(i) => i.saturating_sub(1),
         }
@@ -176,7 +199,8 @@ impl SourceFile {
 
     /// Byte offset where zero-based line `line` starts.
     pub fn line_start(&self, line: usize) -> usize {
-        self.line_starts
+        self.index()
+            .line_starts
             .get(line)
             .map_or(self.text.len(), |&s| s as usize)
     }
@@ -190,7 +214,7 @@ impl SourceFile {
     }
 
     pub fn line_count(&self) -> usize {
-        self.line_starts.len()
+        self.index().line_starts.len()
     }
 
     /// Directory of the file on disk, for resolving relative paths.
@@ -289,8 +313,8 @@ mod tests {
             if t.len() % MARK == 0 {
                 marks.push(chars);
             }
-            assert_eq!(f.line_starts, lines, "{len}");
-            assert_eq!(f.char_marks, marks, "{len}");
+            assert_eq!(f.index().line_starts, lines, "{len}");
+            assert_eq!(f.index().char_marks, marks, "{len}");
         }
     }
 
