@@ -112,6 +112,17 @@ pub fn typed_literal(value: &str) -> Option<Value> {
             return Some(Value::Int(i));
         }
     }
+    // A plain decimal float (digits, `.`, exponent; no spaces and no
+    // underscores): `parse_py_int` rejects it (a `.` or an `e`), and
+    // `parse_py_float` comes down to Rust's parse of the same text, which
+    // rounds as Python's `float()` does.
+    if value.bytes().any(|b| matches!(b, b'.' | b'e' | b'E'))
+        && value
+            .bytes()
+            .all(|b| b.is_ascii_digit() || matches!(b, b'.' | b'e' | b'E' | b'+' | b'-'))
+    {
+        return value.parse::<f64>().ok().map(Value::Float);
+    }
     // Neither an int nor a float starts otherwise (after spaces).
     let numeric = value.trim_start().as_bytes().first().is_some_and(|b| {
         b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'i' | b'I' | b'n' | b'N')
