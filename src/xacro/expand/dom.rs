@@ -28,12 +28,37 @@ pub struct DAttr {
     pub span: Span,
 }
 
+/// An element's attributes: a run of [`Dom`]'s attribute list.
+///
+/// A deep copy (every macro call copies the macro's body) shares the run
+/// with the original (both are marked `shared`); the first change to a
+/// shared run copies it to the end of the list (copy on write), so the
+/// attributes that no `${}` touches are never copied.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Attrs {
+    start: usize,
+    len: usize,
+    shared: bool,
+}
+
+impl Attrs {
+    /// Number of attributes.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+}
+
 /// What a node is.
 #[derive(Debug, Clone)]
 pub enum DKind {
     Element {
         name: Str,
-        attrs: Vec<DAttr>,
+        attrs: Attrs,
     },
     Text(Str),
     /// A CDATA section: minidom keeps it apart and never evaluates it.
@@ -78,6 +103,8 @@ impl Iterator for Children<'_> {
 #[derive(Debug, Default)]
 pub struct Dom {
     nodes: Vec<DNode>,
+    /// Every element's attributes, each element's a run ([`Attrs`]).
+    attrs: Vec<DAttr>,
     /// Element and attribute names, shared by every node that uses them.
     names: HashSet<Str>,
 }
@@ -147,8 +174,38 @@ impl Dom {
     /// The attributes of an element (empty otherwise).
     pub fn attrs(&self, id: Id) -> &[DAttr] {
         match self.nodes.get(id).map(|n| &n.kind) {
-            Some(DKind::Element { attrs, .. }) => attrs,
+            Some(DKind::Element { attrs, .. }) => self.attr_list(*attrs),
             _ => &[],
+        }
+    }
+
+    /// The attributes of a run.
+    pub fn attr_list(&self, a: Attrs) -> &[DAttr] {
+        self.attrs.get(a.start..a.start + a.len).unwrap_or(&[])
+    }
+
+    /// The element's own run, to change: a shared run is copied first;
+    /// with `grow`, the run is also moved to the end of the list (where
+    /// it can take one more attribute) unless it is there already.
+    fn own_attrs(&mut self, id: Id, grow: bool) -> Option<std::ops::Range<usize>> {
+        let Some(DKind::Element { attrs, .. }) = self.nodes.get_mut(id).map(|n| &mut n.kind) else {
+            return None;
+        };
+        let at_end = attrs.start + attrs.len == self.attrs.len();
+        if attrs.shared || (grow && !at_end) {
+            let start = self.attrs.len();
+            self.attrs
+                .extend_from_within(attrs.start..attrs.start + attrs.len);
+            attrs.start = start;
+            attrs.shared = false;
+        }
+        Some(attrs.start..attrs.start + attrs.len)
+    }
+
+    /// Change the attribute count of an element's run (after [`Self::own_attrs`]).
+    fn set_attr_len(&mut self, id: Id, len: usize) {
+        if let Some(DKind::Element { attrs, .. }) = self.nodes.get_mut(id).map(|n| &mut n.kind) {
+            attrs.len = len;
         }
     }
 
@@ -202,19 +259,33 @@ impl Dom {
     pub fn set_attr(&mut self, id: Id, name: &str, value: impl Into<Str>, span: Span) {
         let value = value.into();
         let name = self.intern(name);
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            if let Some(a) = attrs.iter_mut().find(|a| a.name == name) {
-                a.value = value;
-            } else {
-                attrs.push(DAttr { name, value, span });
+        if !self.is_element(id) {
+            return;
+        }
+        match self.attrs(id).iter().position(|a| a.name == name) {
+            Some(i) => {
+                if let Some(r) = self.own_attrs(id, false) {
+                    if let Some(a) = self.attrs.get_mut(r.start + i) {
+                        a.value = value;
+                    }
+                }
+            }
+            None => {
+                if let Some(r) = self.own_attrs(id, true) {
+                    self.attrs.push(DAttr { name, value, span });
+                    self.set_attr_len(id, r.len() + 1);
+                }
             }
         }
     }
 
     /// Set the value of the attribute at position `i`.
     pub fn set_attr_at(&mut self, id: Id, i: usize, value: &str) {
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            if let Some(a) = attrs.get_mut(i) {
+        if i >= self.attrs(id).len() {
+            return;
+        }
+        if let Some(r) = self.own_attrs(id, false) {
+            if let Some(a) = self.attrs.get_mut(r.start + i) {
                 a.value = Rc::from(value);
             }
         }
@@ -222,17 +293,22 @@ impl Dom {
 
     /// Remove the attribute at position `i`.
     pub fn remove_attr_at(&mut self, id: Id, i: usize) {
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            if i < attrs.len() {
-                attrs.remove(i);
+        if i >= self.attrs(id).len() {
+            return;
+        }
+        if let Some(r) = self.own_attrs(id, false) {
+            // The removed attribute moves past the run's end (unused).
+            if let Some(run) = self.attrs.get_mut(r.start + i..r.end) {
+                run.rotate_left(1);
             }
+            self.set_attr_len(id, r.len() - 1);
         }
     }
 
     /// Remove an attribute, like `removeAttribute`.
     pub fn remove_attr(&mut self, id: Id, name: &str) {
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            attrs.retain(|a| &*a.name != name);
+        while let Some(i) = self.attrs(id).iter().position(|a| &*a.name == name) {
+            self.remove_attr_at(id, i);
         }
     }
 
@@ -408,6 +484,7 @@ impl Dom {
             chain.unwrap_or(src.chain),
             src.first,
         );
+        let kind = self.share_attrs(id, kind);
         let new = self.alloc(kind, span, ch);
         // (next source node to copy, the copy's parent)
         let mut stack: Vec<(Id, Id)> = Vec::new();
@@ -432,6 +509,7 @@ impl Dom {
                     stack.pop();
                 }
             }
+            let kind = self.share_attrs(k, kind);
             let c = self.nodes.len();
             let last = self.nodes.get(parent).and_then(|p| p.last);
             self.nodes.push(DNode {
@@ -460,6 +538,20 @@ impl Dom {
             }
         }
         new
+    }
+
+    /// A copy's kind: an element's run becomes shared by the copy and
+    /// the original `id` (copied when either changes).
+    fn share_attrs(&mut self, id: Id, mut kind: DKind) -> DKind {
+        if let DKind::Element { attrs, .. } = &mut kind {
+            if !attrs.is_empty() {
+                attrs.shared = true;
+                if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
+                    attrs.shared = true;
+                }
+            }
+        }
+        kind
     }
 
     /// First element child.
@@ -507,17 +599,23 @@ impl Dom {
         let kind = match n {
             NodeKind::Element(e) => {
                 let name = self.intern(e.name());
-                let attrs = e
-                    .attrs()
-                    .map(|a| DAttr {
-                        name: self.intern(a.name()),
+                let start = self.attrs.len();
+                for a in e.attrs() {
+                    let name = self.intern(a.name());
+                    self.attrs.push(DAttr {
+                        name,
                         value: Rc::from(a.value()),
                         span: a.span(),
-                    })
-                    .collect();
+                    });
+                }
+                let attrs = Attrs {
+                    start,
+                    len: self.attrs.len() - start,
+                    shared: false,
+                };
                 DKind::Element { name, attrs }
             }
-            NodeKind::Text { value, .. } if top && value.trim().is_empty() => return None,
+            NodeKind::Text { value, .. } if top && is_blank(value) => return None,
             NodeKind::Text { value, cdata: true } => DKind::CData(Rc::from(eol(value).as_ref())),
             NodeKind::Text { value, .. } => DKind::Text(Rc::from(value)),
             NodeKind::Comment(c) => DKind::Comment(Rc::from(eol(c).as_ref())),
@@ -548,4 +646,18 @@ fn eol(s: &str) -> std::borrow::Cow<'_, str> {
     } else {
         std::borrow::Cow::Borrowed(s)
     }
+}
+
+/// Whether `s` is empty or all white space (`s.trim().is_empty()`), by a
+/// byte loop for ASCII (the indentation between elements); any other
+/// byte falls back to `trim`.
+pub fn is_blank(s: &str) -> bool {
+    for b in s.bytes() {
+        match b {
+            b' ' | b'\n' | b'\t' | b'\r' | 0x0b | 0x0c => {}
+            0x80.. => return s.trim().is_empty(),
+            _ => return false,
+        }
+    }
+    true
 }

@@ -54,6 +54,7 @@ fn convert(
     let mark = ns.len();
     let nid = match dom.kind(id)? {
         DKind::Element { name, attrs } => {
+            let attrs = dom.attr_list(*attrs);
             for a in attrs {
                 if &*a.name == "xmlns" {
                     ns.push((String::new(), Arc::from(&*a.value)));

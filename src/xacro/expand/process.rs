@@ -1,7 +1,7 @@
 //! The in-order single pass: a port of the reference's `eval_all` and
 //! the handlers it dispatches to.
 
-use super::dom::{DKind, Id};
+use super::dom::{DKind, Id, is_blank};
 use super::error::{XError, XResult};
 use super::table::{self, Entry, TableRef, eval_in, eval_in_into};
 use super::{Expander, MTableRef, codes};
@@ -58,7 +58,7 @@ impl Expander<'_> {
                     let r = eval_in_into(&t, symbols, &self.sh, &mut buf)
                         .map_err(|e| self.eval_error(e, self.dom.span(n)));
                     if r.is_ok() {
-                        if !buf.trim().is_empty() {
+                        if !is_blank(&buf) {
                             eval_comments = false;
                         }
                         if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
@@ -69,7 +69,7 @@ impl Expander<'_> {
                     r?;
                 }
                 // No `$`: evaluating gives the text back.
-                Some(DKind::Text(t)) if !t.trim().is_empty() => eval_comments = false,
+                Some(DKind::Text(t)) if !is_blank(t) => eval_comments = false,
                 Some(DKind::Text(_)) => {}
                 Some(DKind::Comment(c)) => {
                     if c.contains("xacro:eval-comments") {
@@ -261,7 +261,7 @@ impl Expander<'_> {
         while let Some(p) = prev {
             let mut q = Some(p);
             if let Some(DKind::Text(t)) = self.dom.kind(p) {
-                if !t.is_empty() && t.trim().is_empty() && t.matches('\n').count() <= 1 {
+                if !t.is_empty() && is_blank(t) && t.matches('\n').count() <= 1 {
                     q = self.dom.prev_sibling(p);
                 }
             }

@@ -73,6 +73,7 @@ fn escape(s: &str, out: &mut String) {
 fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
     match dom.kind(id) {
         Some(DKind::Element { name, attrs }) => {
+            let attrs = dom.attr_list(*attrs);
             indent_to(depth, out);
             out.push('<');
             out.push_str(name);
@@ -107,7 +108,7 @@ fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
             out.push_str(">\n");
             for k in dom.children(id) {
                 if let Some(DKind::Text(t)) = dom.kind(k) {
-                    if t.is_empty() || t.chars().all(char::is_whitespace) {
+                    if super::dom::is_blank(t) {
                         continue;
                     }
                 }
