@@ -9,10 +9,109 @@ use crate::source::Span;
 use crate::xml::{Document, NodeId, NodeKind};
 use foldhash::HashSet;
 use std::rc::Rc;
+use std::sync::Arc;
 
 /// Shared, immutable text: cloning a node (every macro call copies the
 /// macro's body) copies pointers, not strings.
-pub type Str = Rc<str>;
+///
+/// A piece of a shared string: a text or attribute value imported as
+/// written is a range of its file's text (no allocation of its own);
+/// anything else is a string of its own (the whole range).
+#[derive(Clone)]
+pub struct Str {
+    buf: Rc<str>,
+    start: u32,
+    len: u32,
+}
+
+impl Str {
+    /// `s` as a range of `copy` (a copy of `source`) when `s` lies
+    /// inside `source` (a slice of the parsed text), else a string of its own.
+    fn within(source: &str, copy: &Rc<str>, s: &str) -> Str {
+        let base = source.as_ptr() as usize;
+        let at = (s.as_ptr() as usize).wrapping_sub(base);
+        if at <= source.len() && s.len() <= source.len() - at && copy.len() == source.len() {
+            if let (Ok(start), Ok(len)) = (u32::try_from(at), u32::try_from(s.len())) {
+                return Str {
+                    buf: copy.clone(),
+                    start,
+                    len,
+                };
+            }
+        }
+        Str::from(s)
+    }
+}
+
+impl std::ops::Deref for Str {
+    type Target = str;
+    fn deref(&self) -> &str {
+        let start = self.start as usize;
+        self.buf.get(start..start + self.len as usize).unwrap_or("")
+    }
+}
+
+impl From<&str> for Str {
+    fn from(s: &str) -> Str {
+        match u32::try_from(s.len()) {
+            Ok(len) => Str {
+                buf: Rc::from(s),
+                start: 0,
+                len,
+            },
+            // (no text of a file within the limits is this long)
+            Err(_) => Str::from(""),
+        }
+    }
+}
+
+impl From<String> for Str {
+    fn from(s: String) -> Str {
+        Str::from(s.as_str())
+    }
+}
+
+impl std::borrow::Borrow<str> for Str {
+    fn borrow(&self) -> &str {
+        self
+    }
+}
+
+impl PartialEq for Str {
+    fn eq(&self, other: &Str) -> bool {
+        **self == **other
+    }
+}
+
+impl Eq for Str {}
+
+impl PartialOrd for Str {
+    fn partial_cmp(&self, other: &Str) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Str {
+    fn cmp(&self, other: &Str) -> std::cmp::Ordering {
+        (**self).cmp(&**other)
+    }
+}
+
+impl std::hash::Hash for Str {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        (**self).hash(h);
+    }
+}
+
+impl std::fmt::Debug for Str {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        (**self).fmt(f)
+    }
+}
+
+
+/// Slots of [`Dom::intern`]'s cache of recent names (a power of two).
+const RECENT: usize = 64;
 
 /// Index of a node in a [`Dom`].
 pub type Id = usize;
@@ -107,6 +206,13 @@ pub struct Dom {
     attrs: Vec<DAttr>,
     /// Element and attribute names, shared by every node that uses them.
     names: HashSet<Str>,
+    /// Recently interned names, by a hash of their length and end bytes
+    /// (most names of a description are a few dozen words met again and
+    /// again): a hit costs a compare, not a hash lookup.
+    recent: Vec<Option<Str>>,
+    /// The text of each imported file, as the `Rc` that imported texts
+    /// and attribute values point into (by the parsed file's text).
+    sources: Vec<(Arc<str>, Rc<str>)>,
 }
 
 impl Dom {
@@ -247,11 +353,32 @@ impl Dom {
 
     /// The shared copy of a name.
     pub fn intern(&mut self, name: &str) -> Str {
-        if let Some(n) = self.names.get(name) {
-            return n.clone();
+        let b = name.as_bytes();
+        let slot = match (b.first(), b.last()) {
+            (Some(&f), Some(&l)) => {
+                (b.len() ^ (usize::from(f) << 2) ^ (usize::from(l) << 5)) & (RECENT - 1)
+            }
+            _ => 0,
+        };
+        if let Some(Some(n)) = self.recent.get(slot) {
+            if **n == *name {
+                return n.clone();
+            }
         }
-        let n: Str = Rc::from(name);
-        self.names.insert(n.clone());
+        let n = match self.names.get(name) {
+            Some(n) => n.clone(),
+            None => {
+                let n = Str::from(name);
+                self.names.insert(n.clone());
+                n
+            }
+        };
+        if self.recent.len() < RECENT {
+            self.recent.resize(RECENT, None);
+        }
+        if let Some(r) = self.recent.get_mut(slot) {
+            *r = Some(n.clone());
+        }
         n
     }
 
@@ -286,7 +413,7 @@ impl Dom {
         }
         if let Some(r) = self.own_attrs(id, false) {
             if let Some(a) = self.attrs.get_mut(r.start + i) {
-                a.value = Rc::from(value);
+                a.value = Str::from(value);
             }
         }
     }
@@ -387,7 +514,7 @@ impl Dom {
         if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child)) {
             let t = t.clone();
             if let Some(DKind::Text(prev)) = self.kind_mut(l) {
-                *prev = format!("{prev}{t}").into();
+                *prev = format!("{}{}", &**prev, &*t).into();
                 return;
             }
         }
@@ -577,8 +704,19 @@ impl Dom {
     pub fn import(&mut self, doc: &Document, chain: ChainId) -> (Vec<Id>, Option<Id>) {
         let mut top = Vec::new();
         let mut root = None;
+        // (an estimate for the attributes: grown once, not by doubling)
+        self.nodes.reserve(doc.len());
+        self.attrs.reserve(doc.len());
+        let copy = match self.sources.iter().find(|(s, _)| Arc::ptr_eq(s, &doc.source)) {
+            Some((_, c)) => c.clone(),
+            None => {
+                let c: Rc<str> = Rc::from(&*doc.source);
+                self.sources.push((doc.source.clone(), c.clone()));
+                c
+            }
+        };
         for &t in &doc.top {
-            if let Some(id) = self.import_node(doc, t, chain, true) {
+            if let Some(id) = self.import_node(doc, &copy, t, chain, true) {
                 if Some(t) == doc.root {
                     root = Some(id);
                 }
@@ -591,6 +729,7 @@ impl Dom {
     fn import_node(
         &mut self,
         doc: &Document,
+        copy: &Rc<str>,
         nid: NodeId,
         chain: ChainId,
         top: bool,
@@ -604,7 +743,7 @@ impl Dom {
                     let name = self.intern(a.name());
                     self.attrs.push(DAttr {
                         name,
-                        value: Rc::from(a.value()),
+                        value: Str::within(&doc.source, copy, a.value()),
                         span: a.span(),
                     });
                 }
@@ -616,9 +755,11 @@ impl Dom {
                 DKind::Element { name, attrs }
             }
             NodeKind::Text { value, .. } if top && is_blank(value) => return None,
-            NodeKind::Text { value, cdata: true } => DKind::CData(Rc::from(eol(value).as_ref())),
-            NodeKind::Text { value, .. } => DKind::Text(Rc::from(value)),
-            NodeKind::Comment(c) => DKind::Comment(Rc::from(eol(c).as_ref())),
+            NodeKind::Text { value, cdata: true } => {
+                DKind::CData(Str::within(&doc.source, copy, &eol(value)))
+            }
+            NodeKind::Text { value, .. } => DKind::Text(Str::within(&doc.source, copy, value)),
+            NodeKind::Comment(c) => DKind::Comment(Str::within(&doc.source, copy, &eol(c))),
             NodeKind::Pi(p) => DKind::Pi(eol(p).into_owned()),
             NodeKind::DocType(d) => DKind::DocType(d.to_string()),
             NodeKind::Decl(_) => return None,
@@ -627,7 +768,7 @@ impl Dom {
         let id = self.alloc(kind, span, chain);
         if let NodeKind::Element(e) = n {
             for c in e.children() {
-                if let Some(cid) = self.import_node(doc, c, chain, false) {
+                if let Some(cid) = self.import_node(doc, copy, c, chain, false) {
                     self.append_merging_text(id, cid);
                 }
             }

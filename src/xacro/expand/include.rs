@@ -150,7 +150,7 @@ impl Expander<'_> {
                 Some(old) if old != &*a.value => {
                     let msg = format!(
                         "inconsistent namespace redefinitions for {}:\n old: {old}\n new: {}",
-                        a.name, a.value
+                        &*a.name, &*a.value
                     );
                     self.warn_at(codes::XACRO_WARNING, parent, msg);
                 }

@@ -160,7 +160,7 @@ impl Expander<'_> {
         let mut params = m.params.clone();
         for a in self.dom.attrs(node).to_vec() {
             let Some(pos) = params.iter().position(|p| **p == *a.name) else {
-                return Err(self.err(node, format!("Invalid parameter \"{}\"", a.name)));
+                return Err(self.err(node, format!("Invalid parameter \"{}\"", &*a.name)));
             };
             params.remove(pos);
             let v = eval_in(&a.value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;

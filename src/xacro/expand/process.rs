@@ -1,13 +1,12 @@
 //! The in-order single pass: a port of the reference's `eval_all` and
 //! the handlers it dispatches to.
 
-use super::dom::{DKind, Id, is_blank};
+use super::dom::{DKind, Id, Str, is_blank};
 use super::error::{XError, XResult};
 use super::table::{self, Entry, TableRef, eval_in, eval_in_into};
 use super::{Expander, MTableRef, codes};
 use crate::diag::Limit;
 use crate::xacro::eval::{EvalError, Value, get_boolean_value, py_str};
-use std::rc::Rc;
 
 impl Expander<'_> {
     /// `eval_all(node, macros, symbols)`.
@@ -62,7 +61,7 @@ impl Expander<'_> {
                             eval_comments = false;
                         }
                         if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
-                            *d = Rc::from(buf.as_str());
+                            *d = Str::from(buf.as_str());
                         }
                     }
                     self.buf = buf;
