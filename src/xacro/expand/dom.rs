@@ -174,13 +174,42 @@ pub enum DKind {
 #[derive(Debug, Clone)]
 pub struct DNode {
     pub kind: DKind,
-    pub parent: Option<Id>,
-    first: Option<Id>,
-    last: Option<Id>,
-    prev: Option<Id>,
-    next: Option<Id>,
+    parent: Link,
+    first: Link,
+    last: Link,
+    prev: Link,
+    next: Link,
     pub span: Span,
     pub chain: ChainId,
+}
+
+/// A link to a node (`None` or an [`Id`]) in four bytes: the node list is
+/// copied as it grows, and every macro call adds a body's worth of nodes.
+/// Ids past `u32::MAX - 1` (far beyond [`super::ExpandOptions::max_nodes`])
+/// are not linked.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Link(u32);
+
+impl Link {
+    const NONE: Link = Link(0);
+
+    fn of(id: Option<Id>) -> Link {
+        id.and_then(|i| u32::try_from(i).ok())
+            .and_then(|i| i.checked_add(1))
+            .map_or(Link::NONE, Link)
+    }
+
+    fn get(self) -> Option<Id> {
+        self.0.checked_sub(1).map(|i| i as usize)
+    }
+
+    fn take(&mut self) -> Option<Id> {
+        std::mem::take(self).get()
+    }
+
+    fn replace(&mut self, id: Id) -> Option<Id> {
+        std::mem::replace(self, Link::of(Some(id))).get()
+    }
 }
 
 /// The children of a node, in order.
@@ -193,7 +222,7 @@ impl Iterator for Children<'_> {
     type Item = Id;
     fn next(&mut self) -> Option<Id> {
         let c = self.cur?;
-        self.cur = self.dom.nodes.get(c).and_then(|n| n.next);
+        self.cur = self.dom.nodes.get(c).and_then(|n| n.next.get());
         Some(c)
     }
 }
@@ -235,11 +264,11 @@ impl Dom {
     pub fn alloc(&mut self, kind: DKind, span: Span, chain: ChainId) -> Id {
         self.nodes.push(DNode {
             kind,
-            parent: None,
-            first: None,
-            last: None,
-            prev: None,
-            next: None,
+            parent: Link::NONE,
+            first: Link::NONE,
+            last: Link::NONE,
+            prev: Link::NONE,
+            next: Link::NONE,
             span,
             chain,
         });
@@ -269,12 +298,12 @@ impl Dom {
 
     /// The first child of `id`.
     pub fn first_child(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.first
+        self.nodes.get(id)?.first.get()
     }
 
     /// The parent of `id`.
     pub fn parent(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.parent
+        self.nodes.get(id)?.parent.get()
     }
 
     /// The attributes of an element (empty otherwise).
@@ -449,23 +478,23 @@ impl Dom {
 
     /// The sibling before `id`.
     pub fn prev_sibling(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.prev
+        self.nodes.get(id)?.prev.get()
     }
 
     /// The sibling after `id`.
     pub fn next_sibling(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.next
+        self.nodes.get(id)?.next.get()
     }
 
     fn set_next(&mut self, id: Option<Id>, next: Option<Id>) {
         if let Some(n) = id.and_then(|i| self.nodes.get_mut(i)) {
-            n.next = next;
+            n.next = Link::of(next);
         }
     }
 
     fn set_prev(&mut self, id: Option<Id>, prev: Option<Id>) {
         if let Some(n) = id.and_then(|i| self.nodes.get_mut(i)) {
-            n.prev = prev;
+            n.prev = Link::of(prev);
         }
     }
 
@@ -481,11 +510,11 @@ impl Dom {
         self.set_next(prev, next);
         self.set_prev(next, prev);
         if let Some(pn) = self.nodes.get_mut(p) {
-            if pn.first == Some(id) {
-                pn.first = next;
+            if pn.first.get() == Some(id) {
+                pn.first = Link::of(next);
             }
-            if pn.last == Some(id) {
-                pn.last = prev;
+            if pn.last.get() == Some(id) {
+                pn.last = Link::of(prev);
             }
         }
     }
@@ -498,19 +527,19 @@ impl Dom {
         };
         let last = pn.last.replace(child);
         if last.is_none() {
-            pn.first = Some(child);
+            pn.first = Link::of(Some(child));
         }
         self.set_next(last, Some(child));
         if let Some(c) = self.nodes.get_mut(child) {
-            c.parent = Some(parent);
-            c.prev = last;
+            c.parent = Link::of(Some(parent));
+            c.prev = Link::of(last);
         }
     }
 
     /// Append, merging adjacent text (minidom coalesces character data
     /// and CDATA sections into one text node).
     fn append_merging_text(&mut self, parent: Id, child: Id) {
-        let last = self.nodes.get(parent).and_then(|n| n.last);
+        let last = self.nodes.get(parent).and_then(|n| n.last.get());
         if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child)) {
             let t = t.clone();
             if let Some(DKind::Text(prev)) = self.kind_mut(l) {
@@ -527,20 +556,20 @@ impl Dom {
         let Some(r) = self.nodes.get(reference) else {
             return;
         };
-        let (Some(p), prev) = (r.parent, r.prev) else {
+        let (Some(p), prev) = (r.parent.get(), r.prev.get()) else {
             return;
         };
         self.set_prev(Some(reference), Some(new));
         self.set_next(prev, Some(new));
         if prev.is_none() {
             if let Some(pn) = self.nodes.get_mut(p) {
-                pn.first = Some(new);
+                pn.first = Link::of(Some(new));
             }
         }
         if let Some(n) = self.nodes.get_mut(new) {
-            n.parent = Some(p);
-            n.prev = prev;
-            n.next = Some(reference);
+            n.parent = Link::of(Some(p));
+            n.prev = Link::of(prev);
+            n.next = Link::of(Some(reference));
         }
     }
 
@@ -609,7 +638,7 @@ impl Dom {
             src.kind.clone(),
             src.span,
             chain.unwrap_or(src.chain),
-            src.first,
+            src.first.get(),
         );
         let kind = self.share_attrs(id, kind);
         let new = self.alloc(kind, span, ch);
@@ -627,8 +656,8 @@ impl Dom {
                 s.kind.clone(),
                 s.span,
                 chain.unwrap_or(s.chain),
-                s.first,
-                s.next,
+                s.first.get(),
+                s.next.get(),
             );
             match (next, stack.last_mut()) {
                 (Some(n), Some(top)) => top.0 = n,
@@ -638,14 +667,14 @@ impl Dom {
             }
             let kind = self.share_attrs(k, kind);
             let c = self.nodes.len();
-            let last = self.nodes.get(parent).and_then(|p| p.last);
+            let last = self.nodes.get(parent).and_then(|p| p.last.get());
             self.nodes.push(DNode {
                 kind,
-                parent: Some(parent),
-                first: None,
-                last: None,
-                prev: last,
-                next: None,
+                parent: Link::of(Some(parent)),
+                first: Link::NONE,
+                last: Link::NONE,
+                prev: Link::of(last),
+                next: Link::NONE,
                 span,
                 chain: ch,
             });
@@ -653,12 +682,12 @@ impl Dom {
                 Some(l) => self.set_next(Some(l), Some(c)),
                 None => {
                     if let Some(p) = self.nodes.get_mut(parent) {
-                        p.first = Some(c);
+                        p.first = Link::of(Some(c));
                     }
                 }
             }
             if let Some(p) = self.nodes.get_mut(parent) {
-                p.last = Some(c);
+                p.last = Link::of(Some(c));
             }
             if let Some(f) = first {
                 stack.push((f, c));
