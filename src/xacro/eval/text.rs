@@ -220,6 +220,10 @@ pub fn eval_text_with(
     Ok(Value::str(out))
 }
 
+/// Pieces of a text that [`eval_text_into`] keeps from its first lexing
+/// pass (the others are lexed again when evaluated).
+const KEPT_PIECES: usize = 8;
+
 /// `str()` of [`eval_text_with`]'s value, appended to `out`: what xacro
 /// writes into attributes and text. Same pieces, same evaluation order and
 /// the same errors, without a `Value` per literal piece or a `String` per
@@ -236,15 +240,24 @@ pub fn eval_text_into(
         return Ok(());
     }
     // Lex the whole text first: an invalid piece is an error before any
-    // piece is evaluated, as in `lex_text`.
+    // piece is evaluated, as in `lex_text`. The first pieces are kept
+    // (most texts have a few), the others lexed again below.
+    let mut kept: [Option<Piece<'_>>; KEPT_PIECES] = Default::default();
+    let mut kept_end = 0;
     let mut count = 0usize;
     let mut rest = text;
     while !rest.is_empty() {
-        let (_, len) = next_piece(rest).ok_or_else(|| {
+        let (p, len) = next_piece(rest).ok_or_else(|| {
             EvalError::new(ErrorKind::Xacro, format!("invalid expression: {rest}"))
         })?;
+        if let Some(k) = kept.get_mut(count) {
+            *k = Some(p);
+        }
         count += 1;
         rest = rest.get(len..).unwrap_or("");
+        if count <= KEPT_PIECES {
+            kept_end = text.len() - rest.len();
+        }
     }
     let eval_piece = |p: Piece<'_>| -> EvalResult<Option<Value>> {
         Ok(match p {
@@ -254,9 +267,12 @@ pub fn eval_text_into(
         })
     };
     if count == 1 {
-        let (p, _) = next_piece(text).ok_or_else(|| {
-            EvalError::new(ErrorKind::Xacro, format!("invalid expression: {text}"))
-        })?;
+        let Some(p) = kept.first_mut().and_then(Option::take) else {
+            return Err(EvalError::new(
+                ErrorKind::Xacro,
+                format!("invalid expression: {text}"),
+            ));
+        };
         match (eval_piece(p.clone())?, p) {
             (Some(v), _) => {
                 super::value::check_expanded_size(&v, limits.max_size)?;
@@ -268,12 +284,18 @@ pub fn eval_text_into(
         return Ok(());
     }
     let mut results: Vec<Result<Value, &str>> = Vec::with_capacity(count);
-    let mut rest = text;
-    while !rest.is_empty() {
-        let Some((p, len)) = next_piece(rest) else {
-            break;
+    let mut rest = text.get(kept_end..).unwrap_or("");
+    for i in 0..count {
+        let p = match kept.get_mut(i).and_then(Option::take) {
+            Some(p) => p,
+            None => {
+                let Some((p, len)) = next_piece(rest) else {
+                    break;
+                };
+                rest = rest.get(len..).unwrap_or("");
+                p
+            }
         };
-        rest = rest.get(len..).unwrap_or("");
         results.push(match p {
             Piece::Text(t) => Err(t),
             p => Ok(eval_piece(p)?.unwrap_or(Value::None)),
