@@ -4,7 +4,6 @@
 use super::error::{EvalError, EvalResult};
 use super::value::{IterKind, Value};
 use crate::diag::Limit;
-use std::fmt::Write as _;
 
 /// Python `str(v)`.
 pub fn py_str(v: &Value) -> String {
@@ -136,15 +135,39 @@ pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
         out.push_str(if f < 0.0 { "-" } else { plus });
         let p = 10u64.pow(k);
         let (int, frac) = (m / p, m % p);
-        let _ = write!(out, "{int}");
+        push_digits(int, 0, &mut out);
         if k > 0 {
-            let _ = write!(out, ".{frac:0width$}", width = k as usize);
+            out.push('.');
+            push_digits(frac, k as usize, &mut out);
         } else if add_dot_zero {
             out.push_str(".0");
         }
         return out;
     }
     general_repr(f, add_dot_zero, plus)
+}
+
+/// The decimal digits of `v`, zero-padded to `width` (`{v:0width$}`
+/// without the formatting machinery).
+fn push_digits(mut v: u64, width: usize, out: &mut String) {
+    let mut buf = [b'0'; 20];
+    let mut n = 0;
+    loop {
+        if let Some(d) = buf.get_mut(19 - n) {
+            *d = b'0' + (v % 10) as u8;
+        }
+        n += 1;
+        v /= 10;
+        if v == 0 || n == buf.len() {
+            break;
+        }
+    }
+    for _ in n..width {
+        out.push('0');
+    }
+    for &d in buf.get(20 - n..).unwrap_or(&[]) {
+        out.push(char::from(d));
+    }
 }
 
 /// [`float_repr_flags`] of a finite `f` from its shortest digits.

@@ -111,7 +111,7 @@ impl std::fmt::Debug for Str {
 
 
 /// Slots of [`Dom::intern`]'s cache of recent names (a power of two).
-const RECENT: usize = 64;
+const RECENT: usize = 256;
 
 /// Index of a node in a [`Dom`].
 pub type Id = usize;
@@ -242,6 +242,8 @@ pub struct Dom {
     /// The text of each imported file, as the `Rc` that imported texts
     /// and attribute values point into (by the parsed file's text).
     sources: Vec<(Arc<str>, Rc<str>)>,
+    /// See [`Dom::empty`].
+    empty: Option<Str>,
 }
 
 impl Dom {
@@ -383,9 +385,11 @@ impl Dom {
     /// The shared copy of a name.
     pub fn intern(&mut self, name: &str) -> Str {
         let b = name.as_bytes();
-        let slot = match (b.first(), b.last()) {
-            (Some(&f), Some(&l)) => {
-                (b.len() ^ (usize::from(f) << 2) ^ (usize::from(l) << 5)) & (RECENT - 1)
+        let slot = match (b.first(), b.get(b.len() / 2), b.last()) {
+            (Some(&f), Some(&m), Some(&l)) => {
+                let h = ((b.len() * 31 + usize::from(f)) * 31 + usize::from(m)) * 31
+                    + usize::from(l);
+                (h ^ (h >> 7)) & (RECENT - 1)
             }
             _ => 0,
         };
@@ -409,6 +413,11 @@ impl Dom {
             *r = Some(n.clone());
         }
         n
+    }
+
+    /// The empty string (one shared copy).
+    pub fn empty(&mut self) -> Str {
+        self.empty.get_or_insert_with(|| Str::from("")).clone()
     }
 
     /// Set (or add at the end) an attribute, like `setAttribute`.

@@ -165,7 +165,8 @@ impl Expander<'_> {
             params.remove(pos);
             let v = eval_in(&a.value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;
             set_item(&local, &a.name, Entry::Val(v), false, &self.sh);
-            self.dom.set_attr(node, &a.name, String::new(), a.span);
+            let empty = self.dom.empty();
+            self.dom.set_attr(node, &a.name, empty, a.span);
         }
         self.eval_all(node, macros, symbols)?;
         let mut block = self.dom.first_child_element(node);
@@ -203,8 +204,16 @@ impl Expander<'_> {
         self.eval_all(body, &local_macros, &local)?;
         self.remove_previous_comments(node);
         if let Some(p) = self.dom.parent(node) {
-            let attrs = self.dom.attrs(body).to_vec();
-            self.import_xml_namespaces(p, &attrs);
+            // (a copy only when there is a namespace to import)
+            if self
+                .dom
+                .attrs(body)
+                .iter()
+                .any(|a| a.name.starts_with("xmlns:"))
+            {
+                let attrs = self.dom.attrs(body).to_vec();
+                self.import_xml_namespaces(p, &attrs);
+            }
         }
         self.dom.replace_node(node, &[body], true);
         Ok(())
