@@ -63,9 +63,7 @@ fn match_with_default(c: &[char]) -> Option<(ParsedParam, String)> {
             i += 1;
         }
     }
-    let end = default_ends(c, i)
-        .into_iter()
-        .find(|&e| e == c.len() || c.get(e).is_some_and(|&ch| is_space(ch)))?;
+    let end = default_end(c, i)?;
     let default: String = c.get(i..end)?.iter().collect();
     let mut j = end;
     while c.get(j).is_some_and(|&ch| is_space(ch)) {
@@ -77,9 +75,13 @@ fn match_with_default(c: &[char]) -> Option<(ParsedParam, String)> {
     Some(((name, Some((fwd, default))), rest))
 }
 
-/// Candidate ends of DEFAULT at `i`, in the regex engine's preference order.
-fn default_ends(c: &[char], i: usize) -> Vec<usize> {
-    let mut out = Vec::new();
+/// The end of DEFAULT at `i`: the first candidate end, in the regex
+/// engine's preference order, followed by white space or the end.
+///
+/// The candidates are tried as they are found, so a long default stops
+/// at its first (greedy) split instead of listing up to 10,000 of them.
+fn default_end(c: &[char], i: usize) -> Option<usize> {
+    let ok = |e: usize| e == c.len() || c.get(e).is_some_and(|&ch| is_space(ch));
     for (open, close) in [('{', '}'), ('(', ')')] {
         if c.get(i) == Some(&'$') && c.get(i + 1) == Some(&open) {
             let mut j = i + 2;
@@ -87,29 +89,36 @@ fn default_ends(c: &[char], i: usize) -> Vec<usize> {
                 if ch == '\n' {
                     break;
                 }
-                if ch == close {
-                    out.push(j + 1);
+                if ch == close && ok(j + 1) {
+                    return Some(j + 1);
                 }
                 j += 1;
             }
         }
     }
     let mut budget = 10_000usize;
-    plus(c, i, &mut out, &mut budget);
-    out.push(i);
-    out
+    if let Some(e) = plus(c, i, &ok, &mut budget) {
+        return Some(e);
+    }
+    ok(i).then_some(i)
 }
 
-/// `(?:'.*?'|".*?"|[^\s'"]+)+` ends starting at `i`, greedy order.
-fn plus(c: &[char], i: usize, out: &mut Vec<usize>, budget: &mut usize) {
+/// The first end of `(?:'.*?'|".*?"|[^\s'"]+)+` at `i` that `ok` accepts,
+/// in greedy (depth-first) order; at most `budget` atoms are tried.
+fn plus(c: &[char], i: usize, ok: &dyn Fn(usize) -> bool, budget: &mut usize) -> Option<usize> {
     for e in atom_ends(c, i) {
         if *budget == 0 {
-            return;
+            return None;
         }
         *budget -= 1;
-        plus(c, e, out, budget);
-        out.push(e);
+        if let Some(r) = plus(c, e, ok, budget) {
+            return Some(r);
+        }
+        if ok(e) {
+            return Some(e);
+        }
     }
+    None
 }
 
 fn atom_ends(c: &[char], i: usize) -> Vec<usize> {
