@@ -8,7 +8,8 @@ use crate::diag::Limit;
 /// Python `str(v)`.
 pub fn py_str(v: &Value) -> String {
     match v {
-        Value::Str(s) => s.to_string(),
+        // (`String::from`, not `to_string`: no formatter for a copy)
+        Value::Str(s) => String::from(&**s),
         Value::Object(o) => o.py_str(),
         other => py_repr(other),
     }
@@ -176,7 +177,10 @@ fn general_repr(f: f64, add_dot_zero: bool, plus: &str) -> String {
     let sign = if neg { "-" } else { plus };
     let decpt = exp + 1;
     if decpt > -4 && decpt <= 16 {
-        format!("{sign}{}", place_point(&digits, decpt, add_dot_zero))
+        let mut out = String::with_capacity(sign.len() + digits.len() + 8);
+        out.push_str(sign);
+        place_point(&digits, decpt, add_dot_zero, &mut out);
+        out
     } else {
         format!("{sign}{}", sci(&digits, exp))
     }
@@ -229,21 +233,29 @@ fn shortest_digits(f: f64) -> (bool, String, i32) {
     (neg, digits, exp.parse().unwrap_or(0))
 }
 
-/// Digits with the decimal point after `decpt` digits; `.0` added if integral.
-fn place_point(digits: &str, decpt: i32, add_dot_zero: bool) -> String {
+/// Digits with the decimal point after `decpt` digits; `.0` added if
+/// integral (appended to `out`).
+fn place_point(digits: &str, decpt: i32, add_dot_zero: bool, out: &mut String) {
     let n = digits.len() as i32;
     if decpt <= 0 {
-        format!("0.{}{digits}", "0".repeat((-decpt) as usize))
+        out.push_str("0.");
+        for _ in 0..decpt.unsigned_abs() {
+            out.push('0');
+        }
+        out.push_str(digits);
     } else if decpt >= n {
-        let zeros = "0".repeat((decpt - n) as usize);
+        out.push_str(digits);
+        for _ in 0..(decpt - n) {
+            out.push('0');
+        }
         if add_dot_zero {
-            format!("{digits}{zeros}.0")
-        } else {
-            format!("{digits}{zeros}")
+            out.push_str(".0");
         }
     } else {
         let (a, b) = digits.split_at(decpt as usize);
-        format!("{a}.{b}")
+        out.push_str(a);
+        out.push('.');
+        out.push_str(b);
     }
 }
 
