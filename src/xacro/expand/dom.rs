@@ -109,7 +109,6 @@ impl std::fmt::Debug for Str {
     }
 }
 
-
 /// Slots of [`Dom::intern`]'s cache of recent names (a power of two).
 const RECENT: usize = 256;
 
@@ -387,8 +386,8 @@ impl Dom {
         let b = name.as_bytes();
         let slot = match (b.first(), b.get(b.len() / 2), b.last()) {
             (Some(&f), Some(&m), Some(&l)) => {
-                let h = ((b.len() * 31 + usize::from(f)) * 31 + usize::from(m)) * 31
-                    + usize::from(l);
+                let h =
+                    ((b.len() * 31 + usize::from(f)) * 31 + usize::from(m)) * 31 + usize::from(l);
                 (h ^ (h >> 7)) & (RECENT - 1)
             }
             _ => 0,
@@ -745,7 +744,11 @@ impl Dom {
         // (an estimate for the attributes: grown once, not by doubling)
         self.nodes.reserve(doc.len());
         self.attrs.reserve(doc.len());
-        let copy = match self.sources.iter().find(|(s, _)| Arc::ptr_eq(s, &doc.source)) {
+        let copy = match self
+            .sources
+            .iter()
+            .find(|(s, _)| Arc::ptr_eq(s, &doc.source))
+        {
             Some((_, c)) => c.clone(),
             None => {
                 let c: Rc<str> = Rc::from(&*doc.source);
