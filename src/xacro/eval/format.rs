@@ -4,12 +4,12 @@
 use super::error::{EvalError, EvalResult};
 use super::value::{IterKind, Value};
 use crate::diag::Limit;
-use std::fmt::Write as _;
 
 /// Python `str(v)`.
 pub fn py_str(v: &Value) -> String {
     match v {
-        Value::Str(s) => s.to_string(),
+        // (`String::from`, not `to_string`: no formatter for a copy)
+        Value::Str(s) => String::from(&**s),
         Value::Object(o) => o.py_str(),
         other => py_repr(other),
     }
@@ -136,9 +136,10 @@ pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
         out.push_str(if f < 0.0 { "-" } else { plus });
         let p = 10u64.pow(k);
         let (int, frac) = (m / p, m % p);
-        let _ = write!(out, "{int}");
+        push_digits(int, 0, &mut out);
         if k > 0 {
-            let _ = write!(out, ".{frac:0width$}", width = k as usize);
+            out.push('.');
+            push_digits(frac, k as usize, &mut out);
         } else if add_dot_zero {
             out.push_str(".0");
         }
@@ -147,13 +148,39 @@ pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
     general_repr(f, add_dot_zero, plus)
 }
 
+/// The decimal digits of `v`, zero-padded to `width` (`{v:0width$}`
+/// without the formatting machinery).
+fn push_digits(mut v: u64, width: usize, out: &mut String) {
+    let mut buf = [b'0'; 20];
+    let mut n = 0;
+    loop {
+        if let Some(d) = buf.get_mut(19 - n) {
+            *d = b'0' + (v % 10) as u8;
+        }
+        n += 1;
+        v /= 10;
+        if v == 0 || n == buf.len() {
+            break;
+        }
+    }
+    for _ in n..width {
+        out.push('0');
+    }
+    for &d in buf.get(20 - n..).unwrap_or(&[]) {
+        out.push(char::from(d));
+    }
+}
+
 /// [`float_repr_flags`] of a finite `f` from its shortest digits.
 fn general_repr(f: f64, add_dot_zero: bool, plus: &str) -> String {
     let (neg, digits, exp) = shortest_digits(f);
     let sign = if neg { "-" } else { plus };
     let decpt = exp + 1;
     if decpt > -4 && decpt <= 16 {
-        format!("{sign}{}", place_point(&digits, decpt, add_dot_zero))
+        let mut out = String::with_capacity(sign.len() + digits.len() + 8);
+        out.push_str(sign);
+        place_point(&digits, decpt, add_dot_zero, &mut out);
+        out
     } else {
         format!("{sign}{}", sci(&digits, exp))
     }
@@ -206,21 +233,29 @@ fn shortest_digits(f: f64) -> (bool, String, i32) {
     (neg, digits, exp.parse().unwrap_or(0))
 }
 
-/// Digits with the decimal point after `decpt` digits; `.0` added if integral.
-fn place_point(digits: &str, decpt: i32, add_dot_zero: bool) -> String {
+/// Digits with the decimal point after `decpt` digits; `.0` added if
+/// integral (appended to `out`).
+fn place_point(digits: &str, decpt: i32, add_dot_zero: bool, out: &mut String) {
     let n = digits.len() as i32;
     if decpt <= 0 {
-        format!("0.{}{digits}", "0".repeat((-decpt) as usize))
+        out.push_str("0.");
+        for _ in 0..decpt.unsigned_abs() {
+            out.push('0');
+        }
+        out.push_str(digits);
     } else if decpt >= n {
-        let zeros = "0".repeat((decpt - n) as usize);
+        out.push_str(digits);
+        for _ in 0..(decpt - n) {
+            out.push('0');
+        }
         if add_dot_zero {
-            format!("{digits}{zeros}.0")
-        } else {
-            format!("{digits}{zeros}")
+            out.push_str(".0");
         }
     } else {
         let (a, b) = digits.split_at(decpt as usize);
-        format!("{a}.{b}")
+        out.push_str(a);
+        out.push('.');
+        out.push_str(b);
     }
 }
 

@@ -9,10 +9,108 @@ use crate::source::Span;
 use crate::xml::{Document, NodeId, NodeKind};
 use foldhash::HashSet;
 use std::rc::Rc;
+use std::sync::Arc;
 
 /// Shared, immutable text: cloning a node (every macro call copies the
 /// macro's body) copies pointers, not strings.
-pub type Str = Rc<str>;
+///
+/// A piece of a shared string: a text or attribute value imported as
+/// written is a range of its file's text (no allocation of its own);
+/// anything else is a string of its own (the whole range).
+#[derive(Clone)]
+pub struct Str {
+    buf: Rc<str>,
+    start: u32,
+    len: u32,
+}
+
+impl Str {
+    /// `s` as a range of `copy` (a copy of `source`) when `s` lies
+    /// inside `source` (a slice of the parsed text), else a string of its own.
+    fn within(source: &str, copy: &Rc<str>, s: &str) -> Str {
+        let base = source.as_ptr() as usize;
+        let at = (s.as_ptr() as usize).wrapping_sub(base);
+        if at <= source.len() && s.len() <= source.len() - at && copy.len() == source.len() {
+            if let (Ok(start), Ok(len)) = (u32::try_from(at), u32::try_from(s.len())) {
+                return Str {
+                    buf: copy.clone(),
+                    start,
+                    len,
+                };
+            }
+        }
+        Str::from(s)
+    }
+}
+
+impl std::ops::Deref for Str {
+    type Target = str;
+    fn deref(&self) -> &str {
+        let start = self.start as usize;
+        self.buf.get(start..start + self.len as usize).unwrap_or("")
+    }
+}
+
+impl From<&str> for Str {
+    fn from(s: &str) -> Str {
+        match u32::try_from(s.len()) {
+            Ok(len) => Str {
+                buf: Rc::from(s),
+                start: 0,
+                len,
+            },
+            // (no text of a file within the limits is this long)
+            Err(_) => Str::from(""),
+        }
+    }
+}
+
+impl From<String> for Str {
+    fn from(s: String) -> Str {
+        Str::from(s.as_str())
+    }
+}
+
+impl std::borrow::Borrow<str> for Str {
+    fn borrow(&self) -> &str {
+        self
+    }
+}
+
+impl PartialEq for Str {
+    fn eq(&self, other: &Str) -> bool {
+        **self == **other
+    }
+}
+
+impl Eq for Str {}
+
+impl PartialOrd for Str {
+    fn partial_cmp(&self, other: &Str) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Str {
+    fn cmp(&self, other: &Str) -> std::cmp::Ordering {
+        (**self).cmp(&**other)
+    }
+}
+
+impl std::hash::Hash for Str {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        (**self).hash(h);
+    }
+}
+
+impl std::fmt::Debug for Str {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        (**self).fmt(f)
+    }
+}
+
+/// Slots of [`Dom::intern`]'s cache of recent names (a power of two).
+const RECENT: usize = 256;
 
 /// Index of a node in a [`Dom`].
 pub type Id = usize;
@@ -28,12 +126,37 @@ pub struct DAttr {
     pub span: Span,
 }
 
+/// An element's attributes: a run of [`Dom`]'s attribute list.
+///
+/// A deep copy (every macro call copies the macro's body) shares the run
+/// with the original (both are marked `shared`); the first change to a
+/// shared run copies it to the end of the list (copy on write), so the
+/// attributes that no `${}` touches are never copied.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Attrs {
+    start: usize,
+    len: usize,
+    shared: bool,
+}
+
+impl Attrs {
+    /// Number of attributes.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+}
+
 /// What a node is.
 #[derive(Debug, Clone)]
 pub enum DKind {
     Element {
         name: Str,
-        attrs: Vec<DAttr>,
+        attrs: Attrs,
     },
     Text(Str),
     /// A CDATA section: minidom keeps it apart and never evaluates it.
@@ -50,13 +173,42 @@ pub enum DKind {
 #[derive(Debug, Clone)]
 pub struct DNode {
     pub kind: DKind,
-    pub parent: Option<Id>,
-    first: Option<Id>,
-    last: Option<Id>,
-    prev: Option<Id>,
-    next: Option<Id>,
+    parent: Link,
+    first: Link,
+    last: Link,
+    prev: Link,
+    next: Link,
     pub span: Span,
     pub chain: ChainId,
+}
+
+/// A link to a node (`None` or an [`Id`]) in four bytes: the node list is
+/// copied as it grows, and every macro call adds a body's worth of nodes.
+/// Ids past `u32::MAX - 1` (far beyond [`super::ExpandOptions::max_nodes`])
+/// are not linked.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Link(u32);
+
+impl Link {
+    const NONE: Link = Link(0);
+
+    fn of(id: Option<Id>) -> Link {
+        id.and_then(|i| u32::try_from(i).ok())
+            .and_then(|i| i.checked_add(1))
+            .map_or(Link::NONE, Link)
+    }
+
+    fn get(self) -> Option<Id> {
+        self.0.checked_sub(1).map(|i| i as usize)
+    }
+
+    fn take(&mut self) -> Option<Id> {
+        std::mem::take(self).get()
+    }
+
+    fn replace(&mut self, id: Id) -> Option<Id> {
+        std::mem::replace(self, Link::of(Some(id))).get()
+    }
 }
 
 /// The children of a node, in order.
@@ -69,7 +221,7 @@ impl Iterator for Children<'_> {
     type Item = Id;
     fn next(&mut self) -> Option<Id> {
         let c = self.cur?;
-        self.cur = self.dom.nodes.get(c).and_then(|n| n.next);
+        self.cur = self.dom.nodes.get(c).and_then(|n| n.next.get());
         Some(c)
     }
 }
@@ -78,8 +230,19 @@ impl Iterator for Children<'_> {
 #[derive(Debug, Default)]
 pub struct Dom {
     nodes: Vec<DNode>,
+    /// Every element's attributes, each element's a run ([`Attrs`]).
+    attrs: Vec<DAttr>,
     /// Element and attribute names, shared by every node that uses them.
     names: HashSet<Str>,
+    /// Recently interned names, by a hash of their length and end bytes
+    /// (most names of a description are a few dozen words met again and
+    /// again): a hit costs a compare, not a hash lookup.
+    recent: Vec<Option<Str>>,
+    /// The text of each imported file, as the `Rc` that imported texts
+    /// and attribute values point into (by the parsed file's text).
+    sources: Vec<(Arc<str>, Rc<str>)>,
+    /// See [`Dom::empty`].
+    empty: Option<Str>,
 }
 
 impl Dom {
@@ -102,11 +265,11 @@ impl Dom {
     pub fn alloc(&mut self, kind: DKind, span: Span, chain: ChainId) -> Id {
         self.nodes.push(DNode {
             kind,
-            parent: None,
-            first: None,
-            last: None,
-            prev: None,
-            next: None,
+            parent: Link::NONE,
+            first: Link::NONE,
+            last: Link::NONE,
+            prev: Link::NONE,
+            next: Link::NONE,
             span,
             chain,
         });
@@ -136,19 +299,49 @@ impl Dom {
 
     /// The first child of `id`.
     pub fn first_child(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.first
+        self.nodes.get(id)?.first.get()
     }
 
     /// The parent of `id`.
     pub fn parent(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.parent
+        self.nodes.get(id)?.parent.get()
     }
 
     /// The attributes of an element (empty otherwise).
     pub fn attrs(&self, id: Id) -> &[DAttr] {
         match self.nodes.get(id).map(|n| &n.kind) {
-            Some(DKind::Element { attrs, .. }) => attrs,
+            Some(DKind::Element { attrs, .. }) => self.attr_list(*attrs),
             _ => &[],
+        }
+    }
+
+    /// The attributes of a run.
+    pub fn attr_list(&self, a: Attrs) -> &[DAttr] {
+        self.attrs.get(a.start..a.start + a.len).unwrap_or(&[])
+    }
+
+    /// The element's own run, to change: a shared run is copied first;
+    /// with `grow`, the run is also moved to the end of the list (where
+    /// it can take one more attribute) unless it is there already.
+    fn own_attrs(&mut self, id: Id, grow: bool) -> Option<std::ops::Range<usize>> {
+        let Some(DKind::Element { attrs, .. }) = self.nodes.get_mut(id).map(|n| &mut n.kind) else {
+            return None;
+        };
+        let at_end = attrs.start + attrs.len == self.attrs.len();
+        if attrs.shared || (grow && !at_end) {
+            let start = self.attrs.len();
+            self.attrs
+                .extend_from_within(attrs.start..attrs.start + attrs.len);
+            attrs.start = start;
+            attrs.shared = false;
+        }
+        Some(attrs.start..attrs.start + attrs.len)
+    }
+
+    /// Change the attribute count of an element's run (after [`Self::own_attrs`]).
+    fn set_attr_len(&mut self, id: Id, len: usize) {
+        if let Some(DKind::Element { attrs, .. }) = self.nodes.get_mut(id).map(|n| &mut n.kind) {
+            attrs.len = len;
         }
     }
 
@@ -190,49 +383,96 @@ impl Dom {
 
     /// The shared copy of a name.
     pub fn intern(&mut self, name: &str) -> Str {
-        if let Some(n) = self.names.get(name) {
-            return n.clone();
+        let b = name.as_bytes();
+        let slot = match (b.first(), b.get(b.len() / 2), b.last()) {
+            (Some(&f), Some(&m), Some(&l)) => {
+                let h =
+                    ((b.len() * 31 + usize::from(f)) * 31 + usize::from(m)) * 31 + usize::from(l);
+                (h ^ (h >> 7)) & (RECENT - 1)
+            }
+            _ => 0,
+        };
+        if let Some(Some(n)) = self.recent.get(slot) {
+            if **n == *name {
+                return n.clone();
+            }
         }
-        let n: Str = Rc::from(name);
-        self.names.insert(n.clone());
+        let n = match self.names.get(name) {
+            Some(n) => n.clone(),
+            None => {
+                let n = Str::from(name);
+                self.names.insert(n.clone());
+                n
+            }
+        };
+        if self.recent.len() < RECENT {
+            self.recent.resize(RECENT, None);
+        }
+        if let Some(r) = self.recent.get_mut(slot) {
+            *r = Some(n.clone());
+        }
         n
+    }
+
+    /// The empty string (one shared copy).
+    pub fn empty(&mut self) -> Str {
+        self.empty.get_or_insert_with(|| Str::from("")).clone()
     }
 
     /// Set (or add at the end) an attribute, like `setAttribute`.
     pub fn set_attr(&mut self, id: Id, name: &str, value: impl Into<Str>, span: Span) {
         let value = value.into();
         let name = self.intern(name);
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            if let Some(a) = attrs.iter_mut().find(|a| a.name == name) {
-                a.value = value;
-            } else {
-                attrs.push(DAttr { name, value, span });
+        if !self.is_element(id) {
+            return;
+        }
+        match self.attrs(id).iter().position(|a| a.name == name) {
+            Some(i) => {
+                if let Some(r) = self.own_attrs(id, false) {
+                    if let Some(a) = self.attrs.get_mut(r.start + i) {
+                        a.value = value;
+                    }
+                }
+            }
+            None => {
+                if let Some(r) = self.own_attrs(id, true) {
+                    self.attrs.push(DAttr { name, value, span });
+                    self.set_attr_len(id, r.len() + 1);
+                }
             }
         }
     }
 
     /// Set the value of the attribute at position `i`.
     pub fn set_attr_at(&mut self, id: Id, i: usize, value: &str) {
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            if let Some(a) = attrs.get_mut(i) {
-                a.value = Rc::from(value);
+        if i >= self.attrs(id).len() {
+            return;
+        }
+        if let Some(r) = self.own_attrs(id, false) {
+            if let Some(a) = self.attrs.get_mut(r.start + i) {
+                a.value = Str::from(value);
             }
         }
     }
 
     /// Remove the attribute at position `i`.
     pub fn remove_attr_at(&mut self, id: Id, i: usize) {
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            if i < attrs.len() {
-                attrs.remove(i);
+        if i >= self.attrs(id).len() {
+            return;
+        }
+        if let Some(r) = self.own_attrs(id, false) {
+            // The removed attribute moves past the run's end (unused).
+            if let Some(run) = self.attrs.get_mut(r.start + i..r.end) {
+                run.rotate_left(1);
             }
+            self.set_attr_len(id, r.len() - 1);
         }
     }
 
     /// Remove an attribute, like `removeAttribute`.
     pub fn remove_attr(&mut self, id: Id, name: &str) {
-        if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-            attrs.retain(|a| &*a.name != name);
+        while let Some(i) = self.attrs(id).iter().position(|a| &*a.name == name) {
+            self.remove_attr_at(id, i);
         }
     }
 
@@ -246,23 +486,23 @@ impl Dom {
 
     /// The sibling before `id`.
     pub fn prev_sibling(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.prev
+        self.nodes.get(id)?.prev.get()
     }
 
     /// The sibling after `id`.
     pub fn next_sibling(&self, id: Id) -> Option<Id> {
-        self.nodes.get(id)?.next
+        self.nodes.get(id)?.next.get()
     }
 
     fn set_next(&mut self, id: Option<Id>, next: Option<Id>) {
         if let Some(n) = id.and_then(|i| self.nodes.get_mut(i)) {
-            n.next = next;
+            n.next = Link::of(next);
         }
     }
 
     fn set_prev(&mut self, id: Option<Id>, prev: Option<Id>) {
         if let Some(n) = id.and_then(|i| self.nodes.get_mut(i)) {
-            n.prev = prev;
+            n.prev = Link::of(prev);
         }
     }
 
@@ -278,11 +518,11 @@ impl Dom {
         self.set_next(prev, next);
         self.set_prev(next, prev);
         if let Some(pn) = self.nodes.get_mut(p) {
-            if pn.first == Some(id) {
-                pn.first = next;
+            if pn.first.get() == Some(id) {
+                pn.first = Link::of(next);
             }
-            if pn.last == Some(id) {
-                pn.last = prev;
+            if pn.last.get() == Some(id) {
+                pn.last = Link::of(prev);
             }
         }
     }
@@ -295,23 +535,23 @@ impl Dom {
         };
         let last = pn.last.replace(child);
         if last.is_none() {
-            pn.first = Some(child);
+            pn.first = Link::of(Some(child));
         }
         self.set_next(last, Some(child));
         if let Some(c) = self.nodes.get_mut(child) {
-            c.parent = Some(parent);
-            c.prev = last;
+            c.parent = Link::of(Some(parent));
+            c.prev = Link::of(last);
         }
     }
 
     /// Append, merging adjacent text (minidom coalesces character data
     /// and CDATA sections into one text node).
     fn append_merging_text(&mut self, parent: Id, child: Id) {
-        let last = self.nodes.get(parent).and_then(|n| n.last);
+        let last = self.nodes.get(parent).and_then(|n| n.last.get());
         if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child)) {
             let t = t.clone();
             if let Some(DKind::Text(prev)) = self.kind_mut(l) {
-                *prev = format!("{prev}{t}").into();
+                *prev = format!("{}{}", &**prev, &*t).into();
                 return;
             }
         }
@@ -324,20 +564,20 @@ impl Dom {
         let Some(r) = self.nodes.get(reference) else {
             return;
         };
-        let (Some(p), prev) = (r.parent, r.prev) else {
+        let (Some(p), prev) = (r.parent.get(), r.prev.get()) else {
             return;
         };
         self.set_prev(Some(reference), Some(new));
         self.set_next(prev, Some(new));
         if prev.is_none() {
             if let Some(pn) = self.nodes.get_mut(p) {
-                pn.first = Some(new);
+                pn.first = Link::of(Some(new));
             }
         }
         if let Some(n) = self.nodes.get_mut(new) {
-            n.parent = Some(p);
-            n.prev = prev;
-            n.next = Some(reference);
+            n.parent = Link::of(Some(p));
+            n.prev = Link::of(prev);
+            n.next = Link::of(Some(reference));
         }
     }
 
@@ -406,8 +646,9 @@ impl Dom {
             src.kind.clone(),
             src.span,
             chain.unwrap_or(src.chain),
-            src.first,
+            src.first.get(),
         );
+        let kind = self.share_attrs(id, kind);
         let new = self.alloc(kind, span, ch);
         // (next source node to copy, the copy's parent)
         let mut stack: Vec<(Id, Id)> = Vec::new();
@@ -423,8 +664,8 @@ impl Dom {
                 s.kind.clone(),
                 s.span,
                 chain.unwrap_or(s.chain),
-                s.first,
-                s.next,
+                s.first.get(),
+                s.next.get(),
             );
             match (next, stack.last_mut()) {
                 (Some(n), Some(top)) => top.0 = n,
@@ -432,15 +673,16 @@ impl Dom {
                     stack.pop();
                 }
             }
+            let kind = self.share_attrs(k, kind);
             let c = self.nodes.len();
-            let last = self.nodes.get(parent).and_then(|p| p.last);
+            let last = self.nodes.get(parent).and_then(|p| p.last.get());
             self.nodes.push(DNode {
                 kind,
-                parent: Some(parent),
-                first: None,
-                last: None,
-                prev: last,
-                next: None,
+                parent: Link::of(Some(parent)),
+                first: Link::NONE,
+                last: Link::NONE,
+                prev: Link::of(last),
+                next: Link::NONE,
                 span,
                 chain: ch,
             });
@@ -448,18 +690,32 @@ impl Dom {
                 Some(l) => self.set_next(Some(l), Some(c)),
                 None => {
                     if let Some(p) = self.nodes.get_mut(parent) {
-                        p.first = Some(c);
+                        p.first = Link::of(Some(c));
                     }
                 }
             }
             if let Some(p) = self.nodes.get_mut(parent) {
-                p.last = Some(c);
+                p.last = Link::of(Some(c));
             }
             if let Some(f) = first {
                 stack.push((f, c));
             }
         }
         new
+    }
+
+    /// A copy's kind: an element's run becomes shared by the copy and
+    /// the original `id` (copied when either changes).
+    fn share_attrs(&mut self, id: Id, mut kind: DKind) -> DKind {
+        if let DKind::Element { attrs, .. } = &mut kind {
+            if !attrs.is_empty() {
+                attrs.shared = true;
+                if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
+                    attrs.shared = true;
+                }
+            }
+        }
+        kind
     }
 
     /// First element child.
@@ -485,8 +741,23 @@ impl Dom {
     pub fn import(&mut self, doc: &Document, chain: ChainId) -> (Vec<Id>, Option<Id>) {
         let mut top = Vec::new();
         let mut root = None;
+        // (an estimate for the attributes: grown once, not by doubling)
+        self.nodes.reserve(doc.len());
+        self.attrs.reserve(doc.len());
+        let copy = match self
+            .sources
+            .iter()
+            .find(|(s, _)| Arc::ptr_eq(s, &doc.source))
+        {
+            Some((_, c)) => c.clone(),
+            None => {
+                let c: Rc<str> = Rc::from(&*doc.source);
+                self.sources.push((doc.source.clone(), c.clone()));
+                c
+            }
+        };
         for &t in &doc.top {
-            if let Some(id) = self.import_node(doc, t, chain, true) {
+            if let Some(id) = self.import_node(doc, &copy, t, chain, true) {
                 if Some(t) == doc.root {
                     root = Some(id);
                 }
@@ -499,6 +770,7 @@ impl Dom {
     fn import_node(
         &mut self,
         doc: &Document,
+        copy: &Rc<str>,
         nid: NodeId,
         chain: ChainId,
         top: bool,
@@ -507,20 +779,28 @@ impl Dom {
         let kind = match n {
             NodeKind::Element(e) => {
                 let name = self.intern(e.name());
-                let attrs = e
-                    .attrs()
-                    .map(|a| DAttr {
-                        name: self.intern(a.name()),
-                        value: Rc::from(a.value()),
+                let start = self.attrs.len();
+                for a in e.attrs() {
+                    let name = self.intern(a.name());
+                    self.attrs.push(DAttr {
+                        name,
+                        value: Str::within(&doc.source, copy, a.value()),
                         span: a.span(),
-                    })
-                    .collect();
+                    });
+                }
+                let attrs = Attrs {
+                    start,
+                    len: self.attrs.len() - start,
+                    shared: false,
+                };
                 DKind::Element { name, attrs }
             }
-            NodeKind::Text { value, .. } if top && value.trim().is_empty() => return None,
-            NodeKind::Text { value, cdata: true } => DKind::CData(Rc::from(eol(value).as_ref())),
-            NodeKind::Text { value, .. } => DKind::Text(Rc::from(value)),
-            NodeKind::Comment(c) => DKind::Comment(Rc::from(eol(c).as_ref())),
+            NodeKind::Text { value, .. } if top && is_blank(value) => return None,
+            NodeKind::Text { value, cdata: true } => {
+                DKind::CData(Str::within(&doc.source, copy, &eol(value)))
+            }
+            NodeKind::Text { value, .. } => DKind::Text(Str::within(&doc.source, copy, value)),
+            NodeKind::Comment(c) => DKind::Comment(Str::within(&doc.source, copy, &eol(c))),
             NodeKind::Pi(p) => DKind::Pi(eol(p).into_owned()),
             NodeKind::DocType(d) => DKind::DocType(d.to_string()),
             NodeKind::Decl(_) => return None,
@@ -529,7 +809,7 @@ impl Dom {
         let id = self.alloc(kind, span, chain);
         if let NodeKind::Element(e) = n {
             for c in e.children() {
-                if let Some(cid) = self.import_node(doc, c, chain, false) {
+                if let Some(cid) = self.import_node(doc, copy, c, chain, false) {
                     self.append_merging_text(id, cid);
                 }
             }
@@ -548,4 +828,18 @@ fn eol(s: &str) -> std::borrow::Cow<'_, str> {
     } else {
         std::borrow::Cow::Borrowed(s)
     }
+}
+
+/// Whether `s` is empty or all white space (`s.trim().is_empty()`), by a
+/// byte loop for ASCII (the indentation between elements); any other
+/// byte falls back to `trim`.
+pub fn is_blank(s: &str) -> bool {
+    for b in s.bytes() {
+        match b {
+            b' ' | b'\n' | b'\t' | b'\r' | 0x0b | 0x0c => {}
+            0x80.. => return s.trim().is_empty(),
+            _ => return false,
+        }
+    }
+    true
 }
