@@ -7,7 +7,7 @@ use crate::diag::codes;
 use crate::diag::{Diagnostic, Limit};
 use crate::lint::{self, LintContext};
 use crate::model::Robot;
-use crate::source::{FileId, PackageResolver, Reader, SourceMap, Span, decode};
+use crate::source::{FileId, PackageResolver, Reader, SourceMap, Span, decode, decode_owned};
 use crate::xacro::expand::DiskFiles;
 use crate::xml::{self, Document, ParseOptions};
 use std::path::{Path, PathBuf};
@@ -182,14 +182,11 @@ impl Session {
             }
         };
         match self.reader.read(path) {
-            Ok(bytes) => match decode(&bytes) {
-                // The bytes go before the text is parsed: a large file is
-                // held once as its tree's source, not three times.
-                Ok((text, bom)) => {
-                    drop(bytes);
-                    self.load_text(name, Some(path.to_path_buf()), text, bom)
-                }
-                Err(_) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
+            // The text takes over the bytes' buffer: a large file is held
+            // once as its tree's source, not three times.
+            Ok(bytes) => match decode_owned(bytes) {
+                Ok((text, bom)) => self.load_text(name, Some(path.to_path_buf()), text, bom),
+                Err(bytes) => self.load_bytes(name, Some(path.to_path_buf()), &bytes),
             },
             Err(e) => match e.limit_message(path) {
                 Some(msg) => fail(Limit::diagnostic(msg)),

@@ -12,6 +12,30 @@ pub struct DecodeError {
     pub binary: bool,
 }
 
+/// [`decode`] of bytes the caller gives away: the text reuses their buffer
+/// (a 13 MB file is not copied once more). Bytes that [`decode`] refuses
+/// come back unchanged, for its diagnostic.
+pub fn decode_owned(mut bytes: Vec<u8>) -> Result<(String, bool), Vec<u8>> {
+    const BOM: [u8; 3] = [0xEF, 0xBB, 0xBF];
+    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
+        return Err(bytes);
+    }
+    let bom = bytes.starts_with(&BOM);
+    if bom {
+        bytes.drain(..BOM.len());
+    }
+    match String::from_utf8(bytes) {
+        Ok(s) => Ok((s, bom)),
+        Err(e) => {
+            let mut bytes = e.into_bytes();
+            if bom {
+                bytes.splice(0..0, BOM);
+            }
+            Err(bytes)
+        }
+    }
+}
+
 /// Decodes UTF-8 (with or without a byte order mark). Returns the text and
 /// whether a BOM was stripped.
 pub fn decode(bytes: &[u8]) -> Result<(String, bool), DecodeError> {
@@ -108,6 +132,21 @@ mod tests {
     #[test]
     fn decodes() {
         assert_eq!(decode(b"<a/>").unwrap(), ("<a/>".into(), false));
+        for bytes in [
+            &b"<a/>"[..],
+            b"\xEF\xBB\xBF<a/>",
+            b"\xFF\xFE<\0a\0",
+            b"\xEF\xBB\xBF<a>\xC3\x28</a>",
+            b"",
+        ] {
+            match decode_owned(bytes.to_vec()) {
+                Ok(got) => assert_eq!(Ok(got), decode(bytes)),
+                Err(back) => {
+                    assert_eq!(back, bytes);
+                    assert!(decode(bytes).is_err());
+                }
+            }
+        }
         assert_eq!(decode(b"\xEF\xBB\xBF<a/>").unwrap(), ("<a/>".into(), true));
         assert!(
             decode(b"\xFF\xFE<\0a\0")

@@ -6,7 +6,7 @@ mod decode;
 mod read;
 mod resolve;
 
-pub use decode::{DecodeError, NotXml, decode, not_xml};
+pub use decode::{DecodeError, NotXml, decode, decode_owned, not_xml};
 pub use read::{DEFAULT_MAX_FILE_SIZE, FileKey, FileKind, ReadError, Reader, kind_of};
 pub use resolve::{PackageResolver, ResolveError, Resolved};
 
