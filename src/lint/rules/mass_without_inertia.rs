@@ -60,7 +60,8 @@ declare_rule! {
 
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for (h, l) in cx.robot.links.iter() {
-        if !moves_itself(cx, h) || rigid_mass(cx, h) <= MJ_MINVAL || has_inertia(cx, h) {
+        // The cheap test first: most links have their own tensor.
+        if !moves_itself(cx, h) || has_inertia(cx, h) || rigid_mass(cx, h) <= MJ_MINVAL {
             continue;
         }
         let span = l
@@ -86,12 +87,14 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
 /// Whether some link of the rigid group has a tensor with a value above
 /// `mjMINVAL` (a tensor that is not physical is U024's).
 fn has_inertia(cx: &LintContext<'_>, start: Handle<Link>) -> bool {
-    rigid_group(cx, start).into_iter().any(|h| {
+    let own = |h: Handle<Link>| {
         cx.robot
             .links
             .get(h)
             .and_then(|l| l.inertial.as_ref())
             .and_then(|i| i.inertia.as_ref())
             .is_some_and(|t| t.matrix().iter().flatten().any(|v| v.abs() > MJ_MINVAL))
-    })
+    };
+    // The link itself first, before walking its group.
+    own(start) || rigid_group(cx, start).into_iter().any(own)
 }

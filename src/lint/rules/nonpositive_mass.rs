@@ -163,6 +163,15 @@ fn below(
     start: Handle<Link>,
     follow: impl Fn(&Joint) -> bool,
 ) -> Vec<Handle<Link>> {
+    let kids = |h: Handle<Link>| cx.children.get(h.index()).map_or(&[][..], Vec::as_slice);
+    // Most links have no joint to follow: no stack and no set for them.
+    if start.index() < cx.robot.links.len()
+        && !kids(start)
+            .iter()
+            .any(|&j| cx.robot.joints.get(j).is_some_and(&follow))
+    {
+        return vec![start];
+    }
     let mut out = Vec::new();
     let mut stack = vec![start];
     let mut seen: foldhash::HashSet<usize> = foldhash::HashSet::default();
@@ -171,7 +180,7 @@ fn below(
             continue;
         }
         out.push(h);
-        for &j in cx.children.get(h.index()).map_or(&[][..], Vec::as_slice) {
+        for &j in kids(h) {
             if let Some(joint) = cx.robot.joints.get(j).filter(|j| follow(j)) {
                 stack.extend(joint.child);
             }
