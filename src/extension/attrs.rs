@@ -5,7 +5,8 @@ use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Num, Spanned};
 use crate::urdf::values::parse_number;
-use crate::xml::Element;
+use crate::xml::{Attr, Element};
+use std::fmt::Display;
 
 /// Collects the reader's diagnostics.
 #[derive(Default)]
@@ -19,7 +20,7 @@ impl Sink {
     }
 
     /// Reports a bad or missing attribute (T003) at `el`'s start tag.
-    pub fn missing(&mut self, el: Element<'_>, attr: &str, what: &str) {
+    pub fn missing<W: Display + ?Sized>(&mut self, el: Element<'_>, attr: &str, what: &W) {
         self.push(
             Diagnostic::new(
                 codes::TENDON_BAD_ATTRIBUTE,
@@ -31,8 +32,24 @@ impl Sink {
     }
 
     /// A required string attribute (T003 when missing).
-    pub fn req_str(&mut self, el: Element<'_>, attr: &str, what: &str) -> Option<Spanned<String>> {
-        let v = str_attr(el, attr);
+    pub fn req_str<W: Display + ?Sized>(
+        &mut self,
+        el: Element<'_>,
+        attr: &str,
+        what: &W,
+    ) -> Option<Spanned<String>> {
+        self.req_str_of(el, el.attr(attr), attr, what)
+    }
+
+    /// [`Sink::req_str`] of `a`, the attribute `attr` of `el` found already.
+    pub fn req_str_of<W: Display + ?Sized>(
+        &mut self,
+        el: Element<'_>,
+        a: Option<Attr<'_>>,
+        attr: &str,
+        what: &W,
+    ) -> Option<Spanned<String>> {
+        let v = str_of(a);
         if v.is_none() {
             self.missing(el, attr, what);
         }
@@ -40,8 +57,25 @@ impl Sink {
     }
 
     /// An optional finite number (T003 when malformed, `code` overrides).
-    pub fn num(&mut self, el: Element<'_>, attr: &str, what: &str, code: crate::diag::Code) -> Num {
-        let a = el.attr(attr)?;
+    pub fn num<W: Display + ?Sized>(
+        &mut self,
+        el: Element<'_>,
+        attr: &str,
+        what: &W,
+        code: crate::diag::Code,
+    ) -> Num {
+        self.num_of(el.attr(attr), attr, what, code)
+    }
+
+    /// [`Sink::num`] of `a`, the attribute `attr` found already.
+    pub fn num_of<W: Display + ?Sized>(
+        &mut self,
+        a: Option<Attr<'_>>,
+        attr: &str,
+        what: &W,
+        code: crate::diag::Code,
+    ) -> Num {
+        let a = a?;
         match parse_number(a.value()) {
             Ok(v) => Some(Spanned::new(v, a.value_span())),
             Err(why) => {
@@ -58,7 +92,12 @@ impl Sink {
 
     /// An optional `stiffness`: finite and ≥ 0 (`zero_ok`, a spring) or
     /// > 0 (a tendon); T018 otherwise.
-    pub fn stiffness(&mut self, el: Element<'_>, what: &str, zero_ok: bool) -> Num {
+    pub fn stiffness<W: Display + ?Sized>(
+        &mut self,
+        el: Element<'_>,
+        what: &W,
+        zero_ok: bool,
+    ) -> Num {
         let v = self.num(el, "stiffness", what, codes::BAD_STIFFNESS)?;
         if v.value > 0.0 || (zero_ok && v.value == 0.0) {
             return Some(v);
@@ -86,9 +125,15 @@ impl Sink {
         None
     }
 
-    /// An optional number that must be finite and > 0 (T003 otherwise).
-    pub fn positive(&mut self, el: Element<'_>, attr: &str, what: &str) -> Num {
-        let v = self.num(el, attr, what, codes::TENDON_BAD_ATTRIBUTE)?;
+    /// An optional number that must be finite and > 0 (T003 otherwise), of
+    /// `a`, the attribute `attr` found already.
+    pub fn positive_of<W: Display + ?Sized>(
+        &mut self,
+        a: Option<Attr<'_>>,
+        attr: &str,
+        what: &W,
+    ) -> Num {
+        let v = self.num_of(a, attr, what, codes::TENDON_BAD_ATTRIBUTE)?;
         if v.value > 0.0 {
             return Some(v);
         }
@@ -104,8 +149,7 @@ impl Sink {
     }
 }
 
-/// A string attribute with its value span.
-pub fn str_attr(el: Element<'_>, attr: &str) -> Option<Spanned<String>> {
-    el.attr(attr)
-        .map(|a| Spanned::new(a.value().to_string(), a.value_span()))
+/// The value of attribute `a` with its span.
+pub fn str_of(a: Option<Attr<'_>>) -> Option<Spanned<String>> {
+    a.map(|a| Spanned::new(a.value().to_string(), a.value_span()))
 }

@@ -3,14 +3,15 @@
 //! [`super::resolve`].
 
 use super::TendonLimits;
-use super::attrs::{Sink, str_attr};
+use super::attrs::{Sink, str_of};
 use crate::diag::Diagnostic;
 use crate::diag::{Limit, codes};
 use crate::model::{
     Actuator, Control, Drive, ExtElement, Extension, Mount, Pulley, Robot, Spanned, Spring,
     TENDON_NS, Tendon, TendonType, Wrap,
 };
-use crate::xml::{Document, Element, NodeId};
+use crate::xml::{Attr, Document, Element, NodeId};
+use std::fmt;
 
 /// Whether `el` is an element of the extension namespace.
 pub fn is_ext(el: Element<'_>) -> bool {
@@ -68,7 +69,12 @@ pub fn read_elements(
             }
             "tendon" => {
                 let budget = limits.max_wraps.saturating_sub(wraps);
-                if let Some(over) = nth_wrap(doc, id, budget) {
+                // One pass counts the wraps (the list is sized from it); the
+                // one past the limit is looked for only when there is one.
+                let n_wraps = doc.child_elements(id).filter(|&(_, c)| is_wrap(c)).count();
+                if n_wraps > budget
+                    && let Some(over) = nth_wrap(doc, id, budget)
+                {
                     sink.push(over_limit(
                         over,
                         Limit::MaxWraps,
@@ -76,7 +82,7 @@ pub fn read_elements(
                     ));
                     return (ext, true);
                 }
-                if let Some(t) = read_tendon(doc, sink, id, el) {
+                if let Some(t) = read_tendon(doc, sink, id, el, n_wraps) {
                     wraps += t.wraps.len();
                     let h = ext.tendons.push(t);
                     ext.elements.push(ExtElement::Tendon(h));
@@ -93,11 +99,16 @@ pub fn read_elements(
     (ext, false)
 }
 
+/// Whether `c` is a `<capstan:wrap>`.
+fn is_wrap(c: Element<'_>) -> bool {
+    c.local_name() == "wrap" && is_ext(c)
+}
+
 /// The wrap element of tendon `id` past the first `budget` wraps, if any.
 fn nth_wrap(doc: &Document, id: NodeId, budget: usize) -> Option<Element<'_>> {
     doc.child_elements(id)
         .map(|(_, c)| c)
-        .filter(|c| is_ext(*c) && c.local_name() == "wrap")
+        .filter(|&c| is_wrap(c))
         .nth(budget)
 }
 
@@ -125,11 +136,9 @@ fn unknown_element(el: Element<'_>, local: &str, parent: &str) -> Diagnostic {
 /// The attributes each element may carry (schema/capstan-tendon.xsd agrees).
 fn allowed(local: &str) -> &'static [&'static str] {
     match local {
-        "pulley" => &[
-            "name", "joint", "link", "radius", "fixed_to", "offset", "width",
-        ],
+        "pulley" => &PULLEY_ATTRS,
         "tendon" => &["name", "type", "stiffness"],
-        "wrap" => &["pulley", "sense"],
+        "wrap" => &WRAP_ATTRS,
         "via" => &["link", "xyz"],
         "actuator" => &["name", "reduction", "max_tension", "max_torque", "control"],
         "drive" => &["joint", "name"],
@@ -143,27 +152,84 @@ fn allowed(local: &str) -> &'static [&'static str] {
 fn check_attrs(sink: &mut Sink, el: Element<'_>) {
     let ok = allowed(el.local_name());
     for a in el.attrs() {
-        let is_ns_decl = a.name() == "xmlns" || a.name().starts_with("xmlns:");
-        if is_ns_decl || a.ns().is_some() || ok.contains(&a.name()) {
-            continue;
+        if !ok.contains(&a.name()) {
+            not_allowed(sink, el, a, ok);
         }
-        sink.push(
-            Diagnostic::new(
-                codes::TENDON_BAD_ATTRIBUTE,
-                format!("`<{}>` has no attribute `{}`", el.name(), a.name()),
-            )
-            .at(a.name_span())
-            .with_label("unknown attribute")
-            .help(format!("its attributes are: {}", ok.join(", "))),
-        );
+    }
+}
+
+/// [`check_attrs`] and the attributes of `el` in one pass: `found[i]` is
+/// the first attribute named `ok[i]` (what `el.attr(ok[i])` gives), where
+/// `ok` is [`allowed`]`(el.local_name())`. Hundreds of thousands of pulleys
+/// and wraps are read this way, each attribute list walked once.
+fn scan<'a, const N: usize>(
+    sink: &mut Sink,
+    el: Element<'a>,
+    ok: &'static [&'static str; N],
+) -> [Option<Attr<'a>>; N] {
+    let mut found = [None; N];
+    for a in el.attrs() {
+        let name = a.name();
+        match ok.iter().position(|&k| k == name) {
+            Some(i) => {
+                if let Some(slot @ None) = found.get_mut(i) {
+                    *slot = Some(a);
+                }
+            }
+            None => not_allowed(sink, el, a, ok),
+        }
+    }
+    found
+}
+
+/// T003 for attribute `a` of `el`, not in `ok`, unless it is a namespace
+/// declaration or in another namespace.
+fn not_allowed(sink: &mut Sink, el: Element<'_>, a: Attr<'_>, ok: &[&str]) {
+    let is_ns_decl = a.name() == "xmlns" || a.name().starts_with("xmlns:");
+    if is_ns_decl || a.ns().is_some() {
+        return;
+    }
+    sink.push(
+        Diagnostic::new(
+            codes::TENDON_BAD_ATTRIBUTE,
+            format!("`<{}>` has no attribute `{}`", el.name(), a.name()),
+        )
+        .at(a.name_span())
+        .with_label("unknown attribute")
+        .help(format!("its attributes are: {}", ok.join(", "))),
+    );
+}
+
+/// The attributes of `<pulley>` and `<wrap>` (as [`allowed`] lists them).
+const PULLEY_ATTRS: [&str; 7] = [
+    "name", "joint", "link", "radius", "fixed_to", "offset", "width",
+];
+const WRAP_ATTRS: [&str; 2] = ["pulley", "sense"];
+
+/// "pulley `NAME`", written only into a message (a 1000-joint chain has
+/// 500,000 pulleys, most with nothing to report).
+struct PulleyWhat<'a>(&'a str);
+
+impl fmt::Display for PulleyWhat<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "pulley `{}`", self.0)
+    }
+}
+
+/// "a <wrap> of WHAT", written only into a message.
+struct WrapOf<'a>(&'a str);
+
+impl fmt::Display for WrapOf<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "a <wrap> of {}", self.0)
     }
 }
 
 fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
-    check_attrs(sink, el);
-    let name = sink.req_str(el, "name", "a <capstan:pulley>")?;
-    let what = format!("pulley `{}`", name.value);
-    let mount = match (str_attr(el, "joint"), str_attr(el, "link")) {
+    let [name, joint, link, radius, fixed_to, offset, width] = scan(sink, el, &PULLEY_ATTRS);
+    let name = sink.req_str_of(el, name, "name", "a <capstan:pulley>")?;
+    let what = PulleyWhat(&name.value);
+    let mount = match (str_of(joint), str_of(link)) {
         (Some(j), None) => Mount::Joint {
             name: j,
             joint: None,
@@ -188,8 +254,8 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
             Mount::Invalid
         }
     };
-    let radius = read_radius(sink, el, &what);
-    let fixed_to = str_attr(el, "fixed_to").map(|n| (n, None));
+    let radius = read_radius(sink, el, radius, &what);
+    let fixed_to = str_of(fixed_to).map(|n| (n, None));
     if fixed_to.is_some() && matches!(mount, Mount::Link { .. }) {
         sink.push(
             Diagnostic::new(
@@ -200,8 +266,8 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
             .help("a `link` pulley is an idler on its arm joint; remove `fixed_to`"),
         );
     }
-    let offset = sink.num(el, "offset", &what, codes::TENDON_BAD_ATTRIBUTE);
-    let width = sink.positive(el, "width", &what);
+    let offset = sink.num_of(offset, "offset", &what, codes::TENDON_BAD_ATTRIBUTE);
+    let width = sink.positive_of(width, "width", &what);
     Some(Pulley {
         name,
         span: el.start_tag(),
@@ -214,9 +280,14 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
     })
 }
 
-/// `radius`: required, finite, > 0 (T002 otherwise).
-fn read_radius(sink: &mut Sink, el: Element<'_>, what: &str) -> crate::model::Num {
-    let Some(a) = el.attr("radius") else {
+/// `radius` (`a`, found already): required, finite, > 0 (T002 otherwise).
+fn read_radius(
+    sink: &mut Sink,
+    el: Element<'_>,
+    a: Option<Attr<'_>>,
+    what: &dyn fmt::Display,
+) -> crate::model::Num {
+    let Some(a) = a else {
         sink.push(
             Diagnostic::new(codes::PULLEY_BAD_RADIUS, format!("{what} has no `radius`"))
                 .at(el.start_tag())
@@ -225,7 +296,7 @@ fn read_radius(sink: &mut Sink, el: Element<'_>, what: &str) -> crate::model::Nu
         );
         return None;
     };
-    let v = sink.num(el, "radius", what, codes::PULLEY_BAD_RADIUS)?;
+    let v = sink.num_of(Some(a), "radius", what, codes::PULLEY_BAD_RADIUS)?;
     if v.value > 0.0 {
         return Some(v);
     }
@@ -241,7 +312,14 @@ fn read_radius(sink: &mut Sink, el: Element<'_>, what: &str) -> crate::model::Nu
     None
 }
 
-fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Tendon> {
+/// `n_wraps`: the number of its `<capstan:wrap>` children.
+fn read_tendon(
+    doc: &Document,
+    sink: &mut Sink,
+    id: NodeId,
+    el: Element<'_>,
+    n_wraps: usize,
+) -> Option<Tendon> {
     check_attrs(sink, el);
     let name = sink.req_str(el, "name", "a <capstan:tendon>")?;
     let what = format!("tendon `{}`", name.value);
@@ -275,10 +353,6 @@ fn read_tendon(doc: &Document, sink: &mut Sink, id: NodeId, el: Element<'_>) -> 
         stiffness: sink.stiffness(el, &what, false),
         vias: Vec::new(),
     };
-    let n_wraps = doc
-        .child_elements(id)
-        .filter(|&(_, c)| is_ext(c) && c.local_name() == "wrap")
-        .count();
     t.wraps.reserve_exact(n_wraps);
     for (_, child) in doc.child_elements(id) {
         read_tendon_child(sink, &mut t, child, &what);
@@ -387,16 +461,13 @@ fn order_error(el: Element<'_>, what: &str, item: &str) -> Diagnostic {
 }
 
 fn read_wrap(sink: &mut Sink, el: Element<'_>, what: &str) -> Wrap {
-    check_attrs(sink, el);
-    // The description is made only for a message: a 1000-joint chain has
-    // 500,000 wraps (issue 14 item 1).
-    let pulley_name = str_attr(el, "pulley");
-    if pulley_name.is_none() {
-        sink.missing(el, "pulley", &format!("a <wrap> of {what}"));
-    }
-    let sense = match el.attr("sense") {
+    // One pass over the attributes, and the description made only for a
+    // message: a 1000-joint chain has 500,000 wraps (issue 14 item 1).
+    let [pulley, sense] = scan(sink, el, &WRAP_ATTRS);
+    let pulley_name = sink.req_str_of(el, pulley, "pulley", &WrapOf(what));
+    let sense = match sense {
         None => {
-            sink.missing(el, "sense", &format!("a <wrap> of {what}"));
+            sink.missing(el, "sense", &WrapOf(what));
             None
         }
         Some(a) => match a.value().trim() {

@@ -4,7 +4,7 @@
 use super::attrs::Sink;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Extension, Handle, Joint, Link, Mount, Robot, Spanned};
+use crate::model::{Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned};
 use crate::source::Span;
 use std::collections::HashMap;
 
@@ -12,7 +12,7 @@ use std::collections::HashMap;
 /// Every lookup is a hash-map probe: a 1000-joint chain has 500,000
 /// pulleys and wraps (issue 14 item 1).
 pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
-    index_pulleys(ext, sink);
+    let first = index_pulleys(ext, sink);
     check_tendon_names(ext, sink);
     let names = Names::of(robot);
     for h in ext.pulleys.handles() {
@@ -30,16 +30,28 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
     }
     let Extension {
         tendons,
+        pulleys,
         pulley_names,
         ..
     } = &mut *ext;
+    // Wraps mostly name the pulley defined right after the one the wrap
+    // before named (a generated chain lists its pulleys in routing order):
+    // that one is tried first, and taken when it has the name and is its
+    // first definition (what the map holds), before hashing the name and
+    // probing a map of 500,000 entries at random.
+    let mut next = 0usize;
     for h in tendons.handles() {
         let Some(t) = tendons.get_mut(h) else {
             continue;
         };
         for w in &mut t.wraps {
             let Some(n) = &w.pulley_name else { continue };
-            w.pulley = pulley_names.get(n.value.as_str()).copied();
+            let guess = Handle::<Pulley>::new(next);
+            w.pulley = match pulleys.get(guess) {
+                Some(p) if first.get(next) == Some(&true) && p.name.value == n.value => Some(guess),
+                _ => pulley_names.get(n.value.as_str()).copied(),
+            };
+            next = w.pulley.map_or(0, |p| p.index() + 1);
             if w.pulley.is_none() {
                 sink.push(unknown(
                     "pulley",
@@ -80,10 +92,11 @@ fn unknown(what: &str, n: &Spanned<String>, help: &str) -> Diagnostic {
 }
 
 /// The robot's joint and link names as hash maps (the first definition
-/// of a name wins, as in `Robot::joint` and `Robot::link`).
+/// of a name wins, as in `Robot::joint` and `Robot::link`), seeded foldhash:
+/// every pulley looks up its joint.
 struct Names<'a> {
-    joints: HashMap<&'a str, Handle<Joint>>,
-    links: HashMap<&'a str, Handle<Link>>,
+    joints: foldhash::HashMap<&'a str, Handle<Joint>>,
+    links: foldhash::HashMap<&'a str, Handle<Link>>,
 }
 
 impl<'a> Names<'a> {
@@ -119,17 +132,28 @@ impl<'a> Names<'a> {
     }
 }
 
-fn index_pulleys(ext: &mut Extension, sink: &mut Sink) {
+/// Fills `ext.pulley_names`; whether each pulley is the first definition
+/// of its name (the one the map holds).
+fn index_pulleys(ext: &mut Extension, sink: &mut Sink) -> Vec<bool> {
     let mut map = HashMap::with_capacity(ext.pulleys.len());
+    let mut first = Vec::with_capacity(ext.pulleys.len());
     for (h, p) in ext.pulleys.iter() {
-        if let Some(&first) = map.get(&p.name.value) {
-            let first_span = ext.pulleys.get(first).map(|f| f.name.span);
-            sink.push(duplicate("pulley", &p.name, first_span));
-        } else {
-            map.insert(p.name.value.clone(), h);
+        // One hash and probe per pulley (the entry API needs the key
+        // owned, so a duplicate's name is cloned in vain: those are errors).
+        match map.entry(p.name.value.clone()) {
+            std::collections::hash_map::Entry::Occupied(e) => {
+                let first_span = ext.pulleys.get(*e.get()).map(|f| f.name.span);
+                sink.push(duplicate("pulley", &p.name, first_span));
+                first.push(false);
+            }
+            std::collections::hash_map::Entry::Vacant(e) => {
+                e.insert(h);
+                first.push(true);
+            }
         }
     }
     ext.pulley_names = map;
+    first
 }
 
 fn check_tendon_names(ext: &Extension, sink: &mut Sink) {
