@@ -112,43 +112,27 @@ impl<'a> Document<'a> {
     /// (inlined, not one call through `w` each: 221 MB at n = 1000, issue
     /// 14 item 1); writes of a whole buffer pass through `w`'s own.
     ///
-    /// The graph section is written by [`GraphSection::write_json`] into the
-    /// place of `"graph":null` in the rest of the document (which serde
-    /// writes): the same bytes as serializing the whole document.
+    /// The rest of the document is serialized straight into that buffer with
+    /// a `null` for `graph`; [`Splice`] writes the section by
+    /// [`GraphSection::write_json`] in place of that one `null`: the same
+    /// bytes as serializing the whole document, without holding the rest
+    /// (hundreds of megabytes of matrices at n = 1000) in memory first.
     pub fn write_json<W: std::io::Write>(&self, w: W) -> serde_json::Result<()> {
         use std::io::Write;
-        let mut b = std::io::BufWriter::with_capacity(1 << 16, w);
-        match self
-            .graph
-            .and_then(|g| self.graph_slot().map(|(rest, at)| (g, rest, at)))
-        {
-            Some((g, rest, at)) => {
-                let (head, tail) = rest.split_at(at);
-                b.write_all(head).map_err(serde_json::Error::io)?;
-                g.write_json(&mut b).map_err(serde_json::Error::io)?;
-                b.write_all(tail.get(4..).unwrap_or_default())
-                    .map_err(serde_json::Error::io)?;
-            }
-            None => serde_json::to_writer(&mut b, self)?,
-        }
-        b.flush().map_err(serde_json::Error::io)
-    }
-
-    /// The compact JSON of the document with `"graph":null`, and where that
-    /// `null` starts: right after `,"file":FILE,"graph":`, which nothing
-    /// before it can contain (a quote inside a string is escaped, and a
-    /// string's closing quote is followed by `,`, `:`, `]` or `}`, never a
-    /// key). `None` if it is not found (then the caller serializes the
-    /// document as a whole).
-    fn graph_slot(&self) -> Option<(Vec<u8>, usize)> {
-        let rest = serde_json::to_vec(&wire::Wire::of(self, None)).ok()?;
-        let mut needle = b",\"file\":".to_vec();
-        serde_json::to_writer(&mut needle, &self.file).ok()?;
-        needle.extend_from_slice(b",\"graph\":");
-        let text = std::str::from_utf8(&rest).ok()?;
-        let at = text.find(std::str::from_utf8(&needle).ok()?)? + needle.len();
-        rest.get(at..)?.starts_with(b"null").then_some(())?;
-        Some((rest, at))
+        let b = std::io::BufWriter::with_capacity(1 << 16, w);
+        let Some(g) = self.graph else {
+            let mut b = b;
+            serde_json::to_writer(&mut b, self)?;
+            return b.flush().map_err(serde_json::Error::io);
+        };
+        let hole = std::cell::Cell::new(false);
+        let mut s = Splice {
+            out: b,
+            hole: &hole,
+            graph: Some(g),
+        };
+        serde_json::to_writer(&mut s, &wire::Wire::with_hole(self, &hole))?;
+        s.out.flush().map_err(serde_json::Error::io)
     }
 
     /// The document pretty-printed (two-space indent) with a final newline.
@@ -167,6 +151,42 @@ impl<'a> Document<'a> {
     /// streams the section itself.
     pub fn value_without_graph(&self) -> Value {
         serde_json::to_value(wire::Wire::of(self, None)).unwrap_or(Value::Null)
+    }
+}
+
+/// A writer that passes everything to `out` but the one `null` written
+/// while `hole` is set (the graph entry's), for which it writes `graph`.
+struct Splice<'h, 'a, W: std::io::Write> {
+    out: std::io::BufWriter<W>,
+    hole: &'h std::cell::Cell<bool>,
+    graph: Option<GraphSection<'a>>,
+}
+
+impl<W: std::io::Write> std::io::Write for Splice<'_, '_, W> {
+    #[inline]
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if self.hole.get() {
+            self.hole.set(false);
+            if buf == b"null"
+                && let Some(g) = self.graph.take()
+            {
+                g.write_json(&mut self.out)?;
+                return Ok(buf.len());
+            }
+        }
+        self.out.write(buf)
+    }
+
+    #[inline]
+    fn write_all(&mut self, buf: &[u8]) -> std::io::Result<()> {
+        if self.hole.get() {
+            return std::io::Write::write(self, buf).map(|_| ());
+        }
+        self.out.write_all(buf)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.out.flush()
     }
 }
 

@@ -44,7 +44,7 @@ pub(super) struct Wire<'d, 'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     factorization_rot: Option<&'d FactorDoc>,
     file: &'d str,
-    graph: Option<GraphSection<'a>>,
+    graph: GraphEntry<'d, 'a>,
     #[serde(skip_serializing_if = "Option::is_none")]
     inverse: Option<Option<&'d InverseDoc>>,
     joints: &'d [String],
@@ -77,7 +77,36 @@ pub(super) struct Wire<'d, 'a> {
     version: u32,
 }
 
+/// The `graph` entry: the section, or (`hole`) a `null` that marks its
+/// place for a writer that streams the section itself.
+pub(super) struct GraphEntry<'d, 'a> {
+    section: Option<GraphSection<'a>>,
+    hole: Option<&'d std::cell::Cell<bool>>,
+}
+
+impl Serialize for GraphEntry<'_, '_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self.hole {
+            // Set right before the serializer writes this entry's `null`:
+            // the writer below it knows that write is the graph's place.
+            Some(hole) => {
+                hole.set(true);
+                s.serialize_unit()
+            }
+            None => self.section.serialize(s),
+        }
+    }
+}
+
 impl<'d, 'a> Wire<'d, 'a> {
+    /// `doc`'s entries with a `null` for `graph` that sets `hole` as it is
+    /// written.
+    pub(super) fn with_hole(doc: &'d Document<'a>, hole: &'d std::cell::Cell<bool>) -> Self {
+        let mut w = Wire::of(doc, None);
+        w.graph.hole = Some(hole);
+        w
+    }
+
     /// `doc`'s entries, with `graph` as its section (null when `None`).
     pub(super) fn of(doc: &'d Document<'a>, graph: Option<GraphSection<'a>>) -> Self {
         let c = doc.coupling.as_ref();
@@ -112,7 +141,10 @@ impl<'d, 'a> Wire<'d, 'a> {
             factorization: c.map(|c| &c.factorization),
             factorization_rot: c.map(|c| &c.factorization_rot),
             file: &doc.file,
-            graph,
+            graph: GraphEntry {
+                section: graph,
+                hole: None,
+            },
             inverse: c.map(|c| c.inverse.as_ref()),
             joints: c.map_or(&[], |c| c.joints.as_slice()),
             open_tendon_rule: c.map(|c| c.open_tendon_rule.as_ref()),
