@@ -140,7 +140,36 @@ pub fn print(text: &str) -> Result<(), Failure> {
 pub fn print_json(
     write: impl FnOnce(&mut dyn Write) -> serde_json::Result<()>,
 ) -> Result<(), Failure> {
-    let out = std::io::stdout().lock();
+    match unbuffered_stdout() {
+        Some(f) => stream_json(f, write),
+        None => stream_json(std::io::stdout().lock(), write),
+    }
+}
+
+/// Standard output as a file of its own (a duplicate of its descriptor),
+/// after flushing what `print!` left in its buffer: the lock's line
+/// buffering looks for the last newline in every 64 KiB chunk written
+/// (memrchr over the 222 MB of JSON at n = 1000, which has none). `None`
+/// when it cannot be duplicated (closed, or not Unix): then the lock.
+fn unbuffered_stdout() -> Option<std::fs::File> {
+    #[cfg(unix)]
+    {
+        use std::os::fd::AsFd;
+        let out = std::io::stdout();
+        out.lock().flush().ok()?;
+        let fd = out.as_fd().try_clone_to_owned().ok()?;
+        Some(std::fs::File::from(fd))
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
+}
+
+fn stream_json<O: Write>(
+    out: O,
+    write: impl FnOnce(&mut dyn Write) -> serde_json::Result<()>,
+) -> Result<(), Failure> {
     // The buffer outside the cap: serde's many small writes land in the
     // buffer's inline copy, and the cap counts 64 KiB chunks.
     let mut w = std::io::BufWriter::with_capacity(1 << 16, Capped::new(out));
