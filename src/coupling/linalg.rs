@@ -327,6 +327,10 @@ fn lu_inverse(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 /// is applied to it.
 const QR_BLOCK: usize = 32;
 
+/// Reflections applied together to each column of a block of Q (their axes,
+/// 8 × 8 KB at 1000 rows, stay in the first-level cache with the column).
+const Q_GROUP: usize = 8;
+
 /// Pseudo-inverse of a tall matrix of full column rank: nalgebra's
 /// `QR::new`, `q()`, `r()` and `solve_upper_triangular`, with the same
 /// floating-point operations on every column in the same order, only
@@ -346,19 +350,34 @@ fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let mut q = DMatrix::<f64>::identity(nr, min);
     let ms = m.as_slice();
     let qs = q.as_mut_slice();
+    let steps: Vec<Step<'_>> = (0..min)
+        .map(|i| {
+            Some(Step {
+                start: i,
+                axis: ms.get(i * nr + i..(i + 1) * nr)?,
+                sign: ComplexField::signum(*diag.get(i)?),
+            })
+        })
+        .collect::<Option<_>>()?;
     for k0 in (0..min).step_by(QR_BLOCK) {
         let k1 = (k0 + QR_BLOCK).min(min);
-        for i in (0..k1).rev() {
+        // Reflection i touches the columns i.. of Q (nalgebra's `q()`
+        // applies them from the last to the first): column j takes
+        // reflections j, j − 1, …, 0 in turn. They go Q_GROUP at a time over
+        // the block's columns (which stay in the cache), each column taking
+        // the group's reflections one after the other, fused.
+        let mut hi = k1;
+        while hi > 0 {
             if budget::expired() {
                 return None;
             }
-            // Reflection i touches the columns i.. of Q (nalgebra's `q()`
-            // applies them from the last to the first).
-            let axis = ms.get(i * nr + i..(i + 1) * nr)?;
-            let sign = ComplexField::signum(*diag.get(i)?);
-            for j in i.max(k0)..k1 {
-                reflect(axis, qs.get_mut(j * nr + i..(j + 1) * nr)?, sign);
+            let lo = hi.saturating_sub(Q_GROUP);
+            for j in lo.max(k0)..k1 {
+                let col = qs.get_mut(j * nr..(j + 1) * nr)?;
+                let top = hi.min(j + 1);
+                reflect_steps(col, steps.get(lo..top)?.iter().rev().copied());
             }
+            hi = lo;
         }
     }
     let mut x = q.transpose();
@@ -391,9 +410,139 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// `col = f·axis + sign·col` with `f = −2·sign·(axis · col)`.
 fn reflect(axis: &[f64], col: &mut [f64], sign: f64) {
     let factor = dot(axis, col) * (sign * -2.0);
+    update(axis, col, factor, sign);
+}
+
+/// The update of [`reflect`] with its factor known.
+fn update(axis: &[f64], col: &mut [f64], factor: f64, sign: f64) {
     for (y, &x) in col.iter_mut().zip(axis) {
         *y = factor * x + sign * *y;
     }
+}
+
+/// One reflection of a sequence applied to a column: its axis holds rows
+/// `start..` of the column.
+#[derive(Clone, Copy)]
+struct Step<'a> {
+    start: usize,
+    axis: &'a [f64],
+    sign: f64,
+}
+
+/// Applies `steps` in order to `col` (a whole column), each as
+/// [`reflect`] would on `col[start..]`: the same products and sums in the
+/// same order, so the same bits. When a step starts one row after or one
+/// row before the one before it (the reflections of a QR panel, or Q's
+/// built from the last), its [`dot`] is summed while the step before
+/// updates the column: one pass over the column per reflection, not two.
+fn reflect_steps<'a>(col: &mut [f64], steps: impl IntoIterator<Item = Step<'a>>) {
+    let mut cur: Option<(Step<'a>, f64)> = None;
+    for next in steps {
+        let d = match cur {
+            None => dot(next.axis, &col[next.start..]),
+            Some((c, d)) => {
+                let f = d * (c.sign * -2.0);
+                if next.start == c.start + 1 {
+                    update_then_dot_below(col, c, f, next)
+                } else if next.start + 1 == c.start {
+                    update_then_dot_above(col, c, f, next)
+                } else {
+                    update(c.axis, &mut col[c.start..], f, c.sign);
+                    dot(next.axis, &col[next.start..])
+                }
+            }
+        };
+        cur = Some((next, d));
+    }
+    if let Some((c, d)) = cur {
+        update(c.axis, &mut col[c.start..], d * (c.sign * -2.0), c.sign);
+    }
+}
+
+/// [`dot`]'s eight accumulators summed in its order, then `tail`'s
+/// products.
+fn finish_dot(acc: &[f64; 8], axis_tail: &[f64], col_tail: &[f64]) -> f64 {
+    let mut res = 0.0;
+    res += acc[0] + acc[4];
+    res += acc[1] + acc[5];
+    res += acc[2] + acc[6];
+    res += acc[3] + acc[7];
+    for (&p, &q) in axis_tail.iter().zip(col_tail) {
+        res += p * q;
+    }
+    res
+}
+
+/// Over whole chunks of eight: `y = f·ax + sign·y`, then `acc[k] += bx·y`.
+fn update_dot_chunks(y: &mut [f64], ax: &[f64], bx: &[f64], f: f64, sign: f64, acc: &mut [f64; 8]) {
+    for ((yc, ac), bc) in y
+        .chunks_exact_mut(8)
+        .zip(ax.chunks_exact(8))
+        .zip(bx.chunks_exact(8))
+    {
+        for k in 0..8 {
+            yc[k] = f * ac[k] + sign * yc[k];
+            acc[k] += bc[k] * yc[k];
+        }
+    }
+}
+
+/// Step `c` (factor `f`) on `col[c.start..]`, and the dot of step `n`,
+/// which starts one row below it, with the column as `c` leaves it.
+fn update_then_dot_below(col: &mut [f64], c: Step<'_>, f: f64, n: Step<'_>) -> f64 {
+    let y = &mut col[c.start..];
+    let Some((y0, y)) = y.split_first_mut() else {
+        return 0.0;
+    };
+    let Some((&a0, ax)) = c.axis.split_first() else {
+        return 0.0;
+    };
+    *y0 = f * a0 + c.sign * *y0;
+    let len = y.len().min(ax.len()).min(n.axis.len());
+    let full = len / 8 * 8;
+    let mut acc = [0.0_f64; 8];
+    update_dot_chunks(
+        &mut y[..full],
+        &ax[..full],
+        &n.axis[..full],
+        f,
+        c.sign,
+        &mut acc,
+    );
+    update(&ax[full..], &mut y[full..], f, c.sign);
+    finish_dot(&acc, &n.axis[full..], &y[full..])
+}
+
+/// Step `c` (factor `f`) on `col[c.start..]`, and the dot of step `n`,
+/// which starts one row above it (that row `c` does not touch), with the
+/// column as `c` leaves it.
+fn update_then_dot_above(col: &mut [f64], c: Step<'_>, f: f64, n: Step<'_>) -> f64 {
+    let d = &mut col[n.start..];
+    let len = d.len().min(n.axis.len());
+    let mut acc = [0.0_f64; 8];
+    let full = if len >= 8 && c.axis.len() + 1 >= len {
+        // The first chunk: its row 0 is not reflected by `c`.
+        acc[0] += n.axis[0] * d[0];
+        for k in 1..8 {
+            d[k] = f * c.axis[k - 1] + c.sign * d[k];
+            acc[k] += n.axis[k] * d[k];
+        }
+        let full = len / 8 * 8;
+        update_dot_chunks(
+            &mut d[8..full],
+            &c.axis[7..full - 1],
+            &n.axis[8..full],
+            f,
+            c.sign,
+            &mut acc,
+        );
+        update(&c.axis[full - 1..], &mut d[full..], f, c.sign);
+        full
+    } else {
+        update(c.axis, &mut d[1..], f, c.sign);
+        0
+    };
+    finish_dot(&acc, &n.axis[full..len], &d[full..len])
 }
 
 /// nalgebra's `QR::new` steps (`clear_column_unchecked` for each column in
@@ -426,15 +575,21 @@ fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
             signs.push(sign);
         }
         let (left, right) = m.as_mut_slice().split_at_mut(i1 * nr);
+        let panel: Vec<Step<'_>> = (i0..i1)
+            .zip(signs.get(i0..i1)?)
+            .filter_map(|(i, &sign)| {
+                Some(Step {
+                    start: i,
+                    axis: left.get(i * nr + i..(i + 1) * nr)?,
+                    sign: sign?,
+                })
+            })
+            .collect();
         for (j, col) in (i1..nc).zip(right.chunks_exact_mut(nr)) {
             if j % QR_BLOCK == 0 && budget::expired() {
                 return None;
             }
-            for (i, &sign) in (i0..i1).zip(signs.get(i0..i1)?) {
-                let Some(sign) = sign else { continue };
-                let axis = left.get(i * nr + i..(i + 1) * nr)?;
-                reflect(axis, col.get_mut(i..)?, sign);
-            }
+            reflect_steps(col, panel.iter().copied());
         }
     }
     Some(diag)
@@ -453,19 +608,61 @@ fn solve_upper_blocked(m: &DMatrix<f64>, diag: &[f64], x: &mut DMatrix<f64>) -> 
     let xs = x.as_mut_slice();
     for k0 in (0..ncols).step_by(QR_BLOCK) {
         let k1 = (k0 + QR_BLOCK).min(ncols);
-        for i in (0..dim).rev() {
-            if i % QR_BLOCK == 0 && budget::expired() {
+        let mut i = dim;
+        while i > 0 {
+            if i % QR_BLOCK < 2 && budget::expired() {
                 return false;
             }
-            let d = ComplexField::modulus(diag[i]);
+            // Rows i − 1 and i − 2 together where there are two: each
+            // right-hand side is read and written once for both, and every
+            // entry still takes row i − 1's update, then row i − 2's.
+            if i >= 2 {
+                let (hi, lo) = (i - 1, i - 2);
+                let (d1, d2) = (
+                    ComplexField::modulus(diag[hi]),
+                    ComplexField::modulus(diag[lo]),
+                );
+                if d1 == 0.0 || d2 == 0.0 {
+                    return false;
+                }
+                let (Some(r1), Some(r2)) =
+                    (ms.get(hi * nr..hi * nr + hi), ms.get(lo * nr..lo * nr + lo))
+                else {
+                    return false;
+                };
+                let Some((&r1_lo, r1_above)) = r1.split_last() else {
+                    return false;
+                };
+                for b in xs.chunks_exact_mut(dim).skip(k0).take(k1 - k0) {
+                    let (above, rest) = b.split_at_mut(lo);
+                    let [b_lo, b_hi, ..] = rest else {
+                        return false;
+                    };
+                    let c1 = *b_hi / d1;
+                    *b_hi = c1;
+                    let m1 = -c1;
+                    *b_lo += m1 * r1_lo;
+                    let c2 = *b_lo / d2;
+                    *b_lo = c2;
+                    let m2 = -c2;
+                    for ((y, &p), &q) in above.iter_mut().zip(r1_above).zip(r2) {
+                        *y += m1 * p;
+                        *y += m2 * q;
+                    }
+                }
+                i -= 2;
+                continue;
+            }
+            let row = i - 1;
+            let d = ComplexField::modulus(diag[row]);
             if d == 0.0 {
                 return false;
             }
-            let Some(rcol) = ms.get(i * nr..i * nr + i) else {
+            let Some(rcol) = ms.get(row * nr..row * nr + row) else {
                 return false;
             };
             for b in xs.chunks_exact_mut(dim).skip(k0).take(k1 - k0) {
-                let (above, rest) = b.split_at_mut(i);
+                let (above, rest) = b.split_at_mut(row);
                 let Some(bi) = rest.first_mut() else {
                     return false;
                 };
@@ -476,6 +673,7 @@ fn solve_upper_blocked(m: &DMatrix<f64>, diag: &[f64], x: &mut DMatrix<f64>) -> 
                     *y += minus * r;
                 }
             }
+            i -= 1;
         }
     }
     true
@@ -608,9 +806,17 @@ mod tests {
     /// reflection for it) and triangular shapes like A_rot's.
     #[test]
     fn blocked_qr_pinv_is_nalgebras_bit_for_bit() {
-        for (k, (r, c)) in [(33, 32), (70, 65), (101, 100), (97, 97), (200, 64)]
-            .into_iter()
-            .enumerate()
+        for (k, (r, c)) in [
+            (33, 32),
+            (70, 65),
+            (101, 100),
+            (97, 97),
+            (200, 64),
+            (258, 257),
+            (16, 9),
+        ]
+        .into_iter()
+        .enumerate()
         {
             let mut a = random(k as u64 + 70, r, c, 60) + DMatrix::identity(r, c);
             if k == 1 {
