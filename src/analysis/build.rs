@@ -49,6 +49,12 @@ pub fn build(robot: &Robot, ext: &Extension, chain: Chain, diags: &mut Vec<Diagn
             revolute: j.kind.is_some_and(JointKind::is_rotational),
         })
         .collect();
+    // At most one entry per pulley and per element: sized up front, not
+    // grown by doubling (500,000 pulleys in a 1000-joint chain).
+    b.mech.pulleys.reserve_exact(ext.pulleys.len());
+    b.pulleys.reserve_exact(ext.pulleys.len());
+    b.mech.elements.reserve_exact(ext.elements.len());
+    b.elements.reserve_exact(ext.elements.len());
     for (h, p) in ext.pulleys.iter() {
         add_pulley(robot, ext, &mut b, h, p, diags);
     }

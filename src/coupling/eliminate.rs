@@ -77,12 +77,15 @@ pub fn eliminate(m: &Mechanism, g: &MechanismGraph) -> Elimination {
     for (c, &j) in theta.iter().enumerate() {
         col[j] = Some(c);
     }
-    let eqs: Vec<PairEquation> = g
-        .pair_edges
-        .iter()
-        .take_while(|_| !super::budget::tick())
-        .filter_map(|e| pair_equation(m, e, &col))
-        .collect();
+    // Sized up front (at most one equation per pair edge): collected from
+    // a filter, the list of 500,000 equations of 80 bytes grew by doubling.
+    let mut eqs: Vec<PairEquation> = Vec::with_capacity(g.pair_edges.len());
+    eqs.extend(
+        g.pair_edges
+            .iter()
+            .take_while(|_| !super::budget::tick())
+            .filter_map(|e| pair_equation(m, e, &col)),
+    );
     let sol = solve(&eqs, m.pulleys.len(), theta.len());
     let reduced = reduce(&sol, theta.len());
     let constraints = constraint_matrix(&reduced, sol.free, theta.len());

@@ -37,17 +37,15 @@ impl MechanismGraph {
 type Parts = (Vec<Vertex>, Vec<usize>, Vec<ThinEdge>);
 
 fn vertices_and_edges(m: &Mechanism) -> Parts {
-    let mut vertices: Vec<Vertex> = (0..m.links.len()).map(Vertex::Link).collect();
-    let mut thin: Vec<ThinEdge> = m
-        .joints
-        .iter()
-        .enumerate()
-        .map(|(j, jt)| ThinEdge {
-            joint: j,
-            parent: jt.parent,
-            child: jt.child,
-        })
-        .collect();
+    // Sized for every pulley an idler (at most): not grown by doubling.
+    let mut vertices: Vec<Vertex> = Vec::with_capacity(m.links.len() + m.pulleys.len());
+    vertices.extend((0..m.links.len()).map(Vertex::Link));
+    let mut thin: Vec<ThinEdge> = Vec::with_capacity(m.joints.len() + m.pulleys.len());
+    thin.extend(m.joints.iter().enumerate().map(|(j, jt)| ThinEdge {
+        joint: j,
+        parent: jt.parent,
+        child: jt.child,
+    }));
     let mut pulley_vertex = Vec::with_capacity(m.pulleys.len());
     for (p, pulley) in m.pulleys.iter().enumerate() {
         let v = match pulley.fixed_to {
