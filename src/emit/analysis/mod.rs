@@ -113,7 +113,7 @@ impl<'a> Document<'a> {
     /// 14 item 1); writes of a whole buffer pass through `w`'s own.
     ///
     /// The rest of the document is serialized straight into that buffer with
-    /// a `null` for `graph`; [`Splice`] writes the section by
+    /// a `null` for `graph`; `Splice` writes the section by
     /// [`GraphSection::write_json`] in place of that one `null`: the same
     /// bytes as serializing the whole document, without holding the rest
     /// (hundreds of megabytes of matrices at n = 1000) in memory first.
