@@ -13,7 +13,7 @@
 //! error messages, only with the trees it builds (`tests` below compares
 //! both readers on every file of the repository and on broken variants).
 
-use super::{Builder, Fatal, Kind};
+use super::{AttrData, Builder, Fatal, Kind};
 use crate::xml::Document;
 
 /// The fast reader stopped; read the file with quick-xml instead.
@@ -137,56 +137,65 @@ impl<'a> Builder<'a> {
             if matches!(at(p), b'>' | b'/') {
                 continue;
             }
-            let k0 = p;
-            if class(at(p)) & START == 0 {
-                return Err(GiveUp);
-            }
-            p += 1;
-            while class(at(p)) & NAME != 0 {
-                p += 1;
-            }
-            let key: &'a str = text.get(k0..p).ok_or(GiveUp)?;
-            while is_ws(at(p)) {
-                p += 1;
-            }
-            if at(p) != b'=' {
-                return Err(GiveUp);
-            }
-            p += 1;
-            while is_ws(at(p)) {
-                p += 1;
-            }
-            let quote = at(p);
-            if quote != b'"' && quote != b'\'' {
-                return Err(GiveUp);
-            }
-            // The value, to the closing quote: a byte loop, values are
-            // short. It notes whether there is anything to unescape.
-            let v0 = p + 1;
-            let mut v1 = v0;
-            let mut plain = true;
-            loop {
-                let c = *b.get(v1).ok_or(GiveUp)?;
-                if class(c) & STOP != 0 {
-                    if c == quote {
-                        break;
-                    }
-                    if c == b'<' {
-                        return Err(GiveUp);
-                    }
-                    if c != b'"' && c != b'\'' {
-                        plain = false;
-                    }
-                }
-                v1 += 1;
-            }
-            let raw: &'a str = text.get(v0..v1).ok_or(GiveUp)?;
-            self.push_attr(k0, key, v0, raw, plain, &mut out)?;
-            p = v1 + 1;
+            p = self.fast_attr(p, &mut out)?;
         };
         self.scratch = out;
         self.open_with(n0, name, lt, end, empty)?;
         Ok(end)
+    }
+
+    /// The attribute at `p` of a start tag, into `out`; gives the offset
+    /// after its closing quote.
+    fn fast_attr(&mut self, mut p: usize, out: &mut Vec<AttrData>) -> Result<usize, GiveUp> {
+        let text: &'a str = self.text;
+        let b = text.as_bytes();
+        let at = |p: usize| b.get(p).copied().unwrap_or(0);
+        let k0 = p;
+        if class(at(p)) & START == 0 {
+            return Err(GiveUp);
+        }
+        p += 1;
+        while class(at(p)) & NAME != 0 {
+            p += 1;
+        }
+        let key: &'a str = text.get(k0..p).ok_or(GiveUp)?;
+        while is_ws(at(p)) {
+            p += 1;
+        }
+        if at(p) != b'=' {
+            return Err(GiveUp);
+        }
+        p += 1;
+        while is_ws(at(p)) {
+            p += 1;
+        }
+        let quote = at(p);
+        if quote != b'"' && quote != b'\'' {
+            return Err(GiveUp);
+        }
+        // The value, to the closing quote: a byte loop, values are
+        // short. It notes whether there is anything to unescape.
+        let v0 = p + 1;
+        let mut v1 = v0;
+        let mut plain = true;
+        loop {
+            let c = *b.get(v1).ok_or(GiveUp)?;
+            if class(c) & STOP != 0 {
+                if c == quote {
+                    break;
+                }
+                if c == b'<' {
+                    return Err(GiveUp);
+                }
+                if c != b'"' && c != b'\'' {
+                    plain = false;
+                }
+            }
+            v1 += 1;
+        }
+        let raw: &'a str = text.get(v0..v1).ok_or(GiveUp)?;
+        self.push_attr(k0, key, v0, raw, plain, out)?;
+        Ok(v1 + 1)
     }
 
     /// The end tag at `lt`: it must close the open element.
