@@ -106,6 +106,9 @@ impl<T> Arena<T> {
     pub fn values(&self) -> std::slice::Iter<'_, T> {
         self.items.iter()
     }
+    pub fn values_mut(&mut self) -> std::slice::IterMut<'_, T> {
+        self.items.iter_mut()
+    }
 }
 
 impl<T> std::ops::Index<Handle<T>> for Arena<T> {

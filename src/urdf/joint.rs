@@ -8,35 +8,96 @@ use crate::model::{
 };
 use crate::xml::{Element, NodeId};
 
+/// "joint `name`", written only when a diagnostic needs it.
+#[derive(Clone, Copy)]
+struct JointWhat<'a>(&'a str);
+
+impl std::fmt::Display for JointWhat<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "joint `{}`", self.0)
+    }
+}
+
+/// The children a `<joint>` reads, in the order of [`JointChildren`]'s slots.
+const JOINT_CHILDREN: [&str; 9] = [
+    "origin",
+    "axis",
+    "parent",
+    "child",
+    "limit",
+    "dynamics",
+    "mimic",
+    "safety_controller",
+    "calibration",
+];
+
+/// The first child element of each name in [`JOINT_CHILDREN`] (no
+/// namespace), found in one walk of the children instead of one walk per name.
+struct JointChildren<'d>([Option<Element<'d>>; 9]);
+
+impl<'d> JointChildren<'d> {
+    fn find(cx: &Ctx<'d>, id: NodeId) -> JointChildren<'d> {
+        let mut found = [None; 9];
+        for (_, e) in cx.doc.child_elements(id) {
+            if e.ns().is_some() {
+                continue;
+            }
+            let name = e.name();
+            if let Some(slot) = JOINT_CHILDREN
+                .iter()
+                .position(|&n| n == name)
+                .and_then(|i| found.get_mut(i))
+                && slot.is_none()
+            {
+                *slot = Some(e);
+            }
+        }
+        JointChildren(found)
+    }
+    fn get(&self, local: &str) -> Option<Element<'d>> {
+        let i = JOINT_CHILDREN.iter().position(|&n| n == local)?;
+        self.0.get(i).copied().flatten()
+    }
+}
+
 pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint> {
     let name = cx.req_str(el, "name", "a <joint>")?;
-    let what = format!("joint `{}`", name.value);
-    let (kind, kind_span) = joint_kind(cx, el, &what);
-    let origin = cx.origin(id);
-    let (axis, axis_span) = axis(cx, id);
-    let parent_name = link_ref(cx, id, "parent", &what);
-    let child_name = link_ref(cx, id, "child", &what);
-    let limit = cx.child(id, "limit").map(|(_, l)| Limit {
+    let what = JointWhat(&name.value);
+    let (kind, kind_span) = joint_kind(cx, el, what);
+    let kids = JointChildren::find(cx, id);
+    let origin = cx.origin_of(kids.get("origin"));
+    let (axis, axis_span) = axis(cx, kids.get("axis"));
+    let parent_name = link_ref(cx, el, kids.get("parent"), "parent", what);
+    let child_name = link_ref(cx, el, kids.get("child"), "child", what);
+    let limit = kids.get("limit").map(|l| Limit {
         span: l.start_tag(),
         lower: cx.num(l, "lower"),
         upper: cx.num(l, "upper"),
         effort: cx.num(l, "effort"),
         velocity: cx.num(l, "velocity"),
     });
-    let dynamics = cx.child(id, "dynamics").map(|(_, d)| Dynamics {
+    let dynamics = kids.get("dynamics").map(|d| Dynamics {
         span: d.start_tag(),
         damping: cx.num(d, "damping"),
         friction: cx.num(d, "friction"),
     });
-    let mimic = cx.child(id, "mimic").map(|(_, m)| Mimic {
+    let mimic = kids.get("mimic").map(|m| Mimic {
         span: m.start_tag(),
         joint_name: cx.req_str(m, "joint", "a <mimic>"),
         joint: None,
         multiplier: cx.num(m, "multiplier"),
         offset: cx.num(m, "offset"),
     });
-    let safety = safety_controller(cx, id);
-    let calibration = cx.child(id, "calibration").map(|(_, c)| Calibration {
+    let safety = kids
+        .get("safety_controller")
+        .map(|s| SafetyController {
+            span: s.start_tag(),
+            soft_lower_limit: cx.num(s, "soft_lower_limit"),
+            soft_upper_limit: cx.num(s, "soft_upper_limit"),
+            k_position: cx.num(s, "k_position"),
+            k_velocity: cx.req_num(s, "k_velocity", "a <safety_controller>"),
+        });
+    let calibration = kids.get("calibration").map(|c| Calibration {
         span: c.start_tag(),
         rising: cx.num(c, "rising"),
         falling: cx.num(c, "falling"),
@@ -67,7 +128,7 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint
 fn joint_kind(
     cx: &mut Ctx<'_>,
     el: Element<'_>,
-    what: &str,
+    what: JointWhat<'_>,
 ) -> (Option<JointKind>, Option<crate::source::Span>) {
     let Some(a) = el.attr("type") else {
         cx.missing(el, "attribute `type`", what);
@@ -88,9 +149,9 @@ fn joint_kind(
 }
 
 /// `<axis xyz>` (x when absent or malformed) and the span it came from.
-fn axis(cx: &mut Ctx<'_>, id: NodeId) -> ([f64; 3], Option<crate::source::Span>) {
-    match cx.child(id, "axis") {
-        Some((_, ael)) => match cx.vec::<3>(ael, "xyz") {
+fn axis(cx: &mut Ctx<'_>, ael: Option<Element<'_>>) -> ([f64; 3], Option<crate::source::Span>) {
+    match ael {
+        Some(ael) => match cx.vec::<3>(ael, "xyz") {
             Some((v, s)) => (v, Some(s)),
             None => ([1.0, 0.0, 0.0], Some(ael.start_tag())),
         },
@@ -98,29 +159,17 @@ fn axis(cx: &mut Ctx<'_>, id: NodeId) -> ([f64; 3], Option<crate::source::Span>)
     }
 }
 
-fn safety_controller(cx: &mut Ctx<'_>, id: NodeId) -> Option<SafetyController> {
-    cx.child(id, "safety_controller")
-        .map(|(_, s)| SafetyController {
-            span: s.start_tag(),
-            soft_lower_limit: cx.num(s, "soft_lower_limit"),
-            soft_upper_limit: cx.num(s, "soft_upper_limit"),
-            k_position: cx.num(s, "k_position"),
-            k_velocity: cx.req_num(s, "k_velocity", "a <safety_controller>"),
-        })
-}
-
 fn link_ref(
     cx: &mut Ctx<'_>,
-    id: NodeId,
+    joint: Element<'_>,
+    el: Option<Element<'_>>,
     which: &str,
-    what: &str,
+    what: JointWhat<'_>,
 ) -> Option<crate::model::Spanned<String>> {
-    match cx.child(id, which) {
-        Some((_, el)) => cx.req_str(el, "link", &format!("the <{which}> of {what}")),
+    match el {
+        Some(el) => cx.req_str(el, "link", format_args!("the <{which}> of {what}")),
         None => {
-            if let Some(el) = cx.doc.element(id) {
-                cx.missing(el, &format!("<{which} link=\"…\"> element"), what);
-            }
+            cx.missing(joint, format_args!("<{which} link=\"…\"> element"), what);
             None
         }
     }
@@ -128,12 +177,15 @@ fn link_ref(
 
 /// Resolves parent/child link names and mimic joint names to handles.
 pub fn resolve_links(cx: &mut Ctx<'_>, robot: &mut Robot) {
-    let links = robot.link_names.clone();
-    let joints = robot.joint_names.clone();
-    for h in robot.joints.handles() {
-        let Some(j) = robot.joints.get_mut(h) else {
-            continue;
-        };
+    // The name maps and the joints are separate fields: borrowed apart,
+    // neither map is copied.
+    let Robot {
+        joints,
+        link_names: links,
+        joint_names,
+        ..
+    } = robot;
+    for j in joints.values_mut() {
         for (which, name, slot) in [
             ("parent", &j.parent_name, &mut j.parent),
             ("child", &j.child_name, &mut j.child),
@@ -162,7 +214,7 @@ pub fn resolve_links(cx: &mut Ctx<'_>, robot: &mut Robot) {
             m.joint = m
                 .joint_name
                 .as_ref()
-                .and_then(|n| joints.get(&n.value).copied());
+                .and_then(|n| joint_names.get(&n.value).copied());
         }
     }
 }

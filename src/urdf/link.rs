@@ -1,6 +1,6 @@
 //! `<link>`, `<inertial>`, `<visual>`, `<collision>`, `<geometry>` and materials.
 
-use super::values::Ctx;
+use super::values::{AnElement, Ctx};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{
@@ -13,10 +13,10 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> 
     let inertial = cx
         .child(id, "inertial")
         .map(|(iid, iel)| read_inertial(cx, iid, iel));
+    // `children` borrows the document, not `cx`: no list of the children
+    // is made first.
     let visuals = cx
         .children(id, "visual")
-        .collect::<Vec<_>>()
-        .into_iter()
         .map(|(vid, vel)| {
             let from = cx.diags.len();
             let v = Visual {
@@ -33,8 +33,6 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> 
         .collect();
     let collisions = cx
         .children(id, "collision")
-        .collect::<Vec<_>>()
-        .into_iter()
         .map(|(cid, cel)| Collision {
             span: cel.start_tag(),
             name: cel.attr_value("name").map(str::to_string),
@@ -99,12 +97,12 @@ fn read_inertia(cx: &mut Ctx<'_>, el: Element<'_>) -> Option<Inertia> {
 
 fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: Element<'_>) -> Option<Geometry> {
     let Some((gid, gel)) = cx.child(parent, "geometry") else {
-        let what = format!("a <{}>", parent_el.name());
-        cx.missing(parent_el, "<geometry> element", &what);
+        cx.missing(parent_el, "<geometry> element", AnElement(parent_el.name()));
         return None;
     };
-    let shapes: Vec<(NodeId, Element<'_>)> = cx.doc.child_elements(gid).collect();
-    let Some(&(_, sel)) = shapes.first() else {
+    let doc = cx.doc;
+    let mut shapes = doc.child_elements(gid);
+    let Some((_, sel)) = shapes.next() else {
         cx.push(
             Diagnostic::new(codes::INVALID_GEOMETRY, "<geometry> holds no shape")
                 .at(gel.start_tag())
@@ -112,7 +110,7 @@ fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: Element<'_>) -> Op
         );
         return None;
     };
-    if let Some(&(_, extra)) = shapes.get(1) {
+    if let Some((_, extra)) = shapes.next() {
         cx.push(
             Diagnostic::secondary(
                 codes::INVALID_GEOMETRY,
@@ -133,37 +131,37 @@ fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: Element<'_>) -> Op
 }
 
 fn read_shape(cx: &mut Ctx<'_>, el: Element<'_>) -> Option<Shape> {
-    let what = format!("a <{}>", el.name());
+    let what = AnElement(el.name());
     let shape = match (el.ns().is_none(), el.name()) {
         (true, "box") => {
             if el.attr("size").is_none() {
-                cx.missing(el, "attribute `size`", &what);
+                cx.missing(el, "attribute `size`", what);
             }
             Shape::Box {
                 size: cx.vec::<3>(el, "size")?.0,
             }
         }
         (true, "cylinder") => {
-            let radius = cx.req_num(el, "radius", &what);
-            let length = cx.req_num(el, "length", &what);
+            let radius = cx.req_num(el, "radius", what);
+            let length = cx.req_num(el, "length", what);
             Shape::Cylinder {
                 radius: radius?.value,
                 length: length?.value,
             }
         }
         (true, "capsule") => {
-            let radius = cx.req_num(el, "radius", &what);
-            let length = cx.req_num(el, "length", &what);
+            let radius = cx.req_num(el, "radius", what);
+            let length = cx.req_num(el, "length", what);
             Shape::Capsule {
                 radius: radius?.value,
                 length: length?.value,
             }
         }
         (true, "sphere") => Shape::Sphere {
-            radius: cx.req_num(el, "radius", &what)?.value,
+            radius: cx.req_num(el, "radius", what)?.value,
         },
         (true, "mesh") => {
-            let filename = cx.req_str(el, "filename", &what);
+            let filename = cx.req_str(el, "filename", what);
             let scale = match el.attr("scale") {
                 Some(_) => cx.vec::<3>(el, "scale").map_or([1.0; 3], |v| v.0),
                 None => [1.0; 3],
@@ -224,9 +222,9 @@ fn read_texture(cx: &mut Ctx<'_>, id: NodeId) -> Option<Spanned<String>> {
 /// The visual's first `<material>` (urdfdom's `FirstChildElement`); each
 /// further one is U032 (MuJoCo refuses the file).
 fn read_visual_material(cx: &mut Ctx<'_>, vid: NodeId) -> Option<MaterialRef> {
-    let all: Vec<(NodeId, Element<'_>)> = cx.children(vid, "material").collect();
-    let (&(mid, mel), rest) = all.split_first()?;
-    for (_, extra) in rest {
+    let mut all = cx.children(vid, "material");
+    let (mid, mel) = all.next()?;
+    for (_, extra) in all {
         cx.push(
             Diagnostic::new(
                 codes::REPEATED_MATERIAL,

@@ -122,7 +122,15 @@ fn names<T>(
     let mut map: BTreeMap<String, crate::model::Handle<T>> = BTreeMap::new();
     for (h, item) in arena.iter() {
         let n = name(item);
-        if let Some(&first) = map.get(&n.value) {
+        // One search of the map for each name (a repeat is rare).
+        let first = match map.entry(n.value.clone()) {
+            std::collections::btree_map::Entry::Vacant(v) => {
+                v.insert(h);
+                None
+            }
+            std::collections::btree_map::Entry::Occupied(o) => Some(*o.get()),
+        };
+        if let Some(first) = first {
             let first_span = arena.get(first).map(|f| name(f).span);
             let mut d = Diagnostic::new(code, format!("{what} name `{}` is used twice", n.value))
                 .at(n.span)
@@ -134,8 +142,6 @@ fn names<T>(
                 d = d.also(s, "first defined here");
             }
             cx.push(d);
-        } else {
-            map.insert(n.value.clone(), h);
         }
     }
     map

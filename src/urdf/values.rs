@@ -5,7 +5,8 @@ use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Num, Pose, Spanned};
 use crate::source::Span;
-use crate::xml::{Document, Element, NodeId};
+use crate::xml::{Attr, Document, Element, NodeId};
+use std::fmt::Display;
 
 /// Collects diagnostics while reading one document.
 pub struct Ctx<'d> {
@@ -37,17 +38,24 @@ impl<'d> Ctx<'d> {
             .map(|a| Spanned::new(a.value().to_string(), a.value_span()))
     }
 
-    /// A required string attribute; reports U007 when missing.
-    pub fn req_str(&mut self, el: Element<'_>, name: &str, what: &str) -> Option<Spanned<String>> {
+    /// A required string attribute; reports U007 when missing. (`what`
+    /// is only written out when it is missing, so callers pass a
+    /// [`Display`] that formats lazily, not a `String` per element.)
+    pub fn req_str(
+        &mut self,
+        el: Element<'_>,
+        name: &str,
+        what: impl Display,
+    ) -> Option<Spanned<String>> {
         let v = self.str(el, name);
         if v.is_none() {
-            self.missing(el, &format!("attribute `{name}`"), what);
+            self.missing(el, format_args!("attribute `{name}`"), what);
         }
         v
     }
 
     /// Reports a missing attribute or child element (U007).
-    pub fn missing(&mut self, el: Element<'_>, item: &str, what: &str) {
+    pub fn missing(&mut self, el: Element<'_>, item: impl Display, what: impl Display) {
         self.push(
             Diagnostic::new(codes::MISSING_ATTRIBUTE, format!("{what} has no {item}"))
                 .at(el.start_tag())
@@ -58,6 +66,10 @@ impl<'d> Ctx<'d> {
     /// A finite number attribute; reports U025 when malformed.
     pub fn num(&mut self, el: Element<'_>, name: &str) -> Num {
         let a = el.attr(name)?;
+        self.num_of(a, name)
+    }
+
+    fn num_of(&mut self, a: Attr<'_>, name: &str) -> Num {
         match parse_number(a.value()) {
             Ok(v) => Some(Spanned::new(v, a.value_span())),
             Err(why) => {
@@ -67,13 +79,13 @@ impl<'d> Ctx<'d> {
         }
     }
 
-    /// A required number attribute.
-    pub fn req_num(&mut self, el: Element<'_>, name: &str, what: &str) -> Num {
-        if el.attr(name).is_none() {
-            self.missing(el, &format!("attribute `{name}`"), what);
+    /// A required number attribute (looked up once).
+    pub fn req_num(&mut self, el: Element<'_>, name: &str, what: impl Display) -> Num {
+        let Some(a) = el.attr(name) else {
+            self.missing(el, format_args!("attribute `{name}`"), what);
             return None;
-        }
-        self.num(el, name)
+        };
+        self.num_of(a, name)
     }
 
     /// A vector of `N` numbers; `None` when absent or malformed (reported).
@@ -102,7 +114,14 @@ impl<'d> Ctx<'d> {
 
     /// `<origin xyz rpy>` child of `parent`, identity when absent.
     pub fn origin(&mut self, parent: NodeId) -> Pose {
-        let Some((_, el)) = self.child(parent, "origin") else {
+        let el = self.child(parent, "origin").map(|(_, e)| e);
+        self.origin_of(el)
+    }
+
+    /// The pose an `<origin>` element holds (found by the caller), identity
+    /// when there is none.
+    pub fn origin_of(&mut self, el: Option<Element<'_>>) -> Pose {
+        let Some(el) = el else {
             return Pose::default();
         };
         let xyz = self.vec::<3>(el, "xyz").map_or([0.0; 3], |v| v.0);
@@ -126,9 +145,11 @@ impl<'d> Ctx<'d> {
         &self,
         parent: NodeId,
         local: &'static str,
-    ) -> impl Iterator<Item = (NodeId, Element<'d>)> + 'd {
-        self.doc
-            .child_elements(parent)
+    ) -> impl Iterator<Item = (NodeId, Element<'d>)> + use<'d> {
+        // Borrows the document, not the context, so the caller may push
+        // diagnostics while iterating.
+        let doc = self.doc;
+        doc.child_elements(parent)
             .filter(move |(_, e)| e.ns().is_none() && e.name() == local)
     }
 
@@ -153,6 +174,16 @@ impl<'d> Ctx<'d> {
     }
 }
 
+/// "a <name>", written only when a diagnostic needs it.
+#[derive(Clone, Copy)]
+pub struct AnElement<'a>(pub &'a str);
+
+impl Display for AnElement<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "a <{}>", self.0)
+    }
+}
+
 fn clip(s: &str) -> String {
     if s.chars().count() > 40 {
         let head: String = s.chars().take(40).collect();
@@ -165,6 +196,9 @@ fn clip(s: &str) -> String {
 /// Parses one finite number as urdfdom would (surrounding whitespace ok).
 pub fn parse_number(s: &str) -> Result<f64, String> {
     let t = s.trim();
+    if let Some(v) = plain_decimal(t.as_bytes()) {
+        return Ok(v);
+    }
     if t.is_empty() {
         return Err("empty, expected a number".into());
     }
@@ -189,17 +223,75 @@ pub fn parse_number(s: &str) -> Result<f64, String> {
 
 /// Parses exactly `N` whitespace-separated finite numbers.
 pub fn parse_vec<const N: usize>(s: &str) -> Result<[f64; N], String> {
-    // Counted, then parsed: the count is checked first, as before, without
-    // a list of the parts.
-    let found = s.split_whitespace().count();
+    // Split once, keeping the first N parts; the count is checked before
+    // any part is parsed, as before.
+    let mut parts = [""; N];
+    let mut found = 0;
+    for p in s.split_whitespace() {
+        if let Some(slot) = parts.get_mut(found) {
+            *slot = p;
+        }
+        found += 1;
+    }
     if found != N {
         return Err(format!("expected {N} numbers, found {found}"));
     }
     let mut out = [0.0; N];
-    for (o, p) in out.iter_mut().zip(s.split_whitespace()) {
+    for (o, p) in out.iter_mut().zip(parts) {
         *o = parse_number(p)?;
     }
     Ok(out)
+}
+
+/// Powers of ten a double holds exactly.
+const EXACT_POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// The common case of [`parse_number`] without the general parser: an
+/// optional sign, digits with at most one `.`, no exponent, a mantissa of
+/// at most 2^53 and at most 22 decimals. Both the mantissa and the power
+/// of ten are then exact doubles, so the one division is correctly
+/// rounded: the same double `str::parse` gives (its own fast path, Clinger's).
+/// `None` for anything else, which the general path reads.
+fn plain_decimal(b: &[u8]) -> Option<f64> {
+    let (neg, digits) = match b.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        Some((b'+', rest)) => (false, rest),
+        _ => (false, b),
+    };
+    // At most 19 digits: no u64 overflow.
+    if digits.is_empty() || digits.len() > 20 {
+        return None;
+    }
+    let mut m: u64 = 0;
+    let mut n_digits = 0usize;
+    let mut frac: Option<usize> = None;
+    for &c in digits {
+        match c {
+            b'0'..=b'9' => {
+                // Wraps only past 19 digits, which are refused below.
+                m = m.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
+                n_digits += 1;
+                if let Some(f) = frac.as_mut() {
+                    *f += 1;
+                }
+            }
+            b'.' if frac.is_none() => frac = Some(0),
+            _ => return None,
+        }
+    }
+    if n_digits == 0 || n_digits > 19 || m > (1u64 << 53) {
+        return None;
+    }
+    let scale = EXACT_POW10.get(frac.unwrap_or(0)).copied()?;
+    #[allow(
+        clippy::cast_precision_loss,
+        reason = "m <= 2^53 is exact as a double"
+    )]
+    let v = m as f64 / scale;
+    Some(if neg { -v } else { v })
 }
 
 #[cfg(test)]
@@ -219,5 +311,57 @@ mod tests {
         assert_eq!(parse_vec::<3>("1 2\t3").unwrap(), [1.0, 2.0, 3.0]);
         assert!(parse_vec::<3>("1 2").is_err());
         assert!(parse_vec::<3>("1 2 3 4").is_err());
+        assert_eq!(
+            parse_vec::<3>("1 x 2 3").unwrap_err(),
+            "expected 3 numbers, found 4"
+        );
+    }
+
+    /// The fast path gives what the general parser gives, bit for bit,
+    /// and leaves everything else to it.
+    #[test]
+    fn plain_decimals_match_the_general_parser() {
+        let mut cases: Vec<String> = [
+            "0", "-0", "+0", "0.0", "-0.0", ".5", "5.", "-.5", "+.5", "1.233", "8.000", "0.050",
+            "2.9", "-2.9", "40", "0.1", "0.2", "0.3", "123456789012345", "9007199254740992",
+            "9007199254740993", "0.0000000000000000000001", "0.00000000000000000000001",
+            "1234567890123456789", "12345678901234567890", "00000000000000000001",
+            "3.14159265358979", "-1.5707963267948966", ".", "-", "+", "", "1..2", "1.2.3", "--1",
+            "+-1", "1e3", "1-", " 1", "1 ",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+        for _ in 0..20_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let digits = (x % 20) as usize + 1;
+            let mut s = String::new();
+            if x & (1 << 40) != 0 {
+                s.push('-');
+            }
+            let dot = (x >> 20) as usize % (digits + 2);
+            let mut y = x;
+            for i in 0..digits {
+                if i == dot {
+                    s.push('.');
+                }
+                s.push(char::from(b'0' + (y % 10) as u8));
+                y = y / 10 ^ (y << 7);
+            }
+            cases.push(s);
+        }
+        for c in &cases {
+            if let Some(v) = plain_decimal(c.as_bytes()) {
+                let w: f64 = c.parse().unwrap();
+                assert_eq!(v.to_bits(), w.to_bits(), "{c}");
+            }
+        }
+        for c in [".", "-", "", "1..2", "--1", "1e3", "12345678901234567890"] {
+            assert!(plain_decimal(c.as_bytes()).is_none(), "{c}");
+        }
+        assert!(plain_decimal(b"1234567890123456789").is_none()); // > 2^53
     }
 }
