@@ -250,25 +250,26 @@ const EXACT_POW10: [f64; 23] = [
 ];
 
 /// The common case of [`parse_number`] without the general parser: an
-/// optional sign, digits with at most one `.`, no exponent, a mantissa of
-/// at most 2^53 and at most 22 decimals. Both the mantissa and the power
-/// of ten are then exact doubles, so the one division is correctly
-/// rounded: the same double `str::parse` gives (its own fast path, Clinger's).
-/// `None` for anything else, which the general path reads.
+/// optional sign, digits with at most one `.`, an optional exponent of at
+/// most three digits, a mantissa of at most 2^53 and a power of ten within
+/// ±22. The mantissa and the power of ten are then exact doubles, so the
+/// one multiplication or division is correctly rounded: the same double
+/// `str::parse` gives (its own fast path, Clinger's). `None` for anything
+/// else, which the general path reads.
 fn plain_decimal(b: &[u8]) -> Option<f64> {
-    let (neg, digits) = match b.split_first() {
+    let (neg, rest) = match b.split_first() {
         Some((b'-', rest)) => (true, rest),
         Some((b'+', rest)) => (false, rest),
         _ => (false, b),
     };
-    // At most 19 digits: no u64 overflow.
-    if digits.is_empty() || digits.len() > 20 {
+    if rest.is_empty() || rest.len() > 26 {
         return None;
     }
     let mut m: u64 = 0;
     let mut n_digits = 0usize;
-    let mut frac: Option<usize> = None;
-    for &c in digits {
+    let mut frac: Option<i32> = None;
+    let mut i = 0;
+    while let Some(&c) = rest.get(i) {
         match c {
             b'0'..=b'9' => {
                 // Wraps only past 19 digits, which are refused below.
@@ -279,18 +280,43 @@ fn plain_decimal(b: &[u8]) -> Option<f64> {
                 }
             }
             b'.' if frac.is_none() => frac = Some(0),
+            b'e' | b'E' => break,
             _ => return None,
         }
+        i += 1;
     }
     if n_digits == 0 || n_digits > 19 || m > (1u64 << 53) {
         return None;
     }
-    let scale = EXACT_POW10.get(frac.unwrap_or(0)).copied()?;
+    let mut exp: i32 = 0;
+    if let Some(tail) = rest.get(i + 1..) {
+        // An exponent: a sign, then one to three digits and nothing else.
+        let (eneg, edigits) = match tail.split_first() {
+            Some((b'-', r)) => (true, r),
+            Some((b'+', r)) => (false, r),
+            _ => (false, tail),
+        };
+        if edigits.is_empty() || edigits.len() > 3 {
+            return None;
+        }
+        for &c in edigits {
+            if !c.is_ascii_digit() {
+                return None;
+            }
+            exp = exp * 10 + i32::from(c - b'0');
+        }
+        if eneg {
+            exp = -exp;
+        }
+    }
+    let p = exp - frac.unwrap_or(0);
+    let scale = EXACT_POW10.get(usize::try_from(p.unsigned_abs()).ok()?).copied()?;
     #[allow(
         clippy::cast_precision_loss,
         reason = "m <= 2^53 is exact as a double"
     )]
-    let v = m as f64 / scale;
+    let m = m as f64;
+    let v = if p < 0 { m / scale } else { m * scale };
     Some(if neg { -v } else { v })
 }
 
@@ -327,7 +353,9 @@ mod tests {
             "9007199254740993", "0.0000000000000000000001", "0.00000000000000000000001",
             "1234567890123456789", "12345678901234567890", "00000000000000000001",
             "3.14159265358979", "-1.5707963267948966", ".", "-", "+", "", "1..2", "1.2.3", "--1",
-            "+-1", "1e3", "1-", " 1", "1 ",
+            "+-1", "1e3", "1-", " 1", "1 ", "1.233e-3", "8.000e-4", "1e22", "1e23", "1e-22",
+            "1e-23", "5e+3", "5E3", ".5e1", "5.e1", "1e", "1e+", "1e-", "e5", ".e5", "1e1.5",
+            "1e0003", "9007199254740992e-22", "123.456e-5", "-0e5", "1.5e-300",
         ]
         .iter()
         .map(|s| s.to_string())
@@ -351,6 +379,9 @@ mod tests {
                 s.push(char::from(b'0' + (y % 10) as u8));
                 y = y / 10 ^ (y << 7);
             }
+            if x & (1 << 41) != 0 {
+                s.push_str(&format!("e{}", (x >> 50) as i64 % 30 - 15));
+            }
             cases.push(s);
         }
         for c in &cases {
@@ -359,7 +390,7 @@ mod tests {
                 assert_eq!(v.to_bits(), w.to_bits(), "{c}");
             }
         }
-        for c in [".", "-", "", "1..2", "--1", "1e3", "12345678901234567890"] {
+        for c in [".", "-", "", "1..2", "--1", "1e", "e5", "1e1.5", "1e23", "12345678901234567890"] {
             assert!(plain_decimal(c.as_bytes()).is_none(), "{c}");
         }
         assert!(plain_decimal(b"1234567890123456789").is_none()); // > 2^53
