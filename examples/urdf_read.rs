@@ -4,7 +4,9 @@
 //!
 //! `cargo run --release --example urdf_read -- FILE [REPS]`
 
-use capstan::model::{Collision, Inertial, Joint, Link, Material, Pose, Visual};
+use capstan::model::{
+    Collision, Geometry, Inertial, Joint, Limit, Link, Material, MaterialRef, Num, Pose, Visual,
+};
 use capstan::source::FileId;
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -51,6 +53,13 @@ fn main() -> ExitCode {
         size_of::<Inertial>(),
         size_of::<Pose>(),
         size_of::<Material>()
+    );
+    println!(
+        "sizes: Geometry {} MaterialRef {} Limit {} Num {}",
+        size_of::<Geometry>(),
+        size_of::<MaterialRef>(),
+        size_of::<Limit>(),
+        size_of::<Num>()
     );
     ExitCode::SUCCESS
 }

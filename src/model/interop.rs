@@ -732,10 +732,10 @@ impl FromCx {
             child: None,
             child_name: Some(spanned(j.child.link.clone())),
             limit,
-            dynamics,
-            mimic,
-            safety,
-            calibration,
+            dynamics: dynamics.map(Box::new),
+            mimic: mimic.map(Box::new),
+            safety: safety.map(Box::new),
+            calibration: calibration.map(Box::new),
         }
     }
 

@@ -155,10 +155,13 @@ pub struct Joint {
     pub child: Option<Handle<Link>>,
     pub child_name: Option<Spanned<String>>,
     pub limit: Option<Limit>,
-    pub dynamics: Option<Dynamics>,
-    pub mimic: Option<Mimic>,
-    pub safety: Option<SafetyController>,
-    pub calibration: Option<Calibration>,
+    /// The rarely present parts are boxed: a joint without them is 8
+    /// bytes a part, not the 80–144 of each record (the 20,000-joint
+    /// chain's arena was 888 bytes a joint).
+    pub dynamics: Option<Box<Dynamics>>,
+    pub mimic: Option<Box<Mimic>>,
+    pub safety: Option<Box<SafetyController>>,
+    pub calibration: Option<Box<Calibration>>,
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -3,9 +3,11 @@
 use super::values::Ctx;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
+use super::ByName;
 use crate::model::{
-    Calibration, Dynamics, Joint, JointKind, Limit, Mimic, Robot, SafetyController,
+    Arena, Calibration, Dynamics, Handle, Joint, JointKind, Limit, Link, Mimic, SafetyController,
 };
+use std::collections::BTreeMap;
 use crate::xml::{Element, NodeId};
 
 /// "joint `name`", written only when a diagnostic needs it.
@@ -76,33 +78,33 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint
         effort: cx.num(l, "effort"),
         velocity: cx.num(l, "velocity"),
     });
-    let dynamics = kids.get("dynamics").map(|d| Dynamics {
+    let dynamics = kids.get("dynamics").map(|d| Box::new(Dynamics {
         span: d.start_tag(),
         damping: cx.num(d, "damping"),
         friction: cx.num(d, "friction"),
-    });
-    let mimic = kids.get("mimic").map(|m| Mimic {
+    }));
+    let mimic = kids.get("mimic").map(|m| Box::new(Mimic {
         span: m.start_tag(),
         joint_name: cx.req_str(m, "joint", "a <mimic>"),
         joint: None,
         multiplier: cx.num(m, "multiplier"),
         offset: cx.num(m, "offset"),
-    });
+    }));
     let safety = kids
         .get("safety_controller")
-        .map(|s| SafetyController {
+        .map(|s| Box::new(SafetyController {
             span: s.start_tag(),
             soft_lower_limit: cx.num(s, "soft_lower_limit"),
             soft_upper_limit: cx.num(s, "soft_upper_limit"),
             k_position: cx.num(s, "k_position"),
             k_velocity: cx.req_num(s, "k_velocity", "a <safety_controller>"),
-        });
-    let calibration = kids.get("calibration").map(|c| Calibration {
+        }));
+    let calibration = kids.get("calibration").map(|c| Box::new(Calibration {
         span: c.start_tag(),
         rising: cx.num(c, "rising"),
         falling: cx.num(c, "falling"),
         reference_position: cx.num(c, "reference_position"),
-    });
+    }));
     Some(Joint {
         name,
         span: el.start_tag(),
@@ -176,22 +178,19 @@ fn link_ref(
 }
 
 /// Resolves parent/child link names and mimic joint names to handles.
-pub fn resolve_links(cx: &mut Ctx<'_>, robot: &mut Robot) {
-    // The name maps and the joints are separate fields: borrowed apart,
-    // neither map is copied.
-    let Robot {
-        joints,
-        link_names: links,
-        joint_names,
-        ..
-    } = robot;
+pub fn resolve_links(
+    cx: &mut Ctx<'_>,
+    joints: &mut Arena<Joint>,
+    links: &ByName<'_, Link>,
+    joint_names: &BTreeMap<String, Handle<Joint>>,
+) {
     for j in joints.values_mut() {
         for (which, name, slot) in [
             ("parent", &j.parent_name, &mut j.parent),
             ("child", &j.child_name, &mut j.child),
         ] {
             let Some(n) = name else { continue };
-            *slot = links.get(&n.value).copied();
+            *slot = links.get(n.value.as_str()).copied();
             if slot.is_none() {
                 cx.push(
                     Diagnostic::new(

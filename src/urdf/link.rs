@@ -15,9 +15,10 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> 
         .map(|(iid, iel)| read_inertial(cx, iid, iel));
     // `children` borrows the document, not `cx`: no list of the children
     // is made first.
-    let visuals = cx
-        .children(id, "visual")
-        .map(|(vid, vel)| {
+    // Sized exactly: collecting a filter would give room for four (a
+    // 320-byte visual and a 184-byte collision: 2 KB a link for one of each).
+    let mut visuals = Vec::with_capacity(cx.children(id, "visual").count());
+    visuals.extend(cx.children(id, "visual").map(|(vid, vel)| {
             let from = cx.diags.len();
             let v = Visual {
                 span: vel.start_tag(),
@@ -29,17 +30,14 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> 
             };
             cx.anchor_since(from, vid);
             v
-        })
-        .collect();
-    let collisions = cx
-        .children(id, "collision")
-        .map(|(cid, cel)| Collision {
-            span: cel.start_tag(),
-            name: cel.attr_value("name").map(str::to_string),
-            origin: cx.origin(cid),
-            geometry: read_geometry(cx, cid, cel),
-        })
-        .collect();
+        }));
+    let mut collisions = Vec::with_capacity(cx.children(id, "collision").count());
+    collisions.extend(cx.children(id, "collision").map(|(cid, cel)| Collision {
+        span: cel.start_tag(),
+        name: cel.attr_value("name").map(str::to_string),
+        origin: cx.origin(cid),
+        geometry: read_geometry(cx, cid, cel),
+    }));
     Some(Link {
         name,
         span: el.start_tag(),

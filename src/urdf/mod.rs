@@ -14,7 +14,7 @@ pub mod values;
 
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Arena, Robot, Spanned};
+use crate::model::{Arena, Handle, Robot, Spanned};
 use crate::xml::Document;
 use std::collections::BTreeMap;
 use values::Ctx;
@@ -88,61 +88,82 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
             _ => robot.other.push(id),
         }
     }
-    index_names(&mut cx, &mut robot);
-    joint::resolve_links(&mut cx, &mut robot);
-    (robot, cx.diags)
-}
-
-/// Builds the name maps; a repeated name is reported and the first wins.
-fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
-    robot.link_names = names(cx, &robot.links, |l| &l.name, "link", codes::DUPLICATE_LINK);
+    // The link names are also indexed by hash for resolving the joints'
+    // links (40,000 searches of the ordered map compared long shared
+    // prefixes with memcmp: 7% of reading the chain).
+    let (link_names, by_name) = names(
+        &mut cx,
+        &robot.links,
+        |l| &l.name,
+        "link",
+        codes::DUPLICATE_LINK,
+    );
+    robot.link_names = link_names;
     robot.joint_names = names(
-        cx,
+        &mut cx,
         &robot.joints,
         |j| &j.name,
         "joint",
         codes::DUPLICATE_JOINT,
-    );
+    )
+    .0;
     robot.material_names = names(
-        cx,
+        &mut cx,
         &robot.materials,
         |m| &m.name,
         "material",
         codes::DUPLICATE_MATERIAL,
+    )
+    .0;
+    joint::resolve_links(
+        &mut cx,
+        &mut robot.joints,
+        &by_name,
+        &robot.joint_names,
     );
+    (robot, cx.diags)
 }
 
-fn names<T>(
+/// The name map of an arena and the same by hash; a repeated name is
+/// reported and the first wins. Repeats are found by hash, in arena order,
+/// and the ordered map is built once from the first of each name (sorted
+/// and built in bulk, not searched once per name).
+fn names<'a, T>(
     cx: &mut Ctx<'_>,
-    arena: &Arena<T>,
+    arena: &'a Arena<T>,
     name: impl Fn(&T) -> &Spanned<String>,
     what: &str,
     code: crate::diag::Code,
-) -> BTreeMap<String, crate::model::Handle<T>> {
-    let mut map: BTreeMap<String, crate::model::Handle<T>> = BTreeMap::new();
+) -> (BTreeMap<String, Handle<T>>, ByName<'a, T>) {
+    let mut by_name: ByName<'a, T> = ByName::default();
+    by_name.reserve(arena.len());
+    let mut firsts: Vec<(String, Handle<T>)> = Vec::with_capacity(arena.len());
     for (h, item) in arena.iter() {
         let n = name(item);
-        // One search of the map for each name (a repeat is rare).
-        let first = match map.entry(n.value.clone()) {
-            std::collections::btree_map::Entry::Vacant(v) => {
+        match by_name.entry(n.value.as_str()) {
+            std::collections::hash_map::Entry::Vacant(v) => {
                 v.insert(h);
-                None
+                firsts.push((n.value.clone(), h));
             }
-            std::collections::btree_map::Entry::Occupied(o) => Some(*o.get()),
-        };
-        if let Some(first) = first {
-            let first_span = arena.get(first).map(|f| name(f).span);
-            let mut d = Diagnostic::new(code, format!("{what} name `{}` is used twice", n.value))
-                .at(n.span)
-                .with_label("second definition")
-                .help(format!(
-                    "rename one of the {what}s; every {what} name must be unique"
-                ));
-            if let Some(s) = first_span {
-                d = d.also(s, "first defined here");
+            std::collections::hash_map::Entry::Occupied(o) => {
+                let first_span = arena.get(*o.get()).map(|f| name(f).span);
+                let mut d =
+                    Diagnostic::new(code, format!("{what} name `{}` is used twice", n.value))
+                        .at(n.span)
+                        .with_label("second definition")
+                        .help(format!(
+                            "rename one of the {what}s; every {what} name must be unique"
+                        ));
+                if let Some(s) = first_span {
+                    d = d.also(s, "first defined here");
+                }
+                cx.push(d);
             }
-            cx.push(d);
         }
     }
-    map
+    (firsts.into_iter().collect(), by_name)
 }
+
+/// Handles by name, borrowing the names from their arena (lookups only:
+/// never iterated, so the hash order shows nowhere).
+pub(crate) type ByName<'a, T> = foldhash::HashMap<&'a str, Handle<T>>;
