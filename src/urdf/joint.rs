@@ -1,14 +1,14 @@
 //! `<joint>` and its children, and resolving parent/child link names.
 
+use super::ByName;
 use super::values::Ctx;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use super::ByName;
 use crate::model::{
     Arena, Calibration, Dynamics, Handle, Joint, JointKind, Limit, Link, Mimic, SafetyController,
 };
-use std::collections::BTreeMap;
 use crate::xml::{Element, NodeId};
+use std::collections::BTreeMap;
 
 /// "joint `name`", written only when a diagnostic needs it.
 #[derive(Clone, Copy)]
@@ -78,33 +78,39 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint
         effort: cx.num(l, "effort"),
         velocity: cx.num(l, "velocity"),
     });
-    let dynamics = kids.get("dynamics").map(|d| Box::new(Dynamics {
-        span: d.start_tag(),
-        damping: cx.num(d, "damping"),
-        friction: cx.num(d, "friction"),
-    }));
-    let mimic = kids.get("mimic").map(|m| Box::new(Mimic {
-        span: m.start_tag(),
-        joint_name: cx.req_str(m, "joint", "a <mimic>"),
-        joint: None,
-        multiplier: cx.num(m, "multiplier"),
-        offset: cx.num(m, "offset"),
-    }));
-    let safety = kids
-        .get("safety_controller")
-        .map(|s| Box::new(SafetyController {
+    let dynamics = kids.get("dynamics").map(|d| {
+        Box::new(Dynamics {
+            span: d.start_tag(),
+            damping: cx.num(d, "damping"),
+            friction: cx.num(d, "friction"),
+        })
+    });
+    let mimic = kids.get("mimic").map(|m| {
+        Box::new(Mimic {
+            span: m.start_tag(),
+            joint_name: cx.req_str(m, "joint", "a <mimic>"),
+            joint: None,
+            multiplier: cx.num(m, "multiplier"),
+            offset: cx.num(m, "offset"),
+        })
+    });
+    let safety = kids.get("safety_controller").map(|s| {
+        Box::new(SafetyController {
             span: s.start_tag(),
             soft_lower_limit: cx.num(s, "soft_lower_limit"),
             soft_upper_limit: cx.num(s, "soft_upper_limit"),
             k_position: cx.num(s, "k_position"),
             k_velocity: cx.req_num(s, "k_velocity", "a <safety_controller>"),
-        }));
-    let calibration = kids.get("calibration").map(|c| Box::new(Calibration {
-        span: c.start_tag(),
-        rising: cx.num(c, "rising"),
-        falling: cx.num(c, "falling"),
-        reference_position: cx.num(c, "reference_position"),
-    }));
+        })
+    });
+    let calibration = kids.get("calibration").map(|c| {
+        Box::new(Calibration {
+            span: c.start_tag(),
+            rising: cx.num(c, "rising"),
+            falling: cx.num(c, "falling"),
+            reference_position: cx.num(c, "reference_position"),
+        })
+    });
     Some(Joint {
         name,
         span: el.start_tag(),

@@ -19,18 +19,18 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> 
     // 320-byte visual and a 184-byte collision: 2 KB a link for one of each).
     let mut visuals = Vec::with_capacity(cx.children(id, "visual").count());
     visuals.extend(cx.children(id, "visual").map(|(vid, vel)| {
-            let from = cx.diags.len();
-            let v = Visual {
-                span: vel.start_tag(),
-                node: vid,
-                name: vel.attr_value("name").map(str::to_string),
-                origin: cx.origin(vid),
-                geometry: read_geometry(cx, vid, vel),
-                material: read_visual_material(cx, vid),
-            };
-            cx.anchor_since(from, vid);
-            v
-        }));
+        let from = cx.diags.len();
+        let v = Visual {
+            span: vel.start_tag(),
+            node: vid,
+            name: vel.attr_value("name").map(str::to_string),
+            origin: cx.origin(vid),
+            geometry: read_geometry(cx, vid, vel),
+            material: read_visual_material(cx, vid),
+        };
+        cx.anchor_since(from, vid);
+        v
+    }));
     let mut collisions = Vec::with_capacity(cx.children(id, "collision").count());
     collisions.extend(cx.children(id, "collision").map(|(cid, cel)| Collision {
         span: cel.start_tag(),

@@ -88,19 +88,20 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
             _ => robot.other.push(id),
         }
     }
+    index_names(&mut cx, &mut robot);
+    (robot, cx.diags)
+}
+
+/// Builds the name maps (a repeated name is reported and the first wins)
+/// and resolves the joints' link and mimic names to handles.
+fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
     // The link names are also indexed by hash for resolving the joints'
     // links (40,000 searches of the ordered map compared long shared
     // prefixes with memcmp: 7% of reading the chain).
-    let (link_names, by_name) = names(
-        &mut cx,
-        &robot.links,
-        |l| &l.name,
-        "link",
-        codes::DUPLICATE_LINK,
-    );
+    let (link_names, by_name) = names(cx, &robot.links, |l| &l.name, "link", codes::DUPLICATE_LINK);
     robot.link_names = link_names;
     robot.joint_names = names(
-        &mut cx,
+        cx,
         &robot.joints,
         |j| &j.name,
         "joint",
@@ -108,20 +109,14 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
     )
     .0;
     robot.material_names = names(
-        &mut cx,
+        cx,
         &robot.materials,
         |m| &m.name,
         "material",
         codes::DUPLICATE_MATERIAL,
     )
     .0;
-    joint::resolve_links(
-        &mut cx,
-        &mut robot.joints,
-        &by_name,
-        &robot.joint_names,
-    );
-    (robot, cx.diags)
+    joint::resolve_links(cx, &mut robot.joints, &by_name, &robot.joint_names);
 }
 
 /// The name map of an arena and the same by hash; a repeated name is

@@ -310,11 +310,10 @@ fn plain_decimal(b: &[u8]) -> Option<f64> {
         }
     }
     let p = exp - frac.unwrap_or(0);
-    let scale = EXACT_POW10.get(usize::try_from(p.unsigned_abs()).ok()?).copied()?;
-    #[allow(
-        clippy::cast_precision_loss,
-        reason = "m <= 2^53 is exact as a double"
-    )]
+    let scale = EXACT_POW10
+        .get(usize::try_from(p.unsigned_abs()).ok()?)
+        .copied()?;
+    #[allow(clippy::cast_precision_loss, reason = "m <= 2^53 is exact as a double")]
     let m = m as f64;
     let v = if p < 0 { m / scale } else { m * scale };
     Some(if neg { -v } else { v })
@@ -343,23 +342,75 @@ mod tests {
         );
     }
 
-    /// The fast path gives what the general parser gives, bit for bit,
-    /// and leaves everything else to it.
-    #[test]
-    fn plain_decimals_match_the_general_parser() {
-        let mut cases: Vec<String> = [
-            "0", "-0", "+0", "0.0", "-0.0", ".5", "5.", "-.5", "+.5", "1.233", "8.000", "0.050",
-            "2.9", "-2.9", "40", "0.1", "0.2", "0.3", "123456789012345", "9007199254740992",
-            "9007199254740993", "0.0000000000000000000001", "0.00000000000000000000001",
-            "1234567890123456789", "12345678901234567890", "00000000000000000001",
-            "3.14159265358979", "-1.5707963267948966", ".", "-", "+", "", "1..2", "1.2.3", "--1",
-            "+-1", "1e3", "1-", " 1", "1 ", "1.233e-3", "8.000e-4", "1e22", "1e23", "1e-22",
-            "1e-23", "5e+3", "5E3", ".5e1", "5.e1", "1e", "1e+", "1e-", "e5", ".e5", "1e1.5",
-            "1e0003", "9007199254740992e-22", "123.456e-5", "-0e5", "1.5e-300",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    /// Decimals the fast path must read as `str::parse` does, or leave to it.
+    const EDGE_CASES: &[&str] = &[
+        "0",
+        "-0",
+        "+0",
+        "0.0",
+        "-0.0",
+        ".5",
+        "5.",
+        "-.5",
+        "+.5",
+        "1.233",
+        "8.000",
+        "0.050",
+        "2.9",
+        "-2.9",
+        "40",
+        "0.1",
+        "0.2",
+        "0.3",
+        "123456789012345",
+        "9007199254740992",
+        "9007199254740993",
+        "0.0000000000000000000001",
+        "0.00000000000000000000001",
+        "1234567890123456789",
+        "12345678901234567890",
+        "00000000000000000001",
+        "3.14159265358979",
+        "-1.5707963267948966",
+        ".",
+        "-",
+        "+",
+        "",
+        "1..2",
+        "1.2.3",
+        "--1",
+        "+-1",
+        "1e3",
+        "1-",
+        " 1",
+        "1 ",
+        "1.233e-3",
+        "8.000e-4",
+        "1e22",
+        "1e23",
+        "1e-22",
+        "1e-23",
+        "5e+3",
+        "5E3",
+        ".5e1",
+        "5.e1",
+        "1e",
+        "1e+",
+        "1e-",
+        "e5",
+        ".e5",
+        "1e1.5",
+        "1e0003",
+        "9007199254740992e-22",
+        "123.456e-5",
+        "-0e5",
+        "1.5e-300",
+    ];
+
+    /// 20,000 pseudo-random decimals: 1–20 digits, a dot anywhere or
+    /// none, a sign and an exponent in -15..15 half the time.
+    fn generated_cases() -> Vec<String> {
+        let mut cases = Vec::new();
         let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
         for _ in 0..20_000 {
             x ^= x << 13;
@@ -377,20 +428,40 @@ mod tests {
                     s.push('.');
                 }
                 s.push(char::from(b'0' + (y % 10) as u8));
-                y = y / 10 ^ (y << 7);
+                y = (y / 10) ^ (y << 7);
             }
             if x & (1 << 41) != 0 {
                 s.push_str(&format!("e{}", (x >> 50) as i64 % 30 - 15));
             }
             cases.push(s);
         }
+        cases
+    }
+
+    /// The fast path gives what the general parser gives, bit for bit,
+    /// and leaves everything else to it.
+    #[test]
+    fn plain_decimals_match_the_general_parser() {
+        let mut cases = generated_cases();
+        cases.extend(EDGE_CASES.iter().map(|s| s.to_string()));
         for c in &cases {
             if let Some(v) = plain_decimal(c.as_bytes()) {
                 let w: f64 = c.parse().unwrap();
                 assert_eq!(v.to_bits(), w.to_bits(), "{c}");
             }
         }
-        for c in [".", "-", "", "1..2", "--1", "1e", "e5", "1e1.5", "1e23", "12345678901234567890"] {
+        for c in [
+            ".",
+            "-",
+            "",
+            "1..2",
+            "--1",
+            "1e",
+            "e5",
+            "1e1.5",
+            "1e23",
+            "12345678901234567890",
+        ] {
             assert!(plain_decimal(c.as_bytes()).is_none(), "{c}");
         }
         assert!(plain_decimal(b"1234567890123456789").is_none()); // > 2^53

@@ -201,31 +201,47 @@ fn joint(j: &Joint, v1_2: bool) -> Joint {
         child: j.child,
         child_name: j.child_name.as_ref().map(sp),
         limit,
-        dynamics: j.dynamics.as_ref().map(|d| capstan::model::Dynamics {
-            span: Span::default(),
-            damping: or_zero(&d.damping),
-            friction: or_zero(&d.friction),
-        }),
-        mimic: j.mimic.as_ref().map(|m| capstan::model::Mimic {
-            span: Span::default(),
-            joint_name: m.joint_name.as_ref().map(sp),
-            joint: m.joint,
-            multiplier: num(&m.multiplier),
-            offset: num(&m.offset),
-        }),
-        safety: j.safety.as_ref().map(|s| capstan::model::SafetyController {
-            span: Span::default(),
-            soft_lower_limit: or_zero(&s.soft_lower_limit),
-            soft_upper_limit: or_zero(&s.soft_upper_limit),
-            k_position: or_zero(&s.k_position),
-            k_velocity: num(&s.k_velocity),
-        }),
-        calibration: j.calibration.as_ref().map(|c| capstan::model::Calibration {
-            span: Span::default(),
-            rising: num(&c.rising),
-            falling: num(&c.falling),
-            reference_position: None,
-        }),
+        dynamics: j
+            .dynamics
+            .as_ref()
+            .map(|d| capstan::model::Dynamics {
+                span: Span::default(),
+                damping: or_zero(&d.damping),
+                friction: or_zero(&d.friction),
+            })
+            .map(Box::new),
+        mimic: j
+            .mimic
+            .as_ref()
+            .map(|m| capstan::model::Mimic {
+                span: Span::default(),
+                joint_name: m.joint_name.as_ref().map(sp),
+                joint: m.joint,
+                multiplier: num(&m.multiplier),
+                offset: num(&m.offset),
+            })
+            .map(Box::new),
+        safety: j
+            .safety
+            .as_ref()
+            .map(|s| capstan::model::SafetyController {
+                span: Span::default(),
+                soft_lower_limit: or_zero(&s.soft_lower_limit),
+                soft_upper_limit: or_zero(&s.soft_upper_limit),
+                k_position: or_zero(&s.k_position),
+                k_velocity: num(&s.k_velocity),
+            })
+            .map(Box::new),
+        calibration: j
+            .calibration
+            .as_ref()
+            .map(|c| capstan::model::Calibration {
+                span: Span::default(),
+                rising: num(&c.rising),
+                falling: num(&c.falling),
+                reference_position: None,
+            })
+            .map(Box::new),
     }
 }
 
