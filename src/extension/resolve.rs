@@ -135,7 +135,8 @@ impl<'a> Names<'a> {
 /// Fills `ext.pulley_names`; whether each pulley is the first definition
 /// of its name (the one the map holds).
 fn index_pulleys(ext: &mut Extension, sink: &mut Sink) -> Vec<bool> {
-    let mut map = HashMap::with_capacity(ext.pulleys.len());
+    let mut map =
+        foldhash::HashMap::with_capacity_and_hasher(ext.pulleys.len(), Default::default());
     let mut first = Vec::with_capacity(ext.pulleys.len());
     for (h, p) in ext.pulleys.iter() {
         // One hash and probe per pulley (the entry API needs the key

@@ -7,7 +7,6 @@
 use super::{Arena, Handle, Joint, Link, Num, Spanned};
 use crate::source::Span;
 use crate::xml::NodeId;
-use std::collections::HashMap;
 
 /// The namespace URI of the extension, version 1.
 pub const TENDON_NS: &str = "urn:capstan:tendon:1";
@@ -24,8 +23,9 @@ pub struct Extension {
     pub elements: Vec<ExtElement>,
     /// Pulley names; the first definition wins. A hash map: it is only
     /// looked up, never iterated, and a 1000-joint chain has 500,000
-    /// pulleys (issue 14 item 1).
-    pub pulley_names: HashMap<String, Handle<Pulley>>,
+    /// pulleys (issue 14 item 1). foldhash, seeded per map: SipHash was 5%
+    /// of analysing that chain.
+    pub pulley_names: foldhash::HashMap<String, Handle<Pulley>>,
 }
 
 /// A tendon or a drive, in document order.
