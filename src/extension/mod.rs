@@ -91,3 +91,61 @@ pub fn read(doc: &Document, robot: &Robot, limits: &TendonLimits) -> Option<Read
         limited,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::diag::codes;
+    use crate::source::FileId;
+    use std::sync::Arc;
+
+    /// A duplicate pulley name is reported once, wraps resolve to the
+    /// first definition (guessed in order or looked up), and
+    /// `Extension::pulley` finds the same one.
+    #[test]
+    fn pulleys_resolve_to_the_first_definition_of_their_name() {
+        let text: Arc<str> = Arc::from(
+            r#"<robot name="r" xmlns:capstan="urn:capstan:tendon:1">
+  <link name="a"/><link name="b"/>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <capstan:pulley name="p" joint="j" radius="0.01"/>
+  <capstan:pulley name="q" joint="j" radius="0.02"/>
+  <capstan:pulley name="p" joint="j" radius="0.03"/>
+  <capstan:tendon name="t" type="open">
+    <capstan:wrap pulley="q"/><capstan:wrap pulley="p"/><capstan:wrap pulley="nope"/>
+  </capstan:tendon>
+</robot>"#,
+        );
+        let (doc, _) = crate::xml::parse(&text, FileId::default(), &Default::default());
+        let Some(doc) = doc else {
+            panic!("the test file does not parse");
+        };
+        let (robot, _) = crate::urdf::read(&doc);
+        let Some(r) = read(&doc, &robot, &TendonLimits::default()) else {
+            panic!("no extension read");
+        };
+        let first_p = r.ext.pulley("p");
+        assert_eq!(first_p.map(|h| h.index()), Some(0));
+        assert_eq!(r.ext.pulley("q").map(|h| h.index()), Some(1));
+        assert_eq!(r.ext.pulley("nope"), None);
+        let t = r.ext.tendons.values().next();
+        let wraps: Vec<_> = t
+            .map(|t| t.wraps.iter().map(|w| w.pulley).collect())
+            .unwrap_or_default();
+        assert_eq!(wraps, vec![r.ext.pulley("q"), first_p, None]);
+        let codes: Vec<_> = r.diags.iter().map(|d| d.code.as_str()).collect();
+        assert_eq!(
+            codes
+                .iter()
+                .filter(|c| **c == codes::TENDON_DUPLICATE_NAME.as_str())
+                .count(),
+            1,
+            "{codes:?}"
+        );
+        assert!(
+            codes.contains(&codes::TENDON_UNKNOWN_NAME.as_str()),
+            "{codes:?}"
+        );
+    }
+}

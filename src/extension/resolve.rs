@@ -4,7 +4,7 @@
 use super::attrs::Sink;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned};
+use crate::model::{Arena, Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned, Tendon};
 use crate::source::Span;
 use std::collections::HashMap;
 
@@ -12,28 +12,20 @@ use std::collections::HashMap;
 /// Every lookup is a hash-map probe: a 1000-joint chain has 500,000
 /// pulleys and wraps (issue 14 item 1).
 pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
-    let first = index_pulleys(ext, sink);
-    check_tendon_names(ext, sink);
-    let names = Names::of(robot);
-    for h in ext.pulleys.handles() {
-        let Some(p) = ext.pulleys.get_mut(h) else {
-            continue;
-        };
-        match &mut p.mount {
-            Mount::Joint { name, joint } => *joint = names.joint(name, sink),
-            Mount::Link { name, link } => *link = names.link(name, sink),
-            Mount::Invalid => {}
-        }
-        if let Some((name, link)) = &mut p.fixed_to {
-            *link = names.link(name, sink);
-        }
-    }
     let Extension {
         tendons,
         pulleys,
-        pulley_names,
+        springs,
+        drives,
         ..
-    } = &mut *ext;
+    } = ext;
+    // The pulley index borrows the names from the pulleys (no copy of
+    // 500,000 names): the mounts are resolved into a list while it lives
+    // and written back after, in the same order of diagnostics.
+    let (pulley_names, first) = index_pulleys(pulleys, sink);
+    check_tendon_names(tendons, sink);
+    let names = Names::of(robot);
+    let mounts = resolve_mounts(pulleys, &names, sink);
     // Wraps mostly name the pulley defined right after the one the wrap
     // before named (a generated chain lists its pulleys in routing order):
     // that one is tried first, and taken when it has the name and is its
@@ -66,17 +58,55 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
             }
         }
     }
-    for s in &mut ext.springs {
+    drop(pulley_names);
+    set_mounts(pulleys, mounts);
+    for s in springs.iter_mut() {
         if let Some(n) = &s.joint_name {
             s.joint = names.joint(n, sink);
         }
     }
-    for h in ext.drives.handles() {
-        let Some(d) = ext.drives.get_mut(h) else {
+    for h in drives.handles() {
+        let Some(d) = drives.get_mut(h) else {
             continue;
         };
         if let Some(n) = &d.joint_name {
             d.joint = names.joint(n, sink);
+        }
+    }
+}
+
+/// What each pulley's mount and `fixed_to` name (`Ok` a joint, `Err` a
+/// link), resolved in pulley order with their diagnostics.
+type Mounts = Vec<(
+    Option<Result<Option<Handle<Joint>>, Option<Handle<Link>>>>,
+    Option<Option<Handle<Link>>>,
+)>;
+
+fn resolve_mounts(pulleys: &Arena<Pulley>, names: &Names<'_>, sink: &mut Sink) -> Mounts {
+    pulleys
+        .values()
+        .map(|p| {
+            let mount = match &p.mount {
+                Mount::Joint { name, .. } => Some(Ok(names.joint(name, sink))),
+                Mount::Link { name, .. } => Some(Err(names.link(name, sink))),
+                Mount::Invalid => None,
+            };
+            let fixed = p.fixed_to.as_ref().map(|(name, _)| names.link(name, sink));
+            (mount, fixed)
+        })
+        .collect()
+}
+
+/// Writes [`resolve_mounts`]'s answers into the pulleys.
+fn set_mounts(pulleys: &mut Arena<Pulley>, mounts: Mounts) {
+    for (p, (mount, fixed)) in pulleys.values_mut().zip(mounts) {
+        match (&mut p.mount, mount) {
+            (Mount::Joint { joint, .. }, Some(Ok(h))) => *joint = h,
+            (Mount::Link { link, .. }, Some(Err(h))) => *link = h,
+            _ => {}
+        }
+        if let (Some((_, link)), Some(h)) = (&mut p.fixed_to, fixed) {
+            *link = h;
         }
     }
 }
@@ -132,18 +162,18 @@ impl<'a> Names<'a> {
     }
 }
 
-/// Fills `ext.pulley_names`; whether each pulley is the first definition
-/// of its name (the one the map holds).
-fn index_pulleys(ext: &mut Extension, sink: &mut Sink) -> Vec<bool> {
-    let mut map =
-        foldhash::HashMap::with_capacity_and_hasher(ext.pulleys.len(), Default::default());
-    let mut first = Vec::with_capacity(ext.pulleys.len());
-    for (h, p) in ext.pulleys.iter() {
-        // One hash and probe per pulley (the entry API needs the key
-        // owned, so a duplicate's name is cloned in vain: those are errors).
-        match map.entry(p.name.value.clone()) {
+/// The pulleys by name (the first definition of a name wins) and whether
+/// each pulley is that first definition; a duplicate is reported.
+fn index_pulleys<'e>(
+    pulleys: &'e Arena<Pulley>,
+    sink: &mut Sink,
+) -> (foldhash::HashMap<&'e str, Handle<Pulley>>, Vec<bool>) {
+    let mut map = foldhash::HashMap::with_capacity_and_hasher(pulleys.len(), Default::default());
+    let mut first = Vec::with_capacity(pulleys.len());
+    for (h, p) in pulleys.iter() {
+        match map.entry(p.name.value.as_str()) {
             std::collections::hash_map::Entry::Occupied(e) => {
-                let first_span = ext.pulleys.get(*e.get()).map(|f| f.name.span);
+                let first_span = pulleys.get(*e.get()).map(|f| f.name.span);
                 sink.push(duplicate("pulley", &p.name, first_span));
                 first.push(false);
             }
@@ -153,13 +183,12 @@ fn index_pulleys(ext: &mut Extension, sink: &mut Sink) -> Vec<bool> {
             }
         }
     }
-    ext.pulley_names = map;
-    first
+    (map, first)
 }
 
-fn check_tendon_names(ext: &Extension, sink: &mut Sink) {
-    let mut seen: HashMap<&str, Span> = HashMap::with_capacity(ext.tendons.len());
-    for t in ext.tendons.values() {
+fn check_tendon_names(tendons: &Arena<Tendon>, sink: &mut Sink) {
+    let mut seen: HashMap<&str, Span> = HashMap::with_capacity(tendons.len());
+    for t in tendons.values() {
         if let Some(&first) = seen.get(t.name.value.as_str()) {
             sink.push(duplicate("tendon", &t.name, Some(first)));
         } else {

@@ -21,11 +21,6 @@ pub struct Extension {
     pub springs: Vec<Spring>,
     /// Tendons and drives in document order.
     pub elements: Vec<ExtElement>,
-    /// Pulley names; the first definition wins. A hash map: it is only
-    /// looked up, never iterated, and a 1000-joint chain has 500,000
-    /// pulleys (issue 14 item 1). foldhash, seeded per map: SipHash was 5%
-    /// of analysing that chain.
-    pub pulley_names: foldhash::HashMap<String, Handle<Pulley>>,
 }
 
 /// A tendon or a drive, in document order.
@@ -163,9 +158,15 @@ pub struct Drive {
 }
 
 impl Extension {
-    /// The pulley called `name`.
+    /// The pulley called `name` (its first definition). A search of the
+    /// list: the reader resolves every wrap once, through an index of its
+    /// own that borrows the names (a 1000-joint chain has 500,000 pulleys,
+    /// and an owned copy of each name cost 24 MB), so the model keeps none.
     pub fn pulley(&self, name: &str) -> Option<Handle<Pulley>> {
-        self.pulley_names.get(name).copied()
+        self.pulleys
+            .iter()
+            .find(|(_, p)| p.name.value == name)
+            .map(|(h, _)| h)
     }
 
     /// True when the file uses a version 1.1 item: a spring, a tendon
