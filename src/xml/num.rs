@@ -30,72 +30,84 @@ pub fn push_num(out: &mut String, v: f64) {
     };
 }
 
-/// Powers of ten exactly representable as `f64`.
-const POW10: [f64; 9] = [1.0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8];
-
-/// Writes `v` the way `{}` does when it has at most 8 decimals and a
-/// magnitude in [1e-5, 1e7) — most numbers of a robot description, which
-/// were written that way — without the formatting machinery; `false` (and
-/// nothing written) otherwise.
-///
-/// Why it is `{}`: `{}` writes the shortest digits that read back to `v`,
-/// in fixed notation in this range. With `d` decimals the candidates are
-/// the integers `m` near `v·10^d`; `m / 10^d` is one correctly rounded
-/// division of two exact numbers, so it equals `v` exactly when the text
-/// `m·10^-d` reads back to `v`. The smallest such `d` gives the shortest
-/// digits. In this range only one `m` per `d` can read back (the spacing
-/// 10^-d ≥ 1e-8 is over four times the ulp of `v` < 1e7), and rounding
-/// the product finds it (its error is under 0.25 of a unit of `m`).
+/// Writes `v` the way `{}` does when [`short_decimal`] finds its digits
+/// (most numbers of a robot description, which were written as short
+/// decimals), without the formatting machinery; `false` (and nothing
+/// written) otherwise. `{}` never uses an exponent, so the fixed form of
+/// the shortest digits is its text.
 fn push_short(out: &mut String, v: f64) -> bool {
-    let a = v.abs();
-    if !(1e-5..1e7).contains(&a) {
+    let Some((m, k)) = short_decimal(v) else {
         return false;
+    };
+    let p = 10u64.pow(k);
+    if v < 0.0 {
+        out.push('-');
     }
-    for (d, &scale) in POW10.iter().enumerate() {
-        let m = (a * scale).round();
-        if m / scale != a {
-            continue;
-        }
-        // m < 1e15 < 2^53: an exact integer.
-        let m = m as u64;
-        let p = 10u64.pow(d as u32);
-        let (int, frac) = (m / p, m % p);
-        if v < 0.0 {
-            out.push('-');
-        }
-        push_u64(out, int);
-        if d > 0 {
-            out.push('.');
-            let mut digits = [b'0'; 8];
-            let mut f = frac;
-            for slot in digits.iter_mut().take(d).rev() {
-                *slot = b'0' + (f % 10) as u8;
-                f /= 10;
-            }
-            for &c in digits.iter().take(d) {
-                out.push(char::from(c));
-            }
-        }
-        return true;
+    push_digits(m / p, 0, out);
+    if k > 0 {
+        out.push('.');
+        push_digits(m % p, k as usize, out);
     }
-    false
+    true
 }
 
-fn push_u64(out: &mut String, mut n: u64) {
-    let mut buf = [0u8; 20];
-    let mut i = buf.len();
-    loop {
-        i -= 1;
-        if let Some(slot) = buf.get_mut(i) {
-            *slot = b'0' + (n % 10) as u8;
+/// `|f|` as `m / 10^k` with the fewest decimals `k` that read back as `f`,
+/// when that decimal is the only one with `k` decimals that does (so it is
+/// the shortest round-trip digits: Rust's `{}` and Python's `repr`) and
+/// `f` is written without an exponent (1e-4 <= |f| < 1e15). `None`
+/// otherwise, and the general path decides.
+///
+/// `m as f64 / 10^k` is the correctly rounded quotient of two exact
+/// values, i.e. exactly what reading the decimal back gives. Requiring
+/// `ulp * 10^k < 0.5` makes the decimals with `k` places further apart
+/// than the values that read back as `f`, so there is at most one, and
+/// the rounded product `|f| * 10^k` is within 0.1 of it when it exists
+/// (so no fewer decimals were missed either).
+pub(crate) fn short_decimal(f: f64) -> Option<(u64, u32)> {
+    let a = f.abs();
+    if !(1e-4..1e15).contains(&a) {
+        return None;
+    }
+    let ulp = f64::from_bits(a.to_bits() + 1) - a;
+    let mut p = 1.0f64;
+    for k in 0..=15u32 {
+        if ulp * p >= 0.5 {
+            return None;
         }
-        n /= 10;
-        if n == 0 || i == 0 {
+        let x = a * p;
+        if x >= 9.0e15 {
+            return None;
+        }
+        let m = x.round();
+        if m / p == a {
+            // m < 9e15 < 2^63: exact as an integer
+            return Some((m as u64, k));
+        }
+        p *= 10.0;
+    }
+    None
+}
+
+/// The decimal digits of `v`, zero-padded to `width` (`{v:0width$}`
+/// without the formatting machinery).
+pub(crate) fn push_digits(mut v: u64, width: usize, out: &mut String) {
+    let mut buf = [b'0'; 20];
+    let mut n = 0;
+    loop {
+        if let Some(d) = buf.get_mut(19 - n) {
+            *d = b'0' + (v % 10) as u8;
+        }
+        n += 1;
+        v /= 10;
+        if v == 0 || n == buf.len() {
             break;
         }
     }
-    for &c in buf.get(i..).unwrap_or(&[]) {
-        out.push(char::from(c));
+    for _ in n..width {
+        out.push('0');
+    }
+    for &d in buf.get(20 - n..).unwrap_or(&[]) {
+        out.push(char::from(d));
     }
 }
 

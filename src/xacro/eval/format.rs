@@ -4,6 +4,7 @@
 use super::error::{EvalError, EvalResult};
 use super::value::{IterKind, Value};
 use crate::diag::Limit;
+use crate::xml::num::{push_digits, short_decimal};
 
 /// Python `str(v)`.
 pub fn py_str(v: &Value) -> String {
@@ -148,29 +149,6 @@ pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
     general_repr(f, add_dot_zero, plus)
 }
 
-/// The decimal digits of `v`, zero-padded to `width` (`{v:0width$}`
-/// without the formatting machinery).
-fn push_digits(mut v: u64, width: usize, out: &mut String) {
-    let mut buf = [b'0'; 20];
-    let mut n = 0;
-    loop {
-        if let Some(d) = buf.get_mut(19 - n) {
-            *d = b'0' + (v % 10) as u8;
-        }
-        n += 1;
-        v /= 10;
-        if v == 0 || n == buf.len() {
-            break;
-        }
-    }
-    for _ in n..width {
-        out.push('0');
-    }
-    for &d in buf.get(20 - n..).unwrap_or(&[]) {
-        out.push(char::from(d));
-    }
-}
-
 /// [`float_repr_flags`] of a finite `f` from its shortest digits.
 fn general_repr(f: f64, add_dot_zero: bool, plus: &str) -> String {
     let (neg, digits, exp) = shortest_digits(f);
@@ -184,43 +162,6 @@ fn general_repr(f: f64, add_dot_zero: bool, plus: &str) -> String {
     } else {
         format!("{sign}{}", sci(&digits, exp))
     }
-}
-
-/// `|f|` as `m / 10^k` with the fewest decimals `k` that read back as `f`,
-/// when that decimal is the only one with `k` decimals that does (so it is
-/// the shortest round-trip repr, Python's and [`shortest_digits`]'s) and
-/// `f` is written without an exponent (1e-4 <= |f| < 1e15). `None`
-/// otherwise, and the general path decides.
-///
-/// `m as f64 / 10^k` is the correctly rounded quotient of two exact
-/// values, i.e. exactly what reading the decimal back gives. Requiring
-/// `ulp * 10^k < 0.5` makes the decimals with `k` places further apart
-/// than the values that read back as `f`, so there is at most one, and
-/// the rounded product `|f| * 10^k` is within 0.1 of it when it exists
-/// (so no fewer decimals were missed either).
-fn short_decimal(f: f64) -> Option<(u64, u32)> {
-    let a = f.abs();
-    if !(1e-4..1e15).contains(&a) {
-        return None;
-    }
-    let ulp = f64::from_bits(a.to_bits() + 1) - a;
-    let mut p = 1.0f64;
-    for k in 0..=15u32 {
-        if ulp * p >= 0.5 {
-            return None;
-        }
-        let x = a * p;
-        if x >= 9.0e15 {
-            return None;
-        }
-        let m = x.round();
-        if m / p == a {
-            // m < 9e15 < 2^63: exact as an integer
-            return Some((m as u64, k));
-        }
-        p *= 10.0;
-    }
-    None
 }
 
 /// Shortest round-trip decimal digits of `|f|` and the exponent of the first digit.
