@@ -75,37 +75,43 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
     }
 }
 
-/// What each pulley's mount and `fixed_to` name (`Ok` a joint, `Err` a
-/// link), resolved in pulley order with their diagnostics.
-type Mounts = Vec<(
-    Option<Result<Option<Handle<Joint>>, Option<Handle<Link>>>>,
-    Option<Option<Handle<Link>>>,
-)>;
+/// A pulley's mount and `fixed_to` link, resolved while the pulley index
+/// borrows the pulleys, written back after.
+struct Resolved {
+    mount: MountTo,
+    fixed_to: Option<Option<Handle<Link>>>,
+}
 
-fn resolve_mounts(pulleys: &Arena<Pulley>, names: &Names<'_>, sink: &mut Sink) -> Mounts {
+enum MountTo {
+    Joint(Option<Handle<Joint>>),
+    Link(Option<Handle<Link>>),
+    Invalid,
+}
+
+/// Each pulley's names resolved, in pulley order with their diagnostics.
+fn resolve_mounts(pulleys: &Arena<Pulley>, names: &Names<'_>, sink: &mut Sink) -> Vec<Resolved> {
     pulleys
         .values()
-        .map(|p| {
-            let mount = match &p.mount {
-                Mount::Joint { name, .. } => Some(Ok(names.joint(name, sink))),
-                Mount::Link { name, .. } => Some(Err(names.link(name, sink))),
-                Mount::Invalid => None,
-            };
-            let fixed = p.fixed_to.as_ref().map(|(name, _)| names.link(name, sink));
-            (mount, fixed)
+        .map(|p| Resolved {
+            mount: match &p.mount {
+                Mount::Joint { name, .. } => MountTo::Joint(names.joint(name, sink)),
+                Mount::Link { name, .. } => MountTo::Link(names.link(name, sink)),
+                Mount::Invalid => MountTo::Invalid,
+            },
+            fixed_to: p.fixed_to.as_ref().map(|(name, _)| names.link(name, sink)),
         })
         .collect()
 }
 
 /// Writes [`resolve_mounts`]'s answers into the pulleys.
-fn set_mounts(pulleys: &mut Arena<Pulley>, mounts: Mounts) {
-    for (p, (mount, fixed)) in pulleys.values_mut().zip(mounts) {
-        match (&mut p.mount, mount) {
-            (Mount::Joint { joint, .. }, Some(Ok(h))) => *joint = h,
-            (Mount::Link { link, .. }, Some(Err(h))) => *link = h,
+fn set_mounts(pulleys: &mut Arena<Pulley>, resolved: Vec<Resolved>) {
+    for (p, r) in pulleys.values_mut().zip(resolved) {
+        match (&mut p.mount, r.mount) {
+            (Mount::Joint { joint, .. }, MountTo::Joint(h)) => *joint = h,
+            (Mount::Link { link, .. }, MountTo::Link(h)) => *link = h,
             _ => {}
         }
-        if let (Some((_, link)), Some(h)) = (&mut p.fixed_to, fixed) {
+        if let (Some((_, link)), Some(h)) = (&mut p.fixed_to, r.fixed_to) {
             *link = h;
         }
     }

@@ -39,46 +39,44 @@ pub fn decode_owned(mut bytes: Vec<u8>) -> Result<(String, bool), Vec<u8>> {
 /// Decodes UTF-8 (with or without a byte order mark). Returns the text and
 /// whether a BOM was stripped.
 pub fn decode(bytes: &[u8]) -> Result<(String, bool), DecodeError> {
+    decode_owned(bytes.to_vec()).map_err(|_| why_not_text(bytes))
+}
+
+/// Why [`decode_owned`] refused `bytes`.
+fn why_not_text(bytes: &[u8]) -> DecodeError {
     if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
-        return Err(DecodeError {
+        return DecodeError {
             offset: 0,
             line: 1,
             message: "the file is UTF-16; URDF tools read UTF-8 only".into(),
             binary: false,
-        });
+        };
     }
-    let (body, bom) = match bytes.strip_prefix(&[0xEF, 0xBB, 0xBF]) {
-        Some(rest) => (rest, true),
-        None => (bytes, false),
+    let body = bytes.strip_prefix(&[0xEF, 0xBB, 0xBF]).unwrap_or(bytes);
+    // decode_owned refused it, so the body is not UTF-8.
+    let at = std::str::from_utf8(body)
+        .err()
+        .map_or(0, |e| e.valid_up_to());
+    let line = 1 + body
+        .get(..at)
+        .map_or(0, |p| p.iter().filter(|&&b| b == b'\n').count());
+    let byte = body.get(at).copied().unwrap_or(0);
+    // Markup starts with `<`: a file whose valid prefix does not
+    // (an invalid byte first, or text first) is binary, and none
+    // of it is shown.
+    let markup = std::str::from_utf8(body.get(..at).unwrap_or(&[]))
+        .is_ok_and(|p| p.trim_start().starts_with('<'));
+    let looks_binary = !markup || body.iter().take(512).any(|&b| b == 0);
+    let message = if looks_binary {
+        format!("the file is binary, not XML text (byte 0x{byte:02X} at offset {at} is not UTF-8)")
+    } else {
+        format!("invalid UTF-8 byte 0x{byte:02X}")
     };
-    match std::str::from_utf8(body) {
-        Ok(s) => Ok((s.to_string(), bom)),
-        Err(e) => {
-            let at = e.valid_up_to();
-            let line = 1 + body
-                .get(..at)
-                .map_or(0, |p| p.iter().filter(|&&b| b == b'\n').count());
-            let byte = body.get(at).copied().unwrap_or(0);
-            // Markup starts with `<`: a file whose valid prefix does not
-            // (an invalid byte first, or text first) is binary, and none
-            // of it is shown.
-            let markup = std::str::from_utf8(body.get(..at).unwrap_or(&[]))
-                .is_ok_and(|p| p.trim_start().starts_with('<'));
-            let looks_binary = !markup || body.iter().take(512).any(|&b| b == 0);
-            let message = if looks_binary {
-                format!(
-                    "the file is binary, not XML text (byte 0x{byte:02X} at offset {at} is not UTF-8)"
-                )
-            } else {
-                format!("invalid UTF-8 byte 0x{byte:02X}")
-            };
-            Err(DecodeError {
-                offset: at,
-                line,
-                message,
-                binary: looks_binary,
-            })
-        }
+    DecodeError {
+        offset: at,
+        line,
+        message,
+        binary: looks_binary,
     }
 }
 
