@@ -22,7 +22,6 @@ use criterion::{BatchSize, Criterion, SamplingMode, Throughput, criterion_group,
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::Arc;
 use std::time::Duration;
 use testgen::robot::{Options, urdf};
 
@@ -143,7 +142,7 @@ fn benches(c: &mut Criterion) {
     let mut g = group(c, "xml_parse");
     for i in &inputs {
         let mut sources = SourceMap::new();
-        let text: Arc<str> = Arc::from(i.text.as_str());
+        let text = capstan::source::Text::from(i.text.as_str());
         let id = sources.add(i.name.clone(), None, text.clone());
         g.throughput(Throughput::Bytes(i.text.len() as u64));
         g.bench_function(label(i), |b| {
@@ -155,7 +154,7 @@ fn benches(c: &mut Criterion) {
     let mut g = group(c, "urdf_read");
     for i in &inputs {
         let mut sources = SourceMap::new();
-        let text: Arc<str> = Arc::from(i.text.as_str());
+        let text = capstan::source::Text::from(i.text.as_str());
         let id = sources.add(i.name.clone(), None, text.clone());
         let Some(doc) = xml::parse(&text, id, &opts).0 else {
             eprintln!("skipping urdf_read on {}: not well-formed", i.name);

@@ -9,7 +9,6 @@ use capstan::model::{
 };
 use capstan::source::FileId;
 use std::process::ExitCode;
-use std::sync::Arc;
 use std::time::Instant;
 
 fn main() -> ExitCode {
@@ -19,8 +18,8 @@ fn main() -> ExitCode {
         return ExitCode::from(2);
     };
     let reps: usize = args.next().and_then(|r| r.parse().ok()).unwrap_or(9);
-    let text: Arc<str> = match std::fs::read_to_string(&path) {
-        Ok(t) => Arc::from(t),
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => capstan::source::Text::from(t),
         Err(e) => {
             eprintln!("urdf_read: {path}: {e}");
             return ExitCode::FAILURE;

@@ -417,7 +417,7 @@ fuzz_target!(|m: Model| {
         return;
     };
     let mut sm = SourceMap::new();
-    let mjcf: Arc<str> = Arc::from(out.text.as_str());
+    let mjcf = capstan::source::Text::from(out.text.as_str());
     let id = sm.add("out.xml", None, mjcf.clone());
     let (doc, diags) = parse(&mjcf, id, &ParseOptions::default());
     let Some(doc) = doc else {

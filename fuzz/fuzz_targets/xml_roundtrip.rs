@@ -15,10 +15,11 @@ use std::sync::Arc;
 const OPTS: ParseOptions = ParseOptions {
     max_depth: 200,
     max_nodes: 100_000,
+    blank_text: true,
 };
 
 fn parse_str(sm: &mut SourceMap, name: &str, text: &str) -> Option<Document> {
-    let text: Arc<str> = Arc::from(text);
+    let text = capstan::source::Text::from(text);
     let id = sm.add(name, None, text.clone());
     parse(&text, id, &OPTS).0
 }

@@ -75,7 +75,10 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
         LintFormat::Github => Format::Github,
         LintFormat::Junit => Format::Junit,
     };
-    let limits = a.input.limits().map_err(Failure::Usage)?;
+    let mut limits = a.input.limits().map_err(Failure::Usage)?;
+    // Lint never writes a document back: the indentation between tags
+    // need not be kept as nodes.
+    limits.xml.blank_text = false;
     let mut reports = lint_all(jobs, limits, &configs.reader, format, a.threads);
     reports.extend(skipped.iter().map(|sk| skipped_report(format, sk)));
     let summary = render::summarize(&reports);

@@ -242,6 +242,7 @@ impl InputArgs {
         crate::xml::ParseOptions {
             max_depth: self.max_xml_depth,
             max_nodes: self.max_xml_nodes,
+            blank_text: true,
         }
     }
 

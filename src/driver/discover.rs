@@ -6,7 +6,6 @@ use crate::source::{PackageResolver, Reader, SourceMap};
 use crate::xml::{self, ParseOptions};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Kind {
@@ -194,7 +193,7 @@ fn scan(f: &Path, resolver: &PackageResolver, reader: &Reader) -> (Vec<PathBuf>,
     let Ok(text) = reader.read_to_string(f) else {
         return (Vec::new(), false);
     };
-    let text: Arc<str> = Arc::from(text);
+    let text = crate::source::Text::from(text);
     let mut sm = SourceMap::new();
     let id = sm.add(f.display().to_string(), None, text.clone());
     let (Some(doc), _) = xml::parse(&text, id, &ParseOptions::default()) else {

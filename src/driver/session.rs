@@ -256,7 +256,7 @@ impl Session {
             }
             return loaded;
         }
-        let text: Arc<str> = Arc::from(text);
+        let text = crate::source::Text::from(text);
         let id = self.sources.add(name, path, text.clone());
         let (doc, mut diags) = xml::parse(&text, id, &self.limits.xml);
         let doc = doc.map(|mut d| {

@@ -97,14 +97,13 @@ mod tests {
     use super::*;
     use crate::diag::codes;
     use crate::source::FileId;
-    use std::sync::Arc;
 
     /// A duplicate pulley name is reported once, wraps resolve to the
     /// first definition (guessed in order or looked up), and
     /// `Extension::pulley` finds the same one.
     #[test]
     fn pulleys_resolve_to_the_first_definition_of_their_name() {
-        let text: Arc<str> = Arc::from(
+        let text = crate::source::Text::from(
             r#"<robot name="r" xmlns:capstan="urn:capstan:tendon:1">
   <link name="a"/><link name="b"/>
   <joint name="j" type="revolute"><parent link="a"/><child link="b"/>

@@ -15,7 +15,6 @@ use crate::source::FileId;
 use crate::xml::{self, Document, NodeId, ParseOptions};
 use nalgebra::{Matrix4, Vector3, Vector4};
 use std::collections::HashMap;
-use std::sync::Arc;
 
 type Mat4 = Matrix4<f64>;
 
@@ -30,10 +29,12 @@ pub const MAX_MESH_ELEMENTS: usize = 2_000_000;
 
 /// The triangles of a COLLADA document, in metres, Z up.
 pub fn read(text: &str) -> Result<TriMesh, String> {
-    let text: Arc<str> = Arc::from(text);
+    let text = crate::source::Text::from(text);
     let opts = ParseOptions {
         max_depth: 1000,
         max_nodes: 50_000_000,
+        // Read only: the indentation between tags is not needed.
+        blank_text: false,
     };
     let (doc, diags) = xml::parse(&text, FileId::default(), &opts);
     let doc = doc.ok_or_else(|| {

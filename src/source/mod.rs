@@ -13,6 +13,56 @@ pub use resolve::{PackageResolver, ResolveError, Resolved};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+/// A file's text, shared by the source map, the tree read from it and the
+/// readers that keep ranges of it. It holds a `String` (an `Arc<str>`
+/// would need its bytes copied next to the count): the buffer a file was
+/// read into becomes its text as it is, so a 13 MB file is not copied once
+/// more, into pages that then fault in, on its way to the parser.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Text(Arc<String>);
+
+impl Text {
+    pub fn as_str(&self) -> &str {
+        self.0.as_str()
+    }
+
+    /// Whether both are the same text (not only equal ones).
+    pub fn ptr_eq(a: &Text, b: &Text) -> bool {
+        Arc::ptr_eq(&a.0, &b.0)
+    }
+}
+
+impl std::ops::Deref for Text {
+    type Target = str;
+    fn deref(&self) -> &str {
+        self.0.as_str()
+    }
+}
+
+impl AsRef<str> for Text {
+    fn as_ref(&self) -> &str {
+        self.0.as_str()
+    }
+}
+
+impl From<String> for Text {
+    fn from(s: String) -> Text {
+        Text(Arc::new(s))
+    }
+}
+
+impl From<&str> for Text {
+    fn from(s: &str) -> Text {
+        Text(Arc::new(s.to_string()))
+    }
+}
+
+impl From<&String> for Text {
+    fn from(s: &String) -> Text {
+        Text(Arc::new(s.clone()))
+    }
+}
+
 /// Index of a file in a [`SourceMap`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
 pub struct FileId(pub u32);
@@ -63,7 +113,7 @@ pub struct SourceFile {
     pub name: String,
     /// Path on disk, when the file came from disk.
     pub path: Option<PathBuf>,
-    pub text: Arc<str>,
+    pub text: Text,
     /// Built the first time a line or column is asked for: most files of
     /// a run have no finding to place (the 440,000 lines of a 20,000-link
     /// chain otherwise cost 3% of `lint`).
@@ -96,7 +146,7 @@ pub struct LineCol {
 }
 
 impl SourceFile {
-    pub fn new(name: String, path: Option<PathBuf>, text: Arc<str>) -> SourceFile {
+    pub fn new(name: String, path: Option<PathBuf>, text: Text) -> SourceFile {
         SourceFile {
             name,
             path,
@@ -246,7 +296,7 @@ impl SourceMap {
         &mut self,
         name: impl Into<String>,
         path: Option<PathBuf>,
-        text: impl Into<Arc<str>>,
+        text: impl Into<Text>,
     ) -> FileId {
         let id = FileId(clamp_u32(self.files.len()));
         self.files

@@ -21,7 +21,7 @@ pub mod write;
 pub use escape::{escape_attr, escape_text};
 pub use parse::{ParseOptions, is_name, parse};
 
-use crate::source::{FileId, Span};
+use crate::source::{FileId, Span, Text};
 use std::sync::Arc;
 
 /// Index of a node in a [`Document`].
@@ -94,10 +94,33 @@ struct ElemData {
     end_tag: u32,
 }
 
+/// One attribute: 24 bytes (a 20,000-link URDF has half a million).
+///
+/// A parsed attribute is `name`, `=`, the quoted value, all in the
+/// document's file: its name starts its span, and its value starts `gap`
+/// bytes after its name. Everything else (an attribute built in memory or
+/// changed, a namespace index or a gap past 16 bits) keeps its spans in
+/// the document's side list ([`AttrSide`]), found through `end`.
 #[derive(Clone, Copy, Debug)]
 struct AttrData {
     name: Str,
     value: Str,
+    /// The end of `name="value"`; the index in `Document::attr_side` when
+    /// `gap` is [`SIDE`].
+    end: u32,
+    /// From the start of the name to the start of the value (after the
+    /// opening quote), or [`SIDE`].
+    gap: u16,
+    /// 0: no namespace; else 1 + the index in `nss`.
+    ns: u16,
+}
+
+/// `AttrData::gap` of an attribute whose spans are in the side list.
+const SIDE: u16 = u16::MAX;
+
+/// The spans of an attribute that is not a plain parsed one.
+#[derive(Clone, Copy, Debug)]
+struct AttrSide {
     /// `name="value"` as a whole.
     span: Span,
     /// Start of the value between the quotes; `NONE` for an attribute
@@ -118,6 +141,8 @@ pub struct Document {
     files: Vec<FileId>,
     elems: Vec<ElemData>,
     attrs: Vec<AttrData>,
+    /// See [`AttrData`]: the attributes built in memory, changed, or odd.
+    attr_side: Vec<AttrSide>,
     /// The value of each text, comment, PI, declaration and doctype node
     /// (but a parsed text that is its own source range).
     strs: Vec<Str>,
@@ -133,7 +158,7 @@ pub struct Document {
     /// The root element.
     pub root: Option<NodeId>,
     /// The source text, for raw (byte-stable) output.
-    pub source: Arc<str>,
+    pub source: Text,
     /// Whether the file started with a UTF-8 byte order mark.
     pub bom: bool,
 }
@@ -296,37 +321,76 @@ impl<'a> Attr<'a> {
 
     /// The namespace URI of a prefixed attribute.
     pub fn ns(&self) -> Option<&'a str> {
-        self.doc.ns(self.d.ns)
+        match self.side() {
+            Some(x) => self.doc.ns(x.ns),
+            None => self.doc.ns(u32::from(self.d.ns)),
+        }
+    }
+
+    fn side(&self) -> Option<&'a AttrSide> {
+        if self.d.gap != SIDE {
+            return None;
+        }
+        self.doc.attr_side.get(self.d.end as usize)
     }
 
     /// `name="value"` as a whole.
     pub fn span(&self) -> Span {
-        self.d.span
+        if self.d.gap == SIDE {
+            return self
+                .side()
+                .map_or(Span::point(self.doc.file, 0), |x| x.span);
+        }
+        Span {
+            file: self.doc.file,
+            start: self.d.name.off,
+            end: self.d.end,
+        }
+    }
+
+    /// Start of the value between the quotes, `None` for an attribute
+    /// built in memory.
+    fn value_start(&self) -> Option<u32> {
+        match self.side() {
+            Some(x) => (x.value_start != NONE).then_some(x.value_start),
+            None if self.d.gap == SIDE => None,
+            None => Some(self.d.name.off.saturating_add(u32::from(self.d.gap))),
+        }
     }
 
     pub fn name_span(&self) -> Span {
-        if self.d.value_start == NONE {
-            return self.d.span;
+        let span = self.span();
+        if self.value_start().is_none() {
+            return span;
         }
-        let end = self.d.span.start.saturating_add(self.d.name.len & !OWNED);
-        Span { end, ..self.d.span }
+        let end = span.start.saturating_add(self.d.name.len & !OWNED);
+        Span { end, ..span }
     }
 
     /// The value between the quotes.
     pub fn value_span(&self) -> Span {
-        if self.d.value_start == NONE {
-            return self.d.span;
-        }
+        let span = self.span();
+        let Some(start) = self.value_start() else {
+            return span;
+        };
         Span {
-            start: self.d.value_start,
-            end: self.d.span.end.saturating_sub(1).max(self.d.value_start),
-            ..self.d.span
+            start,
+            end: span.end.saturating_sub(1).max(start),
+            ..span
         }
     }
 
     /// The quote character used.
     pub fn quote(&self) -> u8 {
-        self.d.quote
+        match self.side() {
+            Some(x) => x.quote,
+            None if self.d.gap == SIDE => b'"',
+            None => self
+                .value_start()
+                .and_then(|v| self.doc.source.as_bytes().get((v as usize).wrapping_sub(1)))
+                .copied()
+                .unwrap_or(b'"'),
+        }
     }
 }
 
@@ -356,13 +420,14 @@ impl Document {
             files: Vec::new(),
             elems: Vec::new(),
             attrs: Vec::new(),
+            attr_side: Vec::new(),
             strs: Vec::new(),
             owned: String::new(),
             nss: Vec::new(),
             ns_index: Default::default(),
             top: Vec::new(),
             root: None,
-            source: Arc::from(""),
+            source: Text::default(),
             bom: false,
         }
     }
@@ -545,6 +610,7 @@ impl Document {
         self.nodes.shrink_to_fit();
         self.elems.shrink_to_fit();
         self.attrs.shrink_to_fit();
+        self.attr_side.shrink_to_fit();
         self.strs.shrink_to_fit();
         self.owned.shrink_to_fit();
     }
@@ -612,17 +678,74 @@ impl Document {
         let name = self.own(name);
         let value = self.own(value);
         let ns = self.intern_ns(ns);
-        self.push_attr_data(
-            id,
-            AttrData {
-                name,
-                value,
+        let a = self.side_attr(
+            name,
+            value,
+            AttrSide {
                 span,
                 value_start: NONE,
                 ns,
                 quote: b'"',
             },
         );
+        self.push_attr_data(id, a);
+    }
+
+    /// An attribute whose spans go to the side list.
+    fn side_attr(&mut self, name: Str, value: Str, side: AttrSide) -> AttrData {
+        let end = u32::try_from(self.attr_side.len()).unwrap_or(NONE);
+        self.attr_side.push(side);
+        AttrData {
+            name,
+            value,
+            end,
+            gap: SIDE,
+            ns: 0,
+        }
+    }
+
+    /// A parsed attribute of this document's text: `name` (a range of it)
+    /// starts its span, which ends at `end`, and its value starts at
+    /// `value_start`, between quotes `quote`.
+    fn parsed_attr(
+        &mut self,
+        name: Str,
+        value: Str,
+        value_start: u32,
+        end: u32,
+        ns: u32,
+    ) -> AttrData {
+        let gap = value_start
+            .checked_sub(name.off)
+            .and_then(|g| u16::try_from(g).ok());
+        match (gap, u16::try_from(ns)) {
+            (Some(gap), Ok(ns)) if gap != SIDE => AttrData {
+                name,
+                value,
+                end,
+                gap,
+                ns,
+            },
+            _ => {
+                let quote = self
+                    .source
+                    .as_bytes()
+                    .get((value_start as usize).wrapping_sub(1))
+                    .copied()
+                    .unwrap_or(b'"');
+                let side = AttrSide {
+                    span: Span {
+                        file: self.file,
+                        start: name.off,
+                        end,
+                    },
+                    value_start,
+                    ns,
+                    quote,
+                };
+                self.side_attr(name, value, side)
+            }
+        }
     }
 
     fn push_attr_data(&mut self, id: NodeId, a: AttrData) {
@@ -747,14 +870,21 @@ impl Document {
             return false;
         };
         let start = e.d.attr_start as usize;
-        let Some(i) = e.attrs().position(|a| a.name() == name) else {
+        let Some((i, old)) = e.attrs().enumerate().find(|(_, a)| a.name() == name) else {
             return false;
+        };
+        // Its name no longer starts its span: the spans go to the side.
+        let side = AttrSide {
+            span: old.span(),
+            value_start: old.value_start().unwrap_or(NONE),
+            ns: old.side().map_or(u32::from(old.d.ns), |x| x.ns),
+            quote: old.quote(),
         };
         let n = self.own(new_name);
         let v = self.own(value);
-        if let Some(a) = self.attrs.get_mut(start + i) {
-            a.name = n;
-            a.value = v;
+        let a = self.side_attr(n, v, side);
+        if let Some(slot) = self.attrs.get_mut(start + i) {
+            *slot = a;
         }
         if let Some(node) = self.nodes.get_mut(id.0 as usize) {
             node.raw = false;
@@ -799,7 +929,7 @@ mod tests {
 
     fn parse_str(s: &str) -> (Option<Document>, Vec<crate::diag::Diagnostic>) {
         let mut sm = SourceMap::new();
-        let text: Arc<str> = Arc::from(s);
+        let text = Text::from(s);
         let id = sm.add("t.xml", None, text.clone());
         parse(&text, id, &ParseOptions::default())
     }
@@ -860,6 +990,128 @@ mod tests {
             assert!(d.message.contains(needle), "{src}: {}", d.message);
             assert!(d.span.is_some());
         }
+    }
+
+    fn parse_with(
+        s: &str,
+        opts: &ParseOptions,
+    ) -> (Option<Document>, Vec<crate::diag::Diagnostic>) {
+        let mut sm = SourceMap::new();
+        let text = Text::from(s);
+        let id = sm.add("t.xml", None, text.clone());
+        parse(&text, id, opts)
+    }
+
+    /// Without blank texts, the indentation between tags is gone (so the
+    /// document is not for writing back), leaf texts and texts that are
+    /// not blank stay, and the node limit falls at the same place.
+    #[test]
+    fn blank_texts_can_be_left_out() {
+        let src = "<r>\n  <a> 1 </a>\n  <b>  </b>\n  <!-- c -->\n  <m>x <i/> y</m>\n  <e/>\n</r>\n";
+        let lean = ParseOptions {
+            blank_text: false,
+            ..ParseOptions::default()
+        };
+        let (full, _) = parse_with(src, &ParseOptions::default());
+        let (doc, diags) = parse_with(src, &lean);
+        assert!(diags.is_empty(), "{diags:?}");
+        let (full, doc) = (full.unwrap(), doc.unwrap());
+        assert_eq!(write::to_string(&full), src);
+        // Written back, only the indentation is missing.
+        let squeeze = |t: &str| t.split_whitespace().collect::<String>();
+        assert_eq!(squeeze(&write::to_string(&doc)), squeeze(src));
+        assert!(doc.len() < full.len());
+        let root = doc.root.unwrap();
+        let kinds: Vec<&str> = doc
+            .element(root)
+            .unwrap()
+            .children()
+            .map(|c| match doc.node(c) {
+                Some(NodeKind::Element(e)) => e.name(),
+                Some(NodeKind::Comment(_)) => "comment",
+                Some(NodeKind::Text { value, .. }) if value.trim().is_empty() => "blank",
+                _ => "other",
+            })
+            .collect();
+        // The blank before the comment is followed by markup that is not
+        // a tag: it stays.
+        assert_eq!(kinds, ["a", "b", "blank", "comment", "m", "e"]);
+        let text_of = |d: &Document, name: &str| {
+            let (id, _) = d
+                .child_elements(d.root.unwrap())
+                .find(|(_, e)| e.name() == name)
+                .unwrap();
+            d.text(id)
+        };
+        for name in ["a", "b", "m"] {
+            assert_eq!(text_of(&doc, name), text_of(&full, name), "{name}");
+        }
+        // 14 nodes with the blanks: a limit of 14 passes and 13 fails, both ways.
+        for (max_nodes, ok) in [(full.len(), true), (full.len() - 1, false)] {
+            for blank_text in [true, false] {
+                let opts = ParseOptions {
+                    max_nodes,
+                    blank_text,
+                    ..ParseOptions::default()
+                };
+                assert_eq!(
+                    parse_with(src, &opts).0.is_some(),
+                    ok,
+                    "{max_nodes} {blank_text}"
+                );
+            }
+        }
+    }
+
+    /// Attributes keep their spans and quotes whether they are plain
+    /// parsed ones, have a gap past 16 bits or a prefix, or were changed.
+    #[test]
+    fn attribute_spans_survive_every_record_form() {
+        let pad = " ".repeat(70_000);
+        let src = format!("<r xmlns:p=\"u\"><a x='1' y{pad}=\"2\" p:z=\"&amp;3\"/></r>");
+        let (doc, diags) = parse_with(&src, &ParseOptions::default());
+        assert!(diags.is_empty(), "{diags:?}");
+        let mut doc = doc.unwrap();
+        let (aid, a) = doc.child_elements(doc.root.unwrap()).next().unwrap();
+        let got: Vec<_> = a
+            .attrs()
+            .map(|t| {
+                (
+                    t.name().to_string(),
+                    t.value().to_string(),
+                    src[t.span().range()].len(),
+                    src[t.name_span().range()].to_string(),
+                    src[t.value_span().range()].to_string(),
+                    t.quote(),
+                    t.ns().map(str::to_string),
+                )
+            })
+            .collect();
+        assert_eq!(
+            got[0],
+            (
+                "x".into(),
+                "1".into(),
+                5,
+                "x".into(),
+                "1".into(),
+                b'\'',
+                None
+            )
+        );
+        assert_eq!(got[1].2, 70_005);
+        assert_eq!(
+            (got[1].3.as_str(), got[1].4.as_str(), got[1].5),
+            ("y", "2", b'"')
+        );
+        assert_eq!(got[2].4, "&amp;3");
+        assert_eq!((got[2].1.as_str(), got[2].6.as_deref()), ("&3", Some("u")));
+        let before = doc.element(aid).unwrap().attr("x").unwrap().span();
+        assert!(doc.set_attr(aid, "x", "w", "9"));
+        let w = doc.element(aid).unwrap().attr("w").unwrap();
+        assert_eq!((w.value(), w.span(), w.quote()), ("9", before, b'\''));
+        // A changed element is written canonically, in double quotes.
+        assert!(write::to_string(&doc).contains("<a w=\"9\" y=\"2\" p:z=\"&amp;3\"/>"));
     }
 
     #[test]

@@ -1,13 +1,12 @@
 //! Building the tree from quick-xml events.
 
 use super::escape::unescape;
-use super::{AttrData, Document, Kind, NONE, NodeId, Str};
+use super::{Document, Kind, NONE, NodeId, Str};
 use crate::diag::{Diagnostic, Limit};
-use crate::source::{FileId, Span};
+use crate::source::{FileId, Span, Text};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 use std::collections::HashSet;
-use std::sync::Arc;
 
 mod fast;
 
@@ -25,6 +24,17 @@ pub struct ParseOptions {
     pub max_depth: usize,
     /// Most nodes (elements, texts, comments…) in one file (`--max-xml-nodes`).
     pub max_nodes: usize,
+    /// Whether to keep the text nodes that are only whitespace (no
+    /// reference) right before a child element, or right before the end
+    /// tag of an element whose last child is an element: the indentation
+    /// between tags. Readers that never write the document back (lint,
+    /// meshes) drop them, which saves a node per tag; written back, such a
+    /// document has lost its indentation. They still count
+    /// against `max_nodes`, so a limit is hit at the same place either
+    /// way. Without them, [`Document::text`] of mixed content (text and
+    /// elements in one element) lacks those blanks; a leaf element's text
+    /// is the same.
+    pub blank_text: bool,
 }
 
 impl Default for ParseOptions {
@@ -32,6 +42,7 @@ impl Default for ParseOptions {
         ParseOptions {
             max_depth: 1000,
             max_nodes: 20_000_000,
+            blank_text: true,
         }
     }
 }
@@ -39,7 +50,7 @@ impl Default for ParseOptions {
 /// Parses `text` (the contents of `file`). A document that is not
 /// well-formed XML gives `None` and a diagnostic with its position.
 pub fn parse(
-    text: &Arc<str>,
+    text: &Text,
     file: FileId,
     opts: &ParseOptions,
 ) -> (Option<Document>, Vec<Diagnostic>) {
@@ -82,8 +93,11 @@ struct Builder<'a> {
     /// Whether that text is known to hold no reference (set by the fast
     /// reader, which has looked).
     pending_plain: bool,
+    /// Blank texts left out (`ParseOptions::blank_text` off), counted
+    /// against the node limit.
+    dropped: usize,
     /// The attributes of the tag being read, before its element exists.
-    scratch: Vec<AttrData>,
+    scratch: Vec<TagAttr>,
     /// The attribute names of the tag being read, and past a few of them
     /// the same as a set, for the duplicate check.
     names: Vec<&'a str>,
@@ -92,7 +106,7 @@ struct Builder<'a> {
 }
 
 impl<'a> Builder<'a> {
-    fn new(text: &'a Arc<str>, file: FileId, opts: &'a ParseOptions) -> Builder<'a> {
+    fn new(text: &'a Text, file: FileId, opts: &'a ParseOptions) -> Builder<'a> {
         let mut doc = Document::new(file);
         doc.source = text.clone();
         // Every node but the text between tags starts with `<`, and there
@@ -116,6 +130,7 @@ impl<'a> Builder<'a> {
             ns_marks: Vec::new(),
             pending_text: None,
             pending_plain: false,
+            dropped: 0,
             scratch: Vec::new(),
             names: Vec::new(),
             seen: HashSet::new(),
@@ -157,11 +172,13 @@ impl<'a> Builder<'a> {
                     continue;
                 }
                 Event::Eof => {
-                    self.flush_text()?;
+                    self.flush_text(Next::Other)?;
                     self.doc.shrink_to_fit();
                     return self.finish();
                 }
-                _ => self.flush_text()?,
+                Event::Start(_) | Event::Empty(_) => self.flush_text(Next::Start)?,
+                Event::End(_) => self.flush_text(Next::End)?,
+                _ => self.flush_text(Next::Other)?,
             }
             self.check_count(start)?;
             match ev {
@@ -194,7 +211,7 @@ impl<'a> Builder<'a> {
     }
 
     fn check_count(&self, at: usize) -> Result<(), Fatal> {
-        if self.doc.len() >= self.opts.max_nodes {
+        if self.doc.len() + self.dropped >= self.opts.max_nodes {
             return Err(Limit::MaxXmlNodes
                 .exceeded(format!("more than {} XML nodes", self.opts.max_nodes))
                 .at(self.span(at, at + 1))
@@ -232,11 +249,18 @@ impl<'a> Builder<'a> {
         Ok(())
     }
 
-    fn flush_text(&mut self) -> Result<(), Fatal> {
+    /// Turns the pending text into a node; `next` is what follows it.
+    fn flush_text(&mut self, next: Next) -> Result<(), Fatal> {
         let Some((s, e)) = self.pending_text.take() else {
             return Ok(());
         };
         let raw = self.text.get(s..e).unwrap_or("");
+        if !self.opts.blank_text && self.droppable(raw, next) {
+            self.pending_plain = false;
+            self.check_count(s)?;
+            self.dropped += 1;
+            return Ok(());
+        }
         let value = if std::mem::take(&mut self.pending_plain) {
             std::borrow::Cow::Borrowed(raw)
         } else {
@@ -260,6 +284,28 @@ impl<'a> Builder<'a> {
             }
         };
         self.attach(id, s)
+    }
+
+    /// Whether `raw`, followed by `next`, is indentation between tags (see
+    /// [`ParseOptions::blank_text`]).
+    fn droppable(&self, raw: &str, next: Next) -> bool {
+        let Some(&parent) = self.stack.last() else {
+            return false;
+        };
+        let after_element = || {
+            self.doc
+                .element(parent)
+                .and_then(|e| e.last_child())
+                .is_some_and(|c| self.doc.element(c).is_some())
+        };
+        let ok = match next {
+            Next::Start => true,
+            Next::End => after_element(),
+            Next::Other => false,
+        };
+        ok && raw
+            .bytes()
+            .all(|b| matches!(b, b' ' | b'\t' | b'\r' | b'\n'))
     }
 
     /// A string of the source text that quick-xml handed back: its range
@@ -359,15 +405,17 @@ impl<'a> Builder<'a> {
             NONE,
             self.span(start, end),
         );
-        for mut a in attrs.iter().copied() {
+        for a in attrs.iter().copied() {
             // Attribute names of a parsed tag are ranges of the source.
             let an: &'a str = text.get(source_range(a.name)).unwrap_or("");
-            if let Some(p) = prefix(an)
-                && p != "xmlns"
-            {
-                a.ns = self.resolve_prefix(p, false, a.span.start as usize, an);
-            }
-            self.doc.push_attr_data(id, a);
+            let ns = match prefix(an) {
+                Some(p) if p != "xmlns" => self.resolve_prefix(p, false, a.name.off as usize, an),
+                _ => 0,
+            };
+            let d = self
+                .doc
+                .parsed_attr(a.name, a.value, a.value_start, a.end, ns);
+            self.doc.push_attr_data(id, d);
         }
         self.scratch = attrs;
         self.attach(id, start)?;
@@ -413,7 +461,7 @@ impl<'a> Builder<'a> {
         e: &BytesStart<'_>,
         start: usize,
         end: usize,
-        out: &mut Vec<AttrData>,
+        out: &mut Vec<TagAttr>,
     ) -> Result<(), Fatal> {
         let text: &'a str = self.text;
         self.start_tag();
@@ -464,7 +512,7 @@ impl<'a> Builder<'a> {
         v0: usize,
         raw: &str,
         plain: bool,
-        out: &mut Vec<AttrData>,
+        out: &mut Vec<TagAttr>,
     ) -> Result<(), Fatal> {
         // Duplicates: a tag with a few attributes compares with the earlier
         // ones; past `SMALL` they go into a set (quick-xml's own check
@@ -496,19 +544,11 @@ impl<'a> Builder<'a> {
             std::borrow::Cow::Borrowed(_) => Document::source_str(v0, v0 + raw.len()),
             std::borrow::Cow::Owned(o) => self.doc.own(&o),
         };
-        let quote = self
-            .text
-            .as_bytes()
-            .get(v0.wrapping_sub(1))
-            .copied()
-            .unwrap_or(b'"');
-        out.push(AttrData {
+        out.push(TagAttr {
             name: Document::source_str(k0, k0 + name.len()),
             value,
-            span: self.span(k0, v0 + raw.len() + 1),
             value_start: u32::try_from(v0).unwrap_or(NONE),
-            ns: 0,
-            quote,
+            end: u32::try_from(v0 + raw.len() + 1).unwrap_or(NONE),
         });
         Ok(())
     }
@@ -520,7 +560,7 @@ impl<'a> Builder<'a> {
         (p >= base && p + part.len() <= base + self.text.len()).then(|| p - base)
     }
 
-    fn push_ns(&mut self, attrs: &[AttrData]) -> usize {
+    fn push_ns(&mut self, attrs: &[TagAttr]) -> usize {
         let text: &'a str = self.text;
         let mut n = 0;
         for a in attrs {
@@ -582,6 +622,27 @@ impl<'a> Builder<'a> {
             }
         }
     }
+}
+
+/// An attribute of the tag being read, before its element exists: its
+/// name and value, where its value starts and where it ends.
+#[derive(Clone, Copy, Debug)]
+struct TagAttr {
+    name: Str,
+    value: Str,
+    value_start: u32,
+    end: u32,
+}
+
+/// What follows a run of text.
+#[derive(Clone, Copy)]
+enum Next {
+    /// A start tag (or an empty element's tag).
+    Start,
+    /// An end tag.
+    End,
+    /// Anything else: a comment, a PI, CDATA, the end of the file.
+    Other,
 }
 
 /// The part of a name before its first `:` (a loop: names are short, and

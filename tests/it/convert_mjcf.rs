@@ -87,7 +87,7 @@ fn maps_links_joints_geoms_and_mimic_to_stdout() {
     // well-formed XML (found by the mjcf_write fuzz target: the banner
     // comment held `--`)
     let mut sm = capstan::source::SourceMap::new();
-    let t: std::sync::Arc<str> = std::sync::Arc::from(s.as_str());
+    let t = capstan::source::Text::from(s.as_str());
     let id = sm.add("out.xml", None, t.clone());
     let (doc, diags) = capstan::xml::parse(&t, id, &Default::default());
     assert!(

@@ -13,7 +13,6 @@ use common::{capstan, example};
 use capstan::xml::{Document, NodeId, ParseOptions, parse};
 use common::peers::{describe, repo_dir, scratch_dir};
 use serde_json::Value;
-use std::sync::Arc;
 
 const EXAMPLES: [&str; 4] = [
     "tsai-lee-finger.urdf",
@@ -34,7 +33,7 @@ fn analysis(file: &str) -> Value {
 
 fn svg_doc(text: &str) -> Document {
     let (doc, diags) = parse(
-        &Arc::from(text),
+        &capstan::source::Text::from(text),
         Default::default(),
         &ParseOptions::default(),
     );

@@ -80,7 +80,7 @@ enum Canon {
 
 fn canon(text: &str) -> Vec<Canon> {
     let mut sm = SourceMap::new();
-    let t: std::sync::Arc<str> = std::sync::Arc::from(text);
+    let t = capstan::source::Text::from(text);
     let id = sm.add("out", None, t.clone());
     let (doc, diags) = xml::parse(&t, id, &ParseOptions::default());
     let doc = doc.unwrap_or_else(|| panic!("output does not parse: {diags:?}\n{text}"));
@@ -506,7 +506,7 @@ fn expander_output_always_parses() {
     }
     assert!(outputs.len() > 100, "only {} outputs", outputs.len());
     for (name, text) in &outputs {
-        let text: std::sync::Arc<str> = std::sync::Arc::from(text.as_str());
+        let text = capstan::source::Text::from(text.as_str());
         let (doc, diags) = xml::parse(&text, Default::default(), &ParseOptions::default());
         let errors: Vec<_> = diags.iter().filter(|d| d.is_error()).collect();
         assert!(doc.is_some() && errors.is_empty(), "{name}: {errors:?}");

@@ -6,12 +6,11 @@ use capstan::source::SourceMap;
 use capstan::xml::{ParseOptions, parse, write};
 use common::peers::{peer_script, python, require_peer, shared_dir};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 fn round_trip(path: &Path) -> Result<(), String> {
     let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
     let (text, bom) = capstan::source::decode(&bytes).map_err(|e| e.message)?;
-    let text: Arc<str> = Arc::from(text);
+    let text = capstan::source::Text::from(text);
     let mut sm = SourceMap::new();
     let id = sm.add(path.display().to_string(), None, text.clone());
     let (doc, diags) = parse(&text, id, &ParseOptions::default());

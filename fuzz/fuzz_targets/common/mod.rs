@@ -16,6 +16,7 @@ use std::time::Duration;
 pub const PARSE: ParseOptions = ParseOptions {
     max_depth: 200,
     max_nodes: 100_000,
+    blank_text: true,
 };
 
 pub fn eval_limits() -> EvalLimits {

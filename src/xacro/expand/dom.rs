@@ -9,7 +9,6 @@ use crate::source::Span;
 use crate::xml::{Document, NodeId, NodeKind};
 use foldhash::HashSet;
 use std::rc::Rc;
-use std::sync::Arc;
 
 /// Shared, immutable text: cloning a node (every macro call copies the
 /// macro's body) copies pointers, not strings.
@@ -240,7 +239,7 @@ pub struct Dom {
     recent: Vec<Option<Str>>,
     /// The text of each imported file, as the `Rc` that imported texts
     /// and attribute values point into (by the parsed file's text).
-    sources: Vec<(Arc<str>, Rc<str>)>,
+    sources: Vec<(crate::source::Text, Rc<str>)>,
     /// See [`Dom::empty`].
     empty: Option<Str>,
 }
@@ -747,7 +746,7 @@ impl Dom {
         let copy = match self
             .sources
             .iter()
-            .find(|(s, _)| Arc::ptr_eq(s, &doc.source))
+            .find(|(s, _)| crate::source::Text::ptr_eq(s, &doc.source))
         {
             Some((_, c)) => c.clone(),
             None => {

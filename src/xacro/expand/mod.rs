@@ -212,7 +212,7 @@ pub(crate) struct Expander<'a> {
 
 /// One parsed file.
 struct Parsed {
-    text: Arc<str>,
+    text: crate::source::Text,
     file: crate::source::FileId,
     doc: Rc<Document>,
     warnings: Vec<Diagnostic>,
@@ -500,7 +500,7 @@ impl Expander<'_> {
                 return Ok((doc, id));
             }
         }
-        let text: std::sync::Arc<str> = std::sync::Arc::from(text);
+        let text = crate::source::Text::from(text);
         let id = self.sources.add(
             path.display().to_string(),
             Some(path.to_path_buf()),

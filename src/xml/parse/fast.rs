@@ -13,7 +13,7 @@
 //! error messages, only with the trees it builds (`tests` below compares
 //! both readers on every file of the repository and on broken variants).
 
-use super::{AttrData, Builder, Fatal, Kind};
+use super::{Builder, Fatal, Kind, Next, TagAttr};
 use crate::xml::Document;
 
 /// The fast reader stopped; read the file with quick-xml instead.
@@ -88,7 +88,13 @@ impl<'a> Builder<'a> {
                 self.pending_text = Some((i, lt));
                 self.pending_plain = plain;
             }
-            self.flush_text()?;
+            let next = match b.get(lt + 1) {
+                None => Next::Other,
+                Some(b'/') => Next::End,
+                Some(b'!' | b'?') => Next::Other,
+                Some(_) => Next::Start,
+            };
+            self.flush_text(next)?;
             if lt >= b.len() {
                 self.doc.shrink_to_fit();
                 self.finish()?;
@@ -146,7 +152,7 @@ impl<'a> Builder<'a> {
 
     /// The attribute at `p` of a start tag, into `out`; gives the offset
     /// after its closing quote.
-    fn fast_attr(&mut self, mut p: usize, out: &mut Vec<AttrData>) -> Result<usize, GiveUp> {
+    fn fast_attr(&mut self, mut p: usize, out: &mut Vec<TagAttr>) -> Result<usize, GiveUp> {
         let text: &'a str = self.text;
         let b = text.as_bytes();
         let at = |p: usize| b.get(p).copied().unwrap_or(0);
@@ -255,12 +261,11 @@ impl<'a> Builder<'a> {
 #[cfg(test)]
 mod tests {
     use super::super::{Builder, ParseOptions};
-    use crate::source::FileId;
-    use std::sync::Arc;
+    use crate::source::{FileId, Text};
 
     /// The fast reader on `text`: the tree (as its debug form) and the
     /// warnings, or `None` when it gives up.
-    fn fast(text: &Arc<str>) -> Option<String> {
+    fn fast(text: &Text) -> Option<String> {
         let opts = ParseOptions::default();
         let mut b = Builder::new(text, FileId::default(), &opts);
         b.run_fast().ok()?;
@@ -270,7 +275,7 @@ mod tests {
     }
 
     /// The quick-xml reader on `text`, as [`fast`] gives it.
-    fn slow(text: &Arc<str>) -> String {
+    fn slow(text: &Text) -> String {
         let opts = ParseOptions::default();
         let mut b = Builder::new(text, FileId::default(), &opts);
         match b.run() {
@@ -285,7 +290,7 @@ mod tests {
     /// Whether the fast reader reads `text`; when it does, the quick-xml
     /// reader must build the same.
     fn same(text: &str) -> bool {
-        let text: Arc<str> = Arc::from(text);
+        let text = Text::from(text);
         let Some(f) = fast(&text) else {
             return false;
         };
