@@ -14,6 +14,8 @@ use std::path::{Path, PathBuf};
 /// `--to mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
     let mut session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
+    // The MJCF is written from the model, never from the URDF's tree.
+    session.limits.xml.blank_text = false;
     // One file per run, and the process exits after writing: freeing a
     // large file's tree and model is millions of small frees (12% of
     // converting a 20,000-link tree), so they are left to the OS.
