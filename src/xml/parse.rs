@@ -210,14 +210,22 @@ impl<'a> Builder<'a> {
         }
     }
 
+    /// Room for one more node under `--max-xml-nodes` (inlined: it runs
+    /// for every node; the refusal is out of line).
+    #[inline]
     fn check_count(&self, at: usize) -> Result<(), Fatal> {
         if self.doc.len() + self.dropped >= self.opts.max_nodes {
-            return Err(Limit::MaxXmlNodes
-                .exceeded(format!("more than {} XML nodes", self.opts.max_nodes))
-                .at(self.span(at, at + 1))
-                .into());
+            return Err(self.too_many_nodes(at));
         }
         Ok(())
+    }
+
+    #[cold]
+    fn too_many_nodes(&self, at: usize) -> Fatal {
+        Limit::MaxXmlNodes
+            .exceeded(format!("more than {} XML nodes", self.opts.max_nodes))
+            .at(self.span(at, at + 1))
+            .into()
     }
 
     fn finish(&mut self) -> Result<(), Fatal> {
@@ -249,18 +257,33 @@ impl<'a> Builder<'a> {
         Ok(())
     }
 
-    /// Turns the pending text into a node; `next` is what follows it.
+    /// Turns the pending text into a node, or leaves it out (see
+    /// [`ParseOptions::blank_text`]); `next` is what follows it. Inlined,
+    /// with the node made out of line: most texts of a file read without
+    /// blanks are left out.
+    #[inline]
     fn flush_text(&mut self, next: Next) -> Result<(), Fatal> {
-        let Some((s, e)) = self.pending_text.take() else {
+        let Some((s, e)) = self.pending_text else {
             return Ok(());
         };
         let raw = self.text.get(s..e).unwrap_or("");
         if !self.opts.blank_text && self.droppable(raw, next) {
+            self.pending_text = None;
             self.pending_plain = false;
             self.check_count(s)?;
             self.dropped += 1;
             return Ok(());
         }
+        self.text_node()
+    }
+
+    /// The pending text as a node.
+    #[inline(never)]
+    fn text_node(&mut self) -> Result<(), Fatal> {
+        let Some((s, e)) = self.pending_text.take() else {
+            return Ok(());
+        };
+        let raw = self.text.get(s..e).unwrap_or("");
         let value = if std::mem::take(&mut self.pending_plain) {
             std::borrow::Cow::Borrowed(raw)
         } else {
@@ -288,6 +311,7 @@ impl<'a> Builder<'a> {
 
     /// Whether `raw`, followed by `next`, is indentation between tags (see
     /// [`ParseOptions::blank_text`]).
+    #[inline]
     fn droppable(&self, raw: &str, next: Next) -> bool {
         let Some(&parent) = self.stack.last() else {
             return false;
@@ -405,6 +429,9 @@ impl<'a> Builder<'a> {
             NONE,
             self.span(start, end),
         );
+        // The new element's list starts at the end of the attribute list
+        // (`push_elem_data`): its attributes go straight there.
+        let first = self.doc.attrs.len();
         for a in attrs.iter().copied() {
             // Attribute names of a parsed tag are ranges of the source.
             let an: &'a str = text.get(source_range(a.name)).unwrap_or("");
@@ -415,7 +442,10 @@ impl<'a> Builder<'a> {
             let d = self
                 .doc
                 .parsed_attr(a.name, a.value, a.value_start, a.end, ns);
-            self.doc.push_attr_data(id, d);
+            self.doc.attrs.push(d);
+        }
+        if let Some(e) = self.doc.elems.last_mut() {
+            e.attr_len = u32::try_from(self.doc.attrs.len() - first).unwrap_or(0);
         }
         self.scratch = attrs;
         self.attach(id, start)?;
