@@ -15,7 +15,6 @@ use capstan::source::{PackageResolver, SourceMap};
 use capstan::xml::{ParseOptions, parse};
 use libfuzzer_sys::fuzz_target;
 use std::fmt::Write;
-use std::sync::Arc;
 
 const MAX_LINKS: usize = 24;
 

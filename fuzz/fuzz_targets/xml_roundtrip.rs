@@ -9,7 +9,6 @@
 use capstan::source::{SourceMap, decode};
 use capstan::xml::{Document, NodeKind, ParseOptions, parse, write};
 use libfuzzer_sys::fuzz_target;
-use std::sync::Arc;
 
 /// Small limits so deep or huge inputs stop early instead of timing out.
 const OPTS: ParseOptions = ParseOptions {
