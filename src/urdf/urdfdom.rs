@@ -73,8 +73,11 @@ fn inline(m: &MaterialRef) -> bool {
     m.color.is_some() || m.texture.is_some()
 }
 
-/// Every visual material urdfdom looks up, in its order, with the outcome.
-pub fn visual_materials(robot: &Robot) -> Vec<VisualMaterial<'_>> {
+/// Calls `f` on every visual material urdfdom looks up, in its order, with
+/// the outcome (an `Undefined`'s `later` left `None`: see
+/// [`undefined_materials`]). No list is built: the 20,000-link chain's was
+/// 3.4 MB at lint's peak for a rule that keeps none of it.
+pub fn each_visual_material<'r>(robot: &'r Robot, mut f: impl FnMut(VisualMaterial<'r>)) {
     let mut registry: BTreeMap<&str, Registered> = BTreeMap::new();
     for m in robot.materials.values() {
         registry.entry(&m.name.value).or_insert(Registered {
@@ -83,7 +86,6 @@ pub fn visual_materials(robot: &Robot) -> Vec<VisualMaterial<'_>> {
             link: None,
         });
     }
-    let mut out = Vec::new();
     for (h, l) in robot.links.iter() {
         for v in read_visuals(l) {
             let Some(m) = &v.material else { continue };
@@ -111,7 +113,7 @@ pub fn visual_materials(robot: &Robot) -> Vec<VisualMaterial<'_>> {
                 }
                 None => Outcome::Undefined { later: None },
             };
-            out.push(VisualMaterial {
+            f(VisualMaterial {
                 link: h,
                 material: m,
                 name,
@@ -119,8 +121,30 @@ pub fn visual_materials(robot: &Robot) -> Vec<VisualMaterial<'_>> {
             });
         }
     }
+}
+
+/// Every visual material urdfdom looks up, in its order, with the outcome.
+pub fn visual_materials(robot: &Robot) -> Vec<VisualMaterial<'_>> {
+    let mut out = Vec::new();
+    each_visual_material(robot, |v| out.push(v));
     fill_later(&mut out);
     out
+}
+
+/// The visual materials urdfdom finds undefined, in its order, each with
+/// its `later` definition: [`visual_materials`] filtered, but the whole
+/// list is made only when some reference is undefined.
+pub fn undefined_materials(robot: &Robot) -> Vec<VisualMaterial<'_>> {
+    let mut any = false;
+    each_visual_material(robot, |v| {
+        any |= matches!(v.outcome, Outcome::Undefined { .. });
+    });
+    if !any {
+        return Vec::new();
+    }
+    let mut all = visual_materials(robot);
+    all.retain(|v| matches!(v.outcome, Outcome::Undefined { .. }));
+    all
 }
 
 /// For each undefined reference, the first later visual that defines the

@@ -1,7 +1,7 @@
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
-use crate::urdf::urdfdom::{Outcome, visual_materials};
+use crate::urdf::urdfdom::{Outcome, each_visual_material};
 
 declare_rule! {
     /// Two materials have the same name.
@@ -45,9 +45,9 @@ declare_rule! {
 }
 
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    for v in visual_materials(cx.robot) {
+    each_visual_material(cx.robot, |v| {
         let Outcome::Found { def, differs: true } = v.outcome else {
-            continue;
+            return;
         };
         out.push(
             Diagnostic::secondary(
@@ -62,5 +62,5 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .also(def.span, "the definition urdfdom uses")
             .help("give the second colour its own material name"),
         );
-    }
+    });
 }

@@ -1,7 +1,7 @@
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::lint::{LintContext, declare_rule};
-use crate::urdf::urdfdom::{Outcome, visual_materials};
+use crate::urdf::urdfdom::{Outcome, undefined_materials};
 
 declare_rule! {
     /// A visual uses a material name that urdfdom has not registered.
@@ -63,7 +63,7 @@ declare_rule! {
 }
 
 fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    for v in visual_materials(cx.robot) {
+    for v in undefined_materials(cx.robot) {
         let Outcome::Undefined { later } = v.outcome else {
             continue;
         };
