@@ -140,13 +140,13 @@ impl<'a> Names<'a> {
         Names {
             joints: robot
                 .joint_names
-                .iter()
-                .map(|(k, &h)| (k.as_str(), h))
+                .handles()
+                .map(|h| (robot.joint_name(h), h))
                 .collect(),
             links: robot
                 .link_names
-                .iter()
-                .map(|(k, &h)| (k.as_str(), h))
+                .handles()
+                .map(|h| (robot.link_name(h), h))
                 .collect(),
         }
     }

@@ -123,3 +123,50 @@ impl<T> std::ops::Index<Handle<T>> for Arena<T> {
         &self.items[h.index()]
     }
 }
+
+/// An item with a name its arena is indexed by.
+pub trait Named {
+    fn name(&self) -> &str;
+}
+
+/// The handles of an arena's first definitions, sorted by name and looked
+/// up by binary search against the arena's own names: 4 bytes a name, not
+/// the copy of each name a `BTreeMap<String, Handle>` held (the
+/// 20,000-link chain's two maps were ~3 MB of lint's peak).
+#[derive(Debug, Clone)]
+pub struct NameIndex<T> {
+    sorted: Vec<Handle<T>>,
+}
+
+impl<T> Default for NameIndex<T> {
+    fn default() -> Self {
+        NameIndex { sorted: Vec::new() }
+    }
+}
+
+impl<T: Named> NameIndex<T> {
+    /// The index of `firsts`, handles of `arena` with distinct names.
+    pub fn new(arena: &Arena<T>, mut firsts: Vec<Handle<T>>) -> NameIndex<T> {
+        let name = |h: &Handle<T>| arena.get(*h).map_or("", |t| t.name());
+        firsts.sort_unstable_by(|a, b| name(a).cmp(name(b)));
+        NameIndex { sorted: firsts }
+    }
+    /// The handle named `name` (`arena` is the one the index was built on).
+    pub fn get(&self, arena: &Arena<T>, name: &str) -> Option<Handle<T>> {
+        let i = self
+            .sorted
+            .binary_search_by(|h| arena.get(*h).map_or("", |t| t.name()).cmp(name))
+            .ok()?;
+        self.sorted.get(i).copied()
+    }
+    pub fn len(&self) -> usize {
+        self.sorted.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.sorted.is_empty()
+    }
+    /// The indexed handles in name order.
+    pub fn handles(&self) -> impl ExactSizeIterator<Item = Handle<T>> + '_ {
+        self.sorted.iter().copied()
+    }
+}

@@ -93,12 +93,12 @@
 
 use super::{
     Arena, Calibration, Collision, Dynamics, Geometry, Handle, Inertia, Inertial, Joint, JointKind,
-    Limit, Link, Material, MaterialRef, Mimic, Num, Pose, Robot, SafetyController, Shape, Spanned,
-    Visual,
+    Limit, Link, Material, MaterialRef, Mimic, NameIndex, Named, Num, Pose, Robot,
+    SafetyController, Shape, Spanned, Visual,
 };
 use crate::source::Span;
 use crate::xml::NodeId;
-use std::collections::BTreeMap;
+use std::collections::BTreeSet;
 use std::fmt;
 
 /// The node id of items that came from no document (from urdf-rs).
@@ -507,9 +507,9 @@ pub fn from_urdf_rs(robot: &urdf_rs::Robot) -> Result<Converted, InteropError> {
         let joint = cx.joint(j);
         out.joints.push(joint);
     }
-    out.link_names = cx.names(&out.links, |l| &l.name.value, "link");
-    out.joint_names = cx.names(&out.joints, |j| &j.name.value, "joint");
-    out.material_names = cx.names(&out.materials, |m| &m.name.value, "material");
+    out.link_names = cx.names(&out.links, "link");
+    out.joint_names = cx.names(&out.joints, "joint");
+    out.material_names = cx.names(&out.materials, "material");
     cx.resolve(&mut out);
     let converted = Converted {
         robot: out,
@@ -767,46 +767,55 @@ impl FromCx {
             upper: bound("limit upper", l.upper),
             effort: bound("limit effort", l.effort),
             velocity: bound("limit velocity", l.velocity),
+            // urdf-rs always holds both numbers.
+            effort_written: true,
+            velocity_written: true,
         })
     }
 
-    fn names<T>(
-        &mut self,
-        arena: &Arena<T>,
-        name: impl Fn(&T) -> &String,
-        what: &'static str,
-    ) -> BTreeMap<String, Handle<T>> {
-        let mut map = BTreeMap::new();
+    fn names<T: Named>(&mut self, arena: &Arena<T>, what: &'static str) -> NameIndex<T> {
+        let mut seen = BTreeSet::new();
+        let mut firsts = Vec::new();
         for (h, item) in arena.iter() {
-            let n = name(item);
-            if map.contains_key(n) {
+            let n = item.name();
+            if seen.insert(n) {
+                firsts.push(h);
+            } else {
                 self.defects.push(Problem::DuplicateName {
                     what,
-                    name: n.clone(),
+                    name: n.to_string(),
                 });
-            } else {
-                map.insert(n.clone(), h);
             }
         }
-        map
+        NameIndex::new(arena, firsts)
     }
 
     /// Parent, child and mimic names to handles; a name that resolves to
     /// nothing is a problem.
     fn resolve(&mut self, robot: &mut Robot) {
-        let links = &robot.link_names;
-        let joints = &robot.joint_names;
-        let handles: Vec<Handle<Joint>> = robot.joints.handles().collect();
-        for h in handles {
-            let Some(j) = robot.joints.get_mut(h) else {
-                continue;
-            };
+        // Mimic targets first: the index looks names up in the arena the
+        // loop writes.
+        let targets: Vec<Option<Handle<Joint>>> = robot
+            .joints
+            .values()
+            .map(|j| {
+                let n = j.mimic.as_ref()?.joint_name.as_ref()?;
+                robot.joint(&n.value)
+            })
+            .collect();
+        let Robot {
+            links,
+            link_names,
+            joints,
+            ..
+        } = robot;
+        for (j, target) in joints.values_mut().zip(targets) {
             for (role, name, slot) in [
                 ("parent", &j.parent_name, &mut j.parent),
                 ("child", &j.child_name, &mut j.child),
             ] {
                 let Some(name) = name else { continue };
-                *slot = links.get(&name.value).copied();
+                *slot = link_names.get(links, &name.value);
                 if slot.is_none() {
                     self.defects.push(Problem::UnknownLink {
                         joint: j.name.value.clone(),
@@ -816,9 +825,9 @@ impl FromCx {
                 }
             }
             if let Some(m) = j.mimic.as_mut() {
-                let target = m.joint_name.as_ref().map(|n| n.value.clone());
-                m.joint = target.as_ref().and_then(|t| joints.get(t).copied());
-                if let (Some(target), None) = (target, m.joint) {
+                let target_name = m.joint_name.as_ref().map(|n| n.value.clone());
+                m.joint = target;
+                if let (Some(target), None) = (target_name, m.joint) {
                     self.defects.push(Problem::UnknownMimicJoint {
                         joint: j.name.value.clone(),
                         target,

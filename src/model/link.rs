@@ -1,6 +1,6 @@
 //! Links, their inertial, visual and collision elements, and materials.
 
-use super::{Num, Pose, Spanned};
+use super::{Named, Num, Pose, Spanned};
 use crate::source::Span;
 use crate::xml::NodeId;
 
@@ -112,4 +112,16 @@ pub struct Material {
     pub name: Spanned<String>,
     pub color: Option<[f64; 4]>,
     pub texture: Option<Spanned<String>>,
+}
+
+impl Named for Link {
+    fn name(&self) -> &str {
+        &self.name.value
+    }
+}
+
+impl Named for Material {
+    fn name(&self) -> &str {
+        &self.name.value
+    }
 }

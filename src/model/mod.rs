@@ -13,14 +13,13 @@ mod link;
 mod tendon;
 mod transmission;
 
-pub use arena::{Arena, Handle};
+pub use arena::{Arena, Handle, NameIndex, Named};
 pub use link::*;
 pub use tendon::*;
 pub use transmission::*;
 
 use crate::source::{FileId, Span};
 use crate::xml::NodeId;
-use std::collections::BTreeMap;
 
 /// A value with the span it was read from.
 #[derive(Clone, Debug, PartialEq)]
@@ -64,18 +63,23 @@ pub struct Robot {
     /// Top-level elements the URDF reader does not model (`<gazebo>`,
     /// other namespaces, the tendon extension before its reader runs).
     pub other: Vec<NodeId>,
-    /// Names resolved once; the first definition of a name wins.
-    pub link_names: BTreeMap<String, Handle<Link>>,
-    pub joint_names: BTreeMap<String, Handle<Joint>>,
-    pub material_names: BTreeMap<String, Handle<Material>>,
+    /// Names resolved once; the first definition of a name wins. Each
+    /// index looks names up in its own arena: [`Robot::link`],
+    /// [`Robot::joint`], [`Robot::material`].
+    pub link_names: NameIndex<Link>,
+    pub joint_names: NameIndex<Joint>,
+    pub material_names: NameIndex<Material>,
 }
 
 impl Robot {
     pub fn link(&self, name: &str) -> Option<Handle<Link>> {
-        self.link_names.get(name).copied()
+        self.link_names.get(&self.links, name)
     }
     pub fn joint(&self, name: &str) -> Option<Handle<Joint>> {
-        self.joint_names.get(name).copied()
+        self.joint_names.get(&self.joints, name)
+    }
+    pub fn material(&self, name: &str) -> Option<Handle<Material>> {
+        self.material_names.get(&self.materials, name)
     }
     pub fn link_name(&self, h: Handle<Link>) -> &str {
         self.links.get(h).map_or("?", |l| l.name.value.as_str())
@@ -164,6 +168,12 @@ pub struct Joint {
     pub calibration: Option<Box<Calibration>>,
 }
 
+impl Named for Joint {
+    fn name(&self) -> &str {
+        &self.name.value
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Limit {
     pub span: Span,
@@ -171,6 +181,10 @@ pub struct Limit {
     pub upper: Num,
     pub effort: Num,
     pub velocity: Num,
+    /// Whether `effort` and `velocity` were written at all (a malformed
+    /// value is `None` but written), so lint's U010 does not walk the XML.
+    pub effort_written: bool,
+    pub velocity_written: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]

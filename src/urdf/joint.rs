@@ -5,10 +5,10 @@ use super::values::Ctx;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{
-    Arena, Calibration, Dynamics, Handle, Joint, JointKind, Limit, Link, Mimic, SafetyController,
+    Arena, Calibration, Dynamics, Joint, JointKind, Limit, Link, Mimic, NameIndex,
+    SafetyController,
 };
 use crate::xml::{Element, NodeId};
-use std::collections::BTreeMap;
 
 /// "joint `name`", written only when a diagnostic needs it.
 #[derive(Clone, Copy)]
@@ -77,6 +77,8 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint
         upper: cx.num(l, "upper"),
         effort: cx.num(l, "effort"),
         velocity: cx.num(l, "velocity"),
+        effort_written: l.attr("effort").is_some(),
+        velocity_written: l.attr("velocity").is_some(),
     });
     let dynamics = kids.get("dynamics").map(|d| {
         Box::new(Dynamics {
@@ -183,13 +185,8 @@ fn link_ref(
     }
 }
 
-/// Resolves parent/child link names and mimic joint names to handles.
-pub fn resolve_links(
-    cx: &mut Ctx<'_>,
-    joints: &mut Arena<Joint>,
-    links: &ByName<'_, Link>,
-    joint_names: &BTreeMap<String, Handle<Joint>>,
-) {
+/// Resolves parent/child link names to handles.
+pub fn resolve_links(cx: &mut Ctx<'_>, joints: &mut Arena<Joint>, links: &ByName<'_, Link>) {
     for j in joints.values_mut() {
         for (which, name, slot) in [
             ("parent", &j.parent_name, &mut j.parent),
@@ -215,11 +212,23 @@ pub fn resolve_links(
                 );
             }
         }
-        if let Some(m) = &mut j.mimic {
-            m.joint = m
-                .joint_name
-                .as_ref()
-                .and_then(|n| joint_names.get(&n.value).copied());
+    }
+}
+
+/// Resolves mimic joint names to handles (the few mimics found first: the
+/// index looks names up in the arena being written).
+pub fn resolve_mimics(joints: &mut Arena<Joint>, names: &NameIndex<Joint>) {
+    let found: Vec<_> = joints
+        .iter()
+        .filter_map(|(h, j)| {
+            let m = j.mimic.as_ref()?;
+            let n = m.joint_name.as_ref()?;
+            Some((h, names.get(joints, &n.value)))
+        })
+        .collect();
+    for (h, target) in found {
+        if let Some(m) = joints.get_mut(h).and_then(|j| j.mimic.as_mut()) {
+            m.joint = target;
         }
     }
 }

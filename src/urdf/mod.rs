@@ -14,9 +14,8 @@ pub mod values;
 
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Arena, Handle, Robot, Spanned};
+use crate::model::{Arena, Handle, NameIndex, Named, Robot, Spanned};
 use crate::xml::Document;
-use std::collections::BTreeMap;
 use values::Ctx;
 
 /// Reads a robot from a parsed document.
@@ -116,29 +115,29 @@ fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
         codes::DUPLICATE_MATERIAL,
     )
     .0;
-    joint::resolve_links(cx, &mut robot.joints, &by_name, &robot.joint_names);
+    joint::resolve_links(cx, &mut robot.joints, &by_name);
+    joint::resolve_mimics(&mut robot.joints, &robot.joint_names);
 }
 
-/// The name map of an arena and the same by hash; a repeated name is
+/// The name index of an arena and the same by hash; a repeated name is
 /// reported and the first wins. Repeats are found by hash, in arena order,
-/// and the ordered map is built once from the first of each name (sorted
-/// and built in bulk, not searched once per name).
-fn names<'a, T>(
+/// and the index is sorted once from the first of each name.
+fn names<'a, T: Named>(
     cx: &mut Ctx<'_>,
     arena: &'a Arena<T>,
     name: impl Fn(&T) -> &Spanned<String>,
     what: &str,
     code: crate::diag::Code,
-) -> (BTreeMap<String, Handle<T>>, ByName<'a, T>) {
+) -> (NameIndex<T>, ByName<'a, T>) {
     let mut by_name: ByName<'a, T> = ByName::default();
     by_name.reserve(arena.len());
-    let mut firsts: Vec<(String, Handle<T>)> = Vec::with_capacity(arena.len());
+    let mut firsts: Vec<Handle<T>> = Vec::with_capacity(arena.len());
     for (h, item) in arena.iter() {
         let n = name(item);
         match by_name.entry(n.value.as_str()) {
             std::collections::hash_map::Entry::Vacant(v) => {
                 v.insert(h);
-                firsts.push((n.value.clone(), h));
+                firsts.push(h);
             }
             std::collections::hash_map::Entry::Occupied(o) => {
                 let first_span = arena.get(*o.get()).map(|f| name(f).span);
@@ -156,7 +155,7 @@ fn names<'a, T>(
             }
         }
     }
-    (firsts.into_iter().collect(), by_name)
+    (NameIndex::new(arena, firsts), by_name)
 }
 
 /// Handles by name, borrowing the names from their arena (lookups only:

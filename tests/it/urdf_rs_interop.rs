@@ -171,6 +171,8 @@ fn joint(j: &Joint, v1_2: bool) -> Joint {
             upper: Some(Spanned::new(0.0, Span::default())),
             effort: Some(Spanned::new(0.0, Span::default())),
             velocity: Some(Spanned::new(0.0, Span::default())),
+            effort_written: true,
+            velocity_written: true,
         }),
         None => None,
         Some(l) => {
@@ -180,6 +182,8 @@ fn joint(j: &Joint, v1_2: bool) -> Joint {
                 upper: bound(&l.upper),
                 effort: bound(&l.effort),
                 velocity: bound(&l.velocity),
+                effort_written: true,
+                velocity_written: true,
             };
             let all_zero = [&l.lower, &l.upper, &l.effort, &l.velocity]
                 .iter()

@@ -116,9 +116,8 @@ fn assets_el(robot: &Robot, meshes: &Meshes) -> El {
     let mut asset = El::new("asset");
     for m in robot.materials.values() {
         let first = robot
-            .material_names
-            .get(&m.name.value)
-            .and_then(|h| robot.materials.get(*h));
+            .material(&m.name.value)
+            .and_then(|h| robot.materials.get(h));
         if let (Some(rgba), true) = (m.color, first.is_some_and(|f| std::ptr::eq(f, m))) {
             asset.push(
                 El::new("material")
@@ -557,9 +556,8 @@ fn colour(mut el: El, robot: &Robot, inline: &BTreeMap<&str, [f64; 4]>, vis: &Vi
     }
     let Some(name) = &m.name else { return el };
     let global = robot
-        .material_names
-        .get(&name.value)
-        .and_then(|h| robot.materials.get(*h));
+        .material(&name.value)
+        .and_then(|h| robot.materials.get(h));
     if let Some(g) = global.filter(|g| g.color.is_some()) {
         el.set("material", &g.name.value);
     } else if let Some(rgba) = inline.get(name.value.as_str()) {

@@ -60,14 +60,11 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .help("add <limit lower=\"…\" upper=\"…\" effort=\"…\" velocity=\"…\"/>"),
             ),
             Some(l) => {
-                let written = |attr: &str| {
-                    cx.doc
-                        .child_elements(j.node)
-                        .find(|(_, e)| e.ns().is_none() && e.name() == "limit")
-                        .is_some_and(|(_, e)| e.attr(attr).is_some())
-                };
-                for what in ["effort", "velocity"] {
-                    if !written(what) {
+                for (what, written) in [
+                    ("effort", l.effort_written),
+                    ("velocity", l.velocity_written),
+                ] {
+                    if !written {
                         out.push(
                             Diagnostic::new(
                                 codes::MISSING_LIMIT,
