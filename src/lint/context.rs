@@ -20,9 +20,9 @@ pub struct LintContext<'a> {
     /// Folder of the file, for relative mesh paths.
     pub base_dir: Option<&'a Path>,
     /// For each link, the joints that name it as child (document order).
-    pub parents: Vec<Vec<Handle<Joint>>>,
+    pub parents: JointsOf,
     /// For each link, the joints that name it as parent (document order).
-    pub children: Vec<Vec<Handle<Joint>>>,
+    pub children: JointsOf,
     /// The tendon extension's analysis, computed once by the session (the
     /// analysis is the expensive part of a lint and runs under its limits).
     pub analysis: Option<&'a Analysed>,
@@ -42,17 +42,8 @@ impl<'a> LintContext<'a> {
         base_dir: Option<&'a Path>,
         analysis: Option<&'a Analysed>,
     ) -> LintContext<'a> {
-        let n = robot.links.len();
-        let mut parents = vec![Vec::new(); n];
-        let mut children = vec![Vec::new(); n];
-        for (h, j) in robot.joints.iter() {
-            if let Some(slot) = j.child.and_then(|c| parents.get_mut(c.index())) {
-                slot.push(h);
-            }
-            if let Some(slot) = j.parent.and_then(|p| children.get_mut(p.index())) {
-                slot.push(h);
-            }
-        }
+        let parents = JointsOf::new(robot, |j| j.child);
+        let children = JointsOf::new(robot, |j| j.parent);
         LintContext {
             robot,
             doc,
@@ -72,7 +63,7 @@ impl<'a> LintContext<'a> {
         self.robot
             .links
             .handles()
-            .filter(|h| self.parents.get(h.index()).is_some_and(Vec::is_empty))
+            .filter(|h| self.parents.get(h.index()).is_some_and(<[_]>::is_empty))
             .filter(|&h| self.is_first_definition(h))
             .collect()
     }
@@ -109,5 +100,62 @@ impl<'a> LintContext<'a> {
             }
         }
         false
+    }
+}
+
+/// For each link, the joints that name it in one role, in document order:
+/// one list of all the joints and where each link's run starts, not a
+/// vector per link (40,000 small allocations for the 20,000-link chain).
+#[derive(Clone, Debug, Default)]
+pub struct JointsOf {
+    /// `start[i]..start[i + 1]` is link `i`'s run of `joints`.
+    start: Vec<u32>,
+    joints: Vec<Handle<Joint>>,
+}
+
+impl JointsOf {
+    fn new(robot: &Robot, link: impl Fn(&Joint) -> Option<Handle<Link>>) -> JointsOf {
+        let n = robot.links.len();
+        let of = |j: &Joint| link(j).map(Handle::index).filter(|&i| i < n);
+        // Counted first, then each link's run filled in document order.
+        let mut start = vec![0u32; n + 1];
+        for j in robot.joints.values() {
+            if let Some(c) = of(j).and_then(|i| start.get_mut(i + 1)) {
+                *c += 1;
+            }
+        }
+        let mut sum = 0u32;
+        for s in &mut start {
+            sum += *s;
+            *s = sum;
+        }
+        let mut next: Vec<u32> = start.clone();
+        let mut joints = vec![Handle::new(0); sum as usize];
+        for (h, j) in robot.joints.iter() {
+            let Some(at) = of(j).and_then(|i| next.get_mut(i)) else {
+                continue;
+            };
+            if let Some(slot) = joints.get_mut(*at as usize) {
+                *slot = h;
+            }
+            *at += 1;
+        }
+        JointsOf { start, joints }
+    }
+
+    /// The joints of link `i` (`None` past the last link).
+    pub fn get(&self, i: usize) -> Option<&[Handle<Joint>]> {
+        let from = *self.start.get(i)? as usize;
+        let to = *self.start.get(i + 1)? as usize;
+        self.joints.get(from..to)
+    }
+
+    /// The number of links.
+    pub fn len(&self) -> usize {
+        self.start.len().saturating_sub(1)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 }

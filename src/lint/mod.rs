@@ -20,7 +20,7 @@ mod real_robot_tests;
 #[cfg(test)]
 mod severity_tests;
 
-pub use context::LintContext;
+pub use context::{JointsOf, LintContext};
 pub use registry::{CheckUrdf, RENAMED, Rule, all_rules, find_rule, rules_markdown};
 pub use select::{RuleFilter, check_selector};
 

@@ -56,7 +56,7 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let mut stack: Vec<(usize, usize)> = vec![(start, 0)];
         colour[start] = 1;
         while let Some(&mut (link, ref mut next)) = stack.last_mut() {
-            let kids = cx.children.get(link).map_or(&[][..], Vec::as_slice);
+            let kids = cx.children.get(link).unwrap_or(&[]);
             let Some(&j) = kids.get(*next) else {
                 colour[link] = 2;
                 stack.pop();

@@ -163,7 +163,7 @@ fn below(
     start: Handle<Link>,
     follow: impl Fn(&Joint) -> bool,
 ) -> Vec<Handle<Link>> {
-    let kids = |h: Handle<Link>| cx.children.get(h.index()).map_or(&[][..], Vec::as_slice);
+    let kids = |h: Handle<Link>| cx.children.get(h.index()).unwrap_or(&[]);
     // Most links have no joint to follow: no stack and no set for them.
     if start.index() < cx.robot.links.len()
         && !kids(start)
