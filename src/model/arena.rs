@@ -3,22 +3,29 @@
 
 use std::fmt;
 use std::marker::PhantomData;
+use std::num::NonZeroU32;
 
-/// An index into an [`Arena<T>`].
+/// An index into an [`Arena<T>`]. Held as the index plus one, so an
+/// `Option<Handle<T>>` is 4 bytes, not 8 (a joint holds two).
 pub struct Handle<T> {
-    index: u32,
+    index: NonZeroU32,
     _marker: PhantomData<fn() -> T>,
 }
 
 impl<T> Handle<T> {
     pub fn new(index: usize) -> Handle<T> {
+        let plus_one = u32::try_from(index)
+            .ok()
+            .and_then(|i| i.checked_add(1))
+            .and_then(NonZeroU32::new)
+            .unwrap_or(NonZeroU32::MAX);
         Handle {
-            index: u32::try_from(index).unwrap_or(u32::MAX),
+            index: plus_one,
             _marker: PhantomData,
         }
     }
     pub fn index(self) -> usize {
-        self.index as usize
+        (self.index.get() - 1) as usize
     }
 }
 
@@ -46,12 +53,13 @@ impl<T> Ord for Handle<T> {
 }
 impl<T> std::hash::Hash for Handle<T> {
     fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
-        self.index.hash(h)
+        // The index itself, as before the offset (hash orders unchanged).
+        (self.index.get() - 1).hash(h)
     }
 }
 impl<T> fmt::Debug for Handle<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "#{}", self.index)
+        write!(f, "#{}", self.index())
     }
 }
 

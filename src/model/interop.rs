@@ -303,7 +303,7 @@ impl ToCx {
                 material: v.material.as_ref().map(|m| urdf_rs::Material {
                     name: m.name.as_ref().map(|n| n.value.clone()).unwrap_or_default(),
                     color: m.color.map(color),
-                    texture: m.texture.as_ref().map(texture),
+                    texture: m.texture.as_deref().map(texture),
                 }),
             })
             .collect();
@@ -586,7 +586,10 @@ impl FromCx {
                     span: Span::default(),
                     name: (!m.name.is_empty()).then(|| spanned(m.name.clone())),
                     color: self.color(item, m.color.as_ref()),
-                    texture: m.texture.as_ref().map(|t| spanned(t.filename.clone())),
+                    texture: m
+                        .texture
+                        .as_ref()
+                        .map(|t| Box::new(spanned(t.filename.clone()))),
                 }),
             })
             .collect();
@@ -660,7 +663,7 @@ impl FromCx {
                 radius: self.finite(item, "sphere radius", *radius),
             },
             urdf_rs::Geometry::Mesh { filename, scale } => Shape::Mesh {
-                filename: spanned(filename.clone()),
+                filename: Box::new(spanned(filename.clone())),
                 scale: match scale {
                     Some(s) => self.all_finite(item, "mesh scale", s.0),
                     None => [1.0; 3],

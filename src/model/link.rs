@@ -89,8 +89,11 @@ pub enum Shape {
         radius: f64,
         length: f64,
     },
+    /// The file name is boxed: every geometry is the size of the largest
+    /// shape, and the name's 40 bytes made each 80 (a cylinder's visual
+    /// and collision paid for a mesh they do not have).
     Mesh {
-        filename: Spanned<String>,
+        filename: Box<Spanned<String>>,
         scale: [f64; 3],
     },
 }
@@ -102,7 +105,8 @@ pub struct MaterialRef {
     pub span: Span,
     pub name: Option<Spanned<String>>,
     pub color: Option<[f64; 4]>,
-    pub texture: Option<Spanned<String>>,
+    /// Boxed: rare in a visual, and 40 bytes in each one inline.
+    pub texture: Option<Box<Spanned<String>>>,
 }
 
 /// A global `<material>`.

@@ -165,7 +165,7 @@ fn read_shape(cx: &mut Ctx<'_>, el: Element<'_>) -> Option<Shape> {
                 None => [1.0; 3],
             };
             Shape::Mesh {
-                filename: filename?,
+                filename: Box::new(filename?),
                 scale,
             }
         }
@@ -242,7 +242,7 @@ fn read_material_ref(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> MaterialR
         span: el.start_tag(),
         name: cx.str(el, "name"),
         color: read_color(cx, id),
-        texture: read_texture(cx, id),
+        texture: read_texture(cx, id).map(Box::new),
     }
 }
 

@@ -133,7 +133,7 @@ fn link(l: &Link) -> Link {
                     span: Span::default(),
                     name: m.name.as_ref().map(sp).filter(|n| !n.value.is_empty()),
                     color: m.color,
-                    texture: m.texture.as_ref().map(sp),
+                    texture: m.texture.as_deref().map(sp).map(Box::new),
                 }),
             })
             .collect(),
