@@ -1,6 +1,6 @@
 //! `<link>`, `<inertial>`, `<visual>`, `<collision>`, `<geometry>` and materials.
 
-use super::values::{AnElement, Ctx};
+use super::values::{AnElement, Ctx, Found};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{
@@ -8,36 +8,42 @@ use crate::model::{
 };
 use crate::xml::{Element, NodeId};
 
-pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> {
+pub fn read_link<'d>(cx: &mut Ctx<'d>, id: NodeId, el: Element<'d>) -> Option<Link> {
     let name = cx.req_str(el, "name", "a <link>")?;
-    let inertial = cx
-        .child(id, "inertial")
-        .map(|(iid, iel)| read_inertial(cx, iid, iel));
-    // `children` borrows the document, not `cx`: no list of the children
-    // is made first.
+    // One walk of the children finds the first <inertial> and every
+    // <visual> and <collision> (one walk for each, and one more to count
+    // each, were a fifth of reading a link); they are then read in the
+    // order they always were: the inertial, the visuals, the collisions.
+    let mut parts = std::mem::take(&mut cx.parts);
+    let mut inertial_el = None;
+    for (cid, e) in cx.doc.child_elements(id) {
+        match (e.ns().is_none(), e.name()) {
+            (true, "inertial") if inertial_el.is_none() => inertial_el = Some((cid, e)),
+            (true, "visual") => parts.push((true, cid, e)),
+            (true, "collision") => parts.push((false, cid, e)),
+            _ => {}
+        }
+    }
+    let inertial = inertial_el.map(|(iid, iel)| read_inertial(cx, iid, iel));
     // Sized exactly: collecting a filter would give room for four (a
-    // 320-byte visual and a 184-byte collision: 2 KB a link for one of each).
-    let mut visuals = Vec::with_capacity(cx.children(id, "visual").count());
-    visuals.extend(cx.children(id, "visual").map(|(vid, vel)| {
-        let from = cx.diags.len();
-        let v = Visual {
-            span: vel.start_tag(),
-            node: vid,
-            name: vel.attr_value("name").map(str::to_string),
-            origin: cx.origin(vid),
-            geometry: read_geometry(cx, vid, vel),
-            material: read_visual_material(cx, vid),
-        };
-        cx.anchor_since(from, vid);
-        v
-    }));
-    let mut collisions = Vec::with_capacity(cx.children(id, "collision").count());
-    collisions.extend(cx.children(id, "collision").map(|(cid, cel)| Collision {
-        span: cel.start_tag(),
-        name: cel.attr_value("name").map(str::to_string),
-        origin: cx.origin(cid),
-        geometry: read_geometry(cx, cid, cel),
-    }));
+    // 264-byte visual and a 160-byte collision).
+    let n_visuals = parts.iter().filter(|p| p.0).count();
+    let mut visuals = Vec::with_capacity(n_visuals);
+    for &(_, vid, vel) in parts.iter().filter(|p| p.0) {
+        visuals.push(read_visual(cx, vid, vel));
+    }
+    let mut collisions = Vec::with_capacity(parts.len() - n_visuals);
+    for &(_, cid, cel) in parts.iter().filter(|p| !p.0) {
+        let [origin, geometry] = cx.first_children(cid, ["origin", "geometry"]);
+        collisions.push(Collision {
+            span: cel.start_tag(),
+            name: cel.attr_value("name").map(str::to_string),
+            origin: cx.origin_of(origin.map(|(_, e)| e)),
+            geometry: read_geometry(cx, geometry, cel),
+        });
+    }
+    parts.clear();
+    cx.parts = parts;
     Some(Link {
         name,
         span: el.start_tag(),
@@ -48,16 +54,32 @@ pub fn read_link(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Link> 
     })
 }
 
+fn read_visual<'d>(cx: &mut Ctx<'d>, vid: NodeId, vel: Element<'d>) -> Visual {
+    let from = cx.diags.len();
+    let [origin, geometry, material] = cx.first_children(vid, ["origin", "geometry", "material"]);
+    let v = Visual {
+        span: vel.start_tag(),
+        node: vid,
+        name: vel.attr_value("name").map(str::to_string),
+        origin: cx.origin_of(origin.map(|(_, e)| e)),
+        geometry: read_geometry(cx, geometry, vel),
+        material: read_visual_material(cx, material),
+    };
+    cx.anchor_since(from, vid);
+    v
+}
+
 fn read_inertial(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Inertial {
-    let origin = cx.origin(id);
-    let (mass, mass_span) = match cx.child(id, "mass") {
+    let [origin, mass, inertia] = cx.first_children(id, ["origin", "mass", "inertia"]);
+    let origin = cx.origin_of(origin.map(|(_, e)| e));
+    let (mass, mass_span) = match mass {
         Some((_, mel)) => (cx.req_num(mel, "value", "<mass>"), Some(mel.start_tag())),
         None => {
             cx.missing(el, "<mass> element", "an <inertial>");
             (None, None)
         }
     };
-    let inertia = match cx.child(id, "inertia") {
+    let inertia = match inertia {
         Some((_, iel)) => read_inertia(cx, iel),
         None => {
             cx.missing(el, "<inertia> element", "an <inertial>");
@@ -93,8 +115,10 @@ fn read_inertia(cx: &mut Ctx<'_>, el: Element<'_>) -> Option<Inertia> {
     })
 }
 
-fn read_geometry(cx: &mut Ctx<'_>, parent: NodeId, parent_el: Element<'_>) -> Option<Geometry> {
-    let Some((gid, gel)) = cx.child(parent, "geometry") else {
+/// The shape of the `<geometry>` child found in `parent_el` (reported
+/// when there is none).
+fn read_geometry(cx: &mut Ctx<'_>, found: Found<'_>, parent_el: Element<'_>) -> Option<Geometry> {
+    let Some((gid, gel)) = found else {
         cx.missing(parent_el, "<geometry> element", AnElement(parent_el.name()));
         return None;
     };
@@ -219,10 +243,9 @@ fn read_texture(cx: &mut Ctx<'_>, id: NodeId) -> Option<Spanned<String>> {
 
 /// The visual's first `<material>` (urdfdom's `FirstChildElement`); each
 /// further one is U032 (MuJoCo refuses the file).
-fn read_visual_material(cx: &mut Ctx<'_>, vid: NodeId) -> Option<MaterialRef> {
-    let mut all = cx.children(vid, "material");
-    let (mid, mel) = all.next()?;
-    for (_, extra) in all {
+fn read_visual_material(cx: &mut Ctx<'_>, first: Found<'_>) -> Option<MaterialRef> {
+    let (mid, mel) = first?;
+    for (_, extra) in cx.later_siblings(mid, "material") {
         cx.push(
             Diagnostic::new(
                 codes::REPEATED_MATERIAL,

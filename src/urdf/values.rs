@@ -8,10 +8,16 @@ use crate::source::Span;
 use crate::xml::{Attr, Document, Element, NodeId};
 use std::fmt::Display;
 
+/// A child element found by one walk of its parent's children.
+pub type Found<'d> = Option<(NodeId, Element<'d>)>;
+
 /// Collects diagnostics while reading one document.
 pub struct Ctx<'d> {
     pub doc: &'d Document,
     pub diags: Vec<Diagnostic>,
+    /// A link's `<visual>`s (`true`) and `<collision>`s in document order,
+    /// found in one walk; kept between links so it is allocated once.
+    pub parts: Vec<(bool, NodeId, Element<'d>)>,
 }
 
 impl<'d> Ctx<'d> {
@@ -19,7 +25,41 @@ impl<'d> Ctx<'d> {
         Ctx {
             doc,
             diags: Vec::new(),
+            parts: Vec::new(),
         }
+    }
+
+    /// The first child element of each of `names` (no namespace), found
+    /// in one walk of the children instead of one walk per name.
+    pub fn first_children<const N: usize>(&self, parent: NodeId, names: [&str; N]) -> [Found<'d>; N] {
+        let mut found = [None; N];
+        for (id, e) in self.doc.child_elements(parent) {
+            if e.ns().is_some() {
+                continue;
+            }
+            let name = e.name();
+            if let Some(slot) = names
+                .iter()
+                .position(|&n| n == name)
+                .and_then(|i| found.get_mut(i))
+                && slot.is_none()
+            {
+                *slot = Some((id, e));
+            }
+        }
+        found
+    }
+
+    /// The later siblings of `first` named `local` (no namespace).
+    pub fn later_siblings(
+        &self,
+        first: NodeId,
+        local: &'static str,
+    ) -> impl Iterator<Item = (NodeId, Element<'d>)> + use<'d> {
+        let doc = self.doc;
+        std::iter::successors(doc.next_sibling(first), move |&n| doc.next_sibling(n))
+            .filter_map(move |n| doc.element(n).map(|e| (n, e)))
+            .filter(move |(_, e)| e.ns().is_none() && e.name() == local)
     }
 
     pub fn push(&mut self, d: Diagnostic) {
@@ -112,12 +152,6 @@ impl<'d> Ctx<'d> {
         );
     }
 
-    /// `<origin xyz rpy>` child of `parent`, identity when absent.
-    pub fn origin(&mut self, parent: NodeId) -> Pose {
-        let el = self.child(parent, "origin").map(|(_, e)| e);
-        self.origin_of(el)
-    }
-
     /// The pose an `<origin>` element holds (found by the caller), identity
     /// when there is none.
     pub fn origin_of(&mut self, el: Option<Element<'_>>) -> Pose {
@@ -195,6 +229,11 @@ fn clip(s: &str) -> String {
 
 /// Parses one finite number as urdfdom would (surrounding whitespace ok).
 pub fn parse_number(s: &str) -> Result<f64, String> {
+    // The plain decimal of the common case has no whitespace to trim (and
+    // one with whitespace is not plain: it is read again trimmed).
+    if let Some(v) = plain_decimal(s.as_bytes()) {
+        return Ok(v);
+    }
     let t = s.trim();
     if let Some(v) = plain_decimal(t.as_bytes()) {
         return Ok(v);
