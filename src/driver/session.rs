@@ -379,7 +379,14 @@ impl Session {
                 ),
                 None => out.extend(found),
             }
-            out = lint::suppress::apply(doc, out);
+            // A document read from one file is a part of its text.
+            let source = loaded
+                .xacro
+                .is_none()
+                .then(|| self.sources.get(doc.file))
+                .flatten()
+                .map(|f| &*f.text);
+            out = lint::suppress::apply(doc, source, out);
         }
         crate::diag::sort(&mut out);
         out

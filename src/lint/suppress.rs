@@ -19,7 +19,15 @@ struct Suppression {
 }
 
 /// Removes suppressed diagnostics; adds S001 for malformed suppressions.
-pub fn apply(doc: &Document, diags: Vec<Diagnostic>) -> Vec<Diagnostic> {
+/// `source`: the one text the document was parsed from, if it was (not
+/// expanded from xacro); every comment is then a part of it, so a text
+/// without `capstan:` has no suppression and the nodes are not walked
+/// (a scan of the text is a tenth of a pass over the 20,000-link chain's
+/// million nodes).
+pub fn apply(doc: &Document, source: Option<&str>, diags: Vec<Diagnostic>) -> Vec<Diagnostic> {
+    if source.is_some_and(|t| memchr::memmem::find(t.as_bytes(), b"capstan:").is_none()) {
+        return diags;
+    }
     let (sups, mut bad) = collect(doc);
     if sups.is_empty() && bad.is_empty() {
         return diags;
