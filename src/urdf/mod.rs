@@ -99,6 +99,13 @@ fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
     // prefixes with memcmp: 7% of reading the chain).
     let (link_names, by_name) = names(cx, &robot.links, |l| &l.name, "link", codes::DUPLICATE_LINK);
     robot.link_names = link_names;
+    // The joints' links are resolved while only the links' hash index
+    // exists (the joints' would be a second at the reader's peak); their
+    // findings follow the duplicate names', as they always did.
+    let dups = std::mem::take(&mut cx.diags);
+    joint::resolve_links(cx, &mut robot.joints, &by_name);
+    drop(by_name);
+    let unknown = std::mem::replace(&mut cx.diags, dups);
     robot.joint_names = names(
         cx,
         &robot.joints,
@@ -115,7 +122,7 @@ fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
         codes::DUPLICATE_MATERIAL,
     )
     .0;
-    joint::resolve_links(cx, &mut robot.joints, &by_name);
+    cx.diags.extend(unknown);
     joint::resolve_mimics(&mut robot.joints, &robot.joint_names);
 }
 

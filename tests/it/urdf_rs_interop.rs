@@ -52,7 +52,7 @@ fn spanned_shape(g: &Option<Geometry>) -> Option<Geometry> {
     g.as_ref().map(|g| {
         let mut shape = g.shape.clone();
         if let capstan::model::Shape::Mesh { filename, .. } = &mut shape {
-            *filename = sp(filename);
+            **filename = sp(filename);
         }
         Geometry {
             span: Span::default(),
