@@ -5,8 +5,7 @@ use super::values::Ctx;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{
-    Arena, Calibration, Dynamics, Joint, JointKind, Limit, Link, Mimic, NameIndex,
-    SafetyController,
+    Arena, Calibration, Dynamics, Joint, JointKind, Limit, Link, Mimic, NameIndex, SafetyController,
 };
 use crate::xml::{Element, NodeId};
 

@@ -31,7 +31,11 @@ impl<'d> Ctx<'d> {
 
     /// The first child element of each of `names` (no namespace), found
     /// in one walk of the children instead of one walk per name.
-    pub fn first_children<const N: usize>(&self, parent: NodeId, names: [&str; N]) -> [Found<'d>; N] {
+    pub fn first_children<const N: usize>(
+        &self,
+        parent: NodeId,
+        names: [&str; N],
+    ) -> [Found<'d>; N] {
         let mut found = [None; N];
         for (id, e) in self.doc.child_elements(parent) {
             if e.ns().is_some() {
