@@ -3,22 +3,29 @@
 
 use std::fmt;
 use std::marker::PhantomData;
+use std::num::NonZeroU32;
 
-/// An index into an [`Arena<T>`].
+/// An index into an [`Arena<T>`]. Held as the index plus one, so an
+/// `Option<Handle<T>>` is 4 bytes, not 8 (a joint holds two).
 pub struct Handle<T> {
-    index: u32,
+    index: NonZeroU32,
     _marker: PhantomData<fn() -> T>,
 }
 
 impl<T> Handle<T> {
     pub fn new(index: usize) -> Handle<T> {
+        let plus_one = u32::try_from(index)
+            .ok()
+            .and_then(|i| i.checked_add(1))
+            .and_then(NonZeroU32::new)
+            .unwrap_or(NonZeroU32::MAX);
         Handle {
-            index: u32::try_from(index).unwrap_or(u32::MAX),
+            index: plus_one,
             _marker: PhantomData,
         }
     }
     pub fn index(self) -> usize {
-        self.index as usize
+        (self.index.get() - 1) as usize
     }
 }
 
@@ -46,12 +53,13 @@ impl<T> Ord for Handle<T> {
 }
 impl<T> std::hash::Hash for Handle<T> {
     fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
-        self.index.hash(h)
+        // The index itself, as before the offset (hash orders unchanged).
+        (self.index.get() - 1).hash(h)
     }
 }
 impl<T> fmt::Debug for Handle<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "#{}", self.index)
+        write!(f, "#{}", self.index())
     }
 }
 
@@ -121,5 +129,52 @@ impl<T> std::ops::Index<Handle<T>> for Arena<T> {
     )]
     fn index(&self, h: Handle<T>) -> &T {
         &self.items[h.index()]
+    }
+}
+
+/// An item with a name its arena is indexed by.
+pub trait Named {
+    fn name(&self) -> &str;
+}
+
+/// The handles of an arena's first definitions, sorted by name and looked
+/// up by binary search against the arena's own names: 4 bytes a name, not
+/// the copy of each name a `BTreeMap<String, Handle>` held (the
+/// 20,000-link chain's two maps were ~3 MB of lint's peak).
+#[derive(Debug, Clone)]
+pub struct NameIndex<T> {
+    sorted: Vec<Handle<T>>,
+}
+
+impl<T> Default for NameIndex<T> {
+    fn default() -> Self {
+        NameIndex { sorted: Vec::new() }
+    }
+}
+
+impl<T: Named> NameIndex<T> {
+    /// The index of `firsts`, handles of `arena` with distinct names.
+    pub fn new(arena: &Arena<T>, mut firsts: Vec<Handle<T>>) -> NameIndex<T> {
+        let name = |h: &Handle<T>| arena.get(*h).map_or("", |t| t.name());
+        firsts.sort_unstable_by(|a, b| name(a).cmp(name(b)));
+        NameIndex { sorted: firsts }
+    }
+    /// The handle named `name` (`arena` is the one the index was built on).
+    pub fn get(&self, arena: &Arena<T>, name: &str) -> Option<Handle<T>> {
+        let i = self
+            .sorted
+            .binary_search_by(|h| arena.get(*h).map_or("", |t| t.name()).cmp(name))
+            .ok()?;
+        self.sorted.get(i).copied()
+    }
+    pub fn len(&self) -> usize {
+        self.sorted.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.sorted.is_empty()
+    }
+    /// The indexed handles in name order.
+    pub fn handles(&self) -> impl ExactSizeIterator<Item = Handle<T>> + '_ {
+        self.sorted.iter().copied()
     }
 }

@@ -14,9 +14,8 @@ pub mod values;
 
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Arena, Handle, Robot, Spanned};
+use crate::model::{Arena, Handle, NameIndex, Named, Robot, Spanned};
 use crate::xml::Document;
-use std::collections::BTreeMap;
 use values::Ctx;
 
 /// Reads a robot from a parsed document.
@@ -100,6 +99,13 @@ fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
     // prefixes with memcmp: 7% of reading the chain).
     let (link_names, by_name) = names(cx, &robot.links, |l| &l.name, "link", codes::DUPLICATE_LINK);
     robot.link_names = link_names;
+    // The joints' links are resolved while only the links' hash index
+    // exists (the joints' would be a second at the reader's peak); their
+    // findings follow the duplicate names', as they always did.
+    let dups = std::mem::take(&mut cx.diags);
+    joint::resolve_links(cx, &mut robot.joints, &by_name);
+    drop(by_name);
+    let unknown = std::mem::replace(&mut cx.diags, dups);
     robot.joint_names = names(
         cx,
         &robot.joints,
@@ -116,29 +122,29 @@ fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
         codes::DUPLICATE_MATERIAL,
     )
     .0;
-    joint::resolve_links(cx, &mut robot.joints, &by_name, &robot.joint_names);
+    cx.diags.extend(unknown);
+    joint::resolve_mimics(&mut robot.joints, &robot.joint_names);
 }
 
-/// The name map of an arena and the same by hash; a repeated name is
+/// The name index of an arena and the same by hash; a repeated name is
 /// reported and the first wins. Repeats are found by hash, in arena order,
-/// and the ordered map is built once from the first of each name (sorted
-/// and built in bulk, not searched once per name).
-fn names<'a, T>(
+/// and the index is sorted once from the first of each name.
+fn names<'a, T: Named>(
     cx: &mut Ctx<'_>,
     arena: &'a Arena<T>,
     name: impl Fn(&T) -> &Spanned<String>,
     what: &str,
     code: crate::diag::Code,
-) -> (BTreeMap<String, Handle<T>>, ByName<'a, T>) {
+) -> (NameIndex<T>, ByName<'a, T>) {
     let mut by_name: ByName<'a, T> = ByName::default();
     by_name.reserve(arena.len());
-    let mut firsts: Vec<(String, Handle<T>)> = Vec::with_capacity(arena.len());
+    let mut firsts: Vec<Handle<T>> = Vec::with_capacity(arena.len());
     for (h, item) in arena.iter() {
         let n = name(item);
         match by_name.entry(n.value.as_str()) {
             std::collections::hash_map::Entry::Vacant(v) => {
                 v.insert(h);
-                firsts.push((n.value.clone(), h));
+                firsts.push(h);
             }
             std::collections::hash_map::Entry::Occupied(o) => {
                 let first_span = arena.get(*o.get()).map(|f| name(f).span);
@@ -156,7 +162,7 @@ fn names<'a, T>(
             }
         }
     }
-    (firsts.into_iter().collect(), by_name)
+    (NameIndex::new(arena, firsts), by_name)
 }
 
 /// Handles by name, borrowing the names from their arena (lookups only:

@@ -52,7 +52,7 @@ fn spanned_shape(g: &Option<Geometry>) -> Option<Geometry> {
     g.as_ref().map(|g| {
         let mut shape = g.shape.clone();
         if let capstan::model::Shape::Mesh { filename, .. } = &mut shape {
-            *filename = sp(filename);
+            **filename = sp(filename);
         }
         Geometry {
             span: Span::default(),
@@ -133,7 +133,7 @@ fn link(l: &Link) -> Link {
                     span: Span::default(),
                     name: m.name.as_ref().map(sp).filter(|n| !n.value.is_empty()),
                     color: m.color,
-                    texture: m.texture.as_ref().map(sp),
+                    texture: m.texture.as_deref().map(sp).map(Box::new),
                 }),
             })
             .collect(),
@@ -171,6 +171,8 @@ fn joint(j: &Joint, v1_2: bool) -> Joint {
             upper: Some(Spanned::new(0.0, Span::default())),
             effort: Some(Spanned::new(0.0, Span::default())),
             velocity: Some(Spanned::new(0.0, Span::default())),
+            effort_written: true,
+            velocity_written: true,
         }),
         None => None,
         Some(l) => {
@@ -180,6 +182,8 @@ fn joint(j: &Joint, v1_2: bool) -> Joint {
                 upper: bound(&l.upper),
                 effort: bound(&l.effort),
                 velocity: bound(&l.velocity),
+                effort_written: true,
+                velocity_written: true,
             };
             let all_zero = [&l.lower, &l.upper, &l.effort, &l.velocity]
                 .iter()
