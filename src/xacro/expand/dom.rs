@@ -109,6 +109,16 @@ impl std::fmt::Debug for Str {
     }
 }
 
+/// Nodes and attributes the first import reserves room for. Room is
+/// address space until it is written (the allocator maps a block this
+/// size on its own, and the kernel gives pages as they are touched), so
+/// a small document pays for the pages it uses; a large one is not
+/// grown by doubling, where each step copied the whole list into new
+/// pages (expanding PR2: 12 211 nodes of 88 bytes, 4 015 attributes;
+/// the copies were a fifth of the expansion's page faults).
+const NODES_UP_FRONT: usize = 1 << 15;
+const ATTRS_UP_FRONT: usize = 1 << 13;
+
 /// Slots of [`Dom::intern`]'s cache of recent names (a power of two).
 const RECENT: usize = 256;
 
@@ -132,17 +142,39 @@ pub struct DAttr {
 /// with the original (both are marked `shared`); the first change to a
 /// shared run copies it to the end of the list (copy on write), so the
 /// attributes that no `${}` touches are never copied.
+///
+/// Start and length are 32-bit (as [`Link`]s are): every node holds one,
+/// and the node list's pages are most of an expansion's memory.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Attrs {
-    start: usize,
-    len: usize,
+    start: u32,
+    len: u32,
     shared: bool,
 }
 
 impl Attrs {
+    /// The run `start..start + len`, unshared; a run past `u32::MAX`
+    /// (far beyond [`super::ExpandOptions::max_nodes`]) is left empty.
+    fn run(start: usize, len: usize) -> Attrs {
+        match (u32::try_from(start), u32::try_from(len)) {
+            (Ok(start), Ok(len)) if start.checked_add(len).is_some() => Attrs {
+                start,
+                len,
+                shared: false,
+            },
+            _ => Attrs::default(),
+        }
+    }
+
+    /// The run's positions in the attribute list.
+    fn range(&self) -> std::ops::Range<usize> {
+        let start = self.start as usize;
+        start..start + self.len as usize
+    }
+
     /// Number of attributes.
     pub fn len(&self) -> usize {
-        self.len
+        self.len as usize
     }
 
     /// Whether there are none.
@@ -317,7 +349,7 @@ impl Dom {
 
     /// The attributes of a run.
     pub fn attr_list(&self, a: Attrs) -> &[DAttr] {
-        self.attrs.get(a.start..a.start + a.len).unwrap_or(&[])
+        self.attrs.get(a.range()).unwrap_or(&[])
     }
 
     /// The element's own run, to change: a shared run is copied first;
@@ -327,21 +359,23 @@ impl Dom {
         let Some(DKind::Element { attrs, .. }) = self.nodes.get_mut(id).map(|n| &mut n.kind) else {
             return None;
         };
-        let at_end = attrs.start + attrs.len == self.attrs.len();
+        let at_end = attrs.range().end == self.attrs.len();
         if attrs.shared || (grow && !at_end) {
             let start = self.attrs.len();
-            self.attrs
-                .extend_from_within(attrs.start..attrs.start + attrs.len);
-            attrs.start = start;
-            attrs.shared = false;
+            let run = attrs.range();
+            self.attrs.extend_from_within(run.clone());
+            *attrs = Attrs::run(start, run.len());
         }
-        Some(attrs.start..attrs.start + attrs.len)
+        Some(attrs.range())
     }
 
     /// Change the attribute count of an element's run (after [`Self::own_attrs`]).
     fn set_attr_len(&mut self, id: Id, len: usize) {
         if let Some(DKind::Element { attrs, .. }) = self.nodes.get_mut(id).map(|n| &mut n.kind) {
-            attrs.len = len;
+            *attrs = Attrs {
+                shared: attrs.shared,
+                ..Attrs::run(attrs.start as usize, len)
+            };
         }
     }
 
@@ -742,6 +776,10 @@ impl Dom {
         let mut top = Vec::new();
         let mut root = None;
         // (an estimate for the attributes: grown once, not by doubling)
+        if self.nodes.capacity() == 0 {
+            self.nodes.reserve(NODES_UP_FRONT);
+            self.attrs.reserve(ATTRS_UP_FRONT);
+        }
         self.nodes.reserve(doc.len());
         self.attrs.reserve(doc.len());
         let copy = match self
@@ -788,11 +826,7 @@ impl Dom {
                         span: a.span(),
                     });
                 }
-                let attrs = Attrs {
-                    start,
-                    len: self.attrs.len() - start,
-                    shared: false,
-                };
+                let attrs = Attrs::run(start, self.attrs.len() - start);
                 DKind::Element { name, attrs }
             }
             NodeKind::Text { value, .. } if top && is_blank(value) => return None,

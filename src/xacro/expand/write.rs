@@ -27,7 +27,10 @@ pub fn banner(file: &str) -> [String; 4] {
 
 /// The whole output document.
 pub fn to_pretty(dom: &Dom, top: &[Id], file: &str) -> String {
-    let mut out = String::from("<?xml version=\"1.0\" ?>\n");
+    // Room for the whole text at once (PR2 writes 11 bytes a node): a
+    // string grown by doubling copies itself into new pages at each step.
+    let mut out = String::with_capacity(dom.len().saturating_mul(16).max(4096));
+    out.push_str("<?xml version=\"1.0\" ?>\n");
     for b in banner(file) {
         out.push_str("<!--");
         out.push_str(&b);
