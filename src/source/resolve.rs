@@ -25,7 +25,7 @@
 use std::collections::HashMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 /// How far a `package.xml` search descends below a root.
 const SCAN_DEPTH_ROOT: usize = 4;
@@ -76,17 +76,39 @@ pub struct PackageResolver {
     ament_prefix_path: Vec<PathBuf>,
     /// package.xml scans already done: folder -> (name -> package dir).
     scans: Mutex<HashMap<(PathBuf, usize), Packages>>,
+    /// What each folder a scan visited holds: scans from sibling folders
+    /// (every include of a description asks from its own folder) visit
+    /// the same folders, each read once.
+    folders: Mutex<HashMap<PathBuf, Arc<Folder>>>,
+    /// Canonical forms of the folders searched from.
+    canonical: Mutex<HashMap<PathBuf, PathBuf>>,
+}
+
+/// One folder, as a package scan reads it.
+#[derive(Debug, Default)]
+struct Folder {
+    /// It holds a package.xml (then it is not descended into).
+    manifest: bool,
+    /// The `<name>` of that package.xml.
+    name: Option<String>,
+    /// Its sub-folders, sorted, hidden ones left out (read when needed).
+    subdirs: std::sync::OnceLock<Vec<PathBuf>>,
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 impl Clone for PackageResolver {
     /// A copy with the same search paths (and the scans done so far).
     fn clone(&self) -> Self {
-        let scans = self.scans.lock().map(|g| g.clone()).unwrap_or_default();
         PackageResolver {
             explicit: self.explicit.clone(),
             ros_package_path: self.ros_package_path.clone(),
             ament_prefix_path: self.ament_prefix_path.clone(),
-            scans: Mutex::new(scans),
+            scans: Mutex::new(lock(&self.scans).clone()),
+            folders: Mutex::new(lock(&self.folders).clone()),
+            canonical: Mutex::new(lock(&self.canonical).clone()),
         }
     }
 }
@@ -132,7 +154,7 @@ impl PackageResolver {
             }
         }
         if let Some(start) = from_dir {
-            let start = std::fs::canonicalize(start).unwrap_or_else(|_| start.to_path_buf());
+            let start = self.canonical(start);
             let ancestors = || start.ancestors().take(MAX_ANCESTORS);
             let by_name = |d: &Path| self.scan_for(d, SCAN_DEPTH_ANCESTOR, |n, _| n == name);
             let by_folder = |d: &Path| {
@@ -216,15 +238,105 @@ impl PackageResolver {
         wanted: impl Fn(&str, &Path) -> bool,
     ) -> Option<PathBuf> {
         let key = (root.to_path_buf(), depth);
-        let mut scans = self.scans.lock().unwrap_or_else(|e| e.into_inner());
+        let mut scans = lock(&self.scans);
         let found = scans
             .entry(key)
-            .or_insert_with(|| scan_packages(root, depth));
+            .or_insert_with(|| self.scan_packages(root, depth));
         found
             .iter()
             .find(|(n, d)| wanted(n, d))
             .map(|(_, d)| d.clone())
     }
+
+    /// All packages (name, folder) at or below `root`, `depth` levels down.
+    /// Like rospack, a folder holding a package.xml is not descended further.
+    fn scan_packages(&self, root: &Path, depth: usize) -> Vec<(String, PathBuf)> {
+        let mut out = Vec::new();
+        let mut stack = vec![(root.to_path_buf(), 0usize)];
+        while let Some((dir, level)) = stack.pop() {
+            let folder = self.folder(&dir);
+            if folder.manifest {
+                if let Some(name) = &folder.name {
+                    out.push((name.clone(), dir));
+                }
+                continue;
+            }
+            if level >= depth {
+                continue;
+            }
+            let subdirs = folder.subdirs.get_or_init(|| subdirs(&dir));
+            for d in subdirs.iter().rev() {
+                stack.push((d.clone(), level + 1));
+            }
+        }
+        out.sort();
+        out
+    }
+
+    /// What `dir` holds (its package.xml read once).
+    fn folder(&self, dir: &Path) -> Arc<Folder> {
+        if let Some(f) = lock(&self.folders).get(dir) {
+            return f.clone();
+        }
+        let manifest = dir.join("package.xml");
+        let mut f = Folder::default();
+        if manifest.is_file() {
+            f.manifest = true;
+            f.name = std::fs::read_to_string(&manifest)
+                .ok()
+                .and_then(|t| package_name(&t));
+        }
+        let f = Arc::new(f);
+        lock(&self.folders).insert(dir.to_path_buf(), f.clone());
+        f
+    }
+
+    /// `std::fs::canonicalize(dir)`, or `dir` when that fails, remembered.
+    /// A plain absolute path whose last component is no symbolic link is
+    /// its parent's canonical form joined with that name: one `lstat`, not
+    /// a `readlink` for every component of it.
+    fn canonical(&self, dir: &Path) -> PathBuf {
+        if let Some(c) = lock(&self.canonical).get(dir) {
+            return c.clone();
+        }
+        let plain = dir.is_absolute()
+            && dir.components().collect::<PathBuf>().as_os_str() == dir.as_os_str()
+            && dir.components().all(|c| {
+                matches!(
+                    c,
+                    std::path::Component::RootDir | std::path::Component::Normal(_)
+                )
+            });
+        let c = match (plain, dir.parent(), dir.file_name()) {
+            (true, Some(parent), Some(name))
+                if std::fs::symlink_metadata(dir).is_ok_and(|m| !m.file_type().is_symlink()) =>
+            {
+                self.canonical(parent).join(name)
+            }
+            _ => std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf()),
+        };
+        lock(&self.canonical).insert(dir.to_path_buf(), c.clone());
+        c
+    }
+}
+
+/// The sub-folders of `dir`, sorted, hidden ones left out.
+fn subdirs(dir: &Path) -> Vec<PathBuf> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    let mut subdirs: Vec<PathBuf> = entries
+        .filter_map(Result::ok)
+        .filter(|e| e.file_type().map(|t| t.is_dir()).unwrap_or(false))
+        .map(|e| e.path())
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| !n.starts_with('.'))
+        })
+        .collect();
+    subdirs.sort();
+    subdirs
 }
 
 fn split_path_list(value: &str) -> Vec<PathBuf> {
@@ -233,47 +345,6 @@ fn split_path_list(value: &str) -> Vec<PathBuf> {
         .filter(|s| !s.is_empty())
         .map(PathBuf::from)
         .collect()
-}
-
-/// All packages (name, folder) at or below `root`, `depth` levels down.
-/// Like rospack, a folder holding a package.xml is not descended further.
-fn scan_packages(root: &Path, depth: usize) -> Vec<(String, PathBuf)> {
-    let mut out = Vec::new();
-    let mut stack = vec![(root.to_path_buf(), 0usize)];
-    while let Some((dir, level)) = stack.pop() {
-        let manifest = dir.join("package.xml");
-        if manifest.is_file() {
-            if let Some(name) = std::fs::read_to_string(&manifest)
-                .ok()
-                .and_then(|t| package_name(&t))
-            {
-                out.push((name, dir.clone()));
-            }
-            continue;
-        }
-        if level >= depth {
-            continue;
-        }
-        let Ok(entries) = std::fs::read_dir(&dir) else {
-            continue;
-        };
-        let mut subdirs: Vec<PathBuf> = entries
-            .filter_map(Result::ok)
-            .filter(|e| e.file_type().map(|t| t.is_dir()).unwrap_or(false))
-            .map(|e| e.path())
-            .filter(|p| {
-                p.file_name()
-                    .and_then(|n| n.to_str())
-                    .is_some_and(|n| !n.starts_with('.'))
-            })
-            .collect();
-        subdirs.sort();
-        for d in subdirs.into_iter().rev() {
-            stack.push((d, level + 1));
-        }
-    }
-    out.sort();
-    out
 }
 
 /// The `<name>` of a package.xml, found without a full XML parse.
