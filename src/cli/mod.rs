@@ -34,7 +34,12 @@ pub struct Cli {
     pub command: Command,
 }
 
-#[derive(Subcommand, Debug)]
+/// The subcommands. [`clap::Subcommand`] is written out (not derived) so
+/// that each subcommand's arguments are defined only when it is the one
+/// run ([`clap::Command::defer`]): defining all six was most of clap's
+/// start-up, paid by every command (a third of `capstan --version`'s
+/// instructions outside the dynamic loader).
+#[derive(Debug)]
 pub enum Command {
     /// Check URDF files: structure, physics, meshes, transmissions.
     Lint(lint::LintArgs),
@@ -48,6 +53,99 @@ pub enum Command {
     Graph(graph::GraphArgs),
     /// Convert a robot to another format: MJCF, URDF with the tendons compiled, controller YAML, the analysis JSON.
     Convert(convert::ConvertArgs),
+}
+
+/// A subcommand's name and its argument definitions ([`define`]).
+type SubcommandDef = (&'static str, fn(clap::Command) -> clap::Command);
+
+/// The subcommands' summaries, as the derive takes them from the doc
+/// comments (the first line, its period dropped).
+const SUMMARIES: [&str; 6] = [
+    "Check URDF files: structure, physics, meshes, transmissions",
+    "Expand a xacro file into URDF, like the reference `xacro` command",
+    "Print the documentation of a rule (or list all rules)",
+    "Analyse tendon routing: coupling matrices, graph, controllability",
+    "Write the mechanism graph and kinematic tree of a robot with tendons (DOT or SVG)",
+    "Convert a robot to another format: MJCF, URDF with the tendons compiled, controller YAML, the analysis JSON",
+];
+
+/// The subcommands in help order; for [`clap::Subcommand::augment_subcommands`].
+const SUBCOMMANDS: [SubcommandDef; 6] = [
+    ("lint", define::<lint::LintArgs, 0>),
+    ("expand", define::<expand::ExpandArgs, 1>),
+    ("rule", define::<rule::RuleArgs, 2>),
+    ("analyze", define::<analyze::AnalyzeArgs, 3>),
+    ("graph", define::<graph::GraphArgs, 4>),
+    ("convert", define::<convert::ConvertArgs, 5>),
+];
+
+/// Subcommand `I`'s arguments, then its summary, in the derive's order (a
+/// flattened [`InputArgs`] sets the summary to its own doc comment, which
+/// the subcommand's then replaces).
+fn define<A: Args, const I: usize>(cmd: clap::Command) -> clap::Command {
+    let about = SUMMARIES.get(I).copied().unwrap_or_default();
+    A::augment_args(cmd).about(about).long_about(None)
+}
+
+impl Subcommand for Command {
+    fn augment_subcommands(cmd: clap::Command) -> clap::Command {
+        SUBCOMMANDS
+            .iter()
+            .zip(SUMMARIES)
+            .fold(cmd, |cmd, (&(name, define), about)| {
+                // (the summary for the list of commands, before `define`)
+                cmd.subcommand(
+                    clap::Command::new(name)
+                        .about(about)
+                        .long_about(None)
+                        .defer(define),
+                )
+            })
+    }
+
+    fn augment_subcommands_for_update(cmd: clap::Command) -> clap::Command {
+        Command::augment_subcommands(cmd)
+    }
+
+    fn has_subcommand(name: &str) -> bool {
+        SUBCOMMANDS.iter().any(|(n, _)| *n == name)
+    }
+}
+
+impl clap::FromArgMatches for Command {
+    fn from_arg_matches(m: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        Command::from_arg_matches_mut(&mut m.clone())
+    }
+
+    fn from_arg_matches_mut(m: &mut clap::ArgMatches) -> Result<Self, clap::Error> {
+        use clap::FromArgMatches as F;
+        let Some((name, mut sub)) = m.remove_subcommand() else {
+            return Err(clap::Error::raw(
+                clap::error::ErrorKind::MissingSubcommand,
+                "A subcommand is required but one was not provided.",
+            ));
+        };
+        let m = &mut sub;
+        Ok(match name.as_str() {
+            "lint" => Command::Lint(F::from_arg_matches_mut(m)?),
+            "expand" => Command::Expand(F::from_arg_matches_mut(m)?),
+            "rule" => Command::Rule(F::from_arg_matches_mut(m)?),
+            "analyze" => Command::Analyze(F::from_arg_matches_mut(m)?),
+            "graph" => Command::Graph(F::from_arg_matches_mut(m)?),
+            "convert" => Command::Convert(F::from_arg_matches_mut(m)?),
+            _ => {
+                return Err(clap::Error::raw(
+                    clap::error::ErrorKind::InvalidSubcommand,
+                    format!("The subcommand '{name}' wasn't recognized"),
+                ));
+            }
+        })
+    }
+
+    fn update_from_arg_matches(&mut self, m: &clap::ArgMatches) -> Result<(), clap::Error> {
+        *self = Command::from_arg_matches(m)?;
+        Ok(())
+    }
 }
 
 /// Options every command that reads robots takes.
