@@ -86,7 +86,8 @@ fn why_not_text(bytes: &[u8]) -> DecodeError {
 /// [`QUOTED`] characters, escaped, never its content (a file such as
 /// `/proc/self/environ` holds secrets).
 pub fn not_xml(text: &str) -> Option<NotXml> {
-    if let Some(i) = text.find('\0') {
+    // (the `memchr` crate's search: this reads every input file whole)
+    if let Some(i) = memchr::memchr(0, text.as_bytes()) {
         return Some(NotXml {
             binary: true,
             message: format!("the file is binary, not XML (a NUL byte at offset {i})"),

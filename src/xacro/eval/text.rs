@@ -60,8 +60,7 @@ fn next_piece(s: &str) -> Option<(Piece<'_>, usize)> {
     if b.first() == Some(&b'$') {
         match b.get(1) {
             Some(b'{') => {
-                return s
-                    .find('}')
+                return memchr::memchr(b'}', b)
                     .map(|e| (Piece::Expr(s.get(2..e).unwrap_or("")), e + 1));
             }
             Some(b'(') => {
@@ -77,7 +76,7 @@ fn next_piece(s: &str) -> Option<(Piece<'_>, usize)> {
             }
         }
     }
-    let end = s.find('$').unwrap_or(s.len());
+    let end = memchr::memchr(b'$', b).unwrap_or(s.len());
     Some((Piece::Text(s.get(..end)?), end))
 }
 

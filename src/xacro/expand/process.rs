@@ -50,7 +50,7 @@ impl Expander<'_> {
                         continue; // xacro:element: re-process the renamed node
                     }
                 }
-                Some(DKind::Text(t)) if t.contains('$') => {
+                Some(DKind::Text(t)) if has_dollar(t) => {
                     let t = t.clone();
                     let mut buf = std::mem::take(&mut self.buf);
                     buf.clear();
@@ -105,7 +105,7 @@ impl Expander<'_> {
                 self.dom.remove_attr_at(node, i);
                 continue;
             }
-            if a.value.contains('$') {
+            if has_dollar(&a.value) {
                 let (text, span) = (a.value.clone(), a.span);
                 let mut buf = std::mem::take(&mut self.buf);
                 buf.clear();
@@ -356,5 +356,17 @@ impl Expander<'_> {
             x.help = e.limit.map(Limit::help);
         }
         x
+    }
+}
+
+/// Whether `s` holds a `$` (could hold `${…}` or `$(…)`): asked of every
+/// text and attribute value. Most are short (indentation, numbers,
+/// names), for which a byte loop beats starting a vector search; the
+/// `memchr` crate's beats core's `str::contains` on long ones.
+fn has_dollar(s: &str) -> bool {
+    if s.len() < 32 {
+        s.bytes().any(|b| b == b'$')
+    } else {
+        memchr::memchr(b'$', s.as_bytes()).is_some()
     }
 }
