@@ -41,66 +41,81 @@ pub struct Cli {
 /// instructions outside the dynamic loader).
 #[derive(Debug)]
 pub enum Command {
-    /// Check URDF files: structure, physics, meshes, transmissions.
+    /// `capstan lint` (its summary, as for every variant, in [`SUBCOMMANDS`]).
     Lint(lint::LintArgs),
-    /// Expand a xacro file into URDF, like the reference `xacro` command.
+    /// `capstan expand`.
     Expand(expand::ExpandArgs),
-    /// Print the documentation of a rule (or list all rules).
+    /// `capstan rule`.
     Rule(rule::RuleArgs),
-    /// Analyse tendon routing: coupling matrices, graph, controllability.
+    /// `capstan analyze`.
     Analyze(analyze::AnalyzeArgs),
-    /// Write the mechanism graph and kinematic tree of a robot with tendons (DOT or SVG).
+    /// `capstan graph`.
     Graph(graph::GraphArgs),
-    /// Convert a robot to another format: MJCF, URDF with the tendons compiled, controller YAML, the analysis JSON.
+    /// `capstan convert`.
     Convert(convert::ConvertArgs),
 }
 
-/// A subcommand's name and its argument definitions ([`define`]).
-type SubcommandDef = (&'static str, fn(clap::Command) -> clap::Command);
-
-/// The subcommands' summaries, as the derive takes them from the doc
-/// comments (the first line, its period dropped).
-const SUMMARIES: [&str; 6] = [
-    "Check URDF files: structure, physics, meshes, transmissions",
-    "Expand a xacro file into URDF, like the reference `xacro` command",
-    "Print the documentation of a rule (or list all rules)",
-    "Analyse tendon routing: coupling matrices, graph, controllability",
-    "Write the mechanism graph and kinematic tree of a robot with tendons (DOT or SVG)",
-    "Convert a robot to another format: MJCF, URDF with the tendons compiled, controller YAML, the analysis JSON",
-];
+/// A subcommand's name, its summary (the list of commands and its help
+/// show it) and its argument definitions ([`define`]).
+type SubcommandDef = (
+    &'static str,
+    &'static str,
+    fn(clap::Command) -> clap::Command,
+);
 
 /// The subcommands in help order; for [`clap::Subcommand::augment_subcommands`].
 const SUBCOMMANDS: [SubcommandDef; 6] = [
-    ("lint", define::<lint::LintArgs, 0>),
-    ("expand", define::<expand::ExpandArgs, 1>),
-    ("rule", define::<rule::RuleArgs, 2>),
-    ("analyze", define::<analyze::AnalyzeArgs, 3>),
-    ("graph", define::<graph::GraphArgs, 4>),
-    ("convert", define::<convert::ConvertArgs, 5>),
+    (
+        "lint",
+        "Check URDF files: structure, physics, meshes, transmissions",
+        define::<lint::LintArgs, 0>,
+    ),
+    (
+        "expand",
+        "Expand a xacro file into URDF, like the reference `xacro` command",
+        define::<expand::ExpandArgs, 1>,
+    ),
+    (
+        "rule",
+        "Print the documentation of a rule (or list all rules)",
+        define::<rule::RuleArgs, 2>,
+    ),
+    (
+        "analyze",
+        "Analyse tendon routing: coupling matrices, graph, controllability",
+        define::<analyze::AnalyzeArgs, 3>,
+    ),
+    (
+        "graph",
+        "Write the mechanism graph and kinematic tree of a robot with tendons (DOT or SVG)",
+        define::<graph::GraphArgs, 4>,
+    ),
+    (
+        "convert",
+        "Convert a robot to another format: MJCF, URDF with the tendons compiled, controller YAML, the analysis JSON",
+        define::<convert::ConvertArgs, 5>,
+    ),
 ];
 
 /// Subcommand `I`'s arguments, then its summary, in the derive's order (a
 /// flattened [`InputArgs`] sets the summary to its own doc comment, which
 /// the subcommand's then replaces).
 fn define<A: Args, const I: usize>(cmd: clap::Command) -> clap::Command {
-    let about = SUMMARIES.get(I).copied().unwrap_or_default();
+    let about = SUBCOMMANDS.get(I).map_or("", |d| d.1);
     A::augment_args(cmd).about(about).long_about(None)
 }
 
 impl Subcommand for Command {
     fn augment_subcommands(cmd: clap::Command) -> clap::Command {
-        SUBCOMMANDS
-            .iter()
-            .zip(SUMMARIES)
-            .fold(cmd, |cmd, (&(name, define), about)| {
-                // (the summary for the list of commands, before `define`)
-                cmd.subcommand(
-                    clap::Command::new(name)
-                        .about(about)
-                        .long_about(None)
-                        .defer(define),
-                )
-            })
+        SUBCOMMANDS.iter().fold(cmd, |cmd, &(name, about, define)| {
+            // (the summary for the list of commands, before `define`)
+            cmd.subcommand(
+                clap::Command::new(name)
+                    .about(about)
+                    .long_about(None)
+                    .defer(define),
+            )
+        })
     }
 
     fn augment_subcommands_for_update(cmd: clap::Command) -> clap::Command {
@@ -108,7 +123,7 @@ impl Subcommand for Command {
     }
 
     fn has_subcommand(name: &str) -> bool {
-        SUBCOMMANDS.iter().any(|(n, _)| *n == name)
+        SUBCOMMANDS.iter().any(|(n, _, _)| *n == name)
     }
 }
 
