@@ -76,9 +76,8 @@ pub(super) fn load(
     file: &std::path::Path,
     input: &InputArgs,
 ) -> Result<Result<Analysed, i32>, Failure> {
-    let mut session = input.session_for(file).map_err(Failure::Usage)?;
     // analyze and graph never write the document back.
-    session.limits.xml.blank_text = false;
+    let mut session = input.session_for(file).map_err(Failure::Usage)?.read_only();
     let loaded = session.load_file(file);
     if loaded.io_error || loaded.robot.is_none() {
         let diags = session.lint(&loaded);

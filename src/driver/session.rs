@@ -157,6 +157,14 @@ impl Session {
         }
     }
 
+    /// The session of a command that never writes a tree it reads back:
+    /// its files are parsed without the indentation between tags
+    /// ([`ParseOptions::blank_text`]), one node fewer per tag.
+    pub fn read_only(mut self) -> Session {
+        self.limits.xml.blank_text = false;
+        self
+    }
+
     /// Sets the xacro options (`--arg`, limits); included and `load_yaml`
     /// files are still read from disk through the session's reader.
     pub fn set_expand(&mut self, opts: crate::xacro::expand::ExpandOptions) {

@@ -13,9 +13,12 @@ use std::path::{Path, PathBuf};
 
 /// `--to mjcf`.
 pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
-    let mut session = a.input.session_for(&a.file).map_err(Failure::Usage)?;
     // The MJCF is written from the model, never from the URDF's tree.
-    session.limits.xml.blank_text = false;
+    let mut session = a
+        .input
+        .session_for(&a.file)
+        .map_err(Failure::Usage)?
+        .read_only();
     // One file per run, and the process exits after writing: freeing a
     // large file's tree and model is millions of small frees (12% of
     // converting a 20,000-link tree), so they are left to the OS.
@@ -57,12 +60,7 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         .file
         .and_then(|f| session.sources.get(f))
         .and_then(|f| f.dir());
-    let stem = a
-        .file
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .unwrap_or("robot")
-        .to_string();
+    let stem = model_name(&a.file);
     let inputs = Inputs {
         resolver: &session.resolver,
         base_dir: base,
@@ -92,6 +90,14 @@ pub fn run(a: &ConvertArgs) -> Result<i32, Failure> {
         print(&m.text)?;
     }
     Ok(EXIT_CLEAN)
+}
+
+/// The model's name when the robot has none: the file's stem.
+fn model_name(file: &Path) -> String {
+    file.file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("robot")
+        .to_string()
 }
 
 /// Every file the run read (the robot, includes, meshes) is refused as an
