@@ -706,7 +706,7 @@ impl Document {
 
     /// A parsed attribute of this document's text: `name` (a range of it)
     /// starts its span, which ends at `end`, and its value starts at
-    /// `value_start`, between quotes `quote`.
+    /// `value_start`, after the opening quote.
     fn parsed_attr(
         &mut self,
         name: Str,
@@ -880,9 +880,25 @@ impl Document {
             ns: old.side().map_or(u32::from(old.d.ns), |x| x.ns),
             quote: old.quote(),
         };
+        let reuse = old.side().map(|_| old.d.end);
         let n = self.own(new_name);
         let v = self.own(value);
-        let a = self.side_attr(n, v, side);
+        let a = match reuse {
+            // Already on the side: its entry is rewritten, not left behind.
+            Some(k) => {
+                if let Some(x) = self.attr_side.get_mut(k as usize) {
+                    *x = side;
+                }
+                AttrData {
+                    name: n,
+                    value: v,
+                    end: k,
+                    gap: SIDE,
+                    ns: 0,
+                }
+            }
+            None => self.side_attr(n, v, side),
+        };
         if let Some(slot) = self.attrs.get_mut(start + i) {
             *slot = a;
         }
@@ -1110,8 +1126,15 @@ mod tests {
         assert!(doc.set_attr(aid, "x", "w", "9"));
         let w = doc.element(aid).unwrap().attr("w").unwrap();
         assert_eq!((w.value(), w.span(), w.quote()), ("9", before, b'\''));
+        assert!(doc.set_attr(aid, "w", "w", "8"));
+        let w = doc.element(aid).unwrap().attr("w").unwrap();
+        assert_eq!((w.value(), w.span()), ("8", before));
+        // `y` (its gap) and `w` (renamed) are on the side; a second change
+        // of `w` rewrites its entry.
+        assert_eq!(doc.attr_side.len(), 2);
+        assert!(doc.set_attr(aid, "w", "x", "9"));
         // A changed element is written canonically, in double quotes.
-        assert!(write::to_string(&doc).contains("<a w=\"9\" y=\"2\" p:z=\"&amp;3\"/>"));
+        assert!(write::to_string(&doc).contains("<a x=\"9\" y=\"2\" p:z=\"&amp;3\"/>"));
     }
 
     #[test]
