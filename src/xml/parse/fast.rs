@@ -263,11 +263,19 @@ mod tests {
     use super::super::{Builder, ParseOptions};
     use crate::source::{FileId, Text};
 
+    /// Both ways of reading: with the blank texts and without them.
+    fn options() -> [ParseOptions; 2] {
+        let lean = ParseOptions {
+            blank_text: false,
+            ..ParseOptions::default()
+        };
+        [ParseOptions::default(), lean]
+    }
+
     /// The fast reader on `text`: the tree (as its debug form) and the
     /// warnings, or `None` when it gives up.
-    fn fast(text: &Text) -> Option<String> {
-        let opts = ParseOptions::default();
-        let mut b = Builder::new(text, FileId::default(), &opts);
+    fn fast(text: &Text, opts: &ParseOptions) -> Option<String> {
+        let mut b = Builder::new(text, FileId::default(), opts);
         b.run_fast().ok()?;
         // The namespace index is a hash map: its order is not the tree's.
         b.doc.ns_index = Default::default();
@@ -275,9 +283,8 @@ mod tests {
     }
 
     /// The quick-xml reader on `text`, as [`fast`] gives it.
-    fn slow(text: &Text) -> String {
-        let opts = ParseOptions::default();
-        let mut b = Builder::new(text, FileId::default(), &opts);
+    fn slow(text: &Text, opts: &ParseOptions) -> String {
+        let mut b = Builder::new(text, FileId::default(), opts);
         match b.run() {
             Ok(()) => {
                 b.doc.ns_index = Default::default();
@@ -288,14 +295,22 @@ mod tests {
     }
 
     /// Whether the fast reader reads `text`; when it does, the quick-xml
-    /// reader must build the same.
+    /// reader must build the same, with the blank texts and without.
     fn same(text: &str) -> bool {
         let text = Text::from(text);
-        let Some(f) = fast(&text) else {
-            return false;
-        };
-        assert_eq!(f, slow(&text), "the readers differ on {text:?}");
-        true
+        let mut read = false;
+        for opts in options() {
+            let Some(f) = fast(&text, &opts) else {
+                continue;
+            };
+            read = true;
+            assert_eq!(
+                f,
+                slow(&text, &opts),
+                "the readers differ on {text:?} ({opts:?})"
+            );
+        }
+        read
     }
 
     #[test]
