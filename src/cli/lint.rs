@@ -75,10 +75,7 @@ pub fn run(a: &LintArgs) -> Result<i32, Failure> {
         LintFormat::Github => Format::Github,
         LintFormat::Junit => Format::Junit,
     };
-    let mut limits = a.input.limits().map_err(Failure::Usage)?;
-    // Lint never writes a document back: the indentation between tags
-    // need not be kept as nodes.
-    limits.xml.blank_text = false;
+    let limits = a.input.limits().map_err(Failure::Usage)?;
     let mut reports = lint_all(jobs, limits, &configs.reader, format, a.threads);
     reports.extend(skipped.iter().map(|sk| skipped_report(format, sk)));
     let summary = render::summarize(&reports);
@@ -340,7 +337,7 @@ fn lint_all(
 }
 
 fn lint_one(job: &Job, limits: Limits, reader: &Reader, format: Format, last: bool) -> FileReport {
-    let mut s = Session::with_reader(job.resolver.clone(), limits, reader.clone());
+    let mut s = Session::with_reader(job.resolver.clone(), limits, reader.clone()).lint_only();
     s.set_expand(job.expand.clone());
     let loaded = s.load_file(&job.path);
     let shown = job.path.display().to_string();

@@ -128,6 +128,9 @@ pub struct Session {
     /// Reads every file of the session (the size limit, regular files
     /// only) and records them, so a writer can refuse to overwrite one.
     pub reader: Reader,
+    /// Whether each link and joint of a parsed URDF is forgotten once it
+    /// is read into the model ([`Session::lint_only`]).
+    forget_read: bool,
 }
 
 impl Session {
@@ -154,6 +157,7 @@ impl Session {
             limits,
             expand,
             reader,
+            forget_read: false,
         }
     }
 
@@ -163,6 +167,18 @@ impl Session {
     pub fn read_only(mut self) -> Session {
         self.limits.xml.blank_text = false;
         self
+    }
+
+    /// The session of lint, which uses the document for the model, the
+    /// suppressions, the tendon extension and the transmissions only:
+    /// [`Session::read_only`], and each link and joint of a parsed URDF is
+    /// forgotten from the tree once it is read into the model
+    /// ([`crate::urdf::parse_and_read`]), so a large file's tree and model
+    /// are not held at once. The robot's nodes inside links and joints (a
+    /// visual's `node`) then name nothing in the document.
+    pub fn lint_only(mut self) -> Session {
+        self.forget_read = true;
+        self.read_only()
     }
 
     /// Sets the xacro options (`--arg`, limits); included and `load_yaml`
@@ -266,15 +282,23 @@ impl Session {
         }
         let text = crate::source::Text::from(text);
         let id = self.sources.add(name, path, text.clone());
-        let (doc, mut diags) = xml::parse(&text, id, &self.limits.xml);
+        let (doc, robot, diags) = if self.forget_read {
+            // Suppressions are comments, looked up only in a file that
+            // names `capstan:` (`lint::suppress`).
+            let keep_comments = memchr::memmem::find(text.as_bytes(), b"capstan:").is_some();
+            crate::urdf::parse_and_read(&text, id, &self.limits.xml, keep_comments)
+        } else {
+            let (doc, mut diags) = xml::parse(&text, id, &self.limits.xml);
+            let robot = doc.as_ref().map(|d| {
+                let (robot, rd) = crate::urdf::read(d);
+                diags.extend(rd);
+                robot
+            });
+            (doc, robot, diags)
+        };
         let doc = doc.map(|mut d| {
             d.bom = bom;
             d
-        });
-        let robot = doc.as_ref().map(|d| {
-            let (robot, rd) = crate::urdf::read(d);
-            diags.extend(rd);
-            robot
         });
         Loaded {
             file: Some(id),

@@ -15,25 +15,32 @@ pub fn read_link<'d>(cx: &mut Ctx<'d>, id: NodeId, el: Element<'d>) -> Option<Li
     // each, were a fifth of reading a link); they are then read in the
     // order they always were: the inertial, the visuals, the collisions.
     let mut parts = std::mem::take(&mut cx.parts);
+    let doc = cx.doc;
     let mut inertial_el = None;
-    for (cid, e) in cx.doc.child_elements(id) {
+    for (cid, e) in doc.child_elements(id) {
         match (e.ns().is_none(), e.name()) {
             (true, "inertial") if inertial_el.is_none() => inertial_el = Some((cid, e)),
-            (true, "visual") => parts.push((true, cid, e)),
-            (true, "collision") => parts.push((false, cid, e)),
+            (true, "visual") => parts.push((true, cid)),
+            (true, "collision") => parts.push((false, cid)),
             _ => {}
         }
     }
+    let of = |visual: bool| {
+        parts
+            .iter()
+            .filter(move |p| p.0 == visual)
+            .filter_map(|&(_, pid)| doc.element(pid).map(|e| (pid, e)))
+    };
     let inertial = inertial_el.map(|(iid, iel)| read_inertial(cx, iid, iel));
     // Sized exactly: collecting a filter would give room for four (a
     // 264-byte visual and a 160-byte collision).
     let n_visuals = parts.iter().filter(|p| p.0).count();
     let mut visuals = Vec::with_capacity(n_visuals);
-    for &(_, vid, vel) in parts.iter().filter(|p| p.0) {
+    for (vid, vel) in of(true) {
         visuals.push(read_visual(cx, vid, vel));
     }
     let mut collisions = Vec::with_capacity(parts.len() - n_visuals);
-    for &(_, cid, cel) in parts.iter().filter(|p| !p.0) {
+    for (cid, cel) in of(false) {
         let [origin, geometry] = cx.first_children(cid, ["origin", "geometry"]);
         collisions.push(Collision {
             span: cel.start_tag(),

@@ -11,57 +11,135 @@ mod transmission;
 pub mod unexpanded;
 pub mod urdfdom;
 pub mod values;
+#[cfg(test)]
+mod window_tests;
 
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Arena, Handle, NameIndex, Named, Robot, Spanned};
-use crate::xml::Document;
+use crate::xml::{Document, NodeId};
 use values::Ctx;
 
 /// Reads a robot from a parsed document.
 pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
-    let mut cx = Ctx::new(doc);
-    let mut robot = Robot {
-        file: doc.file,
-        ..Robot::default()
-    };
-    let Some(root) = doc.root else {
-        return (robot, cx.diags);
-    };
-    let Some(rel) = doc.element(root) else {
-        return (robot, cx.diags);
-    };
-    robot.span = rel.start_tag();
-    if rel.name() != "robot" || rel.ns().is_some() {
-        cx.push(
-            Diagnostic::new(
-                codes::NOT_A_ROBOT,
-                format!("the root element is `<{}>`, not `<robot>`", rel.name()),
-            )
-            .at(rel.start_tag())
-            .help("a URDF file has one <robot name=\"…\"> root element"),
-        );
-        return (robot, cx.diags);
-    }
-    robot.name = cx.str(rel, "name");
-    robot.version = cx.str(rel, "version");
-    // Links and joints are large: room for exactly as many as there are,
-    // not up to twice that from doubling.
-    let (mut links, mut joints) = (0, 0);
-    for (_, el) in doc.child_elements(root) {
-        match el.name() {
-            "link" => links += 1,
-            "joint" => joints += 1,
-            _ => {}
+    let mut r = Reading::new(doc.file);
+    if let Some(root) = doc.root.filter(|_| r.begin(doc)) {
+        // Links and joints are large: room for exactly as many as there
+        // are, not up to twice that from doubling.
+        let (mut links, mut joints) = (0, 0);
+        for (_, el) in doc.child_elements(root) {
+            match el.name() {
+                "link" => links += 1,
+                "joint" => joints += 1,
+                _ => {}
+            }
+        }
+        r.robot.links.reserve(links);
+        r.robot.joints.reserve(joints);
+        for (id, _) in doc.child_elements(root) {
+            r.child(doc, id);
         }
     }
-    robot.links.reserve(links);
-    robot.joints.reserve(joints);
-    for (id, el) in doc.child_elements(root) {
+    r.finish(doc)
+}
+
+/// Parses `text` (the contents of `file`) and reads the robot while the
+/// parse goes on: each link and joint is read as soon as it is complete,
+/// and its subtree is then forgotten ([`crate::xml::parse_windowed`]), so
+/// that the tree and the model of a large file are never held at once.
+///
+/// The document keeps the root's other children whole, and the subtrees
+/// with a comment when `keep_comments` (suppression comments are looked up
+/// in the tree). The robot and the findings are those [`read`] gives for
+/// the whole document, but the robot's nodes inside links and joints (a
+/// visual's `node`, the anchors of findings) are of the forgotten
+/// subtrees: only for a caller that uses the document for nothing else
+/// (lint).
+pub fn parse_and_read(
+    text: &crate::source::Text,
+    file: crate::source::FileId,
+    opts: &crate::xml::ParseOptions,
+    keep_comments: bool,
+) -> (Option<Document>, Option<Robot>, Vec<Diagnostic>) {
+    let mut r = Reading::new(file);
+    r.forget = Some(keep_comments);
+    let (doc, mut diags) = crate::xml::parse_windowed(text, file, opts, &mut r);
+    let robot = doc.as_ref().map(|d| {
+        let (robot, rd) = r.finish(d);
+        diags.extend(rd);
+        robot
+    });
+    (doc, robot, diags)
+}
+
+/// A robot being read one child of the root at a time.
+struct Reading {
+    robot: Robot,
+    diags: Vec<Diagnostic>,
+    parts: Vec<(bool, NodeId)>,
+    /// Whether the root is a `<robot>`, once it was looked at.
+    is_robot: Option<bool>,
+    /// `Some(keep_comments)`: links and joints are forgotten once read
+    /// (but those with a comment, when `keep_comments`).
+    forget: Option<bool>,
+}
+
+impl Reading {
+    fn new(file: crate::source::FileId) -> Reading {
+        Reading {
+            robot: Robot {
+                file,
+                ..Robot::default()
+            },
+            diags: Vec::new(),
+            parts: Vec::new(),
+            is_robot: None,
+            forget: None,
+        }
+    }
+
+    /// Reads the root element the first time; whether it is a `<robot>`.
+    fn begin(&mut self, doc: &Document) -> bool {
+        if let Some(r) = self.is_robot {
+            return r;
+        }
+        let Some(rel) = doc.root.and_then(|r| doc.element(r)) else {
+            self.is_robot = Some(false);
+            return false;
+        };
+        let mut cx = Ctx::with(doc, std::mem::take(&mut self.diags), Vec::new());
+        self.robot.span = rel.start_tag();
+        let is_robot = rel.name() == "robot" && rel.ns().is_none();
+        if is_robot {
+            self.robot.name = cx.str(rel, "name");
+            self.robot.version = cx.str(rel, "version");
+        } else {
+            cx.push(
+                Diagnostic::new(
+                    codes::NOT_A_ROBOT,
+                    format!("the root element is `<{}>`, not `<robot>`", rel.name()),
+                )
+                .at(rel.start_tag())
+                .help("a URDF file has one <robot name=\"…\"> root element"),
+            );
+        }
+        self.diags = cx.diags;
+        self.is_robot = Some(is_robot);
+        is_robot
+    }
+
+    /// Reads child `id` of the root into the robot.
+    fn child(&mut self, doc: &Document, id: NodeId) {
+        let Some(el) = doc.element(id) else {
+            return;
+        };
+        let robot = &mut self.robot;
         if el.ns().is_some() {
             robot.other.push(id);
-            continue;
+            return;
         }
+        let parts = std::mem::take(&mut self.parts);
+        let mut cx = Ctx::with(doc, std::mem::take(&mut self.diags), parts);
         match el.name() {
             "link" => {
                 if let Some(l) = link::read_link(&mut cx, id, el) {
@@ -86,9 +164,47 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
                 .push(transmission::read_ros2(&mut cx, id, el)),
             _ => robot.other.push(id),
         }
+        self.diags = cx.diags;
+        self.parts = cx.parts;
     }
-    index_names(&mut cx, &mut robot);
-    (robot, cx.diags)
+
+    /// The robot with its names indexed, and every finding.
+    fn finish(mut self, doc: &Document) -> (Robot, Vec<Diagnostic>) {
+        if !self.begin(doc) {
+            return (self.robot, self.diags);
+        }
+        let mut cx = Ctx::with(doc, self.diags, Vec::new());
+        index_names(&mut cx, &mut self.robot);
+        (self.robot, cx.diags)
+    }
+}
+
+impl crate::xml::Window for Reading {
+    fn child(&mut self, doc: &Document, id: NodeId) -> bool {
+        if !self.begin(doc) {
+            return false;
+        }
+        Reading::child(self, doc, id);
+        let Some(keep_comments) = self.forget else {
+            return false;
+        };
+        let Some(el) = doc.element(id).filter(|e| e.ns().is_none()) else {
+            return false;
+        };
+        if !matches!(el.name(), "link" | "joint") {
+            return false;
+        }
+        !keep_comments
+            || !doc
+                .descendants(id)
+                .any(|n| matches!(doc.node(n), Some(crate::xml::NodeKind::Comment(_))))
+    }
+
+    fn restart(&mut self) {
+        let forget = self.forget;
+        *self = Reading::new(self.robot.file);
+        self.forget = forget;
+    }
 }
 
 /// Builds the name maps (a repeated name is reported and the first wins)

@@ -17,16 +17,18 @@ pub struct Ctx<'d> {
     pub diags: Vec<Diagnostic>,
     /// A link's `<visual>`s (`true`) and `<collision>`s in document order,
     /// found in one walk; kept between links so it is allocated once.
-    pub parts: Vec<(bool, NodeId, Element<'d>)>,
+    pub parts: Vec<(bool, NodeId)>,
 }
 
 impl<'d> Ctx<'d> {
     pub fn new(doc: &'d Document) -> Ctx<'d> {
-        Ctx {
-            doc,
-            diags: Vec::new(),
-            parts: Vec::new(),
-        }
+        Ctx::with(doc, Vec::new(), Vec::new())
+    }
+
+    /// A context that goes on with the findings and the list of parts of
+    /// an earlier one (the reader of one child of the root at a time).
+    pub fn with(doc: &'d Document, diags: Vec<Diagnostic>, parts: Vec<(bool, NodeId)>) -> Ctx<'d> {
+        Ctx { doc, diags, parts }
     }
 
     /// The first child element of each of `names` (no namespace), found

@@ -19,7 +19,7 @@ mod parse;
 pub mod write;
 
 pub use escape::{escape_attr, escape_text};
-pub use parse::{ParseOptions, is_name, parse};
+pub use parse::{ParseOptions, Window, is_name, parse, parse_windowed};
 
 use crate::source::{FileId, Span, Text};
 use std::sync::Arc;
@@ -129,6 +129,19 @@ struct AttrSide {
     /// 0: no namespace; else 1 + the index in `nss`.
     ns: u32,
     quote: u8,
+}
+
+/// The lengths of a document's lists, to forget what was added after
+/// ([`Document::forget_subtree`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Marks {
+    nodes: usize,
+    files: usize,
+    elems: usize,
+    attrs: usize,
+    attr_side: usize,
+    strs: usize,
+    owned: usize,
 }
 
 /// A parsed (or built) XML document.
@@ -603,6 +616,45 @@ impl Document {
         self.nodes.reserve_exact(nodes);
         self.elems.reserve_exact(elems);
         self.attrs.reserve_exact(attrs);
+    }
+
+    /// Where each list ends now.
+    pub(crate) fn marks(&self) -> Marks {
+        Marks {
+            nodes: self.nodes.len(),
+            files: self.files.len(),
+            elems: self.elems.len(),
+            attrs: self.attrs.len(),
+            attr_side: self.attr_side.len(),
+            strs: self.strs.len(),
+            owned: self.owned.len(),
+        }
+    }
+
+    /// Forgets the descendants of element `id`, the last element opened
+    /// before `marks` were taken (so everything past the marks is its
+    /// subtree); the element stays, without children. Gives the number of
+    /// nodes forgotten.
+    pub(crate) fn forget_subtree(&mut self, id: NodeId, marks: Marks) -> usize {
+        let Some(ei) = self.elem_index(id) else {
+            return 0;
+        };
+        if marks.nodes <= id.0 as usize || marks.elems <= ei {
+            return 0;
+        }
+        let gone = self.nodes.len().saturating_sub(marks.nodes);
+        self.nodes.truncate(marks.nodes);
+        self.files.truncate(marks.files);
+        self.elems.truncate(marks.elems);
+        self.attrs.truncate(marks.attrs);
+        self.attr_side.truncate(marks.attr_side);
+        self.strs.truncate(marks.strs);
+        self.owned.truncate(marks.owned);
+        if let Some(e) = self.elems.get_mut(ei) {
+            e.first = NONE;
+            e.last = NONE;
+        }
+        gone
     }
 
     /// Gives back room reserved beyond the nodes there are.

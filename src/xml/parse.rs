@@ -54,14 +54,67 @@ pub fn parse(
     file: FileId,
     opts: &ParseOptions,
 ) -> (Option<Document>, Vec<Diagnostic>) {
+    parse_in(text, file, opts, None)
+}
+
+/// Sees each child element of the root as soon as its end tag is read, in
+/// document order, while the rest of the file is still to be parsed (see
+/// [`parse_windowed`]).
+pub trait Window {
+    /// Element `id`, a child of the root, is complete in `doc`. `true`
+    /// lets the parser forget the element's descendants: the element
+    /// itself stays (its name, attributes and span), without children,
+    /// and the records of its subtree are reused for the next one.
+    fn child(&mut self, doc: &Document, id: NodeId) -> bool;
+    /// The parse starts again from the first byte (the one-pass reader
+    /// gave up): every child seen so far will be seen again.
+    fn restart(&mut self);
+}
+
+/// [`parse`], showing each child of the root to `window` once it is
+/// complete. A reader that takes what it needs from each child (the URDF
+/// reader in lint) then holds one link's subtree at a time instead of the
+/// whole tree. The document is the same but for the subtrees forgotten,
+/// and the node limit falls at the same place: forgotten nodes still
+/// count against it. When the parse fails, what the window saw is of a
+/// document that does not exist.
+pub fn parse_windowed(
+    text: &Text,
+    file: FileId,
+    opts: &ParseOptions,
+    window: &mut dyn Window,
+) -> (Option<Document>, Vec<Diagnostic>) {
+    parse_in(text, file, opts, Some(window))
+}
+
+fn parse_in<'a>(
+    text: &'a Text,
+    file: FileId,
+    opts: &'a ParseOptions,
+    mut window: Option<&'a mut dyn Window>,
+) -> (Option<Document>, Vec<Diagnostic>) {
     // The one-pass reader reads plain documents; everything else, and
     // every error, is read (again) by the quick-xml reader.
     let mut b = Builder::new(text, file, opts);
+    // A windowed parse holds one subtree at a time: the estimate of the
+    // whole tree would be room never used.
+    if window.is_none() {
+        b.reserve_for_text();
+    }
+    b.window = window.take();
     if b.run_fast().is_ok() {
         let diags = std::mem::take(&mut b.diags);
         return (Some(b.doc), diags);
     }
+    window = b.window.take();
+    if let Some(w) = window.as_deref_mut() {
+        w.restart();
+    }
     let mut b = Builder::new(text, file, opts);
+    if window.is_none() {
+        b.reserve_for_text();
+    }
+    b.window = window;
     match b.run() {
         Ok(()) => {
             let diags = std::mem::take(&mut b.diags);
@@ -103,22 +156,17 @@ struct Builder<'a> {
     names: Vec<&'a str>,
     seen: HashSet<&'a str>,
     diags: Vec<Diagnostic>,
+    /// Sees each child of the root once it is complete ([`Window`]).
+    window: Option<&'a mut dyn Window>,
+    /// The lengths of the document's lists once the open child of the
+    /// root had its own records: what its subtree is forgotten back to.
+    child_marks: super::Marks,
 }
 
 impl<'a> Builder<'a> {
     fn new(text: &'a Text, file: FileId, opts: &'a ParseOptions) -> Builder<'a> {
         let mut doc = Document::new(file);
         doc.source = text.clone();
-        // Every node but the text between tags starts with `<`, and there
-        // is at most one text node after each tag: twice the count of `<`
-        // bounds the node list (clamped by the node limit), given back at
-        // the end of the parse.
-        // Attributes are about one per `=`; both estimates are given back
-        // at the end of the parse.
-        let tags = memchr::memchr_iter(b'<', text.as_bytes()).count();
-        let eqs = memchr::memchr_iter(b'=', text.as_bytes()).count();
-        let nodes = (2 * tags + 1).min(opts.max_nodes.saturating_add(1));
-        doc.reserve(nodes, tags.min(nodes), eqs);
         let xml_ns = doc.intern_ns(Some(XML_NS));
         Builder {
             text,
@@ -135,7 +183,25 @@ impl<'a> Builder<'a> {
             names: Vec::new(),
             seen: HashSet::new(),
             diags: Vec::new(),
+            window: None,
+            child_marks: super::Marks::default(),
         }
+    }
+
+    /// Room for the whole tree of the text, estimated from it, so that a
+    /// large file is not copied at every doubling of the lists.
+    fn reserve_for_text(&mut self) {
+        // Every node but the text between tags starts with `<`, and there
+        // is at most one text node after each tag: twice the count of `<`
+        // bounds the node list (clamped by the node limit), given back at
+        // the end of the parse.
+        // Attributes are about one per `=`; both estimates are given back
+        // at the end of the parse.
+        let text = self.text.as_bytes();
+        let tags = memchr::memchr_iter(b'<', text).count();
+        let eqs = memchr::memchr_iter(b'=', text).count();
+        let nodes = (2 * tags + 1).min(self.opts.max_nodes.saturating_add(1));
+        self.doc.reserve(nodes, tags.min(nodes), eqs);
     }
 
     fn span(&self, start: usize, end: usize) -> Span {
@@ -452,13 +518,31 @@ impl<'a> Builder<'a> {
         if let Some(n) = self.doc.nodes.get_mut(id.0 as usize) {
             n.raw = true;
         }
+        let root_child = self.stack.len() == 1;
         if empty {
             self.pop_ns(pushed);
+            if root_child {
+                self.show_child(id);
+            }
         } else {
+            if root_child && self.window.is_some() {
+                self.child_marks = self.doc.marks();
+            }
             self.stack.push(id);
             self.ns_marks.push(pushed);
         }
         Ok(())
+    }
+
+    /// Shows the window the complete child `id` of the root, and forgets
+    /// its subtree when the window is done with it.
+    fn show_child(&mut self, id: NodeId) {
+        let Some(w) = self.window.as_deref_mut() else {
+            return;
+        };
+        if w.child(&self.doc, id) {
+            self.dropped += self.doc.forget_subtree(id, self.child_marks);
+        }
     }
 
     fn close(&mut self, start: usize, end: usize) {
@@ -474,6 +558,9 @@ impl<'a> Builder<'a> {
         let ei = n.data as usize;
         if let Some(e) = self.doc.elems.get_mut(ei) {
             e.end_tag = u32::try_from(start).unwrap_or(NONE);
+        }
+        if self.stack.len() == 1 {
+            self.show_child(id);
         }
     }
 

@@ -1,0 +1,175 @@
+//! [`super::parse_and_read`] against [`crate::xml::parse`] then
+//! [`super::read`]: the same robot and the same findings for every file of
+//! the repository and for broken variants of some, with and without the
+//! blank texts, keeping comments or not. Only the node numbers differ (the
+//! forgotten subtrees renumber the nodes after them), so they are masked.
+
+use crate::source::{FileId, Text};
+use crate::xml::ParseOptions;
+
+/// The debug form with every node number and anchor masked.
+fn masked(debug: String) -> String {
+    const MARKS: [&str; 2] = ["NodeId(", "Anchor("];
+    let mut out = String::with_capacity(debug.len());
+    let mut rest = debug.as_str();
+    while let Some(at) = MARKS.iter().filter_map(|m| rest.find(m)).min() {
+        let (head, tail) = rest.split_at(at + MARKS[0].len());
+        out.push_str(head);
+        out.push('_');
+        rest = tail.trim_start_matches(|c: char| c.is_ascii_digit());
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Both ways of reading `text` agree; whether it parsed.
+fn agree(text: &str, opts: &ParseOptions, keep_comments: bool) -> bool {
+    let text = Text::from(text);
+    let (doc, mut diags) = crate::xml::parse(&text, FileId::default(), opts);
+    let robot = doc.as_ref().map(|d| {
+        let (robot, rd) = super::read(d);
+        diags.extend(rd);
+        robot
+    });
+    let (wdoc, wrobot, wdiags) =
+        super::parse_and_read(&text, FileId::default(), opts, keep_comments);
+    assert_eq!(doc.is_some(), wdoc.is_some());
+    assert_eq!(
+        masked(format!("{robot:?}")),
+        masked(format!("{wrobot:?}")),
+        "robot of {:?}",
+        text.get(..80.min(text.len()))
+    );
+    assert_eq!(
+        masked(format!("{diags:?}")),
+        masked(format!("{wdiags:?}")),
+        "findings of {:?}",
+        text.get(..80.min(text.len()))
+    );
+    // The windowed tree is never larger.
+    if let (Some(d), Some(w)) = (&doc, &wdoc) {
+        assert!(w.len() <= d.len());
+    }
+    doc.is_some()
+}
+
+fn all_ways(text: &str) -> bool {
+    let lean = ParseOptions {
+        blank_text: false,
+        ..ParseOptions::default()
+    };
+    let mut parsed = false;
+    for opts in [ParseOptions::default(), lean] {
+        for keep in [false, true] {
+            parsed = agree(text, &opts, keep);
+        }
+    }
+    parsed
+}
+
+#[test]
+fn windowed_reading_agrees_on_the_repository_and_broken_variants() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["examples", "tests"] {
+        collect(&root.join(dir), &mut files);
+    }
+    assert!(files.len() > 50, "found only {} files", files.len());
+    let mut parsed = 0;
+    for (i, path) in files.iter().enumerate() {
+        let Ok(text) = std::fs::read_to_string(path) else {
+            continue;
+        };
+        if all_ways(&text) {
+            parsed += 1;
+        }
+        if text.len() > 20_000 || i % 6 != 0 {
+            continue;
+        }
+        // Cut short (the parse fails after some children were read), and
+        // with CDATA at the end, which the one-pass reader gives up on (the
+        // parse starts again after every child was read once).
+        let step = (text.len() / 12).max(1);
+        for cut in (0..text.len()).step_by(step) {
+            if let Some(head) = text.get(..cut) {
+                all_ways(head);
+            }
+        }
+        if let Some(at) = text.rfind("</robot>") {
+            let (a, b) = text.split_at(at);
+            assert_eq!(all_ways(&format!("{a}<![CDATA[ ]]>{b}")), all_ways(&text));
+        }
+    }
+    assert!(
+        parsed * 2 > files.len(),
+        "only {parsed} of {} files parsed",
+        files.len()
+    );
+}
+
+/// A node limit falls at the same node whether subtrees are forgotten or
+/// not: forgotten nodes count.
+#[test]
+fn the_node_limit_counts_forgotten_nodes() {
+    let link =
+        "<link name=\"l\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual></link>";
+    let text = format!("<robot name=\"r\">{}</robot>", link.repeat(10));
+    for max_nodes in [3, 7, 20, 40, 45, 46, 60] {
+        let opts = ParseOptions {
+            max_nodes,
+            ..ParseOptions::default()
+        };
+        agree(&text, &opts, false);
+    }
+}
+
+/// Links and joints are forgotten, the rest is kept, and a link with a
+/// comment is kept when comments are.
+#[test]
+fn what_is_forgotten() {
+    let text = Text::from(
+        "<robot name=\"r\"><material name=\"m\"><color rgba=\"1 0 0 1\"/></material>\
+         <link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual></link>\
+         <link name=\"b\"><!-- capstan: ignore U000 --><inertial><mass value=\"1\"/></inertial></link>\
+         <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\
+         <transmission name=\"t\"><type>x</type></transmission></robot>",
+    );
+    let opts = ParseOptions::default();
+    let children = |keep| {
+        let (doc, robot, _) = super::parse_and_read(&text, FileId::default(), &opts, keep);
+        let doc = doc.unwrap_or_else(|| panic!("parses"));
+        assert!(robot.is_some_and(|r| r.links.len() == 2 && r.joints.len() == 1));
+        let root = doc.root.unwrap_or_else(|| panic!("has a root"));
+        doc.child_elements(root)
+            .map(|(id, e)| format!("{}:{}", e.name(), doc.child_elements(id).count()))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    assert_eq!(
+        children(false),
+        "material:1 link:0 link:0 joint:0 transmission:1"
+    );
+    assert_eq!(
+        children(true),
+        "material:1 link:0 link:1 joint:0 transmission:1"
+    );
+}
+
+fn collect(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let mut entries: Vec<_> = rd.filter_map(Result::ok).map(|e| e.path()).collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            collect(&p, out);
+        } else if p
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| matches!(e, "urdf" | "xacro" | "xml"))
+        {
+            out.push(p);
+        }
+    }
+}
