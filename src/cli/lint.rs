@@ -284,6 +284,12 @@ fn lint_all(
     let progress = std::io::stderr().is_terminal() && n > 20;
     let cores = std::thread::available_parallelism().map_or(1, |p| p.get());
     let workers = threads.unwrap_or(cores).clamp(1, n.max(1));
+    // A run of one file leaves the other cores idle: a large file may then
+    // be read in two halves at once, unless `--threads 1`.
+    let one = Alone {
+        last: n == 1,
+        parallel: n == 1 && threads.unwrap_or(cores) >= 2,
+    };
     let show = |d: usize, job: &Job| {
         if progress {
             let shown = job.path.display().to_string();
@@ -298,7 +304,7 @@ fn lint_all(
             .iter()
             .enumerate()
             .map(|(i, job)| {
-                let r = lint_one(job, limits, reader, format, n == 1);
+                let r = lint_one(job, limits, reader, format, one);
                 show(i + 1, job);
                 r
             })
@@ -314,7 +320,7 @@ fn lint_all(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(job) = jobs.get(i) else { break };
-                    let r = lint_one(job, limits, reader, format, n == 1);
+                    let r = lint_one(job, limits, reader, format, one);
                     if let Ok(mut res) = results.lock() {
                         if let Some(slot) = res.get_mut(i) {
                             *slot = Some(r);
@@ -336,8 +342,17 @@ fn lint_all(
         .collect()
 }
 
-fn lint_one(job: &Job, limits: Limits, reader: &Reader, format: Format, last: bool) -> FileReport {
-    let mut s = Session::with_reader(job.resolver.clone(), limits, reader.clone()).lint_only();
+/// Whether a file is linted alone: the last of the run, and with cores to
+/// spare.
+#[derive(Clone, Copy)]
+struct Alone {
+    last: bool,
+    parallel: bool,
+}
+
+fn lint_one(job: &Job, limits: Limits, reader: &Reader, format: Format, one: Alone) -> FileReport {
+    let mut s =
+        Session::with_reader(job.resolver.clone(), limits, reader.clone()).lint_only(one.parallel);
     s.set_expand(job.expand.clone());
     let loaded = s.load_file(&job.path);
     let shown = job.path.display().to_string();
@@ -347,7 +362,7 @@ fn lint_one(job: &Job, limits: Limits, reader: &Reader, format: Format, last: bo
         .filter(|d| job.filter.enabled(d.code))
         .collect();
     let report = render::file(format, &shown, &diags, &s.sources, loaded.io_error);
-    if last {
+    if one.last {
         // A one-file run exits once the report is printed: freeing a large
         // file's tree and model is millions of small frees (a quarter of
         // `capstan lint` on a 13 MB URDF, BENCHMARKS.md), so leave that to

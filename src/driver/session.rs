@@ -131,6 +131,8 @@ pub struct Session {
     /// Whether each link and joint of a parsed URDF is forgotten once it
     /// is read into the model ([`Session::lint_only`]).
     forget_read: bool,
+    /// Whether a large URDF may be read in two halves at once.
+    parallel_read: bool,
 }
 
 impl Session {
@@ -158,6 +160,7 @@ impl Session {
             expand,
             reader,
             forget_read: false,
+            parallel_read: false,
         }
     }
 
@@ -175,9 +178,12 @@ impl Session {
     /// forgotten from the tree once it is read into the model
     /// ([`crate::urdf::parse_and_read`]), so a large file's tree and model
     /// are not held at once. The robot's nodes inside links and joints (a
-    /// visual's `node`) then name nothing in the document.
-    pub fn lint_only(mut self) -> Session {
+    /// visual's `node`) then name nothing in the document. `parallel`: a
+    /// large file may be read in two halves at once, on this thread and
+    /// one more (when the run has a core to spare).
+    pub fn lint_only(mut self, parallel: bool) -> Session {
         self.forget_read = true;
+        self.parallel_read = parallel;
         self.read_only()
     }
 
@@ -286,7 +292,13 @@ impl Session {
             // Suppressions are comments, looked up only in a file that
             // names `capstan:` (`lint::suppress`).
             let keep_comments = memchr::memmem::find(text.as_bytes(), b"capstan:").is_some();
-            crate::urdf::parse_and_read(&text, id, &self.limits.xml, keep_comments)
+            crate::urdf::parse_and_read(
+                &text,
+                id,
+                &self.limits.xml,
+                keep_comments,
+                self.parallel_read,
+            )
         } else {
             let (doc, mut diags) = xml::parse(&text, id, &self.limits.xml);
             let robot = doc.as_ref().map(|d| {

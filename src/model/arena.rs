@@ -83,6 +83,10 @@ impl<T> Arena<T> {
     pub fn reserve(&mut self, n: usize) {
         self.items.reserve_exact(n);
     }
+    /// The items in order, taken out of the arena.
+    pub fn into_values(self) -> std::vec::IntoIter<T> {
+        self.items.into_iter()
+    }
     pub fn push(&mut self, item: T) -> Handle<T> {
         let h = Handle::new(self.items.len());
         self.items.push(item);

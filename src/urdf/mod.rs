@@ -17,7 +17,8 @@ mod window_tests;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{Arena, Handle, NameIndex, Named, Robot, Spanned};
-use crate::xml::{Document, NodeId};
+use crate::xml::{Document, Fragment, NodeId};
+use std::sync::mpsc::Receiver;
 use values::Ctx;
 
 /// Reads a robot from a parsed document.
@@ -60,17 +61,86 @@ pub fn parse_and_read(
     file: crate::source::FileId,
     opts: &crate::xml::ParseOptions,
     keep_comments: bool,
+    parallel: bool,
 ) -> (Option<Document>, Option<Robot>, Vec<Diagnostic>) {
+    let at = (parallel && !keep_comments && !opts.blank_text && text.len() >= PARALLEL_MIN)
+        .then(|| split_point(text))
+        .flatten();
+    let (doc, robot, diags, _) = parse_and_read_at(text, file, opts, keep_comments, at);
+    (doc, robot, diags)
+}
+
+/// [`parse_and_read`], with the second half read on another thread from
+/// `at` when given; also whether the second half was taken.
+fn parse_and_read_at(
+    text: &crate::source::Text,
+    file: crate::source::FileId,
+    opts: &crate::xml::ParseOptions,
+    keep_comments: bool,
+    at: Option<usize>,
+) -> (Option<Document>, Option<Robot>, Vec<Diagnostic>, bool) {
     let mut r = Reading::new(file);
     r.forget = Some(keep_comments);
-    let (doc, mut diags) = crate::xml::parse_windowed(text, file, opts, &mut r);
+    let (doc, mut diags) = match at {
+        Some(at) => std::thread::scope(|s| {
+            let (tx, rx) = std::sync::mpsc::sync_channel(1);
+            let second = std::thread::Builder::new().spawn_scoped(s, move || {
+                let mut b = Reading::new(file);
+                b.forget = Some(false);
+                b.is_robot = Some(true);
+                let f = crate::xml::parse_fragment(text, file, opts, at, &mut b);
+                // The receiver is gone when the parse of the whole file
+                // passed the split without taking the fragment.
+                let _ = tx.send((f, b));
+            });
+            if second.is_ok() {
+                r.split = Some((at, rx));
+            }
+            crate::xml::parse_windowed(text, file, opts, &mut r)
+        }),
+        None => crate::xml::parse_windowed(text, file, opts, &mut r),
+    };
+    let taken = r.taken;
     let robot = doc.as_ref().map(|d| {
         let (robot, rd) = r.finish(d);
         diags.extend(rd);
         robot
     });
-    (doc, robot, diags)
+    (doc, robot, diags, taken)
 }
+
+/// The smallest file [`parse_and_read`] reads in two halves at once: below
+/// it, a thread costs more than it saves.
+const PARALLEL_MIN: usize = 1 << 20;
+
+/// Where the second half of a large file is guessed to start: the first
+/// `<link` or `<joint` start tag after the middle that follows a tag, only
+/// blanks between. The parse of the first half checks the guess (that the
+/// tag is a child of the root) before it takes the second half.
+fn split_point(text: &str) -> Option<usize> {
+    let b = text.as_bytes();
+    let mid = b.len() / 2;
+    let rest = b.get(mid..)?;
+    let found = |tag: &[u8]| {
+        memchr::memmem::find_iter(rest, tag)
+            .map(|p| mid + p)
+            .find(|&p| {
+                let after = b.get(p + tag.len()).copied().unwrap_or(0);
+                let before = b.get(..p).unwrap_or(&[]);
+                let last = before.iter().rposition(|c| !c.is_ascii_whitespace());
+                matches!(after, b' ' | b'\t' | b'\r' | b'\n' | b'>' | b'/')
+                    && last.and_then(|i| before.get(i)) == Some(&b'>')
+            })
+    };
+    [found(b"<link"), found(b"<joint")]
+        .into_iter()
+        .flatten()
+        .min()
+}
+
+/// What the reading of the second half sends back: the fragment, if it is
+/// one to adopt, and the robot's parts read from it.
+type SecondHalf = (Option<Fragment>, Reading);
 
 /// A robot being read one child of the root at a time.
 struct Reading {
@@ -82,6 +152,13 @@ struct Reading {
     /// `Some(keep_comments)`: links and joints are forgotten once read
     /// (but those with a comment, when `keep_comments`).
     forget: Option<bool>,
+    /// Where the second half of the file starts, and the reading of it on
+    /// another thread ([`parse_and_read`]).
+    split: Option<(usize, Receiver<SecondHalf>)>,
+    /// The second half's reading, between the fragment and its adoption.
+    second: Option<Box<Reading>>,
+    /// Whether the second half was taken.
+    taken: bool,
 }
 
 impl Reading {
@@ -95,6 +172,9 @@ impl Reading {
             parts: Vec::new(),
             is_robot: None,
             forget: None,
+            split: None,
+            second: None,
+            taken: false,
         }
     }
 
@@ -204,6 +284,60 @@ impl crate::xml::Window for Reading {
         let forget = self.forget;
         *self = Reading::new(self.robot.file);
         self.forget = forget;
+    }
+
+    fn split(&self) -> Option<usize> {
+        self.split.as_ref().map(|(at, _)| *at)
+    }
+
+    /// The second half, when it holds links and joints only (the rest of
+    /// the robot is read by the first half's reader, in document order).
+    fn fragment(&mut self) -> Option<Fragment> {
+        let (_, rx) = self.split.take()?;
+        let (frag, second) = rx.recv().ok()?;
+        let r = &second.robot;
+        let only_links_and_joints = r.materials.is_empty()
+            && r.transmissions.is_empty()
+            && r.ros2_control.is_empty()
+            && r.other.is_empty();
+        if !(self.is_robot == Some(true) && only_links_and_joints) {
+            return None;
+        }
+        self.second = Some(Box::new(second));
+        frag
+    }
+
+    fn adopted(&mut self, shift: Option<u32>) {
+        let (Some(second), Some(shift)) = (self.second.take(), shift) else {
+            return;
+        };
+        self.absorb(*second, shift);
+        self.taken = true;
+    }
+}
+
+impl Reading {
+    /// Takes the links, joints and findings of `second`, whose nodes are
+    /// numbered `shift` higher in the document.
+    fn absorb(&mut self, second: Reading, shift: u32) {
+        let moved = |n: NodeId| NodeId(n.0.saturating_add(shift));
+        for mut l in second.robot.links.into_values() {
+            l.node = moved(l.node);
+            for v in l.visuals.iter_mut() {
+                v.node = moved(v.node);
+            }
+            self.robot.links.push(l);
+        }
+        for mut j in second.robot.joints.into_values() {
+            j.node = moved(j.node);
+            self.robot.joints.push(j);
+        }
+        self.diags.extend(second.diags.into_iter().map(|mut d| {
+            if let Some(a) = &mut d.anchor {
+                a.0 = a.0.saturating_add(shift);
+            }
+            d
+        }));
     }
 }
 

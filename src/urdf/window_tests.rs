@@ -32,7 +32,7 @@ fn agree(text: &str, opts: &ParseOptions, keep_comments: bool) -> bool {
         robot
     });
     let (wdoc, wrobot, wdiags) =
-        super::parse_and_read(&text, FileId::default(), opts, keep_comments);
+        super::parse_and_read(&text, FileId::default(), opts, keep_comments, false);
     assert_eq!(doc.is_some(), wdoc.is_some());
     assert_eq!(
         masked(format!("{robot:?}")),
@@ -136,7 +136,7 @@ fn what_is_forgotten() {
     );
     let opts = ParseOptions::default();
     let children = |keep| {
-        let (doc, robot, _) = super::parse_and_read(&text, FileId::default(), &opts, keep);
+        let (doc, robot, _) = super::parse_and_read(&text, FileId::default(), &opts, keep, false);
         let doc = doc.unwrap_or_else(|| panic!("parses"));
         assert!(robot.is_some_and(|r| r.links.len() == 2 && r.joints.len() == 1));
         let root = doc.root.unwrap_or_else(|| panic!("has a root"));
@@ -171,5 +171,105 @@ fn collect(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
         {
             out.push(p);
         }
+    }
+}
+
+/// The file read in two halves, the second from `at` on another thread,
+/// against one parse: the same document, robot and findings, node numbers
+/// and all; whether the second half was taken.
+fn halves_agree(text: &Text, opts: &ParseOptions, at: usize) -> bool {
+    let file = FileId::default();
+    let (doc, robot, diags, _) = super::parse_and_read_at(text, file, opts, false, None);
+    let (hdoc, hrobot, hdiags, taken) = super::parse_and_read_at(text, file, opts, false, Some(at));
+    let head = text.get(..80.min(text.len()));
+    // The namespace index is a hash map: its order is not the tree's.
+    let tree = |d: Option<crate::xml::Document>| {
+        d.map(|d| {
+            let mut s = format!("{d:?}");
+            if let Some(i) = s.find("ns_index") {
+                s.truncate(i);
+            }
+            s
+        })
+    };
+    assert_eq!(tree(doc), tree(hdoc), "tree of {head:?} split at {at}");
+    assert_eq!(
+        format!("{robot:?}"),
+        format!("{hrobot:?}"),
+        "robot of {head:?} split at {at}"
+    );
+    assert_eq!(
+        format!("{diags:?}"),
+        format!("{hdiags:?}"),
+        "findings of {head:?} split at {at}"
+    );
+    taken
+}
+
+/// Every `<` of a file as the guessed start of the second half: a child
+/// of the root or not, inside a comment, an end tag. The second half is
+/// taken only where it reads as the one parse would, and then changes
+/// nothing.
+#[test]
+fn reading_in_two_halves_agrees_at_every_split() {
+    let lean = ParseOptions {
+        blank_text: false,
+        ..ParseOptions::default()
+    };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["examples", "tests"] {
+        collect(&root.join(dir), &mut files);
+    }
+    let mut taken = 0;
+    for path in files
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
+    {
+        let Ok(text) = std::fs::read_to_string(path) else {
+            continue;
+        };
+        if text.len() > 30_000 {
+            continue;
+        }
+        let text = Text::from(text);
+        for (at, _) in text.match_indices('<') {
+            if halves_agree(&text, &lean, at) {
+                taken += 1;
+            }
+        }
+    }
+    assert!(taken > 200, "the second half was taken only {taken} times");
+}
+
+/// The second half is not taken where the one parse would read it
+/// otherwise (a default namespace on the root, a material or comment in
+/// it, blanks kept), and a node limit falls where it falls in one parse.
+#[test]
+fn the_second_half_is_refused_when_it_would_read_otherwise() {
+    let link = |i: usize| {
+        format!(
+            "\n  <link name=\"l{i}\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual></link>"
+        )
+    };
+    let body: String = (0..8).map(link).collect();
+    let at = |t: &str| t.find("<link name=\"l4\"").unwrap_or(0);
+    let lean = ParseOptions {
+        blank_text: false,
+        ..ParseOptions::default()
+    };
+    let plain = Text::from(format!("<robot name=\"r\">{body}\n</robot>"));
+    assert!(halves_agree(&plain, &lean, at(&plain)));
+    assert!(!halves_agree(&plain, &ParseOptions::default(), at(&plain)));
+    let default_ns = Text::from(format!(
+        "<robot xmlns=\"urn:x\" name=\"r\">{body}\n</robot>"
+    ));
+    assert!(!halves_agree(&default_ns, &lean, at(&default_ns)));
+    let tail = format!("{body}<material name=\"m\"/><!-- c --></robot>");
+    let with_more = Text::from(format!("<robot name=\"r\">{tail}"));
+    assert!(!halves_agree(&with_more, &lean, at(&with_more)));
+    for max_nodes in [10, 25, 30, 33, 34, 40] {
+        let opts = ParseOptions { max_nodes, ..lean };
+        halves_agree(&plain, &opts, at(&plain));
     }
 }

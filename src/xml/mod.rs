@@ -19,7 +19,7 @@ mod parse;
 pub mod write;
 
 pub use escape::{escape_attr, escape_text};
-pub use parse::{ParseOptions, Window, is_name, parse, parse_windowed};
+pub use parse::{Fragment, ParseOptions, Window, is_name, parse, parse_fragment, parse_windowed};
 
 use crate::source::{FileId, Span, Text};
 use std::sync::Arc;
@@ -655,6 +655,40 @@ impl Document {
             e.last = NONE;
         }
         gone
+    }
+
+    /// Appends the children of node 0 of `frag` to element `parent`: each
+    /// an element without children (a [`parse::Fragment`]'s), read from
+    /// this document's file. Gives how much higher each is numbered here.
+    pub(crate) fn adopt_children(&mut self, parent: NodeId, frag: &Document) -> Option<u32> {
+        let shift = u32::try_from(self.nodes.len()).ok()?.checked_sub(1)?;
+        if !self.files.is_empty() || frag.file != self.file {
+            return None;
+        }
+        self.nodes.reserve(frag.nodes.len().saturating_sub(1));
+        for n in frag.nodes.iter().skip(1) {
+            let e = frag.elems.get(n.data as usize)?;
+            let from = e.attr_start as usize;
+            let attrs = frag.attrs.get(from..from + e.attr_len as usize)?;
+            let attr_start = u32::try_from(self.attrs.len()).ok()?;
+            self.attrs.extend_from_slice(attrs);
+            let data = u32::try_from(self.elems.len()).ok()?;
+            self.elems.push(ElemData {
+                attr_start,
+                first: NONE,
+                last: NONE,
+                ..*e
+            });
+            let id = NodeId(u32::try_from(self.nodes.len()).ok()?);
+            self.nodes.push(Node {
+                parent: NONE,
+                next: NONE,
+                data,
+                ..*n
+            });
+            self.link(parent, id);
+        }
+        Some(shift)
     }
 
     /// Gives back room reserved beyond the nodes there are.

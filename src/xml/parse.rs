@@ -67,8 +67,83 @@ pub trait Window {
     /// and the records of its subtree are reused for the next one.
     fn child(&mut self, doc: &Document, id: NodeId) -> bool;
     /// The parse starts again from the first byte (the one-pass reader
-    /// gave up): every child seen so far will be seen again.
+    /// gave up): every child seen so far will be seen again, and no
+    /// fragment is offered.
     fn restart(&mut self);
+    /// Where a fragment read on another thread starts ([`parse_fragment`]):
+    /// the parser offers to adopt it when a child of the root starts there.
+    fn split(&self) -> Option<usize> {
+        None
+    }
+    /// The fragment, once read (this waits for it); `None` when it could
+    /// not be read or is not one to adopt.
+    fn fragment(&mut self) -> Option<Fragment> {
+        None
+    }
+    /// Whether the fragment taken was adopted: `Some(shift)` when its
+    /// children are now in the document, each numbered `shift` higher
+    /// than in the fragment; `None` when the parser reads that part itself.
+    fn adopted(&mut self, _shift: Option<u32>) {}
+}
+
+/// Children of the root read from the middle of a file on another thread
+/// ([`parse_fragment`]), to be adopted by the parse of the whole file.
+#[derive(Debug)]
+pub struct Fragment {
+    /// A stand-in for the root (node 0) and its children, each an element
+    /// whose subtree was forgotten.
+    doc: Document,
+    /// Where the fragment stops: the start of the root's end tag, or of
+    /// the text before it.
+    stop: usize,
+    /// Nodes left out or forgotten, which count against the node limit.
+    dropped: usize,
+}
+
+/// Reads the children of the root from offset `from` of `text` (the start
+/// of a start tag, which the caller guesses is a child of the root) up to
+/// the root's end tag, with a `window` that forgets every child. `None`
+/// unless the fragment is one the parse of the whole file can adopt as if
+/// it had read it: every child an element without namespaces or
+/// attributes to unescape, nothing else between them but blanks left out,
+/// no warning, read by the one-pass reader, the blanks not kept.
+pub fn parse_fragment(
+    text: &Text,
+    file: FileId,
+    opts: &ParseOptions,
+    from: usize,
+    window: &mut dyn Window,
+) -> Option<Fragment> {
+    if opts.blank_text {
+        return None;
+    }
+    let mut b = Builder::new(text, file, opts);
+    let nss = b.doc.nss.len();
+    let root = b.doc.push_element("", None, Span::point(file, from));
+    b.stack.push(root);
+    b.ns_marks.push(0);
+    b.fragment = true;
+    b.window = Some(window);
+    let stop = b.run_fast_from(from).ok()?;
+    let d = &b.doc;
+    let plain = b.diags.is_empty()
+        && d.nss.len() == nss
+        && d.strs.is_empty()
+        && d.owned.is_empty()
+        && d.attr_side.is_empty()
+        && d.attrs.iter().all(|a| a.ns == 0);
+    let children_only = d.nodes.iter().skip(1).all(|n| {
+        n.kind == Kind::Element
+            && n.parent == root.0
+            && d.elems
+                .get(n.data as usize)
+                .is_some_and(|e| e.first == NONE && e.ns == 0)
+    });
+    (plain && children_only && d.len() > 1).then_some(Fragment {
+        stop,
+        dropped: b.dropped,
+        doc: b.doc,
+    })
 }
 
 /// [`parse`], showing each child of the root to `window` once it is
@@ -161,6 +236,8 @@ struct Builder<'a> {
     /// The lengths of the document's lists once the open child of the
     /// root had its own records: what its subtree is forgotten back to.
     child_marks: super::Marks,
+    /// Reading a [`Fragment`]: stop at the end tag of the stand-in root.
+    fragment: bool,
 }
 
 impl<'a> Builder<'a> {
@@ -185,6 +262,7 @@ impl<'a> Builder<'a> {
             diags: Vec::new(),
             window: None,
             child_marks: super::Marks::default(),
+            fragment: false,
         }
     }
 
@@ -532,6 +610,33 @@ impl<'a> Builder<'a> {
             self.ns_marks.push(pushed);
         }
         Ok(())
+    }
+
+    /// Adopts the window's fragment, which starts at the child of the
+    /// root starting here; where to go on reading, or `None` to read on
+    /// from here. The fragment is what this parse would have built: it is
+    /// taken only when no default namespace is in scope (the fragment was
+    /// read without one). Its nodes count against the node limit from
+    /// here on, and the root's end tag, where it stops, is checked against
+    /// the limit with all of them: a limit reached inside the fragment
+    /// fails the parse there, as it fails the quick-xml reader's.
+    fn adopt(&mut self) -> Option<usize> {
+        let w = self.window.as_deref_mut()?;
+        let frag = w.fragment();
+        let root = self.stack.first().copied();
+        let ok = self.stack.len() == 1 && !self.ns.iter().any(|(p, _)| p.is_empty());
+        let shift = match (frag, root) {
+            (Some(f), Some(root)) if ok => self
+                .doc
+                .adopt_children(root, &f.doc)
+                .map(|shift| (shift, f)),
+            _ => None,
+        };
+        let w = self.window.as_deref_mut()?;
+        w.adopted(shift.as_ref().map(|(s, _)| *s));
+        let (_, f) = shift?;
+        self.dropped += f.dropped;
+        Some(f.stop)
     }
 
     /// Shows the window the complete child `id` of the root, and forgets

@@ -71,12 +71,18 @@ fn is_ws(b: u8) -> bool {
 impl<'a> Builder<'a> {
     /// Reads the whole text; `Err` when the quick-xml reader must read it.
     pub(super) fn run_fast(&mut self) -> Result<(), GiveUp> {
+        self.run_fast_from(0).map(|_| ())
+    }
+
+    /// Reads from offset `i` to the end of the text, or, for a fragment,
+    /// up to the end tag of its stand-in root: gives where it stopped.
+    pub(super) fn run_fast_from(&mut self, mut i: usize) -> Result<usize, GiveUp> {
         let text: &'a str = self.text;
         let b = text.as_bytes();
         if text.starts_with('\u{FEFF}') {
             return Err(GiveUp);
         }
-        let mut i = 0;
+        let mut split = self.window.as_deref().and_then(|w| w.split());
         loop {
             let rest = b.get(i..).unwrap_or(&[]);
             let mut lt = memchr::memchr2(b'<', b'&', rest).map_or(b.len(), |p| i + p);
@@ -94,11 +100,24 @@ impl<'a> Builder<'a> {
                 Some(b'!' | b'?') => Next::Other,
                 Some(_) => Next::Start,
             };
+            if self.fragment && matches!(next, Next::End) && self.stack.len() == 1 {
+                return Ok(i);
+            }
             self.flush_text(next)?;
             if lt >= b.len() {
+                if self.fragment {
+                    return Err(GiveUp);
+                }
                 self.doc.shrink_to_fit();
                 self.finish()?;
-                return Ok(());
+                return Ok(lt);
+            }
+            if split == Some(lt) && matches!(next, Next::Start) {
+                split = None;
+                if let Some(stop) = self.adopt() {
+                    i = stop;
+                    continue;
+                }
             }
             self.check_count(lt)?;
             i = match b.get(lt + 1) {
