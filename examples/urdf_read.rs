@@ -26,7 +26,7 @@ fn main() -> ExitCode {
         }
     };
     let opts = capstan::xml::ParseOptions::default();
-    let (Some(doc), _) = capstan::xml::parse(&text, FileId(0), &opts) else {
+    let (Some(doc), _) = capstan::xml::parse(&text, FileId::new(0), &opts) else {
         eprintln!("urdf_read: {path}: not well-formed");
         return ExitCode::FAILURE;
     };

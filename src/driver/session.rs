@@ -253,7 +253,7 @@ impl Session {
             let by_name = path
                 .as_deref()
                 .is_some_and(|p| p.extension().is_some_and(|e| e == "xacro"));
-            let top = FileId(u32::try_from(self.sources.len()).unwrap_or(u32::MAX));
+            let top = FileId::new(u32::try_from(self.sources.len()).unwrap_or(u32::MAX));
             let mut loaded = self.load_xacro(shown.clone(), text);
             let same = self
                 .sources

@@ -63,9 +63,41 @@ impl From<&String> for Text {
     }
 }
 
-/// Index of a file in a [`SourceMap`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-pub struct FileId(pub u32);
+/// Index of a file in a [`SourceMap`]. It stores the index plus one, so
+/// that `Option<Span>` and [`Num`](crate::model::Num) have a niche: every
+/// optional span in the model is 12 bytes, not 16, and every number 24,
+/// not 32 (the 20,000-link chain's joints were 448 bytes each).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FileId(std::num::NonZeroU32);
+
+impl FileId {
+    /// The id of the file at `index` (the first file is 0). An index of
+    /// `u32::MAX` saturates to the id of `u32::MAX - 1`: no source map
+    /// holds that many files.
+    pub const fn new(index: u32) -> FileId {
+        FileId(std::num::NonZeroU32::MIN.saturating_add(index))
+    }
+
+    /// The index of the file, 0 for the first.
+    pub const fn index(self) -> u32 {
+        self.0.get() - 1
+    }
+}
+
+/// The first file.
+impl Default for FileId {
+    fn default() -> FileId {
+        FileId::new(0)
+    }
+}
+
+/// Printed as the index, the way the derived form printed the plain
+/// number.
+impl std::fmt::Debug for FileId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_tuple("FileId").field(&self.index()).finish()
+    }
+}
 
 /// A byte range in one file. `start..end`, `end` exclusive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
@@ -298,14 +330,14 @@ impl SourceMap {
         path: Option<PathBuf>,
         text: impl Into<Text>,
     ) -> FileId {
-        let id = FileId(clamp_u32(self.files.len()));
+        let id = FileId::new(clamp_u32(self.files.len()));
         self.files
             .push(SourceFile::new(name.into(), path, text.into()));
         id
     }
 
     pub fn get(&self, id: FileId) -> Option<&SourceFile> {
-        self.files.get(id.0 as usize)
+        self.files.get(id.index() as usize)
     }
 
     pub fn len(&self) -> usize {
