@@ -93,7 +93,7 @@
 
 use super::{
     Arena, Calibration, Collision, Dynamics, Geometry, Handle, Inertia, Inertial, Joint, JointKind,
-    Limit, Link, Material, MaterialRef, Mimic, NameIndex, Named, Num, Pose, Robot,
+    Limit, Link, Material, MaterialRef, MeshFile, Mimic, NameIndex, Named, Num, Pose, Robot,
     SafetyController, Shape, Spanned, Visual,
 };
 use crate::source::Span;
@@ -297,12 +297,12 @@ impl ToCx {
             .visuals
             .iter()
             .map(|v| urdf_rs::Visual {
-                name: v.name.clone(),
+                name: v.name.as_deref().map(str::to_string),
                 origin: pose(&v.origin),
                 geometry: geometry(&v.geometry, "visual"),
                 material: v.material.as_ref().map(|m| urdf_rs::Material {
                     name: m.name.as_ref().map(|n| n.value.clone()).unwrap_or_default(),
-                    color: m.color.map(color),
+                    color: m.color().map(color),
                     texture: m.texture.as_deref().map(texture),
                 }),
             })
@@ -311,7 +311,7 @@ impl ToCx {
             .collisions
             .iter()
             .map(|c| urdf_rs::Collision {
-                name: c.name.clone(),
+                name: c.name.as_deref().map(str::to_string),
                 origin: pose(&c.origin),
                 geometry: geometry(&c.geometry, "collision"),
             })
@@ -468,9 +468,9 @@ fn shape(s: &Shape) -> urdf_rs::Geometry {
             radius: *radius,
             length: *length,
         },
-        Shape::Mesh { filename, scale } => urdf_rs::Geometry::Mesh {
-            filename: filename.value.clone(),
-            scale: (*scale != [1.0; 3]).then_some(urdf_rs::Vec3(*scale)),
+        Shape::Mesh(m) => urdf_rs::Geometry::Mesh {
+            filename: m.filename.value.clone(),
+            scale: (m.scale != [1.0; 3]).then_some(urdf_rs::Vec3(m.scale)),
         },
     }
 }
@@ -579,13 +579,13 @@ impl FromCx {
             .map(|v| Visual {
                 span: Span::default(),
                 node: NO_NODE,
-                name: v.name.clone(),
+                name: v.name.as_deref().map(Box::from),
                 origin: self.pose(&item, "visual origin", &v.origin),
                 geometry: Some(self.geometry(&item, &v.geometry)),
                 material: v.material.as_ref().map(|m| MaterialRef {
                     span: Span::default(),
                     name: (!m.name.is_empty()).then(|| spanned(m.name.clone())),
-                    color: self.color(item, m.color.as_ref()),
+                    color: self.color(item, m.color.as_ref()).map(Box::new),
                     texture: m
                         .texture
                         .as_ref()
@@ -598,7 +598,7 @@ impl FromCx {
             .iter()
             .map(|c| Collision {
                 span: Span::default(),
-                name: c.name.clone(),
+                name: c.name.as_deref().map(Box::from),
                 origin: self.pose(&item, "collision origin", &c.origin),
                 geometry: Some(self.geometry(&item, &c.geometry)),
             })
@@ -662,13 +662,13 @@ impl FromCx {
             urdf_rs::Geometry::Sphere { radius } => Shape::Sphere {
                 radius: self.finite(item, "sphere radius", *radius),
             },
-            urdf_rs::Geometry::Mesh { filename, scale } => Shape::Mesh {
-                filename: Box::new(spanned(filename.clone())),
+            urdf_rs::Geometry::Mesh { filename, scale } => Shape::Mesh(Box::new(MeshFile {
+                filename: spanned(filename.clone()),
                 scale: match scale {
                     Some(s) => self.all_finite(item, "mesh scale", s.0),
                     None => [1.0; 3],
                 },
-            },
+            })),
         };
         Geometry {
             span: Span::default(),

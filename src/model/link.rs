@@ -10,8 +10,10 @@ pub struct Link {
     pub span: Span,
     pub node: NodeId,
     pub inertial: Option<Inertial>,
-    pub visuals: Vec<Visual>,
-    pub collisions: Vec<Collision>,
+    /// Boxed slices, not `Vec`s: the reader knows how many there are,
+    /// and a link is 8 bytes smaller for each.
+    pub visuals: Box<[Visual]>,
+    pub collisions: Box<[Collision]>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -51,7 +53,8 @@ pub struct Visual {
     pub span: Span,
     /// The `<visual>` element (findings inside it are anchored here).
     pub node: NodeId,
-    pub name: Option<String>,
+    /// A boxed `str`: 8 bytes less than a `String` in every visual.
+    pub name: Option<Box<str>>,
     pub origin: Pose,
     pub geometry: Option<Geometry>,
     pub material: Option<MaterialRef>,
@@ -60,7 +63,7 @@ pub struct Visual {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Collision {
     pub span: Span,
-    pub name: Option<String>,
+    pub name: Option<Box<str>>,
     pub origin: Pose,
     pub geometry: Option<Geometry>,
 }
@@ -89,13 +92,18 @@ pub enum Shape {
         radius: f64,
         length: f64,
     },
-    /// The file name is boxed: every geometry is the size of the largest
-    /// shape, and the name's 40 bytes made each 80 (a cylinder's visual
-    /// and collision paid for a mesh they do not have).
-    Mesh {
-        filename: Box<Spanned<String>>,
-        scale: [f64; 3],
-    },
+    /// Boxed: every geometry is the size of the largest shape, and a
+    /// mesh's name and scale inline made each 56 bytes, not 48 (a
+    /// cylinder's visual and collision paid for a mesh they do not have).
+    Mesh(Box<MeshFile>),
+}
+
+/// A `<mesh filename scale>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshFile {
+    pub filename: Spanned<String>,
+    /// `[1, 1, 1]` when absent.
+    pub scale: [f64; 3],
 }
 
 /// A `<material>` inside a `<visual>`: a reference to a global material,
@@ -104,9 +112,19 @@ pub enum Shape {
 pub struct MaterialRef {
     pub span: Span,
     pub name: Option<Spanned<String>>,
-    pub color: Option<[f64; 4]>,
+    /// Boxed: a visual that names a global material has none, and it was
+    /// 40 bytes in each one inline (8 boxed); read it with
+    /// [`MaterialRef::color`].
+    pub color: Option<Box<[f64; 4]>>,
     /// Boxed: rare in a visual, and 40 bytes in each one inline.
     pub texture: Option<Box<Spanned<String>>>,
+}
+
+impl MaterialRef {
+    /// The inline `<color rgba>`.
+    pub fn color(&self) -> Option<[f64; 4]> {
+        self.color.as_deref().copied()
+    }
 }
 
 /// A global `<material>`.

@@ -4,7 +4,7 @@ use super::values::{AnElement, Ctx, Found};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{
-    Collision, Geometry, Inertia, Inertial, Link, Material, MaterialRef, Shape, Spanned, Visual,
+    Collision, Geometry, Inertia, Inertial, Link, Material, MaterialRef, MeshFile, Shape, Spanned, Visual,
 };
 use crate::xml::{Element, NodeId};
 
@@ -37,7 +37,7 @@ pub fn read_link<'d>(cx: &mut Ctx<'d>, id: NodeId, el: Element<'d>) -> Option<Li
         let [origin, geometry] = cx.first_children(cid, ["origin", "geometry"]);
         collisions.push(Collision {
             span: cel.start_tag(),
-            name: cel.attr_value("name").map(str::to_string),
+            name: cel.attr_value("name").map(Box::from),
             origin: cx.origin_of(origin.map(|(_, e)| e)),
             geometry: read_geometry(cx, geometry, cel),
         });
@@ -49,8 +49,8 @@ pub fn read_link<'d>(cx: &mut Ctx<'d>, id: NodeId, el: Element<'d>) -> Option<Li
         span: el.start_tag(),
         node: id,
         inertial,
-        visuals,
-        collisions,
+        visuals: visuals.into_boxed_slice(),
+        collisions: collisions.into_boxed_slice(),
     })
 }
 
@@ -60,7 +60,7 @@ fn read_visual<'d>(cx: &mut Ctx<'d>, vid: NodeId, vel: Element<'d>) -> Visual {
     let v = Visual {
         span: vel.start_tag(),
         node: vid,
-        name: vel.attr_value("name").map(str::to_string),
+        name: vel.attr_value("name").map(Box::from),
         origin: cx.origin_of(origin.map(|(_, e)| e)),
         geometry: read_geometry(cx, geometry, vel),
         material: read_visual_material(cx, material),
@@ -188,10 +188,10 @@ fn read_shape(cx: &mut Ctx<'_>, el: Element<'_>) -> Option<Shape> {
                 Some(_) => cx.vec::<3>(el, "scale").map_or([1.0; 3], |v| v.0),
                 None => [1.0; 3],
             };
-            Shape::Mesh {
-                filename: Box::new(filename?),
+            Shape::Mesh(Box::new(MeshFile {
+                filename: filename?,
                 scale,
-            }
+            }))
         }
         _ => {
             cx.push(
@@ -213,7 +213,7 @@ fn check_sizes(cx: &mut Ctx<'_>, el: Element<'_>, shape: &Shape) {
             *radius <= 0.0 || *length < 0.0
         }
         Shape::Sphere { radius } => *radius <= 0.0,
-        Shape::Mesh { scale, .. } => scale.contains(&0.0),
+        Shape::Mesh(m) => m.scale.contains(&0.0),
     };
     if bad {
         cx.push(
@@ -264,7 +264,7 @@ fn read_material_ref(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> MaterialR
     MaterialRef {
         span: el.start_tag(),
         name: cx.str(el, "name"),
-        color: read_color(cx, id),
+        color: read_color(cx, id).map(Box::new),
         texture: read_texture(cx, id).map(Box::new),
     }
 }

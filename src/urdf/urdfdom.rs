@@ -98,14 +98,14 @@ pub fn each_visual_material<'r>(robot: &'r Robot, mut f: impl FnMut(VisualMateri
             let outcome = match registry.get(name) {
                 Some(def) => Outcome::Found {
                     def: *def,
-                    differs: m.color.is_some() && m.color != def.color,
+                    differs: m.color.is_some() && m.color() != def.color,
                 },
                 None if inline(m) => {
                     registry.insert(
                         name,
                         Registered {
                             span: m.span,
-                            color: m.color,
+                            color: m.color(),
                             link: Some(h),
                         },
                     );
@@ -157,7 +157,7 @@ fn fill_later<'r>(out: &mut [VisualMaterial<'r>]) {
         .map(|(i, v)| {
             let def = Registered {
                 span: v.material.span,
-                color: v.material.color,
+                color: v.material.color(),
                 link: Some(v.link),
             };
             (i, v.name, def)

@@ -51,8 +51,8 @@ fn pose(p: &Pose) -> Pose {
 fn spanned_shape(g: &Option<Geometry>) -> Option<Geometry> {
     g.as_ref().map(|g| {
         let mut shape = g.shape.clone();
-        if let capstan::model::Shape::Mesh { filename, .. } = &mut shape {
-            **filename = sp(filename);
+        if let capstan::model::Shape::Mesh(m) = &mut shape {
+            m.filename = sp(&m.filename);
         }
         Geometry {
             span: Span::default(),
@@ -132,7 +132,7 @@ fn link(l: &Link) -> Link {
                 material: v.material.as_ref().map(|m| MaterialRef {
                     span: Span::default(),
                     name: m.name.as_ref().map(sp).filter(|n| !n.value.is_empty()),
-                    color: m.color,
+                    color: m.color.clone(),
                     texture: m.texture.as_deref().map(sp).map(Box::new),
                 }),
             })

@@ -118,7 +118,7 @@ fn mesh_geoms<'r>(
             .chain(visuals)
             .flatten()
             .filter_map(|g| match &g.shape {
-                Shape::Mesh { filename, scale } => Some((&**filename, *scale)),
+                Shape::Mesh(m) => Some((&m.filename, m.scale)),
                 _ => None,
             })
     })

@@ -389,8 +389,8 @@ impl Bodies<'_, '_> {
                 el.set("type", "sphere");
                 el.set_num("size", *radius);
             }
-            Shape::Mesh { filename, scale } => {
-                let a = self.meshes.lookup(&filename.value, *scale)?;
+            Shape::Mesh(m) => {
+                let a = self.meshes.lookup(&m.filename.value, m.scale)?;
                 el.set("type", "mesh");
                 el.set("mesh", &a.name);
             }
@@ -538,7 +538,7 @@ fn visual_colours(robot: &Robot) -> BTreeMap<&str, [f64; 4]> {
     let mut out = BTreeMap::new();
     for l in robot.links.values() {
         for m in l.visuals.iter().filter_map(|v| v.material.as_ref()) {
-            if let (Some(n), Some(c)) = (&m.name, m.color) {
+            if let (Some(n), Some(c)) = (&m.name, m.color()) {
                 out.entry(n.value.as_str()).or_insert(c);
             }
         }
@@ -550,7 +550,7 @@ fn visual_colours(robot: &Robot) -> BTreeMap<&str, [f64; 4]> {
 /// a colour of that name defined in another visual (as MuJoCo's importer).
 fn colour(mut el: El, robot: &Robot, inline: &BTreeMap<&str, [f64; 4]>, vis: &Visual) -> El {
     let Some(m) = &vis.material else { return el };
-    if let Some(rgba) = m.color {
+    if let Some(rgba) = m.color() {
         el.set_nums("rgba", &rgba);
         return el;
     }

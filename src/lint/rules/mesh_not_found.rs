@@ -54,8 +54,8 @@ fn check(cx: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .filter_map(|v| v.geometry.as_ref())
             .chain(l.collisions.iter().filter_map(|c| c.geometry.as_ref()));
         for g in shapes {
-            if let Shape::Mesh { filename, .. } = &g.shape {
-                check_file(cx, filename, "mesh", out);
+            if let Shape::Mesh(m) = &g.shape {
+                check_file(cx, &m.filename, "mesh", out);
             }
         }
         for v in &l.visuals {

@@ -398,7 +398,7 @@ fn solids(cx: &LintContext<'_>) -> Result<Vec<Solid>, NotRun> {
         for c in &l.collisions {
             let Some(g) = &c.geometry else { continue };
             let origin = iso_from_xyz_rpy(c.origin.xyz, c.origin.rpy);
-            let Shape::Mesh { filename, scale } = &g.shape else {
+            let Shape::Mesh(mesh) = &g.shape else {
                 if let Some((pose, shape)) = placed(&c.origin, &g.shape) {
                     let shape = Arc::from(shape);
                     out.push(Solid {
@@ -410,10 +410,10 @@ fn solids(cx: &LintContext<'_>) -> Result<Vec<Solid>, NotRun> {
                 }
                 continue;
             };
-            let Some(path) = crate::mesh::resolve(cx.resolver, &filename.value, cx.base_dir) else {
+            let Some(path) = crate::mesh::resolve(cx.resolver, &mesh.filename.value, cx.base_dir) else {
                 continue;
             };
-            let key = (path.clone(), scale.map(f64::to_bits));
+            let key = (path.clone(), mesh.scale.map(f64::to_bits));
             let shape = match made.get(&key) {
                 Some(s) => s.clone(),
                 None => {
@@ -427,7 +427,7 @@ fn solids(cx: &LintContext<'_>) -> Result<Vec<Solid>, NotRun> {
                             if triangles > MAX_MESH_TRIANGLES {
                                 return Err(NotRun::Triangles(triangles));
                             }
-                            solid_mesh(&m, *scale)
+                            solid_mesh(&m, mesh.scale)
                         }
                         None => None,
                     };
