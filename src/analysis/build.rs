@@ -43,7 +43,7 @@ pub fn build(robot: &Robot, ext: &Extension, chain: Chain, diags: &mut Vec<Diagn
         .iter()
         .filter_map(|&h| robot.joints.get(h))
         .map(|j| ChainJoint {
-            name: j.name.value.clone(),
+            name: j.name.value.to_string(),
             parent: link_of(&b.chain, j.parent),
             child: link_of(&b.chain, j.child),
             revolute: j.kind.is_some_and(JointKind::is_rotational),

@@ -93,7 +93,7 @@
 
 use super::{
     Arena, Calibration, Collision, Dynamics, Geometry, Handle, Inertia, Inertial, Joint, JointKind,
-    Limit, Link, Material, MaterialRef, MeshFile, Mimic, NameIndex, Named, Num, Pose, Robot,
+    Limit, Link, Material, MaterialRef, MeshFile, Mimic, Name, NameIndex, Named, Num, Pose, Robot,
     SafetyController, Shape, Spanned, Visual,
 };
 use crate::source::Span;
@@ -281,7 +281,7 @@ impl ToCx {
     }
 
     fn link(&mut self, l: &Link) -> urdf_rs::Link {
-        let name = &l.name.value;
+        let name = l.name.value.as_str();
         let inertial = match &l.inertial {
             None => urdf_rs::Inertial::default(),
             Some(i) => self.inertial(name, i),
@@ -301,7 +301,11 @@ impl ToCx {
                 origin: pose(&v.origin),
                 geometry: geometry(&v.geometry, "visual"),
                 material: v.material.as_ref().map(|m| urdf_rs::Material {
-                    name: m.name.as_ref().map(|n| n.value.clone()).unwrap_or_default(),
+                    name: m
+                        .name
+                        .as_ref()
+                        .map(|n| n.value.to_string())
+                        .unwrap_or_default(),
                     color: m.color().map(color),
                     texture: m.texture.as_deref().map(texture),
                 }),
@@ -317,7 +321,7 @@ impl ToCx {
             })
             .collect();
         urdf_rs::Link {
-            name: name.clone(),
+            name: name.to_string(),
             inertial,
             visual,
             collision,
@@ -352,7 +356,7 @@ impl ToCx {
     }
 
     fn joint(&mut self, j: &Joint) -> urdf_rs::Joint {
-        let name = j.name.value.clone();
+        let name = j.name.value.to_string();
         let item = || format!("joint `{}`", j.name.value);
         let joint_type = match j.kind {
             Some(k) => joint_type(k),
@@ -361,9 +365,9 @@ impl ToCx {
                 urdf_rs::JointType::Fixed
             }
         };
-        let mut link = |n: &Option<Spanned<String>>, field: &'static str| match n {
+        let mut link = |n: &Option<Spanned<Name>>, field: &'static str| match n {
             Some(n) => urdf_rs::LinkName {
-                link: n.value.clone(),
+                link: n.value.to_string(),
             },
             None => {
                 self.missing(item, field);
@@ -584,7 +588,7 @@ impl FromCx {
                 geometry: Some(self.geometry(&item, &v.geometry)),
                 material: v.material.as_ref().map(|m| MaterialRef {
                     span: Span::default(),
-                    name: (!m.name.is_empty()).then(|| spanned(m.name.clone())),
+                    name: (!m.name.is_empty()).then(|| spanned(Name::from(m.name.as_str()))),
                     color: self.color(item, m.color.as_ref()).map(Box::new),
                     texture: m
                         .texture
@@ -604,7 +608,7 @@ impl FromCx {
             })
             .collect();
         Link {
-            name: spanned(l.name.clone()),
+            name: spanned(Name::from(l.name.as_str())),
             span: Span::default(),
             node: NO_NODE,
             inertial: self.inertial(&item, &l.inertial),
@@ -722,7 +726,7 @@ impl FromCx {
             k_velocity: opt("k_velocity", Some(s.k_velocity)),
         });
         Joint {
-            name: spanned(j.name.clone()),
+            name: spanned(Name::from(j.name.as_str())),
             span: Span::default(),
             node: NO_NODE,
             kind,
@@ -731,9 +735,9 @@ impl FromCx {
             axis: self.all_finite(&item, "axis xyz", j.axis.xyz.0),
             axis_span: None,
             parent: None,
-            parent_name: Some(spanned(j.parent.link.clone())),
+            parent_name: Some(spanned(Name::from(j.parent.link.as_str()))),
             child: None,
-            child_name: Some(spanned(j.child.link.clone())),
+            child_name: Some(spanned(Name::from(j.child.link.as_str()))),
             limit,
             dynamics: dynamics.map(Box::new),
             mimic: mimic.map(Box::new),
@@ -821,9 +825,9 @@ impl FromCx {
                 *slot = link_names.get(links, &name.value);
                 if slot.is_none() {
                     self.defects.push(Problem::UnknownLink {
-                        joint: j.name.value.clone(),
+                        joint: j.name.value.to_string(),
                         role,
-                        link: name.value.clone(),
+                        link: name.value.to_string(),
                     });
                 }
             }
@@ -832,7 +836,7 @@ impl FromCx {
                 m.joint = target;
                 if let (Some(target), None) = (target_name, m.joint) {
                     self.defects.push(Problem::UnknownMimicJoint {
-                        joint: j.name.value.clone(),
+                        joint: j.name.value.to_string(),
                         target,
                     });
                 }

@@ -1,12 +1,12 @@
 //! Links, their inertial, visual and collision elements, and materials.
 
-use super::{Named, Num, Pose, Spanned};
+use super::{Name, Named, Num, Pose, Spanned};
 use crate::source::Span;
 use crate::xml::NodeId;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Link {
-    pub name: Spanned<String>,
+    pub name: Spanned<Name>,
     pub span: Span,
     pub node: NodeId,
     pub inertial: Option<Inertial>,
@@ -111,7 +111,7 @@ pub struct MeshFile {
 #[derive(Clone, Debug, PartialEq)]
 pub struct MaterialRef {
     pub span: Span,
-    pub name: Option<Spanned<String>>,
+    pub name: Option<Spanned<Name>>,
     /// Boxed: a visual that names a global material has none, and it was
     /// 40 bytes in each one inline (8 boxed); read it with
     /// [`MaterialRef::color`].

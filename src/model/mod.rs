@@ -10,11 +10,13 @@ pub use inertia::MIN_MASS;
 #[cfg(feature = "urdf-rs")]
 pub mod interop;
 mod link;
+mod name;
 mod tendon;
 mod transmission;
 
 pub use arena::{Arena, Handle, NameIndex, Named};
 pub use link::*;
+pub use name::Name;
 pub use tendon::*;
 pub use transmission::*;
 
@@ -31,6 +33,13 @@ pub struct Spanned<T> {
 impl<T> Spanned<T> {
     pub fn new(value: T, span: Span) -> Spanned<T> {
         Spanned { value, span }
+    }
+}
+
+impl Spanned<String> {
+    /// The same text as a [`Name`].
+    pub fn into_name(self) -> Spanned<Name> {
+        Spanned::new(Name::from(self.value), self.span)
     }
 }
 
@@ -143,7 +152,7 @@ impl JointKind {
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
-    pub name: Spanned<String>,
+    pub name: Spanned<Name>,
     /// The `<joint>` start tag.
     pub span: Span,
     pub node: NodeId,
@@ -155,9 +164,9 @@ pub struct Joint {
     pub axis: [f64; 3],
     pub axis_span: Option<Span>,
     pub parent: Option<Handle<Link>>,
-    pub parent_name: Option<Spanned<String>>,
+    pub parent_name: Option<Spanned<Name>>,
     pub child: Option<Handle<Link>>,
-    pub child_name: Option<Spanned<String>>,
+    pub child_name: Option<Spanned<Name>>,
     pub limit: Option<Limit>,
     /// The rarely present parts are boxed: a joint without them is 8
     /// bytes a part, not the 80–144 of each record (the 20,000-joint
@@ -227,4 +236,30 @@ pub struct Calibration {
     pub rising: Num,
     pub falling: Num,
     pub reference_position: Num,
+}
+
+/// The records a 20,000-link chain holds 20,000 of each: they do not grow
+/// back silently (lint's peak had 448-byte joints, 304-byte links,
+/// 264-byte visuals and 160-byte collisions before the spans' niche and
+/// the boxed rare parts).
+#[cfg(test)]
+mod sizes {
+    use super::*;
+    use std::mem::size_of;
+
+    #[test]
+    fn the_per_link_records_stay_small() {
+        assert_eq!(size_of::<Option<Span>>(), 12);
+        assert_eq!(size_of::<Num>(), 24);
+        assert!(size_of::<Name>() <= 24);
+        assert!(size_of::<Pose>() <= 64);
+        assert!(size_of::<Limit>() <= 112);
+        assert!(size_of::<Joint>() <= 408);
+        assert!(size_of::<Link>() <= 264);
+        assert!(size_of::<Inertial>() <= 176);
+        assert!(size_of::<Visual>() <= 216);
+        assert!(size_of::<Collision>() <= 144);
+        assert!(size_of::<Geometry>() <= 48);
+        assert!(size_of::<MaterialRef>() <= 72);
+    }
 }

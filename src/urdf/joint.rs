@@ -113,7 +113,7 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint
         })
     });
     Some(Joint {
-        name,
+        name: name.into_name(),
         span: el.start_tag(),
         node: id,
         kind,
@@ -122,9 +122,9 @@ pub fn read_joint(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> Option<Joint
         axis,
         axis_span,
         parent: None,
-        parent_name,
+        parent_name: parent_name.map(crate::model::Spanned::into_name),
         child: None,
-        child_name,
+        child_name: child_name.map(crate::model::Spanned::into_name),
         limit,
         dynamics,
         mimic,

@@ -4,7 +4,8 @@ use super::values::{AnElement, Ctx, Found};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
 use crate::model::{
-    Collision, Geometry, Inertia, Inertial, Link, Material, MaterialRef, MeshFile, Shape, Spanned, Visual,
+    Collision, Geometry, Inertia, Inertial, Link, Material, MaterialRef, MeshFile, Shape, Spanned,
+    Visual,
 };
 use crate::xml::{Element, NodeId};
 
@@ -45,7 +46,7 @@ pub fn read_link<'d>(cx: &mut Ctx<'d>, id: NodeId, el: Element<'d>) -> Option<Li
     parts.clear();
     cx.parts = parts;
     Some(Link {
-        name,
+        name: name.into_name(),
         span: el.start_tag(),
         node: id,
         inertial,
@@ -263,7 +264,7 @@ fn read_visual_material(cx: &mut Ctx<'_>, first: Found<'_>) -> Option<MaterialRe
 fn read_material_ref(cx: &mut Ctx<'_>, id: NodeId, el: Element<'_>) -> MaterialRef {
     MaterialRef {
         span: el.start_tag(),
-        name: cx.str(el, "name"),
+        name: cx.str(el, "name").map(Spanned::into_name),
         color: read_color(cx, id).map(Box::new),
         texture: read_texture(cx, id).map(Box::new),
     }

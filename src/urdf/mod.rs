@@ -129,10 +129,10 @@ fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
 /// The name index of an arena and the same by hash; a repeated name is
 /// reported and the first wins. Repeats are found by hash, in arena order,
 /// and the index is sorted once from the first of each name.
-fn names<'a, T: Named>(
+fn names<'a, T: Named, N: AsRef<str> + std::fmt::Display + 'a>(
     cx: &mut Ctx<'_>,
     arena: &'a Arena<T>,
-    name: impl Fn(&T) -> &Spanned<String>,
+    name: impl Fn(&T) -> &Spanned<N>,
     what: &str,
     code: crate::diag::Code,
 ) -> (NameIndex<T>, ByName<'a, T>) {
@@ -141,7 +141,7 @@ fn names<'a, T: Named>(
     let mut firsts: Vec<Handle<T>> = Vec::with_capacity(arena.len());
     for (h, item) in arena.iter() {
         let n = name(item);
-        match by_name.entry(n.value.as_str()) {
+        match by_name.entry(n.value.as_ref()) {
             std::collections::hash_map::Entry::Vacant(v) => {
                 v.insert(h);
                 firsts.push(h);

@@ -198,15 +198,22 @@ fn urdfdom_tree(py: &PathBuf, file: &str) -> Option<Tree> {
 
 fn capstan_tree(robot: &capstan::model::Robot) -> Tree {
     Tree {
-        links: robot.links.values().map(|l| l.name.value.clone()).collect(),
+        links: robot
+            .links
+            .values()
+            .map(|l| l.name.value.to_string())
+            .collect(),
         joints: robot
             .joints
             .values()
             .map(|j| {
-                let n = |s: &Option<capstan::model::Spanned<String>>| {
-                    s.as_ref().map(|s| s.value.clone()).unwrap_or_default()
+                let n = |s: &Option<capstan::model::Spanned<capstan::model::Name>>| {
+                    s.as_ref().map(|s| s.value.to_string()).unwrap_or_default()
                 };
-                (j.name.value.clone(), (n(&j.parent_name), n(&j.child_name)))
+                (
+                    j.name.value.to_string(),
+                    (n(&j.parent_name), n(&j.child_name)),
+                )
             })
             .collect(),
     }

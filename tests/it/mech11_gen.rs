@@ -69,7 +69,7 @@ fn capstan_view(m: &Mech) -> (DMatrix<f64>, DMatrix<f64>, Vec<String>, bool) {
             robot.joints[report.built().chain.joints[j]]
                 .name
                 .value
-                .clone()
+                .to_string()
         })
         .collect();
     (

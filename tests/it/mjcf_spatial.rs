@@ -234,7 +234,7 @@ fn contact_box(path: &Path) -> (BTreeMap<String, f64>, BTreeMap<String, (f64, f6
         if let Some(l) = &j.limit {
             let lo = l.lower.as_ref().map_or(0.0, |v| v.value);
             let hi = l.upper.as_ref().map_or(0.0, |v| v.value);
-            bounds.insert(j.name.value.clone(), (lo + MARGIN, hi - MARGIN));
+            bounds.insert(j.name.value.to_string(), (lo + MARGIN, hi - MARGIN));
         }
     }
     for tr in &routes.tendons {
@@ -243,7 +243,7 @@ fn contact_box(path: &Path) -> (BTreeMap<String, f64>, BTreeMap<String, (f64, f6
         routed.insert(t.name.value.clone(), r.length0);
         for c in &r.contact {
             let name = &robot.joints.get(c.joint).expect("joint").name.value;
-            let b = bounds.entry(name.clone()).or_insert((-1.0, 1.0));
+            let b = bounds.entry(name.to_string()).or_insert((-1.0, 1.0));
             b.0 = b.0.max(c.range.0 + MARGIN);
             b.1 = b.1.min(c.range.1 - MARGIN);
         }

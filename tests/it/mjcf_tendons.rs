@@ -70,7 +70,7 @@ fn expect_tendons(path: &Path) -> Expect {
     let mech = &report.built().mech;
     let joint = |j: usize| {
         let h = report.built().chain.joints[j];
-        robot.joints.get(h).expect("joint").name.value.clone()
+        robot.joints.get(h).expect("joint").name.value.to_string()
     };
     let cols: Vec<String> = c.joints.iter().map(|&j| joint(j)).collect();
     let mut e = Expect {

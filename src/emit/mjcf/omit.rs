@@ -95,7 +95,7 @@ impl Omitted {
             return Some(format!("the actuator of transmission `{}`", name(&t.name)));
         }
         if let Some(j) = robot.joints.values().find(|j| j.node == at) {
-            self.joint_actuators.insert(j.name.value.clone());
+            self.joint_actuators.insert(j.name.value.to_string());
             return Some(format!("every actuator of joint `{}`", j.name.value));
         }
         let rc = robot.ros2_control.iter().find(|rc| rc.node == at)?;

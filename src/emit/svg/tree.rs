@@ -34,13 +34,17 @@ pub struct TreeJoint {
 impl Tree {
     /// Links in document order; joints whose parent and child both resolved.
     pub fn of(robot: &Robot) -> Tree {
-        let links = robot.links.values().map(|l| l.name.value.clone()).collect();
+        let links = robot
+            .links
+            .values()
+            .map(|l| l.name.value.to_string())
+            .collect();
         let joints = robot
             .joints
             .values()
             .filter_map(|j| {
                 Some(TreeJoint {
-                    name: j.name.value.clone(),
+                    name: j.name.value.to_string(),
                     kind: j.kind.map_or("?", |k| k.as_str()).to_string(),
                     parent: j.parent?.index(),
                     child: j.child?.index(),

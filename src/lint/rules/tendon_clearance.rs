@@ -410,7 +410,8 @@ fn solids(cx: &LintContext<'_>) -> Result<Vec<Solid>, NotRun> {
                 }
                 continue;
             };
-            let Some(path) = crate::mesh::resolve(cx.resolver, &mesh.filename.value, cx.base_dir) else {
+            let Some(path) = crate::mesh::resolve(cx.resolver, &mesh.filename.value, cx.base_dir)
+            else {
                 continue;
             };
             let key = (path.clone(), mesh.scale.map(f64::to_bits));

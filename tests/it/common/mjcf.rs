@@ -87,7 +87,7 @@ pub fn configs(robot: &Robot, rng: &mut Rng) -> Vec<Value> {
                         v.push(r[(a, b)]);
                     }
                 }
-                links.insert(l.name.value.clone(), json!(v));
+                links.insert(l.name.value.to_string(), json!(v));
             }
             json!({"q": named, "links": links})
         })
