@@ -135,6 +135,13 @@ impl<T> std::ops::Index<Handle<T>> for Arena<T> {
 /// An item with a name its arena is indexed by.
 pub trait Named {
     fn name(&self) -> &str;
+    /// The name's bytes, which order as the name does (`str`s compare
+    /// bytewise): what a [`NameIndex`] sorts and searches by. A
+    /// [`Name`](super::Name) gives them without checking its UTF-8 again
+    /// (that was 15% of `lint` of the 20,000-link chain, in the sort).
+    fn name_bytes(&self) -> &[u8] {
+        self.name().as_bytes()
+    }
 }
 
 /// The handles of an arena's first definitions, sorted by name and looked
@@ -155,7 +162,7 @@ impl<T> Default for NameIndex<T> {
 impl<T: Named> NameIndex<T> {
     /// The index of `firsts`, handles of `arena` with distinct names.
     pub fn new(arena: &Arena<T>, mut firsts: Vec<Handle<T>>) -> NameIndex<T> {
-        let name = |h: &Handle<T>| arena.get(*h).map_or("", |t| t.name());
+        let name = |h: &Handle<T>| arena.get(*h).map_or(&[][..], |t| t.name_bytes());
         firsts.sort_unstable_by(|a, b| name(a).cmp(name(b)));
         NameIndex { sorted: firsts }
     }
@@ -163,7 +170,10 @@ impl<T: Named> NameIndex<T> {
     pub fn get(&self, arena: &Arena<T>, name: &str) -> Option<Handle<T>> {
         let i = self
             .sorted
-            .binary_search_by(|h| arena.get(*h).map_or("", |t| t.name()).cmp(name))
+            .binary_search_by(|h| {
+                let n = arena.get(*h).map_or(&[][..], |t| t.name_bytes());
+                n.cmp(name.as_bytes())
+            })
             .ok()?;
         self.sorted.get(i).copied()
     }

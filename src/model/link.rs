@@ -140,6 +140,9 @@ impl Named for Link {
     fn name(&self) -> &str {
         &self.name.value
     }
+    fn name_bytes(&self) -> &[u8] {
+        self.name.value.as_bytes()
+    }
 }
 
 impl Named for Material {

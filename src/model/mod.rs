@@ -181,6 +181,9 @@ impl Named for Joint {
     fn name(&self) -> &str {
         &self.name.value
     }
+    fn name_bytes(&self) -> &[u8] {
+        self.name.value.as_bytes()
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -24,6 +24,15 @@ enum Repr {
 }
 
 impl Name {
+    /// The text's bytes, not checked again as UTF-8 (as `as_str` does
+    /// for an inline name).
+    pub fn as_bytes(&self) -> &[u8] {
+        match &self.0 {
+            Repr::Inline { len, bytes } => bytes.get(..usize::from(*len)).unwrap_or_default(),
+            Repr::Heap(s) => s.as_bytes(),
+        }
+    }
+
     pub fn as_str(&self) -> &str {
         match &self.0 {
             // Always valid: the bytes were copied from a `str`.
@@ -107,7 +116,7 @@ impl fmt::Display for Name {
 
 impl PartialEq for Name {
     fn eq(&self, o: &Name) -> bool {
-        self.as_str() == o.as_str()
+        self.as_bytes() == o.as_bytes()
     }
 }
 
@@ -120,8 +129,9 @@ impl PartialOrd for Name {
 }
 
 impl Ord for Name {
+    /// As the texts (`str`s order bytewise).
     fn cmp(&self, o: &Name) -> Ordering {
-        self.as_str().cmp(o.as_str())
+        self.as_bytes().cmp(o.as_bytes())
     }
 }
 
@@ -134,31 +144,31 @@ impl Hash for Name {
 
 impl PartialEq<str> for Name {
     fn eq(&self, o: &str) -> bool {
-        self.as_str() == o
+        self.as_bytes() == o.as_bytes()
     }
 }
 
 impl PartialEq<&str> for Name {
     fn eq(&self, o: &&str) -> bool {
-        self.as_str() == *o
+        self.as_bytes() == o.as_bytes()
     }
 }
 
 impl PartialEq<String> for Name {
     fn eq(&self, o: &String) -> bool {
-        self.as_str() == o.as_str()
+        self.as_bytes() == o.as_bytes()
     }
 }
 
 impl PartialEq<Name> for String {
     fn eq(&self, o: &Name) -> bool {
-        self.as_str() == o.as_str()
+        self.as_bytes() == o.as_bytes()
     }
 }
 
 impl PartialEq<Name> for str {
     fn eq(&self, o: &Name) -> bool {
-        self == o.as_str()
+        self.as_bytes() == o.as_bytes()
     }
 }
 
@@ -183,13 +193,15 @@ mod tests {
             assert_eq!(String::from(n.clone()), s);
             assert_eq!(format!("{n:?}"), format!("{s:?}"));
             assert_eq!(format!("{n}"), s);
+            assert_eq!(n.as_bytes(), s.as_bytes());
         }
         assert!(matches!(
             Name::from("exactly_22_bytes_long_").0,
             Repr::Inline { .. }
         ));
         assert!(matches!(Name::from(long).0, Repr::Heap(_)));
-        assert!(Name::from("b") > Name::from(long));
+        let (b, l) = (Name::from("b"), Name::from(long));
+        assert_eq!(b.cmp(&l), "b".cmp(long));
         assert_eq!(std::mem::size_of::<Name>(), 24);
         assert_eq!(std::mem::size_of::<Option<Name>>(), 24);
     }
