@@ -7,7 +7,7 @@ mod read;
 mod resolve;
 
 pub use decode::{DecodeError, NotXml, decode, decode_owned, not_xml};
-pub use read::{DEFAULT_MAX_FILE_SIZE, FileKey, FileKind, ReadError, Reader, kind_of};
+pub use read::{DEFAULT_MAX_FILE_SIZE, FileKey, FileKind, ReadError, Reader, kind_of, warm_heap};
 pub use resolve::{PackageResolver, ResolveError, Resolved};
 
 use std::path::{Path, PathBuf};

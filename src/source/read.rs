@@ -325,6 +325,22 @@ fn open_nonblocking(path: &Path) -> io::Result<std::fs::File> {
     o.open(path)
 }
 
+/// The blocks [`warm_heap`] takes: each under glibc's size for a block
+/// mapped on its own (128 KiB), so they come from the thread's heap.
+const WARM_BLOCK: usize = 96 << 10;
+
+/// Grows the calling thread's heap by about `bytes` in large steps before
+/// its many small allocations. glibc gives a new thread an arena of its
+/// own and extends it by the page, an `mprotect` call each time; blocks
+/// taken and given back leave it extended. They are never written, so they
+/// cost no memory (a page of each, for the allocator's header).
+pub fn warm_heap(bytes: usize) {
+    let blocks: Vec<Vec<u8>> = (0..bytes.div_ceil(WARM_BLOCK))
+        .map(|_| std::hint::black_box(Vec::with_capacity(WARM_BLOCK)))
+        .collect();
+    drop(std::hint::black_box(blocks));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -313,22 +313,10 @@ pub fn expand_text(
     })
 }
 
-/// The blocks [`warm_heap`] takes: each under glibc's size for a block
-/// mapped on its own (128 KiB), so they come from the thread's heap.
-const WARM_BLOCK: usize = 96 << 10;
-const WARM_BLOCKS: usize = 12;
-
-/// Grows the expansion thread's heap in a few large steps before its many
-/// small allocations. glibc gives a new thread an arena of its own and
-/// extends it by the page, an `mprotect` call each time (144 of them in
-/// expanding PR2, more than the file reads); blocks taken and given back
-/// leave it extended. They are never written, so they cost no memory.
-fn warm_heap() {
-    let blocks: Vec<Vec<u8>> = (0..WARM_BLOCKS)
-        .map(|_| std::hint::black_box(Vec::with_capacity(WARM_BLOCK)))
-        .collect();
-    drop(std::hint::black_box(blocks));
-}
+/// What the expansion thread's heap is grown by before its many small
+/// allocations ([`crate::source::warm_heap`]): 144 `mprotect` calls in
+/// expanding PR2 became 20.
+const WARM_BYTES: usize = 12 * (96 << 10);
 
 fn expand_here(
     path: &Path,
@@ -337,7 +325,7 @@ fn expand_here(
     resolver: &PackageResolver,
     opts: &ExpandOptions,
 ) -> Expansion {
-    warm_heap();
+    crate::source::warm_heap(WARM_BYTES);
     let args = opts
         .args
         .iter()
