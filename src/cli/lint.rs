@@ -46,7 +46,8 @@ pub struct LintArgs {
     /// Exit 0 even when errors are found (I/O and usage errors still exit 2).
     #[arg(long)]
     pub exit_zero: bool,
-    /// Worker threads (default: the number of cores). Output does not depend on it.
+    /// Worker threads (default: the number of cores). A run of one large file (1 MB or
+    /// more) reads its two halves on two of them. Output does not depend on it.
     #[arg(long, short = 'j', value_name = "N")]
     pub threads: Option<usize>,
     #[command(flatten)]

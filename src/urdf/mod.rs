@@ -86,8 +86,9 @@ fn parse_and_read_at(
             let (tx, rx) = std::sync::mpsc::sync_channel(1);
             let second = std::thread::Builder::new().spawn_scoped(s, move || {
                 // The second half's names and parts are small allocations
-                // on a new thread's heap: about one byte for two of text.
-                crate::source::warm_heap(text.len().saturating_sub(at) / 2);
+                // on a new thread's heap: about one byte for two of text
+                // (at most 8 MB in advance; the heap grows by pages after).
+                crate::source::warm_heap((text.len().saturating_sub(at) / 2).min(8 << 20));
                 let mut b = Reading::new(file);
                 b.forget = Some(false);
                 b.is_robot = Some(true);
