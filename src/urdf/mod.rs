@@ -325,6 +325,9 @@ impl Reading {
     /// numbered `shift` higher in the document.
     fn absorb(&mut self, second: Reading, shift: u32) {
         let moved = |n: NodeId| NodeId(n.0.saturating_add(shift));
+        // Grown once to their final size, not by doubling while filled.
+        self.robot.links.reserve(second.robot.links.len());
+        self.robot.joints.reserve(second.robot.joints.len());
         for mut l in second.robot.links.into_values() {
             l.node = moved(l.node);
             for v in l.visuals.iter_mut() {
