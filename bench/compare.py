@@ -27,6 +27,7 @@ column empty with a note.
 """
 
 import argparse
+import resource
 import os
 import shutil
 import statistics
@@ -107,13 +108,38 @@ def generate(gen, tmp, args):
     return path
 
 
+def count_in_file(path, pattern):
+    """Occurrences of `pattern` in the file, read a megabyte at a time.
+
+    The harness must stay small: on Linux a child's ru_maxrss includes the
+    peak RSS of the process that spawned it (subprocess uses vfork, and
+    exec keeps the parent's high-water mark), so reading the n = 1000 file
+    (54 MB) at once made every later row's peak at least the harness's.
+    """
+    count, tail = 0, b""
+    with open(path, "rb") as fh:
+        while True:
+            chunk = fh.read(1 << 20)
+            if not chunk:
+                return count
+            block = tail + chunk
+            count += block.count(pattern)
+            # The last len - 1 bytes may start an occurrence cut in two;
+            # they hold no whole one, so none is counted twice.
+            tail = block[len(block) - (len(pattern) - 1):]
+
+
+def harness_peak_mb():
+    """The harness's own peak RSS: no child's peak can be read below it."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 1e6
+
+
 def analyze_rows(capstan, gen, tmp, sizes, reps):
     rows = ["| n | wraps | file MB | wall s | CPU s | CPU µs per wrap | max RSS MB | exit |",
             "|--:|--:|--:|--:|--:|--:|--:|:-:|"]
     for n in sizes:
         f = generate(gen, tmp, ["tendon-chain", str(n)])
-        with open(f, "rb") as fh:
-            wraps = fh.read().count(b"<capstan:wrap ")
+        wraps = count_in_file(f, b"<capstan:wrap ")
         r = max(1, reps if n < 1000 else min(reps, 3))
         (t,) = alternate([[capstan, "analyze", "--format", "json", f]], r)
         cpu = t.median_cpu()
@@ -138,6 +164,9 @@ def lint_rows(capstan, gen, tokenise, tmp, reps):
         cap.peak_mb(), cap.peak_mb() / size_mb,
         "%.0f" % peer.peak_mb() if peer.peak_mb() else "–"))
     notes = [] if check else ["check_urdf not found: its columns are empty."]
+    if cap.peak_mb() and cap.peak_mb() <= harness_peak_mb() * 1.05:
+        notes.append("capstan's peak is no more than this harness's own (%.0f MB), which a "
+                     "child's ru_maxrss includes: not measured." % harness_peak_mb())
     return rows, notes
 
 
