@@ -69,11 +69,7 @@ fn all_ways(text: &str) -> bool {
 
 #[test]
 fn windowed_reading_agrees_on_the_repository_and_broken_variants() {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut files = Vec::new();
-    for dir in ["examples", "tests"] {
-        collect(&root.join(dir), &mut files);
-    }
+    let files = crate::xml::repository_files(&["urdf", "xacro", "xml"]);
     assert!(files.len() > 50, "found only {} files", files.len());
     let mut parsed = 0;
     for (i, path) in files.iter().enumerate() {
@@ -155,25 +151,6 @@ fn what_is_forgotten() {
     );
 }
 
-fn collect(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
-    let Ok(rd) = std::fs::read_dir(dir) else {
-        return;
-    };
-    let mut entries: Vec<_> = rd.filter_map(Result::ok).map(|e| e.path()).collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            collect(&p, out);
-        } else if p
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| matches!(e, "urdf" | "xacro" | "xml"))
-        {
-            out.push(p);
-        }
-    }
-}
-
 /// The file read in two halves, the second from `at` on another thread,
 /// against one parse: the same document, robot and findings, node numbers
 /// and all; whether the second half was taken.
@@ -216,16 +193,8 @@ fn reading_in_two_halves_agrees_at_every_split() {
         blank_text: false,
         ..ParseOptions::default()
     };
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut files = Vec::new();
-    for dir in ["examples", "tests"] {
-        collect(&root.join(dir), &mut files);
-    }
     let mut taken = 0;
-    for path in files
-        .iter()
-        .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
-    {
+    for path in crate::xml::repository_files(&["urdf"]) {
         let Ok(text) = std::fs::read_to_string(path) else {
             continue;
         };

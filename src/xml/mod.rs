@@ -1024,6 +1024,37 @@ impl Iterator for Descendants<'_> {
     }
 }
 
+/// The files of the repository's examples/ and tests/ whose extension is
+/// one of `exts`, sorted: the inputs of the tests that compare two ways of
+/// reading every file.
+#[cfg(test)]
+pub(crate) fn repository_files(exts: &[&str]) -> Vec<std::path::PathBuf> {
+    fn collect(dir: &std::path::Path, exts: &[&str], out: &mut Vec<std::path::PathBuf>) {
+        let Ok(rd) = std::fs::read_dir(dir) else {
+            return;
+        };
+        let mut entries: Vec<_> = rd.filter_map(Result::ok).map(|e| e.path()).collect();
+        entries.sort();
+        for p in entries {
+            if p.is_dir() {
+                collect(&p, exts, out);
+            } else if p
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| exts.contains(&e))
+            {
+                out.push(p);
+            }
+        }
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["examples", "tests"] {
+        collect(&root.join(dir), exts, &mut files);
+    }
+    files
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

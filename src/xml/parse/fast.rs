@@ -387,11 +387,7 @@ mod tests {
     /// text, the quick-xml reader builds the same tree and warnings.
     #[test]
     fn the_readers_agree_on_the_repository_and_broken_variants() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-        let mut files = Vec::new();
-        for dir in ["examples", "tests"] {
-            collect(&root.join(dir), &mut files);
-        }
+        let files = crate::xml::repository_files(&["urdf", "xacro", "xml", "dae", "sdf", "launch"]);
         assert!(files.len() > 50, "found only {} files", files.len());
         let mut fast_whole = 0;
         for (i, path) in files.iter().enumerate() {
@@ -423,24 +419,5 @@ mod tests {
             "the fast reader read only {fast_whole} of {} files",
             files.len()
         );
-    }
-
-    fn collect(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
-        let Ok(rd) = std::fs::read_dir(dir) else {
-            return;
-        };
-        let mut entries: Vec<_> = rd.filter_map(Result::ok).map(|e| e.path()).collect();
-        entries.sort();
-        for p in entries {
-            if p.is_dir() {
-                collect(&p, out);
-            } else if p
-                .extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| matches!(e, "urdf" | "xacro" | "xml" | "dae" | "sdf" | "launch"))
-            {
-                out.push(p);
-            }
-        }
     }
 }
