@@ -289,16 +289,7 @@ impl Session {
         let text = crate::source::Text::from(text);
         let id = self.sources.add(name, path, text.clone());
         let (doc, robot, diags) = if self.forget_read {
-            // Suppressions are comments, looked up only in a file that
-            // names `capstan:` (`lint::suppress`).
-            let keep_comments = memchr::memmem::find(text.as_bytes(), b"capstan:").is_some();
-            crate::urdf::parse_and_read(
-                &text,
-                id,
-                &self.limits.xml,
-                keep_comments,
-                self.parallel_read,
-            )
+            crate::urdf::parse_and_read(&text, id, &self.limits.xml, self.parallel_read)
         } else {
             let (doc, mut diags) = xml::parse(&text, id, &self.limits.xml);
             let robot = doc.as_ref().map(|d| {

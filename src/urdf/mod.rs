@@ -49,9 +49,9 @@ pub fn read(doc: &Document) -> (Robot, Vec<Diagnostic>) {
 /// and its subtree is then forgotten ([`crate::xml::parse_windowed`]), so
 /// that the tree and the model of a large file are never held at once.
 ///
-/// The document keeps the root's other children whole, and the subtrees
-/// with a comment when `keep_comments` (suppression comments are looked up
-/// in the tree). The robot and the findings are those [`read`] gives for
+/// The document keeps the root's other children whole, and the links and
+/// joints holding a comment that names `capstan:` (lint looks up its
+/// suppression comments in the tree). The robot and the findings are those [`read`] gives for
 /// the whole document, but the robot's nodes inside links and joints (a
 /// visual's `node`, the anchors of findings) are of the forgotten
 /// subtrees: only for a caller that uses the document for nothing else
@@ -60,13 +60,12 @@ pub fn parse_and_read(
     text: &crate::source::Text,
     file: crate::source::FileId,
     opts: &crate::xml::ParseOptions,
-    keep_comments: bool,
     parallel: bool,
 ) -> (Option<Document>, Option<Robot>, Vec<Diagnostic>) {
-    let at = (parallel && !keep_comments && !opts.blank_text && text.len() >= PARALLEL_MIN)
+    let at = (parallel && !opts.blank_text && text.len() >= PARALLEL_MIN)
         .then(|| split_point(text))
         .flatten();
-    let (doc, robot, diags, _) = parse_and_read_at(text, file, opts, keep_comments, at);
+    let (doc, robot, diags, _) = parse_and_read_at(text, file, opts, at);
     (doc, robot, diags)
 }
 
@@ -76,11 +75,10 @@ fn parse_and_read_at(
     text: &crate::source::Text,
     file: crate::source::FileId,
     opts: &crate::xml::ParseOptions,
-    keep_comments: bool,
     at: Option<usize>,
 ) -> (Option<Document>, Option<Robot>, Vec<Diagnostic>, bool) {
     let mut r = Reading::new(file);
-    r.forget = Some(keep_comments);
+    r.forget = true;
     let (doc, mut diags) = match at {
         Some(at) => std::thread::scope(|s| {
             let (tx, rx) = std::sync::mpsc::sync_channel(1);
@@ -90,7 +88,7 @@ fn parse_and_read_at(
                 // (at most 8 MB in advance; the heap grows by pages after).
                 crate::source::warm_heap((text.len().saturating_sub(at) / 2).min(8 << 20));
                 let mut b = Reading::new(file);
-                b.forget = Some(false);
+                b.forget = true;
                 b.is_robot = Some(true);
                 let f = crate::xml::parse_fragment(text, file, opts, at, &mut b);
                 // The receiver is gone when the parse of the whole file
@@ -153,9 +151,9 @@ struct Reading {
     parts: Vec<(bool, NodeId)>,
     /// Whether the root is a `<robot>`, once it was looked at.
     is_robot: Option<bool>,
-    /// `Some(keep_comments)`: links and joints are forgotten once read
-    /// (but those with a comment, when `keep_comments`).
-    forget: Option<bool>,
+    /// Whether links and joints are forgotten once read (but those with a
+    /// comment naming `capstan:`).
+    forget: bool,
     /// Where the second half of the file starts, and the reading of it on
     /// another thread ([`parse_and_read`]).
     split: Option<(usize, Receiver<SecondHalf>)>,
@@ -175,7 +173,7 @@ impl Reading {
             diags: Vec::new(),
             parts: Vec::new(),
             is_robot: None,
-            forget: None,
+            forget: false,
             split: None,
             second: None,
             taken: false,
@@ -269,19 +267,13 @@ impl crate::xml::Window for Reading {
             return false;
         }
         Reading::child(self, doc, id);
-        let Some(keep_comments) = self.forget else {
+        let Some(el) = doc.element(id).filter(|e| self.forget && e.ns().is_none()) else {
             return false;
         };
-        let Some(el) = doc.element(id).filter(|e| e.ns().is_none()) else {
-            return false;
-        };
-        if !matches!(el.name(), "link" | "joint") {
-            return false;
-        }
-        !keep_comments
-            || !doc
-                .descendants(id)
-                .any(|n| matches!(doc.node(n), Some(crate::xml::NodeKind::Comment(_))))
+        // A suppression comment is a `capstan:` comment; the walk stops
+        // at the subtree, a handful of nodes.
+        let directive = |n| matches!(doc.node(n), Some(crate::xml::NodeKind::Comment(c)) if c.contains("capstan:"));
+        matches!(el.name(), "link" | "joint") && !doc.descendants(id).any(directive)
     }
 
     fn restart(&mut self) {

@@ -1,7 +1,7 @@
 //! [`super::parse_and_read`] against [`crate::xml::parse`] then
 //! [`super::read`]: the same robot and the same findings for every file of
 //! the repository and for broken variants of some, with and without the
-//! blank texts, keeping comments or not. Only the node numbers differ (the
+//! blank texts. Only the node numbers differ (the
 //! forgotten subtrees renumber the nodes after them), so they are masked.
 
 use crate::source::{FileId, Text};
@@ -23,7 +23,7 @@ fn masked(debug: String) -> String {
 }
 
 /// Both ways of reading `text` agree; whether it parsed.
-fn agree(text: &str, opts: &ParseOptions, keep_comments: bool) -> bool {
+fn agree(text: &str, opts: &ParseOptions) -> bool {
     let text = Text::from(text);
     let (doc, mut diags) = crate::xml::parse(&text, FileId::default(), opts);
     let robot = doc.as_ref().map(|d| {
@@ -31,8 +31,7 @@ fn agree(text: &str, opts: &ParseOptions, keep_comments: bool) -> bool {
         diags.extend(rd);
         robot
     });
-    let (wdoc, wrobot, wdiags) =
-        super::parse_and_read(&text, FileId::default(), opts, keep_comments, false);
+    let (wdoc, wrobot, wdiags) = super::parse_and_read(&text, FileId::default(), opts, false);
     assert_eq!(doc.is_some(), wdoc.is_some());
     assert_eq!(
         masked(format!("{robot:?}")),
@@ -60,9 +59,7 @@ fn all_ways(text: &str) -> bool {
     };
     let mut parsed = false;
     for opts in [ParseOptions::default(), lean] {
-        for keep in [false, true] {
-            parsed = agree(text, &opts, keep);
-        }
+        parsed = agree(text, &opts);
     }
     parsed
 }
@@ -115,39 +112,35 @@ fn the_node_limit_counts_forgotten_nodes() {
             max_nodes,
             ..ParseOptions::default()
         };
-        agree(&text, &opts, false);
+        agree(&text, &opts);
     }
 }
 
-/// Links and joints are forgotten, the rest is kept, and a link with a
-/// comment is kept when comments are.
+/// Links and joints are forgotten, the rest is kept, and so is a link with
+/// a `capstan:` comment (a suppression), but not one with another comment.
 #[test]
 fn what_is_forgotten() {
     let text = Text::from(
         "<robot name=\"r\"><material name=\"m\"><color rgba=\"1 0 0 1\"/></material>\
          <link name=\"a\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual></link>\
          <link name=\"b\"><!-- capstan: ignore U000 --><inertial><mass value=\"1\"/></inertial></link>\
+         <link name=\"c\"><!-- a note --><inertial><mass value=\"1\"/></inertial></link>\
          <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\
          <transmission name=\"t\"><type>x</type></transmission></robot>",
     );
     let opts = ParseOptions::default();
-    let children = |keep| {
-        let (doc, robot, _) = super::parse_and_read(&text, FileId::default(), &opts, keep, false);
-        let doc = doc.unwrap_or_else(|| panic!("parses"));
-        assert!(robot.is_some_and(|r| r.links.len() == 2 && r.joints.len() == 1));
-        let root = doc.root.unwrap_or_else(|| panic!("has a root"));
-        doc.child_elements(root)
-            .map(|(id, e)| format!("{}:{}", e.name(), doc.child_elements(id).count()))
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
+    let (doc, robot, _) = super::parse_and_read(&text, FileId::default(), &opts, false);
+    let doc = doc.unwrap_or_else(|| panic!("parses"));
+    assert!(robot.is_some_and(|r| r.links.len() == 3 && r.joints.len() == 1));
+    let root = doc.root.unwrap_or_else(|| panic!("has a root"));
+    let children = doc
+        .child_elements(root)
+        .map(|(id, e)| format!("{}:{}", e.name(), doc.child_elements(id).count()))
+        .collect::<Vec<_>>()
+        .join(" ");
     assert_eq!(
-        children(false),
-        "material:1 link:0 link:0 joint:0 transmission:1"
-    );
-    assert_eq!(
-        children(true),
-        "material:1 link:0 link:1 joint:0 transmission:1"
+        children,
+        "material:1 link:0 link:1 link:0 joint:0 transmission:1"
     );
 }
 
@@ -156,8 +149,8 @@ fn what_is_forgotten() {
 /// and all; whether the second half was taken.
 fn halves_agree(text: &Text, opts: &ParseOptions, at: usize) -> bool {
     let file = FileId::default();
-    let (doc, robot, diags, _) = super::parse_and_read_at(text, file, opts, false, None);
-    let (hdoc, hrobot, hdiags, taken) = super::parse_and_read_at(text, file, opts, false, Some(at));
+    let (doc, robot, diags, _) = super::parse_and_read_at(text, file, opts, None);
+    let (hdoc, hrobot, hdiags, taken) = super::parse_and_read_at(text, file, opts, Some(at));
     let head = text.get(..80.min(text.len()));
     // The namespace index is a hash map: its order is not the tree's.
     let tree = |d: Option<crate::xml::Document>| {
