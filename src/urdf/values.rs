@@ -272,11 +272,36 @@ pub fn parse_vec<const N: usize>(s: &str) -> Result<[f64; N], String> {
     // any part is parsed, as before.
     let mut parts = [""; N];
     let mut found = 0;
-    for p in s.split_whitespace() {
+    let mut put = |p| {
         if let Some(slot) = parts.get_mut(found) {
             *slot = p;
         }
         found += 1;
+    };
+    if s.is_ascii() {
+        // What `split_whitespace` splits ASCII text at, a byte at a time
+        // instead of a decoded character at a time (that was a third of
+        // reading a vector).
+        let b = s.as_bytes();
+        let blank = |i: usize| {
+            b.get(i)
+                .is_some_and(|c| matches!(c, b' ' | b'\t' | b'\n' | b'\x0B' | b'\x0C' | b'\r'))
+        };
+        let mut i = 0;
+        while i < b.len() {
+            while blank(i) {
+                i += 1;
+            }
+            let start = i;
+            while i < b.len() && !blank(i) {
+                i += 1;
+            }
+            if i > start {
+                put(s.get(start..i).unwrap_or(""));
+            }
+        }
+    } else {
+        s.split_whitespace().for_each(put);
     }
     if found != N {
         return Err(format!("expected {N} numbers, found {found}"));
@@ -367,6 +392,33 @@ fn plain_decimal(b: &[u8]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The ASCII splitter of `parse_vec` splits where `split_whitespace`
+    /// does: every ASCII byte between, before and after the numbers.
+    #[test]
+    fn vectors_split_as_split_whitespace() {
+        for b in 0u8..128 {
+            let c = char::from(b);
+            for s in [
+                format!("1{c}2 3"),
+                format!("{c}1 2 3{c}"),
+                format!("1 {c}{c}2 3"),
+                format!("1 2{c}"),
+            ] {
+                let words: Vec<&str> = s.split_whitespace().collect();
+                let want = if words.len() == 3 {
+                    words
+                        .iter()
+                        .map(|w| parse_number(w))
+                        .collect::<Result<Vec<_>, _>>()
+                } else {
+                    Err(format!("expected 3 numbers, found {}", words.len()))
+                };
+                assert_eq!(parse_vec::<3>(&s).map(Vec::from), want, "{s:?}");
+            }
+        }
+        assert_eq!(parse_vec::<2>("1\u{a0}2").unwrap(), [1.0, 2.0]);
+    }
 
     #[test]
     fn numbers() {
