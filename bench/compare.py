@@ -272,6 +272,24 @@ def mesh_rows(capstan, py, tmp, reps):
     return rows
 
 
+SPIN = "x = 0\nfor i in range(2_000_000):\n    x += i\n"
+
+
+def cores_free():
+    """How many cores two CPU-bound processes get at once (2.0 on two idle
+    cores, 1.0 when the machine gives them one between them): the second
+    thread of lint and expand can only help as far as this allows."""
+    def spin(n):
+        t = time.perf_counter()
+        procs = [subprocess.Popen([sys.executable, "-c", SPIN]) for _ in range(n)]
+        for p in procs:
+            p.wait()
+        return time.perf_counter() - t
+    one = min(spin(1) for _ in range(2))
+    two = min(spin(2) for _ in range(2))
+    return 2 * one / two if two > 0 else 0.0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--reps", type=int, default=5)
@@ -281,6 +299,7 @@ def main():
     capstan, gen, tokenise = build()
     py = peer_python()
     before = load()
+    free_before = cores_free()
     tmp = tempfile.mkdtemp(prefix="capstan-compare-")
     try:
         sizes = [10, 100, 300] if args.quick else [10, 100, 300, 500, 1000]
@@ -299,9 +318,11 @@ def main():
         md += mjcf_rows(capstan, gen, py, tmp, args.reps)
         md += ["", "### convert with COLLADA visuals (goal: a second run converts no mesh again)", ""]
         md += mesh_rows(capstan, py, tmp, args.reps)
-        md += ["", "Machine: %s, `nproc` = %d, load %s before and %s after; capstan %s; %s." % (
-            cpu_model(), os.cpu_count() or 0, before, load(), git_rev(),
-            time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())), ""]
+        md += ["", "Machine: %s, `nproc` = %d, load %s before and %s after; two CPU-bound"
+               " processes got %.2f cores between them before the run and %.2f after (2.00 = two"
+               " free cores; a second thread gains only when this is above 1); capstan %s; %s." % (
+                   cpu_model(), os.cpu_count() or 0, before, load(), free_before, cores_free(),
+                   git_rev(), time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())), ""]
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     text = "\n".join(md)
