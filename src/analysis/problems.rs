@@ -38,7 +38,7 @@ impl Names<'_> {
     }
     fn pulley(&self, p: usize) -> String {
         self.pulley_ir(p)
-            .map_or(format!("#{p}"), |x| x.name.value.clone())
+            .map_or(format!("#{p}"), |x| x.name.value.as_str().to_owned())
     }
     fn pulley_span(&self, p: usize) -> Option<Span> {
         self.pulley_ir(p).map(|x| x.span)
@@ -433,7 +433,7 @@ fn no_carrier(n: &Names<'_>, tendon: usize, wrap: usize, fault: CarrierFault) ->
     let name = |w: usize| {
         t.and_then(|t| t.wraps.get(w))
             .and_then(|w| w.pulley_name.as_ref())
-            .map_or("?".to_string(), |p| p.value.clone())
+            .map_or("?".to_string(), |p| p.value.as_str().to_owned())
     };
     let (a, b) = (name(wrap.saturating_sub(1)), name(wrap));
     let why = match fault {

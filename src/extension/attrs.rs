@@ -3,7 +3,7 @@
 
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Num, Spanned};
+use crate::model::{Name, Num, Spanned};
 use crate::urdf::values::parse_number;
 use crate::xml::{Attr, Element};
 use std::fmt::Display;
@@ -50,6 +50,22 @@ impl Sink {
         what: &W,
     ) -> Option<Spanned<String>> {
         let v = str_of(a);
+        if v.is_none() {
+            self.missing(el, attr, what);
+        }
+        v
+    }
+
+    /// [`Sink::req_str_of`] as a [`Name`]: the names of pulleys and wraps
+    /// (a 1000-joint chain has 500,000 of each), inline up to 22 bytes.
+    pub fn req_name_of<W: Display + ?Sized>(
+        &mut self,
+        el: Element<'_>,
+        a: Option<Attr<'_>>,
+        attr: &str,
+        what: &W,
+    ) -> Option<Spanned<Name>> {
+        let v = name_of(a);
         if v.is_none() {
             self.missing(el, attr, what);
         }
@@ -152,4 +168,10 @@ impl Sink {
 /// The value of attribute `a` with its span.
 pub fn str_of(a: Option<Attr<'_>>) -> Option<Spanned<String>> {
     a.map(|a| Spanned::new(a.value().to_string(), a.value_span()))
+}
+
+/// The value of attribute `a` with its span, as a [`Name`] (no allocation
+/// for a value of up to 22 bytes).
+pub fn name_of(a: Option<Attr<'_>>) -> Option<Spanned<Name>> {
+    a.map(|a| Spanned::new(Name::from(a.value()), a.value_span()))
 }

@@ -3,7 +3,7 @@
 //! [`super::resolve`].
 
 use super::TendonLimits;
-use super::attrs::{Sink, str_of};
+use super::attrs::{Sink, name_of};
 use crate::diag::Diagnostic;
 use crate::diag::{Limit, codes};
 use crate::model::{
@@ -227,9 +227,9 @@ impl fmt::Display for WrapOf<'_> {
 
 fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
     let [name, joint, link, radius, fixed_to, offset, width] = scan(sink, el, &PULLEY_ATTRS);
-    let name = sink.req_str_of(el, name, "name", "a <capstan:pulley>")?;
+    let name = sink.req_name_of(el, name, "name", "a <capstan:pulley>")?;
     let what = PulleyWhat(&name.value);
-    let mount = match (str_of(joint), str_of(link)) {
+    let mount = match (name_of(joint), name_of(link)) {
         (Some(j), None) => Mount::Joint {
             name: j,
             joint: None,
@@ -255,7 +255,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
         }
     };
     let radius = read_radius(sink, el, radius, &what);
-    let fixed_to = str_of(fixed_to).map(|n| (n, None));
+    let fixed_to = name_of(fixed_to).map(|n| (n, None));
     if fixed_to.is_some() && matches!(mount, Mount::Link { .. }) {
         sink.push(
             Diagnostic::new(
@@ -464,7 +464,7 @@ fn read_wrap(sink: &mut Sink, el: Element<'_>, what: &str) -> Wrap {
     // One pass over the attributes, and the description made only for a
     // message: a 1000-joint chain has 500,000 wraps (issue 14 item 1).
     let [pulley, sense] = scan(sink, el, &WRAP_ATTRS);
-    let pulley_name = sink.req_str_of(el, pulley, "pulley", &WrapOf(what));
+    let pulley_name = sink.req_name_of(el, pulley, "pulley", &WrapOf(what));
     let sense = match sense {
         None => {
             sink.missing(el, "sense", &WrapOf(what));

@@ -7,6 +7,7 @@ use crate::diag::codes;
 use crate::model::{Arena, Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned, Tendon};
 use crate::source::Span;
 use std::collections::HashMap;
+use std::fmt;
 
 /// Resolves every name of `ext`; unknown and duplicate names are reported.
 /// Every lookup is a hash-map probe: a 1000-joint chain has 500,000
@@ -117,7 +118,7 @@ fn set_mounts(pulleys: &mut Arena<Pulley>, resolved: Vec<Resolved>) {
     }
 }
 
-fn unknown(what: &str, n: &Spanned<String>, help: &str) -> Diagnostic {
+fn unknown<N: fmt::Display>(what: &str, n: &Spanned<N>, help: &str) -> Diagnostic {
     Diagnostic::new(
         codes::TENDON_UNKNOWN_NAME,
         format!("there is no {what} called `{}`", n.value),
@@ -151,16 +152,24 @@ impl<'a> Names<'a> {
         }
     }
 
-    fn joint(&self, n: &Spanned<String>, sink: &mut Sink) -> Option<Handle<Joint>> {
-        let h = self.joints.get(n.value.as_str()).copied();
+    fn joint<N: AsRef<str> + fmt::Display>(
+        &self,
+        n: &Spanned<N>,
+        sink: &mut Sink,
+    ) -> Option<Handle<Joint>> {
+        let h = self.joints.get(n.value.as_ref()).copied();
         if h.is_none() {
             sink.push(unknown("joint", n, "name a <joint> of this robot"));
         }
         h
     }
 
-    fn link(&self, n: &Spanned<String>, sink: &mut Sink) -> Option<Handle<Link>> {
-        let h = self.links.get(n.value.as_str()).copied();
+    fn link<N: AsRef<str> + fmt::Display>(
+        &self,
+        n: &Spanned<N>,
+        sink: &mut Sink,
+    ) -> Option<Handle<Link>> {
+        let h = self.links.get(n.value.as_ref()).copied();
         if h.is_none() {
             sink.push(unknown("link", n, "name a <link> of this robot"));
         }
@@ -203,7 +212,7 @@ fn check_tendon_names(tendons: &Arena<Tendon>, sink: &mut Sink) {
     }
 }
 
-fn duplicate(what: &str, n: &Spanned<String>, first: Option<Span>) -> Diagnostic {
+fn duplicate<N: fmt::Display>(what: &str, n: &Spanned<N>, first: Option<Span>) -> Diagnostic {
     let mut d = Diagnostic::new(
         codes::TENDON_DUPLICATE_NAME,
         format!("{what} name `{}` is used twice", n.value),

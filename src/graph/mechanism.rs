@@ -31,8 +31,9 @@ pub struct ChainJoint {
 /// A pulley turning about a joint axis, either an idler or fixed to a link.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PulleySpec {
-    /// Pulley name (for messages only).
-    pub name: String,
+    /// Pulley name (for messages only); inline up to 22 bytes, as the
+    /// reader's (500,000 pulleys in a 1000-joint chain).
+    pub name: crate::model::Name,
     /// Index of the joint whose axis the pulley turns about.
     pub joint: usize,
     /// Pitch radius in metres (finite, > 0).
@@ -127,7 +128,7 @@ impl Mechanism {
         fixed_to: Option<usize>,
     ) -> usize {
         self.pulleys.push(PulleySpec {
-            name: name.to_owned(),
+            name: name.into(),
             joint,
             radius,
             fixed_to,

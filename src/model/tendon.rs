@@ -4,7 +4,7 @@
 //! Every item keeps its spans; names are resolved once by
 //! [`crate::extension::read`] into handles of the robot's arenas.
 
-use super::{Arena, Handle, Joint, Link, Num, Spanned};
+use super::{Arena, Handle, Joint, Link, Name, Num, Spanned};
 use crate::source::Span;
 use crate::xml::NodeId;
 
@@ -35,12 +35,12 @@ pub enum ExtElement {
 pub enum Mount {
     /// `joint="…"`: turns about this joint's axis.
     Joint {
-        name: Spanned<String>,
+        name: Spanned<Name>,
         joint: Option<Handle<Joint>>,
     },
     /// `link="…"`: the pulley is this URDF link; the arm joint is found by coaxiality.
     Link {
-        name: Spanned<String>,
+        name: Spanned<Name>,
         link: Option<Handle<Link>>,
     },
     /// Neither or both given (reported).
@@ -50,7 +50,7 @@ pub enum Mount {
 /// `<capstan:pulley>`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pulley {
-    pub name: Spanned<String>,
+    pub name: Spanned<Name>,
     /// The start tag.
     pub span: Span,
     pub node: NodeId,
@@ -58,7 +58,7 @@ pub struct Pulley {
     /// Pitch radius (metres); `None` when missing or not a number (reported).
     pub radius: Num,
     /// `fixed_to` link name and its handle.
-    pub fixed_to: Option<(Spanned<String>, Option<Handle<Link>>)>,
+    pub fixed_to: Option<(Spanned<Name>, Option<Handle<Link>>)>,
     pub offset: Num,
     pub width: Num,
 }
@@ -106,7 +106,7 @@ pub struct Via {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Wrap {
     pub span: Span,
-    pub pulley_name: Option<Spanned<String>>,
+    pub pulley_name: Option<Spanned<Name>>,
     pub pulley: Option<Handle<Pulley>>,
     /// +1 or -1; `None` when missing or invalid (reported).
     pub sense: Option<Spanned<i8>>,

@@ -277,7 +277,7 @@ fn not_factorable(e: &NotFactorable, joints: &[String], n: &Names<'_>, c: &Coupl
                     .mech
                     .pulleys
                     .get(k)
-                    .map_or(String::new(), |p| p.name.clone())
+                    .map_or(String::new(), |p| p.name.as_str().to_owned())
             };
             format!(
                 "pulleys `{}` ({}) and `{}` ({}) on joint `{}` differ in radius",

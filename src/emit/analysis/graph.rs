@@ -207,7 +207,7 @@ impl<'a> GraphSection<'a> {
             .mech
             .pulleys
             .get(p)
-            .map_or(String::new(), |x| x.name.clone())
+            .map_or(String::new(), |x| x.name.as_str().to_owned())
     }
 
     /// Each vertex.
@@ -283,7 +283,7 @@ fn vertex_name(n: &Names<'_>, v: &Vertex) -> String {
         Vertex::Idler(p) => mech
             .pulleys
             .get(*p)
-            .map_or(String::new(), |p| p.name.clone()),
+            .map_or(String::new(), |p| p.name.as_str().to_owned()),
     }
 }
 

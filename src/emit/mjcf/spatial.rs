@@ -193,7 +193,7 @@ fn pulley_name(analysis: &Analysed, h: Handle<crate::model::Pulley>) -> String {
         .ext()
         .pulleys
         .get(h)
-        .map_or_else(|| "?".to_string(), |p| p.name.value.clone())
+        .map_or_else(|| "?".to_string(), |p| p.name.value.as_str().to_owned())
 }
 
 /// M013: the tendon stays a fixed tendon, and why.
