@@ -7,6 +7,7 @@
 use foldhash::HashMap;
 
 use super::circuit::circuits;
+use super::indices::Indices;
 use super::mechanism::{Element, Mechanism};
 use super::problem::Problem;
 use super::tree::LinkTree;
@@ -143,7 +144,7 @@ fn pair_edges(m: &Mechanism, pv: &[usize], problems: &mut Vec<Problem>) -> Vec<P
                 ],
                 routing: r,
                 carrier,
-                tendons: vec![e],
+                tendons: Indices::from([e].as_slice()),
             });
         }
     }

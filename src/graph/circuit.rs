@@ -5,6 +5,7 @@
     reason = "the graph's own vectors are sized from the mechanism, whose indices graph::validate checked before MechanismGraph::build runs (analyze calls them in that order)"
 )]
 
+use super::indices::Indices;
 use super::problem::Problem;
 use super::types::{FCircuit, MechanismGraph, Vertex};
 
@@ -35,15 +36,15 @@ impl VertexTree {
         Some((e, g.thin_edges.get(e)?.parent))
     }
 
-    /// Tree path from `u` to `v`: vertices and edges, each in a vector of
-    /// its exact length; `s` is scratch space for the two halves.
+    /// Tree path from `u` to `v`: vertices and edges, inline when short;
+    /// `s` is scratch space for the two halves.
     fn path(
         &self,
         g: &MechanismGraph,
         u: usize,
         v: usize,
         s: &mut Scratch,
-    ) -> Option<(Vec<usize>, Vec<usize>)> {
+    ) -> Option<(Indices<4>, Indices<3>)> {
         let (mut a, mut b) = (u, v);
         for h in [&mut s.va, &mut s.ea, &mut s.vb, &mut s.eb] {
             h.clear();
@@ -65,12 +66,8 @@ impl VertexTree {
             }
         }
         s.vb.pop();
-        let mut va = Vec::with_capacity(s.va.len() + s.vb.len());
-        va.extend_from_slice(&s.va);
-        va.extend(s.vb.iter().rev());
-        let mut ea = Vec::with_capacity(s.ea.len() + s.eb.len());
-        ea.extend_from_slice(&s.ea);
-        ea.extend(s.eb.iter().rev());
+        let va = s.va.iter().chain(s.vb.iter().rev()).copied().collect();
+        let ea = s.ea.iter().chain(s.eb.iter().rev()).copied().collect();
         Some((va, ea))
     }
 }

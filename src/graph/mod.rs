@@ -6,6 +6,7 @@
 pub mod budget;
 mod build;
 mod circuit;
+mod indices;
 mod mechanism;
 mod problem;
 mod tree;
@@ -13,6 +14,7 @@ mod types;
 mod validate;
 
 pub use circuit::{is_link, transfer_vertex};
+pub use indices::Indices;
 pub use mechanism::{
     ActuatorSpec, ChainJoint, Element, Mechanism, PulleySpec, TendonKind, TendonSpec, Wrap,
 };

@@ -2,6 +2,7 @@
 //! pulley-pair edges and their fundamental circuits. [`super::build`] makes
 //! one, [`super::circuit`] finds its circuits.
 
+use super::indices::Indices;
 use super::tree::LinkTree;
 
 /// A graph vertex: a link of the tree, or an idler pulley. A fixed pulley is its link's vertex.
@@ -49,7 +50,7 @@ pub struct PairEdge {
     /// The carrier link C(axes[0]) = P(axes[1]).
     pub carrier: usize,
     /// Element indices of the tendons over this pair, in document order.
-    pub tendons: Vec<usize>,
+    pub tendons: Indices<1>,
 }
 
 /// The graph of a validated mechanism.
@@ -75,9 +76,9 @@ pub struct FCircuit {
     /// Index of the pair edge.
     pub pair: usize,
     /// Vertices of the tree path, from the proximal pulley's vertex to the distal one's.
-    pub path: Vec<usize>,
+    pub path: Indices<4>,
     /// Thin edges along the path (one fewer than `path`).
-    pub edges: Vec<usize>,
+    pub edges: Indices<3>,
     /// The transfer vertex (the carrier), when characteristic (vi) holds.
     pub transfer: Option<usize>,
 }
