@@ -165,7 +165,7 @@ fn add_pulley(
     let (Some((joint, flip)), Some(radius)) = (joint, p.radius.as_ref()) else {
         return;
     };
-    let fixed_to = match &p.fixed_to {
+    let fixed_to = match p.fixed_to.as_deref() {
         None => None,
         Some((_, None)) => return,
         Some((n, Some(l))) => match b.chain.body.get(l.index()).copied().flatten() {

@@ -72,7 +72,10 @@ impl Names<'_> {
     }
     fn fixed_to_span(&self, p: usize) -> Option<Span> {
         let ir = self.pulley_ir(p)?;
-        ir.fixed_to.as_ref().map(|(n, _)| n.span).or(Some(ir.span))
+        ir.fixed_to
+            .as_deref()
+            .map(|(n, _)| n.span)
+            .or(Some(ir.span))
     }
     fn site_span(&self, s: Site) -> Option<Span> {
         match s {

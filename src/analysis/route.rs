@@ -349,7 +349,7 @@ fn wrap_geom(
         r: p.radius.as_ref().ok_or(NotRouted::Incomplete)?.value,
         parent,
         child,
-        fixed: p.fixed_to.as_ref().and_then(|(_, l)| *l),
+        fixed: p.fixed_to.as_deref().and_then(|(_, l)| *l),
         limits,
     })
 }
@@ -390,7 +390,7 @@ fn pulley_geom(f: &Frames<'_>, h: Handle<Pulley>, p: &Pulley) -> Option<PulleyGe
     let link = match &p.mount {
         Mount::Joint { joint: Some(j), .. } => {
             let j = f.robot.joints.get(*j)?;
-            p.fixed_to.as_ref().and_then(|(_, l)| *l).or(j.parent)?
+            p.fixed_to.as_deref().and_then(|(_, l)| *l).or(j.parent)?
         }
         Mount::Link { .. } => f.robot.joints.get(f.link_pulley(h)?.own)?.child?,
         Mount::Joint { joint: None, .. } | Mount::Invalid => return None,

@@ -255,7 +255,7 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
         }
     };
     let radius = read_radius(sink, el, radius, &what);
-    let fixed_to = name_of(fixed_to).map(|n| (n, None));
+    let fixed_to = name_of(fixed_to).map(|n| Box::new((n, None)));
     if fixed_to.is_some() && matches!(mount, Mount::Link { .. }) {
         sink.push(
             Diagnostic::new(
@@ -266,8 +266,10 @@ fn read_pulley(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Option<Pulley> {
             .help("a `link` pulley is an idler on its arm joint; remove `fixed_to`"),
         );
     }
-    let offset = sink.num_of(offset, "offset", &what, codes::TENDON_BAD_ATTRIBUTE);
-    let width = sink.positive_of(width, "width", &what);
+    let offset = sink
+        .num_of(offset, "offset", &what, codes::TENDON_BAD_ATTRIBUTE)
+        .map(Box::new);
+    let width = sink.positive_of(width, "width", &what).map(Box::new);
     Some(Pulley {
         name,
         span: el.start_tag(),

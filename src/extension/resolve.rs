@@ -99,7 +99,10 @@ fn resolve_mounts(pulleys: &Arena<Pulley>, names: &Names<'_>, sink: &mut Sink) -
                 Mount::Link { name, .. } => MountTo::Link(names.link(name, sink)),
                 Mount::Invalid => MountTo::Invalid,
             },
-            fixed_to: p.fixed_to.as_ref().map(|(name, _)| names.link(name, sink)),
+            fixed_to: p
+                .fixed_to
+                .as_deref()
+                .map(|(name, _)| names.link(name, sink)),
         })
         .collect()
 }
@@ -112,7 +115,7 @@ fn set_mounts(pulleys: &mut Arena<Pulley>, resolved: Vec<Resolved>) {
             (Mount::Link { link, .. }, MountTo::Link(h)) => *link = h,
             _ => {}
         }
-        if let (Some((_, link)), Some(h)) = (&mut p.fixed_to, r.fixed_to) {
+        if let (Some((_, link)), Some(h)) = (p.fixed_to.as_deref_mut(), r.fixed_to) {
             *link = h;
         }
     }

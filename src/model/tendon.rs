@@ -47,7 +47,9 @@ pub enum Mount {
     Invalid,
 }
 
-/// `<capstan:pulley>`.
+/// `<capstan:pulley>`. The attributes most pulleys leave out are boxed: a
+/// 1000-joint chain has 500,000 pulleys, 1,000 of them fixed, none with an
+/// offset or width (224 bytes a pulley inline, 152 boxed).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pulley {
     pub name: Spanned<Name>,
@@ -58,9 +60,9 @@ pub struct Pulley {
     /// Pitch radius (metres); `None` when missing or not a number (reported).
     pub radius: Num,
     /// `fixed_to` link name and its handle.
-    pub fixed_to: Option<(Spanned<Name>, Option<Handle<Link>>)>,
-    pub offset: Num,
-    pub width: Num,
+    pub fixed_to: Option<Box<(Spanned<Name>, Option<Handle<Link>>)>>,
+    pub offset: Option<Box<Spanned<f64>>>,
+    pub width: Option<Box<Spanned<f64>>>,
 }
 
 /// `type="open|endless"`.

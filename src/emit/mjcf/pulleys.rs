@@ -53,7 +53,7 @@ fn pulley(robot: &Robot, p: &Pulley) -> Option<(Handle<Link>, El)> {
     } else {
         Vec3::x()
     };
-    let on_parent = matches!(&p.fixed_to, Some((_, Some(l))) if Some(*l) == j.parent);
+    let on_parent = matches!(p.fixed_to.as_deref(), Some((_, Some(l))) if Some(*l) == j.parent);
     let (link, pos, rot) = if on_parent {
         let r = rpy_to_quat(j.origin.rpy);
         (

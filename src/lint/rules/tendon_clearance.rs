@@ -526,7 +526,7 @@ fn pieces<'a>(
         };
         let mut v: Vec<Handle<Link>> = p
             .fixed_to
-            .as_ref()
+            .as_deref()
             .and_then(|(_, l)| *l)
             .into_iter()
             .collect();
