@@ -359,26 +359,47 @@ fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
             })
         })
         .collect::<Option<_>>()?;
-    for k0 in (0..min).step_by(QR_BLOCK) {
+    // Reflection i touches the columns i.. of Q (nalgebra's `q()` applies
+    // them from the last to the first): column j takes reflections j,
+    // j − 1, …, 0 in turn. They go Q_GROUP at a time over a block of
+    // QR_BLOCK columns (which stay in the cache), each column taking the
+    // group's reflections one after the other, fused. Block k costs about k:
+    // the blocks alternate between this thread and a helper.
+    let q_block = |(k0, block): (usize, &mut [f64]), expired: &dyn Fn() -> bool| {
         let k1 = (k0 + QR_BLOCK).min(min);
-        // Reflection i touches the columns i.. of Q (nalgebra's `q()`
-        // applies them from the last to the first): column j takes
-        // reflections j, j − 1, …, 0 in turn. They go Q_GROUP at a time over
-        // the block's columns (which stay in the cache), each column taking
-        // the group's reflections one after the other, fused.
         let mut hi = k1;
         while hi > 0 {
-            if budget::expired() {
-                return None;
+            if expired() {
+                return false;
             }
             let lo = hi.saturating_sub(Q_GROUP);
             for j in lo.max(k0)..k1 {
-                let col = qs.get_mut(j * nr..(j + 1) * nr)?;
-                let top = hi.min(j + 1);
-                reflect_steps(col, steps.get(lo..top)?.iter().rev().copied());
+                let (Some(col), Some(group)) = (
+                    block.get_mut((j - k0) * nr..(j - k0 + 1) * nr),
+                    steps.get(lo..hi.min(j + 1)),
+                ) else {
+                    return false;
+                };
+                reflect_steps(col, group.iter().rev().copied());
             }
             hi = lo;
         }
+        true
+    };
+    let (mut mine, mut theirs) = (Vec::new(), Vec::new());
+    for (b, block) in (0..min)
+        .step_by(QR_BLOCK)
+        .zip(qs.chunks_mut(QR_BLOCK * nr))
+        .enumerate()
+    {
+        if b % 2 == 0 {
+            mine.push(block)
+        } else {
+            theirs.push(block)
+        }
+    }
+    if !split_columns(mine, theirs, nr * min * min / 2, q_block) {
+        return None;
     }
     let mut x = q.transpose();
     solve_upper_blocked(&m, &diag, &mut x).then_some(x)
@@ -585,11 +606,18 @@ fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
                 })
             })
             .collect();
-        for (j, col) in (i1..nc).zip(right.chunks_exact_mut(nr)) {
-            if j % QR_BLOCK == 0 && budget::expired() {
-                return None;
+        let update = |(j, col): (usize, &mut [f64]), expired: &dyn Fn() -> bool| {
+            if j % QR_BLOCK == 0 && expired() {
+                return false;
             }
             reflect_steps(col, panel.iter().copied());
+            true
+        };
+        let mut mine: Vec<_> = (i1..nc).zip(right.chunks_exact_mut(nr)).collect();
+        let theirs = mine.split_off(mine.len() / 2);
+        let work = (nc - i1) * (nr - i0) * panel.len();
+        if !split_columns(mine, theirs, work, update) {
+            return None;
         }
     }
     Some(diag)
@@ -605,78 +633,152 @@ fn solve_upper_blocked(m: &DMatrix<f64>, diag: &[f64], x: &mut DMatrix<f64>) -> 
     let dim = diag.len();
     let ncols = x.ncols();
     let ms = m.as_slice();
-    let xs = x.as_mut_slice();
-    for k0 in (0..ncols).step_by(QR_BLOCK) {
-        let k1 = (k0 + QR_BLOCK).min(ncols);
-        let mut i = dim;
-        while i > 0 {
-            if i % QR_BLOCK < 2 && budget::expired() {
-                return false;
-            }
-            // Rows i − 1 and i − 2 together where there are two: each
-            // right-hand side is read and written once for both, and every
-            // entry still takes row i − 1's update, then row i − 2's.
-            if i >= 2 {
-                let (hi, lo) = (i - 1, i - 2);
-                let (d1, d2) = (
-                    ComplexField::modulus(diag[hi]),
-                    ComplexField::modulus(diag[lo]),
-                );
-                if d1 == 0.0 || d2 == 0.0 {
-                    return false;
-                }
-                let (Some(r1), Some(r2)) =
-                    (ms.get(hi * nr..hi * nr + hi), ms.get(lo * nr..lo * nr + lo))
-                else {
-                    return false;
-                };
-                let Some((&r1_lo, r1_above)) = r1.split_last() else {
-                    return false;
-                };
-                for b in xs.chunks_exact_mut(dim).skip(k0).take(k1 - k0) {
-                    let (above, rest) = b.split_at_mut(lo);
-                    let [b_lo, b_hi, ..] = rest else {
-                        return false;
-                    };
-                    let c1 = *b_hi / d1;
-                    *b_hi = c1;
-                    let m1 = -c1;
-                    *b_lo += m1 * r1_lo;
-                    let c2 = *b_lo / d2;
-                    *b_lo = c2;
-                    let m2 = -c2;
-                    for ((y, &p), &q) in above.iter_mut().zip(r1_above).zip(r2) {
-                        *y += m1 * p;
-                        *y += m2 * q;
-                    }
-                }
-                i -= 2;
-                continue;
-            }
-            let row = i - 1;
-            let d = ComplexField::modulus(diag[row]);
-            if d == 0.0 {
-                return false;
-            }
-            let Some(rcol) = ms.get(row * nr..row * nr + row) else {
-                return false;
-            };
-            for b in xs.chunks_exact_mut(dim).skip(k0).take(k1 - k0) {
-                let (above, rest) = b.split_at_mut(row);
-                let Some(bi) = rest.first_mut() else {
-                    return false;
-                };
-                let coeff = *bi / d;
-                *bi = coeff;
-                let minus = -coeff;
-                for (y, &r) in above.iter_mut().zip(rcol) {
-                    *y += minus * r;
-                }
-            }
-            i -= 1;
+    let mut mine: Vec<&mut [f64]> = x.as_mut_slice().chunks_mut(QR_BLOCK * dim.max(1)).collect();
+    let theirs = mine.split_off(mine.len() / 2);
+    let solve = |b: &mut [f64], expired: &dyn Fn() -> bool| solve_block(ms, nr, diag, b, expired);
+    split_columns(mine, theirs, dim * dim / 2 * ncols, solve)
+}
+
+/// [`solve_upper_blocked`] for one block of right-hand sides (whole
+/// columns of `diag.len()` entries), R's rows from the last to the first.
+fn solve_block(
+    ms: &[f64],
+    nr: usize,
+    diag: &[f64],
+    block: &mut [f64],
+    expired: &dyn Fn() -> bool,
+) -> bool {
+    let mut i = diag.len();
+    while i > 0 {
+        if i % QR_BLOCK < 2 && expired() {
+            return false;
+        }
+        // Rows i − 1 and i − 2 together where there are two: each
+        // right-hand side is read and written once for both, and every
+        // entry still takes row i − 1's update, then row i − 2's.
+        let ok = if i >= 2 {
+            solve_two_rows(ms, nr, diag, block, i - 2)
+        } else {
+            solve_row(ms, nr, diag, block, i - 1)
+        };
+        if !ok {
+            return false;
+        }
+        i = i.saturating_sub(2);
+    }
+    true
+}
+
+/// Rows `lo + 1` and `lo` of the back substitution on every right-hand
+/// side of `block`.
+fn solve_two_rows(ms: &[f64], nr: usize, diag: &[f64], block: &mut [f64], lo: usize) -> bool {
+    let dim = diag.len();
+    let hi = lo + 1;
+    let (Some(&d1), Some(&d2)) = (diag.get(hi), diag.get(lo)) else {
+        return false;
+    };
+    let (d1, d2) = (ComplexField::modulus(d1), ComplexField::modulus(d2));
+    if d1 == 0.0 || d2 == 0.0 {
+        return false;
+    }
+    let (Some(r1), Some(r2)) = (ms.get(hi * nr..hi * nr + hi), ms.get(lo * nr..lo * nr + lo))
+    else {
+        return false;
+    };
+    let Some((&r1_lo, r1_above)) = r1.split_last() else {
+        return false;
+    };
+    for b in block.chunks_exact_mut(dim) {
+        let (above, rest) = b.split_at_mut(lo);
+        let [b_lo, b_hi, ..] = rest else {
+            return false;
+        };
+        let c1 = *b_hi / d1;
+        *b_hi = c1;
+        let m1 = -c1;
+        *b_lo += m1 * r1_lo;
+        let c2 = *b_lo / d2;
+        *b_lo = c2;
+        let m2 = -c2;
+        for ((y, &p), &q) in above.iter_mut().zip(r1_above).zip(r2) {
+            *y += m1 * p;
+            *y += m2 * q;
         }
     }
     true
+}
+
+/// Row `row` of the back substitution on every right-hand side of `block`.
+fn solve_row(ms: &[f64], nr: usize, diag: &[f64], block: &mut [f64], row: usize) -> bool {
+    let dim = diag.len();
+    let Some(&d) = diag.get(row) else {
+        return false;
+    };
+    let d = ComplexField::modulus(d);
+    if d == 0.0 {
+        return false;
+    }
+    let Some(rcol) = ms.get(row * nr..row * nr + row) else {
+        return false;
+    };
+    for b in block.chunks_exact_mut(dim) {
+        let (above, rest) = b.split_at_mut(row);
+        let Some(bi) = rest.first_mut() else {
+            return false;
+        };
+        let coeff = *bi / d;
+        *bi = coeff;
+        let minus = -coeff;
+        for (y, &r) in above.iter_mut().zip(rcol) {
+            *y += minus * r;
+        }
+    }
+    true
+}
+
+/// The least work (multiply-adds) for which a QR step hands half of its
+/// columns to a helper thread: starting one costs tens of microseconds.
+const SPLIT_WORK: usize = 1 << 20;
+
+/// Runs `f` on every item of `mine` on this thread and of `theirs` on a
+/// scoped helper thread (on this one too when `work` is below
+/// [`SPLIT_WORK`], the machine has one core or no thread starts); true when
+/// every call returned true. Each item is a set of whole columns that `f`
+/// changes alone, so the result is the same, bit for bit, however the items
+/// are split. `f`'s second argument polls the deadline: the run's own here,
+/// a copy of it ([`budget::remote`]) on the helper.
+fn split_columns<T: Send>(
+    mine: Vec<T>,
+    theirs: Vec<T>,
+    work: usize,
+    f: impl Fn(T, &dyn Fn() -> bool) -> bool + Sync,
+) -> bool {
+    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    let cores = *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |p| p.get()));
+    let theirs = std::sync::Mutex::new(theirs);
+    let take = || {
+        theirs
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default()
+    };
+    let run = |items: Vec<T>, expired: &dyn Fn() -> bool| items.into_iter().all(|x| f(x, expired));
+    if work < SPLIT_WORK || cores < 2 {
+        return run(mine, &budget::expired) && run(take(), &budget::expired);
+    }
+    let remote = budget::remote();
+    std::thread::scope(|s| {
+        let helper =
+            std::thread::Builder::new().spawn_scoped(s, || run(take(), &|| remote.expired()));
+        let here = run(mine, &budget::expired);
+        // A helper took its items (a panic in it is a failed step); without
+        // one, they are still there and run here.
+        let there = match helper {
+            Ok(h) => h.join().unwrap_or(false),
+            Err(_) => true,
+        };
+        here && there && run(take(), &budget::expired)
+    })
 }
 
 /// A⁺ = F⁺ C⁺ for A = C F: F the rows of A's reduced row echelon form (full

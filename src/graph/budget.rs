@@ -129,6 +129,31 @@ pub fn tick() -> bool {
     t % 64 == 0 && expired()
 }
 
+/// The current run's deadline as a value another thread can poll (the
+/// state is the calling thread's): a kernel that hands part of its columns
+/// to a helper thread gives it one ([`remote`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Remote {
+    deadline: Option<Instant>,
+    stopped: bool,
+}
+
+/// The calling thread's deadline and whether its run has stopped already.
+pub fn remote() -> Remote {
+    Remote {
+        deadline: DEADLINE.get(),
+        stopped: HIT.get() || REFUSED.get().is_some(),
+    }
+}
+
+impl Remote {
+    /// [`expired`] on the deadline this was taken from; the caller's own
+    /// [`expired`] sees the same deadline pass once the helper returns.
+    pub fn expired(&self) -> bool {
+        self.stopped || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+}
+
 /// Accounts for a dense `rows × cols` matrix of f64 about to be allocated;
 /// false (and the run stops) when it would take the run's dense matrices
 /// over the memory limit. Reservations add up and are never returned, so
