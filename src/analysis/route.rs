@@ -229,6 +229,10 @@ struct Frames<'a> {
     body: &'a [Option<usize>],
     /// The `link` pulleys resolved to their arm joints.
     link_pulleys: &'a [LinkPulley],
+    /// Each joint's origin and unit axis in the world at zero (by joint
+    /// index): every wrap and pulley of a 1000-joint chain's 500,000 asks
+    /// for its joint's.
+    axes: Vec<Option<(Vec3, Vec3)>>,
 }
 
 impl Frames<'_> {
@@ -277,11 +281,17 @@ pub fn routes(robot: &Robot, analysis: &Analysed) -> Routes {
     let Ok(poses) = kin.model.zero_pose() else {
         return incomplete();
     };
+    let axes = robot
+        .joints
+        .values()
+        .map(|j| axis_at_zero(&poses, j))
+        .collect();
     let f = Frames {
         robot,
         poses,
         body: &analysis.built().chain.body,
         link_pulleys: &analysis.built().chain.link_pulleys,
+        axes,
     };
     let mut out = Routes::default();
     let mut used = vec![false; ext.pulleys.len()];
@@ -356,12 +366,19 @@ fn wrap_geom(
 
 /// A joint's origin moved `offset` along its unit axis, and that axis, in
 /// the world at zero.
-fn joint_axis(f: &Frames<'_>, j: &Joint, offset: f64) -> Option<(Vec3, Vec3)> {
-    let parent = f.poses.get(j.parent?.index())?;
+fn joint_axis(f: &Frames<'_>, j: Handle<Joint>, offset: f64) -> Option<(Vec3, Vec3)> {
+    let (origin, a) = (*f.axes.get(j.index())?)?;
+    Some((origin + a * offset, a))
+}
+
+/// A joint's origin and unit axis in the world at zero (`poses`: the
+/// links' poses at zero).
+fn axis_at_zero(poses: &[Iso3], j: &Joint) -> Option<(Vec3, Vec3)> {
+    let parent = poses.get(j.parent?.index())?;
     let frame = parent * iso_from_xyz_rpy(j.origin.xyz, j.origin.rpy);
     let a = frame.rotation * Vec3::from(j.axis);
     let a = crate::kinematics::math::normalize(&a)?;
-    Some((frame.translation.vector + a * offset, a))
+    Some((frame.translation.vector, a))
 }
 
 /// The pulley's centre and unit axis (its joint's way) in the world at
@@ -372,11 +389,11 @@ fn joint_axis(f: &Frames<'_>, j: &Joint, offset: f64) -> Option<(Vec3, Vec3)> {
 fn pulley_axis(f: &Frames<'_>, h: Handle<Pulley>, p: &Pulley) -> Option<(Vec3, Vec3)> {
     let offset = p.offset.as_ref().map_or(0.0, |o| o.value);
     match &p.mount {
-        Mount::Joint { joint: Some(j), .. } => joint_axis(f, f.robot.joints.get(*j)?, offset),
+        Mount::Joint { joint: Some(j), .. } => joint_axis(f, *j, offset),
         Mount::Link { .. } => {
             let lp = f.link_pulley(h)?;
-            let (ac, aa) = joint_axis(f, f.robot.joints.get(lp.arm)?, 0.0)?;
-            let (oc, _) = joint_axis(f, f.robot.joints.get(lp.own)?, offset)?;
+            let (ac, aa) = joint_axis(f, lp.arm, 0.0)?;
+            let (oc, _) = joint_axis(f, lp.own, offset)?;
             Some((ac + aa * aa.dot(&(oc - ac)), aa))
         }
         Mount::Joint { joint: None, .. } | Mount::Invalid => None,
