@@ -386,19 +386,13 @@ fn qr_pinv(a: &DMatrix<f64>) -> Option<DMatrix<f64>> {
         }
         true
     };
-    let (mut mine, mut theirs) = (Vec::new(), Vec::new());
-    for (b, block) in (0..min)
+    // The costliest blocks (the last) first, so the two threads end together.
+    let mut blocks: Vec<_> = (0..min)
         .step_by(QR_BLOCK)
         .zip(qs.chunks_mut(QR_BLOCK * nr))
-        .enumerate()
-    {
-        if b % 2 == 0 {
-            mine.push(block)
-        } else {
-            theirs.push(block)
-        }
-    }
-    if !split_columns(mine, theirs, nr * min * min / 2, q_block) {
+        .collect();
+    blocks.reverse();
+    if !split_columns(blocks, nr * min * min / 2, q_block) {
         return None;
     }
     let mut x = q.transpose();
@@ -613,10 +607,9 @@ fn householder_blocked(m: &mut DMatrix<f64>, min: usize) -> Option<Vec<f64>> {
             reflect_steps(col, panel.iter().copied());
             true
         };
-        let mut mine: Vec<_> = (i1..nc).zip(right.chunks_exact_mut(nr)).collect();
-        let theirs = mine.split_off(mine.len() / 2);
+        let cols: Vec<_> = (i1..nc).zip(right.chunks_exact_mut(nr)).collect();
         let work = (nc - i1) * (nr - i0) * panel.len();
-        if !split_columns(mine, theirs, work, update) {
+        if !split_columns(cols, work, update) {
             return None;
         }
     }
@@ -633,10 +626,9 @@ fn solve_upper_blocked(m: &DMatrix<f64>, diag: &[f64], x: &mut DMatrix<f64>) -> 
     let dim = diag.len();
     let ncols = x.ncols();
     let ms = m.as_slice();
-    let mut mine: Vec<&mut [f64]> = x.as_mut_slice().chunks_mut(QR_BLOCK * dim.max(1)).collect();
-    let theirs = mine.split_off(mine.len() / 2);
+    let blocks: Vec<&mut [f64]> = x.as_mut_slice().chunks_mut(QR_BLOCK * dim.max(1)).collect();
     let solve = |b: &mut [f64], expired: &dyn Fn() -> bool| solve_block(ms, nr, diag, b, expired);
-    split_columns(mine, theirs, dim * dim / 2 * ncols, solve)
+    split_columns(blocks, dim * dim / 2 * ncols, solve)
 }
 
 /// [`solve_upper_blocked`] for one block of right-hand sides (whole
@@ -740,44 +732,44 @@ fn solve_row(ms: &[f64], nr: usize, diag: &[f64], block: &mut [f64], row: usize)
 /// columns to a helper thread: starting one costs tens of microseconds.
 const SPLIT_WORK: usize = 1 << 20;
 
-/// Runs `f` on every item of `mine` on this thread and of `theirs` on a
-/// scoped helper thread (on this one too when `work` is below
-/// [`SPLIT_WORK`], the machine has one core or no thread starts); true when
-/// every call returned true. Each item is a set of whole columns that `f`
-/// changes alone, so the result is the same, bit for bit, however the items
-/// are split. `f`'s second argument polls the deadline: the run's own here,
-/// a copy of it ([`budget::remote`]) on the helper.
+/// Runs `f` on every item of `items`, taken in order by this thread and a
+/// scoped helper thread as each is free (this thread alone when `work` is
+/// below [`SPLIT_WORK`], the machine has one core or no thread starts); true
+/// when every call returned true. Each item is a set of whole columns that
+/// `f` changes alone, so the result is the same, bit for bit, whichever
+/// thread takes which. `f`'s second argument polls the deadline: the run's
+/// own here, a copy of it ([`budget::remote`]) on the helper.
 fn split_columns<T: Send>(
-    mine: Vec<T>,
-    theirs: Vec<T>,
+    items: Vec<T>,
     work: usize,
     f: impl Fn(T, &dyn Fn() -> bool) -> bool + Sync,
 ) -> bool {
     static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     let cores = *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |p| p.get()));
-    let theirs = std::sync::Mutex::new(theirs);
-    let take = || {
-        theirs
-            .lock()
-            .map(|mut v| std::mem::take(&mut *v))
-            .unwrap_or_default()
+    let queue = std::sync::Mutex::new(items.into_iter());
+    let next = || queue.lock().ok().and_then(|mut q| q.next());
+    let run = |expired: &dyn Fn() -> bool| {
+        while let Some(x) = next() {
+            if !f(x, expired) {
+                return false;
+            }
+        }
+        true
     };
-    let run = |items: Vec<T>, expired: &dyn Fn() -> bool| items.into_iter().all(|x| f(x, expired));
     if work < SPLIT_WORK || cores < 2 {
-        return run(mine, &budget::expired) && run(take(), &budget::expired);
+        return run(&budget::expired);
     }
     let remote = budget::remote();
     std::thread::scope(|s| {
-        let helper =
-            std::thread::Builder::new().spawn_scoped(s, || run(take(), &|| remote.expired()));
-        let here = run(mine, &budget::expired);
-        // A helper took its items (a panic in it is a failed step); without
-        // one, they are still there and run here.
+        let helper = std::thread::Builder::new().spawn_scoped(s, || run(&|| remote.expired()));
+        let here = run(&budget::expired);
+        // A panic in the helper is a failed step; without a helper, this
+        // thread took every item.
         let there = match helper {
             Ok(h) => h.join().unwrap_or(false),
             Err(_) => true,
         };
-        here && there && run(take(), &budget::expired)
+        here && there
     })
 }
 
