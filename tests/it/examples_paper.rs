@@ -68,7 +68,7 @@ fn joint_names(r: &Report) -> Vec<String> {
 fn vname(r: &Report, v: usize) -> String {
     match graph(r).vertices[v] {
         Vertex::Link(l) => r.built().mech.links[l].clone(),
-        Vertex::Idler(p) => r.built().mech.pulleys[p].name.clone(),
+        Vertex::Idler(p) => r.built().mech.pulleys[p].name.to_string(),
     }
 }
 
