@@ -7,7 +7,7 @@ use super::attrs::{Sink, name_of};
 use crate::diag::Diagnostic;
 use crate::diag::{Limit, codes};
 use crate::model::{
-    Actuator, Control, Drive, ExtElement, Extension, Mount, Pulley, Robot, Spanned, Spring,
+    Actuator, Control, Drive, ExtElement, Extension, Handle, Mount, Pulley, Robot, Spanned, Spring,
     TENDON_NS, Tendon, TendonType, Wrap,
 };
 use crate::xml::{Attr, Document, Element, NodeId};
@@ -35,43 +35,90 @@ pub fn read_elements(
     limits: &TendonLimits,
     sink: &mut Sink,
 ) -> (Extension, bool) {
-    let mut ext = Extension::default();
+    let ids = robot.other.as_slice();
     // The pulley list sized up front (at most the limit): grown by
     // doubling, its copies of a 1000-joint chain's 500,000 pulleys were 5%
     // of the analysis.
-    let declared = robot
-        .other
-        .iter()
+    let declared = count_pulleys(doc, ids).min(limits.max_pulleys);
+    if ids.len() >= SPLIT_MIN
+        && let Some(ext) = read_halves(doc, ids, limits, sink, declared)
+    {
+        return (ext, false);
+    }
+    let part = read_part(doc, ids, limits, sink, declared);
+    (part.ext, part.limited)
+}
+
+/// The fewest elements [`read_elements`] reads in two halves at once.
+const SPLIT_MIN: usize = 1 << 14;
+
+/// The `<capstan:pulley>` elements among `ids`.
+fn count_pulleys(doc: &Document, ids: &[NodeId]) -> usize {
+    ids.iter()
         .filter_map(|&id| doc.element(id))
         .filter(|&el| is_ext(el) && el.local_name() == "pulley")
-        .count();
-    ext.pulleys.reserve(declared.min(limits.max_pulleys));
-    let (mut pulleys, mut wraps) = (0usize, 0usize);
-    for &id in &robot.other {
+        .count()
+}
+
+/// What [`read_part`] read of a run of elements, with what the limits of
+/// a reading of everything would need of it.
+struct Part {
+    ext: Extension,
+    limited: bool,
+    /// Pulley elements, read or not.
+    pulleys: usize,
+    /// Wraps of the tendons read.
+    wraps: usize,
+    /// The most wraps, counted from the part's start, that a limit check
+    /// of the part asked for: its wraps before a tendon and that tendon's.
+    need: usize,
+}
+
+/// Reads the extension elements among `ids`, in order, counting against
+/// `limits` from zero; `reserve`: room for that many pulleys.
+fn read_part(
+    doc: &Document,
+    ids: &[NodeId],
+    limits: &TendonLimits,
+    sink: &mut Sink,
+    reserve: usize,
+) -> Part {
+    let mut p = Part {
+        ext: Extension::default(),
+        limited: false,
+        pulleys: 0,
+        wraps: 0,
+        need: 0,
+    };
+    p.ext.pulleys.reserve(reserve);
+    let ext = &mut p.ext;
+    for &id in ids {
         let Some(el) = doc.element(id) else { continue };
         if !is_ext(el) {
             continue;
         }
         match el.local_name() {
             "pulley" => {
-                pulleys += 1;
-                if pulleys > limits.max_pulleys {
+                p.pulleys += 1;
+                if p.pulleys > limits.max_pulleys {
                     sink.push(over_limit(
                         el,
                         Limit::MaxPulleys,
                         format!("more than {} pulleys", limits.max_pulleys),
                     ));
-                    return (ext, true);
+                    p.limited = true;
+                    return p;
                 }
-                if let Some(p) = read_pulley(sink, id, el) {
-                    ext.pulleys.push(p);
+                if let Some(pulley) = read_pulley(sink, id, el) {
+                    ext.pulleys.push(pulley);
                 }
             }
             "tendon" => {
-                let budget = limits.max_wraps.saturating_sub(wraps);
+                let budget = limits.max_wraps.saturating_sub(p.wraps);
                 // One pass counts the wraps (the list is sized from it); the
                 // one past the limit is looked for only when there is one.
                 let n_wraps = doc.child_elements(id).filter(|&(_, c)| is_wrap(c)).count();
+                p.need = p.need.max(p.wraps.saturating_add(n_wraps));
                 if n_wraps > budget
                     && let Some(over) = nth_wrap(doc, id, budget)
                 {
@@ -80,10 +127,11 @@ pub fn read_elements(
                         Limit::MaxWraps,
                         format!("more than {} wraps over all tendons", limits.max_wraps),
                     ));
-                    return (ext, true);
+                    p.limited = true;
+                    return p;
                 }
                 if let Some(t) = read_tendon(doc, sink, id, el, n_wraps) {
-                    wraps += t.wraps.len();
+                    p.wraps += t.wraps.len();
                     let h = ext.tendons.push(t);
                     ext.elements.push(ExtElement::Tendon(h));
                 }
@@ -96,7 +144,92 @@ pub fn read_elements(
             other => sink.push(unknown_element(el, other, "<robot>")),
         }
     }
-    (ext, false)
+    p
+}
+
+/// [`read_part`] of the first half of `ids` here and of the second on a
+/// helper thread (when there is a second core), joined: the same list and
+/// findings as one reading of everything, since each element is read on its
+/// own. `None` (nothing pushed to `sink`) when a count limit falls in either
+/// half or on the whole, or no thread started: then everything is read
+/// again in one go, to stop where that reading stops.
+fn read_halves(
+    doc: &Document,
+    ids: &[NodeId],
+    limits: &TendonLimits,
+    sink: &mut Sink,
+    declared: usize,
+) -> Option<Extension> {
+    if std::thread::available_parallelism().map_or(1, |n| n.get()) < 2 {
+        return None;
+    }
+    let (first, second) = ids.split_at(half_of_text(doc, ids));
+    let (a, sa, b, sb) = std::thread::scope(|s| {
+        let helper = std::thread::Builder::new()
+            .spawn_scoped(s, || {
+                // The wrap lists and boxed attributes are small allocations
+                // on the new thread's heap (about 40 bytes a wrap).
+                crate::source::warm_heap((second.len() * 24).min(16 << 20));
+                let mut sb = Sink::default();
+                let reserve = count_pulleys(doc, second).min(limits.max_pulleys);
+                (read_part(doc, second, limits, &mut sb, reserve), sb)
+            })
+            .ok()?;
+        let mut sa = Sink::default();
+        let a = read_part(doc, first, limits, &mut sa, declared);
+        let (b, sb) = helper.join().ok()?;
+        Some((a, sa, b, sb))
+    })?;
+    let over = a.pulleys.saturating_add(b.pulleys) > limits.max_pulleys
+        || a.wraps.saturating_add(b.need) > limits.max_wraps;
+    if a.limited || b.limited || over {
+        return None;
+    }
+    let mut ext = a.ext;
+    append(&mut ext, b.ext);
+    sink.diags.extend(sa.diags);
+    sink.diags.extend(sb.diags);
+    Some(ext)
+}
+
+/// Where `ids` (in document order) split their text in two about equal
+/// parts: the reading's work goes with the text (a tendon of 1000 wraps is
+/// one element). Not past the middle element when the spans say nothing
+/// (elements built in memory, from another file).
+fn half_of_text(doc: &Document, ids: &[NodeId]) -> usize {
+    let start = |id: &NodeId| doc.span(*id).map_or(0, |s| s.start);
+    let (Some(lo), Some(hi)) = (ids.first(), ids.last()) else {
+        return 0;
+    };
+    let (lo, hi) = (start(lo), doc.span(*hi).map_or(0, |s| s.end));
+    let mid = lo + hi.saturating_sub(lo) / 2;
+    let at = ids.partition_point(|id| start(id) < mid);
+    if at == 0 || at >= ids.len() {
+        ids.len() / 2
+    } else {
+        at
+    }
+}
+
+/// Appends the items of `more`, read after those of `ext`, renumbering its
+/// tendons and drives.
+fn append(ext: &mut Extension, more: Extension) {
+    let (tendons, drives) = (ext.tendons.len(), ext.drives.len());
+    for p in more.pulleys.into_values() {
+        ext.pulleys.push(p);
+    }
+    for t in more.tendons.into_values() {
+        ext.tendons.push(t);
+    }
+    for d in more.drives.into_values() {
+        ext.drives.push(d);
+    }
+    ext.springs.extend(more.springs);
+    ext.elements
+        .extend(more.elements.into_iter().map(|e| match e {
+            ExtElement::Tendon(h) => ExtElement::Tendon(Handle::new(h.index() + tendons)),
+            ExtElement::Drive(h) => ExtElement::Drive(Handle::new(h.index() + drives)),
+        }));
 }
 
 /// Whether `c` is a `<capstan:wrap>`.
@@ -562,5 +695,77 @@ fn read_drive(sink: &mut Sink, id: NodeId, el: Element<'_>) -> Drive {
         name: sink.req_str(el, "name", "a <capstan:drive>"),
         joint_name: sink.req_str(el, "joint", "a <capstan:drive>"),
         joint: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A robot whose extension elements are each kind, good and bad, in
+    /// turn: more of them than [`SPLIT_MIN`], so it is read in two halves.
+    fn robot_text() -> String {
+        let mut t = String::from(
+            r#"<robot name="r" xmlns:capstan="urn:capstan:tendon:1"><link name="a"/><link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#,
+        );
+        for i in 0..SPLIT_MIN + 99 {
+            let prev = i.saturating_sub(2);
+            t += &match i % 8 {
+                0 => format!(
+                    r#"<capstan:tendon name="t{i}" type="open"><capstan:wrap pulley="p{prev}" sense="+"/><capstan:wrap pulley="q" sense="x"/></capstan:tendon>"#
+                ),
+                1 => format!(r#"<capstan:drive joint="j" name="d{i}"/>"#),
+                2 => r#"<capstan:spring joint="j" stiffness="-1"/>"#.to_string(),
+                3 => r#"<capstan:bogus/>"#.to_string(),
+                4 => format!(r#"<capstan:pulley name="p{i}" joint="j" radius="0" width="2" offset="x"/>"#),
+                5 => r#"<capstan:tendon type="open"><capstan:wrap pulley="q" sense="+"/><capstan:wrap pulley="q" sense="+"/><capstan:wrap pulley="q" sense="+"/></capstan:tendon>"#.to_string(),
+                _ => format!(r#"<capstan:pulley name="p{i}" joint="j" radius="0.01" fixed_to="b"/>"#),
+            };
+        }
+        t + "</robot>"
+    }
+
+    /// Reading in two halves gives what one reading gives (items, their
+    /// handles, the findings in order), and under count limits that fall
+    /// in either half or only on the whole (a tendon without a name has its
+    /// wraps counted against the limit but not added), one reading's stop.
+    #[test]
+    fn two_halves_read_as_one() {
+        let text = crate::source::Text::from(robot_text());
+        let (doc, _) =
+            crate::xml::parse(&text, crate::source::FileId::default(), &Default::default());
+        let doc = doc.unwrap();
+        let (robot, _) = crate::urdf::read(&doc);
+        let one = |limits: &TendonLimits| {
+            let mut sink = Sink::default();
+            let p = read_part(&doc, &robot.other, limits, &mut sink, 0);
+            (
+                format!("{:?}", p.ext),
+                p.limited,
+                format!("{:?}", sink.diags),
+            )
+        };
+        let read = |limits: &TendonLimits| {
+            let mut sink = Sink::default();
+            let (ext, limited) = read_elements(&doc, &robot, limits, &mut sink);
+            (format!("{ext:?}"), limited, format!("{:?}", sink.diags))
+        };
+        let all = TendonLimits::default();
+        let mut sink = Sink::default();
+        if std::thread::available_parallelism().map_or(1, |n| n.get()) >= 2 {
+            assert!(read_halves(&doc, &robot.other, &all, &mut sink, 0).is_some());
+        }
+        assert_eq!(read(&all), one(&all));
+        let whole = read_part(&doc, &robot.other, &all, &mut Sink::default(), 0);
+        let (pulleys, wraps) = (whole.pulleys, whole.wraps);
+        let near = (wraps - 6..wraps + 4).chain([wraps / 3, wraps * 2]);
+        for max_wraps in near {
+            let l = TendonLimits { max_wraps, ..all };
+            assert_eq!(read(&l), one(&l), "max_wraps {max_wraps}");
+        }
+        for max_pulleys in [pulleys / 3, pulleys - 5, pulleys + 40] {
+            let l = TendonLimits { max_pulleys, ..all };
+            assert_eq!(read(&l), one(&l), "max_pulleys {max_pulleys}");
+        }
     }
 }
