@@ -60,10 +60,13 @@ pub struct Pulley {
     /// Pitch radius (metres); `None` when missing or not a number (reported).
     pub radius: Num,
     /// `fixed_to` link name and its handle.
-    pub fixed_to: Option<Box<(Spanned<Name>, Option<Handle<Link>>)>>,
+    pub fixed_to: Option<Box<FixedTo>>,
     pub offset: Option<Box<Spanned<f64>>>,
     pub width: Option<Box<Spanned<f64>>>,
 }
+
+/// A pulley's `fixed_to` link: its name and, once resolved, its handle.
+pub type FixedTo = (Spanned<Name>, Option<Handle<Link>>);
 
 /// `type="open|endless"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
