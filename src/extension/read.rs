@@ -341,7 +341,7 @@ const WRAP_ATTRS: [&str; 2] = ["pulley", "sense"];
 
 /// "pulley `NAME`", written only into a message (a 1000-joint chain has
 /// 500,000 pulleys, most with nothing to report).
-struct PulleyWhat<'a>(&'a str);
+struct PulleyWhat<'a>(&'a crate::model::Name);
 
 impl fmt::Display for PulleyWhat<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

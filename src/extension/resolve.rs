@@ -4,7 +4,9 @@
 use super::attrs::Sink;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Arena, Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned, Tendon};
+use crate::model::{
+    Arena, Extension, Handle, Joint, Link, Mount, Name, Pulley, Robot, Spanned, Tendon,
+};
 use crate::source::Span;
 use std::collections::HashMap;
 use std::fmt;
@@ -42,7 +44,7 @@ pub fn resolve(robot: &Robot, ext: &mut Extension, sink: &mut Sink) {
             let guess = Handle::<Pulley>::new(next);
             w.pulley = match pulleys.get(guess) {
                 Some(p) if first.get(next) == Some(&true) && p.name.value == n.value => Some(guess),
-                _ => pulley_names.get(n.value.as_str()).copied(),
+                _ => pulley_names.get(n.value.as_bytes()).copied(),
             };
             next = w.pulley.map_or(0, |p| p.index() + 1);
             if w.pulley.is_none() {
@@ -135,8 +137,26 @@ fn unknown<N: fmt::Display>(what: &str, n: &Spanned<N>, help: &str) -> Diagnosti
 /// of a name wins, as in `Robot::joint` and `Robot::link`), seeded foldhash:
 /// every pulley looks up its joint.
 struct Names<'a> {
-    joints: foldhash::HashMap<&'a str, Handle<Joint>>,
-    links: foldhash::HashMap<&'a str, Handle<Link>>,
+    joints: foldhash::HashMap<&'a [u8], Handle<Joint>>,
+    links: foldhash::HashMap<&'a [u8], Handle<Link>>,
+}
+
+/// A name's bytes: a [`Name`]'s without checking its UTF-8 again (as
+/// `Name::as_str` does), for the 500,000 pulleys of a 1000-joint chain.
+trait NameBytes {
+    fn name_bytes(&self) -> &[u8];
+}
+
+impl NameBytes for String {
+    fn name_bytes(&self) -> &[u8] {
+        self.as_bytes()
+    }
+}
+
+impl NameBytes for Name {
+    fn name_bytes(&self) -> &[u8] {
+        self.as_bytes()
+    }
 }
 
 impl<'a> Names<'a> {
@@ -145,34 +165,34 @@ impl<'a> Names<'a> {
             joints: robot
                 .joint_names
                 .handles()
-                .map(|h| (robot.joint_name(h), h))
+                .map(|h| (robot.joint_name(h).as_bytes(), h))
                 .collect(),
             links: robot
                 .link_names
                 .handles()
-                .map(|h| (robot.link_name(h), h))
+                .map(|h| (robot.link_name(h).as_bytes(), h))
                 .collect(),
         }
     }
 
-    fn joint<N: AsRef<str> + fmt::Display>(
+    fn joint<N: NameBytes + fmt::Display>(
         &self,
         n: &Spanned<N>,
         sink: &mut Sink,
     ) -> Option<Handle<Joint>> {
-        let h = self.joints.get(n.value.as_ref()).copied();
+        let h = self.joints.get(n.value.name_bytes()).copied();
         if h.is_none() {
             sink.push(unknown("joint", n, "name a <joint> of this robot"));
         }
         h
     }
 
-    fn link<N: AsRef<str> + fmt::Display>(
+    fn link<N: NameBytes + fmt::Display>(
         &self,
         n: &Spanned<N>,
         sink: &mut Sink,
     ) -> Option<Handle<Link>> {
-        let h = self.links.get(n.value.as_ref()).copied();
+        let h = self.links.get(n.value.name_bytes()).copied();
         if h.is_none() {
             sink.push(unknown("link", n, "name a <link> of this robot"));
         }
@@ -185,11 +205,11 @@ impl<'a> Names<'a> {
 fn index_pulleys<'e>(
     pulleys: &'e Arena<Pulley>,
     sink: &mut Sink,
-) -> (foldhash::HashMap<&'e str, Handle<Pulley>>, Vec<bool>) {
+) -> (foldhash::HashMap<&'e [u8], Handle<Pulley>>, Vec<bool>) {
     let mut map = foldhash::HashMap::with_capacity_and_hasher(pulleys.len(), Default::default());
     let mut first = Vec::with_capacity(pulleys.len());
     for (h, p) in pulleys.iter() {
-        match map.entry(p.name.value.as_str()) {
+        match map.entry(p.name.value.as_bytes()) {
             std::collections::hash_map::Entry::Occupied(e) => {
                 let first_span = pulleys.get(*e.get()).map(|f| f.name.span);
                 sink.push(duplicate("pulley", &p.name, first_span));

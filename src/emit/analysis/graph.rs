@@ -487,15 +487,15 @@ impl Serialize for GraphSection<'_> {
 
 /// `s` as serde_json writes a string: quoted, with `"`, `\` and control
 /// characters escaped; names without them (all of them, nearly always)
-/// are copied whole.
-fn json_str(out: &mut Vec<u8>, s: &str) {
-    let b = s.as_bytes();
+/// are copied whole. `b` is a `str`'s bytes (a `Name`'s are not checked
+/// again as UTF-8).
+fn json_str(out: &mut Vec<u8>, b: &[u8]) {
     if b.iter().all(|&c| c >= 0x20 && c != b'"' && c != b'\\') {
         out.reserve(b.len() + 2);
         out.push(b'"');
         out.extend_from_slice(b);
         out.push(b'"');
-    } else {
+    } else if let Ok(s) = std::str::from_utf8(b) {
         // Writing into a vector cannot fail.
         let _ = serde_json::to_writer(&mut *out, s);
     }
@@ -510,7 +510,7 @@ struct Quoted {
 }
 
 impl Quoted {
-    fn of<'s>(names: impl Iterator<Item = &'s str>) -> Quoted {
+    fn of<'s>(names: impl Iterator<Item = &'s [u8]>) -> Quoted {
         let mut q = Quoted {
             text: Vec::new(),
             ends: Vec::new(),
@@ -571,10 +571,10 @@ impl GraphSection<'_> {
     pub fn write_json<W: std::io::Write>(self, w: &mut W) -> std::io::Result<()> {
         let mech = &self.n.built.mech;
         let q = Names4 {
-            links: Quoted::of(mech.links.iter().map(String::as_str)),
-            joints: Quoted::of(mech.joints.iter().map(|j| j.name.as_str())),
-            pulleys: Quoted::of(mech.pulleys.iter().map(|p| p.name.as_str())),
-            elements: Quoted::of((0..mech.elements.len()).map(|e| self.estr(e))),
+            links: Quoted::of(mech.links.iter().map(String::as_bytes)),
+            joints: Quoted::of(mech.joints.iter().map(|j| j.name.as_bytes())),
+            pulleys: Quoted::of(mech.pulleys.iter().map(|p| p.name.as_bytes())),
+            elements: Quoted::of((0..mech.elements.len()).map(|e| self.estr(e).as_bytes())),
         };
         let mut out = Chunked {
             buf: Vec::with_capacity(2 * CHUNK),
