@@ -38,7 +38,7 @@ impl Names<'_> {
     }
     fn pulley(&self, p: usize) -> String {
         self.pulley_ir(p)
-            .map_or(format!("#{p}"), |x| x.name.value.clone())
+            .map_or(format!("#{p}"), |x| x.name.value.as_str().to_owned())
     }
     fn pulley_span(&self, p: usize) -> Option<Span> {
         self.pulley_ir(p).map(|x| x.span)
@@ -72,7 +72,10 @@ impl Names<'_> {
     }
     fn fixed_to_span(&self, p: usize) -> Option<Span> {
         let ir = self.pulley_ir(p)?;
-        ir.fixed_to.as_ref().map(|(n, _)| n.span).or(Some(ir.span))
+        ir.fixed_to
+            .as_deref()
+            .map(|(n, _)| n.span)
+            .or(Some(ir.span))
     }
     fn site_span(&self, s: Site) -> Option<Span> {
         match s {
@@ -433,7 +436,7 @@ fn no_carrier(n: &Names<'_>, tendon: usize, wrap: usize, fault: CarrierFault) ->
     let name = |w: usize| {
         t.and_then(|t| t.wraps.get(w))
             .and_then(|w| w.pulley_name.as_ref())
-            .map_or("?".to_string(), |p| p.value.clone())
+            .map_or("?".to_string(), |p| p.value.as_str().to_owned())
     };
     let (a, b) = (name(wrap.saturating_sub(1)), name(wrap));
     let why = match fault {

@@ -4,7 +4,7 @@
 //! Every item keeps its spans; names are resolved once by
 //! [`crate::extension::read`] into handles of the robot's arenas.
 
-use super::{Arena, Handle, Joint, Link, Num, Spanned};
+use super::{Arena, Handle, Joint, Link, Name, Num, Spanned};
 use crate::source::Span;
 use crate::xml::NodeId;
 
@@ -35,22 +35,24 @@ pub enum ExtElement {
 pub enum Mount {
     /// `joint="…"`: turns about this joint's axis.
     Joint {
-        name: Spanned<String>,
+        name: Spanned<Name>,
         joint: Option<Handle<Joint>>,
     },
     /// `link="…"`: the pulley is this URDF link; the arm joint is found by coaxiality.
     Link {
-        name: Spanned<String>,
+        name: Spanned<Name>,
         link: Option<Handle<Link>>,
     },
     /// Neither or both given (reported).
     Invalid,
 }
 
-/// `<capstan:pulley>`.
+/// `<capstan:pulley>`. The attributes most pulleys leave out are boxed: a
+/// 1000-joint chain has 500,000 pulleys, 1,000 of them fixed, none with an
+/// offset or width (224 bytes a pulley inline, 152 boxed).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pulley {
-    pub name: Spanned<String>,
+    pub name: Spanned<Name>,
     /// The start tag.
     pub span: Span,
     pub node: NodeId,
@@ -58,10 +60,13 @@ pub struct Pulley {
     /// Pitch radius (metres); `None` when missing or not a number (reported).
     pub radius: Num,
     /// `fixed_to` link name and its handle.
-    pub fixed_to: Option<(Spanned<String>, Option<Handle<Link>>)>,
-    pub offset: Num,
-    pub width: Num,
+    pub fixed_to: Option<Box<FixedTo>>,
+    pub offset: Option<Box<Spanned<f64>>>,
+    pub width: Option<Box<Spanned<f64>>>,
 }
+
+/// A pulley's `fixed_to` link: its name and, once resolved, its handle.
+pub type FixedTo = (Spanned<Name>, Option<Handle<Link>>);
 
 /// `type="open|endless"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -106,7 +111,7 @@ pub struct Via {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Wrap {
     pub span: Span,
-    pub pulley_name: Option<Spanned<String>>,
+    pub pulley_name: Option<Spanned<Name>>,
     pub pulley: Option<Handle<Pulley>>,
     /// +1 or -1; `None` when missing or invalid (reported).
     pub sense: Option<Spanned<i8>>,
