@@ -4,9 +4,7 @@
 use super::attrs::Sink;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{
-    Arena, Extension, Handle, Joint, Link, Mount, Name, Pulley, Robot, Spanned, Tendon,
-};
+use crate::model::{Arena, Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned, Tendon};
 use crate::source::Span;
 use std::collections::HashMap;
 use std::fmt;
@@ -141,24 +139,6 @@ struct Names<'a> {
     links: foldhash::HashMap<&'a [u8], Handle<Link>>,
 }
 
-/// A name's bytes: a [`Name`]'s without checking its UTF-8 again (as
-/// `Name::as_str` does), for the 500,000 pulleys of a 1000-joint chain.
-trait NameBytes {
-    fn name_bytes(&self) -> &[u8];
-}
-
-impl NameBytes for String {
-    fn name_bytes(&self) -> &[u8] {
-        self.as_bytes()
-    }
-}
-
-impl NameBytes for Name {
-    fn name_bytes(&self) -> &[u8] {
-        self.as_bytes()
-    }
-}
-
 impl<'a> Names<'a> {
     fn of(robot: &'a Robot) -> Self {
         Names {
@@ -175,29 +155,37 @@ impl<'a> Names<'a> {
         }
     }
 
-    fn joint<N: NameBytes + fmt::Display>(
+    fn joint<N: AsRef<[u8]> + fmt::Display>(
         &self,
         n: &Spanned<N>,
         sink: &mut Sink,
     ) -> Option<Handle<Joint>> {
-        let h = self.joints.get(n.value.name_bytes()).copied();
-        if h.is_none() {
-            sink.push(unknown("joint", n, "name a <joint> of this robot"));
-        }
-        h
+        find(&self.joints, n, "joint", sink)
     }
 
-    fn link<N: NameBytes + fmt::Display>(
+    fn link<N: AsRef<[u8]> + fmt::Display>(
         &self,
         n: &Spanned<N>,
         sink: &mut Sink,
     ) -> Option<Handle<Link>> {
-        let h = self.links.get(n.value.name_bytes()).copied();
-        if h.is_none() {
-            sink.push(unknown("link", n, "name a <link> of this robot"));
-        }
-        h
+        find(&self.links, n, "link", sink)
     }
+}
+
+/// The item named `n` (by its bytes: a [`crate::model::Name`]'s are not checked as
+/// UTF-8 again, for the 500,000 pulleys of a 1000-joint chain); an unknown
+/// `what` is reported.
+fn find<T, N: AsRef<[u8]> + fmt::Display>(
+    map: &foldhash::HashMap<&[u8], Handle<T>>,
+    n: &Spanned<N>,
+    what: &str,
+    sink: &mut Sink,
+) -> Option<Handle<T>> {
+    let h = map.get(n.value.as_ref()).copied();
+    if h.is_none() {
+        sink.push(unknown(what, n, &format!("name a <{what}> of this robot")));
+    }
+    h
 }
 
 /// The pulleys by name (the first definition of a name wins) and whether

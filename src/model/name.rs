@@ -96,6 +96,13 @@ impl AsRef<str> for Name {
     }
 }
 
+/// The bytes, without checking the UTF-8 again (as [`Name::as_str`] does).
+impl AsRef<[u8]> for Name {
+    fn as_ref(&self) -> &[u8] {
+        self.as_bytes()
+    }
+}
+
 impl std::borrow::Borrow<str> for Name {
     fn borrow(&self) -> &str {
         self.as_str()
