@@ -179,6 +179,26 @@ impl El {
         !self.children.is_empty()
     }
 
+    /// The bytes of the verbatim fragments ([`El::raw`]) in this element's
+    /// subtree: a lower bound of its written size that a writer reserves
+    /// once, instead of growing by doubling past a large fragment (MJCF's
+    /// bodies of a 20,000-link tree, 10 MB, were copied and their pages
+    /// touched twice).
+    pub fn raw_len(&self) -> usize {
+        let mut len = 0;
+        let mut stack: Vec<&El> = vec![self];
+        while let Some(el) = stack.pop() {
+            for c in &el.children {
+                match c {
+                    Node::El(e) => stack.push(e),
+                    Node::Raw(r) => len += r.len(),
+                    Node::Text(_) => {}
+                }
+            }
+        }
+        len
+    }
+
     /// How many elements written with an end tag nest on the deepest path,
     /// this one included: what MuJoCo's XML parser (tinyxml2) bounds.
     /// Elements without children are written `<x/>` and do not count.
@@ -209,6 +229,7 @@ impl El {
     /// [`El::render`] appended to `out` (a caller with a banner writes both
     /// into one buffer, not the document copied after it).
     pub fn render_into(&self, out: &mut String) {
+        out.reserve(self.raw_len());
         render_frames(out, vec![Frame::Open(Item::El(self), 0)]);
     }
 
@@ -362,6 +383,11 @@ pub fn end_start_tag(out: &mut String, empty: bool) {
 pub fn end_tag_at(out: &mut String, name: &str, depth: usize) {
     indent(out, depth);
     close_tag(out, name);
+}
+
+/// The bytes [`end_tag_at`] writes.
+pub fn end_tag_len(name: &str, depth: usize) -> usize {
+    2 * depth.min(MAX_INDENT_LEVELS) + name.len() + 4
 }
 
 fn close_tag(out: &mut String, name: &str) {

@@ -245,3 +245,55 @@ fn meshes_mujoco_refuses_are_refused_and_the_rest_load() {
         assert!(ok, "MuJoCo refuses {}: {err}", f.display());
     }
 }
+
+/// A chain deep enough to be refused for certain is refused without its
+/// bodies being written (only built): the depth in the message is still
+/// the document's own (2 + the deepest body written with an end tag; an
+/// empty last body is written `<body/>`), and the writer's findings on the
+/// bodies are still reported. No MuJoCo needed: the numbers follow from
+/// the limit checked against MuJoCo above.
+#[test]
+fn chains_refused_for_certain_report_the_documents_depth_and_findings() {
+    let dir = scratch_dir("mujoco_refuses_certain");
+    let inertial = "<inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+    // The last link massless and fixed to the one before: a body with
+    // nothing of its own.
+    let empty_leaf = |n: usize| {
+        chain(n, false)
+            .replace(
+                &format!("<link name=\"l{}\">{inertial}</link>", n - 1),
+                &format!("<link name=\"l{}\"/>", n - 1),
+            )
+            .replace(
+                &format!("<joint name=\"j{}\" type=\"revolute\">", n - 1),
+                &format!("<joint name=\"j{}\" type=\"fixed\">", n - 1),
+            )
+    };
+    let floating = chain(600, false).replacen(
+        "<joint name=\"j300\" type=\"revolute\">",
+        "<joint name=\"j300\" type=\"floating\">",
+        1,
+    );
+    for (name, text, bodies, depth) in [
+        ("full600", chain(600, false), 600, 602),
+        ("empty600", empty_leaf(600), 600, 601),
+        // the first length whose refusal is certain before the bodies
+        ("empty498", empty_leaf(498), 498, 499),
+        ("floating600", floating, 600, 602),
+    ] {
+        std::fs::write(dir.join(format!("{name}.urdf")), text).unwrap();
+        let out = format!("{name}.xml");
+        let urdf = format!("{name}.urdf");
+        let o = capstan(&dir, &["convert", &urdf, "--to", "mjcf", "-o", &out]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(1), "{name}: {err}");
+        let want = format!(
+            "`l{}` is {bodies} bodies deep, and MuJoCo's XML parser refuses elements nested more than 498 deep (this model: {depth})",
+            bodies - 1
+        );
+        assert!(err.contains(&want), "{name}: {err}");
+        let approximated = err.contains("warning[M009]") && err.contains("joint `j300`");
+        assert_eq!(approximated, name == "floating600", "{name}: {err}");
+        assert!(!dir.join(out).exists());
+    }
+}

@@ -8,7 +8,7 @@ use super::physics::BodyInertial;
 use super::{Inputs, Options, Validated, actuator, pulleys, spatial, tendons};
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::emit::xml::{El, end_start_tag, end_tag_at};
+use crate::emit::xml::{El, end_start_tag, end_tag_at, end_tag_len};
 use crate::kinematics::math::{Vec3, rpy_to_quat, z_to};
 use crate::model::{Geometry, Handle, Joint, JointKind, Limit, Link, Pose, Robot, Shape, Visual};
 use std::collections::BTreeMap;
@@ -189,13 +189,47 @@ impl Bodies<'_, '_> {
                 kids.reverse();
             }
         }
-        // Each body's start tag and its own elements, children first:
-        // where they are in `own` (start, end of the start tag, end).
+        let has_kids = |l: Handle<Link>| child_links(l).next().is_some();
+        // A body with children is never written empty, so the deepest of
+        // them nests at least this deep. Past MuJoCo's bound the document
+        // is refused ([`super::emit`]): its bodies are still built (their
+        // findings and joint names are the same), but not written.
+        let floor = order
+            .iter()
+            .filter(|&&(l, _)| !tree.is_world(robot, l) && has_kids(l))
+            .map(|&(_, level)| level)
+            .max()
+            .unwrap_or(0);
+        let refused = floor + 2 > super::MUJOCO_MAX_OPEN_DEPTH;
+        let (text, deepest) = if refused {
+            (String::new(), self.depth_only(&order, has_kids))
+        } else {
+            let (own, spans) = self.own_text(&order);
+            nest(&order, &own, &spans, has_kids)
+        };
+        let mut world = El::new("worldbody");
+        for c in std::mem::take(&mut self.world_extras) {
+            world.push(c);
+        }
+        if !text.is_empty() {
+            world = world.raw(text);
+        }
+        (world, deepest)
+    }
+
+    /// Each body's start tag and its own elements, children first (the
+    /// reverse of `order`), and where they are in the text (start, end of
+    /// the start tag, end; whether it has elements of its own).
+    fn own_text(&mut self, order: &[(Handle<Link>, usize)]) -> (String, Vec<BodySpan>) {
+        let robot = self.v.robot;
         let mut own = String::new();
-        let mut spans: Vec<Option<([usize; 3], bool)>> = vec![None; robot.links.len()];
-        for &(l, level) in order.iter().rev() {
-            if tree.is_world(robot, l) {
+        let mut spans: Vec<BodySpan> = vec![None; robot.links.len()];
+        for (done, &(l, level)) in order.iter().rev().enumerate() {
+            if self.v.tree.is_world(robot, l) {
                 continue;
+            }
+            if done == SAMPLE_BODIES {
+                own.reserve(extrapolate(own.len(), done, order.len()));
             }
             let el = self.body(l);
             let has_own = el.has_children();
@@ -208,16 +242,26 @@ impl Bodies<'_, '_> {
                 *slot = Some(([start, tag, own.len()], has_own));
             }
         }
-        let has_kids = |l: Handle<Link>| child_links(l).next().is_some();
-        let (text, deepest) = nest(&order, &own, &spans, has_kids);
-        let mut world = El::new("worldbody");
-        for c in std::mem::take(&mut self.world_extras) {
-            world.push(c);
+        (own, spans)
+    }
+
+    /// The bodies built in [`Bodies::own_text`]'s order, not written: how
+    /// deep the deepest body written with an end tag is ([`nest`]'s).
+    fn depth_only(
+        &mut self,
+        order: &[(Handle<Link>, usize)],
+        has_kids: impl Fn(Handle<Link>) -> bool,
+    ) -> usize {
+        let mut deepest = 0;
+        for &(l, level) in order.iter().rev() {
+            if self.v.tree.is_world(self.v.robot, l) {
+                continue;
+            }
+            if self.body(l).has_children() || has_kids(l) {
+                deepest = deepest.max(level);
+            }
         }
-        if !text.is_empty() {
-            world = world.raw(text);
-        }
-        (world, deepest)
+        deepest
     }
 
     /// One body without its children.
@@ -403,13 +447,38 @@ impl Bodies<'_, '_> {
 /// The body tree's text from each body's written parts (`spans` into
 /// `own`, by link), nested in the pre-order `order` (link, level), and
 /// the level of the deepest body with children.
+/// How many bodies are written before the rest are given room at their
+/// average size ([`extrapolate`]).
+const SAMPLE_BODIES: usize = 64;
+
+/// Room for `total - done` more bodies at the average size of the `done`
+/// written in `len` bytes, and an eighth more: a large tree's text is then
+/// grown once or twice, not copied at every doubling (each copy touches
+/// fresh pages, 2.5 µs a page on the benchmark machine).
+fn extrapolate(len: usize, done: usize, total: usize) -> usize {
+    let rest = total.saturating_sub(done);
+    let per = len / done.max(1);
+    per.saturating_mul(rest).saturating_add(len / 8)
+}
+
+/// Where a body's text is in [`Bodies::own_text`]'s buffer (start, end of
+/// the start tag, end) and whether it has elements of its own; `None` for
+/// a link that is no body.
+type BodySpan = Option<([usize; 3], bool)>;
+
 fn nest(
     order: &[(Handle<Link>, usize)],
     own: &str,
-    spans: &[Option<([usize; 3], bool)>],
+    spans: &[BodySpan],
     has_kids: impl Fn(Handle<Link>) -> bool,
 ) -> (String, usize) {
-    let mut text = String::with_capacity(own.len() + order.len() * 24);
+    // Room for exactly what is written at most: the bodies' own text, and
+    // each body's `>` or `/>` and end tag.
+    let tags: usize = order
+        .iter()
+        .map(|&(_, level)| 3 + end_tag_len("body", level + 1))
+        .sum();
+    let mut text = String::with_capacity(own.len() + tags);
     let mut deepest = 0;
     // The levels of the bodies still open.
     let mut open: Vec<usize> = Vec::new();
