@@ -317,20 +317,19 @@ impl Reading {
     /// numbered `shift` higher in the document.
     fn absorb(&mut self, second: Reading, shift: u32) {
         let moved = |n: NodeId| NodeId(n.0.saturating_add(shift));
-        // Grown once to their final size, not by doubling while filled.
-        self.robot.links.reserve(second.robot.links.len());
-        self.robot.joints.reserve(second.robot.joints.len());
-        for mut l in second.robot.links.into_values() {
+        // Renumbered where they are, then moved as one block each.
+        let (mut links, mut joints) = (second.robot.links, second.robot.joints);
+        for l in links.values_mut() {
             l.node = moved(l.node);
             for v in l.visuals.iter_mut() {
                 v.node = moved(v.node);
             }
-            self.robot.links.push(l);
         }
-        for mut j in second.robot.joints.into_values() {
+        for j in joints.values_mut() {
             j.node = moved(j.node);
-            self.robot.joints.push(j);
         }
+        self.robot.links.append(links);
+        self.robot.joints.append(joints);
         self.diags.extend(second.diags.into_iter().map(|mut d| {
             if let Some(a) = &mut d.anchor {
                 a.0 = a.0.saturating_add(shift);
