@@ -36,7 +36,7 @@ use crate::diag::Diagnostic;
 use crate::extension::{Read, TendonLimits};
 use crate::graph::{Mechanism, MechanismGraph, Problem};
 use crate::model::{Extension, Robot};
-use std::cell::OnceCell;
+use std::sync::OnceLock;
 
 /// The tendon extension of one robot, analysed: its IR, the mechanism built
 /// from it (with the maps back to the IR), the coupling analysis and every
@@ -52,7 +52,7 @@ pub struct Analysed {
     /// The spring of each mechanism joint (1.1).
     joint_springs: Vec<Option<statics::JointSpring>>,
     /// What a complete analysis compiles to, made on first use.
-    plan: OnceCell<Plan>,
+    plan: OnceLock<Plan>,
 }
 
 /// Proof that an analysis is complete: every item of the extension is in the
@@ -163,7 +163,7 @@ impl Analysed {
             diags,
             statics: None,
             joint_springs: Vec::new(),
-            plan: OnceCell::new(),
+            plan: OnceLock::new(),
         }
     }
 

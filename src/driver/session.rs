@@ -405,6 +405,7 @@ impl Session {
                 LintContext::new(robot, doc, &self.sources, &self.resolver, base, analysis);
             cx.reader = Some(&self.reader);
             cx.clearance_samples = self.limits.clearance_samples;
+            cx.parallel = self.parallel_read;
             let found = lint::check(&cx);
             match &loaded.xacro {
                 Some(info) => out.extend(

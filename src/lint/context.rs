@@ -31,6 +31,9 @@ pub struct LintContext<'a> {
     pub reader: Option<&'a Reader>,
     /// Random configurations T024 checks (`--clearance-samples`).
     pub clearance_samples: usize,
+    /// Whether the rules of a large robot may run on this thread and one
+    /// more ([`crate::lint::check`]; when the run has a core to spare).
+    pub parallel: bool,
 }
 
 impl<'a> LintContext<'a> {
@@ -55,6 +58,7 @@ impl<'a> LintContext<'a> {
             analysis,
             reader: None,
             clearance_samples: CLEARANCE_SAMPLES,
+            parallel: false,
         }
     }
 
