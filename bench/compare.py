@@ -182,12 +182,18 @@ def expand_rows(capstan, py, tmp, reps):
         b = subprocess.run([py, ref, top], cwd=share, env=env, capture_output=True).stdout
         same = "yes" if a == b and a else "NO"
         peer_cmd = [py, ref, top]
-    cap, peer = alternate([[capstan, "expand", top], peer_cmd], reps, env=env, cwd=share)
-    rows = ["| input | capstan wall ms | capstan CPU ms | reference xacro wall ms | reference / capstan | identical |",
-            "|---|--:|--:|--:|--:|:-:|",
-            "| PR2 (pr2.urdf.xacro) | %s | %s | %s | %s | %s |" % (
+    # A process that does nothing, timed the same way: the part of every
+    # wall time here that is starting and reaping a process on this machine.
+    idle = shutil.which("true")
+    cap, peer, floor = alternate([[capstan, "expand", top], peer_cmd, [idle] if idle else None],
+                                 reps, env=env, cwd=share)
+    rows = ["| input | capstan wall ms | capstan CPU ms | reference xacro wall ms | reference / capstan | identical | `true` wall ms |",
+            "|---|--:|--:|--:|--:|:-:|--:|",
+            "| PR2 (pr2.urdf.xacro) | %s | %s | %s | %s | %s | %s |" % (
                 ms(cap.median_wall()), ms(cap.median_cpu()), ms(peer.median_wall()),
-                ratio(peer.median_wall(), cap.median_wall()), same)]
+                ratio(peer.median_wall(), cap.median_wall()), same, ms(floor.median_wall()))]
+    rows += ["", "`true` is a process that does nothing, run and timed the same way: the part of"
+             " each wall time that is starting and reaping a process on this machine."]
     return rows
 
 
