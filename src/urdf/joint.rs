@@ -192,7 +192,7 @@ pub fn resolve_links(cx: &mut Ctx<'_>, joints: &mut Arena<Joint>, links: &ByName
             ("child", &j.child_name, &mut j.child),
         ] {
             let Some(n) = name else { continue };
-            *slot = links.get(n.value.as_str()).copied();
+            *slot = links.get(n.value.as_bytes()).copied();
             if slot.is_none() {
                 cx.push(
                     Diagnostic::new(

@@ -377,7 +377,7 @@ fn index_names(cx: &mut Ctx<'_>, robot: &mut Robot) {
 /// The name index of an arena and the same by hash; a repeated name is
 /// reported and the first wins. Repeats are found by hash, in arena order,
 /// and the index is sorted once from the first of each name.
-fn names<'a, T: Named, N: AsRef<str> + std::fmt::Display + 'a>(
+fn names<'a, T: Named, N: AsRef<[u8]> + std::fmt::Display + 'a>(
     cx: &mut Ctx<'_>,
     arena: &'a Arena<T>,
     name: impl Fn(&T) -> &Spanned<N>,
@@ -414,5 +414,8 @@ fn names<'a, T: Named, N: AsRef<str> + std::fmt::Display + 'a>(
 }
 
 /// Handles by name, borrowing the names from their arena (lookups only:
-/// never iterated, so the hash order shows nowhere).
-pub(crate) type ByName<'a, T> = foldhash::HashMap<&'a str, Handle<T>>;
+/// never iterated, so the hash order shows nowhere). Keyed by the names'
+/// bytes: a `Name` gives them as they are, its `&str` checks their UTF-8
+/// again (117 instructions a name, 40,000 times in reading the
+/// 20,000-link chain's joints).
+pub(crate) type ByName<'a, T> = foldhash::HashMap<&'a [u8], Handle<T>>;
