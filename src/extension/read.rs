@@ -176,7 +176,8 @@ fn read_halves(
             })
             .ok()?;
         let mut sa = Sink::default();
-        let a = read_part(doc, first, limits, &mut sa, declared);
+        let reserve = count_pulleys(doc, first).min(declared);
+        let a = read_part(doc, first, limits, &mut sa, reserve);
         let (b, sb) = helper.join().ok()?;
         Some((a, sa, b, sb))
     })?;
@@ -215,15 +216,11 @@ fn half_of_text(doc: &Document, ids: &[NodeId]) -> usize {
 /// tendons and drives.
 fn append(ext: &mut Extension, more: Extension) {
     let (tendons, drives) = (ext.tendons.len(), ext.drives.len());
-    for p in more.pulleys.into_values() {
-        ext.pulleys.push(p);
-    }
-    for t in more.tendons.into_values() {
-        ext.tendons.push(t);
-    }
-    for d in more.drives.into_values() {
-        ext.drives.push(d);
-    }
+    // Each arena taken as it is, not copied (250,000 pulleys of the
+    // 1000-joint chain are 38 MB).
+    ext.pulleys.append(more.pulleys);
+    ext.tendons.append(more.tendons);
+    ext.drives.append(more.drives);
     ext.springs.extend(more.springs);
     ext.elements
         .extend(more.elements.into_iter().map(|e| match e {

@@ -4,7 +4,9 @@
 use super::attrs::Sink;
 use crate::diag::Diagnostic;
 use crate::diag::codes;
-use crate::model::{Arena, Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned, Tendon};
+use crate::model::{
+    Arena, ByName, Extension, Handle, Joint, Link, Mount, Pulley, Robot, Spanned, Tendon,
+};
 use crate::source::Span;
 use std::collections::HashMap;
 use std::fmt;
@@ -135,8 +137,8 @@ fn unknown<N: fmt::Display>(what: &str, n: &Spanned<N>, help: &str) -> Diagnosti
 /// of a name wins, as in `Robot::joint` and `Robot::link`), seeded foldhash:
 /// every pulley looks up its joint.
 struct Names<'a> {
-    joints: foldhash::HashMap<&'a [u8], Handle<Joint>>,
-    links: foldhash::HashMap<&'a [u8], Handle<Link>>,
+    joints: ByName<'a, Joint>,
+    links: ByName<'a, Link>,
 }
 
 impl<'a> Names<'a> {
@@ -176,7 +178,7 @@ impl<'a> Names<'a> {
 /// UTF-8 again, for the 500,000 pulleys of a 1000-joint chain); an unknown
 /// `what` is reported.
 fn find<T, N: AsRef<[u8]> + fmt::Display>(
-    map: &foldhash::HashMap<&[u8], Handle<T>>,
+    map: &ByName<'_, T>,
     n: &Spanned<N>,
     what: &str,
     sink: &mut Sink,
@@ -193,7 +195,7 @@ fn find<T, N: AsRef<[u8]> + fmt::Display>(
 fn index_pulleys<'e>(
     pulleys: &'e Arena<Pulley>,
     sink: &mut Sink,
-) -> (foldhash::HashMap<&'e [u8], Handle<Pulley>>, Vec<bool>) {
+) -> (ByName<'e, Pulley>, Vec<bool>) {
     let mut map = foldhash::HashMap::with_capacity_and_hasher(pulleys.len(), Default::default());
     let mut first = Vec::with_capacity(pulleys.len());
     for (h, p) in pulleys.iter() {

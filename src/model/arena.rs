@@ -257,6 +257,13 @@ impl<T> DoubleEndedIterator for ValuesMut<'_, T> {
 
 impl<T> ExactSizeIterator for ValuesMut<'_, T> {}
 
+/// Handles by name, borrowing the names from their arena: lookups only,
+/// never iterated, so the hash order shows nowhere. Keyed by the names'
+/// bytes: a [`Name`](super::Name) gives them as they are, where its `&str`
+/// checks their UTF-8 again (117 instructions a name, for each of the
+/// 20,000-link chain's joints' links, and each of 500,000 pulleys).
+pub type ByName<'a, T> = foldhash::HashMap<&'a [u8], Handle<T>>;
+
 /// An item with a name its arena is indexed by.
 pub trait Named {
     fn name(&self) -> &str;

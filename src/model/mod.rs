@@ -14,7 +14,7 @@ mod name;
 mod tendon;
 mod transmission;
 
-pub use arena::{Arena, Handle, NameIndex, Named};
+pub use arena::{Arena, ByName, Handle, NameIndex, Named};
 pub use link::*;
 pub use name::Name;
 pub use tendon::*;

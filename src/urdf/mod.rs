@@ -413,9 +413,4 @@ fn names<'a, T: Named, N: AsRef<[u8]> + std::fmt::Display + 'a>(
     (NameIndex::new(arena, firsts), by_name)
 }
 
-/// Handles by name, borrowing the names from their arena (lookups only:
-/// never iterated, so the hash order shows nowhere). Keyed by the names'
-/// bytes: a `Name` gives them as they are, its `&str` checks their UTF-8
-/// again (117 instructions a name, 40,000 times in reading the
-/// 20,000-link chain's joints).
-pub(crate) type ByName<'a, T> = foldhash::HashMap<&'a [u8], Handle<T>>;
+pub(crate) use crate::model::ByName;

@@ -495,9 +495,10 @@ fn json_str(out: &mut Vec<u8>, b: &[u8]) {
         out.push(b'"');
         out.extend_from_slice(b);
         out.push(b'"');
-    } else if let Ok(s) = std::str::from_utf8(b) {
-        // Writing into a vector cannot fail.
-        let _ = serde_json::to_writer(&mut *out, s);
+    } else {
+        // Writing into a vector cannot fail; `b` is UTF-8, so nothing is
+        // replaced (borrowed, not copied).
+        let _ = serde_json::to_writer(&mut *out, &*String::from_utf8_lossy(b));
     }
 }
 
