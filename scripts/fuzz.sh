@@ -13,7 +13,7 @@
 set -u
 secs=${1:-600}
 [ $# -gt 0 ] && shift
-targets=${*:-"xml_roundtrip urdf_read tendon_analysis xacro_expr xacro_expand mjcf_write"}
+targets=${*:-"xml_roundtrip readers_agree urdf_read tendon_analysis xacro_expr xacro_expand mjcf_write"}
 root=$(cd "$(dirname "$0")/.." && pwd)
 fuzz="$root/fuzz"
 san=${FUZZ_SANITIZER:-address}
@@ -30,6 +30,25 @@ dict_for() {
     esac
 }
 
+# readers_agree reads the same files as urdf_read: it shares its seeds.
+seeds_for() {
+    case $1 in
+    readers_agree) echo "seeds/urdf_read" ;;
+    *) echo "seeds/$1" ;;
+    esac
+}
+
+# readers_agree starts a thread for each split. std's scope waits for the
+# thread's closure, not for the thread to run its thread-local destructors,
+# so LeakSanitizer's check after each input can see glibc's 32-byte list
+# node of those destructors (`__cxa_thread_atexit_impl`) still held.
+extra_for() {
+    case $1 in
+    readers_agree) echo "-detect_leaks=0" ;;
+    *) echo "" ;;
+    esac
+}
+
 cd "$fuzz" || exit 2
 export RUSTC_BOOTSTRAP=1
 status=0
@@ -40,10 +59,12 @@ for t in $targets; do
     dict=$(dict_for "$t")
     set -- -max_total_time="$secs" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
     [ -n "$dict" ] && set -- "$@" -dict="$dict"
+    extra=$(extra_for "$t")
+    [ -n "$extra" ] && set -- "$@" "$extra"
     echo "== $t: ${secs}s, log $fuzz/$log"
     t0=$(date +%s)
     # shellcheck disable=SC2086
-    nice -n "$nice_level" cargo fuzz run -s "$san" -O "$t" "corpus/$t" "seeds/$t" -- "$@" ${FUZZ_JOBS_ARGS:-} >"$log" 2>&1
+    nice -n "$nice_level" cargo fuzz run -s "$san" -O "$t" "corpus/$t" "$(seeds_for "$t")" -- "$@" ${FUZZ_JOBS_ARGS:-} >"$log" 2>&1
     rc=$?
     wall=$(($(date +%s) - t0))
     after=$(ls "artifacts/$t" | wc -l)

@@ -145,6 +145,15 @@ pub mod diag;
 pub mod driver;
 pub mod emit;
 pub mod extension;
+/// What the fuzz targets of `fuzz/` check beyond the public API: each
+/// function panics where two ways of reading the same text disagree.
+/// Only with the feature `fuzz-hooks`, which `fuzz/` turns on.
+#[cfg(feature = "fuzz-hooks")]
+#[doc(hidden)]
+pub mod fuzz_hooks {
+    pub use crate::urdf::agree::{halves_agree, windowed_agree};
+    pub use crate::xml::readers_agree;
+}
 pub mod graph;
 pub mod kinematics;
 #[cfg(test)]

@@ -5,6 +5,8 @@
 //! as an opaque node, resolves link, joint and material names to handles
 //! once, and never stops at the first problem.
 
+#[cfg(any(test, feature = "fuzz-hooks"))]
+pub(crate) mod agree;
 mod joint;
 mod link;
 mod transmission;

@@ -19,6 +19,8 @@ mod parse;
 pub mod write;
 
 pub use escape::{escape_attr, escape_text};
+#[cfg(feature = "fuzz-hooks")]
+pub use parse::readers_agree;
 pub use parse::{Fragment, ParseOptions, Window, is_name, parse, parse_fragment, parse_windowed};
 
 use crate::source::{FileId, Span, Text};

@@ -9,6 +9,8 @@ use quick_xml::events::{BytesStart, Event};
 use std::collections::HashSet;
 
 mod fast;
+#[cfg(feature = "fuzz-hooks")]
+pub use fast::readers_agree;
 
 use crate::diag::codes::{UNBOUND_PREFIX as XML_UNBOUND_PREFIX, XML_SYNTAX};
 

@@ -277,60 +277,48 @@ impl<'a> Builder<'a> {
     }
 }
 
+/// Whether the one-pass reader reads `text`. When it does, the quick-xml
+/// reader must build the same tree and warnings, with the blank texts and
+/// without: this panics where they differ. The tests below and the
+/// `readers_agree` fuzz target (`fuzz/`) run it.
+#[cfg(any(test, feature = "fuzz-hooks"))]
+pub fn readers_agree(text: &str) -> bool {
+    use super::ParseOptions;
+    use crate::source::{FileId, Text};
+    // The namespace index is a hash map: its order is not the tree's.
+    fn tree(b: &mut Builder<'_>) -> String {
+        b.doc.ns_index = Default::default();
+        format!("{:?}\n{:?}", b.doc, b.diags)
+    }
+    let text = Text::from(text);
+    let lean = ParseOptions {
+        blank_text: false,
+        ..ParseOptions::default()
+    };
+    let mut read = false;
+    for opts in [ParseOptions::default(), lean] {
+        let mut fast = Builder::new(&text, FileId::default(), &opts);
+        if fast.run_fast().is_err() {
+            continue;
+        }
+        read = true;
+        let mut slow = Builder::new(&text, FileId::default(), &opts);
+        let slow = match slow.run() {
+            Ok(()) => tree(&mut slow),
+            Err(d) => format!("error {d:?}"),
+        };
+        assert_eq!(
+            tree(&mut fast),
+            slow,
+            "the readers differ on {text:?} ({opts:?})"
+        );
+    }
+    read
+}
+
 #[cfg(test)]
 mod tests {
-    use super::super::{Builder, ParseOptions};
-    use crate::source::{FileId, Text};
-
-    /// Both ways of reading: with the blank texts and without them.
-    fn options() -> [ParseOptions; 2] {
-        let lean = ParseOptions {
-            blank_text: false,
-            ..ParseOptions::default()
-        };
-        [ParseOptions::default(), lean]
-    }
-
-    /// The fast reader on `text`: the tree (as its debug form) and the
-    /// warnings, or `None` when it gives up.
-    fn fast(text: &Text, opts: &ParseOptions) -> Option<String> {
-        let mut b = Builder::new(text, FileId::default(), opts);
-        b.run_fast().ok()?;
-        // The namespace index is a hash map: its order is not the tree's.
-        b.doc.ns_index = Default::default();
-        Some(format!("{:?}\n{:?}", b.doc, b.diags))
-    }
-
-    /// The quick-xml reader on `text`, as [`fast`] gives it.
-    fn slow(text: &Text, opts: &ParseOptions) -> String {
-        let mut b = Builder::new(text, FileId::default(), opts);
-        match b.run() {
-            Ok(()) => {
-                b.doc.ns_index = Default::default();
-                format!("{:?}\n{:?}", b.doc, b.diags)
-            }
-            Err(d) => format!("error {d:?}"),
-        }
-    }
-
-    /// Whether the fast reader reads `text`; when it does, the quick-xml
-    /// reader must build the same, with the blank texts and without.
-    fn same(text: &str) -> bool {
-        let text = Text::from(text);
-        let mut read = false;
-        for opts in options() {
-            let Some(f) = fast(&text, &opts) else {
-                continue;
-            };
-            read = true;
-            assert_eq!(
-                f,
-                slow(&text, &opts),
-                "the readers differ on {text:?} ({opts:?})"
-            );
-        }
-        read
-    }
+    use super::readers_agree as same;
 
     #[test]
     fn plain_documents_are_read_fast_and_alike() {
