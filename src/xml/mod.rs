@@ -572,6 +572,20 @@ impl Document {
         }
     }
 
+    /// Moves every span in the document's own file to `file`: a file
+    /// parsed ahead of time, under an id of its own, gets the id its
+    /// source map gives it (xacro's prefetching of included files).
+    pub fn move_to_file(&mut self, file: FileId) {
+        let old = self.file;
+        for side in self.attr_side.iter_mut().filter(|s| s.span.file == old) {
+            side.span.file = file;
+        }
+        for f in self.files.iter_mut().filter(|f| **f == old) {
+            *f = file;
+        }
+        self.file = file;
+    }
+
     pub fn len(&self) -> usize {
         self.nodes.len()
     }

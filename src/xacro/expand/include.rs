@@ -111,7 +111,11 @@ impl Expander<'_> {
 
     /// Read and parse an included file; `Ok(None)` if it does not exist.
     fn load_include(&mut self, elt: Id, file: &Path) -> XResult<Option<Id>> {
-        let text = match self.sh.files.read_to_string(file) {
+        let (read, early) = match self.prefetch.and_then(|p| p.take(file)) {
+            Some(f) => (f.text, f.early),
+            None => (self.sh.files.read_to_string(file).map(Into::into), None),
+        };
+        let text = match read {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => {
@@ -125,7 +129,7 @@ impl Expander<'_> {
         };
         self.sh.deps.borrow_mut().push(file.to_path_buf());
         let chain = self.dom.chain(elt);
-        match self.parse_file(file, text, chain) {
+        match self.parse_file(file, text, early, chain) {
             Ok(root) => Ok(Some(root)),
             Err(mut e) => {
                 e.notes.push(format!(

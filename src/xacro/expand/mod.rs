@@ -12,6 +12,7 @@ mod include;
 mod macros;
 mod output;
 mod params;
+mod prefetch;
 mod process;
 mod props;
 mod table;
@@ -70,6 +71,9 @@ pub struct ExpandOptions {
     /// the OS instead of being freed one allocation at a time. `false` in
     /// a library or a long-running process, where they must be freed.
     pub exit_after: bool,
+    /// Read and parse included files ahead of the pass, on the calling
+    /// thread (see `prefetch.rs`); the output is the same either way.
+    pub prefetch: bool,
 }
 
 impl Default for ExpandOptions {
@@ -88,6 +92,7 @@ impl Default for ExpandOptions {
             files: Arc::new(DiskFiles::default()),
             document: true,
             exit_after: false,
+            prefetch: true,
         }
     }
 }
@@ -193,6 +198,8 @@ pub(crate) struct Expander<'a> {
     dom: Dom,
     sh: Rc<Shared>,
     sources: &'a mut SourceMap,
+    /// Where included files read ahead are left ([`prefetch::Prefetch`]).
+    prefetch: Option<&'a prefetch::Prefetch>,
     opts: ExpandOptions,
     macrostack: Vec<(Rc<Macro>, Span)>,
     chains: Vec<Chain>,
@@ -274,11 +281,20 @@ pub fn expand_text(
     resolver: &PackageResolver,
     opts: &ExpandOptions,
 ) -> Expansion {
+    let ahead = prefetch::Prefetch::default();
+    let ahead = &ahead;
     std::thread::scope(|s| {
         let job = std::thread::Builder::new()
             .name("xacro-expand".into())
             .stack_size(EXPAND_STACK)
-            .spawn_scoped(s, || expand_here(path, text, sources, resolver, opts));
+            .spawn_scoped(s, move || {
+                let _end = EndPrefetch(ahead);
+                let prefetch = opts.prefetch.then_some(ahead);
+                expand_here(path, text, sources, resolver, prefetch, opts)
+            });
+        if job.is_ok() && opts.prefetch {
+            ahead.serve(&*opts.files, resolver, &opts.parse);
+        }
         match job {
             Ok(h) => h.join().unwrap_or_else(|_| Expansion {
                 doc: None,
@@ -313,6 +329,15 @@ pub fn expand_text(
     })
 }
 
+/// Ends the fetching ahead when the expansion ends, even by a panic.
+struct EndPrefetch<'a>(&'a prefetch::Prefetch);
+
+impl Drop for EndPrefetch<'_> {
+    fn drop(&mut self) {
+        self.0.end();
+    }
+}
+
 /// What the expansion thread's heap is grown by before its many small
 /// allocations ([`crate::source::warm_heap`]): 144 `mprotect` calls in
 /// expanding PR2 became 20.
@@ -323,6 +348,7 @@ fn expand_here(
     text: String,
     sources: &mut SourceMap,
     resolver: &PackageResolver,
+    prefetch: Option<&prefetch::Prefetch>,
     opts: &ExpandOptions,
 ) -> Expansion {
     crate::source::warm_heap(WARM_BYTES);
@@ -349,6 +375,7 @@ fn expand_here(
         dom: Dom::default(),
         sh: sh.clone(),
         sources,
+        prefetch,
         opts: opts.clone(),
         macrostack: Vec::new(),
         chains: vec![Chain {
@@ -474,28 +501,40 @@ impl Expander<'_> {
             let span = Some(crate::source::Span::point(id, 0));
             return Err(XError::new(not_xml_code(&n), n.message, span));
         }
-        let (doc, _) = self.parse_doc(path, text)?;
+        let (doc, _) = self.parse_doc(path, text.into(), None)?;
+        if let Some(p) = self.prefetch {
+            p.begin(path, &doc);
+        }
         let (top, root) = self.dom.import(&doc, 0);
         let root = root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))?;
         Ok((top, root))
     }
 
     /// Parse an included file and return its root element.
-    fn parse_file(&mut self, path: &Path, text: String, chain: ChainId) -> XResult<Id> {
+    fn parse_file(
+        &mut self,
+        path: &Path,
+        text: crate::source::Text,
+        early: Option<prefetch::Early>,
+        chain: ChainId,
+    ) -> XResult<Id> {
         if let Some(n) = crate::source::not_xml(&text) {
             // Named, not quoted; the error points at the include.
             let msg = format!("{}: {}", path.display(), n.message);
             return Err(XError::new(not_xml_code(&n), msg, None));
         }
-        let (doc, _) = self.parse_doc(path, text)?;
+        let (doc, _) = self.parse_doc(path, text, early)?;
         let (_, root) = self.dom.import(&doc, chain);
         root.ok_or_else(|| XError::new(codes::XML_SYNTAX, "no root element", None))
     }
 
+    /// Parse `text`, the file at `path`, or take `early`, its parse made
+    /// ahead of time.
     fn parse_doc(
         &mut self,
         path: &Path,
-        text: String,
+        text: crate::source::Text,
+        early: Option<prefetch::Early>,
     ) -> XResult<(Rc<Document>, crate::source::FileId)> {
         // A file included again with the same text is parsed once; its
         // warnings are reported again, as a new parse would.
@@ -506,13 +545,18 @@ impl Expander<'_> {
                 return Ok((doc, id));
             }
         }
-        let text = crate::source::Text::from(text);
         let id = self.sources.add(
             path.display().to_string(),
             Some(path.to_path_buf()),
             text.clone(),
         );
-        let (doc, diags) = crate::xml::parse(&text, id, &self.opts.parse);
+        let (doc, diags) = match early {
+            Some(e) => {
+                let (doc, diags) = e.into_parts(id);
+                (Some(doc), diags)
+            }
+            None => crate::xml::parse(&text, id, &self.opts.parse),
+        };
         let mut warnings = Vec::new();
         for d in diags {
             if d.is_error() || d.code == codes::UNBOUND_PREFIX {
