@@ -293,7 +293,11 @@ pub fn expand_text(
                 expand_here(path, text, sources, resolver, prefetch, opts)
             });
         if job.is_ok() && opts.prefetch {
-            ahead.serve(&*opts.files, resolver, &opts.parse);
+            // A panic while reading ahead (a bug) must not unwind into the
+            // caller: the pass, which reads what was not read ahead, goes on
+            // and reports as it would have.
+            let serve = || ahead.serve(&*opts.files, resolver, &opts.parse);
+            let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(serve));
         }
         match job {
             Ok(h) => h.join().unwrap_or_else(|_| Expansion {

@@ -462,6 +462,66 @@ mod tests {
         assert!(included >= 20, "only {included} files include others");
     }
 
+    /// Files whose reading panics for one name (a stand-in for a bug).
+    #[derive(Debug)]
+    struct Boom(MemoryFiles);
+
+    impl Files for Boom {
+        fn read_to_string(&self, path: &Path) -> io::Result<String> {
+            assert!(
+                !path.ends_with("boom.xacro"),
+                "a bug reading {}",
+                path.display()
+            );
+            self.0.read_to_string(path)
+        }
+        fn glob(&self, pattern: &Path) -> Vec<PathBuf> {
+            self.0.glob(pattern)
+        }
+        fn find_package(&self, r: &PackageResolver, n: &str, f: Option<&Path>) -> Option<PathBuf> {
+            self.0.find_package(r, n, f)
+        }
+    }
+
+    /// A panic while reading ahead does not reach the caller: the pass
+    /// meets the same bug and reports it as an internal error. (When the
+    /// machine runs the pass first to the include, the pass meets the bug
+    /// before the reading ahead does, and this passes either way.)
+    #[test]
+    fn a_panic_while_reading_ahead_stays_inside_the_expansion() {
+        use crate::source::SourceMap;
+        use crate::xacro::expand::{ExpandOptions, expand_text};
+        let mut files = MemoryFiles::new();
+        // The thread reading ahead meets boom.xacro as soon as it has read
+        // a.xacro, while the pass is still evaluating a.xacro's property.
+        files.insert(
+            "d/a.xacro",
+            "<a xmlns:xacro='http://www.ros.org/wiki/xacro'>\
+             <xacro:property name='slow' value='${len([i * i for i in range(200000)])}'/>\
+             <x v='${slow}'/><xacro:include filename='boom.xacro'/></a>",
+        );
+        files.insert("d/boom.xacro", "<b/>");
+        let opts = ExpandOptions {
+            files: std::sync::Arc::new(Boom(files)),
+            ..ExpandOptions::default()
+        };
+        let top = "<r xmlns:xacro='http://www.ros.org/wiki/xacro'><xacro:include filename='a.xacro'/></r>";
+        let mut sources = SourceMap::new();
+        let x = expand_text(
+            Path::new("d/top.xacro"),
+            top.to_string(),
+            &mut sources,
+            &PackageResolver::default(),
+            &opts,
+        );
+        assert!(x.text.is_none());
+        assert!(
+            x.diags.iter().any(|d| d.message.contains("internal error")),
+            "{:?}",
+            x.diags
+        );
+    }
+
     #[test]
     fn the_expander_ending_first_stops_the_fetching() {
         let files = MemoryFiles::new();
