@@ -114,7 +114,9 @@ impl std::fmt::Debug for Str {
 /// a small document pays for the pages it uses; a large one is not
 /// grown by doubling, where each step copied the whole list into new
 /// pages (expanding PR2: 12 211 nodes of 88 bytes, 4 015 attributes;
-/// the copies were a fifth of the expansion's page faults).
+/// the copies were a fifth of the expansion's page faults). A node is 80
+/// bytes since; pushing nodes is still most of the expansion thread's
+/// page faults (BENCHMARKS.md, fifth stop of 2026-12-18).
 const NODES_UP_FRONT: usize = 1 << 15;
 const ATTRS_UP_FRONT: usize = 1 << 13;
 

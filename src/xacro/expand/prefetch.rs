@@ -397,7 +397,6 @@ mod tests {
             "d/a.xacro",
             "<a><b c='&amp;'/><!-- c --><d e='x&#10;y'/></a>",
         );
-        files.insert("d/top.xacro", "<r><xacro:include filename='a.xacro'/></r>");
         let p = Prefetch::default();
         let top = doc(
             "<r xmlns:xacro='http://www.ros.org/wiki/xacro'><xacro:include filename='a.xacro'/></r>",
