@@ -522,7 +522,12 @@ impl Expander<'_> {
         early: Option<prefetch::Early>,
         chain: ChainId,
     ) -> XResult<Id> {
-        if let Some(n) = crate::source::not_xml(&text) {
+        // (a parse made ahead was of a text already found to be XML)
+        if let Some(n) = early
+            .is_none()
+            .then(|| crate::source::not_xml(&text))
+            .flatten()
+        {
             // Named, not quoted; the error points at the include.
             let msg = format!("{}: {}", path.display(), n.message);
             return Err(XError::new(not_xml_code(&n), msg, None));

@@ -4,8 +4,8 @@
 //! The expander is one thread (its pass is in order, like the
 //! reference's). Reading and parsing the files it includes were a third
 //! of expanding PR2 (50 includes), and need nothing from the pass when
-//! the include's `filename` is known before it runs: a literal path, or
-//! `$(find pkg)` and a literal path, at a place the pass always reaches
+//! the include's `filename` is known before it runs: literal text and
+//! `$(find pkg)` only, at a place the pass always reaches
 //! (not inside a `xacro:` element such as a macro or a conditional).
 //! [`Prefetch::serve`] walks those includes depth first, in the order the
 //! pass meets them, starting from the top file's (which the pass hands it,
@@ -19,8 +19,10 @@
 //! [`Early::into_parts`] changes to the one the source map gives.
 
 use super::Files;
+use super::table::{abs_filename_spec_in, find_from};
 use crate::diag::Diagnostic;
 use crate::source::{FileId, PackageResolver, Text};
+use crate::xacro::eval::{Piece, lex_text};
 use crate::xml::{Document, NodeId, NodeKind, ParseOptions};
 use foldhash::HashMap;
 use std::io;
@@ -246,43 +248,32 @@ fn fetch(files: &dyn Files, path: &Path, parse: &ParseOptions) -> Fetched {
 }
 
 /// The path the expander will give the include `want`, when its
-/// `filename` needs no evaluation: a literal path (no `$`, no glob
-/// characters), or `$(find pkg)` followed by one. As the expander does
-/// ([`super::table::Shared::abs_filename_spec`] and `find`), a relative
-/// path is taken from the including file's folder, and the package is
-/// looked for from there.
+/// `filename` needs no evaluation: literal text and `$(find pkg)` only
+/// (split by xacro's own lexer, [`lex_text`]), naming no glob. The path
+/// and the package are resolved from the including file as the pass
+/// resolves them ([`abs_filename_spec_in`], [`find_from`]).
 fn predict(files: &dyn Files, resolver: &PackageResolver, want: &Want) -> Option<PathBuf> {
-    let spec = want.spec.as_str();
-    let value = match spec.strip_prefix("$(find ") {
-        Some(rest) => {
-            let (pkg, tail) = rest.split_once(')')?;
-            let bad = |c: char| c.is_whitespace() || matches!(c, '$' | '(' | ')');
-            if pkg.is_empty() || pkg.contains(bad) || tail.contains('$') {
-                return None;
+    let mut value = String::new();
+    for piece in lex_text(&want.spec).ok()? {
+        match piece {
+            Piece::Text(t) => value.push_str(t),
+            Piece::Extension(e) => {
+                let mut words = e.split_whitespace();
+                let (Some("find"), Some(pkg), None) = (words.next(), words.next(), words.next())
+                else {
+                    return None;
+                };
+                let from = find_from(Some(&want.from));
+                let dir = files.find_package(resolver, pkg, from.as_deref())?;
+                value.push_str(&dir.to_string_lossy());
             }
-            let from = match want.from.parent() {
-                Some(d) if d.as_os_str().is_empty() => PathBuf::from("."),
-                Some(d) => d.to_path_buf(),
-                None => return None,
-            };
-            let dir = files.find_package(resolver, pkg, Some(&from))?;
-            format!("{}{tail}", dir.to_string_lossy())
+            Piece::Expr(_) => return None,
         }
-        None if spec.contains('$') => return None,
-        None => spec.to_string(),
-    };
+    }
     if value.contains(['*', '[', '?']) {
         return None;
     }
-    let p = Path::new(&value);
-    if p.is_absolute() {
-        return Some(p.to_path_buf());
-    }
-    let base = want
-        .from
-        .parent()
-        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    Some(base.join(p))
+    Some(abs_filename_spec_in(Some(&want.from), &value))
 }
 
 /// The `filename` of each `<xacro:include>` of `doc` that the pass always
@@ -388,6 +379,11 @@ mod tests {
         assert_eq!(at("$(find p)/${x}.xacro"), None);
         assert_eq!(at("$(arg a)/x.xacro"), None);
         assert_eq!(at("*.xacro"), None);
+        // xacro's lexer: an escaped `$(` is text, and `find` takes one word.
+        assert_eq!(at("$$(x).xacro"), Some(PathBuf::from("d/$(x).xacro")));
+        assert_eq!(at("$(find  p)/x.xacro"), Some(PathBuf::from("/pk/x.xacro")));
+        assert_eq!(at("$(find p q)/x.xacro"), None);
+        assert_eq!(at("${x"), None);
     }
 
     #[test]
@@ -459,6 +455,33 @@ mod tests {
             included += usize::from(on.4.len() > 1);
         }
         assert!(included >= 20, "only {included} files include others");
+    }
+
+    /// Reading ahead from PR2's top file, to the end, finds every file the
+    /// pass includes, under the very path the pass gives it.
+    #[test]
+    fn every_include_of_pr2_is_predicted() {
+        use crate::source::SourceMap;
+        use crate::xacro::expand::{DiskFiles, ExpandOptions, expand_file};
+        let share = Path::new(env!("CARGO_MANIFEST_DIR")).join("bench/pr2/share");
+        let top = share.join("pr2_description/robots/pr2.urdf.xacro");
+        let mut resolver = PackageResolver::new();
+        resolver.add_package("pr2_description", share.join("pr2_description"));
+        let opts = ExpandOptions {
+            prefetch: false,
+            ..ExpandOptions::default()
+        };
+        let x = expand_file(&top, &mut SourceMap::new(), &resolver, &opts);
+        assert!(x.text.is_some(), "{:?}", x.diags);
+        let p = Prefetch::default();
+        p.begin(&top, &doc(&std::fs::read_to_string(&top).unwrap()));
+        p.serve(&DiskFiles::default(), &resolver, &ParseOptions::default());
+        let st = lock(&p.state);
+        let ready =
+            |f: &PathBuf| matches!(st.slots.get(f), Some(Slot::Ready(r)) if r.early.is_some());
+        let missed: Vec<_> = x.deps.iter().filter(|f| !ready(f)).collect();
+        assert!(x.deps.len() >= 40, "{} includes", x.deps.len());
+        assert!(missed.is_empty(), "not read ahead: {missed:?}");
     }
 
     /// Files whose reading panics for one name (a stand-in for a bug).

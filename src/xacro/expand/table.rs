@@ -101,16 +101,7 @@ pub struct Shared {
 impl Shared {
     /// Resolve `path` like xacro's `abs_filename_spec`.
     pub fn abs_filename_spec(&self, path: &str) -> PathBuf {
-        let p = Path::new(path);
-        if p.is_absolute() {
-            return p.to_path_buf();
-        }
-        let stack = self.filestack.borrow();
-        let base = stack
-            .last()
-            .and_then(|f| f.parent())
-            .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        base.join(p)
+        abs_filename_spec_in(self.filestack.borrow().last().map(PathBuf::as_path), path)
     }
 
     /// Record a warning.
@@ -122,15 +113,33 @@ impl Shared {
     }
 
     fn current_dir(&self) -> Option<PathBuf> {
-        let stack = self.filestack.borrow();
-        stack.last().and_then(|f| f.parent()).map(|d| {
-            if d.as_os_str().is_empty() {
-                PathBuf::from(".")
-            } else {
-                d.to_path_buf()
-            }
-        })
+        find_from(self.filestack.borrow().last().map(PathBuf::as_path))
     }
+}
+
+/// xacro's `abs_filename_spec` for a `path` named in `file` (the file being
+/// expanded; `None` before any): relative to `file`'s folder.
+pub fn abs_filename_spec_in(file: Option<&Path>, path: &str) -> PathBuf {
+    let p = Path::new(path);
+    if p.is_absolute() {
+        return p.to_path_buf();
+    }
+    let base = file
+        .and_then(Path::parent)
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    base.join(p)
+}
+
+/// The folder `$(find)` looks for packages from, for a `$(find)` in
+/// `file`: its folder (`.` for a bare file name).
+pub fn find_from(file: Option<&Path>) -> Option<PathBuf> {
+    file.and_then(Path::parent).map(|d| {
+        if d.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            d.to_path_buf()
+        }
+    })
 }
 
 impl SubstArgs for Shared {
