@@ -69,11 +69,22 @@ impl fmt::Display for ResolveError {
 impl std::error::Error for ResolveError {}
 
 /// Finds package folders. Cheap to share between threads.
-#[derive(Debug, Default)]
+///
+/// A clone has the same search paths and shares what was found on the
+/// disk so far with the original (the same [`Caches`]): the expansion's
+/// pass and the thread reading its includes ahead resolve the same
+/// packages from the same folders, and each folder is read once.
+#[derive(Debug, Default, Clone)]
 pub struct PackageResolver {
     explicit: Vec<(String, PathBuf)>,
     ros_package_path: Vec<PathBuf>,
     ament_prefix_path: Vec<PathBuf>,
+    caches: Arc<Caches>,
+}
+
+/// What a resolver and its clones found on the disk.
+#[derive(Debug, Default)]
+struct Caches {
     /// package.xml scans already done: folder -> (name -> package dir).
     scans: Mutex<HashMap<(PathBuf, usize), Packages>>,
     /// What each folder a scan visited holds: scans from sibling folders
@@ -97,20 +108,6 @@ struct Folder {
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
-}
-
-impl Clone for PackageResolver {
-    /// A copy with the same search paths (and the scans done so far).
-    fn clone(&self) -> Self {
-        PackageResolver {
-            explicit: self.explicit.clone(),
-            ros_package_path: self.ros_package_path.clone(),
-            ament_prefix_path: self.ament_prefix_path.clone(),
-            scans: Mutex::new(lock(&self.scans).clone()),
-            folders: Mutex::new(lock(&self.folders).clone()),
-            canonical: Mutex::new(lock(&self.canonical).clone()),
-        }
-    }
 }
 
 impl PackageResolver {
@@ -238,7 +235,7 @@ impl PackageResolver {
         wanted: impl Fn(&str, &Path) -> bool,
     ) -> Option<PathBuf> {
         let key = (root.to_path_buf(), depth);
-        let mut scans = lock(&self.scans);
+        let mut scans = lock(&self.caches.scans);
         let found = scans
             .entry(key)
             .or_insert_with(|| self.scan_packages(root, depth));
@@ -275,7 +272,7 @@ impl PackageResolver {
 
     /// What `dir` holds (its package.xml read once).
     fn folder(&self, dir: &Path) -> Arc<Folder> {
-        if let Some(f) = lock(&self.folders).get(dir) {
+        if let Some(f) = lock(&self.caches.folders).get(dir) {
             return f.clone();
         }
         let manifest = dir.join("package.xml");
@@ -287,7 +284,7 @@ impl PackageResolver {
                 .and_then(|t| package_name(&t));
         }
         let f = Arc::new(f);
-        lock(&self.folders).insert(dir.to_path_buf(), f.clone());
+        lock(&self.caches.folders).insert(dir.to_path_buf(), f.clone());
         f
     }
 
@@ -296,7 +293,7 @@ impl PackageResolver {
     /// its parent's canonical form joined with that name: one `lstat`, not
     /// a `readlink` for every component of it.
     fn canonical(&self, dir: &Path) -> PathBuf {
-        if let Some(c) = lock(&self.canonical).get(dir) {
+        if let Some(c) = lock(&self.caches.canonical).get(dir) {
             return c.clone();
         }
         let plain = dir.is_absolute()
@@ -315,7 +312,7 @@ impl PackageResolver {
             }
             _ => std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf()),
         };
-        lock(&self.canonical).insert(dir.to_path_buf(), c.clone());
+        lock(&self.caches.canonical).insert(dir.to_path_buf(), c.clone());
         c
     }
 }
@@ -423,6 +420,32 @@ mod tests {
             r.find_package("nope", Some(&root.join("example_1/urdf"))),
             Err(ResolveError::UnknownPackage { .. })
         ));
+    }
+
+    #[test]
+    fn a_clone_shares_what_was_found_on_the_disk() {
+        // The expansion's pass and the thread reading ahead for it each
+        // hold a clone: a folder one of them read is not read again.
+        let root = tmp("shared");
+        make_pkg(&root.join("desc"), "shared_description");
+        std::fs::create_dir_all(root.join("desc/urdf")).unwrap();
+        let original = PackageResolver::new();
+        let from = root.join("desc/urdf");
+        let found = original
+            .clone()
+            .find_package("shared_description", Some(&from));
+        let want = std::fs::canonicalize(root.join("desc")).unwrap();
+        assert_eq!(found.unwrap(), want);
+        // Gone from the disk now: only what the clone found can answer.
+        std::fs::remove_dir_all(&root).unwrap();
+        let again = original.find_package("shared_description", Some(&from));
+        assert_eq!(again.unwrap(), want);
+        // A new resolver reads the disk.
+        assert!(
+            PackageResolver::new()
+                .find_package("shared_description", Some(&from))
+                .is_err()
+        );
     }
 
     #[test]
