@@ -5,107 +5,36 @@
 //! Every node keeps the span of the source node it came from and the id
 //! of the macro call chain that produced it ([`ChainId`]).
 
-use crate::source::Span;
+use crate::source::{Span, Text};
 use crate::xml::{Document, NodeId, NodeKind};
-use foldhash::HashSet;
-use std::rc::Rc;
+use foldhash::HashMap;
 
-/// Shared, immutable text: cloning a node (every macro call copies the
-/// macro's body) copies pointers, not strings.
+/// A piece of text the [`Dom`] holds, in twelve bytes: a range of one of
+/// its buffers ([`Dom::s`] gives the text). A text or attribute value
+/// imported as written is a range of its file's text, which is not
+/// copied; any other text (a name, an evaluated value) is appended to
+/// the Dom's own text. Copying a node (every macro call copies the
+/// macro's body) copies these three numbers: no count to change, no
+/// string to allocate.
 ///
-/// A piece of a shared string: a text or attribute value imported as
-/// written is a range of its file's text (no allocation of its own);
-/// anything else is a string of its own (the whole range).
-#[derive(Clone)]
+/// Handles are not compared: two handles of equal text may differ (the
+/// same value imported from two places), so text is compared by
+/// [`Dom::s`].
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Str {
-    buf: Rc<str>,
+    buf: u32,
     start: u32,
     len: u32,
 }
 
-impl Str {
-    /// `s` as a range of `copy` (a copy of `source`) when `s` lies
-    /// inside `source` (a slice of the parsed text), else a string of its own.
-    fn within(source: &str, copy: &Rc<str>, s: &str) -> Str {
-        let base = source.as_ptr() as usize;
-        let at = (s.as_ptr() as usize).wrapping_sub(base);
-        if at <= source.len() && s.len() <= source.len() - at && copy.len() == source.len() {
-            if let (Ok(start), Ok(len)) = (u32::try_from(at), u32::try_from(s.len())) {
-                return Str {
-                    buf: copy.clone(),
-                    start,
-                    len,
-                };
-            }
-        }
-        Str::from(s)
-    }
-}
-
-impl std::ops::Deref for Str {
-    type Target = str;
-    fn deref(&self) -> &str {
-        let start = self.start as usize;
-        self.buf.get(start..start + self.len as usize).unwrap_or("")
-    }
-}
-
-impl From<&str> for Str {
-    fn from(s: &str) -> Str {
-        match u32::try_from(s.len()) {
-            Ok(len) => Str {
-                buf: Rc::from(s),
-                start: 0,
-                len,
-            },
-            // (no text of a file within the limits is this long)
-            Err(_) => Str::from(""),
-        }
-    }
-}
-
-impl From<String> for Str {
-    fn from(s: String) -> Str {
-        Str::from(s.as_str())
-    }
-}
-
-impl std::borrow::Borrow<str> for Str {
-    fn borrow(&self) -> &str {
-        self
-    }
-}
-
-impl PartialEq for Str {
-    fn eq(&self, other: &Str) -> bool {
-        **self == **other
-    }
-}
-
-impl Eq for Str {}
-
-impl PartialOrd for Str {
-    fn partial_cmp(&self, other: &Str) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl Ord for Str {
-    fn cmp(&self, other: &Str) -> std::cmp::Ordering {
-        (**self).cmp(&**other)
-    }
-}
-
-impl std::hash::Hash for Str {
-    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
-        (**self).hash(h);
-    }
-}
-
-impl std::fmt::Debug for Str {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        (**self).fmt(f)
-    }
+/// One of the [`Dom`]'s buffers of text.
+#[derive(Debug)]
+enum Buf {
+    /// An imported file's text, shared with its parse.
+    Source(Text),
+    /// Text made during the expansion, appended to (the last of these);
+    /// a handle is a range, so the buffer may grow and move.
+    Made(String),
 }
 
 /// Nodes and attributes the first import reserves room for. Room is
@@ -114,9 +43,10 @@ impl std::fmt::Debug for Str {
 /// a small document pays for the pages it uses; a large one is not
 /// grown by doubling, where each step copied the whole list into new
 /// pages (expanding PR2: 12 211 nodes of 88 bytes, 4 015 attributes;
-/// the copies were a fifth of the expansion's page faults). A node is 80
-/// bytes since; pushing nodes is still most of the expansion thread's
-/// page faults (BENCHMARKS.md, fifth stop of 2026-12-18).
+/// the copies were a fifth of the expansion's page faults). A node is 60
+/// bytes since texts became [`Str`] handles (a page a node list touches
+/// costs the kernel about 2.6 µs on the benchmark machine: BENCHMARKS.md,
+/// first stop of 2026-12-19).
 const NODES_UP_FRONT: usize = 1 << 15;
 const ATTRS_UP_FRONT: usize = 1 << 13;
 
@@ -130,7 +60,7 @@ pub type Id = usize;
 pub type ChainId = u32;
 
 /// One attribute, in document order.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 pub struct DAttr {
     pub name: Str,
     pub value: Str,
@@ -140,29 +70,30 @@ pub struct DAttr {
 /// An element's attributes: a run of [`Dom`]'s attribute list.
 ///
 /// A deep copy (every macro call copies the macro's body) shares the run
-/// with the original (both are marked `shared`); the first change to a
+/// with the original (both are marked shared); the first change to a
 /// shared run copies it to the end of the list (copy on write), so the
 /// attributes that no `${}` touches are never copied.
 ///
-/// Start and length are 32-bit (as [`Link`]s are): every node holds one,
-/// and the node list's pages are most of an expansion's memory.
+/// Eight bytes: every node holds one, and the node list's pages are most
+/// of an expansion's memory. The top bit of `len` is the mark.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Attrs {
     start: u32,
     len: u32,
-    shared: bool,
 }
 
+/// The bit of [`Attrs::len`] that marks a shared run.
+const SHARED: u32 = 1 << 31;
+
 impl Attrs {
-    /// The run `start..start + len`, unshared; a run past `u32::MAX`
-    /// (far beyond [`super::ExpandOptions::max_nodes`]) is left empty.
+    /// The run `start..start + len`, unshared; a run past `u32::MAX`, or
+    /// longer than `SHARED - 1` (far beyond
+    /// [`super::ExpandOptions::max_nodes`]), is left empty.
     fn run(start: usize, len: usize) -> Attrs {
         match (u32::try_from(start), u32::try_from(len)) {
-            (Ok(start), Ok(len)) if start.checked_add(len).is_some() => Attrs {
-                start,
-                len,
-                shared: false,
-            },
+            (Ok(start), Ok(len)) if len < SHARED && start.checked_add(len).is_some() => {
+                Attrs { start, len }
+            }
             _ => Attrs::default(),
         }
     }
@@ -170,22 +101,35 @@ impl Attrs {
     /// The run's positions in the attribute list.
     fn range(&self) -> std::ops::Range<usize> {
         let start = self.start as usize;
-        start..start + self.len as usize
+        start..start + self.len()
+    }
+
+    /// Whether the run is shared with a copy (or the original).
+    fn shared(&self) -> bool {
+        self.len & SHARED != 0
+    }
+
+    /// The run, marked shared.
+    fn marked_shared(self) -> Attrs {
+        Attrs {
+            len: self.len | SHARED,
+            ..self
+        }
     }
 
     /// Number of attributes.
     pub fn len(&self) -> usize {
-        self.len as usize
+        (self.len & !SHARED) as usize
     }
 
     /// Whether there are none.
     pub fn is_empty(&self) -> bool {
-        self.len == 0
+        self.len() == 0
     }
 }
 
 /// What a node is.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 pub enum DKind {
     Element {
         name: Str,
@@ -195,9 +139,9 @@ pub enum DKind {
     /// A CDATA section: minidom keeps it apart and never evaluates it.
     CData(Str),
     Comment(Str),
-    Pi(String),
+    Pi(Str),
     /// `<!DOCTYPE …>` (content as written); only at the top level.
-    DocType(String),
+    DocType(Str),
 }
 
 /// One node. Siblings are linked both ways (as in minidom), so removing,
@@ -265,18 +209,21 @@ pub struct Dom {
     nodes: Vec<DNode>,
     /// Every element's attributes, each element's a run ([`Attrs`]).
     attrs: Vec<DAttr>,
-    /// Element and attribute names, shared by every node that uses them.
-    names: HashSet<Str>,
+    /// The texts [`Str`]s are ranges of: imported files' and made ones.
+    bufs: Vec<Buf>,
+    /// Which of `bufs` made text is appended to.
+    made: Option<usize>,
+    /// Element and attribute names, one handle for each name.
+    names: HashMap<Box<str>, Str>,
     /// Recently interned names, by a hash of their length and end bytes
     /// (most names of a description are a few dozen words met again and
     /// again): a hit costs a compare, not a hash lookup.
     recent: Vec<Option<Str>>,
-    /// The text of each imported file, as the `Rc` that imported texts
-    /// and attribute values point into (by the parsed file's text).
-    sources: Vec<(crate::source::Text, Rc<str>)>,
-    /// See [`Dom::empty`].
-    empty: Option<Str>,
 }
+
+/// Bytes of made text reserved up front (address space until written,
+/// as for [`NODES_UP_FRONT`]).
+const MADE_UP_FRONT: usize = 1 << 18;
 
 impl Dom {
     /// Number of nodes ever allocated.
@@ -309,10 +256,92 @@ impl Dom {
         self.nodes.len() - 1
     }
 
+    /// The text of `x` (empty for a handle of no buffer here).
+    pub fn s(&self, x: Str) -> &str {
+        let text = match self.bufs.get(x.buf as usize) {
+            Some(Buf::Source(t)) => t.as_str(),
+            Some(Buf::Made(m)) => m.as_str(),
+            None => "",
+        };
+        let start = x.start as usize;
+        text.get(start..start + x.len as usize).unwrap_or("")
+    }
+
+    /// `text`, appended to the made text. A text of 4 GiB or more is
+    /// left empty (no text of a file within the limits is this long).
+    pub fn make(&mut self, text: &str) -> Str {
+        let Ok(len) = u32::try_from(text.len()) else {
+            return Str::default();
+        };
+        let fits = |m: &String| u32::try_from(m.len() + text.len()).is_ok();
+        let at = match self.made {
+            Some(i) if matches!(self.bufs.get(i), Some(Buf::Made(m)) if fits(m)) => i,
+            _ => {
+                self.bufs
+                    .push(Buf::Made(String::with_capacity(MADE_UP_FRONT)));
+                self.bufs.len() - 1
+            }
+        };
+        self.made = Some(at);
+        match (self.bufs.get_mut(at), u32::try_from(at)) {
+            (Some(Buf::Made(m)), Ok(buf)) => {
+                let start = m.len() as u32; // (fits: checked above)
+                m.push_str(text);
+                Str { buf, start, len }
+            }
+            _ => Str::default(),
+        }
+    }
+
+    /// `x`'s text followed by `tail`. When `x` ends the made text (it was
+    /// extended before), `tail` is appended to it in place: merging many
+    /// pieces into one text stays linear in their length.
+    fn extend(&mut self, x: Str, tail: &str) -> Str {
+        let at_end = match (self.made, self.bufs.get(x.buf as usize)) {
+            (Some(i), Some(Buf::Made(m))) => {
+                i == x.buf as usize && x.start as usize + x.len as usize == m.len()
+            }
+            _ => false,
+        };
+        if at_end {
+            let more = self.make(tail);
+            if more.buf == x.buf && more.start == x.start + x.len {
+                return Str {
+                    len: x.len + more.len,
+                    ..x
+                };
+            }
+        }
+        let joined = format!("{}{tail}", self.s(x));
+        self.make(&joined)
+    }
+
+    /// `text` as a range of buffer `buf` (an imported file's, whose text
+    /// is `source`) when it lies inside `source`, else made.
+    fn within(&mut self, buf: u32, source: &str, text: &str) -> Str {
+        let base = source.as_ptr() as usize;
+        let at = (text.as_ptr() as usize).wrapping_sub(base);
+        let known = (buf as usize) < self.bufs.len();
+        if known && at <= source.len() && text.len() <= source.len() - at {
+            if let (Ok(start), Ok(len)) = (u32::try_from(at), u32::try_from(text.len())) {
+                return Str { buf, start, len };
+            }
+        }
+        self.make(text)
+    }
+
     /// The element name, if `id` is an element.
     pub fn tag(&self, id: Id) -> Option<&str> {
         match &self.nodes.get(id)?.kind {
-            DKind::Element { name, .. } => Some(name),
+            DKind::Element { name, .. } => Some(self.s(*name)),
+            _ => None,
+        }
+    }
+
+    /// The text of a text, CDATA or comment node.
+    pub fn text(&self, id: Id) -> Option<&str> {
+        match &self.nodes.get(id)?.kind {
+            DKind::Text(t) | DKind::CData(t) | DKind::Comment(t) => Some(self.s(*t)),
             _ => None,
         }
     }
@@ -361,7 +390,7 @@ impl Dom {
             return None;
         };
         let at_end = attrs.range().end == self.attrs.len();
-        if attrs.shared || (grow && !at_end) {
+        if attrs.shared() || (grow && !at_end) {
             let start = self.attrs.len();
             let run = attrs.range();
             self.attrs.extend_from_within(run.clone());
@@ -373,9 +402,11 @@ impl Dom {
     /// Change the attribute count of an element's run (after [`Self::own_attrs`]).
     fn set_attr_len(&mut self, id: Id, len: usize) {
         if let Some(DKind::Element { attrs, .. }) = self.nodes.get_mut(id).map(|n| &mut n.kind) {
-            *attrs = Attrs {
-                shared: attrs.shared,
-                ..Attrs::run(attrs.start as usize, len)
+            let run = Attrs::run(attrs.start as usize, len);
+            *attrs = if attrs.shared() {
+                run.marked_shared()
+            } else {
+                run
             };
         }
     }
@@ -384,15 +415,15 @@ impl Dom {
     pub fn attr(&self, id: Id, name: &str) -> Option<&str> {
         self.attrs(id)
             .iter()
-            .find(|a| &*a.name == name)
-            .map(|a| &*a.value)
+            .find(|a| self.s(a.name) == name)
+            .map(|a| self.s(a.value))
     }
 
     /// Attribute span by name (falls back to the node span).
     pub fn attr_span(&self, id: Id, name: &str) -> Span {
         self.attrs(id)
             .iter()
-            .find(|a| &*a.name == name)
+            .find(|a| self.s(a.name) == name)
             .map_or_else(|| self.span(id), |a| a.span)
     }
 
@@ -416,7 +447,7 @@ impl Dom {
         self.nodes.get(id).map(|n| &n.kind)
     }
 
-    /// The shared copy of a name.
+    /// The one handle of a name.
     pub fn intern(&mut self, name: &str) -> Str {
         let b = name.as_bytes();
         let slot = match (b.first(), b.get(b.len() / 2), b.last()) {
@@ -427,16 +458,16 @@ impl Dom {
             }
             _ => 0,
         };
-        if let Some(Some(n)) = self.recent.get(slot) {
-            if **n == *name {
-                return n.clone();
+        if let Some(&Some(n)) = self.recent.get(slot) {
+            if self.s(n) == name {
+                return n;
             }
         }
         let n = match self.names.get(name) {
-            Some(n) => n.clone(),
+            Some(&n) => n,
             None => {
-                let n = Str::from(name);
-                self.names.insert(n.clone());
+                let n = self.make(name);
+                self.names.insert(name.into(), n);
                 n
             }
         };
@@ -444,24 +475,24 @@ impl Dom {
             self.recent.resize(RECENT, None);
         }
         if let Some(r) = self.recent.get_mut(slot) {
-            *r = Some(n.clone());
+            *r = Some(n);
         }
         n
     }
 
-    /// The empty string (one shared copy).
-    pub fn empty(&mut self) -> Str {
-        self.empty.get_or_insert_with(|| Str::from("")).clone()
+    /// Set (or add at the end) an attribute, like `setAttribute`.
+    pub fn set_attr(&mut self, id: Id, name: &str, value: Str, span: Span) {
+        let name = self.intern(name);
+        self.set_attr_named(id, name, value, span);
     }
 
-    /// Set (or add at the end) an attribute, like `setAttribute`.
-    pub fn set_attr(&mut self, id: Id, name: &str, value: impl Into<Str>, span: Span) {
-        let value = value.into();
-        let name = self.intern(name);
+    /// [`Dom::set_attr`] with the name's handle (as [`Dom::intern`] gives it).
+    pub fn set_attr_named(&mut self, id: Id, name: Str, value: Str, span: Span) {
         if !self.is_element(id) {
             return;
         }
-        match self.attrs(id).iter().position(|a| a.name == name) {
+        let key = self.s(name);
+        match self.attrs(id).iter().position(|a| self.s(a.name) == key) {
             Some(i) => {
                 if let Some(r) = self.own_attrs(id, false) {
                     if let Some(a) = self.attrs.get_mut(r.start + i) {
@@ -483,9 +514,10 @@ impl Dom {
         if i >= self.attrs(id).len() {
             return;
         }
+        let value = self.make(value);
         if let Some(r) = self.own_attrs(id, false) {
             if let Some(a) = self.attrs.get_mut(r.start + i) {
-                a.value = Str::from(value);
+                a.value = value;
             }
         }
     }
@@ -506,7 +538,7 @@ impl Dom {
 
     /// Remove an attribute, like `removeAttribute`.
     pub fn remove_attr(&mut self, id: Id, name: &str) {
-        while let Some(i) = self.attrs(id).iter().position(|a| &*a.name == name) {
+        while let Some(i) = self.attrs(id).iter().position(|a| self.s(a.name) == name) {
             self.remove_attr_at(id, i);
         }
     }
@@ -583,10 +615,13 @@ impl Dom {
     /// and CDATA sections into one text node).
     fn append_merging_text(&mut self, parent: Id, child: Id) {
         let last = self.nodes.get(parent).and_then(|n| n.last.get());
-        if let (Some(l), Some(DKind::Text(t))) = (last, self.kind(child)) {
-            let t = t.clone();
-            if let Some(DKind::Text(prev)) = self.kind_mut(l) {
-                *prev = format!("{}{}", &**prev, &*t).into();
+        if let (Some(l), Some(&DKind::Text(t))) = (last, self.kind(child)) {
+            if let Some(&DKind::Text(prev)) = self.kind(l) {
+                let tail = self.s(t).to_string();
+                let joined = self.extend(prev, &tail);
+                if let Some(DKind::Text(prev)) = self.kind_mut(l) {
+                    *prev = joined;
+                }
                 return;
             }
         }
@@ -678,7 +713,7 @@ impl Dom {
             return id;
         };
         let (kind, span, ch, first) = (
-            src.kind.clone(),
+            src.kind,
             src.span,
             chain.unwrap_or(src.chain),
             src.first.get(),
@@ -696,7 +731,7 @@ impl Dom {
                 continue;
             };
             let (kind, span, ch, first, next) = (
-                s.kind.clone(),
+                s.kind,
                 s.span,
                 chain.unwrap_or(s.chain),
                 s.first.get(),
@@ -744,9 +779,9 @@ impl Dom {
     fn share_attrs(&mut self, id: Id, mut kind: DKind) -> DKind {
         if let DKind::Element { attrs, .. } = &mut kind {
             if !attrs.is_empty() {
-                attrs.shared = true;
+                *attrs = attrs.marked_shared();
                 if let Some(DKind::Element { attrs, .. }) = self.kind_mut(id) {
-                    attrs.shared = true;
+                    *attrs = attrs.marked_shared();
                 }
             }
         }
@@ -783,20 +818,18 @@ impl Dom {
         }
         self.nodes.reserve(doc.len());
         self.attrs.reserve(doc.len());
-        let copy = match self
-            .sources
+        let known = self
+            .bufs
             .iter()
-            .find(|(s, _)| crate::source::Text::ptr_eq(s, &doc.source))
-        {
-            Some((_, c)) => c.clone(),
-            None => {
-                let c: Rc<str> = Rc::from(&*doc.source);
-                self.sources.push((doc.source.clone(), c.clone()));
-                c
-            }
-        };
+            .position(|b| matches!(b, Buf::Source(t) if Text::ptr_eq(t, &doc.source)));
+        let at = known.unwrap_or_else(|| {
+            self.bufs.push(Buf::Source(doc.source.clone()));
+            self.bufs.len() - 1
+        });
+        // (a file's text past the 4 billionth buffer is made, not shared)
+        let buf = u32::try_from(at).unwrap_or(u32::MAX);
         for &t in &doc.top {
-            if let Some(id) = self.import_node(doc, &copy, t, chain, true) {
+            if let Some(id) = self.import_node(doc, buf, t, chain, true) {
                 if Some(t) == doc.root {
                     root = Some(id);
                 }
@@ -809,7 +842,7 @@ impl Dom {
     fn import_node(
         &mut self,
         doc: &Document,
-        copy: &Rc<str>,
+        buf: u32,
         nid: NodeId,
         chain: ChainId,
         top: bool,
@@ -821,9 +854,10 @@ impl Dom {
                 let start = self.attrs.len();
                 for a in e.attrs() {
                     let name = self.intern(a.name());
+                    let value = self.within(buf, &doc.source, a.value());
                     self.attrs.push(DAttr {
                         name,
-                        value: Str::within(&doc.source, copy, a.value()),
+                        value,
                         span: a.span(),
                     });
                 }
@@ -832,19 +866,19 @@ impl Dom {
             }
             NodeKind::Text { value, .. } if top && is_blank(value) => return None,
             NodeKind::Text { value, cdata: true } => {
-                DKind::CData(Str::within(&doc.source, copy, &eol(value)))
+                DKind::CData(self.within(buf, &doc.source, &eol(value)))
             }
-            NodeKind::Text { value, .. } => DKind::Text(Str::within(&doc.source, copy, value)),
-            NodeKind::Comment(c) => DKind::Comment(Str::within(&doc.source, copy, &eol(c))),
-            NodeKind::Pi(p) => DKind::Pi(eol(p).into_owned()),
-            NodeKind::DocType(d) => DKind::DocType(d.to_string()),
+            NodeKind::Text { value, .. } => DKind::Text(self.within(buf, &doc.source, value)),
+            NodeKind::Comment(c) => DKind::Comment(self.within(buf, &doc.source, &eol(c))),
+            NodeKind::Pi(p) => DKind::Pi(self.make(&eol(p))),
+            NodeKind::DocType(d) => DKind::DocType(self.make(d)),
             NodeKind::Decl(_) => return None,
         };
         let span = doc.span(nid)?;
         let id = self.alloc(kind, span, chain);
         if let NodeKind::Element(e) = n {
             for c in e.children() {
-                if let Some(cid) = self.import_node(doc, copy, c, chain, false) {
+                if let Some(cid) = self.import_node(doc, buf, c, chain, false) {
                     self.append_merging_text(id, cid);
                 }
             }
@@ -877,4 +911,91 @@ pub fn is_blank(s: &str) -> bool {
         }
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nodes_and_attributes_stay_small() {
+        // Most of an expansion's memory is these two lists (see NODES_UP_FRONT).
+        assert_eq!(std::mem::size_of::<Str>(), 12);
+        assert_eq!(std::mem::size_of::<DAttr>(), 36);
+        assert_eq!(std::mem::size_of::<DNode>(), 60);
+    }
+
+    #[test]
+    fn handles_give_their_text_back() {
+        let mut d = Dom::default();
+        let a = d.make("link");
+        let b = d.intern("joint");
+        assert_eq!((d.s(a), d.s(b)), ("link", "joint"));
+        // one handle for each name; made text is appended, not shared
+        let again = d.intern("joint");
+        assert_eq!(d.s(again), "joint");
+        assert_eq!((again.buf, again.start, again.len), (b.buf, b.start, b.len));
+        assert_eq!(d.s(Str::default()), "");
+        // a handle of no buffer here reads as empty
+        let stray = Str {
+            buf: 7,
+            start: 0,
+            len: 3,
+        };
+        assert_eq!(d.s(stray), "");
+    }
+
+    #[test]
+    fn merged_text_grows_in_place() {
+        let mut d = Dom::default();
+        let mut t = d.make("a");
+        let before = d.bufs.iter().map(|b| match b {
+            Buf::Made(m) => m.len(),
+            Buf::Source(_) => 0,
+        });
+        let before: usize = before.sum();
+        for _ in 0..1000 {
+            t = d.extend(t, "bc");
+        }
+        assert_eq!(d.s(t).len(), 2001);
+        assert!(d.s(t).starts_with("abcbc") && d.s(t).ends_with("bc"));
+        let after: usize = d
+            .bufs
+            .iter()
+            .map(|b| match b {
+                Buf::Made(m) => m.len(),
+                Buf::Source(_) => 0,
+            })
+            .sum();
+        // each piece appended once, not the whole text each time
+        assert_eq!(after - before, 2000);
+        // a text that does not end the made text is copied once
+        let other = d.make("x");
+        let u = d.extend(t, "!");
+        assert_eq!(d.s(u).len(), 2002);
+        assert_eq!(d.s(other), "x");
+    }
+
+    #[test]
+    fn imported_text_is_a_range_of_its_file() {
+        let text = crate::source::Text::from(
+            "<robot name=\"r\">\n  <link name=\"a\"/>\n</robot>\n".to_string(),
+        );
+        let (doc, _) = crate::xml::parse(&text, crate::source::FileId::new(0), &Default::default());
+        let doc = doc.unwrap();
+        let mut d = Dom::default();
+        let (_, root) = d.import(&doc, 0);
+        let root = root.unwrap();
+        assert_eq!(d.tag(root), Some("robot"));
+        assert_eq!(d.attr(root, "name"), Some("r"));
+        let value = d.attrs(root)[0].value;
+        // (buffer 0 is the first made text: the names)
+        assert!(matches!(
+            d.bufs.get(value.buf as usize),
+            Some(Buf::Source(_))
+        ));
+        let link = d.first_child_element(root).unwrap();
+        assert_eq!(d.attr(link, "name"), Some("a"));
+        assert_eq!(d.text(d.first_child(root).unwrap()), Some("\n  "));
+    }
 }

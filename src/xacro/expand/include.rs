@@ -147,18 +147,18 @@ impl Expander<'_> {
     /// `import_xml_namespaces(parent, attributes)`.
     pub(super) fn import_xml_namespaces(&mut self, parent: Id, attrs: &[DAttr]) {
         for a in attrs {
-            if !a.name.starts_with("xmlns:") {
+            let (name, value) = (self.dom.s(a.name), self.dom.s(a.value));
+            if !name.starts_with("xmlns:") {
                 continue;
             }
-            match self.dom.attr(parent, &a.name) {
-                Some(old) if old != &*a.value => {
+            match self.dom.attr(parent, name) {
+                Some(old) if old != value => {
                     let msg = format!(
-                        "inconsistent namespace redefinitions for {}:\n old: {old}\n new: {}",
-                        &*a.name, &*a.value
+                        "inconsistent namespace redefinitions for {name}:\n old: {old}\n new: {value}"
                     );
                     self.warn_at(codes::XACRO_WARNING, parent, msg);
                 }
-                _ => self.dom.set_attr(parent, &a.name, a.value.clone(), a.span),
+                _ => self.dom.set_attr_named(parent, a.name, a.value, a.span),
             }
         }
     }

@@ -1,7 +1,7 @@
 //! `<xacro:macro>` definitions and calls (`grab_macro`,
 //! `handle_macro_call`, `resolve_macro`).
 
-use super::dom::Id;
+use super::dom::{Id, Str};
 use super::error::XResult;
 use super::params::parse_macro_arg;
 use super::table::{self, Entry, TableRef, eval_in, new_table, set_item};
@@ -159,14 +159,15 @@ impl Expander<'_> {
         let local_macros = new_mtable(Some(scoped_macros.clone()));
         let mut params = m.params.clone();
         for a in self.dom.attrs(node).to_vec() {
-            let Some(pos) = params.iter().position(|p| **p == *a.name) else {
-                return Err(self.err(node, format!("Invalid parameter \"{}\"", &*a.name)));
+            let (name, value) = (self.dom.s(a.name), self.dom.s(a.value));
+            let Some(pos) = params.iter().position(|p| **p == *name) else {
+                return Err(self.err(node, format!("Invalid parameter \"{name}\"")));
             };
             params.remove(pos);
-            let v = eval_in(&a.value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;
-            set_item(&local, &a.name, Entry::Val(v), false, &self.sh);
-            let empty = self.dom.empty();
-            self.dom.set_attr(node, &a.name, empty, a.span);
+            let v = eval_in(value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;
+            set_item(&local, name, Entry::Val(v), false, &self.sh);
+            self.dom
+                .set_attr_named(node, a.name, Str::default(), a.span);
         }
         self.eval_all(node, macros, symbols)?;
         let mut block = self.dom.first_child_element(node);
@@ -209,7 +210,7 @@ impl Expander<'_> {
                 .dom
                 .attrs(body)
                 .iter()
-                .any(|a| a.name.starts_with("xmlns:"))
+                .any(|a| self.dom.s(a.name).starts_with("xmlns:"))
             {
                 let attrs = self.dom.attrs(body).to_vec();
                 self.import_xml_namespaces(p, &attrs);

@@ -487,6 +487,7 @@ impl Expander<'_> {
             if !tns.is_empty() {
                 let span = self.dom.attr_span(root, "xacro:targetNamespace");
                 self.dom.remove_attr(root, "xacro:targetNamespace");
+                let tns = self.dom.make(&tns);
                 self.dom.set_attr(root, "xmlns", tns, span);
             }
         }
@@ -680,9 +681,8 @@ impl Expander<'_> {
         if let Some(s) = self.singleton {
             return s;
         }
-        let s = self
-            .dom
-            .alloc(DKind::Text("\n\n".into()), Span::default(), 0);
+        let text = self.dom.make("\n\n");
+        let s = self.dom.alloc(DKind::Text(text), Span::default(), 0);
         self.singleton = Some(s);
         s
     }

@@ -52,33 +52,34 @@ fn convert(
 ) -> Option<NodeId> {
     let span = dom.span(id);
     let mark = ns.len();
-    let nid = match dom.kind(id)? {
+    let nid = match *dom.kind(id)? {
         DKind::Element { name, attrs } => {
-            let attrs = dom.attr_list(*attrs);
+            let (name, attrs) = (dom.s(name), dom.attr_list(attrs));
             for a in attrs {
-                if &*a.name == "xmlns" {
-                    ns.push((String::new(), Arc::from(&*a.value)));
-                } else if let Some(p) = a.name.strip_prefix("xmlns:") {
-                    ns.push((p.to_string(), Arc::from(&*a.value)));
+                let (key, value) = (dom.s(a.name), dom.s(a.value));
+                if key == "xmlns" {
+                    ns.push((String::new(), Arc::from(value)));
+                } else if let Some(p) = key.strip_prefix("xmlns:") {
+                    ns.push((p.to_string(), Arc::from(value)));
                 }
             }
             let prefix = name.split_once(':').map_or("", |(p, _)| p);
             let el_ns = resolve(ns, prefix);
             let nid = doc.push_element(name, el_ns.as_deref(), span);
             for a in attrs {
-                let a_ns = a
-                    .name
+                let key = dom.s(a.name);
+                let a_ns = key
                     .split_once(':')
                     .and_then(|(p, _)| (p != "xmlns").then(|| resolve(ns, p)).flatten());
-                doc.push_attr(nid, &a.name, a_ns.as_deref(), &a.value, a.span);
+                doc.push_attr(nid, key, a_ns.as_deref(), dom.s(a.value), a.span);
             }
             nid
         }
-        DKind::Text(t) => doc.push_text(t, false, span),
-        DKind::CData(t) => doc.push_text(t, true, span),
-        DKind::Comment(c) => doc.push_comment(c, span),
-        DKind::Pi(p) => doc.push_pi(p, span),
-        DKind::DocType(d) => doc.push_doctype(d, span),
+        DKind::Text(t) => doc.push_text(dom.s(t), false, span),
+        DKind::CData(t) => doc.push_text(dom.s(t), true, span),
+        DKind::Comment(c) => doc.push_comment(dom.s(c), span),
+        DKind::Pi(p) => doc.push_pi(dom.s(p), span),
+        DKind::DocType(d) => doc.push_doctype(dom.s(d), span),
     };
     chains.push(dom.chain(id));
     for c in dom.children(id) {

@@ -1,12 +1,48 @@
 //! The in-order single pass: a port of the reference's `eval_all` and
 //! the handlers it dispatches to.
 
-use super::dom::{DKind, Id, Str, is_blank};
+use super::dom::{DKind, Id, is_blank};
 use super::error::{XError, XResult};
 use super::table::{self, Entry, TableRef, eval_in, eval_in_into};
 use super::{Expander, MTableRef, codes};
 use crate::diag::Limit;
 use crate::xacro::eval::{EvalError, Value, get_boolean_value, py_str};
+
+/// What an element is to the pass, by its tag.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Tag {
+    InsertBlock,
+    Include,
+    Property,
+    Macro,
+    Arg,
+    Element,
+    Attribute,
+    If,
+    Unless,
+    /// `xacro:call`, or any other `xacro:` name: a macro call.
+    Call,
+    /// Not a `xacro:` element.
+    Plain,
+}
+
+impl Tag {
+    fn of(tag: &str) -> Tag {
+        match tag {
+            "xacro:insert_block" => Tag::InsertBlock,
+            "xacro:include" => Tag::Include,
+            "xacro:property" => Tag::Property,
+            "xacro:macro" => Tag::Macro,
+            "xacro:arg" => Tag::Arg,
+            "xacro:element" => Tag::Element,
+            "xacro:attribute" => Tag::Attribute,
+            "xacro:if" => Tag::If,
+            "xacro:unless" => Tag::Unless,
+            t if t.starts_with("xacro:") => Tag::Call,
+            _ => Tag::Plain,
+        }
+    }
+}
 
 impl Expander<'_> {
     /// `eval_all(node, macros, symbols)`.
@@ -40,43 +76,43 @@ impl Expander<'_> {
         while let Some(n) = cur {
             self.check_size(n)?;
             let next = self.dom.next_sibling(n);
-            match self.dom.kind(n) {
+            match self.dom.kind(n).copied() {
                 Some(DKind::Element { name, .. }) => {
-                    let name = name.clone();
+                    let tag = Tag::of(self.dom.s(name));
                     eval_comments = false;
-                    let again = self.element(n, &name, macros, symbols)?;
+                    let again = self.element(n, tag, macros, symbols)?;
                     self.flush_messages(Some(n));
                     if again {
                         continue; // xacro:element: re-process the renamed node
                     }
                 }
-                Some(DKind::Text(t)) if has_dollar(t) => {
-                    let t = t.clone();
+                Some(DKind::Text(t)) if has_dollar(self.dom.s(t)) => {
                     let mut buf = std::mem::take(&mut self.buf);
                     buf.clear();
-                    let r = eval_in_into(&t, symbols, &self.sh, &mut buf)
+                    let r = eval_in_into(self.dom.s(t), symbols, &self.sh, &mut buf)
                         .map_err(|e| self.eval_error(e, self.dom.span(n)));
                     if r.is_ok() {
                         if !is_blank(&buf) {
                             eval_comments = false;
                         }
+                        let v = self.dom.make(&buf);
                         if let Some(DKind::Text(d)) = self.dom.kind_mut(n) {
-                            *d = Str::from(buf.as_str());
+                            *d = v;
                         }
                     }
                     self.buf = buf;
                     r?;
                 }
                 // No `$`: evaluating gives the text back.
-                Some(DKind::Text(t)) if !is_blank(t) => eval_comments = false,
+                Some(DKind::Text(t)) if !is_blank(self.dom.s(t)) => eval_comments = false,
                 Some(DKind::Text(_)) => {}
                 Some(DKind::Comment(c)) => {
-                    if c.contains("xacro:eval-comments") {
-                        eval_comments = !c.contains("xacro:eval-comments:off");
+                    let text = self.dom.s(c);
+                    if text.contains("xacro:eval-comments") {
+                        eval_comments = !text.contains("xacro:eval-comments:off");
                         self.dom.detach(n);
                     } else if eval_comments {
-                        let c = c.clone();
-                        let v = self.eval_str(&c, symbols, n)?;
+                        let v = self.eval_str(text, symbols, n)?;
                         if v.contains("--") || v.ends_with('-') {
                             return Err(self.err(
                                 n,
@@ -86,8 +122,9 @@ impl Expander<'_> {
                                 ),
                             ));
                         }
+                        let v = self.dom.make(&v);
                         if let Some(DKind::Comment(d)) = self.dom.kind_mut(n) {
-                            *d = v.into();
+                            *d = v;
                         }
                     }
                 }
@@ -100,17 +137,16 @@ impl Expander<'_> {
 
     fn eval_attrs(&mut self, node: Id, symbols: &TableRef) -> XResult<()> {
         let mut i = 0;
-        while let Some(a) = self.dom.attrs(node).get(i) {
-            if a.name.starts_with("xacro:") {
+        while let Some(&a) = self.dom.attrs(node).get(i) {
+            if self.dom.s(a.name).starts_with("xacro:") {
                 self.dom.remove_attr_at(node, i);
                 continue;
             }
-            if has_dollar(&a.value) {
-                let (text, span) = (a.value.clone(), a.span);
+            if has_dollar(self.dom.s(a.value)) {
                 let mut buf = std::mem::take(&mut self.buf);
                 buf.clear();
-                let r = eval_in_into(&text, symbols, &self.sh, &mut buf)
-                    .map_err(|e| self.eval_error(e, span));
+                let r = eval_in_into(self.dom.s(a.value), symbols, &self.sh, &mut buf)
+                    .map_err(|e| self.eval_error(e, a.span));
                 if r.is_ok() {
                     self.dom.set_attr_at(node, i, &buf);
                 }
@@ -146,17 +182,17 @@ impl Expander<'_> {
     fn element(
         &mut self,
         n: Id,
-        tag: &str,
+        tag: Tag,
         macros: &MTableRef,
         symbols: &TableRef,
     ) -> XResult<bool> {
         match tag {
-            "xacro:insert_block" => self.insert_block(n, macros, symbols)?,
-            "xacro:include" => self.process_include(n, macros, symbols)?,
-            "xacro:property" => self.grab_property(n, symbols)?,
-            "xacro:macro" => self.grab_macro(n, macros)?,
-            "xacro:arg" => self.xacro_arg(n, symbols)?,
-            "xacro:element" => {
+            Tag::InsertBlock => self.insert_block(n, macros, symbols)?,
+            Tag::Include => self.process_include(n, macros, symbols)?,
+            Tag::Property => self.grab_property(n, symbols)?,
+            Tag::Macro => self.grab_macro(n, macros)?,
+            Tag::Arg => self.xacro_arg(n, symbols)?,
+            Tag::Element => {
                 let [raw] = self.reqd_attrs(n, ["xacro:name"])?;
                 let v = self.eval_attr(n, "xacro:name", &raw, symbols)?;
                 if !v.truthy() {
@@ -168,7 +204,7 @@ impl Expander<'_> {
                 self.dom.rename(n, &name);
                 return Ok(true);
             }
-            "xacro:attribute" => {
+            Tag::Attribute => {
                 let [name, value] = self.reqd_attrs(n, ["name", "value"])?;
                 let name = self.eval_attr(n, "name", &name, symbols)?;
                 let value = self.eval_attr(n, "value", &value, symbols)?;
@@ -195,17 +231,18 @@ impl Expander<'_> {
                 self.check_name(n, "xacro:attribute", "attribute", &name)?;
                 if let Some(p) = self.dom.parent(n) {
                     let span = self.dom.span(n);
+                    let value = self.dom.make(&value);
                     self.dom.set_attr(p, &name, value, span);
                 }
                 self.dom.detach(n);
             }
-            "xacro:if" | "xacro:unless" => {
+            Tag::If | Tag::Unless => {
                 self.remove_previous_comments(n);
                 let [cond] = self.check_attrs(n, ["value"], [])?;
                 let v = self.eval_attr(n, "value", &cond, symbols)?;
                 let mut keep = get_boolean_value(&v, &cond)
                     .map_err(|e| self.eval_error(e, self.dom.attr_span(n, "value")))?;
-                if tag == "xacro:unless" {
+                if tag == Tag::Unless {
                     keep = !keep;
                 }
                 if keep {
@@ -215,10 +252,8 @@ impl Expander<'_> {
                     self.dom.detach(n);
                 }
             }
-            _ if tag == "xacro:call" || tag.starts_with("xacro:") => {
-                self.handle_macro_call(n, macros, symbols)?
-            }
-            _ => self.eval_all(n, macros, symbols)?,
+            Tag::Call => self.handle_macro_call(n, macros, symbols)?,
+            Tag::Plain => self.eval_all(n, macros, symbols)?,
         }
         Ok(false)
     }
@@ -259,7 +294,8 @@ impl Expander<'_> {
         let mut prev = self.dom.prev_sibling(node);
         while let Some(p) = prev {
             let mut q = Some(p);
-            if let Some(DKind::Text(t)) = self.dom.kind(p) {
+            if let Some(&DKind::Text(t)) = self.dom.kind(p) {
+                let t = self.dom.s(t);
                 if !t.is_empty() && is_blank(t) && t.matches('\n').count() <= 1 {
                     q = self.dom.prev_sibling(p);
                 }
@@ -328,7 +364,7 @@ impl Expander<'_> {
             .dom
             .attrs(n)
             .iter()
-            .map(|a| a.name.to_string())
+            .map(|a| self.dom.s(a.name).to_string())
             .filter(|a| {
                 !required.contains(&a.as_str())
                     && !optional.contains(&a.as_str())

@@ -74,24 +74,24 @@ fn escape(s: &str, out: &mut String) {
 }
 
 fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
-    match dom.kind(id) {
+    match dom.kind(id).copied() {
         Some(DKind::Element { name, attrs }) => {
-            let attrs = dom.attr_list(*attrs);
+            let (name, attrs) = (dom.s(name), dom.attr_list(attrs));
             indent_to(depth, out);
             out.push('<');
             out.push_str(name);
             let write_attr = |a: &super::dom::DAttr, out: &mut String| {
                 out.push(' ');
-                out.push_str(&a.name);
+                out.push_str(dom.s(a.name));
                 out.push_str("=\"");
-                escape(&a.value, out);
+                escape(dom.s(a.value), out);
                 out.push('"');
             };
-            if attrs.is_sorted_by(|a, b| a.name <= b.name) {
+            if attrs.is_sorted_by(|a, b| dom.s(a.name) <= dom.s(b.name)) {
                 attrs.iter().for_each(|a| write_attr(a, out));
             } else {
                 let mut sorted: Vec<_> = attrs.iter().collect();
-                sorted.sort_by(|a, b| a.name.cmp(&b.name));
+                sorted.sort_by(|a, b| dom.s(a.name).cmp(dom.s(b.name)));
                 sorted.into_iter().for_each(|a| write_attr(a, out));
             }
             let Some(first) = dom.first_child(id) else {
@@ -99,9 +99,9 @@ fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
                 return;
             };
             if dom.next_sibling(first).is_none() {
-                if let Some(DKind::Text(t)) = dom.kind(first) {
+                if let Some(&DKind::Text(t)) = dom.kind(first) {
                     out.push('>');
-                    escape(t, out);
+                    escape(dom.s(t), out);
                     out.push_str("</");
                     out.push_str(name);
                     out.push_str(">\n");
@@ -110,8 +110,8 @@ fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
             }
             out.push_str(">\n");
             for k in dom.children(id) {
-                if let Some(DKind::Text(t)) = dom.kind(k) {
-                    if super::dom::is_blank(t) {
+                if let Some(&DKind::Text(t)) = dom.kind(k) {
+                    if super::dom::is_blank(dom.s(t)) {
                         continue;
                     }
                 }
@@ -124,29 +124,29 @@ fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
         }
         Some(DKind::Text(t)) => {
             indent_to(depth, out);
-            escape(t, out);
+            escape(dom.s(t), out);
             out.push('\n');
         }
         Some(DKind::CData(c)) => {
             out.push_str("<![CDATA[");
-            out.push_str(c);
+            out.push_str(dom.s(c));
             out.push_str("]]>");
         }
         Some(DKind::Comment(c)) => {
             indent_to(depth, out);
             out.push_str("<!--");
-            out.push_str(c);
+            out.push_str(dom.s(c));
             out.push_str("-->\n");
         }
         Some(DKind::Pi(p)) => {
             indent_to(depth, out);
             out.push_str("<?");
-            out.push_str(p);
+            out.push_str(dom.s(p));
             out.push_str("?>\n");
         }
         Some(DKind::DocType(d)) => {
             out.push_str("<!DOCTYPE ");
-            out.push_str(d.trim());
+            out.push_str(dom.s(d).trim());
             out.push_str(">\n");
         }
         None => {}
