@@ -219,6 +219,10 @@ pub struct Dom {
     /// (most names of a description are a few dozen words met again and
     /// again): a hit costs a compare, not a hash lookup.
     recent: Vec<Option<Str>>,
+    /// Leave out the indentation between plain elements when importing
+    /// (see [`indentation`]): for a text output only. A document keeps
+    /// it (`convert --to urdf` writes the document's text as it is).
+    drop_indentation: bool,
 }
 
 /// Bytes of made text reserved up front (address space until written,
@@ -226,6 +230,15 @@ pub struct Dom {
 const MADE_UP_FRONT: usize = 1 << 18;
 
 impl Dom {
+    /// An empty Dom; `text_only` when only the text output is wanted
+    /// (the indentation between plain elements is then not imported).
+    pub fn for_text_only(text_only: bool) -> Dom {
+        Dom {
+            drop_indentation: text_only,
+            ..Dom::default()
+        }
+    }
+
     /// Number of nodes ever allocated.
     pub fn len(&self) -> usize {
         self.nodes.len()
@@ -877,7 +890,14 @@ impl Dom {
         let span = doc.span(nid)?;
         let id = self.alloc(kind, span, chain);
         if let NodeKind::Element(e) = n {
-            for c in e.children() {
+            let mut prev: Option<NodeId> = None;
+            let mut kids = e.children().peekable();
+            while let Some(c) = kids.next() {
+                let (before, after) = (prev.replace(c), kids.peek().copied());
+                let alone = before.is_none() && after.is_none();
+                if self.drop_indentation && !alone && indentation(doc, before, c, after) {
+                    continue;
+                }
                 if let Some(cid) = self.import_node(doc, buf, c, chain, false) {
                     self.append_merging_text(id, cid);
                 }
@@ -885,6 +905,27 @@ impl Dom {
         }
         Some(id)
     }
+}
+
+/// Whether child `c` is white space between plain elements (or between
+/// one and its parent's start or end), which the pass never reads and
+/// the text output never writes, so a text-only expansion does not
+/// import it: a fifth of the nodes of PR2's expansion were this.
+///
+/// Such text is written only when it is its element's only child (the
+/// caller keeps that), and read only by `remove_previous_comments`, next
+/// to a comment (kept: a neighbour that is not a plain element). A plain
+/// element (not `xacro:`) is never removed, so the text could never
+/// become an only child, nor find a comment beside it.
+fn indentation(doc: &Document, before: Option<NodeId>, c: NodeId, after: Option<NodeId>) -> bool {
+    let plain = |n: Option<NodeId>| match n.map(|n| doc.node(n)) {
+        None => true,
+        Some(Some(NodeKind::Element(e))) => !e.name().starts_with("xacro:"),
+        Some(_) => false,
+    };
+    matches!(doc.node(c), Some(NodeKind::Text { value, cdata: false }) if is_blank(value))
+        && plain(before)
+        && plain(after)
 }
 
 /// XML's end-of-line handling (XML 1.0 §2.11), which expat applies for the
@@ -943,6 +984,63 @@ mod tests {
             len: 3,
         };
         assert_eq!(d.s(stray), "");
+    }
+
+    #[test]
+    fn text_only_expansions_write_what_document_ones_write() {
+        // A text-only expansion (`capstan expand`) leaves indentation
+        // between plain elements out of the DOM: the text must not change.
+        use crate::source::{PackageResolver, SourceMap};
+        use crate::xacro::expand::{ExpandOptions, expand_file};
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut files = crate::xml::repository_files(&["xacro"]);
+        files.push(root.join("bench/pr2/share/pr2_description/robots/pr2.urdf.xacro"));
+        let mut resolver = PackageResolver::new();
+        let pr2 = root.join("bench/pr2/share/pr2_description");
+        resolver.add_package("pr2_description", pr2);
+        let run = |path: &std::path::Path, document: bool| {
+            let opts = ExpandOptions {
+                document,
+                ..ExpandOptions::default()
+            };
+            let x = expand_file(path, &mut SourceMap::new(), &resolver, &opts);
+            (x.text, format!("{:?}", x.diags), x.deps)
+        };
+        let mut written = 0;
+        for f in &files {
+            let text_only = run(f, false);
+            assert_eq!(text_only, run(f, true), "{}", f.display());
+            written += usize::from(text_only.0.is_some());
+        }
+        assert!(written >= 50, "only {written} files expanded");
+    }
+
+    #[test]
+    fn indentation_is_left_out_of_text_only_imports_only() {
+        let src = "<r>\n  <a/>\n  <b>\n  </b>\n  <!-- c -->\n  <xacro:m/>\n</r>";
+        let text = crate::source::Text::from(src.to_string());
+        let (doc, _) = crate::xml::parse(&text, crate::source::FileId::new(0), &Default::default());
+        let doc = doc.unwrap();
+        let count = |text_only: bool| {
+            let mut d = Dom::for_text_only(text_only);
+            let (_, root) = d.import(&doc, 0);
+            let kids: Vec<Id> = d.children(root.unwrap()).collect();
+            let texts = kids
+                .iter()
+                .filter(|&&k| d.text(k).is_some_and(is_blank))
+                .count();
+            let b = kids
+                .iter()
+                .find(|&&k| d.tag(k) == Some("b"))
+                .copied()
+                .unwrap();
+            (kids.len(), texts, d.children(b).count())
+        };
+        // a, b, the comment, xacro:m and the five texts between them
+        assert_eq!(count(false), (9, 5, 1));
+        // the texts between r's start, a and b go; the ones beside the
+        // comment and the macro call stay; b's only child stays
+        assert_eq!(count(true), (7, 3, 1));
     }
 
     #[test]

@@ -376,7 +376,7 @@ fn expand_here(
         found: RefCell::default(),
     });
     let mut x = Expander {
-        dom: Dom::default(),
+        dom: Dom::for_text_only(!opts.document),
         sh: sh.clone(),
         sources,
         prefetch,
