@@ -12,7 +12,8 @@
 //! into seeds, and lets libFuzzer mutate each file on its own.
 //!
 //! Errors are fine (they must be diagnostics); panics, hangs and memory
-//! blow-ups are not. The expanded document is read as URDF too.
+//! blow-ups are not. The expanded document is read as URDF too, and a
+//! text-only expansion of the same files must write the same text.
 #![no_main]
 
 mod common;
@@ -72,6 +73,7 @@ fuzz_target!(|set: FileSet| {
         ..common::expand_options(fs)
     };
     let mut sources = SourceMap::new();
+    let main = set.main.clone();
     let x = expand_text(
         Path::new("robot.urdf.xacro"),
         set.main,
@@ -79,6 +81,26 @@ fuzz_target!(|set: FileSet| {
         &PackageResolver::new(),
         &opts,
     );
+    // A text-only expansion (`capstan expand`) leaves the indentation
+    // between plain elements out of its DOM: it must write the same text
+    // (unless a limit stopped either, which counts nodes).
+    let text_only = ExpandOptions {
+        document: false,
+        ..opts.clone()
+    };
+    let y = expand_text(
+        Path::new("robot.urdf.xacro"),
+        main,
+        &mut SourceMap::new(),
+        &PackageResolver::new(),
+        &text_only,
+    );
+    let limited = |diags: &[capstan::diag::Diagnostic]| {
+        diags.iter().any(|d| d.code == capstan::diag::codes::RESOURCE_LIMIT)
+    };
+    if !limited(&x.diags) && !limited(&y.diags) {
+        assert_eq!(x.text, y.text, "text-only and document expansions differ");
+    }
     if let Some(doc) = &x.doc {
         let _ = capstan::urdf::read(doc);
         for id in 0..doc.len() {
