@@ -46,7 +46,7 @@ enum Buf {
 /// the copies were a fifth of the expansion's page faults). A node is 60
 /// bytes since texts became [`Str`] handles (a page a node list touches
 /// costs the kernel about 2.6 µs on the benchmark machine: BENCHMARKS.md,
-/// first stop of 2026-12-19).
+/// sixth stop of 2026-12-18).
 const NODES_UP_FRONT: usize = 1 << 15;
 const ATTRS_UP_FRONT: usize = 1 << 13;
 
