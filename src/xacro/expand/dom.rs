@@ -351,14 +351,6 @@ impl Dom {
         }
     }
 
-    /// The text of a text, CDATA or comment node.
-    pub fn text(&self, id: Id) -> Option<&str> {
-        match &self.nodes.get(id)?.kind {
-            DKind::Text(t) | DKind::CData(t) | DKind::Comment(t) => Some(self.s(*t)),
-            _ => None,
-        }
-    }
-
     /// Whether `id` is an element.
     pub fn is_element(&self, id: Id) -> bool {
         self.tag(id).is_some()
@@ -958,6 +950,14 @@ pub fn is_blank(s: &str) -> bool {
 mod tests {
     use super::*;
 
+    /// The text of a text node.
+    fn text_of(d: &Dom, id: Id) -> Option<&str> {
+        match d.kind(id)? {
+            DKind::Text(t) => Some(d.s(*t)),
+            _ => None,
+        }
+    }
+
     #[test]
     fn nodes_and_attributes_stay_small() {
         // Most of an expansion's memory is these two lists (see NODES_UP_FRONT).
@@ -1027,7 +1027,7 @@ mod tests {
             let kids: Vec<Id> = d.children(root.unwrap()).collect();
             let texts = kids
                 .iter()
-                .filter(|&&k| d.text(k).is_some_and(is_blank))
+                .filter(|&&k| text_of(&d, k).is_some_and(is_blank))
                 .count();
             let b = kids
                 .iter()
@@ -1094,6 +1094,6 @@ mod tests {
         ));
         let link = d.first_child_element(root).unwrap();
         assert_eq!(d.attr(link, "name"), Some("a"));
-        assert_eq!(d.text(d.first_child(root).unwrap()), Some("\n  "));
+        assert_eq!(text_of(&d, d.first_child(root).unwrap()), Some("\n  "));
     }
 }

@@ -164,11 +164,26 @@ fn normalise(path: &Path) -> PathBuf {
     out.iter().collect()
 }
 
+/// Expands `text`, the file at `path`, reading every other file from
+/// `files` and nothing from the disk (for the expander's tests).
+#[cfg(test)]
+pub(super) fn expand_with(
+    files: std::sync::Arc<dyn Files>,
+    path: &str,
+    text: &str,
+) -> super::Expansion {
+    let opts = super::ExpandOptions {
+        files,
+        ..Default::default()
+    };
+    let mut sources = crate::source::SourceMap::new();
+    let resolver = PackageResolver::new();
+    super::expand_text(Path::new(path), text.into(), &mut sources, &resolver, &opts)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::source::SourceMap;
-    use crate::xacro::expand::{ExpandOptions, expand_text};
     use std::sync::Arc;
 
     #[test]
@@ -190,18 +205,7 @@ mod tests {
             <xacro:include filename=\"missing.xacro\" optional=\"true\"/>\n\
             <link name=\"y${xacro.load_yaml('$(find pkg)/p.yaml')['k']}\"/>\n\
             </robot>";
-        let opts = ExpandOptions {
-            files: Arc::new(fs),
-            ..Default::default()
-        };
-        let mut sm = SourceMap::new();
-        let x = expand_text(
-            Path::new("main.xacro"),
-            main.into(),
-            &mut sm,
-            &PackageResolver::new(),
-            &opts,
-        );
+        let x = expand_with(Arc::new(fs), "main.xacro", main);
         assert!(!x.diags.iter().any(|d| d.is_error()), "{:?}", x.diags);
         let text = x.text.unwrap_or_default();
         for name in ["\"b\"", "\"a\"", "\"g1\"", "\"g2\"", "\"y7\""] {
@@ -211,17 +215,7 @@ mod tests {
         assert!(x.deps.iter().any(|d| d.ends_with("p.yaml")), "{:?}", x.deps);
 
         // Nothing else exists: a missing include is an error, not a disk read.
-        let opts = ExpandOptions {
-            files: Arc::new(MemoryFiles::new()),
-            ..Default::default()
-        };
-        let x = expand_text(
-            Path::new("main.xacro"),
-            main.into(),
-            &mut sm,
-            &PackageResolver::new(),
-            &opts,
-        );
+        let x = expand_with(Arc::new(MemoryFiles::new()), "main.xacro", main);
         let e = x.diags.iter().find(|d| d.is_error());
         assert!(
             e.is_some_and(|d| d.message.contains("No such file")),

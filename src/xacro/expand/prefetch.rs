@@ -511,8 +511,6 @@ mod tests {
     /// before the reading ahead does, and this passes either way.)
     #[test]
     fn a_panic_while_reading_ahead_stays_inside_the_expansion() {
-        use crate::source::SourceMap;
-        use crate::xacro::expand::{ExpandOptions, expand_text};
         let mut files = MemoryFiles::new();
         // The thread reading ahead meets boom.xacro as soon as it has read
         // a.xacro, while the pass is still evaluating a.xacro's property.
@@ -523,19 +521,9 @@ mod tests {
              <x v='${slow}'/><xacro:include filename='boom.xacro'/></a>",
         );
         files.insert("d/boom.xacro", "<b/>");
-        let opts = ExpandOptions {
-            files: std::sync::Arc::new(Boom(files)),
-            ..ExpandOptions::default()
-        };
         let top = "<r xmlns:xacro='http://www.ros.org/wiki/xacro'><xacro:include filename='a.xacro'/></r>";
-        let mut sources = SourceMap::new();
-        let x = expand_text(
-            Path::new("d/top.xacro"),
-            top.to_string(),
-            &mut sources,
-            &PackageResolver::default(),
-            &opts,
-        );
+        let x =
+            super::super::files::expand_with(std::sync::Arc::new(Boom(files)), "d/top.xacro", top);
         assert!(x.text.is_none());
         assert!(
             x.diags.iter().any(|d| d.message.contains("internal error")),
