@@ -48,8 +48,11 @@ fn write_repr(v: &Value, out: &mut String) {
         Value::None => out.push_str("None"),
         Value::Bool(true) => out.push_str("True"),
         Value::Bool(false) => out.push_str("False"),
-        Value::Int(i) => out.push_str(&i.to_string()),
-        Value::Float(f) => out.push_str(&float_repr(*f)),
+        Value::Int(i) => {
+            use std::fmt::Write;
+            let _ = write!(out, "{i}");
+        }
+        Value::Float(f) => write_float_repr(*f, true, false, out),
         Value::Str(s) => out.push_str(&str_repr(s)),
         Value::List(items) | Value::YamlList(items) => write_seq(items, "[", "]", out),
         Value::Tuple(items) if items.len() == 1 => write_seq(items, "(", ",)", out),
@@ -121,56 +124,105 @@ pub fn float_repr(f: f64) -> String {
 /// `PyOS_double_to_string(f, 'r', 0, flags)`: `add_dot_zero` is
 /// `Py_DTSF_ADD_DOT_0` (`1.0`, not `1`), `sign` is `Py_DTSF_SIGN` (`+1`).
 pub fn float_repr_flags(f: f64, add_dot_zero: bool, sign: bool) -> String {
+    let mut out = String::with_capacity(24);
+    write_float_repr(f, add_dot_zero, sign, &mut out);
+    out
+}
+
+/// [`float_repr_flags`] appended to `out`, with nothing allocated for a
+/// value written in positional form (about one float in six of PR2's
+/// expansion went through the digits of `{:e}`).
+fn write_float_repr(f: f64, add_dot_zero: bool, sign: bool, out: &mut String) {
     let plus = if sign { "+" } else { "" };
     if f.is_nan() {
-        return format!("{plus}nan");
+        out.push_str(plus);
+        out.push_str("nan");
+        return;
     }
     if f.is_infinite() {
-        return if f > 0.0 {
-            format!("{plus}inf")
-        } else {
-            "-inf".into()
-        };
+        out.push_str(if f > 0.0 { plus } else { "-" });
+        out.push_str("inf");
+        return;
     }
     if let Some((m, k)) = short_decimal(f) {
-        let mut out = String::with_capacity(24);
         out.push_str(if f < 0.0 { "-" } else { plus });
         let p = 10u64.pow(k);
         let (int, frac) = (m / p, m % p);
-        push_digits(int, 0, &mut out);
+        push_digits(int, 0, out);
         if k > 0 {
             out.push('.');
-            push_digits(frac, k as usize, &mut out);
+            push_digits(frac, k as usize, out);
         } else if add_dot_zero {
             out.push_str(".0");
         }
-        return out;
+        return;
     }
-    general_repr(f, add_dot_zero, plus)
+    write_general(f, add_dot_zero, plus, out);
 }
 
-/// [`float_repr_flags`] of a finite `f` from its shortest digits.
-fn general_repr(f: f64, add_dot_zero: bool, plus: &str) -> String {
+/// [`write_float_repr`] of a finite `f` from its shortest digits.
+fn write_general(f: f64, add_dot_zero: bool, plus: &str, out: &mut String) {
     let (neg, digits, exp) = shortest_digits(f);
-    let sign = if neg { "-" } else { plus };
     let decpt = exp + 1;
+    out.push_str(if neg { "-" } else { plus });
     if decpt > -4 && decpt <= 16 {
-        let mut out = String::with_capacity(sign.len() + digits.len() + 8);
-        out.push_str(sign);
-        place_point(&digits, decpt, add_dot_zero, &mut out);
-        out
+        place_point(digits.as_str(), decpt, add_dot_zero, out);
     } else {
-        format!("{sign}{}", sci(&digits, exp))
+        out.push_str(&sci(digits.as_str(), exp));
     }
 }
 
-/// Shortest round-trip decimal digits of `|f|` and the exponent of the first digit.
-fn shortest_digits(f: f64) -> (bool, String, i32) {
-    let s = format!("{:e}", f);
-    let neg = s.starts_with('-');
-    let body = s.trim_start_matches('-');
+/// Text of at most [`Small::CAP`] bytes, kept on the stack.
+struct Small {
+    bytes: [u8; Small::CAP],
+    len: usize,
+}
+
+impl Small {
+    /// More than the longest `{:e}` of an `f64`
+    /// (`-2.2250738585072014e-308`, 24 bytes).
+    const CAP: usize = 40;
+
+    fn new() -> Small {
+        Small {
+            bytes: [0; Small::CAP],
+            len: 0,
+        }
+    }
+
+    fn as_str(&self) -> &str {
+        self.bytes
+            .get(..self.len)
+            .and_then(|b| std::str::from_utf8(b).ok())
+            .unwrap_or("")
+    }
+}
+
+impl std::fmt::Write for Small {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        let end = self.len + s.len();
+        let to = self.bytes.get_mut(self.len..end).ok_or(std::fmt::Error)?;
+        to.copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// Shortest round-trip decimal digits of `|f|` and the exponent of the
+/// first digit.
+fn shortest_digits(f: f64) -> (bool, Small, i32) {
+    use std::fmt::Write;
+    let mut s = Small::new();
+    // (cannot fail: no `{:e}` of an f64 is longer than `Small::CAP`)
+    let _ = write!(s, "{f:e}");
+    let text = s.as_str();
+    let neg = text.starts_with('-');
+    let body = text.trim_start_matches('-');
     let (mant, exp) = body.split_once('e').unwrap_or((body, "0"));
-    let digits: String = mant.chars().filter(|c| *c != '.').collect();
+    let mut digits = Small::new();
+    for part in mant.split('.') {
+        let _ = digits.write_str(part);
+    }
     (neg, digits, exp.parse().unwrap_or(0))
 }
 
@@ -976,8 +1028,26 @@ mod tests {
             }
         }
         vals.extend(more);
+        let general_repr = |v: f64, dot: bool, plus: &str| {
+            let mut out = String::new();
+            write_general(v, dot, plus, &mut out);
+            out
+        };
         let mut hits = 0;
         for v in vals.into_iter().filter(|v| v.is_finite()) {
+            // The digits read on the stack are those of `{:e}`'s text.
+            let text = format!("{v:e}");
+            let body = text.trim_start_matches('-');
+            let (mant, exp) = body.split_once('e').unwrap();
+            let (neg, digits, e) = shortest_digits(v);
+            assert_eq!(
+                (neg, digits.as_str(), e),
+                (
+                    text.starts_with('-'),
+                    mant.replace('.', "").as_str(),
+                    exp.parse().unwrap()
+                ),
+            );
             for (dot, plus) in [(true, ""), (false, ""), (false, "+")] {
                 let want = general_repr(v, dot, plus);
                 assert_eq!(float_repr_flags(v, dot, plus == "+"), want, "{v:e}");

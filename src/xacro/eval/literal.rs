@@ -146,25 +146,27 @@ pub fn typed_literal(value: &str) -> Option<Value> {
 ///
 /// `condition` is the original attribute text, used in the error message.
 pub fn get_boolean_value(value: &Value, condition: &str) -> EvalResult<bool> {
-    let err = || {
-        EvalError::new(
-            super::error::ErrorKind::Xacro,
-            format!(
-                "Xacro conditional \"{condition}\" evaluated to \"{}\", which is not a boolean expression.",
-                super::format::py_str(value)
-            ),
-        )
-    };
     match value {
-        Value::Str(s) => match &**s {
-            "true" | "True" => Ok(true),
-            "false" | "False" => Ok(false),
-            other => match parse_py_int(other, 10) {
-                Ok(Some(i)) => Ok(i != 0),
-                _ => Err(err()),
-            },
-        },
+        Value::Str(s) => get_boolean_text(s, condition),
         other => Ok(other.truthy()),
+    }
+}
+
+/// [`get_boolean_value`] of a string value, read in place: what a
+/// condition with no `$` evaluates to.
+pub fn get_boolean_text(text: &str, condition: &str) -> EvalResult<bool> {
+    match text {
+        "true" | "True" => Ok(true),
+        "false" | "False" => Ok(false),
+        other => match parse_py_int(other, 10) {
+            Ok(Some(i)) => Ok(i != 0),
+            _ => Err(EvalError::new(
+                super::error::ErrorKind::Xacro,
+                format!(
+                    "Xacro conditional \"{condition}\" evaluated to \"{text}\", which is not a boolean expression."
+                ),
+            )),
+        },
     }
 }
 

@@ -39,7 +39,7 @@ pub use error::{ErrorKind, EvalError, EvalResult};
 pub use format::{float_repr, py_repr, py_str, write_py_str};
 pub use host::{EmptyScope, MessageLevel, NoSubst, Scope, SubstArgs};
 pub use limits::Limits;
-pub use literal::{convert_auto, eval_literal, get_boolean_value, typed_literal};
+pub use literal::{convert_auto, eval_literal, get_boolean_text, get_boolean_value, typed_literal};
 pub use parser::parse_expr;
 pub use text::{
     Piece, eval_expr, eval_expr_with, eval_extension, eval_text, eval_text_into, eval_text_str,

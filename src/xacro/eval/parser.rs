@@ -81,16 +81,20 @@ fn is_keyword(n: &str) -> bool {
     KEYWORDS.contains(&n)
 }
 
+/// What [`Parser::peek`] reads past the last token.
+static END: Token = Token {
+    tok: Tok::End,
+    pos: 0,
+};
+
 impl Parser {
-    fn peek(&self) -> Token {
+    /// The current token, read in place: looking ahead copies no text
+    /// (a cloning peek was a tenth of the allocations of expanding PR2).
+    fn peek(&self) -> &Token {
         self.toks
             .get(self.i)
             .or_else(|| self.toks.last())
-            .cloned()
-            .unwrap_or(Token {
-                tok: Tok::End,
-                pos: 0,
-            })
+            .unwrap_or(&END)
     }
 
     fn pos(&self) -> usize {
@@ -98,7 +102,7 @@ impl Parser {
     }
 
     fn advance(&mut self) -> Token {
-        let t = self.peek();
+        let t = self.peek().clone();
         if self.i < self.toks.len() {
             self.i += 1;
         }
@@ -266,9 +270,9 @@ impl Parser {
     }
 
     fn ident(&mut self) -> EvalResult<String> {
-        let t = self.peek();
-        match t.tok {
-            Tok::Name(n) if !is_keyword(&n) => {
+        match &self.peek().tok {
+            Tok::Name(n) if !is_keyword(n) => {
+                let n = n.clone();
                 self.i += 1;
                 Ok(n)
             }
@@ -541,21 +545,24 @@ impl Parser {
     fn atom(&mut self) -> EvalResult<Expr> {
         let t = self.peek();
         let pos = t.pos;
-        let kind = match t.tok {
-            Tok::Int(i) => {
+        let kind = match &t.tok {
+            &Tok::Int(i) => {
                 self.i += 1;
                 ExprKind::Const(Value::Int(i))
             }
-            Tok::Float(f) => {
+            &Tok::Float(f) => {
                 self.i += 1;
                 ExprKind::Const(Value::Float(f))
             }
-            Tok::Imag(f) => {
+            &Tok::Imag(f) => {
                 self.i += 1;
                 ExprKind::Const(Value::Complex(0.0, f))
             }
             Tok::Str(_) => ExprKind::Const(Value::str(self.strings())),
-            Tok::Name(n) => return self.name_atom(n, pos),
+            Tok::Name(n) => {
+                let n = n.clone();
+                return self.name_atom(n, pos);
+            }
             Tok::Op("(") => {
                 self.i += 1;
                 return self.nested(|p| p.paren(pos));
@@ -583,8 +590,8 @@ impl Parser {
     /// Adjacent string literals concatenate.
     fn strings(&mut self) -> String {
         let mut s = String::new();
-        while let Tok::Str(part) = self.peek().tok {
-            s.push_str(&part);
+        while let Tok::Str(part) = &self.peek().tok {
+            s.push_str(part);
             self.i += 1;
         }
         s

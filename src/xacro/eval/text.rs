@@ -190,6 +190,18 @@ pub fn eval_text_with(
         // One plain-text piece: the text itself.
         return Ok(Value::str(text));
     }
+    // One piece (most texts with a `$`: a lone `${…}`): no lists.
+    if let Some((p, len)) = next_piece(text) {
+        if len == text.len() {
+            let r = match p {
+                Piece::Text(t) => Value::str(t),
+                Piece::Expr(e) => handle_expr(e, scope, subst, limits)?,
+                Piece::Extension(x) => handle_extension(x, scope, subst, limits)?,
+            };
+            super::value::check_expanded_size(&r, limits.max_size)?;
+            return Ok(r);
+        }
+    }
     let pieces = lex_text(text)?;
     let mut results = Vec::with_capacity(pieces.len());
     for p in pieces {
@@ -208,7 +220,7 @@ pub fn eval_text_with(
     }
     let mut out = String::new();
     for r in &results {
-        out.push_str(&py_str(r));
+        write_py_str(r, &mut out);
         if out.len() > limits.max_size {
             return Err(EvalError::limit(
                 Limit::MaxExprSize,
@@ -282,7 +294,10 @@ pub fn eval_text_into(
         }
         return Ok(());
     }
-    let mut results: Vec<Result<Value, &str>> = Vec::with_capacity(count);
+    // The first results are kept in place, the others in a list made only
+    // for a text of more pieces.
+    let mut first: [Option<Result<Value, &str>>; KEPT_PIECES] = Default::default();
+    let mut more: Vec<Result<Value, &str>> = Vec::new();
     let mut rest = text.get(kept_end..).unwrap_or("");
     for i in 0..count {
         let p = match kept.get_mut(i).and_then(Option::take) {
@@ -295,16 +310,21 @@ pub fn eval_text_into(
                 p
             }
         };
-        results.push(match p {
+        let r = match p {
             Piece::Text(t) => Err(t),
             p => Ok(eval_piece(p)?.unwrap_or(Value::None)),
-        });
+        };
+        match first.get_mut(i) {
+            Some(slot) => *slot = Some(r),
+            None => more.push(r),
+        }
     }
-    for r in results.iter().flatten() {
+    let results = || first.iter().flatten().chain(&more);
+    for r in results().flatten() {
         super::value::check_expanded_size(r, limits.max_size)?;
     }
     let start = out.len();
-    for r in &results {
+    for r in results() {
         match r {
             Ok(v) => write_py_str(v, out),
             Err(t) => out.push_str(t),
@@ -347,8 +367,14 @@ fn handle_extension(
     subst: &dyn SubstArgs,
     limits: &Limits,
 ) -> EvalResult<Value> {
-    let inner = py_str(&eval_text_with(body, scope, subst, limits)?);
-    let s = format!("$({inner})");
+    let s = if body.contains('$') {
+        format!(
+            "$({})",
+            py_str(&eval_text_with(body, scope, subst, limits)?)
+        )
+    } else {
+        format!("$({body})") // (a text with no `$` evaluates to itself)
+    };
     eval_extension(&s, subst, limits).map(Value::str)
 }
 
@@ -373,6 +399,9 @@ pub fn resolve_args(arg_str: &str, subst: &dyn SubstArgs, limits: &Limits) -> Ev
     }
     let all = ["env", "optenv", "dirname", "arg", "find"];
     let resolved = resolve_pass(arg_str, subst, &all)?;
+    if !resolved.contains('$') {
+        return Ok(resolved); // (no `$(find)` left for the second pass)
+    }
     resolve_pass(&resolved, subst, &["find"])
 }
 
