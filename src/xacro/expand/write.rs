@@ -73,6 +73,47 @@ fn escape(s: &str, out: &mut String) {
     out.push_str(rest);
 }
 
+/// Attributes sorted by name, as xacro's patched `writexml` writes them.
+fn write_attrs(dom: &Dom, attrs: &[super::dom::DAttr], out: &mut String) {
+    let write_attr = |a: &super::dom::DAttr, out: &mut String| {
+        out.push(' ');
+        out.push_str(dom.s(a.name));
+        out.push_str("=\"");
+        escape(dom.s(a.value), out);
+        out.push('"');
+    };
+    if attrs.is_sorted_by(|a, b| dom.s(a.name) <= dom.s(b.name)) {
+        attrs.iter().for_each(|a| write_attr(a, out));
+    } else if attrs.len() <= SORTED_IN_PLACE {
+        // A stable insertion sort of the few attributes' places.
+        let mut order = [0u8; SORTED_IN_PLACE];
+        for i in 1..attrs.len() {
+            let name = |k: u8| attrs.get(usize::from(k)).map_or("", |a| dom.s(a.name));
+            let mut j = i;
+            while j > 0 && order.get(j - 1).is_some_and(|&k| name(k) > name(i as u8)) {
+                order.swap(j - 1, j);
+                j -= 1;
+            }
+            if let Some(slot) = order.get_mut(j) {
+                *slot = i as u8;
+            }
+        }
+        for &k in order.iter().take(attrs.len()) {
+            if let Some(a) = attrs.get(usize::from(k)) {
+                write_attr(a, out);
+            }
+        }
+    } else {
+        let mut sorted: Vec<_> = attrs.iter().collect();
+        sorted.sort_by(|a, b| dom.s(a.name).cmp(dom.s(b.name)));
+        sorted.into_iter().for_each(|a| write_attr(a, out));
+    }
+}
+
+/// Most attributes an element may have for [`write_node`] to sort their
+/// places on the stack, not in a list of their own.
+const SORTED_IN_PLACE: usize = 16;
+
 fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
     match dom.kind(id).copied() {
         Some(DKind::Element { name, attrs }) => {
@@ -80,20 +121,7 @@ fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
             indent_to(depth, out);
             out.push('<');
             out.push_str(name);
-            let write_attr = |a: &super::dom::DAttr, out: &mut String| {
-                out.push(' ');
-                out.push_str(dom.s(a.name));
-                out.push_str("=\"");
-                escape(dom.s(a.value), out);
-                out.push('"');
-            };
-            if attrs.is_sorted_by(|a, b| dom.s(a.name) <= dom.s(b.name)) {
-                attrs.iter().for_each(|a| write_attr(a, out));
-            } else {
-                let mut sorted: Vec<_> = attrs.iter().collect();
-                sorted.sort_by(|a, b| dom.s(a.name).cmp(dom.s(b.name)));
-                sorted.into_iter().for_each(|a| write_attr(a, out));
-            }
+            write_attrs(dom, attrs, out);
             let Some(first) = dom.first_child(id) else {
                 out.push_str("/>\n");
                 return;
@@ -150,5 +178,41 @@ fn write_node(dom: &Dom, id: Id, depth: usize, out: &mut String) {
             out.push_str(">\n");
         }
         None => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::files::{MemoryFiles, expand_with};
+    use std::sync::Arc;
+
+    /// The attributes of the one element of `main`'s expansion, as written.
+    fn written(attrs: &str) -> String {
+        let main = format!("<robot><link {attrs}/></robot>");
+        let x = expand_with(Arc::new(MemoryFiles::new()), "main.xacro", &main);
+        let text = x.text.unwrap_or_default();
+        let line = text.lines().find(|l| l.contains("<link")).unwrap_or("");
+        line.trim().to_string()
+    }
+
+    #[test]
+    fn attributes_are_written_sorted_by_name() {
+        // Few attributes (sorted on the stack) and many (in a list).
+        for n in [2usize, 5, 16, 17, 40] {
+            let names: Vec<String> = (0..n).map(|i| format!("a{:02}", (i * 7 + 3) % n)).collect();
+            let attrs: Vec<String> = names.iter().map(|a| format!("{a}=\"{a}\"")).collect();
+            let mut sorted = names.clone();
+            sorted.sort();
+            let want: Vec<String> = sorted.iter().map(|a| format!("{a}=\"{a}\"")).collect();
+            assert_eq!(
+                written(&attrs.join(" ")),
+                format!("<link {}/>", want.join(" ")),
+                "{n}"
+            );
+        }
+        assert_eq!(
+            written("b=\"1\" a=\"2\" c=\"3\""),
+            "<link a=\"2\" b=\"1\" c=\"3\"/>"
+        );
     }
 }
