@@ -30,7 +30,7 @@ impl Expander<'_> {
                     .insert(name.clone(), MEntry::Ns(m.clone()));
                 let s = new_table(Some(symbols.clone()), true);
                 self.ns_symbol_tables.push(s.clone());
-                set_item(symbols, &name, Entry::Ns(s.clone()), true, &self.sh);
+                set_item(symbols, name.as_str(), Entry::Ns(s.clone()), true, &self.sh);
                 (m, s)
             }
             None => (macros.clone(), symbols.clone()),

@@ -35,16 +35,16 @@ impl Expander<'_> {
         }
         let mut list = Vec::new();
         let mut defaults = HashMap::default();
-        let mut rest = params;
+        let mut rest = params.as_str();
         while !rest.is_empty() {
-            let ((p, value), r) = parse_macro_arg(&rest);
+            let ((p, value), r) = parse_macro_arg(rest);
             if p.is_empty() {
                 break;
             }
             if let Some(v) = value {
                 defaults.insert(p.clone(), v);
             }
-            list.push(p);
+            list.push(Rc::from(p));
             rest = r;
         }
         let m = Macro {
@@ -163,9 +163,9 @@ impl Expander<'_> {
             let Some(pos) = params.iter().position(|p| **p == *name) else {
                 return Err(self.err(node, format!("Invalid parameter \"{name}\"")));
             };
-            params.remove(pos);
+            let key = params.remove(pos);
             let v = eval_in(value, symbols, &self.sh).map_err(|e| self.eval_error(e, a.span))?;
-            set_item(&local, name, Entry::Val(v), false, &self.sh);
+            set_item(&local, key, Entry::Val(v), false, &self.sh);
             self.dom
                 .set_attr_named(node, a.name, Str::default(), a.span);
         }
@@ -177,7 +177,7 @@ impl Expander<'_> {
                     return Err(self.err(node, "Not enough blocks"));
                 };
                 params.retain(|q| *q != p);
-                set_item(&local, &p, Entry::Block(b), true, &self.sh);
+                set_item(&local, p.clone(), Entry::Block(b), true, &self.sh);
                 block = self.dom.next_sibling_element(b);
             }
         }
@@ -189,14 +189,14 @@ impl Expander<'_> {
             if p.starts_with('*') {
                 continue;
             }
-            let Some((fwd, default)) = m.defaults.get(&p).cloned() else {
+            let Some((fwd, default)) = m.defaults.get(&*p) else {
                 continue;
             };
             if fwd.is_none() && default.is_none() {
                 continue;
             }
             let v = self.eval_default_arg(node, fwd.as_deref(), default.as_deref(), symbols)?;
-            set_item(&local, &p, Entry::Val(v), false, &self.sh);
+            set_item(&local, p.clone(), Entry::Val(v), false, &self.sh);
             params.retain(|q| *q != p);
         }
         if !params.is_empty() {

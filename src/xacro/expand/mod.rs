@@ -147,7 +147,7 @@ impl Expansion {
 pub(crate) struct Macro {
     name: String,
     body: Id,
-    params: Vec<String>,
+    params: Vec<Rc<str>>,
     defaults: HashMap<String, (Option<String>, Option<String>)>,
     def_span: Span,
 }

@@ -10,23 +10,59 @@
 pub type ParsedParam = (String, Option<(Option<String>, Option<String>)>);
 
 /// Parse the first parameter spec of `s`; returns it and the rest.
-pub fn parse_macro_arg(s: &str) -> (ParsedParam, String) {
-    let c: Vec<char> = s.chars().collect();
-    if let Some(r) = match_with_default(&c) {
-        return r;
+pub fn parse_macro_arg(s: &str) -> (ParsedParam, &str) {
+    // An ASCII spec (all of PR2's) is read as its bytes, with no list of
+    // its characters made first.
+    let found = if s.is_ascii() {
+        match_with_default(s.as_bytes())
+    } else {
+        let c: Vec<char> = s.chars().collect();
+        match_with_default(&c)
+            .map(|(p, j)| (p, s.char_indices().nth(j).map_or(s.len(), |(at, _)| at)))
+    };
+    if let Some((p, at)) = found {
+        // (the rest of the line: the reference's `.*` stops at a newline)
+        let rest = s.get(at..).unwrap_or("");
+        return (p, rest.split('\n').next().unwrap_or(""));
     }
     let t = s.trim_start();
     let mut it = t.splitn(2, char::is_whitespace);
     let name = it.next().unwrap_or("").to_string();
-    let rest = it.next().unwrap_or("").trim_start().to_string();
+    let rest = it.next().unwrap_or("").trim_start();
     ((name, None), rest)
 }
 
-fn is_space(c: char) -> bool {
-    c.is_whitespace()
+/// A character of a spec: a `char`, or a byte of an ASCII spec.
+trait Unit: Copy + PartialEq {
+    fn ch(self) -> char;
 }
 
-fn match_with_default(c: &[char]) -> Option<(ParsedParam, String)> {
+impl Unit for char {
+    fn ch(self) -> char {
+        self
+    }
+}
+
+impl Unit for u8 {
+    fn ch(self) -> char {
+        char::from(self)
+    }
+}
+
+fn is_space<C: Unit>(c: C) -> bool {
+    c.ch().is_whitespace()
+}
+
+fn is<C: Unit>(c: Option<&C>, want: char) -> bool {
+    c.is_some_and(|u| u.ch() == want)
+}
+
+fn text<C: Unit>(c: &[C]) -> String {
+    c.iter().map(|u| u.ch()).collect()
+}
+
+/// The spec at the start of `c` and where the rest starts (in units of `c`).
+fn match_with_default<C: Unit>(c: &[C]) -> Option<(ParsedParam, usize)> {
     let mut i = 0;
     while c.get(i).is_some_and(|&ch| is_space(ch)) {
         i += 1;
@@ -34,21 +70,21 @@ fn match_with_default(c: &[char]) -> Option<(ParsedParam, String)> {
     let start = i;
     while c
         .get(i)
-        .is_some_and(|&ch| !is_space(ch) && ch != ':' && ch != '=')
+        .is_some_and(|&ch| !is_space(ch) && ch.ch() != ':' && ch.ch() != '=')
     {
         i += 1;
     }
     if i == start {
         return None;
     }
-    let name: String = c.get(start..i)?.iter().collect();
+    let name = text(c.get(start..i)?);
     while c.get(i).is_some_and(|&ch| is_space(ch)) {
         i += 1;
     }
-    if c.get(i) == Some(&':') {
+    if is(c.get(i), ':') {
         i += 1;
     }
-    if c.get(i) != Some(&'=') {
+    if !is(c.get(i), '=') {
         return None;
     }
     i += 1;
@@ -56,23 +92,23 @@ fn match_with_default(c: &[char]) -> Option<(ParsedParam, String)> {
         i += 1;
     }
     let mut forward = false;
-    if c.get(i) == Some(&'^') {
+    if is(c.get(i), '^') {
         forward = true;
         i += 1;
-        if c.get(i) == Some(&'|') {
+        if is(c.get(i), '|') {
             i += 1;
         }
     }
     let end = default_end(c, i)?;
-    let default: String = c.get(i..end)?.iter().collect();
+    let default = text(c.get(i..end)?);
     let mut j = end;
     while c.get(j).is_some_and(|&ch| is_space(ch)) {
         j += 1;
     }
-    let rest: String = c.get(j..)?.iter().take_while(|&&ch| ch != '\n').collect();
+    c.get(j..)?;
     let fwd = forward.then(|| name.clone());
     let default = (!default.is_empty()).then_some(default);
-    Some(((name, Some((fwd, default))), rest))
+    Some(((name, Some((fwd, default))), j))
 }
 
 /// The end of DEFAULT at `i`: the first candidate end, in the regex
@@ -80,12 +116,12 @@ fn match_with_default(c: &[char]) -> Option<(ParsedParam, String)> {
 ///
 /// The candidates are tried as they are found, so a long default stops
 /// at its first (greedy) split instead of listing up to 10,000 of them.
-fn default_end(c: &[char], i: usize) -> Option<usize> {
+fn default_end<C: Unit>(c: &[C], i: usize) -> Option<usize> {
     let ok = |e: usize| e == c.len() || c.get(e).is_some_and(|&ch| is_space(ch));
     for (open, close) in [('{', '}'), ('(', ')')] {
-        if c.get(i) == Some(&'$') && c.get(i + 1) == Some(&open) {
+        if is(c.get(i), '$') && is(c.get(i + 1), open) {
             let mut j = i + 2;
-            while let Some(&ch) = c.get(j) {
+            while let Some(ch) = c.get(j).map(|u| u.ch()) {
                 if ch == '\n' {
                     break;
                 }
@@ -105,7 +141,12 @@ fn default_end(c: &[char], i: usize) -> Option<usize> {
 
 /// The first end of `(?:'.*?'|".*?"|[^\s'"]+)+` at `i` that `ok` accepts,
 /// in greedy (depth-first) order; at most `budget` atoms are tried.
-fn plus(c: &[char], i: usize, ok: &dyn Fn(usize) -> bool, budget: &mut usize) -> Option<usize> {
+fn plus<C: Unit>(
+    c: &[C],
+    i: usize,
+    ok: &dyn Fn(usize) -> bool,
+    budget: &mut usize,
+) -> Option<usize> {
     for e in atom_ends(c, i) {
         if *budget == 0 {
             return None;
@@ -121,12 +162,12 @@ fn plus(c: &[char], i: usize, ok: &dyn Fn(usize) -> bool, budget: &mut usize) ->
     None
 }
 
-fn atom_ends(c: &[char], i: usize) -> Vec<usize> {
+fn atom_ends<C: Unit>(c: &[C], i: usize) -> Vec<usize> {
     let mut v = Vec::new();
-    match c.get(i) {
-        Some(&q) if q == '\'' || q == '"' => {
+    match c.get(i).map(|u| u.ch()) {
+        Some(q) if q == '\'' || q == '"' => {
             let mut j = i + 1;
-            while let Some(&ch) = c.get(j) {
+            while let Some(ch) = c.get(j).map(|u| u.ch()) {
                 if ch == '\n' {
                     break;
                 }
@@ -140,7 +181,7 @@ fn atom_ends(c: &[char], i: usize) -> Vec<usize> {
             let mut j = i;
             while c
                 .get(j)
-                .is_some_and(|&ch| !is_space(ch) && ch != '\'' && ch != '"')
+                .is_some_and(|&ch| !is_space(ch) && ch.ch() != '\'' && ch.ch() != '"')
             {
                 j += 1;
             }
@@ -156,7 +197,45 @@ mod tests {
     use super::*;
 
     fn p(s: &str) -> (ParsedParam, String) {
-        parse_macro_arg(s)
+        let (param, rest) = parse_macro_arg(s);
+        (param, rest.to_string())
+    }
+
+    #[test]
+    fn bytes_and_characters_read_a_spec_alike() {
+        let specs = [
+            "a b",
+            "  a:=1   b c",
+            "a:=^|x",
+            "a='x y' c",
+            "a:=${1 + 2} c",
+            "a:=\"q\" 'r' s",
+            "a:=$(arg x) y\nz",
+            "a:= b",
+            "=1",
+            "",
+            "*block **rest",
+        ];
+        for s in specs {
+            let c: Vec<char> = s.chars().collect();
+            assert_eq!(
+                match_with_default(s.as_bytes()),
+                match_with_default(&c),
+                "{s:?}"
+            );
+        }
+        assert_eq!(
+            p("é:=1 b\nc"),
+            (("é".into(), Some((None, Some("1".into())))), "b".into())
+        );
+        assert_eq!(
+            p("a:=1 b\nc"),
+            (("a".into(), Some((None, Some("1".into())))), "b".into())
+        );
+        assert_eq!(
+            p("é:='ü x' c"),
+            (("é".into(), Some((None, Some("'ü x'".into())))), "c".into())
+        );
     }
 
     #[test]

@@ -364,12 +364,9 @@ impl Expander<'_> {
             .dom
             .attrs(n)
             .iter()
-            .map(|a| self.dom.s(a.name).to_string())
-            .filter(|a| {
-                !required.contains(&a.as_str())
-                    && !optional.contains(&a.as_str())
-                    && !a.starts_with("xmlns:")
-            })
+            .map(|a| self.dom.s(a.name))
+            .filter(|a| !required.contains(a) && !optional.contains(a) && !a.starts_with("xmlns:"))
+            .map(str::to_string)
             .collect();
         if !extra.is_empty() {
             let tag = self.dom.tag(n).unwrap_or("").to_string();

@@ -4,7 +4,7 @@ use super::dom::Id;
 use super::error::XResult;
 use super::table::{self, Entry, TableRef, set_item};
 use super::{Expander, codes};
-use crate::xacro::eval::{Value, get_boolean_value, py_str};
+use crate::xacro::eval::{get_boolean_text, get_boolean_value, py_str};
 
 /// Python keywords that cannot be names (`ast.parse` rejects them).
 const KEYWORDS: [&str; 35] = [
@@ -41,7 +41,12 @@ impl Expander<'_> {
             opt("scope"),
             opt("lazy_eval"),
         );
-        let name = py_str(&self.eval_attr(elt, "name", &name, table)?);
+        // (a text with no `$` evaluates to itself)
+        let name = if name.contains('$') {
+            py_str(&self.eval_attr(elt, "name", &name, table)?)
+        } else {
+            name
+        };
         if !is_valid_name(&name) {
             return Err(self.err(
                 elt,
@@ -54,8 +59,8 @@ impl Expander<'_> {
                 format!("Property names must not start with double underscore:{name}"),
             ));
         }
-        let rm_text = remove.clone().unwrap_or_else(|| "false".into());
-        let rm = self.bool_attr(elt, "remove", &rm_text, remove.as_deref(), table)?;
+        let rm_text = remove.as_deref().unwrap_or("false");
+        let rm = self.bool_attr(elt, "remove", rm_text, remove.as_deref(), table)?;
         if usize::from(value.is_some()) + usize::from(default.is_some()) + usize::from(rm) > 1 {
             return Err(self.err(
                 elt,
@@ -89,8 +94,8 @@ impl Expander<'_> {
             None => (format!("**{name}"), Entry::Block(elt)),
         };
         self.dom.detach(elt);
-        let lazy_text = lazy.clone().unwrap_or_else(|| "true".into());
-        let mut lazy_eval = self.bool_attr(elt, "lazy_eval", &lazy_text, lazy.as_deref(), table)?;
+        let lazy_text = lazy.as_deref().unwrap_or("true");
+        let mut lazy_eval = self.bool_attr(elt, "lazy_eval", lazy_text, lazy.as_deref(), table)?;
         let target = match scope.as_deref() {
             Some("global") => {
                 lazy_eval = false;
@@ -130,7 +135,7 @@ impl Expander<'_> {
             e => e,
         };
         let outer = self.shadowed(&key, &target);
-        set_item(&target, &key, entry, lazy_eval, &self.sh);
+        set_item(&target, key.as_str(), entry, lazy_eval, &self.sh);
         if let Some(outer) = outer {
             self.check_shadowing(elt, &key, &target, &outer, scope.as_deref());
         }
@@ -145,9 +150,15 @@ impl Expander<'_> {
         raw: Option<&str>,
         table: &TableRef,
     ) -> XResult<bool> {
-        let v = self.eval_attr(elt, attr, text, table)?;
-        let cond = raw.map_or_else(|| py_str(&Value::None), str::to_string);
-        get_boolean_value(&v, &cond).map_err(|e| self.eval_error(e, self.dom.attr_span(elt, attr)))
+        // (what the reference reports: the raw text, or `str(None)`)
+        let cond = raw.unwrap_or("None");
+        let b = if text.contains('$') {
+            let v = self.eval_attr(elt, attr, text, table)?;
+            get_boolean_value(&v, cond)
+        } else {
+            get_boolean_text(text, cond) // (the text is its own value)
+        };
+        b.map_err(|e| self.eval_error(e, self.dom.attr_span(elt, attr)))
     }
 
     /// The outer entry a property defined inside a macro would hide.

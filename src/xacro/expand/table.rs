@@ -29,7 +29,7 @@ pub enum Entry {
 /// One symbol table.
 #[derive(Default)]
 pub struct Table {
-    vars: HashMap<String, Entry>,
+    vars: HashMap<Rc<str>, Entry>,
     /// `None` for the document-level table (its parent is the builtins).
     pub parent: Option<TableRef>,
     /// A `NameSpace` created by `<xacro:include ns=…>`.
@@ -330,7 +330,7 @@ fn resolve_lazy(table: &TableRef, name: &str, raw: &str, sh: &Rc<Shared>) -> Eva
         t.recursive.retain(|r| r != name);
     }
     let v = result?;
-    t.vars.insert(name.to_string(), Entry::Val(v.clone()));
+    t.vars.insert(Rc::from(name), Entry::Val(v.clone()));
     Ok(v)
 }
 
@@ -360,8 +360,17 @@ pub fn contains(table: &TableRef, name: &str) -> bool {
 }
 
 /// `Table._setitem`: literal-type strings; lazy strings stay unevaluated.
-pub fn set_item(table: &TableRef, name: &str, entry: Entry, unevaluated: bool, sh: &Shared) {
-    if eval::is_global_symbol(name) {
+///
+/// `name` is the key: a macro's parameter names are shared, not copied.
+pub fn set_item(
+    table: &TableRef,
+    name: impl Into<Rc<str>> + AsRef<str>,
+    entry: Entry,
+    unevaluated: bool,
+    sh: &Shared,
+) {
+    if eval::is_global_symbol(name.as_ref()) {
+        let name = name.as_ref();
         sh.warn(format!("redefining global symbol: {name}"));
     }
     let entry = match entry {
@@ -374,7 +383,7 @@ pub fn set_item(table: &TableRef, name: &str, entry: Entry, unevaluated: bool, s
         },
         e => e,
     };
-    table.borrow_mut().vars.insert(name.to_string(), entry);
+    table.borrow_mut().vars.insert(name.into(), entry);
 }
 
 /// `del table[name]`: remove from every table up to the builtins.
