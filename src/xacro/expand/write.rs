@@ -27,9 +27,11 @@ pub fn banner(file: &str) -> [String; 4] {
 
 /// The whole output document.
 pub fn to_pretty(dom: &Dom, top: &[Id], file: &str) -> String {
-    // Room for the whole text at once (PR2 writes 11 bytes a node): a
-    // string grown by doubling copies itself into new pages at each step.
-    let mut out = String::with_capacity(dom.len().saturating_mul(16).max(4096));
+    // Room for the whole text at once: a string grown by doubling copies
+    // itself into new pages at each step. PR2 writes 18 bytes a node of its
+    // DOM (a text-only DOM holds no indentation); what is not written is
+    // never touched, so costs no memory.
+    let mut out = String::with_capacity(dom.len().saturating_mul(24).max(4096));
     out.push_str("<?xml version=\"1.0\" ?>\n");
     for b in banner(file) {
         out.push_str("<!--");
