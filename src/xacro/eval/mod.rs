@@ -43,7 +43,7 @@ pub use literal::{convert_auto, eval_literal, get_boolean_text, get_boolean_valu
 pub use parser::parse_expr;
 pub use text::{
     Piece, eval_expr, eval_expr_with, eval_extension, eval_text, eval_text_into, eval_text_str,
-    eval_text_with, forget_parse_cache, lex_text, resolve_args,
+    eval_text_with, forget_parse_cache, lex_text, resolve_args, text_str,
 };
 pub use value::{Dict, PyObject, Value};
 pub use yaml::{load_yaml_str, parse_yaml};

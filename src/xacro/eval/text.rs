@@ -12,6 +12,7 @@
 //! token's typed value; otherwise the parts are joined with `str()`.
 
 use foldhash::HashMap;
+use std::borrow::Cow;
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -351,14 +352,22 @@ fn handle_expr(
     limits: &Limits,
 ) -> EvalResult<Value> {
     let ctx_line = || format!("when evaluating expression '{body}'");
-    if !body.contains('$') {
-        // `eval_text(body)` is the body itself.
-        return eval_expr_with(body, scope, subst, limits).map_err(|e| e.with_context(ctx_line()));
-    }
-    let inner =
-        eval_text_with(body, scope, subst, limits).map_err(|e| e.with_context(ctx_line()))?;
-    let src = py_str(&inner);
+    let src = text_str(body, scope, subst, limits).map_err(|e| e.with_context(ctx_line()))?;
     eval_expr_with(&src, scope, subst, limits).map_err(|e| e.with_context(ctx_line()))
+}
+
+/// `str()` of [`eval_text_with`]'s value. A text with no `$` is its own
+/// value and is returned as it is, with nothing evaluated or copied.
+pub fn text_str<'a>(
+    text: &'a str,
+    scope: &dyn Scope,
+    subst: &dyn SubstArgs,
+    limits: &Limits,
+) -> EvalResult<Cow<'a, str>> {
+    if !text.contains('$') {
+        return Ok(Cow::Borrowed(text));
+    }
+    eval_text_with(text, scope, subst, limits).map(|v| Cow::Owned(py_str(&v)))
 }
 
 fn handle_extension(
@@ -367,14 +376,7 @@ fn handle_extension(
     subst: &dyn SubstArgs,
     limits: &Limits,
 ) -> EvalResult<Value> {
-    let s = if body.contains('$') {
-        format!(
-            "$({})",
-            py_str(&eval_text_with(body, scope, subst, limits)?)
-        )
-    } else {
-        format!("$({body})") // (a text with no `$` evaluates to itself)
-    };
+    let s = format!("$({})", text_str(body, scope, subst, limits)?);
     eval_extension(&s, subst, limits).map(Value::str)
 }
 
@@ -544,6 +546,17 @@ pub fn collect_args(arg_str: &str) -> EvalResult<Vec<String>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::xacro::eval::{EmptyScope, NoSubst};
+
+    #[test]
+    fn str_of_a_text_borrows_text_with_no_dollar() {
+        let limits = Limits::default();
+        let plain = text_str("a (b) {c}", &EmptyScope, &NoSubst, &limits).unwrap();
+        assert!(matches!(plain, Cow::Borrowed("a (b) {c}")));
+        let made = text_str("x${1 + 1}y", &EmptyScope, &NoSubst, &limits).unwrap();
+        assert!(matches!(&made, Cow::Owned(s) if s == "x2y"));
+        assert!(text_str("${(}", &EmptyScope, &NoSubst, &limits).is_err());
+    }
 
     #[test]
     fn lexer_pieces() {

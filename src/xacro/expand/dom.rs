@@ -1045,28 +1045,23 @@ mod tests {
 
     #[test]
     fn merged_text_grows_in_place() {
+        let made = |d: &Dom| -> usize {
+            let len = |b: &Buf| match b {
+                Buf::Made(m) => m.len(),
+                Buf::Source(_) => 0,
+            };
+            d.bufs.iter().map(len).sum()
+        };
         let mut d = Dom::default();
         let mut t = d.make("a");
-        let before = d.bufs.iter().map(|b| match b {
-            Buf::Made(m) => m.len(),
-            Buf::Source(_) => 0,
-        });
-        let before: usize = before.sum();
+        let before = made(&d);
         for _ in 0..1000 {
             t = d.extend(t, "bc");
         }
         assert_eq!(d.s(t).len(), 2001);
         assert!(d.s(t).starts_with("abcbc") && d.s(t).ends_with("bc"));
-        let after: usize = d
-            .bufs
-            .iter()
-            .map(|b| match b {
-                Buf::Made(m) => m.len(),
-                Buf::Source(_) => 0,
-            })
-            .sum();
         // each piece appended once, not the whole text each time
-        assert_eq!(after - before, 2000);
+        assert_eq!(made(&d) - before, 2000);
         // a text that does not end the made text is copied once
         let other = d.make("x");
         let u = d.extend(t, "!");

@@ -21,7 +21,7 @@ impl Expander<'_> {
         let optional = self.dom.attr(elt, "optional").map(str::to_string);
         let (ns_macros, ns_symbols) = match ns.filter(|s| !s.is_empty()) {
             Some(ns) => {
-                let name = py_str(&self.eval_attr(elt, "ns", &ns, symbols)?);
+                let name = self.eval_attr_str(elt, "ns", ns, symbols)?;
                 let m = new_mtable(None);
                 self.ns_macro_tables.push(m.clone());
                 macros

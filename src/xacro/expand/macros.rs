@@ -7,7 +7,6 @@ use super::params::parse_macro_arg;
 use super::table::{self, Entry, TableRef, eval_in, new_table, set_item};
 use super::{Chain, Expander, MEntry, MTableRef, Macro, codes, new_mtable};
 use crate::diag::Limit;
-use crate::xacro::eval::py_str;
 use foldhash::HashMap;
 use std::rc::Rc;
 
@@ -105,7 +104,7 @@ impl Expander<'_> {
             if name.is_empty() {
                 return Err(self.err(node, "xacro:call is missing the 'macro' attribute"));
             }
-            let name = py_str(&self.eval_attr(node, "macro", &name, symbols)?);
+            let name = self.eval_attr_str(node, "macro", name, symbols)?;
             self.dom.remove_attr(node, "macro");
             tag = format!("xacro:{name}");
             self.dom.rename(node, &tag);

@@ -6,7 +6,8 @@ use super::error::{XError, XResult};
 use super::table::{self, Entry, TableRef, eval_in, eval_in_into};
 use super::{Expander, MTableRef, codes};
 use crate::diag::Limit;
-use crate::xacro::eval::{EvalError, Value, get_boolean_value, py_str};
+use crate::xacro::eval::{EvalError, Value, get_boolean_text, get_boolean_value, py_str};
+use std::borrow::Cow;
 
 /// What an element is to the pass, by its tag.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -178,6 +179,45 @@ impl Expander<'_> {
             .map_err(|e| self.eval_error(e, self.dom.attr_span(node, name)))
     }
 
+    /// `str()` of attribute `name`'s text `text`: the text itself, not
+    /// copied, when it has no `$`.
+    pub(super) fn eval_attr_str(
+        &self,
+        node: Id,
+        name: &str,
+        text: String,
+        symbols: &TableRef,
+    ) -> XResult<String> {
+        let made = match table::str_in(&text, symbols, &self.sh) {
+            Ok(Cow::Borrowed(_)) => None,
+            Ok(Cow::Owned(s)) => Some(s),
+            Err(e) => return Err(self.eval_error(e, self.dom.attr_span(node, name))),
+        };
+        Ok(made.unwrap_or(text))
+    }
+
+    /// A condition attribute (`value` of `xacro:if`, `remove` of a
+    /// property, …) as xacro's `get_boolean_value` reads it. `raw` is the
+    /// attribute as written (`None` when absent), which errors quote.
+    pub(super) fn bool_attr(
+        &self,
+        elt: Id,
+        attr: &str,
+        text: &str,
+        raw: Option<&str>,
+        table: &TableRef,
+    ) -> XResult<bool> {
+        // (what the reference reports: the raw text, or `str(None)`)
+        let cond = raw.unwrap_or("None");
+        let b = if text.contains('$') {
+            let v = self.eval_attr(elt, attr, text, table)?;
+            get_boolean_value(&v, cond)
+        } else {
+            get_boolean_text(text, cond) // (the text is its own value)
+        };
+        b.map_err(|e| self.eval_error(e, self.dom.attr_span(elt, attr)))
+    }
+
     /// Returns `true` when the node must be processed again.
     fn element(
         &mut self,
@@ -239,9 +279,7 @@ impl Expander<'_> {
             Tag::If | Tag::Unless => {
                 self.remove_previous_comments(n);
                 let [cond] = self.check_attrs(n, ["value"], [])?;
-                let v = self.eval_attr(n, "value", &cond, symbols)?;
-                let mut keep = get_boolean_value(&v, &cond)
-                    .map_err(|e| self.eval_error(e, self.dom.attr_span(n, "value")))?;
+                let mut keep = self.bool_attr(n, "value", &cond, Some(&cond), symbols)?;
                 if tag == Tag::Unless {
                     keep = !keep;
                 }

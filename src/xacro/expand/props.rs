@@ -4,7 +4,6 @@ use super::dom::Id;
 use super::error::XResult;
 use super::table::{self, Entry, TableRef, set_item};
 use super::{Expander, codes};
-use crate::xacro::eval::{get_boolean_text, get_boolean_value, py_str};
 
 /// Python keywords that cannot be names (`ast.parse` rejects them).
 const KEYWORDS: [&str; 35] = [
@@ -41,12 +40,7 @@ impl Expander<'_> {
             opt("scope"),
             opt("lazy_eval"),
         );
-        // (a text with no `$` evaluates to itself)
-        let name = if name.contains('$') {
-            py_str(&self.eval_attr(elt, "name", &name, table)?)
-        } else {
-            name
-        };
+        let name = self.eval_attr_str(elt, "name", name, table)?;
         if !is_valid_name(&name) {
             return Err(self.err(
                 elt,
@@ -140,25 +134,6 @@ impl Expander<'_> {
             self.check_shadowing(elt, &key, &target, &outer, scope.as_deref());
         }
         Ok(())
-    }
-
-    fn bool_attr(
-        &self,
-        elt: Id,
-        attr: &str,
-        text: &str,
-        raw: Option<&str>,
-        table: &TableRef,
-    ) -> XResult<bool> {
-        // (what the reference reports: the raw text, or `str(None)`)
-        let cond = raw.unwrap_or("None");
-        let b = if text.contains('$') {
-            let v = self.eval_attr(elt, attr, text, table)?;
-            get_boolean_value(&v, cond)
-        } else {
-            get_boolean_text(text, cond) // (the text is its own value)
-        };
-        b.map_err(|e| self.eval_error(e, self.dom.attr_span(elt, attr)))
     }
 
     /// The outer entry a property defined inside a macro would hide.

@@ -252,6 +252,19 @@ pub fn eval_in(text: &str, table: &TableRef, sh: &Rc<Shared>) -> EvalResult<Valu
     eval::eval_text_with(text, &env, &**sh, &sh.limits)
 }
 
+/// `str()` of [`eval_in`]'s value; a text with no `$` is returned as it is.
+pub fn str_in<'a>(
+    text: &'a str,
+    table: &TableRef,
+    sh: &Rc<Shared>,
+) -> EvalResult<std::borrow::Cow<'a, str>> {
+    let env = Env {
+        table: table.clone(),
+        sh,
+    };
+    eval::text_str(text, &env, &**sh, &sh.limits)
+}
+
 /// `str()` of [`eval_in`]'s value, appended to `out`.
 pub fn eval_in_into(
     text: &str,

@@ -86,30 +86,29 @@ fn write_attrs(dom: &Dom, attrs: &[super::dom::DAttr], out: &mut String) {
     };
     if attrs.is_sorted_by(|a, b| dom.s(a.name) <= dom.s(b.name)) {
         attrs.iter().for_each(|a| write_attr(a, out));
-    } else if attrs.len() <= SORTED_IN_PLACE {
-        // A stable insertion sort of the few attributes' places.
-        let mut order = [0u8; SORTED_IN_PLACE];
-        for i in 1..attrs.len() {
-            let name = |k: u8| attrs.get(usize::from(k)).map_or("", |a| dom.s(a.name));
-            let mut j = i;
-            while j > 0 && order.get(j - 1).is_some_and(|&k| name(k) > name(i as u8)) {
-                order.swap(j - 1, j);
-                j -= 1;
-            }
-            if let Some(slot) = order.get_mut(j) {
-                *slot = i as u8;
-            }
-        }
-        for &k in order.iter().take(attrs.len()) {
-            if let Some(a) = attrs.get(usize::from(k)) {
-                write_attr(a, out);
-            }
-        }
-    } else {
+        return;
+    }
+    // The places of a few attributes are sorted on the stack (std's
+    // stable sort of so few is an insertion sort, with nothing allocated).
+    let mut places = [0u8; SORTED_IN_PLACE];
+    let Some(order) = places.get_mut(..attrs.len()) else {
         let mut sorted: Vec<_> = attrs.iter().collect();
         sorted.sort_by(|a, b| dom.s(a.name).cmp(dom.s(b.name)));
         sorted.into_iter().for_each(|a| write_attr(a, out));
+        return;
+    };
+    let at = |k: u8| attrs.get(usize::from(k));
+    for (i, k) in order.iter_mut().enumerate() {
+        *k = i as u8; // (fewer than SORTED_IN_PLACE)
     }
+    order.sort_by(|&a, &b| {
+        let name = |k| at(k).map_or("", |a: &super::dom::DAttr| dom.s(a.name));
+        name(a).cmp(name(b))
+    });
+    order
+        .iter()
+        .filter_map(|&k| at(k))
+        .for_each(|a| write_attr(a, out));
 }
 
 /// Most attributes an element may have for [`write_node`] to sort their
